@@ -1,0 +1,19 @@
+//! servo-fmu: a nonlinear hydraulic servo and its adaptive RBF-NN backstepping controller
+//! with time-varying barrier Lyapunov functions (model.md), as FMI 2.0 Co-Simulation FMUs.
+//!
+//! Layout: the physics and control core (`plant`, `controller`, `closed_loop`, `presets`,
+//! `ode`) is plain safe Rust that knows nothing of FMI. `fmus` wraps the core into the four
+//! FMU models, each with one variable table (`variables`). `fmi2` is the only module with
+//! `unsafe` code: the C ABI, the state machine, logging and snapshots.
+#![deny(unsafe_code)]
+
+pub mod closed_loop;
+pub mod controller;
+#[allow(unsafe_code)]
+pub mod fmi2;
+pub mod fmus;
+pub mod model;
+pub mod ode;
+pub mod plant;
+pub mod presets;
+pub mod variables;

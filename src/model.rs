@@ -1,0 +1,210 @@
+//! The contract between a model and whatever drives it (the FMI layer, `servo-sim`, the tests).
+//!
+//! Nothing here knows about FMI's C types: a model is plain safe Rust that can be
+//! initialised, stepped, read and written through its variable table, and cloned or
+//! serialised for snapshots. The FMI layer (`crate::fmi2`) adapts any [`Model`] to the C ABI.
+
+use crate::variables::Variable;
+use serde::{de::DeserializeOwned, Serialize};
+use std::fmt;
+
+/// Everything the FMI 2.0 `modelDescription.xml` header, `DefaultExperiment` and the
+/// FMU's documentation need to know about one model.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelInfo {
+    /// `modelIdentifier`: a C identifier, the binary's file stem.
+    pub model_identifier: &'static str,
+    /// `modelName`.
+    pub model_name: &'static str,
+    /// One-paragraph description (plain text).
+    pub description: &'static str,
+    /// `DefaultExperiment`.
+    pub default_experiment: DefaultExperiment,
+    /// The model's documentation as an HTML fragment (equations by model.md number).
+    pub documentation_html: &'static str,
+}
+
+/// `DefaultExperiment` of the model description.
+#[derive(Debug, Clone, Copy)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    /// Preferred communication step size [s].
+    pub step_size: f64,
+    pub tolerance: Option<f64>,
+}
+
+/// Result of an initialisation or a step: `Ok(None)` all well, `Ok(Some(w))` done but
+/// something deserves the user's attention, `Err(e)` the request could not be carried out.
+pub type StepResult = Result<Option<ModelWarning>, ModelError>;
+
+/// A model that the FMI layer can expose. Implementors know nothing of FMI's C ABI.
+///
+/// Life cycle: `Default::default()` gives the instance right after instantiation (all start
+/// values); the variable table's setters change parameters and inputs;
+/// [`Model::exit_initialization`] validates the parameters and prepares the states;
+/// [`Model::do_step`] advances the model; getters read outputs at any time.
+pub trait Model: Clone + Default + Send + Serialize + DeserializeOwned + 'static {
+    /// Static metadata.
+    const INFO: ModelInfo;
+
+    /// The variable table: drives Get/Set, the XML and the tests. Value references are the
+    /// row indices (dense, unique across all types).
+    fn variables() -> &'static [Variable<Self>];
+
+    /// Checks every parameter against its physical bounds. Called at
+    /// `exit_initialization` and after a serialized state has been loaded.
+    fn validate(&self) -> Result<(), ModelError>;
+
+    /// Leave initialization at time `t0`: validate, set the states from their start
+    /// parameters, check feasibility, compute the outputs.
+    fn exit_initialization(&mut self, t0: f64) -> StepResult;
+
+    /// Advance from `t` by `h > 0` (internally: an integer number of solver steps plus a
+    /// shorter last one). On `Err` the model is left at the last consistent point it
+    /// reached; [`Model::last_consistent_time`] tells where.
+    fn do_step(&mut self, t: f64, h: f64) -> StepResult;
+
+    /// Recompute outputs that depend directly on inputs (direct feedthrough) after a Set.
+    /// Called by the driver before any Get that follows a Set.
+    fn calculate_values(&mut self) -> StepResult {
+        Ok(None)
+    }
+
+    /// Time of the last consistent state (after a failed `do_step`: the last successful
+    /// internal step).
+    fn last_consistent_time(&self) -> f64;
+}
+
+/// Why a model refused to initialise or to take a step. Every variant carries the numbers
+/// a user needs to understand the failure.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ModelError {
+    /// A parameter is outside its physical bounds.
+    InvalidParameter {
+        name: &'static str,
+        value: f64,
+        requirement: &'static str,
+    },
+    /// The controller cannot start: |z_i(0)| >= k_ai(0) or k_ai(0) <= 0 (model.md section 2, [M9]).
+    InfeasibleStart { t: f64, i: usize, z: f64, ka: f64 },
+    /// |z_i| reached its barrier k_ai at time t (model.md section 5).
+    BarrierViolated { t: f64, i: usize, z: f64, ka: f64 },
+    /// A computed quantity became NaN or infinite.
+    NonFinite { t: f64, name: &'static str, value: f64 },
+    /// A chamber volume reached zero (stroke limit; model.md 1.3).
+    StrokeLimit { t: f64, chamber: usize, volume: f64 },
+    /// The control law's denominator W3^T Phi3 g is not positive ([M13]).
+    SingularControl { t: f64, denominator: f64 },
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            ModelError::InvalidParameter {
+                name,
+                value,
+                requirement,
+            } => write!(
+                f,
+                "invalid parameter {name} = {value:e}: it must satisfy {requirement}"
+            ),
+            ModelError::InfeasibleStart { t, i, z, ka } => write!(
+                f,
+                "infeasible start at t = {t} s: constraint i = {i} needs |z{i}| < k_a{i} > 0, \
+                 but z{i} = {z:e} and k_a{i} = {ka:e}"
+            ),
+            ModelError::BarrierViolated { t, i, z, ka } => write!(
+                f,
+                "barrier crossed at t = {t} s: |z{i}| >= k_a{i} with z{i} = {z:e}, k_a{i} = {ka:e} \
+                 (the sampled loop jumped across the constraint; try a smaller step)"
+            ),
+            ModelError::NonFinite { t, name, value } => {
+                write!(f, "non-finite value at t = {t} s: {name} = {value}")
+            }
+            ModelError::StrokeLimit { t, chamber, volume } => write!(
+                f,
+                "stroke limit at t = {t} s: chamber {chamber} volume V{chamber} = {volume:e} m3 <= 0"
+            ),
+            ModelError::SingularControl { t, denominator } => write!(
+                f,
+                "singular control law at t = {t} s: W3^T Phi3 g = {denominator:e} <= 0"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// Something the user should know, but which did not stop the computation.
+/// Models raise a warning when a condition starts (edge-triggered), not on every step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ModelWarning {
+    /// A pressure left [Pr, Ps]: cavitation or over-pressure, outside the model's validity
+    /// (model.md 1.3). The value is not clamped.
+    PressureOutOfRange {
+        t: f64,
+        name: &'static str,
+        value: f64,
+        lo: f64,
+        hi: f64,
+    },
+    /// A chamber volume fell below a small fraction of its dead volume (near the stroke end).
+    VolumeNearZero { t: f64, chamber: usize, volume: f64 },
+    /// The controller's inputs put an error z_i on or beyond its barrier; the controller
+    /// outputs u = 0 until the next step reports the violation.
+    Controller(ModelError),
+}
+
+impl fmt::Display for ModelWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            ModelWarning::PressureOutOfRange {
+                t,
+                name,
+                value,
+                lo,
+                hi,
+            } => write!(
+                f,
+                "at t = {t} s pressure {name} = {value:e} Pa left [{lo:e}, {hi:e}] Pa \
+                 (cavitation or over-pressure: outside the model's validity)"
+            ),
+            ModelWarning::VolumeNearZero { t, chamber, volume } => write!(
+                f,
+                "at t = {t} s chamber {chamber} volume V{chamber} = {volume:e} m3 is near zero \
+                 (piston close to its stroke end)"
+            ),
+            ModelWarning::Controller(e) => write!(f, "controller output set to 0: {e}"),
+        }
+    }
+}
+
+/// Checks that `value` is finite, else a [`ModelError::NonFinite`] naming it.
+#[inline]
+pub fn finite(t: f64, name: &'static str, value: f64) -> Result<f64, ModelError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ModelError::NonFinite { t, name, value })
+    }
+}
+
+/// Parameter check helper: `Ok(())` if `ok`, else the named [`ModelError::InvalidParameter`].
+#[inline]
+pub fn require(
+    ok: bool,
+    name: &'static str,
+    value: f64,
+    requirement: &'static str,
+) -> Result<(), ModelError> {
+    if ok && !value.is_nan() {
+        Ok(())
+    } else {
+        Err(ModelError::InvalidParameter {
+            name,
+            value,
+            requirement,
+        })
+    }
+}

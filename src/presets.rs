@@ -1,0 +1,158 @@
+//! The two named configurations of model.md section 4.
+
+use crate::controller::{BasisKind, ControllerParams, GMode, NetworkConfig, ReferenceMode};
+use crate::plant::{PlantParams, PlantVariant};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// A complete closed-loop configuration: plant, controller, disturbances, initial state and
+/// integration settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Preset {
+    pub plant: PlantParams,
+    pub controller: ControllerParams,
+    /// Flow modelling error w(t) = w_amp (sin t + 2) (model.md 4).
+    pub w_amp: f64,
+    /// Constant external load force d [N] (0 in both presets).
+    pub d: f64,
+    /// Initial position, velocity (state units) and chamber pressures [Pa].
+    pub x0: f64,
+    pub v0: f64,
+    pub p1_0: f64,
+    pub p2_0: f64,
+    /// Fixed solver step [s].
+    pub step: f64,
+    /// Default simulated interval [s].
+    pub t_stop: f64,
+}
+
+/// The constant-basis network of the paper (one node, Phi_i = scale_i).
+pub const fn constant_basis(scale: [f64; 3]) -> NetworkConfig {
+    NetworkConfig {
+        kind: BasisKind::Constant,
+        grid: [1, 1, 1],
+        input_scale: [f64::INFINITY; 3],
+        span: 1.0,
+        width: 1.0,
+        normalized: true,
+        scale,
+    }
+}
+
+/// model.md 4.1: the paper's example in mm, mm/s, mm/s^2 on the state-space plant [M6].
+pub fn paper() -> Preset {
+    let ps = 20.0;
+    Preset {
+        plant: PlantParams {
+            variant: PlantVariant::StateSpace,
+            m: 2200.0,
+            area: 2e-3,
+            b: 500.0,
+            bv: 200.0,
+            ps,
+            pr: 0.0,
+            v01: 5e-4,
+            v02: 5e-3,
+            cm: 2e-5,
+            kf: 8e-2,
+            u_max: f64::INFINITY,
+            tau_v: 0.0,
+            stroke: f64::INFINITY,
+            length_scale: 1000.0,
+        },
+        controller: ControllerParams {
+            reference: ReferenceMode::Builtin,
+            ad: 40.0,
+            wd: 0.4 * PI,
+            kb_c: [40.0, 60.0, 150.0],
+            kb_a: [2.0, 2.0, 4.0],
+            kb_w: 5.0,
+            d: [0.0; 3],
+            gamma: [10.0, 3.0, 6.0],
+            delta: [0.8, 0.7, 0.6],
+            theta: [3.0, 2.0, 2.0],
+            sigma: [2.0, 0.3, 0.5],
+            w_norm_max: [f64::INFINITY; 2],
+            m_f3: 3.0,
+            w0: [-100.0, 20.0, 10.0],
+            net: constant_basis([0.2, 0.4, 0.06]),
+            u_max: f64::INFINITY,
+            g: GMode::Constant((ps / 2.0_f64).sqrt()),
+        },
+        w_amp: 1.0,
+        d: 0.0,
+        x0: 0.0,
+        v0: 0.0,
+        p1_0: 0.0,
+        p2_0: 0.0,
+        step: 1e-3,
+        t_stop: 50.0,
+    }
+}
+
+/// model.md 4.2: a consistent valve-controlled double-rod cylinder in SI units on the
+/// two-chamber plant [M5].
+pub fn physical() -> Preset {
+    let ps = 7e6;
+    let plant = PlantParams {
+        variant: PlantVariant::TwoChamber,
+        m: 40.0,
+        area: 2e-4,
+        b: 80.0,
+        bv: 2e8,
+        ps,
+        pr: 0.0,
+        v01: 4e-5,
+        v02: 4e-5,
+        cm: 1e-12,
+        kf: 1.2e-8,
+        u_max: 10.0,
+        tau_v: 0.0,
+        stroke: 0.1,
+        length_scale: 1.0,
+    };
+    let f1n = nominal_f1(&plant);
+    let f3n = nominal_f3(&plant);
+    Preset {
+        plant,
+        controller: ControllerParams {
+            reference: ReferenceMode::Builtin,
+            ad: 0.02,
+            wd: 0.4 * PI,
+            kb_c: [0.025, 0.06, 0.30],
+            kb_a: [0.001, 0.002, 0.01],
+            kb_w: 5.0,
+            d: [0.016, 0.026, 0.10],
+            gamma: [20.0, 20.0, 20.0],
+            delta: [0.8, 0.7, 0.6],
+            theta: [1.0, 1.0, 1e-5],
+            sigma: [1e-3; 3],
+            w_norm_max: [f64::INFINITY; 2],
+            m_f3: 0.3 * f3n,
+            w0: [0.8 * f1n, 0.0, 1.25 * f3n],
+            net: constant_basis([1.0; 3]),
+            u_max: 10.0,
+            g: GMode::Pressure { ps, floor: 1e-3 },
+        },
+        w_amp: 2e-7,
+        d: 0.0,
+        x0: 0.0,
+        v0: 0.0,
+        p1_0: ps / 2.0,
+        p2_0: ps / 2.0,
+        step: 1e-4,
+        t_stop: 50.0,
+    }
+}
+
+/// Nominal f1 of [M6]: 4 A^2 Bv/(m Ve) - b^2/m^2, Ve = V01 + V02.
+pub fn nominal_f1(p: &PlantParams) -> f64 {
+    let ve = p.v01 + p.v02;
+    4.0 * p.area * p.area * p.bv / (p.m * ve) - p.b * p.b / (p.m * p.m)
+}
+
+/// Nominal f3 of [M6]: 4 A Bv Kf/(m Ve).
+pub fn nominal_f3(p: &PlantParams) -> f64 {
+    let ve = p.v01 + p.v02;
+    4.0 * p.area * p.bv * p.kf / (p.m * ve)
+}
