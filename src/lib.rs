@@ -9,6 +9,7 @@
 
 pub mod closed_loop;
 pub mod controller;
+pub mod dyn_model;
 #[allow(unsafe_code)]
 pub mod fmi2;
 pub mod fmus;

@@ -1,6 +1,7 @@
 //! The four FMU models of fmus.md. Each wraps the core into a [`Model`] with one variable
 //! table. Nothing here knows FMI's C ABI.
 
+use crate::dyn_model::DynModel;
 use crate::model::{Model, ModelInfo};
 use crate::variables::{interface_guid, Value, VarMeta, VarType};
 
@@ -45,4 +46,32 @@ pub fn describe<M: Model>() -> FmuDescriptor {
         guid: guid::<M>(),
         variables,
     }
+}
+
+/// One entry of the model registry: how to describe and how to create a model.
+#[derive(Clone, Copy)]
+pub struct ModelEntry {
+    pub model_identifier: &'static str,
+    pub guid: fn() -> String,
+    pub describe: fn() -> FmuDescriptor,
+    pub create: fn() -> Box<dyn DynModel>,
+}
+
+/// The registry entry of model `M`.
+pub const fn entry<M: Model>() -> ModelEntry {
+    ModelEntry {
+        model_identifier: M::INFO.model_identifier,
+        guid: guid::<M>,
+        describe: describe::<M>,
+        create: || Box::new(M::default()),
+    }
+}
+
+/// The one list of FMU models in this library (fmus.md). `fmi2Instantiate` looks models up
+/// here by GUID; `build-fmu` packages each of them.
+pub const MODELS: &[ModelEntry] = &[];
+
+/// The registry entry whose GUID is `guid`.
+pub fn find_by_guid(guid: &str) -> Option<&'static ModelEntry> {
+    MODELS.iter().find(|e| (e.guid)() == guid)
 }
