@@ -18,3 +18,8 @@ pub mod ode;
 pub mod plant;
 pub mod presets;
 pub mod variables;
+
+/// Version of this crate (the FMUs' `version` in modelDescription.xml).
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+/// License of this crate (the FMUs' `license` in modelDescription.xml).
+pub const LICENSE: &str = env!("CARGO_PKG_LICENSE");

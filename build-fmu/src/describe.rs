@@ -1,0 +1,767 @@
+//! Variable table -> `modelDescription.xml`: validation against the FMI 2.0 rules
+//! (fmi2-checklist.md section 4-5), then the serde schema, then XML text.
+
+use crate::error::{Error, Result};
+use crate::schema::*;
+use crate::units;
+use servo_fmu::fmus::{FmuDescriptor, VarDescription};
+use servo_fmu::variables::{
+    effective_initial, Causality, Dependencies, Initial, Value, VarType, Variability,
+};
+use std::collections::{HashMap, HashSet};
+
+/// The log categories declared in `<LogCategories>`: exactly those the FMI layer logs with.
+///
+/// Hook: when `src/fmi2` publishes its list, point this at it
+/// (e.g. `servo_fmu::fmi2::LOG_CATEGORIES`), keeping the `(name, description)` shape.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logEvents",
+        "Log events: initialization, steps, state changes",
+    ),
+    (
+        "logStatusWarning",
+        "Log messages of calls that return fmi2Warning",
+    ),
+    (
+        "logStatusDiscard",
+        "Log messages of calls that return fmi2Discard",
+    ),
+    (
+        "logStatusError",
+        "Log messages of calls that return fmi2Error",
+    ),
+    (
+        "logStatusFatal",
+        "Log messages of calls that return fmi2Fatal",
+    ),
+    ("logAll", "Log everything"),
+];
+
+/// `author` of every FMU.
+pub const AUTHOR: &str = "servo-fmu contributors";
+
+/// Options that are not part of the model itself.
+#[derive(Debug, Clone, Default)]
+pub struct XmlOptions {
+    /// `generationDateAndTime` (an `xs:dateTime`). `None` omits the attribute: that is how
+    /// the committed golden files under `modelDescription/` are written, so that they
+    /// change exactly when the interface does, not with every commit.
+    pub generation_date_and_time: Option<String>,
+}
+
+/// Formats a Real for the XML: the shortest string that parses back to the same `f64`.
+/// Plain decimal for magnitudes in [1e-3, 1e7), else exponent form (`1e-12`, `2.5e9`).
+/// Non-finite values are an error (FMI has no portable spelling for them).
+pub fn fmt_real(x: f64) -> std::result::Result<String, String> {
+    if !x.is_finite() {
+        return Err(format!("{x} is not a finite number"));
+    }
+    let a = x.abs();
+    if a == 0.0 || (1e-3..1e7).contains(&a) {
+        Ok(format!("{x}"))
+    } else {
+        Ok(format!("{x:e}"))
+    }
+}
+
+fn causality_str(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+
+fn variability_str(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial_str(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
+/// Public names for the documentation generator.
+pub fn causality_name(c: Causality) -> &'static str {
+    causality_str(c)
+}
+pub fn variability_name(v: Variability) -> &'static str {
+    variability_str(v)
+}
+pub fn type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+    }
+}
+
+/// Is `s` a C identifier (the rule for `modelIdentifier`)?
+pub fn is_c_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    matches!(chars.next(), Some(c) if c == '_' || c.is_ascii_alphabetic())
+        && chars.all(|c| c == '_' || c.is_ascii_alphanumeric())
+}
+
+/// Checks a name against FMI 2.0's `structured` naming convention (without quoted
+/// names): `identifier` or `der(identifier[,n])`, where identifier =
+/// `b-name[indices] { "." b-name[indices] }`.
+pub fn is_structured_name(name: &str) -> bool {
+    fn b_name(s: &[u8], i: &mut usize) -> bool {
+        if *i < s.len() && (s[*i] == b'_' || s[*i].is_ascii_alphabetic()) {
+            *i += 1;
+            while *i < s.len() && (s[*i] == b'_' || s[*i].is_ascii_alphanumeric()) {
+                *i += 1;
+            }
+            true
+        } else {
+            false
+        }
+    }
+    fn uint(s: &[u8], i: &mut usize) -> bool {
+        let start = *i;
+        while *i < s.len() && s[*i].is_ascii_digit() {
+            *i += 1;
+        }
+        *i > start
+    }
+    fn identifier(s: &[u8], i: &mut usize) -> bool {
+        loop {
+            if !b_name(s, i) {
+                return false;
+            }
+            if *i < s.len() && s[*i] == b'[' {
+                *i += 1;
+                loop {
+                    if !uint(s, i) {
+                        return false;
+                    }
+                    match s.get(*i) {
+                        Some(b',') => *i += 1,
+                        Some(b']') => {
+                            *i += 1;
+                            break;
+                        }
+                        _ => return false,
+                    }
+                }
+            }
+            if *i < s.len() && s[*i] == b'.' {
+                *i += 1;
+            } else {
+                return true;
+            }
+        }
+    }
+    let s = name.as_bytes();
+    let mut i = 0;
+    if let Some(rest) = name.strip_prefix("der(") {
+        let r = rest.as_bytes();
+        if !identifier(r, &mut i) {
+            return false;
+        }
+        if r.get(i) == Some(&b',') {
+            i += 1;
+            if !uint(r, &mut i) {
+                return false;
+            }
+        }
+        return r.get(i) == Some(&b')') && i + 1 == r.len();
+    }
+    identifier(s, &mut i) && i == s.len()
+}
+
+/// Checks the (causality, variability, initial) combination against FMI 2.0's table.
+fn check_combo(v: &VarDescription) -> std::result::Result<(), String> {
+    use Causality as C;
+    use Initial as I;
+    use Variability as V;
+    let m = &v.meta;
+    if matches!(m.causality, C::Input | C::Independent) {
+        if let Some(i) = m.initial {
+            return Err(format!(
+                "causality=\"{}\" must not have an initial attribute (it has initial=\"{}\")",
+                causality_str(m.causality),
+                initial_str(i)
+            ));
+        }
+    }
+    if v.var_type != VarType::Real && m.variability == V::Continuous {
+        return Err(format!(
+            "a {} variable cannot be variability=\"continuous\" (use discrete, fixed, tunable or constant)",
+            type_name(v.var_type)
+        ));
+    }
+    let legal_initials: &[I] = match (m.variability, m.causality) {
+        (V::Constant, C::Output | C::Local) => &[I::Exact],
+        (V::Fixed | V::Tunable, C::Parameter) => &[I::Exact],
+        (V::Fixed | V::Tunable, C::CalculatedParameter | C::Local) => &[I::Calculated, I::Approx],
+        (V::Discrete | V::Continuous, C::Input) => &[],
+        (V::Discrete | V::Continuous, C::Output | C::Local) => {
+            &[I::Calculated, I::Exact, I::Approx]
+        }
+        (V::Continuous, C::Independent) => &[],
+        _ => {
+            return Err(format!(
+                "causality=\"{}\" with variability=\"{}\" is not a legal FMI 2.0 combination",
+                causality_str(m.causality),
+                variability_str(m.variability)
+            ))
+        }
+    };
+    match effective_initial(m) {
+        None if legal_initials.is_empty() => Ok(()),
+        Some(i) if legal_initials.contains(&i) => Ok(()),
+        other => Err(format!(
+            "initial=\"{}\" is not allowed for causality=\"{}\", variability=\"{}\"",
+            other.map(initial_str).unwrap_or("(none)"),
+            causality_str(m.causality),
+            variability_str(m.variability)
+        )),
+    }
+}
+
+/// Does FMI 2.0 require a start value for this variable?
+fn start_required(v: &VarDescription) -> bool {
+    v.meta.causality == Causality::Input
+        || matches!(
+            effective_initial(&v.meta),
+            Some(Initial::Exact) | Some(Initial::Approx)
+        )
+}
+
+/// All problems of one model, in table order. Empty = valid.
+pub fn validate(desc: &FmuDescriptor) -> Vec<String> {
+    let mut p = Vec::new();
+    let info = &desc.info;
+    if !is_c_identifier(info.model_identifier) {
+        p.push(format!(
+            "modelIdentifier {:?} is not a C identifier",
+            info.model_identifier
+        ));
+    }
+    if info.model_name.trim().is_empty() {
+        p.push("modelName is empty".into());
+    }
+    if info.description.trim().is_empty() {
+        p.push("model description is empty".into());
+    }
+    if desc.guid.trim().is_empty() || desc.guid.chars().any(|c| c.is_whitespace()) {
+        p.push(format!("guid {:?} is empty or has whitespace", desc.guid));
+    }
+    let de = &info.default_experiment;
+    let finite = [
+        de.start_time,
+        de.stop_time,
+        de.step_size,
+        de.tolerance.unwrap_or(1.0),
+    ]
+    .iter()
+    .all(|x| x.is_finite());
+    if !finite
+        || de.stop_time <= de.start_time
+        || de.step_size <= 0.0
+        || de.step_size > de.stop_time - de.start_time
+        || de.tolerance.is_some_and(|t| t <= 0.0)
+    {
+        p.push(format!(
+            "DefaultExperiment {de:?} must have finite values, startTime < stopTime, \
+             0 < stepSize <= stopTime - startTime and tolerance > 0"
+        ));
+    }
+
+    let mut names: HashMap<&str, usize> = HashMap::new();
+    let mut vrs: HashSet<(u8, u32)> = HashSet::new();
+    let mut independents = 0;
+    for v in &desc.variables {
+        let m = &v.meta;
+        let who = format!("variable {:?}", m.name);
+        if let Some(first) = names.insert(m.name, v.vr as usize) {
+            p.push(format!(
+                "{who}: duplicate name (also valueReference {first})"
+            ));
+        }
+        if !is_structured_name(m.name) {
+            p.push(format!(
+                "{who}: not a valid structured FMI name (identifiers separated by '.', \
+                 optional [indices], or der(...))"
+            ));
+        }
+        let type_space = match v.var_type {
+            VarType::Real => 0,
+            VarType::Integer => 1,
+            VarType::Boolean => 2,
+        };
+        if !vrs.insert((type_space, v.vr)) {
+            p.push(format!("{who}: valueReference {} used twice", v.vr));
+        }
+        if m.description.trim().is_empty() {
+            p.push(format!("{who}: description is empty"));
+        } else if m.description.chars().any(|c| c.is_control()) {
+            p.push(format!(
+                "{who}: description contains a control character (newline, tab, ...)"
+            ));
+        }
+        if let Err(e) = check_combo(v) {
+            p.push(format!("{who}: {e}"));
+        }
+        if m.causality == Causality::Independent {
+            independents += 1;
+            if v.var_type != VarType::Real {
+                p.push(format!("{who}: the independent variable must be Real"));
+            }
+        }
+
+        // start
+        match (start_required(v), v.start) {
+            (true, None) => p.push(format!("{who}: a start value is required but missing")),
+            (false, Some(_)) => p.push(format!(
+                "{who}: has a start value but must not (initial calculated or independent)"
+            )),
+            _ => {}
+        }
+        let start_f64 = match v.start {
+            Some(Value::Real(x)) => {
+                if !x.is_finite() {
+                    p.push(format!("{who}: start value {x} is not finite"));
+                }
+                Some(x)
+            }
+            Some(Value::Integer(i)) => Some(f64::from(i)),
+            Some(Value::Boolean(_)) | None => None,
+        };
+        if let Some(start) = v.start {
+            let matches = matches!(
+                (start, v.var_type),
+                (Value::Real(_), VarType::Real)
+                    | (Value::Integer(_), VarType::Integer)
+                    | (Value::Boolean(_), VarType::Boolean)
+            );
+            if !matches {
+                p.push(format!("{who}: start value {start:?} has the wrong type"));
+            }
+        }
+
+        // min / max
+        for (what, bound) in [("min", m.min), ("max", m.max)] {
+            let Some(b) = bound else { continue };
+            match v.var_type {
+                VarType::Boolean => p.push(format!("{who}: a Boolean cannot have {what}")),
+                VarType::Integer if b.fract() != 0.0 || b.abs() > f64::from(i32::MAX) => {
+                    p.push(format!("{who}: {what} = {b} is not a 32-bit integer"))
+                }
+                _ if !b.is_finite() => p.push(format!(
+                    "{who}: {what} = {b} is not finite (omit it instead)"
+                )),
+                _ => {}
+            }
+        }
+        if let (Some(lo), Some(hi)) = (m.min, m.max) {
+            if lo > hi {
+                p.push(format!("{who}: min = {lo} > max = {hi}"));
+            }
+        }
+        if let Some(s) = start_f64 {
+            if m.min.is_some_and(|lo| s < lo) || m.max.is_some_and(|hi| s > hi) {
+                p.push(format!(
+                    "{who}: start = {s} is outside [min, max] = [{}, {}]",
+                    m.min.map_or("-".into(), |x| x.to_string()),
+                    m.max.map_or("-".into(), |x| x.to_string())
+                ));
+            }
+        }
+
+        // unit / displayUnit
+        match (m.unit, m.display_unit) {
+            (Some(u), _) if v.var_type != VarType::Real => p.push(format!(
+                "{who}: unit {u:?} on a {} variable (FMI 2.0 has units on Reals only)",
+                type_name(v.var_type)
+            )),
+            (None, Some(du)) => p.push(format!("{who}: displayUnit {du:?} without a unit")),
+            (Some(u), du) => match units::lookup(u) {
+                None => p.push(format!(
+                    "{who}: unknown unit {u:?}: add it to the unit table in build-fmu/src/units.rs"
+                )),
+                Some(def) => {
+                    if let Some(du) = du {
+                        if !def.display.iter().any(|d| d.name == du) {
+                            let known: Vec<_> = def.display.iter().map(|d| d.name).collect();
+                            p.push(format!(
+                                "{who}: displayUnit {du:?} is not a display unit of {u:?} \
+                                 (known: {known:?}; add it in build-fmu/src/units.rs)"
+                            ));
+                        }
+                    }
+                }
+            },
+            (None, None) => {}
+        }
+
+        // dependencies
+        match (m.causality, m.dependencies) {
+            (Causality::Output, Dependencies::NotApplicable) => p.push(format!(
+                "{who}: an output must state its direct dependencies \
+                 (Dependencies::None or Dependencies::On(&[inputs]))"
+            )),
+            (Causality::Output, _) | (_, Dependencies::NotApplicable) => {}
+            (c, _) => p.push(format!(
+                "{who}: dependencies are only for outputs (this is causality=\"{}\")",
+                causality_str(c)
+            )),
+        }
+    }
+    if independents > 1 {
+        p.push(format!(
+            "{independents} variables have causality=\"independent\" (at most one allowed)"
+        ));
+    }
+    // Output dependencies refer to inputs (checked once all names are known).
+    for v in &desc.variables {
+        if v.meta.causality != Causality::Output {
+            continue;
+        }
+        if let Dependencies::On(deps) = v.meta.dependencies {
+            for d in deps {
+                match desc.variables.iter().find(|w| w.meta.name == *d) {
+                    None => p.push(format!(
+                        "variable {:?}: depends on {d:?}, which is not a variable",
+                        v.meta.name
+                    )),
+                    Some(w) if w.meta.causality != Causality::Input => p.push(format!(
+                        "variable {:?}: depends on {d:?}, which is causality=\"{}\", not an input",
+                        v.meta.name,
+                        causality_str(w.meta.causality)
+                    )),
+                    Some(_) => {}
+                }
+            }
+        }
+    }
+    p
+}
+
+fn real_attr(who: &str, x: f64) -> Result<String> {
+    fmt_real(x).map_err(|e| Error::Xml(format!("{who}: {e}")))
+}
+
+fn co_simulation(model_identifier: &str) -> CoSimulation {
+    CoSimulation {
+        model_identifier: model_identifier.to_string(),
+        needs_execution_tool: false,
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        can_run_asynchronuously: false,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    }
+}
+
+fn unit_definitions(desc: &FmuDescriptor) -> Result<Option<UnitDefinitions>> {
+    let used: HashSet<&str> = desc.variables.iter().filter_map(|v| v.meta.unit).collect();
+    let mut out = Vec::new();
+    for def in units::UNITS.iter().filter(|u| used.contains(u.name)) {
+        let base_unit = match def.base {
+            None => None,
+            Some(b) => {
+                let nz = |e: i32| (e != 0).then_some(e);
+                Some(BaseUnit {
+                    kg: nz(b.kg),
+                    m: nz(b.m),
+                    s: nz(b.s),
+                    a: nz(b.a),
+                    k: nz(b.k),
+                    mol: nz(b.mol),
+                    cd: nz(b.cd),
+                    rad: nz(b.rad),
+                    factor: if def.factor != 1.0 {
+                        Some(real_attr(def.name, def.factor)?)
+                    } else {
+                        None
+                    },
+                    offset: None,
+                })
+            }
+        };
+        let mut display_units = Vec::new();
+        for d in def.display {
+            display_units.push(DisplayUnit {
+                name: d.name.to_string(),
+                factor: if d.factor != 1.0 {
+                    Some(real_attr(d.name, d.factor)?)
+                } else {
+                    None
+                },
+                offset: if d.offset != 0.0 {
+                    Some(real_attr(d.name, d.offset)?)
+                } else {
+                    None
+                },
+            });
+        }
+        out.push(Unit {
+            name: def.name.to_string(),
+            base_unit,
+            display_units,
+        });
+    }
+    Ok((!out.is_empty()).then_some(UnitDefinitions { units: out }))
+}
+
+fn scalar_variable(v: &VarDescription) -> Result<ScalarVariable> {
+    let m = &v.meta;
+    let initial = match m.causality {
+        Causality::Input | Causality::Independent => None,
+        _ => effective_initial(m).map(|i| initial_str(i).to_string()),
+    };
+    let (mut real, mut integer, mut boolean) = (None, None, None);
+    match v.var_type {
+        VarType::Real => {
+            let start = match v.start {
+                Some(Value::Real(x)) => Some(real_attr(m.name, x)?),
+                _ => None,
+            };
+            real = Some(RealVar {
+                unit: m.unit.map(str::to_string),
+                display_unit: m.display_unit.map(str::to_string),
+                min: m.min.map(|x| real_attr(m.name, x)).transpose()?,
+                max: m.max.map(|x| real_attr(m.name, x)).transpose()?,
+                start,
+            });
+        }
+        VarType::Integer => {
+            integer = Some(IntegerVar {
+                min: m.min.map(|x| x as i32),
+                max: m.max.map(|x| x as i32),
+                start: match v.start {
+                    Some(Value::Integer(i)) => Some(i),
+                    _ => None,
+                },
+            });
+        }
+        VarType::Boolean => {
+            boolean = Some(BooleanVar {
+                start: match v.start {
+                    Some(Value::Boolean(b)) => Some(b),
+                    _ => None,
+                },
+            });
+        }
+    }
+    Ok(ScalarVariable {
+        name: m.name.to_string(),
+        value_reference: v.vr,
+        description: Some(m.description.to_string()),
+        causality: Some(causality_str(m.causality).to_string()),
+        variability: Some(variability_str(m.variability).to_string()),
+        initial,
+        real,
+        integer,
+        boolean,
+    })
+}
+
+fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
+    let index_of: HashMap<&str, u32> = desc
+        .variables
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v.meta.name, i as u32 + 1))
+        .collect();
+    let mut outputs = Vec::new();
+    let mut initial = Vec::new();
+    for (i, v) in desc.variables.iter().enumerate() {
+        let index = i as u32 + 1;
+        let m = &v.meta;
+        if m.causality == Causality::Output {
+            let deps = match m.dependencies {
+                Dependencies::On(names) => {
+                    let mut idx = Vec::new();
+                    for n in names {
+                        let k = index_of.get(n).copied().ok_or_else(|| {
+                            Error::Xml(format!("{}: unknown dependency {n:?}", m.name))
+                        })?;
+                        idx.push(k);
+                    }
+                    idx.sort_unstable();
+                    idx.dedup();
+                    idx.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
+                }
+                Dependencies::None | Dependencies::NotApplicable => String::new(),
+            };
+            outputs.push(Unknown {
+                index,
+                dependencies: Some(deps),
+            });
+        }
+        let in_initial = match m.causality {
+            Causality::Output => matches!(
+                effective_initial(m),
+                Some(Initial::Approx) | Some(Initial::Calculated)
+            ),
+            Causality::CalculatedParameter => true,
+            _ => false,
+        };
+        if in_initial {
+            // Dependencies in initialization mode include parameters, which the table does
+            // not state: omit the attribute ("depends on all knowns").
+            initial.push(Unknown {
+                index,
+                dependencies: None,
+            });
+        }
+    }
+    Ok(ModelStructure {
+        outputs: (!outputs.is_empty()).then_some(Unknowns { unknowns: outputs }),
+        initial_unknowns: (!initial.is_empty()).then_some(Unknowns { unknowns: initial }),
+    })
+}
+
+/// Validates `desc` and builds its model description (no XML text yet).
+pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiModelDescription> {
+    let problems = validate(desc);
+    if !problems.is_empty() {
+        return Err(Error::Invalid {
+            model: desc.info.model_identifier.to_string(),
+            problems,
+        });
+    }
+    let info = &desc.info;
+    let de = &info.default_experiment;
+    let who = "DefaultExperiment";
+    Ok(FmiModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: info.model_name.into(),
+        guid: desc.guid.clone(),
+        description: Some(info.description.into()),
+        author: Some(AUTHOR.into()),
+        version: Some(servo_fmu::VERSION.into()),
+        license: Some(servo_fmu::LICENSE.into()),
+        generation_tool: Some(format!("servo-fmu build-fmu {}", env!("CARGO_PKG_VERSION"))),
+        generation_date_and_time: opts.generation_date_and_time.clone(),
+        variable_naming_convention: Some("structured".into()),
+        co_simulation: co_simulation(info.model_identifier),
+        unit_definitions: unit_definitions(desc)?,
+        type_definitions: None,
+        log_categories: Some(LogCategories {
+            categories: LOG_CATEGORIES
+                .iter()
+                .map(|(n, d)| Category {
+                    name: (*n).into(),
+                    description: Some((*d).into()),
+                })
+                .collect(),
+        }),
+        default_experiment: Some(DefaultExperiment {
+            start_time: Some(real_attr(who, de.start_time)?),
+            stop_time: Some(real_attr(who, de.stop_time)?),
+            tolerance: de.tolerance.map(|t| real_attr(who, t)).transpose()?,
+            step_size: Some(real_attr(who, de.step_size)?),
+        }),
+        model_variables: ModelVariables {
+            variables: desc
+                .variables
+                .iter()
+                .map(scalar_variable)
+                .collect::<Result<_>>()?,
+        },
+        model_structure: model_structure(desc)?,
+    })
+}
+
+/// Serializes a model description: XML declaration, two-space indentation, all five XML
+/// special characters escaped, trailing newline.
+pub fn to_xml(md: &FmiModelDescription) -> Result<String> {
+    let mut body = String::new();
+    let mut ser = quick_xml::se::Serializer::with_root(&mut body, Some("fmiModelDescription"))
+        .map_err(|e| Error::Xml(e.to_string()))?;
+    ser.indent(' ', 2);
+    ser.set_quote_level(quick_xml::se::QuoteLevel::Full);
+    serde::Serialize::serialize(md, ser).map_err(|e| Error::Xml(e.to_string()))?;
+    Ok(format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
+    ))
+}
+
+/// Parses a `modelDescription.xml` written by [`to_xml`] (used by the tests and `--check`).
+pub fn parse_xml(xml: &str) -> Result<FmiModelDescription> {
+    quick_xml::de::from_str(xml).map_err(|e| Error::Xml(format!("parsing back: {e}")))
+}
+
+/// Validates `desc` and returns the text of its `modelDescription.xml`.
+pub fn generate_xml(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<String> {
+    to_xml(&model_description(desc, opts)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reals_round_trip_and_read_well() {
+        for (x, s) in [
+            (0.0, "0"),
+            (1.0, "1"),
+            (-2.5, "-2.5"),
+            (1e-12, "1e-12"),
+            (2.5e-5, "2.5e-5"),
+            (0.001, "0.001"),
+            (1e-4, "1e-4"),
+            (6e4, "60000"),
+            (1e7, "1e7"),
+            (7e8, "7e8"),
+            (0.1 + 0.2, "0.30000000000000004"),
+        ] {
+            let t = fmt_real(x).unwrap();
+            assert_eq!(t, s);
+            assert_eq!(t.parse::<f64>().unwrap().to_bits(), x.to_bits());
+        }
+        assert!(fmt_real(f64::INFINITY).is_err());
+        assert!(fmt_real(f64::NAN).is_err());
+    }
+
+    #[test]
+    fn structured_names() {
+        for ok in [
+            "x",
+            "cylinder.A",
+            "a_b.c1",
+            "W[1]",
+            "W[1,2].x",
+            "der(x)",
+            "der(a.b,2)",
+        ] {
+            assert!(is_structured_name(ok), "{ok}");
+        }
+        for bad in [
+            "", "1x", "a..b", "a.", "a b", "W[]", "W[1", "der(x", "a-b", "x.'q'",
+        ] {
+            assert!(!is_structured_name(bad), "{bad}");
+        }
+    }
+
+    #[test]
+    fn c_identifiers() {
+        assert!(is_c_identifier("HydraulicServo"));
+        assert!(is_c_identifier("_a1"));
+        assert!(!is_c_identifier("1a"));
+        assert!(!is_c_identifier("a-b"));
+        assert!(!is_c_identifier(""));
+    }
+}

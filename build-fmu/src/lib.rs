@@ -1,0 +1,107 @@
+//! build-fmu: packages the models of `servo_fmu::fmus::MODELS` as FMI 2.0 Co-Simulation
+//! FMUs.
+//!
+//! - [`describe`]: variable table -> validated `modelDescription.xml` (via [`schema`],
+//!   [`units`]),
+//! - [`docs`]: `documentation/index.html`,
+//! - [`package`]: the reproducible zip,
+//! - [`time`]: the build epoch (`SOURCE_DATE_EPOCH`, git, fixed) and `xs:dateTime`.
+
+pub mod describe;
+pub mod docs;
+pub mod error;
+pub mod package;
+pub mod schema;
+pub mod time;
+pub mod units;
+
+pub use error::{Error, Result};
+
+use describe::XmlOptions;
+use servo_fmu::fmus::{FmuDescriptor, ModelEntry};
+use std::path::{Path, PathBuf};
+
+/// The workspace root (the directory of the `servo_fmu` package).
+pub fn workspace_root() -> PathBuf {
+    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
+    here.parent().unwrap_or(here).to_path_buf()
+}
+
+/// Where the committed, golden model descriptions live.
+pub fn committed_xml_dir() -> PathBuf {
+    workspace_root().join("modelDescription")
+}
+
+/// Where optional icons live (`<modelIdentifier>.png` or `model.png`).
+pub fn assets_dir() -> PathBuf {
+    workspace_root().join("build-fmu").join("assets")
+}
+
+/// The golden (committed) form of a model's XML: no `generationDateAndTime`.
+pub fn golden_xml(desc: &FmuDescriptor) -> Result<String> {
+    describe::generate_xml(desc, &XmlOptions::default())
+}
+
+/// The XML as shipped inside the FMU: the golden form plus `generationDateAndTime`.
+pub fn packaged_xml(desc: &FmuDescriptor, epoch: i64) -> Result<String> {
+    let stamp = time::xs_date_time(epoch).map_err(Error::Xml)?;
+    describe::generate_xml(
+        desc,
+        &XmlOptions {
+            generation_date_and_time: Some(stamp),
+        },
+    )
+}
+
+/// Describes a registry entry and checks that the registry and the descriptor agree.
+pub fn describe_entry(entry: &ModelEntry) -> Result<FmuDescriptor> {
+    let desc = (entry.describe)();
+    let guid = (entry.guid)();
+    let mut problems = Vec::new();
+    if desc.info.model_identifier != entry.model_identifier {
+        problems.push(format!(
+            "registry modelIdentifier {:?} differs from ModelInfo's {:?}",
+            entry.model_identifier, desc.info.model_identifier
+        ));
+    }
+    if desc.guid != guid {
+        problems.push(format!(
+            "registry GUID {guid} differs from the descriptor's {}",
+            desc.guid
+        ));
+    }
+    if problems.is_empty() {
+        Ok(desc)
+    } else {
+        Err(Error::Invalid {
+            model: entry.model_identifier.to_string(),
+            problems,
+        })
+    }
+}
+
+/// Checks that model identifiers and GUIDs are unique across the registry.
+pub fn check_registry(models: &[ModelEntry]) -> Result<()> {
+    let mut problems = Vec::new();
+    for (i, a) in models.iter().enumerate() {
+        for b in &models[..i] {
+            if a.model_identifier == b.model_identifier {
+                problems.push(format!("modelIdentifier {} twice", a.model_identifier));
+            }
+            if (a.guid)() == (b.guid)() {
+                problems.push(format!(
+                    "{} and {} have the same GUID",
+                    a.model_identifier, b.model_identifier
+                ));
+            }
+        }
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(Error::Invalid {
+            model: "(registry)".into(),
+            problems,
+        })
+    }
+}
