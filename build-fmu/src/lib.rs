@@ -1,11 +1,11 @@
 //! build-fmu: packages the models of `servo_fmu::fmus::MODELS` as FMI 2.0 Co-Simulation
 //! FMUs.
 //!
-//! - [`describe`]: variable table -> validated `modelDescription.xml` (via [`schema`],
-//!   [`units`]),
-//! - [`docs`]: `documentation/index.html`,
-//! - [`package`]: the reproducible zip,
-//! - [`time`]: the build epoch (`SOURCE_DATE_EPOCH`, git, fixed) and `xs:dateTime`.
+//! - [`describe`] turns a variable table into a validated `modelDescription.xml` (via
+//!   [`schema`] and [`units`]),
+//! - [`docs`] writes `documentation/index.html`,
+//! - [`package`] writes the reproducible zip,
+//! - [`time`] gives the build epoch (`SOURCE_DATE_EPOCH`, git, fixed) and `xs:dateTime`.
 
 pub mod describe;
 pub mod docs;

@@ -40,33 +40,34 @@ struct Args {
     write_xml: Option<PathBuf>,
 }
 
-fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Option<Args>> {
+fn parse_args(args: &[String]) -> Result<Option<Args>> {
     let mut a = Args::default();
-    let mut pending: Option<String> = None;
-    loop {
-        let Some(arg) = pending.take().or_else(|| it.next()) else {
-            break;
-        };
-        let mut value = |flag: &str| {
-            it.next()
-                .filter(|v| !v.starts_with("--"))
-                .ok_or_else(|| Error::Usage(format!("{flag} needs a value\n\n{USAGE}")))
-        };
-        match arg.as_str() {
+    let mut i = 0;
+    let value = |i: usize, flag: &str| {
+        args.get(i + 1)
+            .filter(|v| !v.starts_with('-'))
+            .cloned()
+            .ok_or_else(|| Error::Usage(format!("{flag} needs a value\n\n{USAGE}")))
+    };
+    while i < args.len() {
+        match args[i].as_str() {
             "-h" | "--help" => return Ok(None),
-            "--out" => a.out = Some(PathBuf::from(value("--out")?)),
-            "--lib" => a.lib = Some(PathBuf::from(value("--lib")?)),
-            "--write-xml" => a.write_xml = Some(PathBuf::from(value("--write-xml")?)),
-            "--check" => a.check = true,
+            "--out" => a.out = Some(PathBuf::from(value(i, "--out")?)),
+            "--lib" => a.lib = Some(PathBuf::from(value(i, "--lib")?)),
+            "--write-xml" => a.write_xml = Some(PathBuf::from(value(i, "--write-xml")?)),
+            "--check" => {
+                a.check = true;
+                i += 1;
+                continue;
+            }
             "--only" => {
-                a.only.push(value("--only")?);
-                for v in it.by_ref() {
-                    if v.starts_with('-') {
-                        pending = Some(v);
-                        break;
-                    }
-                    a.only.push(v);
+                a.only.push(value(i, "--only")?);
+                i += 2;
+                while i < args.len() && !args[i].starts_with('-') {
+                    a.only.push(args[i].clone());
+                    i += 1;
                 }
+                continue;
             }
             other => {
                 return Err(Error::Usage(format!(
@@ -74,6 +75,7 @@ fn parse_args(mut it: impl Iterator<Item = String>) -> Result<Option<Args>> {
                 )))
             }
         }
+        i += 2; // flag + value
     }
     if a.check && a.write_xml.is_some() {
         return Err(Error::Usage(
@@ -229,7 +231,8 @@ fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
 }
 
 fn run() -> Result<()> {
-    let Some(args) = parse_args(std::env::args().skip(1))? else {
+    let argv: Vec<String> = std::env::args().skip(1).collect();
+    let Some(args) = parse_args(&argv)? else {
         print!("{USAGE}");
         return Ok(());
     };
@@ -249,6 +252,45 @@ fn main() -> ExitCode {
         Err(e) => {
             eprintln!("build-fmu: error: {e}");
             ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(s: &str) -> Result<Option<Args>> {
+        let v: Vec<String> = s.split_whitespace().map(String::from).collect();
+        parse_args(&v)
+    }
+
+    #[test]
+    fn parses_flags() {
+        let a = parse("--out o --only A B --check --only C")
+            .unwrap()
+            .unwrap();
+        assert_eq!(a.out, Some(PathBuf::from("o")));
+        assert_eq!(a.only, ["A", "B", "C"]);
+        assert!(a.check);
+        let a = parse("--write-xml modelDescription --lib l.so")
+            .unwrap()
+            .unwrap();
+        assert_eq!(a.write_xml, Some(PathBuf::from("modelDescription")));
+        assert_eq!(a.lib, Some(PathBuf::from("l.so")));
+        assert!(parse("--help").unwrap().is_none());
+    }
+
+    #[test]
+    fn rejects_bad_usage() {
+        for bad in [
+            "--out",
+            "--only",
+            "--only --check",
+            "--frobnicate",
+            "--check --write-xml d",
+        ] {
+            assert!(matches!(parse(bad), Err(Error::Usage(_))), "{bad}");
         }
     }
 }
