@@ -17,4 +17,5 @@ pub mod model;
 pub mod ode;
 pub mod plant;
 pub mod presets;
+pub mod summary;
 pub mod variables;

@@ -156,3 +156,45 @@ pub fn nominal_f3(p: &PlantParams) -> f64 {
     let ve = p.v01 + p.v02;
     4.0 * p.area * p.bv * p.kf / (p.m * ve)
 }
+
+/// Splits `n` into three grid factors as evenly as possible (largest first).
+pub fn grid_for(n: usize) -> [usize; 3] {
+    let mut best = [n, 1, 1];
+    let mut best_spread = n;
+    for a in 1..=n {
+        if n % a != 0 {
+            continue;
+        }
+        for b in 1..=a {
+            if (n / a) % b != 0 {
+                continue;
+            }
+            let c = n / a / b;
+            if c > b {
+                continue;
+            }
+            if a - c < best_spread {
+                best_spread = a - c;
+                best = [a, b, c];
+            }
+        }
+    }
+    best
+}
+
+/// A Gaussian network of `n` nodes for a preset: input X = (x1, x2, x3) normalised by the
+/// state constraints' centres c_i, centres on a grid over [-1, 1]^3, normalised basis, and
+/// the preset's basis amplitudes.
+pub fn gaussian_network(n: usize, p: &Preset) -> NetworkConfig {
+    let grid = grid_for(n);
+    let g_max = grid[0].max(2) as f64;
+    NetworkConfig {
+        kind: BasisKind::Gaussian,
+        grid,
+        input_scale: p.controller.kb_c,
+        span: 1.0,
+        width: 2.0 / (g_max - 1.0),
+        normalized: true,
+        scale: p.controller.net.scale,
+    }
+}

@@ -1,1 +1,206 @@
-fn main() {}
+//! `servo-sim`: runs the closed loop (plant + TVBLF controller) of a preset and writes CSV.
+//!
+//! ```text
+//! servo-sim --preset paper|physical --out FILE.csv [--step H] [--stop T] [--every DT]
+//!           [--nodes N] [--no-w]
+//! ```
+//! Prints a summary: min over t of k_bi - |x_i| and of k_ai - |z_i|, max|z1|, RMS z1 over the
+//! run and over the last 10 s, max|u|. A barrier crossing or an infeasible start exits with
+//! status 2 and the typed error's message.
+
+use servo_fmu::closed_loop::{ClosedLoop, Sample};
+use servo_fmu::presets::{self, Preset};
+use servo_fmu::summary::Summary;
+use std::io::{BufWriter, Write};
+use std::process::ExitCode;
+
+struct Args {
+    preset: String,
+    out: Option<String>,
+    step: Option<f64>,
+    stop: Option<f64>,
+    every: f64,
+    nodes: Option<usize>,
+    no_w: bool,
+}
+
+const USAGE: &str = "usage: servo-sim --preset paper|physical [--out FILE.csv] [--step H] \
+[--stop T] [--every DT] [--nodes N] [--no-w]";
+
+fn parse_args() -> Result<Args, String> {
+    let mut a = Args {
+        preset: String::new(),
+        out: None,
+        step: None,
+        stop: None,
+        every: 0.01,
+        nodes: None,
+        no_w: false,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let mut value = |name: &str| it.next().ok_or(format!("{name} needs a value"));
+        let num = |name: &str, s: String| -> Result<f64, String> {
+            s.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite() && *v > 0.0)
+                .ok_or(format!("{name}: expected a positive number, got '{s}'"))
+        };
+        match flag.as_str() {
+            "--preset" => a.preset = value("--preset")?,
+            "--out" => a.out = Some(value("--out")?),
+            "--step" => a.step = Some(num("--step", value("--step")?)?),
+            "--stop" => a.stop = Some(num("--stop", value("--stop")?)?),
+            "--every" => a.every = num("--every", value("--every")?)?,
+            "--nodes" => {
+                let s = value("--nodes")?;
+                a.nodes = Some(
+                    s.parse::<usize>()
+                        .ok()
+                        .filter(|n| (1..=256).contains(n))
+                        .ok_or(format!("--nodes: expected 1..=256, got '{s}'"))?,
+                )
+            }
+            "--no-w" => a.no_w = true,
+            "-h" | "--help" => return Err(USAGE.to_string()),
+            other => return Err(format!("unknown argument '{other}'\n{USAGE}")),
+        }
+    }
+    if a.preset.is_empty() {
+        return Err(format!("--preset is required\n{USAGE}"));
+    }
+    Ok(a)
+}
+
+fn build_preset(a: &Args) -> Result<Preset, String> {
+    let mut p = match a.preset.as_str() {
+        "paper" => presets::paper(),
+        "physical" => presets::physical(),
+        other => return Err(format!("unknown preset '{other}' (paper|physical)")),
+    };
+    if let Some(h) = a.step {
+        p.step = h;
+    }
+    if let Some(t) = a.stop {
+        p.t_stop = t;
+    }
+    if let Some(n) = a.nodes {
+        p.controller.net = presets::gaussian_network(n, &p);
+    }
+    if a.no_w {
+        p.w_amp = 0.0;
+    }
+    Ok(p)
+}
+
+fn header(two_chamber: bool) -> String {
+    let mut h = String::from("t,yd,x1,x2,x3,z1,z2,z3,ka1,ka2,ka3,kb1,kb2,kb3,u,W1,W2,W3,PL");
+    if two_chamber {
+        h.push_str(",P1,P2");
+    }
+    h
+}
+
+fn row(s: &Sample, two_chamber: bool) -> String {
+    let mut r = format!(
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+        s.t,
+        s.yd,
+        s.x[0],
+        s.x[1],
+        s.x[2],
+        s.z[0],
+        s.z[1],
+        s.z[2],
+        s.ka[0],
+        s.ka[1],
+        s.ka[2],
+        s.kb[0],
+        s.kb[1],
+        s.kb[2],
+        s.u,
+        s.w[0],
+        s.w[1],
+        s.w[2],
+        s.plant.pl
+    );
+    if two_chamber {
+        r.push_str(&format!(",{},{}", s.plant.p1, s.plant.p2));
+    }
+    r
+}
+
+fn run(a: &Args) -> Result<Summary, String> {
+    let p = build_preset(a)?;
+    let two_chamber = p.plant.variant == servo_fmu::plant::PlantVariant::TwoChamber;
+    let mut out: Option<BufWriter<std::fs::File>> = match &a.out {
+        Some(path) => Some(BufWriter::new(
+            std::fs::File::create(path).map_err(|e| format!("cannot create {path}: {e}"))?,
+        )),
+        None => None,
+    };
+    let write = |out: &mut Option<BufWriter<std::fs::File>>, line: &str| -> Result<(), String> {
+        if let Some(f) = out {
+            writeln!(f, "{line}").map_err(|e| format!("write error: {e}"))?;
+        }
+        Ok(())
+    };
+    write(&mut out, &header(two_chamber))?;
+    let mut cl = ClosedLoop::new(p, 0.0).map_err(|e| e.to_string())?;
+    let mut summary = Summary::new(p.t_stop);
+    let s0 = cl.sample();
+    summary.add(&s0);
+    write(&mut out, &row(&s0, two_chamber))?;
+    let n_out = (p.t_stop / a.every).round().max(1.0) as u64;
+    let dt_out = p.t_stop / n_out as f64;
+    let steps_per_out = (dt_out / p.step).round().max(1.0) as u64;
+    let mut result = Ok(());
+    'outer: for k in 0..n_out {
+        let t0 = k as f64 * dt_out;
+        // sample the summary at every solver step, the CSV every DT
+        for j in 0..steps_per_out {
+            let h = dt_out / steps_per_out as f64;
+            let t_end = if j + 1 == steps_per_out {
+                (k + 1) as f64 * dt_out
+            } else {
+                t0 + (j + 1) as f64 * h
+            };
+            if let Err(e) = cl.step_to(h, t_end) {
+                result = Err(e);
+                break 'outer;
+            }
+            summary.add(&cl.sample());
+        }
+        write(&mut out, &row(&cl.sample(), two_chamber))?;
+    }
+    if let Some(f) = out.as_mut() {
+        f.flush().map_err(|e| format!("write error: {e}"))?;
+    }
+    match result {
+        Ok(()) => Ok(summary),
+        Err(e) => {
+            eprintln!("{}", summary.report());
+            Err(e.to_string())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let args = match parse_args() {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("servo-sim: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    match run(&args) {
+        Ok(s) => {
+            println!("{}", s.report());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("servo-sim: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
