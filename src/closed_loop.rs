@@ -11,7 +11,7 @@
 //!
 //! Time is t_k = t_start + k h within an interval ([`SubSteps`]), never an accumulated sum.
 
-use crate::controller::{ControlOutput, Constraints, Measurement, Reference, Weights};
+use crate::controller::{Constraints, ControlOutput, Measurement, Reference, Weights};
 use crate::model::{finite, ModelError, ModelWarning, StepResult};
 use crate::ode::{OdeState, OdeSystem, Rk4, SubSteps};
 use crate::plant::{PlantInputs, PlantOutputs, PlantParams, PlantState, WarningLatch};
@@ -137,7 +137,7 @@ fn scratch() -> Rk4<LoopState> {
 }
 
 /// What `servo-sim` and the FMU outputs report at one instant.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Sample {
     pub t: f64,
     pub yd: f64,
@@ -158,13 +158,23 @@ impl ClosedLoop {
     pub fn new(preset: Preset, t0: f64) -> Result<Self, ModelError> {
         preset.plant.validate()?;
         preset.controller.validate()?;
+        let mut me = Self::unchecked(preset, t0);
+        let ts = me.cache.get(t0, &me.preset);
+        let m = me.measure();
+        me.preset.controller.check_feasible(t0, &ts.r, &ts.c, &m)?;
+        me.evaluate()?;
+        Ok(me)
+    }
+
+    /// The initial state at `t0` without validation or feasibility check (for start values
+    /// before initialization); the controller outputs are evaluated if possible.
+    pub fn unchecked(preset: Preset, t0: f64) -> Self {
         let p = &preset.plant;
         let x = p.initial_state(preset.x0, preset.v0, preset.p1_0, preset.p2_0);
         let w = preset.controller.initial_weights();
-        let state = LoopState { x, w };
         let mut me = ClosedLoop {
             preset,
-            state,
+            state: LoopState { x, w },
             t: t0,
             out: ControlOutput::default(),
             reference: Reference::default(),
@@ -172,11 +182,8 @@ impl ClosedLoop {
             cache: TimeCache::default(),
             rk: scratch(),
         };
-        let ts = me.cache.get(t0, &me.preset);
-        let m = me.measure();
-        me.preset.controller.check_feasible(t0, &ts.r, &ts.c, &m)?;
-        me.evaluate()?;
-        Ok(me)
+        let _ = me.evaluate();
+        me
     }
 
     /// The controller's measurement of the current plant state.
@@ -233,7 +240,10 @@ impl ClosedLoop {
             self.t = saved_t;
             return Err(e);
         }
-        Ok(self.preset.plant.check_state(t_end, &self.state.x, &mut self.latch))
+        Ok(self
+            .preset
+            .plant
+            .check_state(t_end, &self.state.x, &mut self.latch))
     }
 
     /// Advances by `h` with solver steps of `preset.step` (an integer number plus a shorter
@@ -246,7 +256,11 @@ impl ClosedLoop {
         let mut warning = None;
         for k in 0..n {
             let (_, dt) = plan.step(t0, k);
-            let t_end = if k + 1 == n { t0 + h } else { t0 + (k + 1) as f64 * plan.dt };
+            let t_end = if k + 1 == n {
+                t0 + h
+            } else {
+                t0 + (k + 1) as f64 * plan.dt
+            };
             if let Some(w) = self.step_to(dt, t_end)? {
                 warning.get_or_insert(w);
             }
@@ -274,7 +288,10 @@ impl ClosedLoop {
             kb: self.out.kb,
             u: self.out.u,
             w: [w(0), w(1), w(2)],
-            plant: self.preset.plant.outputs(&self.state.x, &self.plant_inputs()),
+            plant: self
+                .preset
+                .plant
+                .outputs(&self.state.x, &self.plant_inputs()),
         }
     }
 

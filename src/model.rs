@@ -91,7 +91,11 @@ pub enum ModelError {
     /// |z_i| reached its barrier k_ai at time t (model.md section 5).
     BarrierViolated { t: f64, i: usize, z: f64, ka: f64 },
     /// A computed quantity became NaN or infinite.
-    NonFinite { t: f64, name: &'static str, value: f64 },
+    NonFinite {
+        t: f64,
+        name: &'static str,
+        value: f64,
+    },
     /// A chamber volume reached zero (stroke limit; model.md 1.3).
     StrokeLimit { t: f64, chamber: usize, volume: f64 },
     /// The control law's denominator W3^T Phi3 g is not positive ([M13]).

@@ -69,9 +69,24 @@ pub const fn entry<M: Model>() -> ModelEntry {
 
 /// The one list of FMU models in this library (fmus.md). `fmi2Instantiate` looks models up
 /// here by GUID; `build-fmu` packages each of them.
-pub const MODELS: &[ModelEntry] = &[];
+pub const MODELS: &[ModelEntry] = &[
+    entry::<HydraulicServo>(),
+    entry::<TvblfController>(),
+    entry::<ServoLoop>(),
+    entry::<PaperExample>(),
+];
 
 /// The registry entry whose GUID is `guid`.
 pub fn find_by_guid(guid: &str) -> Option<&'static ModelEntry> {
     MODELS.iter().find(|e| (e.guid)() == guid)
 }
+
+pub mod docs;
+pub mod hydraulic_servo;
+pub mod loops;
+pub mod rows;
+pub mod tvblf_controller;
+
+pub use hydraulic_servo::HydraulicServo;
+pub use loops::{PaperExample, ServoLoop};
+pub use tvblf_controller::TvblfController;

@@ -1,0 +1,434 @@
+//! `TvblfController`: the controller alone (model.md sections 2-3; fmus.md).
+//!
+//! The command u is a direct-feedthrough output: after new inputs are set it is recomputed
+//! from them on the next Get (lazily, once per change). `fmi2DoStep` evaluates u at the
+//! step's start from the inputs, then integrates the weights [M14] over the step with the
+//! inputs and u held (the zero-order hold of model.md 3.3); the reference [M7] and the
+//! constraints [M8]-[M9] follow the time within the step.
+
+use super::rows::{self, HasController};
+use crate::controller::{
+    Constraints, ControlOutput, ControllerParams, Measurement, Reference, ReferenceMode, Weights,
+};
+use crate::model::{
+    require, DefaultExperiment, Model, ModelError, ModelInfo, ModelWarning, StepResult,
+};
+use crate::ode::{OdeSystem, Rk4, SubSteps};
+use crate::variables::{Dependencies, Variable};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// The controller FMU's model.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct TvblfController {
+    pub ctrl: ControllerParams,
+    /// Internal solver step for the weights [s].
+    pub step: f64,
+    /// Inputs: measured x1, x2, x3, PL.
+    pub meas: Measurement,
+    /// Inputs: external reference yd..yd''' (used when `reference.external`).
+    pub ext_ref: Reference,
+    pub weights: Weights,
+    pub t: f64,
+    pub out: ControlOutput,
+    /// Reference used at t.
+    pub reference: Reference,
+    /// Whether the last evaluation kept every |z_i| < k_ai.
+    pub ok: bool,
+    #[serde(skip, default = "scratch")]
+    rk: Rk4<Weights>,
+}
+
+fn scratch() -> Rk4<Weights> {
+    Rk4::new(&Weights {
+        n: 1,
+        w: [crate::controller::NodeVec::zeros(); 3],
+    })
+}
+
+impl Default for TvblfController {
+    fn default() -> Self {
+        let p = crate::presets::physical();
+        let mut me = TvblfController {
+            ctrl: p.controller,
+            step: p.step,
+            meas: Measurement::default(),
+            ext_ref: Reference::default(),
+            weights: p.controller.initial_weights(),
+            t: 0.0,
+            out: ControlOutput::default(),
+            reference: Reference::default(),
+            ok: true,
+            rk: scratch(),
+        };
+        // start values of the outputs: the evaluation at t = 0 with zero inputs
+        let _ = me.evaluate();
+        me
+    }
+}
+
+impl HasController for TvblfController {
+    fn ctrl(&self) -> &ControllerParams {
+        &self.ctrl
+    }
+    fn ctrl_mut(&mut self) -> &mut ControllerParams {
+        &mut self.ctrl
+    }
+}
+
+impl TvblfController {
+    /// The reference at time t: built-in [M7] or the held external inputs.
+    fn reference_at(&self, t: f64) -> Reference {
+        match self.ctrl.reference {
+            ReferenceMode::Builtin => self.ctrl.reference(t),
+            ReferenceMode::External => self.ext_ref,
+        }
+    }
+
+    /// Evaluates [M13] at (t, inputs, weights) into `out`.
+    fn evaluate(&mut self) -> Result<(), ModelError> {
+        let r = self.reference_at(self.t);
+        let c = self.ctrl.constraints(self.t);
+        self.reference = r;
+        match self
+            .ctrl
+            .evaluate(self.t, &r, &c, &self.meas, &self.weights)
+        {
+            Ok(o) => {
+                self.out = o;
+                self.ok = true;
+                Ok(())
+            }
+            Err(e) => {
+                // fail safe: close the valve and flag the violation
+                self.out.u = 0.0;
+                self.out.ka = [c.ka[0][0], c.ka[1][0], c.ka[2][0]];
+                self.out.kb = [c.kb[0][0], c.kb[1][0], c.kb[2][0]];
+                self.ok = false;
+                Err(e)
+            }
+        }
+    }
+
+    fn integrate(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
+        let plan = SubSteps::new(h, self.step);
+        let n = plan.count();
+        let mut sys = HeldMeasurement {
+            ctrl: &self.ctrl,
+            meas: self.meas,
+            ext_ref: self.ext_ref,
+            u: self.out.u,
+        };
+        for k in 0..n {
+            let (tk, dt) = plan.step(t, k);
+            let mut next = self.weights.clone();
+            self.rk.step(&mut sys, tk, &mut next, dt)?;
+            self.ctrl.apply_w3_floor(&mut next);
+            self.weights = next;
+            self.t = if k + 1 == n { t + h } else { tk + dt };
+        }
+        Ok(())
+    }
+}
+
+struct HeldMeasurement<'a> {
+    ctrl: &'a ControllerParams,
+    meas: Measurement,
+    ext_ref: Reference,
+    u: f64,
+}
+
+impl OdeSystem<Weights> for HeldMeasurement<'_> {
+    #[inline]
+    fn rhs(&mut self, t: f64, w: &Weights, dw: &mut Weights) -> Result<(), ModelError> {
+        let r: Reference = match self.ctrl.reference {
+            ReferenceMode::Builtin => self.ctrl.reference(t),
+            ReferenceMode::External => self.ext_ref,
+        };
+        let c: Constraints = self.ctrl.constraints(t);
+        dw.n = w.n;
+        self.ctrl.weight_rhs(t, &r, &c, &self.meas, self.u, w, dw)
+    }
+}
+
+const X: &str = "x_meas";
+const V: &str = "v_meas";
+const A: &str = "a_meas";
+const P: &str = "PL_meas";
+const R0: &str = "yd";
+const R1: &str = "yd_d";
+const R2: &str = "yd_dd";
+const R3: &str = "yd_ddd";
+const DEP_Z1: Dependencies = Dependencies::On(&[X, R0]);
+const DEP_ALPHA1: Dependencies = Dependencies::On(&[X, R0, R1]);
+const DEP_Z2: Dependencies = Dependencies::On(&[X, V, R0, R1]);
+const DEP_ALPHA2: Dependencies = Dependencies::On(&[X, V, R0, R1, R2]);
+const DEP_Z3: Dependencies = Dependencies::On(&[X, V, A, R0, R1, R2]);
+const DEP_U: Dependencies = Dependencies::On(&[X, V, A, P, R0, R1, R2, R3]);
+const DEP_NET: Dependencies = Dependencies::On(&[X, V, A]);
+const NO: Dependencies = Dependencies::None;
+
+fn table() -> Vec<Variable<TvblfController>> {
+    use rows::{bool_output, input, output, param};
+    type M = TvblfController;
+    let mut v = vec![
+        input(
+            X,
+            "Measured position x1 [M10]",
+            Some("m"),
+            |s: &M| s.meas.x1,
+            |s, v| s.meas.x1 = v,
+        )
+        .display("mm"),
+        input(
+            V,
+            "Measured velocity x2 [M11]",
+            Some("m/s"),
+            |s: &M| s.meas.x2,
+            |s, v| s.meas.x2 = v,
+        )
+        .display("mm/s"),
+        input(
+            A,
+            "Measured acceleration x3 [M12] (accelerometer, or (A PL - b x2)/m from pressures)",
+            Some("m/s2"),
+            |s: &M| s.meas.x3,
+            |s, v| s.meas.x3 = v,
+        ),
+        input(
+            P,
+            "Measured load pressure PL, used in g of [M13]",
+            Some("Pa"),
+            |s: &M| s.meas.pl,
+            |s, v| s.meas.pl = v,
+        )
+        .display("bar"),
+        input(
+            R0,
+            "External reference yd (used when reference.external) [M10]",
+            Some("m"),
+            |s: &M| s.ext_ref.yd[0],
+            |s, v| s.ext_ref.yd[0] = v,
+        )
+        .display("mm"),
+        input(
+            R1,
+            "External reference derivative yd' [M10]",
+            Some("m/s"),
+            |s: &M| s.ext_ref.yd[1],
+            |s, v| s.ext_ref.yd[1] = v,
+        ),
+        input(
+            R2,
+            "External reference derivative yd'' (3.1)",
+            Some("m/s2"),
+            |s: &M| s.ext_ref.yd[2],
+            |s, v| s.ext_ref.yd[2] = v,
+        ),
+        input(
+            R3,
+            "External reference derivative yd''' (3.1)",
+            Some("m/s3"),
+            |s: &M| s.ext_ref.yd[3],
+            |s, v| s.ext_ref.yd[3] = v,
+        ),
+        output(
+            "u",
+            "Valve command u [M13] (0 while a constraint is violated)",
+            Some("V"),
+            DEP_U,
+            |s: &M| s.out.u,
+        ),
+        output(
+            "z1",
+            "Tracking error z1 = x1 - yd [M10]",
+            Some("m"),
+            DEP_Z1,
+            |s: &M| s.out.z[0],
+        )
+        .display("mm"),
+        output(
+            "z2",
+            "Error z2 = x2 - alpha1 [M11]",
+            Some("m/s"),
+            DEP_Z2,
+            |s: &M| s.out.z[1],
+        ),
+        output(
+            "z3",
+            "Error z3 = x3 - alpha2 [M12]",
+            Some("m/s2"),
+            DEP_Z3,
+            |s: &M| s.out.z[2],
+        ),
+        output(
+            "ka1",
+            "Error barrier k_a1 = k_b1 - D1 [M9]",
+            Some("m"),
+            NO,
+            |s: &M| s.out.ka[0],
+        )
+        .display("mm"),
+        output(
+            "ka2",
+            "Error barrier k_a2 [M9]",
+            Some("m/s"),
+            NO,
+            |s: &M| s.out.ka[1],
+        ),
+        output(
+            "ka3",
+            "Error barrier k_a3 [M9]",
+            Some("m/s2"),
+            NO,
+            |s: &M| s.out.ka[2],
+        ),
+        output(
+            "kb1",
+            "State constraint k_b1 on |x1| [M8]",
+            Some("m"),
+            NO,
+            |s: &M| s.out.kb[0],
+        )
+        .display("mm"),
+        output(
+            "kb2",
+            "State constraint k_b2 on |x2| [M8]",
+            Some("m/s"),
+            NO,
+            |s: &M| s.out.kb[1],
+        ),
+        output(
+            "kb3",
+            "State constraint k_b3 on |x3| [M8]",
+            Some("m/s2"),
+            NO,
+            |s: &M| s.out.kb[2],
+        ),
+        output(
+            "alpha1",
+            "Virtual control alpha1 [M10]",
+            Some("m/s"),
+            DEP_ALPHA1,
+            |s: &M| s.out.alpha[0],
+        ),
+        output(
+            "alpha2",
+            "Virtual control alpha2 [M11]",
+            Some("m/s2"),
+            DEP_ALPHA2,
+            |s: &M| s.out.alpha[1],
+        ),
+        output(
+            "f1_hat",
+            "Network estimate W1^T Phi1 of f1 [M6], [M13]",
+            Some("1/s2"),
+            DEP_NET,
+            |s: &M| s.out.f_hat[0],
+        ),
+        output(
+            "f2_hat",
+            "Network estimate W2^T Phi2 of f2 [M6], [M13]",
+            Some("m/s3"),
+            DEP_NET,
+            |s: &M| s.out.f_hat[1],
+        ),
+        output(
+            "f3_hat",
+            "Network estimate W3^T Phi3 of f3 [M6], [M13]",
+            None,
+            DEP_NET,
+            |s: &M| s.out.f_hat[2],
+        ),
+        output(
+            "barrier_usage",
+            "max_i |z_i|/k_ai: below 1 while every error constraint holds (model.md 5)",
+            None,
+            DEP_Z3,
+            |s: &M| s.out.barrier_usage,
+        ),
+        bool_output(
+            "constraints_ok",
+            "true while |z_i| < k_ai for i = 1..3 (model.md 5)",
+            DEP_U,
+            |s: &M| s.ok,
+        ),
+    ];
+    v.extend(rows::controller_rows::<M>(["m", "m/s", "m/s2"]));
+    v.extend(rows::g_pressure_rows::<M>());
+    v.push(
+        param(
+            "solver.step",
+            "Internal fixed RK4 step of the weight integration",
+            Some("s"),
+            |s: &M| s.step,
+            |s, v| s.step = v,
+        )
+        .min(0.0),
+    );
+    v
+}
+
+static TABLE: OnceLock<Vec<Variable<TvblfController>>> = OnceLock::new();
+
+impl Model for TvblfController {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "TvblfController",
+        model_name: "TvblfController",
+        description: "Adaptive RBF neural-network backstepping controller with time-varying \
+                      barrier Lyapunov functions for a hydraulic servo (model.md sections 2-3)",
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 50.0,
+            step_size: 1e-4,
+            tolerance: None,
+        },
+        documentation_html: super::docs::TVBLF_CONTROLLER,
+    };
+
+    fn variables() -> &'static [Variable<Self>] {
+        TABLE.get_or_init(table)
+    }
+
+    fn validate(&self) -> Result<(), ModelError> {
+        self.ctrl.validate()?;
+        require(
+            self.step > 0.0 && self.step.is_finite(),
+            "solver.step",
+            self.step,
+            "0 < solver.step < inf",
+        )
+    }
+
+    fn exit_initialization(&mut self, t0: f64) -> StepResult {
+        Model::validate(self)?;
+        self.t = t0;
+        self.weights = self.ctrl.initial_weights();
+        let r = self.reference_at(t0);
+        let c = self.ctrl.constraints(t0);
+        self.ctrl.check_feasible(t0, &r, &c, &self.meas)?;
+        self.evaluate()?;
+        Ok(None)
+    }
+
+    fn calculate_values(&mut self) -> StepResult {
+        let was_ok = self.ok;
+        match self.evaluate() {
+            Ok(()) => Ok(None),
+            Err(e) if was_ok => Ok(Some(ModelWarning::Controller(e))),
+            Err(_) => Ok(None),
+        }
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> StepResult {
+        // u from the inputs at the step's start (they may have changed since the last Get)
+        self.evaluate()?;
+        self.integrate(t, h)?;
+        self.evaluate()?;
+        Ok(None)
+    }
+
+    fn last_consistent_time(&self) -> f64 {
+        self.t
+    }
+}
