@@ -219,3 +219,47 @@ pub fn interface_guid<M>(model_identifier: &str, vars: &[Variable<M>]) -> String
         &hex[20..32]
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Toy {
+        a: f64,
+    }
+
+    fn table(unit: &'static str, name: &'static str) -> Vec<Variable<Toy>> {
+        vec![Variable {
+            meta: VarMeta {
+                causality: Causality::Output,
+                unit: Some(unit),
+                ..VarMeta::new(name, "toy")
+            },
+            access: Access::Real {
+                get: |s: &Toy| s.a,
+                set: None,
+            },
+        }]
+    }
+
+    #[test]
+    fn guid_follows_the_interface_exactly() {
+        let g = interface_guid("Toy", &table("m", "y"));
+        assert_eq!(g, interface_guid("Toy", &table("m", "y")), "deterministic");
+        assert_ne!(g, interface_guid("Toy", &table("s", "y")), "unit change");
+        assert_ne!(g, interface_guid("Toy", &table("m", "z")), "name change");
+        assert_ne!(
+            g,
+            interface_guid("Toy2", &table("m", "y")),
+            "identifier change"
+        );
+        assert_eq!(g.len(), 38);
+        assert!(g.starts_with('{') && g.ends_with('}'));
+        let _ = Toy { a: 0.0 }.a;
+    }
+
+    #[test]
+    fn fnv_separates_chunks() {
+        assert_ne!(fnv1a128(&[b"ab", b"c"]), fnv1a128(&[b"a", b"bc"]));
+    }
+}
