@@ -198,3 +198,11 @@ pub fn gaussian_network(n: usize, p: &Preset) -> NetworkConfig {
         scale: p.controller.net.scale,
     }
 }
+
+/// The physical preset with Gaussian RBF networks (model.md 3.2), tuned so that it tracks
+/// at least as well as the constant basis (README, "Gaussian networks").
+pub fn physical_gaussian() -> Preset {
+    let mut p = physical();
+    p.controller.net = gaussian_network(27, &p);
+    p
+}

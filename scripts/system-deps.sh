@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the tests need, if missing: libtbb12 (ecospy's native
+# library links against libtbb.so.12). Needs root or sudo; idempotent.
+set -euo pipefail
+need=()
+ldconfig -p 2>/dev/null | grep -q 'libtbb.so.12' || need+=(libtbb12)
+[ ${#need[@]} -eq 0 ] && exit 0
+echo "installing Debian packages: ${need[*]}"
+if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null

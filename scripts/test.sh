@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Runs every check and test of the project on a fresh machine (Rust and Python 3 only):
+# formatting, clippy, the Rust tests, the FMU build, and the Python tests (fmpy, libcosim,
+# ecos, PythonFMU) in a project-local virtual environment.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+step() { printf '\n== %s ==\n' "$*"; }
+
+step "system packages"
+bash scripts/system-deps.sh
+
+step "cargo fmt --check"
+cargo fmt --all -- --check
+
+step "cargo clippy"
+cargo clippy --workspace --all-targets -- -D warnings
+
+step "cargo test (release: closed-loop runs are long)"
+cargo test --workspace --release
+
+step "build the FMUs"
+cargo run --release -p build-fmu -- --out target/fmu
+
+step "python environment"
+bash scripts/python-env.sh
+
+step "python tests"
+.venv/bin/python -m pytest -q tests/python
