@@ -1,0 +1,65 @@
+//! The FMU models stepped directly in Rust (Model::do_step + every Real output read through
+//! the variable table), one communication step = one internal step, to compare with the C-ABI
+//! harness of scripts/bench-ffi.sh. Figures only.
+
+use servo_fmu::controller::ReferenceMode;
+use servo_fmu::fmus::{HydraulicServo, PaperExample, ServoLoop, TvblfController};
+use servo_fmu::model::Model;
+use servo_fmu::variables::{Access, Causality};
+use std::hint::black_box;
+use std::time::Instant;
+
+fn bench<M: Model>(h: f64, n: u64, setup: fn(&mut M)) -> f64 {
+    let outputs: Vec<fn(&M) -> f64> = M::variables()
+        .iter()
+        .filter(|v| v.meta.causality == Causality::Output)
+        .filter_map(|v| match v.access {
+            Access::Real { get, .. } => Some(get),
+            _ => None,
+        })
+        .collect();
+    let mut runs = Vec::new();
+    for _ in 0..5 {
+        let mut m = M::default();
+        setup(&mut m);
+        m.exit_initialization(0.0).expect("init");
+        let t0 = Instant::now();
+        let mut sink = 0.0;
+        for k in 0..n {
+            m.do_step(k as f64 * h, h).expect("step");
+            for g in &outputs {
+                sink += g(&m);
+            }
+        }
+        black_box(sink);
+        runs.push(t0.elapsed().as_secs_f64() * 1e9 / n as f64);
+    }
+    runs.sort_by(|a, b| a.total_cmp(b));
+    runs[2]
+}
+
+fn main() {
+    println!(
+        "{:<18} {:>10} {:>8} {:>14}",
+        "model", "step [s]", "steps", "Rust ns/step"
+    );
+    let n = 200_000;
+    let rows = [
+        (
+            "HydraulicServo",
+            1e-4,
+            bench::<HydraulicServo>(1e-4, n, |_| {}),
+        ),
+        // alone, with constant inputs, the controller runs on an external (zero) reference
+        (
+            "TvblfController",
+            1e-4,
+            bench::<TvblfController>(1e-4, n, |m| m.ctrl.reference = ReferenceMode::External),
+        ),
+        ("ServoLoop", 1e-4, bench::<ServoLoop>(1e-4, n, |_| {})),
+        ("PaperExample", 1e-3, bench::<PaperExample>(1e-3, n, |_| {})),
+    ];
+    for (name, h, ns) in rows {
+        println!("{name:<18} {h:>10} {n:>8} {ns:>14.1}");
+    }
+}
