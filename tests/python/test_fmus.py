@@ -35,15 +35,36 @@ def test_cli_validate_and_info(fmu_path, model):
 
 @pytest.mark.parametrize("model", MODELS)
 def test_cli_simulate_runs_the_default_experiment(fmu_path, model, tmp_path):
+    """`fmpy simulate` completes (exit 0, finite results) for every FMU. The plant and the
+    loops run the whole default experiment. The controller alone sees constant inputs
+    (x_meas = 0 while the built-in reference moves), so its error z2 reaches the barrier
+    within a fraction of a second: it must stop cleanly with the reason in the log."""
     out = tmp_path / f"{model}.csv"
     r = subprocess.run([FMPY, "simulate", fmu_path(model), "--output-file", str(out)],
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
     data = np.genfromtxt(out, delimiter=",", names=True)
     md = read_model_description(fmu_path(model))
-    assert data["time"][-1] == pytest.approx(md.defaultExperiment.stopTime)
     for name in data.dtype.names:
         assert np.all(np.isfinite(data[name])), f"{model}: {name} not finite"
+    if model == "TvblfController":
+        assert data["time"][-1] < 1.0
+        assert "barrier crossed" in r.stdout + r.stderr
+    else:
+        assert data["time"][-1] == pytest.approx(md.defaultExperiment.stopTime)
+
+
+def test_cli_simulate_controller_with_external_reference(fmu_path, tmp_path):
+    """With --start-values the controller runs on its external reference (zero here, as
+    are its inputs): the whole default experiment, u = 0 throughout."""
+    out = tmp_path / "c.csv"
+    r = subprocess.run([FMPY, "simulate", fmu_path("TvblfController"), "--output-file", str(out),
+                        "--start-values", "reference.external", "true"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    data = np.genfromtxt(out, delimiter=",", names=True)
+    assert data["time"][-1] == pytest.approx(50.0)
+    assert np.all(data["u"] == 0.0)
 
 
 @pytest.mark.parametrize("model", MODELS)
