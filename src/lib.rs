@@ -17,6 +17,7 @@ pub mod model;
 pub mod ode;
 pub mod plant;
 pub mod presets;
+pub mod summary;
 pub mod variables;
 
 /// Version of this crate (the FMUs' `version` in modelDescription.xml).
