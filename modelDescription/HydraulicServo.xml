@@ -1,0 +1,181 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="HydraulicServo" guid="{60e09be8-0084-4569-e12c-56751daddcb7}" description="Valve-controlled double-rod hydraulic cylinder driving a load mass (two-chamber [M5] or lumped load-pressure [M4] model, model.md section 1)" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="HydraulicServo" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+      <DisplayUnit name="mm/s2" factor="1000"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+      <DisplayUnit name="mm2" factor="1000000"/>
+      <DisplayUnit name="cm2" factor="10000"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="L" factor="1000"/>
+      <DisplayUnit name="cm3" factor="1000000"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="m3/s">
+      <BaseUnit m="3" s="-1"/>
+      <DisplayUnit name="L/min" factor="60000"/>
+    </Unit>
+    <Unit name="m5/(N.s)">
+      <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+    <Unit name="m3/(s.V.Pa0.5)"/>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Log events: initialization, steps, state changes"/>
+    <Category name="logStatusWarning" description="Log messages of calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Log messages of calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Log messages of calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="Log messages of calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Log everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="50" stepSize="1e-4"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" description="Valve command u (before saturation) [M2]" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_load" valueReference="1" description="External load force d on the rod, from a load model [M1]" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Q_error" valueReference="2" description="Flow modelling error w [M4], [M5]" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="3" description="Piston position x [M1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v" valueReference="4" description="Piston velocity v = x&apos; [M1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="a" valueReference="5" description="Piston acceleration a = (A PL - b v - d)/m [M1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1" valueReference="6" description="Chamber 1 pressure P1 [M5] (lumped: (Ps + Pr + PL)/2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2" valueReference="7" description="Chamber 2 pressure P2 [M5] (lumped: (Ps + Pr - PL)/2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="PL" valueReference="8" description="Load pressure PL = P1 - P2 [M1], [M4]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="Q1" valueReference="9" description="Valve flow into chamber 1 [M2] (lumped: load flow Q [M3])" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <ScalarVariable name="Q2" valueReference="10" description="Valve flow out of chamber 2 [M2] (lumped: load flow Q [M3])" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <ScalarVariable name="plant.lumped" valueReference="11" description="false: two-chamber pressures P1, P2 [M5] with the four-edge valve [M2]; true: lumped load pressure PL [M4] with the load-flow valve [M3]" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="load.m" valueReference="12" description="Moving mass m [M1]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="load.b" valueReference="13" description="Viscous friction coefficient b (the paper&apos;s rho) [M1]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.A" valueReference="14" description="Piston area A [M1], [M5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0" start="2e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V01" valueReference="15" description="Dead volume of chamber 1 at x = 0, V1 = V01 + A x [M5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0" start="4e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.V02" valueReference="16" description="Dead volume of chamber 2 at x = 0, V2 = V02 - A x [M5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0" start="4e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.Cm" valueReference="17" description="Internal leakage coefficient Cm [M4], [M5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m5/(N.s)" min="0" start="1e-12"/>
+    </ScalarVariable>
+    <ScalarVariable name="cylinder.stroke" valueReference="18" description="Half stroke: |x| must stay below it and keep V1, V2 &gt; 0 (model.md 1.3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="oil.Bv" valueReference="19" description="Effective bulk modulus Bv [M4], [M5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="2e8"/>
+    </ScalarVariable>
+    <ScalarVariable name="supply.Ps" valueReference="20" description="Supply pressure Ps [M2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="supply.Pr" valueReference="21" description="Return (tank) pressure Pr [M2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="valve.Kf" valueReference="22" description="Valve flow gain Kf = kf ks [M2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.V.Pa0.5)" min="0" start="1.2e-8"/>
+    </ScalarVariable>
+    <ScalarVariable name="valve.u_max" valueReference="23" description="Command saturation |u| &lt;= u_max (model.md 1.2); 0 = no saturation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="0" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="valve.tau" valueReference="24" description="Spool time constant tau_v of the first-order spool lag (model.md 1.2); 0 = static spool" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_start" valueReference="25" description="Initial piston position x(0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_start" valueReference="26" description="Initial piston velocity x&apos;(0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1_start" valueReference="27" description="Initial chamber 1 pressure P1(0) (lumped: PL(0) = P1(0) - P2(0))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="3500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2_start" valueReference="28" description="Initial chamber 2 pressure P2(0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="3500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.step" valueReference="29" description="Internal fixed RK4 step; communication steps are cut into steps of this size plus a shorter last one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="1e-4"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
