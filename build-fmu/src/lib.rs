@@ -54,9 +54,20 @@ pub fn packaged_xml(desc: &FmuDescriptor, epoch: i64) -> Result<String> {
 }
 
 /// Describes a registry entry and checks that the registry and the descriptor agree.
+/// A panic while describing (e.g. a `todo!()` in a model's `Default`) becomes an error.
 pub fn describe_entry(entry: &ModelEntry) -> Result<FmuDescriptor> {
-    let desc = (entry.describe)();
-    let guid = (entry.guid)();
+    let described = std::panic::catch_unwind(|| ((entry.describe)(), (entry.guid)()));
+    let (desc, guid) = described.map_err(|panic| {
+        let why = panic
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| panic.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown panic".into());
+        Error::Invalid {
+            model: entry.model_identifier.to_string(),
+            problems: vec![format!("describing the model panicked: {why}")],
+        }
+    })?;
     let mut problems = Vec::new();
     if desc.info.model_identifier != entry.model_identifier {
         problems.push(format!(

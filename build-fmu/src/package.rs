@@ -57,9 +57,9 @@ pub fn entries(c: &FmuContents<'_>) -> Result<Vec<(String, Vec<u8>)>> {
         out.push(("model.png".to_string(), read(icon, "read the icon")?));
     }
     let lib = read(c.library, "read the library")?;
-    if lib.is_empty() {
+    if !lib.starts_with(b"\x7fELF") {
         return Err(Error::Build(format!(
-            "library {} is empty",
+            "library {} is not an ELF shared object",
             c.library.display()
         )));
     }

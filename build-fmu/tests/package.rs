@@ -213,6 +213,13 @@ fn missing_library_is_a_clear_error() {
         "{msg}"
     );
     assert!(!root.join("out").join("Toy.fmu").exists());
+
+    let junk = root.join("junk.so");
+    std::fs::write(&junk, b"not a library").unwrap();
+    let msg = package_fmu(&contents(&i, &junk, None, EPOCH), &root.join("out"))
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("not an ELF shared object"), "{msg}");
 }
 
 #[test]
