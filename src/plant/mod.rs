@@ -11,8 +11,21 @@
 //! (mm with `length_scale = 1000`), constant g = sqrt(Ps/2).
 //! The spool state is used only when `tau_v > 0` (first-order spool lag, model.md 1.2);
 //! with `tau_v = 0` its derivative is 0 and the (saturated) command acts directly.
+//! `length_scale` applies to `StateSpace` only; TwoChamber and Lumped are always SI.
+//!
+//! The equations, with the derivation of the scaled state-space form, are documented in
+//! [`dynamics`]; the valve laws [M2], [M3] (and the generalisation of [M3] to Pr != 0) in
+//! [`valve`].
+//!
+//! Units of the outputs: `x`, `v`, `a` in state units (SI except StateSpace), pressures
+//! always in Pa, flows always in m3/s.
 
-use crate::model::{ModelError, ModelWarning};
+pub mod dynamics;
+pub mod valve;
+
+pub use dynamics::PlantCoeffs;
+
+use crate::model::{require, ModelError, ModelWarning};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
@@ -87,12 +100,14 @@ pub struct PlantOutputs {
     pub v: f64,
     /// Acceleration a = (A PL - b v - d)/m [m/s2] ([M1]; StateSpace: x3, state units).
     pub a: f64,
-    /// Chamber pressures [Pa] (Lumped/StateSpace: P1 = (Ps + PL)/2, P2 = (Ps - PL)/2, the [M3] assumption with Pr = 0... see docs).
+    /// Chamber pressures [Pa]. Lumped/StateSpace: P1 = (Ps + Pr + PL)/2, P2 = (Ps + Pr - PL)/2,
+    /// the symmetry assumption behind [M3] (see [`valve::load_flow`]).
     pub p1: f64,
     pub p2: f64,
-    /// Load pressure PL = P1 - P2 [Pa].
+    /// Load pressure PL = P1 - P2 [Pa] (StateSpace: PL = (m x3 + b x2 + λ d)/(λ A), [M1]).
     pub pl: f64,
-    /// Valve flows Q1 into chamber 1, Q2 out of chamber 2 [m3/s] ([M2]/[M3]).
+    /// Valve flows Q1 into chamber 1, Q2 out of chamber 2 [m3/s] ([M2]; Lumped: both the
+    /// load flow Q of [M3]; StateSpace: Q = Kf u g with the constant g).
     pub q1: f64,
     pub q2: f64,
 }
@@ -104,22 +119,105 @@ pub struct WarningLatch {
     pub volume: bool,
 }
 
+/// A chamber volume below this fraction of its dead volume raises a warning.
+pub const VOLUME_WARNING_FRACTION: f64 = 0.05;
+
 impl PlantParams {
-    /// Checks every parameter (model.md 1): m, A, Bv, volumes > 0; Ps > Pr >= 0; Kf, Cm, b >= 0;
-    /// u_max > 0; tau_v >= 0; stroke > 0 with V01 - A stroke > 0 and V02 - A stroke > 0;
-    /// length_scale > 0; all finite except u_max may be +inf.
+    /// Checks every parameter (model.md 1): m, A, Bv, V01, V02 > 0; Ps > Pr >= 0; Kf, Cm,
+    /// b >= 0; u_max > 0 (may be +inf); tau_v >= 0; length_scale > 0; stroke > 0 (+inf only for
+    /// Lumped/StateSpace) and, for TwoChamber, A stroke < V01 and A stroke < V02 so that V1, V2
+    /// stay positive over the stroke; everything else finite; NaN is always an error.
+    /// The error names the parameter by its model.md symbol and gives its value.
     pub fn validate(&self) -> Result<(), ModelError> {
-        todo!()
+        let pos = |v: f64| v > 0.0 && v.is_finite();
+        let nonneg = |v: f64| v >= 0.0 && v.is_finite();
+        require(pos(self.m), "m", self.m, "0 < m < inf")?;
+        require(pos(self.area), "A", self.area, "0 < A < inf")?;
+        require(nonneg(self.b), "b", self.b, "0 <= b < inf")?;
+        require(pos(self.bv), "Bv", self.bv, "0 < Bv < inf")?;
+        require(nonneg(self.pr), "Pr", self.pr, "0 <= Pr < inf")?;
+        require(
+            self.ps > self.pr && self.ps.is_finite(),
+            "Ps",
+            self.ps,
+            "Pr < Ps < inf",
+        )?;
+        require(pos(self.v01), "V01", self.v01, "0 < V01 < inf")?;
+        require(pos(self.v02), "V02", self.v02, "0 < V02 < inf")?;
+        require(nonneg(self.cm), "Cm", self.cm, "0 <= Cm < inf")?;
+        require(nonneg(self.kf), "Kf", self.kf, "0 <= Kf < inf")?;
+        require(
+            self.u_max > 0.0,
+            "u_max",
+            self.u_max,
+            "u_max > 0 (+inf: none)",
+        )?;
+        require(nonneg(self.tau_v), "tau_v", self.tau_v, "0 <= tau_v < inf")?;
+        require(
+            pos(self.length_scale),
+            "length_scale",
+            self.length_scale,
+            "0 < length_scale < inf",
+        )?;
+        match self.variant {
+            PlantVariant::TwoChamber => {
+                require(
+                    pos(self.stroke),
+                    "stroke",
+                    self.stroke,
+                    "0 < stroke < inf (two-chamber model)",
+                )?;
+                require(
+                    self.v01 - self.area * self.stroke > 0.0,
+                    "stroke",
+                    self.stroke,
+                    "A stroke < V01 (chamber 1 volume V1 = V01 + A x > 0 for |x| <= stroke, [M5])",
+                )?;
+                require(
+                    self.v02 - self.area * self.stroke > 0.0,
+                    "stroke",
+                    self.stroke,
+                    "A stroke < V02 (chamber 2 volume V2 = V02 - A x > 0 for |x| <= stroke, [M5])",
+                )?;
+            }
+            PlantVariant::Lumped | PlantVariant::StateSpace => {
+                require(
+                    self.stroke > 0.0,
+                    "stroke",
+                    self.stroke,
+                    "stroke > 0 (+inf: none)",
+                )?;
+            }
+        }
+        Ok(())
     }
 
-    /// Initial state from position, velocity and chamber pressures (Lumped: PL = p1 - p2;
-    /// StateSpace: x3 from [M1] with d = 0, in state units).
+    /// The derived constants the right-hand side uses (build once per parameter change in
+    /// hot loops).
+    #[inline]
+    pub fn coeffs(&self) -> PlantCoeffs {
+        PlantCoeffs::new(self)
+    }
+
+    /// Initial state from position, velocity (state units) and chamber pressures [Pa]:
+    /// TwoChamber (x0, v0, p1, p2); Lumped PL = p1 - p2; StateSpace x3 from [M1] with d = 0 in
+    /// state units, X3 = (λ A (p1 - p2) - b v0)/m. The spool starts closed (x_s = 0).
     pub fn initial_state(&self, x0: f64, v0: f64, p1: f64, p2: f64) -> PlantState {
-        todo!()
+        match self.variant {
+            PlantVariant::TwoChamber => PlantState::new(x0, v0, p1, p2, 0.0),
+            PlantVariant::Lumped => PlantState::new(x0, v0, p1 - p2, 0.0, 0.0),
+            PlantVariant::StateSpace => {
+                let x3 = (self.length_scale * self.area * (p1 - p2) - self.b * v0) / self.m;
+                PlantState::new(x0, v0, x3, 0.0, 0.0)
+            }
+        }
     }
 
-    /// Right-hand side dx = f(t, x, inputs). Errors: chamber volume <= 0 (StrokeLimit),
-    /// non-finite derivative (NonFinite). No allocation, no panic.
+    /// Right-hand side dx = f(t, x, inputs) ([M1]-[M6], equations in [`dynamics`]). Errors:
+    /// chamber volume <= 0 (StrokeLimit, TwoChamber), non-finite derivative (NonFinite).
+    /// No allocation, no panic. Builds [`PlantCoeffs`] on every call; hot loops should use
+    /// [`PlantParams::coeffs`] once and [`PlantCoeffs::rhs`].
+    #[inline]
     pub fn rhs(
         &self,
         t: f64,
@@ -127,28 +225,97 @@ impl PlantParams {
         inp: &PlantInputs,
         dx: &mut PlantState,
     ) -> Result<(), ModelError> {
-        todo!()
+        self.coeffs().rhs(t, x, inp, dx)
     }
 
-    /// Outputs at a state (flows with the current inputs).
+    /// Outputs at a state (flows with the current inputs' opening: the saturated command, or
+    /// the spool state with a spool lag). Pressures in Pa and flows in m3/s for every
+    /// variant; StateSpace: PL = (m x3 + b x2 + λ d)/(λ A) ([M1] with the input d).
     pub fn outputs(&self, x: &PlantState, inp: &PlantInputs) -> PlantOutputs {
-        todo!()
+        self.coeffs().outputs(x, inp)
     }
 
     /// What the controller measures: x1 = x, x2 = v, x3 = (A PL - b v)/m (pressure sensors,
-    /// no knowledge of d; StateSpace: the state x3), PL (Pa).
+    /// no knowledge of d; StateSpace: the state x3), PL (Pa). StateSpace: PL =
+    /// (m x3 + b x2)/(λ A), exact for d = 0 (the paper preset).
     pub fn measure(&self, x: &PlantState) -> crate::controller::Measurement {
-        todo!()
+        self.coeffs().measure(x)
     }
 
-    /// Edge-triggered validity check after a step: a pressure leaving [Pr, Ps] or a chamber
-    /// volume below 5 % of its dead volume gives one warning when the condition starts.
+    /// The [M6] functions (f1, λ f2, λ f3) at a state, in state units (see
+    /// [`PlantCoeffs::state_space_f`]); for comparing network estimates with the truth.
+    pub fn state_space_f(&self, x: &PlantState, inp: &PlantInputs) -> [f64; 3] {
+        self.coeffs().state_space_f(x, inp)
+    }
+
+    /// Edge-triggered validity check after a step: a pressure leaving [Pr, Ps] (model.md
+    /// 1.3) or a chamber volume V1 = V01 + A x, V2 = V02 - A x below 5 % of its dead volume
+    /// gives one warning when the condition starts; the latch re-arms when it ends. If both
+    /// start together the pressure warning comes first and the volume warning on the next
+    /// call. Lumped: P1, P2 = (Ps + Pr +- PL)/2. StateSpace: only the volumes are checked
+    /// (its constant g makes the pressures no part of the model, model.md 4.1).
     pub fn check_state(
         &self,
         t: f64,
         x: &PlantState,
         latch: &mut WarningLatch,
     ) -> Option<ModelWarning> {
-        todo!()
+        let (lo, hi) = (self.pr, self.ps);
+        let pressures = match self.variant {
+            PlantVariant::TwoChamber => Some((x[2], x[3])),
+            PlantVariant::Lumped => {
+                let mean = 0.5 * (self.ps + self.pr);
+                Some((mean + 0.5 * x[2], mean - 0.5 * x[2]))
+            }
+            PlantVariant::StateSpace => None,
+        };
+        let outside = |p: f64| p < lo || p > hi;
+        let pressure = pressures.and_then(|(p1, p2)| {
+            if outside(p1) {
+                Some(("P1", p1))
+            } else if outside(p2) {
+                Some(("P2", p2))
+            } else {
+                None
+            }
+        });
+        let pos = match self.variant {
+            PlantVariant::StateSpace => x[0] / self.length_scale,
+            PlantVariant::TwoChamber | PlantVariant::Lumped => x[0],
+        };
+        let v1 = self.v01 + self.area * pos;
+        let v2 = self.v02 - self.area * pos;
+        let volume = if v1 < VOLUME_WARNING_FRACTION * self.v01 {
+            Some((1, v1))
+        } else if v2 < VOLUME_WARNING_FRACTION * self.v02 {
+            Some((2, v2))
+        } else {
+            None
+        };
+        if pressure.is_none() {
+            latch.pressure = false;
+        }
+        if volume.is_none() {
+            latch.volume = false;
+        }
+        if let Some((name, value)) = pressure {
+            if !latch.pressure {
+                latch.pressure = true;
+                return Some(ModelWarning::PressureOutOfRange {
+                    t,
+                    name,
+                    value,
+                    lo,
+                    hi,
+                });
+            }
+        }
+        if let Some((chamber, volume)) = volume {
+            if !latch.volume {
+                latch.volume = true;
+                return Some(ModelWarning::VolumeNearZero { t, chamber, volume });
+            }
+        }
+        None
     }
 }

@@ -1,0 +1,383 @@
+//! The plant's equations, evaluated from precomputed constants ([`PlantCoeffs`]).
+//!
+//! # Equations by variant (x_s the valve opening, see "Valve" below)
+//!
+//! **TwoChamber** ([M1], [M2], [M5]), SI, state (x, v, P1, P2, x_s):
+//! ```text
+//! x'  = v
+//! v'  = (A PL - b v - d)/m,                    PL = P1 - P2                      [M1]
+//! P1' = (Bv/V1) (-A v - Cm PL + Q1 - w/2),     V1 = V01 + A x                    [M5]
+//! P2' = (Bv/V2) ( A v + Cm PL - Q2 + w/2),     V2 = V02 - A x                    [M5]
+//! (Q1, Q2) from [M2] at the opening x_s (valve::chamber_flows)
+//! ```
+//! V1 <= 0 or V2 <= 0 is a stroke-limit error. Note: summing [M5] with V1 = V2 = Ve/2 gives
+//! (Ve/(4 Bv)) PL' = -A v - Cm PL - w/2 + Q, i.e. the two-chamber model as specified sees
+//! half the lumped model's flow error for the same input w.
+//!
+//! **Lumped** ([M1], [M3], [M4]), SI, state (x, v, PL, 0, x_s):
+//! ```text
+//! x'  = v
+//! v'  = (A PL - b v - d)/m                                                       [M1]
+//! PL' = (4 Bv/Ve) (-A v - Cm PL - w + Q),      Ve = V01 + V02                    [M4]
+//! Q   = Kf x_s sqrt((Ps - Pr - sgn(x_s) PL)/2)  (zero-drop rule; Pr >= 0, see valve::load_flow) [M3]
+//! ```
+//!
+//! **StateSpace** ([M6]) in the length unit 1/λ m, λ = `length_scale` (λ = 1000: mm).
+//! In SI, x1 = x, x2 = x', x3 = x'' = (A PL - b x2 - d)/m and [M6] reads
+//! ```text
+//! x3' = -f1 x2 - f2 + f3 g u,
+//! f1 = 4 A² Bv/(m Ve) - b²/m²,
+//! f2 = (4 A Bv Cm/(m Ve) + b A/m²) PL + 4 A Bv w/(m Ve) - (b/m²) d + d'/m,
+//! f3 = 4 A Bv Kf/(m Ve),
+//! ```
+//! (differentiate [M1], x3' = (A PL' - b x3 - d')/m, insert PL' from [M4] and
+//! x3 = (A PL - b x2 - d)/m in the -b x3/m term; this gives the erratum's b²/m² and (b/m²) d).
+//! With X_i = λ x_i (the state in units of 1/λ m) multiply by λ:
+//! ```text
+//! X1' = X2,  X2' = X3,
+//! X3' = -f1 X2 - F2 + F3 g u,                                                    [M6] scaled
+//! F2  = λ f2 = c_PL PLs + λ (4 A Bv/(m Ve)) w - λ (b/m²) d + λ d'/m,
+//! F3  = λ f3,   c_PL = 4 A Bv Cm/(m Ve) + b A/m²,
+//! PLs = λ PL = (m X3 + b X2 + λ d)/A,
+//! ```
+//! f1 and c_PL are unchanged: PL is linear in the states, so its terms scale with them
+//! (with d = 0, PLs is the paper preset's "PL = (m x3 + b x2)/A" computed from mm states),
+//! while the w, d, d' and u terms carry λ (model.md 4.1). d, d' stay in N, N/s and w in m³/s.
+//! The physical load pressure is PL = PLs/λ [Pa]. **Decision** (model.md 4.1): g is the
+//! constant g = sqrt((Ps - Pr)/2), which is the paper preset's sqrt(Ps/2) at Pr = 0 and the
+//! value of [M3]'s g at PL = 0 otherwise. Exactness of the scaling: X(t) = λ x(t) solves the
+//! scaled system whenever x(t) solves the SI one (and RK4, being linear in the state
+//! increments, keeps that up to rounding).
+//!
+//! # Valve
+//! u_sat = sat(u, u_max) (model.md 1.2, optional). With `tau_v > 0` the opening is the
+//! spool state, tau_v x_s' = u_sat - x_s; with `tau_v = 0` the opening is u_sat itself and
+//! x_s' = 0 (the paper's static spool).
+
+use super::valve::{chamber_flows, load_flow, root_drop, saturate};
+use super::{PlantInputs, PlantOutputs, PlantParams, PlantState, PlantVariant};
+use crate::controller::Measurement;
+use crate::model::ModelError;
+use serde::{Deserialize, Serialize};
+
+/// Constants derived from [`PlantParams`] once, so that the right-hand side needs no
+/// division except by the chamber volumes (TwoChamber) and no square root except the valve
+/// edges' (TwoChamber: 2, Lumped: 1, StateSpace: 0). Cheap to build (five divisions, one
+/// square root); `Copy`, so a closed loop can keep one next to its parameters.
+/// [`PlantParams::rhs`] builds one per call; a hot loop should build it once with
+/// [`PlantParams::coeffs`] and call [`PlantCoeffs::rhs`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PlantCoeffs {
+    variant: PlantVariant,
+    area: f64,
+    bv: f64,
+    cm: f64,
+    kf: f64,
+    ps: f64,
+    pr: f64,
+    v01: f64,
+    v02: f64,
+    u_max: f64,
+    /// Ps - Pr.
+    dp_supply: f64,
+    /// 1/m, A/m, b/m.
+    inv_m: f64,
+    a_over_m: f64,
+    b_over_m: f64,
+    /// 4 Bv/Ve ([M4]).
+    c_bv_ve: f64,
+    /// 1/tau_v, or 0 for a static spool.
+    inv_tau: f64,
+    spool_lag: bool,
+    /// Length scale λ of the state-space form (1 for the SI variants) and 1/λ.
+    lam: f64,
+    inv_lam: f64,
+    /// [M6] scaled: f1, c_PL, λ 4 A Bv/(m Ve), λ b/m², λ/m, F3 = λ f3, F3 g.
+    f1: f64,
+    c_pl: f64,
+    c_w: f64,
+    c_d: f64,
+    c_dd: f64,
+    f3s: f64,
+    c_u: f64,
+    /// Constant g of the state-space form, sqrt((Ps - Pr)/2).
+    g_ss: f64,
+    /// PLs = m/A X3 + b/A X2 + λ/A d.
+    m_over_a: f64,
+    b_over_a: f64,
+    lam_over_a: f64,
+}
+
+/// Names of the derivatives, for [`ModelError::NonFinite`].
+const NAMES_TWO_CHAMBER: [&str; 5] = ["dx/dt", "dv/dt", "dP1/dt", "dP2/dt", "dx_s/dt"];
+const NAMES_LUMPED: [&str; 5] = ["dx/dt", "dv/dt", "dPL/dt", "dstate[3]/dt", "dx_s/dt"];
+const NAMES_STATE_SPACE: [&str; 5] = ["dx1/dt", "dx2/dt", "dx3/dt", "dstate[3]/dt", "dx_s/dt"];
+
+impl PlantCoeffs {
+    /// Derived constants of `p` (no validation; invalid parameters give non-finite values
+    /// that [`PlantCoeffs::rhs`] reports, never a panic).
+    pub fn new(p: &PlantParams) -> Self {
+        let inv_m = 1.0 / p.m;
+        let inv_ve = 1.0 / (p.v01 + p.v02);
+        let inv_a = 1.0 / p.area;
+        let lam = match p.variant {
+            PlantVariant::StateSpace => p.length_scale,
+            PlantVariant::TwoChamber | PlantVariant::Lumped => 1.0,
+        };
+        let spool_lag = p.tau_v > 0.0;
+        let dp_supply = p.ps - p.pr;
+        let g_ss = root_drop(0.5 * dp_supply);
+        let c_bv_ve = 4.0 * p.bv * inv_ve;
+        // 4 A Bv/(m Ve), shared by f1, f2 and f3 of [M6].
+        let k = p.area * c_bv_ve * inv_m;
+        let b_over_m = p.b * inv_m;
+        let f3s = lam * k * p.kf;
+        PlantCoeffs {
+            variant: p.variant,
+            area: p.area,
+            bv: p.bv,
+            cm: p.cm,
+            kf: p.kf,
+            ps: p.ps,
+            pr: p.pr,
+            v01: p.v01,
+            v02: p.v02,
+            u_max: p.u_max,
+            dp_supply,
+            inv_m,
+            a_over_m: p.area * inv_m,
+            b_over_m,
+            c_bv_ve,
+            inv_tau: if spool_lag { 1.0 / p.tau_v } else { 0.0 },
+            spool_lag,
+            lam,
+            inv_lam: 1.0 / lam,
+            f1: k * p.area - b_over_m * b_over_m,
+            c_pl: k * p.cm + b_over_m * p.area * inv_m,
+            c_w: lam * k,
+            c_d: lam * b_over_m * inv_m,
+            c_dd: lam * inv_m,
+            f3s,
+            c_u: f3s * g_ss,
+            g_ss,
+            m_over_a: p.m * inv_a,
+            b_over_a: p.b * inv_a,
+            lam_over_a: lam * inv_a,
+        }
+    }
+
+    /// The valve opening and the spool derivative (model.md 1.2): with a spool lag the
+    /// opening is the state x_s and tau_v x_s' = u_sat - x_s; without, the opening is u_sat
+    /// and x_s' = 0.
+    #[inline(always)]
+    fn opening(&self, x: &PlantState, u: f64) -> (f64, f64) {
+        let u_sat = saturate(u, self.u_max);
+        if self.spool_lag {
+            (x[4], (u_sat - x[4]) * self.inv_tau)
+        } else {
+            (u_sat, 0.0)
+        }
+    }
+
+    /// λ PL of the state-space form: PLs = (m X3 + b X2 + λ d)/A ([M1] solved for PL).
+    #[inline(always)]
+    fn pl_scaled(&self, x2: f64, x3: f64, d: f64) -> f64 {
+        self.m_over_a * x3 + self.b_over_a * x2 + self.lam_over_a * d
+    }
+
+    /// Right-hand side dx = f(t, x, inputs) of the module documentation's equations.
+    /// Errors: V1 or V2 <= 0 (TwoChamber, [`ModelError::StrokeLimit`]); a non-finite
+    /// derivative ([`ModelError::NonFinite`], named). No allocation, no panic.
+    #[inline]
+    pub fn rhs(
+        &self,
+        t: f64,
+        x: &PlantState,
+        inp: &PlantInputs,
+        dx: &mut PlantState,
+    ) -> Result<(), ModelError> {
+        let (opening, dxs) = self.opening(x, inp.u);
+        let names = match self.variant {
+            PlantVariant::TwoChamber => {
+                let (pos, vel, p1, p2) = (x[0], x[1], x[2], x[3]);
+                // [M5]: chamber volumes; both must stay positive (stroke limit).
+                let v1 = self.v01 + self.area * pos;
+                let v2 = self.v02 - self.area * pos;
+                if v1 <= 0.0 {
+                    return Err(ModelError::StrokeLimit {
+                        t,
+                        chamber: 1,
+                        volume: v1,
+                    });
+                }
+                if v2 <= 0.0 {
+                    return Err(ModelError::StrokeLimit {
+                        t,
+                        chamber: 2,
+                        volume: v2,
+                    });
+                }
+                let pl = p1 - p2;
+                // [M2]
+                let (q1, q2) = chamber_flows(self.kf, opening, p1, p2, self.ps, self.pr);
+                // [M5] with one division: Bv/V1 = r V2, Bv/V2 = r V1, r = Bv/(V1 V2).
+                let r = self.bv / (v1 * v2);
+                let shared = self.area * vel + self.cm * pl - 0.5 * inp.w;
+                dx[0] = vel;
+                // [M1]
+                dx[1] = self.a_over_m * pl - self.b_over_m * vel - self.inv_m * inp.d;
+                dx[2] = r * v2 * (q1 - shared);
+                dx[3] = r * v1 * (shared - q2);
+                &NAMES_TWO_CHAMBER
+            }
+            PlantVariant::Lumped => {
+                let (vel, pl) = (x[1], x[2]);
+                // [M3] (Pr >= 0 form)
+                let q = load_flow(self.kf, opening, pl, self.dp_supply);
+                dx[0] = vel;
+                // [M1]
+                dx[1] = self.a_over_m * pl - self.b_over_m * vel - self.inv_m * inp.d;
+                // [M4]
+                dx[2] = self.c_bv_ve * (q - self.area * vel - self.cm * pl - inp.w);
+                dx[3] = 0.0;
+                &NAMES_LUMPED
+            }
+            PlantVariant::StateSpace => {
+                let (x2, x3) = (x[1], x[2]);
+                // [M6] scaled (module documentation), g constant.
+                let f2s = self.f2_scaled(x2, x3, inp);
+                dx[0] = x2;
+                dx[1] = x3;
+                dx[2] = -self.f1 * x2 - f2s + self.c_u * opening;
+                dx[3] = 0.0;
+                &NAMES_STATE_SPACE
+            }
+        };
+        dx[4] = dxs;
+        // One test on the sum in the common case; find the culprit only if it fails (the
+        // sum of finite values can overflow, hence the fall-through).
+        if !(dx[0] + dx[1] + dx[2] + dx[3] + dx[4]).is_finite() {
+            for (i, name) in names.iter().enumerate() {
+                if !dx[i].is_finite() {
+                    return Err(ModelError::NonFinite {
+                        t,
+                        name,
+                        value: dx[i],
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// F2 = λ f2 of [M6] scaled, at state-space states (X2, X3).
+    #[inline(always)]
+    fn f2_scaled(&self, x2: f64, x3: f64, inp: &PlantInputs) -> f64 {
+        let pls = self.pl_scaled(x2, x3, inp.d);
+        self.c_pl * pls + self.c_w * inp.w - self.c_d * inp.d + self.c_dd * inp.d_dot
+    }
+
+    /// The [M6] functions (f1, F2 = λ f2, F3 = λ f3) at state `x`, in the variant's state
+    /// units, so that x3' = -f1 x2 - F2 + F3 g u. For TwoChamber and Lumped (SI, λ = 1) they
+    /// are evaluated at X2 = v, X3 = (A PL - b v - d)/m with the state's PL and
+    /// Ve = V01 + V02 (for TwoChamber this is the lumped approximation).
+    pub fn state_space_f(&self, x: &PlantState, inp: &PlantInputs) -> [f64; 3] {
+        let (x2, x3) = match self.variant {
+            PlantVariant::StateSpace => (x[1], x[2]),
+            PlantVariant::TwoChamber | PlantVariant::Lumped => {
+                let pl = self.load_pressure_si(x);
+                (
+                    x[1],
+                    self.a_over_m * pl - self.b_over_m * x[1] - self.inv_m * inp.d,
+                )
+            }
+        };
+        [self.f1, self.f2_scaled(x2, x3, inp), self.f3s]
+    }
+
+    /// The constant g of the state-space form, sqrt((Ps - Pr)/2).
+    pub fn g_state_space(&self) -> f64 {
+        self.g_ss
+    }
+
+    /// PL [Pa] of an SI state (TwoChamber: P1 - P2; Lumped: the state).
+    #[inline(always)]
+    fn load_pressure_si(&self, x: &PlantState) -> f64 {
+        match self.variant {
+            PlantVariant::TwoChamber => x[2] - x[3],
+            PlantVariant::Lumped | PlantVariant::StateSpace => x[2],
+        }
+    }
+
+    /// Outputs at a state; see [`PlantParams::outputs`].
+    pub fn outputs(&self, x: &PlantState, inp: &PlantInputs) -> PlantOutputs {
+        let (opening, _) = self.opening(x, inp.u);
+        let mean = 0.5 * (self.ps + self.pr);
+        match self.variant {
+            PlantVariant::TwoChamber => {
+                let (p1, p2) = (x[2], x[3]);
+                let pl = p1 - p2;
+                let (q1, q2) = chamber_flows(self.kf, opening, p1, p2, self.ps, self.pr);
+                PlantOutputs {
+                    x: x[0],
+                    v: x[1],
+                    a: self.a_over_m * pl - self.b_over_m * x[1] - self.inv_m * inp.d,
+                    p1,
+                    p2,
+                    pl,
+                    q1,
+                    q2,
+                }
+            }
+            PlantVariant::Lumped => {
+                let pl = x[2];
+                let q = load_flow(self.kf, opening, pl, self.dp_supply);
+                PlantOutputs {
+                    x: x[0],
+                    v: x[1],
+                    a: self.a_over_m * pl - self.b_over_m * x[1] - self.inv_m * inp.d,
+                    p1: mean + 0.5 * pl,
+                    p2: mean - 0.5 * pl,
+                    pl,
+                    q1: q,
+                    q2: q,
+                }
+            }
+            PlantVariant::StateSpace => {
+                let pl = self.pl_scaled(x[1], x[2], inp.d) * self.inv_lam;
+                let q = self.kf * opening * self.g_ss;
+                PlantOutputs {
+                    x: x[0],
+                    v: x[1],
+                    a: x[2],
+                    p1: mean + 0.5 * pl,
+                    p2: mean - 0.5 * pl,
+                    pl,
+                    q1: q,
+                    q2: q,
+                }
+            }
+        }
+    }
+
+    /// Measurement; see [`PlantParams::measure`].
+    pub fn measure(&self, x: &PlantState) -> Measurement {
+        match self.variant {
+            PlantVariant::TwoChamber | PlantVariant::Lumped => {
+                let pl = self.load_pressure_si(x);
+                Measurement {
+                    x1: x[0],
+                    x2: x[1],
+                    x3: self.a_over_m * pl - self.b_over_m * x[1],
+                    pl,
+                }
+            }
+            PlantVariant::StateSpace => Measurement {
+                x1: x[0],
+                x2: x[1],
+                x3: x[2],
+                pl: self.pl_scaled(x[1], x[2], 0.0) * self.inv_lam,
+            },
+        }
+    }
+}
