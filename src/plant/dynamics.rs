@@ -222,7 +222,7 @@ impl PlantCoeffs {
                 let (q1, q2) = chamber_flows(self.kf, opening, p1, p2, self.ps, self.pr);
                 // [M5] with one division: Bv/V1 = r V2, Bv/V2 = r V1, r = Bv/(V1 V2).
                 let r = self.bv / (v1 * v2);
-                let shared = self.area * vel + self.cm * pl - 0.5 * inp.w;
+                let shared = self.area * vel + self.cm * pl + 0.5 * inp.w;
                 dx[0] = vel;
                 // [M1]
                 dx[1] = self.a_over_m * pl - self.b_over_m * vel - self.inv_m * inp.d;

@@ -319,3 +319,135 @@ impl PlantParams {
         None
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    fn close(a: f64, b: f64, rel: f64) -> bool {
+        (a - b).abs() <= rel * a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
+    }
+
+    /// [M5] and [M1] written out term by term, independently of `PlantCoeffs`.
+    #[test]
+    fn two_chamber_rhs_matches_hand_evaluation() {
+        let mut p = presets::physical().plant;
+        p.pr = 2e5;
+        p.v02 = 6e-5;
+        let (x, v, p1, p2) = (0.01, -0.04, 4.1e6, 2.2e6);
+        let state = PlantState::new(x, v, p1, p2, 0.0);
+        for &u in &[1.5, -2.5] {
+            let inp = PlantInputs {
+                u,
+                d: 37.0,
+                d_dot: 0.0,
+                w: 3e-7,
+            };
+            let mut dx = PlantState::zeros();
+            p.rhs(0.0, &state, &inp, &mut dx).unwrap();
+            let (q1, q2) = if u >= 0.0 {
+                (p.kf * u * (p.ps - p1).sqrt(), p.kf * u * (p2 - p.pr).sqrt())
+            } else {
+                (p.kf * u * (p1 - p.pr).sqrt(), p.kf * u * (p.ps - p2).sqrt())
+            };
+            let pl = p1 - p2;
+            let v1 = p.v01 + p.area * x;
+            let v2 = p.v02 - p.area * x;
+            let dp1 = p.bv / v1 * (-p.area * v - p.cm * pl + q1 - inp.w / 2.0);
+            let dp2 = p.bv / v2 * (p.area * v + p.cm * pl - q2 + inp.w / 2.0);
+            let acc = (p.area * pl - p.b * v - inp.d) / p.m;
+            assert_eq!(dx[0], v);
+            assert!(close(dx[1], acc, 1e-13), "{} vs {acc}", dx[1]);
+            assert!(close(dx[2], dp1, 1e-12), "{} vs {dp1}", dx[2]);
+            assert!(close(dx[3], dp2, 1e-12), "{} vs {dp2}", dx[3]);
+            assert_eq!(dx[4], 0.0);
+        }
+    }
+
+    /// [M4] with [M3] (Pr != 0 form) written out.
+    #[test]
+    fn lumped_rhs_matches_hand_evaluation() {
+        let mut p = presets::physical().plant;
+        p.variant = PlantVariant::Lumped;
+        p.pr = 3e5;
+        let (v, pl) = (0.02, -1.3e6);
+        let state = PlantState::new(0.003, v, pl, 0.0, 0.0);
+        for &u in &[0.8, -0.8] {
+            let inp = PlantInputs {
+                u,
+                d: -12.0,
+                d_dot: 0.0,
+                w: -1e-7,
+            };
+            let mut dx = PlantState::zeros();
+            p.rhs(0.0, &state, &inp, &mut dx).unwrap();
+            let sgn = if u >= 0.0 { 1.0 } else { -1.0 };
+            let q = p.kf * u * ((p.ps - p.pr - sgn * pl) / 2.0).sqrt();
+            let ve = p.v01 + p.v02;
+            let dpl = 4.0 * p.bv / ve * (-p.area * v - p.cm * pl - inp.w + q);
+            assert!(close(dx[2], dpl, 1e-12), "{} vs {dpl}", dx[2]);
+            assert!(close(dx[1], (p.area * pl - p.b * v - inp.d) / p.m, 1e-13));
+            assert_eq!((dx[0], dx[3], dx[4]), (v, 0.0, 0.0));
+        }
+    }
+
+    /// [M6] with the erratum, in SI, then scaled by λ as documented in `dynamics`.
+    #[test]
+    fn state_space_rhs_matches_hand_evaluation() {
+        let base = presets::paper().plant;
+        let (m, a, b, bv, cm, kf) = (base.m, base.area, base.b, base.bv, base.cm, base.kf);
+        let ve = base.v01 + base.v02;
+        let (d, d_dot, w, u) = (3.0, -7.0, 2.5, 1.7);
+        let f1 = 4.0 * a * a * bv / (m * ve) - b * b / (m * m);
+        let f3 = 4.0 * a * bv * kf / (m * ve);
+        let g = (base.ps / 2.0).sqrt();
+        // SI states
+        let (x2, x3) = (0.02, -0.3);
+        let pl = (m * x3 + b * x2 + d) / a;
+        let f2 =
+            4.0 * a * bv * cm * pl / (m * ve) + 4.0 * a * bv * w / (m * ve) + b * a * pl / (m * m)
+                - b / (m * m) * d
+                + d_dot / m;
+        let dx3_si = -f1 * x2 - f2 + f3 * g * u;
+        let inp = PlantInputs { u, d, d_dot, w };
+        for &lam in &[1.0, 1000.0] {
+            let mut p = base;
+            p.length_scale = lam;
+            let state = PlantState::new(0.1 * lam, x2 * lam, x3 * lam, 0.0, 0.0);
+            let mut dx = PlantState::zeros();
+            p.rhs(0.0, &state, &inp, &mut dx).unwrap();
+            assert!(
+                close(dx[2], lam * dx3_si, 1e-11),
+                "λ = {lam}: {} vs {}",
+                dx[2],
+                lam * dx3_si
+            );
+            assert_eq!((dx[0], dx[1]), (state[1], state[2]));
+            let fs = p.state_space_f(&state, &inp);
+            assert!(close(fs[0], f1, 1e-13));
+            assert!(close(fs[1], lam * f2, 1e-11));
+            assert!(close(fs[2], lam * f3, 1e-13));
+            assert!(close(p.outputs(&state, &inp).pl, pl, 1e-12));
+            assert!(close(p.coeffs().g_state_space(), g, 1e-15));
+        }
+    }
+
+    #[test]
+    fn spool_lag_uses_the_spool_state_as_opening() {
+        let mut p = presets::physical().plant;
+        p.tau_v = 0.02;
+        let mut state = p.initial_state(0.0, 0.0, 3.5e6, 3.5e6);
+        state[4] = 2.0;
+        let inp = PlantInputs {
+            u: 30.0,
+            ..PlantInputs::default()
+        };
+        let mut dx = PlantState::zeros();
+        p.rhs(0.0, &state, &inp, &mut dx).unwrap();
+        // tau_v x_s' = sat(u) - x_s with u_max = 10.
+        assert!(close(dx[4], (10.0 - 2.0) / 0.02, 1e-14));
+        let o = p.outputs(&state, &inp);
+        assert!(close(o.q1, p.kf * 2.0 * (p.ps / 2.0).sqrt(), 1e-14));
+    }
+}
