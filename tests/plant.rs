@@ -864,42 +864,51 @@ fn spool_lag_step_response_is_first_order() {
 // ---------------------------------------------------------------------------------------
 // Speed (run with `cargo test --release --test plant -- --ignored --nocapture`)
 
+/// Latency of one RK4 step of the plant alone (4 dependent rhs calls), best of 30 runs of
+/// 2e5 steps, through the cached [`PlantCoeffs`] and through [`PlantParams::rhs`].
 #[test]
-#[ignore]
-fn rhs_timing() {
+#[ignore = "timing, run in release by hand"]
+fn rk4_step_timing() {
     use std::hint::black_box;
     use std::time::Instant;
-    let n = 10_000_000;
-    for p in [
-        physical(),
-        with_variant(physical(), PlantVariant::Lumped),
-        paper(),
+    struct Cached(PlantCoeffs, PlantInputs);
+    impl OdeSystem<PlantState> for Cached {
+        fn rhs(&mut self, t: f64, x: &PlantState, dx: &mut PlantState) -> Result<(), ModelError> {
+            self.0.rhs(t, x, &self.1, dx)
+        }
+    }
+    struct Fresh(PlantParams, PlantInputs);
+    impl OdeSystem<PlantState> for Fresh {
+        fn rhs(&mut self, t: f64, x: &PlantState, dx: &mut PlantState) -> Result<(), ModelError> {
+            self.0.rhs(t, x, &self.1, dx)
+        }
+    }
+    fn best_ns<S: OdeSystem<PlantState>>(sys: &mut S, x0: PlantState, h: f64) -> f64 {
+        let n = 200_000;
+        let mut best = f64::INFINITY;
+        for _ in 0..30 {
+            let mut x = x0;
+            let mut rk = Rk4::new(&x);
+            let start = Instant::now();
+            for k in 0..n {
+                rk.step(sys, k as f64 * h, &mut x, h).unwrap();
+            }
+            black_box(&x);
+            best = best.min(start.elapsed().as_secs_f64() / n as f64 * 1e9);
+        }
+        best
+    }
+    for (p, h) in [
+        (physical(), 1e-5),
+        (with_variant(physical(), PlantVariant::Lumped), 1e-5),
+        (paper(), 1e-3),
     ] {
-        let x = p.initial_state(0.001, 0.01, 3.6e6, 3.4e6);
-        let inp = inputs(0.5);
-        let mut dx = PlantState::zeros();
-        let c = p.coeffs();
-        let start = Instant::now();
-        for k in 0..n {
-            let mut xk = x;
-            xk[1] += k as f64 * 1e-12;
-            c.rhs(0.0, black_box(&xk), black_box(&inp), &mut dx)
-                .unwrap();
-            black_box(&dx);
-        }
-        let cached = start.elapsed().as_secs_f64() / n as f64 * 1e9;
-        let start = Instant::now();
-        for k in 0..n {
-            let mut xk = x;
-            xk[1] += k as f64 * 1e-12;
-            black_box(&p)
-                .rhs(0.0, black_box(&xk), black_box(&inp), &mut dx)
-                .unwrap();
-            black_box(&dx);
-        }
-        let fresh = start.elapsed().as_secs_f64() / n as f64 * 1e9;
+        let x0 = p.initial_state(0.0, 0.0, 0.5 * p.ps, 0.5 * p.ps);
+        let inp = inputs(0.01);
+        let cached = best_ns(&mut Cached(p.coeffs(), inp), x0, h);
+        let fresh = best_ns(&mut Fresh(p, inp), x0, h);
         println!(
-            "{:?}: PlantCoeffs::rhs {cached:.1} ns, PlantParams::rhs {fresh:.1} ns",
+            "{:?}: {cached:.1} ns per RK4 step with PlantCoeffs, {fresh:.1} ns with PlantParams::rhs",
             p.variant
         );
     }

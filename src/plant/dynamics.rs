@@ -100,6 +100,13 @@ pub struct PlantCoeffs {
     c_dd: f64,
     f3s: f64,
     c_u: f64,
+    /// Folded constants of the hot path: Lumped (4 Bv/Ve) Kf/sqrt 2 and (4 Bv/Ve) A;
+    /// StateSpace f1 + c_PL b/A, c_PL m/A and c_PL λ/A - λ b/m².
+    c_q: f64,
+    c_av: f64,
+    k_x2: f64,
+    k_x3: f64,
+    c_dl: f64,
     /// Constant g of the state-space form, sqrt((Ps - Pr)/2).
     g_ss: f64,
     /// PLs = m/A X3 + b/A X2 + λ/A d.
@@ -132,6 +139,9 @@ impl PlantCoeffs {
         let k = p.area * c_bv_ve * inv_m;
         let b_over_m = p.b * inv_m;
         let f3s = lam * k * p.kf;
+        let f1 = k * p.area - b_over_m * b_over_m;
+        let c_pl = k * p.cm + b_over_m * p.area * inv_m;
+        let c_d = lam * b_over_m * inv_m;
         PlantCoeffs {
             variant: p.variant,
             area: p.area,
@@ -152,13 +162,18 @@ impl PlantCoeffs {
             spool_lag,
             lam,
             inv_lam: 1.0 / lam,
-            f1: k * p.area - b_over_m * b_over_m,
-            c_pl: k * p.cm + b_over_m * p.area * inv_m,
+            f1,
+            c_pl,
             c_w: lam * k,
-            c_d: lam * b_over_m * inv_m,
+            c_d,
             c_dd: lam * inv_m,
             f3s,
             c_u: f3s * g_ss,
+            c_q: c_bv_ve * p.kf * std::f64::consts::FRAC_1_SQRT_2,
+            c_av: c_bv_ve * p.area,
+            k_x2: f1 + c_pl * p.b * inv_a,
+            k_x3: c_pl * p.m * inv_a,
+            c_dl: c_pl * lam * inv_a - c_d,
             g_ss,
             m_over_a: p.m * inv_a,
             b_over_a: p.b * inv_a,
@@ -169,7 +184,7 @@ impl PlantCoeffs {
     /// The valve opening and the spool derivative (model.md 1.2): with a spool lag the
     /// opening is the state x_s and tau_v x_s' = u_sat - x_s; without, the opening is u_sat
     /// and x_s' = 0.
-    #[inline(always)]
+    #[inline]
     fn opening(&self, x: &PlantState, u: f64) -> (f64, f64) {
         let u_sat = saturate(u, self.u_max);
         if self.spool_lag {
@@ -180,7 +195,7 @@ impl PlantCoeffs {
     }
 
     /// λ PL of the state-space form: PLs = (m X3 + b X2 + λ d)/A ([M1] solved for PL).
-    #[inline(always)]
+    #[inline]
     fn pl_scaled(&self, x2: f64, x3: f64, d: f64) -> f64 {
         self.m_over_a * x3 + self.b_over_a * x2 + self.lam_over_a * d
     }
@@ -220,35 +235,42 @@ impl PlantCoeffs {
                 let pl = p1 - p2;
                 // [M2]
                 let (q1, q2) = chamber_flows(self.kf, opening, p1, p2, self.ps, self.pr);
-                // [M5] with one division: Bv/V1 = r V2, Bv/V2 = r V1, r = Bv/(V1 V2).
-                let r = self.bv / (v1 * v2);
+                // [M5]. Two independent divisions have a shorter dependency chain than
+                // one division by V1 V2 followed by two products.
                 let shared = self.area * vel + self.cm * pl + 0.5 * inp.w;
                 dx[0] = vel;
                 // [M1]
-                dx[1] = self.a_over_m * pl - self.b_over_m * vel - self.inv_m * inp.d;
-                dx[2] = r * v2 * (q1 - shared);
-                dx[3] = r * v1 * (shared - q2);
+                dx[1] = self.a_over_m * pl - (self.b_over_m * vel + self.inv_m * inp.d);
+                dx[2] = self.bv / v1 * (q1 - shared);
+                dx[3] = self.bv / v2 * (shared - q2);
                 &NAMES_TWO_CHAMBER
             }
             PlantVariant::Lumped => {
                 let (vel, pl) = (x[1], x[2]);
-                // [M3] (Pr >= 0 form)
-                let q = load_flow(self.kf, opening, pl, self.dp_supply);
+                // [M4] with [M3]: (4 Bv/Ve) Q = (4 Bv/Ve) (Kf/sqrt 2) u sqrt(Ps - Pr - sgn(u) PL)
+                // (the same value as valve::load_flow, arranged so that the square root is
+                // the only long operation on the state's path).
+                let s_pl = if opening >= 0.0 { pl } else { -pl };
+                let flow = self.c_q * opening * root_drop(self.dp_supply - s_pl);
+                let losses = self.c_av * vel + self.c_bv_ve * (self.cm * pl + inp.w);
                 dx[0] = vel;
                 // [M1]
-                dx[1] = self.a_over_m * pl - self.b_over_m * vel - self.inv_m * inp.d;
-                // [M4]
-                dx[2] = self.c_bv_ve * (q - self.area * vel - self.cm * pl - inp.w);
+                dx[1] = self.a_over_m * pl - (self.b_over_m * vel + self.inv_m * inp.d);
+                dx[2] = flow - losses;
                 dx[3] = 0.0;
                 &NAMES_LUMPED
             }
             PlantVariant::StateSpace => {
                 let (x2, x3) = (x[1], x[2]);
-                // [M6] scaled (module documentation), g constant.
-                let f2s = self.f2_scaled(x2, x3, inp);
+                // [M6] scaled (module documentation), g constant, with PLs expanded:
+                // X3' = -(f1 + c_PL b/A) X2 - (c_PL m/A) X3
+                //       - λ (4 Bv Cm/(m Ve)) d - c_w w - λ d'/m + F3 g u,
+                // where λ 4 Bv Cm/(m Ve) = c_PL λ/A - λ b/m² collects the d terms of F2.
+                let inputs = self.c_u * opening
+                    - (self.c_dl * inp.d + self.c_w * inp.w + self.c_dd * inp.d_dot);
                 dx[0] = x2;
                 dx[1] = x3;
-                dx[2] = -self.f1 * x2 - f2s + self.c_u * opening;
+                dx[2] = inputs - (self.k_x2 * x2 + self.k_x3 * x3);
                 dx[3] = 0.0;
                 &NAMES_STATE_SPACE
             }
@@ -271,7 +293,7 @@ impl PlantCoeffs {
     }
 
     /// F2 = λ f2 of [M6] scaled, at state-space states (X2, X3).
-    #[inline(always)]
+    #[inline]
     fn f2_scaled(&self, x2: f64, x3: f64, inp: &PlantInputs) -> f64 {
         let pls = self.pl_scaled(x2, x3, inp.d);
         self.c_pl * pls + self.c_w * inp.w - self.c_d * inp.d + self.c_dd * inp.d_dot
@@ -301,7 +323,7 @@ impl PlantCoeffs {
     }
 
     /// PL [Pa] of an SI state (TwoChamber: P1 - P2; Lumped: the state).
-    #[inline(always)]
+    #[inline]
     fn load_pressure_si(&self, x: &PlantState) -> f64 {
         match self.variant {
             PlantVariant::TwoChamber => x[2] - x[3],
