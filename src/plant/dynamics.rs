@@ -89,8 +89,7 @@ pub struct PlantCoeffs {
     /// 1/tau_v, or 0 for a static spool.
     inv_tau: f64,
     spool_lag: bool,
-    /// Length scale λ of the state-space form (1 for the SI variants) and 1/λ.
-    lam: f64,
+    /// 1/λ, λ the length scale of the state-space form (1 for the SI variants).
     inv_lam: f64,
     /// [M6] scaled: f1, c_PL, λ 4 A Bv/(m Ve), λ b/m², λ/m, F3 = λ f3, F3 g.
     f1: f64,
@@ -160,7 +159,6 @@ impl PlantCoeffs {
             c_bv_ve,
             inv_tau: if spool_lag { 1.0 / p.tau_v } else { 0.0 },
             spool_lag,
-            lam,
             inv_lam: 1.0 / lam,
             f1,
             c_pl,
