@@ -7,7 +7,14 @@
 //! caller owns the weights and integrates them (with [`crate::ode::Rk4`]) while the command
 //! u is held over a step (zero-order hold, model.md 3.3).
 
-use crate::model::ModelError;
+mod adaptive;
+mod backstep;
+mod rbf;
+mod reference;
+
+use crate::model::{finite, require, ModelError};
+use adaptive::Stage;
+use backstep::Chain;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
@@ -81,7 +88,9 @@ pub struct Weights {
 pub enum ReferenceMode {
     /// [M7] with the parameters `ad`, `wd`.
     Builtin,
-    /// Supplied by the caller at every evaluation.
+    /// Supplied by the caller at every evaluation: yd..yd''' are passed in a [`Reference`]
+    /// to `check_feasible`, `evaluate` and `weight_rhs`; [`ControllerParams::reference`] is
+    /// then not used by callers (`ad`, `wd` are ignored by the control law).
     External,
 }
 
@@ -144,32 +153,182 @@ pub struct ControlOutput {
     pub f_hat: [f64; 3],
     /// max_i |z_i|/k_ai.
     pub barrier_usage: f64,
+    /// Numerator N of [M13].
+    pub numerator: f64,
+    /// N/(W3^T Phi3 g) before saturation.
+    pub u_unsat: f64,
+    /// alpha1', alpha2' (3.1).
+    pub alpha_dot: [f64; 2],
 }
 
+/// The virtual controls of model.md 3 and their exact derivatives (3.1) at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct VirtualControls {
+    /// z1, z2, z3 ([M10]-[M12]).
+    pub z: [f64; 3],
+    /// alpha1 (18), alpha2 (19).
+    pub alpha: [f64; 2],
+    /// alpha1', alpha2' (3.1).
+    pub alpha_dot: [f64; 2],
+    /// alpha1'' (3.1).
+    pub alpha1_ddot: f64,
+    /// beta_i = gamma_i + gbar_i ((20), 3).
+    pub beta: [f64; 3],
+    /// rho12 ([M11]), its derivative (3.1), rho23 ([M13]).
+    pub rho12: f64,
+    pub rho12_dot: f64,
+    pub rho23: f64,
+}
+
+impl Weights {
+    /// n active nodes, all weights 0 (e.g. a derivative buffer for [`ControllerParams::weight_rhs`]).
+    pub fn zeros(n: usize) -> Weights {
+        Weights {
+            n: n.min(MAX_NODES),
+            w: [NodeVec::zeros(); 3],
+        }
+    }
+}
+
+const GAMMA: [&str; 3] = ["gamma1", "gamma2", "gamma3"];
+const DELTA: [&str; 3] = ["delta1", "delta2", "delta3"];
+const THETA: [&str; 3] = ["theta1", "theta2", "theta3"];
+const SIGMA: [&str; 3] = ["sigma1", "sigma2", "sigma3"];
+const KB_C: [&str; 3] = ["kb_c1", "kb_c2", "kb_c3"];
+const KB_A: [&str; 3] = ["kb_a1", "kb_a2", "kb_a3"];
+const D: [&str; 3] = ["d1", "d2", "d3"];
+const W0: [&str; 3] = ["w0_1", "w0_2", "w0_3"];
+const W_NORM_MAX: [&str; 2] = ["w_norm_max1", "w_norm_max2"];
+const SCALE: [&str; 3] = ["net.scale1", "net.scale2", "net.scale3"];
+const GRID: [&str; 3] = ["net.grid1", "net.grid2", "net.grid3"];
+const INPUT_SCALE: [&str; 3] = ["net.input_scale1", "net.input_scale2", "net.input_scale3"];
+const F_HAT: [&str; 3] = ["f1_hat", "f2_hat", "f3_hat"];
+
 impl ControllerParams {
-    /// Checks all parameters (gains > 0 where model.md needs it, D_i >= 0, k_bi(t) > 0
+    /// Checks all parameters (gains > 0 where model.md needs it, D_i >= 0, k_ai(t) > 0
     /// for all t, network shape 1..=256 nodes, m_f3 > 0, u_max > 0, ...), naming the
-    /// offending one.
+    /// offending one (1-based index in the name: "gamma1", "kb_c2", "net.width").
     pub fn validate(&self) -> Result<(), ModelError> {
-        todo!()
+        require(self.ad.is_finite(), "ad", self.ad, "finite")?; // [M7]
+        require(self.wd.is_finite(), "wd", self.wd, "finite")?; // [M7]
+        require(self.kb_w.is_finite(), "kb_w", self.kb_w, "finite")?; // [M8]
+        for i in 0..3 {
+            let (c, a, d) = (self.kb_c[i], self.kb_a[i], self.d[i]);
+            require(c.is_finite(), KB_C[i], c, "finite")?; // [M8]
+            require(a.is_finite(), KB_A[i], a, "finite")?; // [M8]
+            require(d.is_finite() && d >= 0.0, D[i], d, "finite and >= 0")?; // [M9]
+                                                                             // [M8]-[M9]: min_t k_ai(t) = c_i - |a_i| - D_i must be > 0.
+            require(
+                c - a.abs() - d > 0.0,
+                KB_C[i],
+                c,
+                "kb_c_i - |kb_a_i| - d_i > 0 (k_ai(t) > 0 for all t, [M8]-[M9])",
+            )?;
+            let g = self.gamma[i];
+            require(g.is_finite() && g > 0.0, GAMMA[i], g, "finite and > 0")?; // (20)
+            let dl = self.delta[i];
+            // (20): delta_i > 0 keeps gbar_i = sqrt(r_i^2 + delta_i) smooth and >= sqrt(delta_i).
+            require(dl.is_finite() && dl > 0.0, DELTA[i], dl, "finite and > 0")?;
+            let th = self.theta[i];
+            require(th.is_finite() && th >= 0.0, THETA[i], th, "finite and >= 0")?; // [M14]
+            let sg = self.sigma[i];
+            require(sg.is_finite() && sg >= 0.0, SIGMA[i], sg, "finite and >= 0")?; // [M14]
+            let w0 = self.w0[i];
+            require(w0.is_finite(), W0[i], w0, "finite")?;
+        }
+        let mf = self.m_f3;
+        require(mf.is_finite() && mf > 0.0, "m_f3", mf, "finite and > 0")?; // 3.3
+        require(
+            self.w0[2] >= mf,
+            W0[2],
+            self.w0[2],
+            ">= m_f3 (3.3: W3 starts above its floor)",
+        )?;
+        require(self.u_max > 0.0, "u_max", self.u_max, "> 0 (+inf allowed)")?;
+        match self.g {
+            GMode::Constant(g) => require(g.is_finite() && g > 0.0, "g", g, "finite and > 0")?,
+            GMode::Pressure { ps, floor } => {
+                require(ps.is_finite() && ps > 0.0, "g.ps", ps, "finite and > 0")?;
+                require(
+                    floor > 0.0 && floor <= 1.0,
+                    "g.floor",
+                    floor,
+                    "0 < floor <= 1",
+                )?;
+            }
+        }
+        // Networks (3.2).
+        let net = &self.net;
+        for i in 0..3 {
+            let s = net.scale[i];
+            require(s.is_finite() && s > 0.0, SCALE[i], s, "finite and > 0")?;
+            let gr = net.grid[i];
+            require(gr >= 1, GRID[i], gr as f64, ">= 1")?;
+            let is = net.input_scale[i];
+            require(is > 0.0, INPUT_SCALE[i], is, "> 0 (+inf drops the input)")?;
+        }
+        let n = net.nodes();
+        require(
+            (1..=MAX_NODES).contains(&n),
+            "net.grid",
+            n as f64,
+            "1 <= grid[0] grid[1] grid[2] <= 256 nodes",
+        )?;
+        require(
+            net.width.is_finite() && net.width > 0.0,
+            "net.width",
+            net.width,
+            "finite and > 0",
+        )?;
+        require(
+            net.span.is_finite() && net.span >= 0.0,
+            "net.span",
+            net.span,
+            "finite and >= 0",
+        )?;
+        // 3.3 norm projection: M > 0 (+inf = off) and the initial weights inside the ball.
+        for k in 0..2 {
+            let mk = self.w_norm_max[k];
+            require(mk > 0.0, W_NORM_MAX[k], mk, "> 0 (+inf = no projection)")?;
+            let norm0 = self.w0[k].abs() * (n as f64).sqrt();
+            require(
+                norm0 <= mk,
+                W0[k],
+                self.w0[k],
+                "|w0_i| sqrt(n) <= w_norm_max_i (initial weights inside the projection ball)",
+            )?;
+        }
+        Ok(())
     }
 
-    /// Initial weights (w0 on every node of each network).
+    /// Initial weights (w0 on every node of each network; nodes beyond n are 0).
     pub fn initial_weights(&self) -> Weights {
-        todo!()
+        let mut w = Weights::zeros(self.net.nodes());
+        for i in 0..3 {
+            for v in w.w[i].iter_mut().take(w.n) {
+                *v = self.w0[i];
+            }
+        }
+        w
     }
 
     /// The built-in reference [M7] and its exact derivatives at t.
+    ///
+    /// In [`ReferenceMode::External`] callers do not use this: they pass the externally
+    /// supplied yd..yd''' as a [`Reference`] to `evaluate`/`weight_rhs`/`check_feasible`
+    /// (this function still returns [M7] with `ad`, `wd`).
     pub fn reference(&self, t: f64) -> Reference {
-        todo!()
+        reference::builtin_reference(self.ad, self.wd, t)
     }
 
     /// The constraints [M8]-[M9] and their exact derivatives at t.
     pub fn constraints(&self, t: f64) -> Constraints {
-        todo!()
+        reference::sinusoidal_constraints(&self.kb_c, &self.kb_a, self.kb_w, &self.d, t)
     }
 
-    /// Feasibility at start (model.md 2): k_ai(t0) > 0 and |z_i(0)| < k_ai(t0), i = 1..3.
+    /// Feasibility at start (model.md 2): k_ai(t0) > 0 and |z_i(0)| < k_ai(t0), i = 1..3,
+    /// checked in the order of the chain; the first failing i (1-based) is reported as
+    /// [`ModelError::InfeasibleStart`] with z_i and k_ai.
     pub fn check_feasible(
         &self,
         t: f64,
@@ -177,7 +336,83 @@ impl ControllerParams {
         c: &Constraints,
         m: &Measurement,
     ) -> Result<(), ModelError> {
-        todo!()
+        match Chain::new(self, t, r, c, m) {
+            Ok(_) => Ok(()),
+            Err(ModelError::BarrierViolated { t, i, z, ka }) => {
+                Err(ModelError::InfeasibleStart { t, i, z, ka })
+            }
+            Err(e) => Err(e),
+        }
+    }
+
+    /// The virtual controls and their exact derivatives (3.1), barrier-checked.
+    pub fn virtual_controls(
+        &self,
+        t: f64,
+        r: &Reference,
+        c: &Constraints,
+        m: &Measurement,
+    ) -> Result<VirtualControls, ModelError> {
+        let ch = Chain::new(self, t, r, c, m)?;
+        let tl = ch.tail(self, r, c, m);
+        Ok(VirtualControls {
+            z: ch.z,
+            alpha: [ch.alpha1, ch.alpha2],
+            alpha_dot: [ch.alpha1d, tl.alpha2d],
+            alpha1_ddot: tl.alpha1dd,
+            beta: [ch.beta1, ch.beta2, tl.beta3],
+            rho12: ch.rho12,
+            rho12_dot: tl.rho12d,
+            rho23: tl.rho23,
+        })
+    }
+
+    /// g of [M13] for a command of sign `positive` (sgn(0) = +1): constant, or
+    /// sqrt(max(Ps - sgn(u) PL, floor Ps)/2) from the measured PL.
+    #[inline]
+    pub fn g_value(&self, positive: bool, pl: f64) -> f64 {
+        match self.g {
+            GMode::Constant(g) => g,
+            GMode::Pressure { ps, floor } => {
+                let dp = if positive { ps - pl } else { ps + pl }; // [M6] Ps - sgn(u) PL
+                (dp.max(floor * ps) * 0.5).sqrt() // [M6] g, floored (model.md 4.2)
+            }
+        }
+    }
+
+    /// n of the networks, checked against the weights (never indexes beyond MAX_NODES).
+    #[inline]
+    fn node_count(&self, w: &Weights) -> Result<usize, ModelError> {
+        let n = self.net.nodes();
+        if n == 0 || n > MAX_NODES {
+            return Err(ModelError::InvalidParameter {
+                name: "net.grid",
+                value: n as f64,
+                requirement: "1 <= grid[0] grid[1] grid[2] <= 256 nodes",
+            });
+        }
+        if w.n != n {
+            return Err(ModelError::InvalidParameter {
+                name: "weights.n",
+                value: w.n as f64,
+                requirement: "equal to the node count of the network configuration",
+            });
+        }
+        Ok(n)
+    }
+
+    /// The network estimates W_i^T Phi_i(X), i = 1..3 ((12), 3.2: Phi_i = scale_i phi).
+    #[inline]
+    pub fn f_hat(&self, m: &Measurement, w: &Weights) -> [f64; 3] {
+        let mut acc = [0.0_f64; 3];
+        let [w1, w2, w3] = &w.w;
+        self.net.for_each_phi(m, |j, phi| {
+            acc[0] += w1[j] * phi;
+            acc[1] += w2[j] * phi;
+            acc[2] += w3[j] * phi;
+        });
+        let sc = &self.net.scale;
+        [acc[0] * sc[0], acc[1] * sc[1], acc[2] * sc[2]]
     }
 
     /// The control law [M13] (N -> g -> u), with the barrier check of model.md 5.
@@ -189,11 +424,58 @@ impl ControllerParams {
         m: &Measurement,
         w: &Weights,
     ) -> Result<ControlOutput, ModelError> {
-        todo!()
+        let ch = Chain::new(self, t, r, c, m)?;
+        let tl = ch.tail(self, r, c, m);
+        self.node_count(w)?;
+        let f = self.f_hat(m, w);
+        for (k, v) in f.iter().enumerate() {
+            finite(t, F_HAT[k], *v)?;
+        }
+        let [z1, z2, z3] = ch.z;
+        // [M13] N = -beta3 z3 + W1^T Phi1 x2 + W2^T Phi2 + alpha2' - rho23 z2 - z3/(2 (k_a3^2 - z3^2))
+        let numerator =
+            -tl.beta3 * z3 + f[0] * m.x2 + f[1] + tl.alpha2d - tl.rho23 * z2 - z3 / (2.0 * ch.d3);
+        finite(t, "N", numerator)?;
+        // [M13] evaluation order: sgn(u) = sgn(N) (denominator > 0), sgn(0) = +1.
+        let g = self.g_value(numerator >= 0.0, m.pl);
+        let den = f[2] * g; // [M13] W3^T Phi3 g
+        if den.is_nan() || den <= 0.0 {
+            return Err(ModelError::SingularControl {
+                t,
+                denominator: den,
+            });
+        }
+        let u_unsat = finite(t, "u", numerator / den)?; // [M13] u = N/(W3^T Phi3 g)
+        let um = self.u_max;
+        let u = if u_unsat > um {
+            um
+        } else if u_unsat < -um {
+            -um
+        } else {
+            u_unsat
+        }; // 1.2 command saturation |u| <= u_max
+        let ka = [c.ka[0][0], c.ka[1][0], c.ka[2][0]];
+        let usage = (z1.abs() / ka[0])
+            .max(z2.abs() / ka[1])
+            .max(z3.abs() / ka[2]);
+        Ok(ControlOutput {
+            u,
+            z: ch.z,
+            alpha: [ch.alpha1, ch.alpha2],
+            ka,
+            kb: [c.kb[0][0], c.kb[1][0], c.kb[2][0]],
+            g,
+            f_hat: f,
+            barrier_usage: usage,
+            numerator,
+            u_unsat,
+            alpha_dot: [ch.alpha1d, tl.alpha2d],
+        })
     }
 
     /// The adaptive laws [M14] with the projections: dw = W' at a stage, with u the command
     /// held over the step and z3, k_a3, g evaluated at the stage. Barrier-checked.
+    #[allow(clippy::too_many_arguments)]
     pub fn weight_rhs(
         &self,
         t: f64,
@@ -204,12 +486,12 @@ impl ControllerParams {
         w: &Weights,
         dw: &mut Weights,
     ) -> Result<(), ModelError> {
-        todo!()
-    }
-
-    /// After each integration step: W3j <- max(W3j, m_f3) (model.md 3.3).
-    pub fn apply_w3_floor(&self, w: &mut Weights) {
-        todo!()
+        let ch = Chain::new(self, t, r, c, m)?;
+        let n = self.node_count(w)?;
+        let u = finite(t, "u_held", u_held)?;
+        let g = self.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
+        let s3 = ch.z[2] / ch.d3; // 3.3: s3 = z3/(k_a3^2 - z3^2)
+        self.adaptive_law(&Stage { t, n, s3, g, u }, m, w, dw)
     }
 }
 
