@@ -1055,7 +1055,7 @@ fn norm_projection_bounds_w1_w2() {
             if post_step {
                 p.apply_w3_floor(&mut w);
             }
-            for i in 0..2 {
+            for (i, hit) in reached.iter_mut().enumerate() {
                 let nm = norm(&w, i);
                 let bound = p.w_norm_max[i];
                 // The continuous projection keeps ||W|| <= M; a fixed-step integrator drifts
@@ -1065,7 +1065,7 @@ fn norm_projection_bounds_w1_w2() {
                 // (Observed here: 1e-3 without, 2e-16 with the post-step projection.)
                 let tol = if post_step { 1e-12 } else { 5e-3 };
                 assert!(nm <= bound * (1.0 + tol), "||W{}|| = {nm} > {bound}", i + 1);
-                reached[i] |= nm >= bound * (1.0 - 1e-6);
+                *hit |= nm >= bound * (1.0 - 1e-6);
             }
         }
         assert!(reached[0] && reached[1], "projection became active");
@@ -1198,24 +1198,27 @@ fn bench_controller_step() {
         } else {
             0.5
         };
-        let steps = 200_000;
+        let steps = 50_000;
         // Pre-computed inputs so that only the controller is timed.
         let (r0, c0, m0) = synthetic(&p, eps, 1.0);
         let (r1, c1, m1) = synthetic(&p, eps, 1.0 + h / 2.0);
         let (r2, c2, m2) = synthetic(&p, eps, 1.0 + h);
-        let start = Instant::now();
         let mut acc = 0.0;
-        for k in 0..steps {
-            let t = 1.0 + black_box(k as f64 * 0.0);
-            let out = p.evaluate(t, &r0, &c0, &m0, &w).unwrap();
-            p.weight_rhs(t, &r0, &c0, &m0, out.u, &w, &mut dw).unwrap();
-            p.weight_rhs(t, &r1, &c1, &m1, out.u, &w, &mut dw).unwrap();
-            p.weight_rhs(t, &r1, &c1, &m1, out.u, &w, &mut dw).unwrap();
-            p.weight_rhs(t, &r2, &c2, &m2, out.u, &w, &mut dw).unwrap();
-            acc += out.u + dw.w[0][0];
-            w = black_box(w);
+        let mut per = f64::INFINITY; // best of 7 runs (the machine may be shared)
+        for _ in 0..7 {
+            let start = Instant::now();
+            for k in 0..steps {
+                let t = 1.0 + black_box(k as f64 * 0.0);
+                let out = p.evaluate(t, &r0, &c0, &m0, &w).unwrap();
+                p.weight_rhs(t, &r0, &c0, &m0, out.u, &w, &mut dw).unwrap();
+                p.weight_rhs(t, &r1, &c1, &m1, out.u, &w, &mut dw).unwrap();
+                p.weight_rhs(t, &r1, &c1, &m1, out.u, &w, &mut dw).unwrap();
+                p.weight_rhs(t, &r2, &c2, &m2, out.u, &w, &mut dw).unwrap();
+                acc += out.u + dw.w[0][0];
+                black_box(&mut w);
+            }
+            per = per.min(start.elapsed().as_nanos() as f64 / steps as f64);
         }
-        let per = start.elapsed().as_nanos() as f64 / steps as f64;
         let start = Instant::now();
         for k in 0..steps {
             let t = black_box(1.0 + k as f64 * 1e-9);

@@ -5,7 +5,7 @@
 //! [`Chain`] is the part both `evaluate` and `weight_rhs` need (z1 -> alpha2 -> z3);
 //! [`Tail`] adds what only the control law [M13] needs (alpha2', rho23, beta3).
 
-use super::{Constraints, ControllerParams, Measurement, Reference};
+use super::{Constraints, Measurement, Reference};
 use crate::model::ModelError;
 
 const Z_NAMES: [&str; 3] = ["z1", "z2", "z3"];
@@ -71,22 +71,10 @@ pub(crate) struct Chain {
     pub alpha2: f64,
     /// rho12 = (k_a2^2 - z2^2)/(k_a1^2 - z1^2) ([M11]).
     pub rho12: f64,
-    /// k_a1^2 - z1^2, k_a2^2 - z2^2, k_a3^2 - z3^2 (all > 0 after the barrier checks).
-    pub d1: f64,
+    /// 1/(k_a1^2 - z1^2), k_a2^2 - z2^2, k_a3^2 - z3^2 (all > 0 after the barrier checks).
+    pub inv_d1: f64,
     pub d2: f64,
     pub d3: f64,
-    /// 1/k_a1, r1 = k_a1'/k_a1, r1', 1/gbar1, gbar1', beta1 (3, 3.1, (20)).
-    pub inv_ka1: f64,
-    pub r1: f64,
-    pub r1d: f64,
-    pub inv_gbar1: f64,
-    pub gbar1d: f64,
-    pub beta1: f64,
-    /// 1/k_a2, r2, gbar2, beta2.
-    pub inv_ka2: f64,
-    pub r2: f64,
-    pub gbar2: f64,
-    pub beta2: f64,
 }
 
 /// What the control law [M13] needs beyond [`Chain`].
@@ -100,50 +88,47 @@ pub(crate) struct Tail {
     pub rho12d: f64,
     /// rho23 = (k_a3^2 - z3^2)/(k_a2^2 - z2^2) ([M13]).
     pub rho23: f64,
-    /// beta3 = gamma3 + gbar3 ((20), 3).
-    pub beta3: f64,
 }
 
 impl Chain {
     /// The chain at one instant, with the barrier check of each z_i as soon as it is known
     /// (a later z_i needs the earlier barriers to be respected: rho12 divides by k_a1^2 - z1^2).
+    /// The time-only gains come from `c.gains` (see [`super::TimeGains`]).
     #[inline]
     pub fn new(
-        p: &ControllerParams,
         t: f64,
         r: &Reference,
         c: &Constraints,
         m: &Measurement,
     ) -> Result<Chain, ModelError> {
         check_inputs(t, r, m)?;
+        let gn = &c.gains;
+        if gn.beta[0].is_nan() || gn.beta[0] <= 0.0 {
+            return Err(ModelError::InvalidParameter {
+                name: "constraints.gains",
+                value: gn.beta[0],
+                requirement: "Constraints built by ControllerParams::constraints (beta1 > 0)",
+            });
+        }
         let yd = &r.yd;
-        let ka1 = &c.ka[0];
-        let ka2 = &c.ka[1];
+        let ka1 = c.ka[0][0];
+        let ka2 = c.ka[1][0];
         let ka3 = c.ka[2][0];
 
         let z1 = m.x1 - yd[0]; // [M10] z1 = x1 - yd
-        barrier(t, 0, z1, ka1[0])?;
-        let inv_ka1 = 1.0 / ka1[0];
-        let r1 = ka1[1] * inv_ka1; // 3: r_i = k_ai'/k_ai
-        let r1d = ka1[2] * inv_ka1 - r1 * r1; // 3.1: r_i' = k_ai''/k_ai - r_i^2
-        let gbar1 = (r1 * r1 + p.delta[0]).sqrt(); // (20) gbar_i = sqrt(r_i^2 + delta_i)
-        let inv_gbar1 = 1.0 / gbar1;
-        let gbar1d = r1 * r1d * inv_gbar1; // 3.1: gbar_i' = r_i r_i'/gbar_i
-        let beta1 = p.gamma[0] + gbar1; // 3: beta_i = gamma_i + gbar_i
-        let alpha1 = -beta1 * z1 + yd[1]; // [M10] (18) alpha1 = -beta1 z1 + yd'
+        barrier(t, 0, z1, ka1)?;
+        let alpha1 = -gn.beta[0] * z1 + yd[1]; // [M10] (18) alpha1 = -beta1 z1 + yd'
         let z1d = m.x2 - yd[1]; // 3.1: z1' = x2 - yd'
-        let alpha1d = -gbar1d * z1 - beta1 * z1d + yd[2]; // 3.1: alpha1' = -gbar1' z1 - beta1 z1' + yd''
+                                // 3.1: alpha1' = -gbar1' z1 - beta1 z1' + yd''
+        let alpha1d = -gn.gbar_dot[0] * z1 - gn.beta[0] * z1d + yd[2];
 
         let z2 = m.x2 - alpha1; // [M11] z2 = x2 - alpha1
-        barrier(t, 1, z2, ka2[0])?;
-        let inv_ka2 = 1.0 / ka2[0];
-        let r2 = ka2[1] * inv_ka2; // 3: r_2 = k_a2'/k_a2
-        let gbar2 = (r2 * r2 + p.delta[1]).sqrt(); // (20)
-        let beta2 = p.gamma[1] + gbar2; // 3: beta_2
-        let d1 = (ka1[0] - z1) * (ka1[0] + z1); // k_a1^2 - z1^2 (factored: accurate near the barrier)
-        let d2 = (ka2[0] - z2) * (ka2[0] + z2); // k_a2^2 - z2^2
-        let rho12 = d2 / d1; // [M11] rho12 = (k_a2^2 - z2^2)/(k_a1^2 - z1^2)
-        let alpha2 = -beta2 * z2 + alpha1d - rho12 * z1; // [M11] (19)
+        barrier(t, 1, z2, ka2)?;
+        // 1/(k_a1^2 - z1^2) and k_a2^2 - z2^2, factored: accurate near the barrier.
+        let inv_d1 = 1.0 / ((ka1 - z1) * (ka1 + z1));
+        let d2 = (ka2 - z2) * (ka2 + z2);
+        let rho12 = d2 * inv_d1; // [M11] rho12 = (k_a2^2 - z2^2)/(k_a1^2 - z1^2)
+        let alpha2 = -gn.beta[1] * z2 + alpha1d - rho12 * z1; // [M11] (19)
 
         let z3 = m.x3 - alpha2; // [M12] z3 = x3 - alpha2
         barrier(t, 2, z3, ka3)?;
@@ -155,69 +140,42 @@ impl Chain {
             alpha1d,
             alpha2,
             rho12,
-            d1,
+            inv_d1,
             d2,
             d3,
-            inv_ka1,
-            r1,
-            r1d,
-            inv_gbar1,
-            gbar1d,
-            beta1,
-            inv_ka2,
-            r2,
-            gbar2,
-            beta2,
         })
     }
 
-    /// alpha1'', alpha2', rho23, beta3 (3.1, [M13]).
+    /// alpha1'', alpha2', rho12', rho23 (3.1, [M13]).
     #[inline]
-    pub fn tail(
-        &self,
-        p: &ControllerParams,
-        r: &Reference,
-        c: &Constraints,
-        m: &Measurement,
-    ) -> Tail {
+    pub fn tail(&self, r: &Reference, c: &Constraints, m: &Measurement) -> Tail {
         let yd = &r.yd;
         let ka1 = &c.ka[0];
         let ka2 = &c.ka[1];
-        let ka3 = &c.ka[2];
+        let gn = &c.gains;
         let [z1, z2, _] = self.z;
-        let (r1, r1d) = (self.r1, self.r1d);
 
-        // 3.1: r_1'' = k_a1'''/k_a1 - k_a1'' k_a1'/k_a1^2 - 2 r_1 r_1'
-        //      (k_a1'' k_a1'/k_a1^2 written as (k_a1''/k_a1) r_1)
-        let r1dd = ka1[3] * self.inv_ka1 - ka1[2] * self.inv_ka1 * r1 - 2.0 * r1 * r1d;
-        let rr1d = r1 * r1d;
-        // 3.1: gbar_1'' = (r_1'^2 + r_1 r_1'')/gbar_1 - (r_1 r_1')^2/gbar_1^3
-        let gbar1dd = (r1d * r1d + r1 * r1dd) * self.inv_gbar1
-            - rr1d * rr1d * self.inv_gbar1 * self.inv_gbar1 * self.inv_gbar1;
         let z1dd = m.x3 - yd[2]; // 3.1: z1'' = x3 - yd''
                                  // 3.1: alpha1'' = -gbar1'' z1 - 2 gbar1' z1' - beta1 z1'' + yd'''
-        let alpha1dd = -gbar1dd * z1 - 2.0 * self.gbar1d * self.z1d - self.beta1 * z1dd + yd[3];
+        let alpha1dd =
+            -gn.gbar1_ddot * z1 - 2.0 * gn.gbar_dot[0] * self.z1d - gn.beta[0] * z1dd + yd[3];
 
         let z2d = m.x3 - self.alpha1d; // 3.1: z2' = x3 - alpha1'
-        let r2d = ka2[2] * self.inv_ka2 - self.r2 * self.r2; // 3.1: r_2' = k_a2''/k_a2 - r_2^2
-        let gbar2d = self.r2 * r2d / self.gbar2; // 3.1: gbar_2' = r_2 r_2'/gbar_2
         let n12d = 2.0 * ka2[0] * ka2[1] - 2.0 * z2 * z2d; // 3.1: N12' = 2 k_a2 k_a2' - 2 z2 z2'
         let d12d = 2.0 * ka1[0] * ka1[1] - 2.0 * z1 * self.z1d; // 3.1: D12' = 2 k_a1 k_a1' - 2 z1 z1'
                                                                 // 3.1: rho12' = (N12' D12 - N12 D12')/D12^2 = (N12' - rho12 D12')/D12 (N12/D12 = rho12)
-        let rho12d = (n12d - self.rho12 * d12d) / self.d1;
+        let rho12d = (n12d - self.rho12 * d12d) * self.inv_d1;
         // 3.1: alpha2' = -gbar2' z2 - beta2 z2' + alpha1'' - rho12' z1 - rho12 z1'
-        let alpha2d =
-            -gbar2d * z2 - self.beta2 * z2d + alpha1dd - rho12d * z1 - self.rho12 * self.z1d;
+        let alpha2d = -gn.gbar_dot[1] * z2 - gn.beta[1] * z2d + alpha1dd
+            - rho12d * z1
+            - self.rho12 * self.z1d;
 
         let rho23 = self.d3 / self.d2; // [M13] rho23 = (k_a3^2 - z3^2)/(k_a2^2 - z2^2)
-        let r3 = ka3[1] / ka3[0]; // 3: r_3 = k_a3'/k_a3 (k_a3 > |z3| >= 0 checked)
-        let beta3 = p.gamma[2] + (r3 * r3 + p.delta[2]).sqrt(); // (20), 3: beta3 = gamma3 + gbar3
         Tail {
             alpha1dd,
             alpha2d,
             rho12d,
             rho23,
-            beta3,
         }
     }
 }

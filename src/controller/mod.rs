@@ -40,11 +40,36 @@ pub struct Reference {
 }
 
 /// The time-varying constraints at one instant: kb[i][k] = k_b(i+1)^(k) ([M8]) and
-/// ka[i][k] = k_a(i+1)^(k) ([M9]), k = 0..3.
+/// ka[i][k] = k_a(i+1)^(k) ([M9]), k = 0..3, with the time-only gains derived from them.
+///
+/// Build it with [`ControllerParams::constraints`] (or, for hand-made `ka`, set `gains` with
+/// [`ControllerParams::time_gains`]): `gains` must belong to these `ka` and to the same
+/// `gamma`, `delta`. A `Default` value (zero gains) is refused by the control law.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Constraints {
     pub kb: [[f64; 4]; 3],
     pub ka: [[f64; 4]; 3],
+    pub gains: TimeGains,
+}
+
+/// The quantities of (20) and 3.1 that depend on t only (through k_ai), computed once per
+/// distinct time instead of at each of the five evaluations of an RK4 step.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct TimeGains {
+    /// r_i = k_ai'/k_ai (3).
+    pub r: [f64; 3],
+    /// r_1', r_2' (3.1).
+    pub r_dot: [f64; 2],
+    /// r_1'' (3.1).
+    pub r1_ddot: f64,
+    /// gbar_i = sqrt(r_i^2 + delta_i) (20).
+    pub gbar: [f64; 3],
+    /// gbar_1', gbar_2' (3.1).
+    pub gbar_dot: [f64; 2],
+    /// gbar_1'' (3.1).
+    pub gbar1_ddot: f64,
+    /// beta_i = gamma_i + gbar_i (3); > 0 when valid.
+    pub beta: [f64; 3],
 }
 
 /// Basis function family (model.md 3.2).
@@ -321,9 +346,54 @@ impl ControllerParams {
         reference::builtin_reference(self.ad, self.wd, t)
     }
 
-    /// The constraints [M8]-[M9] and their exact derivatives at t.
+    /// The constraints [M8]-[M9] and their exact derivatives at t, with their time-only
+    /// gains ([`TimeGains`]).
     pub fn constraints(&self, t: f64) -> Constraints {
-        reference::sinusoidal_constraints(&self.kb_c, &self.kb_a, self.kb_w, &self.d, t)
+        let mut c =
+            reference::sinusoidal_constraints(&self.kb_c, &self.kb_a, self.kb_w, &self.d, t);
+        c.gains = self.time_gains(&c.ka);
+        c
+    }
+
+    /// The time-only quantities of (20) and 3.1 for given k_ai..k_ai'''.
+    #[inline]
+    pub fn time_gains(&self, ka: &[[f64; 4]; 3]) -> TimeGains {
+        let ik = [1.0 / ka[0][0], 1.0 / ka[1][0], 1.0 / ka[2][0]];
+        let r = [ka[0][1] * ik[0], ka[1][1] * ik[1], ka[2][1] * ik[2]]; // 3: r_i = k_ai'/k_ai
+        let r_dot = [
+            ka[0][2] * ik[0] - r[0] * r[0], // 3.1: r_i' = k_ai''/k_ai - r_i^2
+            ka[1][2] * ik[1] - r[1] * r[1], // 3.1: r_i'
+        ];
+        // 3.1: r_1'' = k_a1'''/k_a1 - k_a1'' k_a1'/k_a1^2 - 2 r_1 r_1'
+        //      (k_a1'' k_a1'/k_a1^2 written as (k_a1''/k_a1) r_1)
+        let r1_ddot = ka[0][3] * ik[0] - ka[0][2] * ik[0] * r[0] - 2.0 * r[0] * r_dot[0];
+        let gbar = [
+            (r[0] * r[0] + self.delta[0]).sqrt(), // (20) gbar_i = sqrt(r_i^2 + delta_i)
+            (r[1] * r[1] + self.delta[1]).sqrt(), // (20)
+            (r[2] * r[2] + self.delta[2]).sqrt(), // (20)
+        ];
+        let ig1 = 1.0 / gbar[0];
+        let rr1 = r[0] * r_dot[0];
+        let gbar_dot = [
+            rr1 * ig1,                 // 3.1: gbar_i' = r_i r_i'/gbar_i
+            r[1] * r_dot[1] / gbar[1], // 3.1: gbar_i'
+        ];
+        // 3.1: gbar_1'' = (r_1'^2 + r_1 r_1'')/gbar_1 - (r_1 r_1')^2/gbar_1^3
+        let gbar1_ddot = (r_dot[0] * r_dot[0] + r[0] * r1_ddot) * ig1 - rr1 * rr1 * ig1 * ig1 * ig1;
+        let beta = [
+            self.gamma[0] + gbar[0], // 3: beta_i = gamma_i + gbar_i
+            self.gamma[1] + gbar[1], // 3: beta_i
+            self.gamma[2] + gbar[2], // 3: beta_i
+        ];
+        TimeGains {
+            r,
+            r_dot,
+            r1_ddot,
+            gbar,
+            gbar_dot,
+            gbar1_ddot,
+            beta,
+        }
     }
 
     /// Feasibility at start (model.md 2): k_ai(t0) > 0 and |z_i(0)| < k_ai(t0), i = 1..3,
@@ -336,7 +406,7 @@ impl ControllerParams {
         c: &Constraints,
         m: &Measurement,
     ) -> Result<(), ModelError> {
-        match Chain::new(self, t, r, c, m) {
+        match Chain::new(t, r, c, m) {
             Ok(_) => Ok(()),
             Err(ModelError::BarrierViolated { t, i, z, ka }) => {
                 Err(ModelError::InfeasibleStart { t, i, z, ka })
@@ -353,14 +423,14 @@ impl ControllerParams {
         c: &Constraints,
         m: &Measurement,
     ) -> Result<VirtualControls, ModelError> {
-        let ch = Chain::new(self, t, r, c, m)?;
-        let tl = ch.tail(self, r, c, m);
+        let ch = Chain::new(t, r, c, m)?;
+        let tl = ch.tail(r, c, m);
         Ok(VirtualControls {
             z: ch.z,
             alpha: [ch.alpha1, ch.alpha2],
             alpha_dot: [ch.alpha1d, tl.alpha2d],
             alpha1_ddot: tl.alpha1dd,
-            beta: [ch.beta1, ch.beta2, tl.beta3],
+            beta: c.gains.beta,
             rho12: ch.rho12,
             rho12_dot: tl.rho12d,
             rho23: tl.rho23,
@@ -424,8 +494,8 @@ impl ControllerParams {
         m: &Measurement,
         w: &Weights,
     ) -> Result<ControlOutput, ModelError> {
-        let ch = Chain::new(self, t, r, c, m)?;
-        let tl = ch.tail(self, r, c, m);
+        let ch = Chain::new(t, r, c, m)?;
+        let tl = ch.tail(r, c, m);
         self.node_count(w)?;
         let f = self.f_hat(m, w);
         for (k, v) in f.iter().enumerate() {
@@ -433,8 +503,9 @@ impl ControllerParams {
         }
         let [z1, z2, z3] = ch.z;
         // [M13] N = -beta3 z3 + W1^T Phi1 x2 + W2^T Phi2 + alpha2' - rho23 z2 - z3/(2 (k_a3^2 - z3^2))
-        let numerator =
-            -tl.beta3 * z3 + f[0] * m.x2 + f[1] + tl.alpha2d - tl.rho23 * z2 - z3 / (2.0 * ch.d3);
+        let numerator = -c.gains.beta[2] * z3 + f[0] * m.x2 + f[1] + tl.alpha2d
+            - tl.rho23 * z2
+            - z3 / (2.0 * ch.d3);
         finite(t, "N", numerator)?;
         // [M13] evaluation order: sgn(u) = sgn(N) (denominator > 0), sgn(0) = +1.
         let g = self.g_value(numerator >= 0.0, m.pl);
@@ -486,7 +557,7 @@ impl ControllerParams {
         w: &Weights,
         dw: &mut Weights,
     ) -> Result<(), ModelError> {
-        let ch = Chain::new(self, t, r, c, m)?;
+        let ch = Chain::new(t, r, c, m)?;
         let n = self.node_count(w)?;
         let u = finite(t, "u_held", u_held)?;
         let g = self.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
