@@ -1232,3 +1232,22 @@ fn bench_controller_step() {
         );
     }
 }
+
+#[test]
+fn invalid_grid_never_panics() {
+    let p = gaussian(paper(), [300, 1, 1], true);
+    assert!(p.validate().is_err());
+    let w = Weights::zeros(MAX_NODES);
+    let m = Measurement::default();
+    assert_eq!(p.f_hat(&m, &w), [0.0; 3]);
+    let (r, c) = (p.reference(0.0), p.constraints(0.0));
+    assert!(matches!(
+        p.evaluate(0.0, &r, &c, &m, &w),
+        Err(ModelError::InvalidParameter {
+            name: "net.grid",
+            ..
+        })
+    ));
+    let mut dw = Weights::zeros(MAX_NODES);
+    assert!(p.weight_rhs(0.0, &r, &c, &m, 1.0, &w, &mut dw).is_err());
+}

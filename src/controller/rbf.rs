@@ -51,11 +51,16 @@ impl NetworkConfig {
     }
 
     /// Calls `visit(j, phi_j)` for the n nodes in index order, phi from (13) (normalised if
-    /// configured). The caller guarantees 1 <= n = self.nodes() <= MAX_NODES.
+    /// configured). An invalid grid (n = 0 or n > MAX_NODES, refused by `validate`) visits
+    /// nothing, so that j < MAX_NODES always holds.
     #[inline]
     pub(crate) fn for_each_phi<F: FnMut(usize, f64)>(&self, m: &Measurement, mut visit: F) {
         if self.kind == BasisKind::Constant {
             visit(0, 1.0); // 3.2: constant basis, phi = 1
+            return;
+        }
+        let n = self.nodes();
+        if n == 0 || n > MAX_NODES {
             return;
         }
         let x = self.input(m);
