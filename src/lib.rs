@@ -6,6 +6,8 @@
 //! FMU models, each with one variable table (`variables`). `fmi2` is the only module with
 //! `unsafe` code: the C ABI, the state machine, logging and snapshots.
 #![deny(unsafe_code)]
+// model.md equation numbers such as [M7] are citations, not links
+#![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod closed_loop;
 pub mod controller;
