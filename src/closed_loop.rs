@@ -12,7 +12,7 @@
 //! Time is t_k = t_start + k h within an interval ([`SubSteps`]), never an accumulated sum.
 
 use crate::controller::{Constraints, ControlOutput, Measurement, Reference, Weights};
-use crate::model::{finite, ModelError, ModelWarning, StepResult};
+use crate::model::{finite, ModelError, StepResult};
 use crate::ode::{OdeState, OdeSystem, Rk4, SubSteps};
 use crate::plant::{PlantInputs, PlantOutputs, PlantParams, PlantState, WarningLatch};
 use crate::presets::Preset;
@@ -23,6 +23,15 @@ use serde::{Deserialize, Serialize};
 pub struct LoopState {
     pub x: PlantState,
     pub w: Weights,
+}
+
+impl LoopState {
+    /// Copies the plant state and the active weights of `src`.
+    #[inline]
+    pub fn copy_active_from(&mut self, src: &Self) {
+        self.x = src.x;
+        self.w.copy_active_from(&src.w);
+    }
 }
 
 impl OdeState for LoopState {
@@ -58,10 +67,13 @@ struct TimeCache {
 
 impl TimeCache {
     #[inline]
-    fn get(&mut self, t: f64, p: &Preset) -> TimeSample {
+    fn get(&mut self, t: f64, p: &Preset) -> &TimeSample {
+        // RK4's last stage t + h and the step's end t0 + (k+1) h differ by an ulp or so:
+        // treat them as one instant (1e-15 relative is far below any effect on the loop)
+        let tol = 4.0 * f64::EPSILON * t.abs().max(1.0);
         for k in 0..2 {
-            if self.valid[k] && self.slots[k].t == t {
-                return self.slots[k];
+            if self.valid[k] && (self.slots[k].t - t).abs() <= tol {
+                return &self.slots[k];
             }
         }
         let s = TimeSample {
@@ -75,7 +87,7 @@ impl TimeCache {
         self.slots[k] = s;
         self.valid[k] = true;
         self.next = 1 - k;
-        s
+        &self.slots[k]
     }
 }
 
@@ -89,18 +101,18 @@ struct Coupled<'a> {
 impl OdeSystem<LoopState> for Coupled<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, s: &LoopState, ds: &mut LoopState) -> Result<(), ModelError> {
-        let ts = self.cache.get(t, self.p);
+        let p = self.p;
+        let ts = self.cache.get(t, p);
         let inp = PlantInputs {
             u: self.u,
             d: self.p.d,
             d_dot: 0.0,
             w: ts.w,
         };
-        self.p.plant.rhs(t, &s.x, &inp, &mut ds.x)?;
-        let m = self.p.plant.measure(&s.x);
+        p.plant.rhs(t, &s.x, &inp, &mut ds.x)?;
+        let m = p.plant.measure(&s.x);
         ds.w.n = s.w.n;
-        self.p
-            .controller
+        p.controller
             .weight_rhs(t, &ts.r, &ts.c, &m, self.u, &s.w, &mut ds.w)
     }
 }
@@ -120,6 +132,9 @@ pub struct ClosedLoop {
     cache: TimeCache,
     #[serde(skip, default = "scratch")]
     rk: Rk4<LoopState>,
+    /// The state before the current step (restored if the step fails).
+    #[serde(skip, default = "zero_state")]
+    backup: LoopState,
 }
 
 fn zero_state() -> LoopState {
@@ -159,8 +174,8 @@ impl ClosedLoop {
         preset.plant.validate()?;
         preset.controller.validate()?;
         let mut me = Self::unchecked(preset, t0);
-        let ts = me.cache.get(t0, &me.preset);
         let m = me.measure();
+        let ts = me.cache.get(t0, &me.preset);
         me.preset.controller.check_feasible(t0, &ts.r, &ts.c, &m)?;
         me.evaluate()?;
         Ok(me)
@@ -181,6 +196,7 @@ impl ClosedLoop {
             latch: WarningLatch::default(),
             cache: TimeCache::default(),
             rk: scratch(),
+            backup: zero_state(),
         };
         let _ = me.evaluate();
         me
@@ -204,8 +220,8 @@ impl ClosedLoop {
 
     /// Evaluates the control law at (t, state) and stores it in `out`.
     fn evaluate(&mut self) -> Result<(), ModelError> {
-        let ts = self.cache.get(self.t, &self.preset);
         let m = self.measure();
+        let ts = self.cache.get(self.t, &self.preset);
         self.out = self
             .preset
             .controller
@@ -218,32 +234,43 @@ impl ClosedLoop {
     /// are computed as start + k h by the caller). On error the state is unchanged.
     pub fn step_to(&mut self, h: f64, t_end: f64) -> StepResult {
         let t = self.t;
-        let mut next = self.state.clone();
-        {
-            let mut sys = Coupled {
-                p: &self.preset,
-                u: self.out.u,
-                cache: &mut self.cache,
-            };
-            self.rk.step(&mut sys, t, &mut next, h)?;
-        }
-        self.preset.controller.apply_w3_floor(&mut next.w);
-        for i in 0..next.x.len() {
-            finite(t_end, "plant state", next.x[i])?;
-        }
-        let saved = std::mem::replace(&mut self.state, next);
-        let saved_t = self.t;
-        self.t = t_end;
-        if let Err(e) = self.evaluate() {
+        self.backup.copy_active_from(&self.state);
+        let mut sys = Coupled {
+            p: &self.preset,
+            u: self.out.u,
+            cache: &mut self.cache,
+        };
+        // RK4 changes the state only after all four stages succeeded
+        self.rk.step(&mut sys, t, &mut self.state, h)?;
+        self.preset.controller.apply_w3_floor(&mut self.state.w);
+        let checked = self.check_finite(t_end).and_then(|()| {
+            self.t = t_end;
+            self.evaluate()
+        });
+        if let Err(e) = checked {
             // keep the last consistent point: the state before this step
-            self.state = saved;
-            self.t = saved_t;
+            self.state.copy_active_from(&self.backup);
+            self.t = t;
+            let _ = self.evaluate();
             return Err(e);
         }
         Ok(self
             .preset
             .plant
             .check_state(t_end, &self.state.x, &mut self.latch))
+    }
+
+    fn check_finite(&self, t: f64) -> Result<(), ModelError> {
+        for i in 0..self.state.x.len() {
+            finite(t, "plant state", self.state.x[i])?;
+        }
+        let n = self.state.w.active();
+        for (i, name) in ["W1", "W2", "W3"].into_iter().enumerate() {
+            for j in 0..n {
+                finite(t, name, self.state.w.w[i][j])?;
+            }
+        }
+        Ok(())
     }
 
     /// Advances by `h` with solver steps of `preset.step` (an integer number plus a shorter

@@ -579,9 +579,28 @@ impl ControllerParams {
     }
 }
 
+impl Weights {
+    /// Number of active nodes, never beyond the storage (a corrupted `n` cannot index out
+    /// of bounds).
+    #[inline]
+    pub fn active(&self) -> usize {
+        self.n.min(MAX_NODES)
+    }
+
+    /// Copies the active nodes of `src` (cheaper than `clone` for small networks).
+    #[inline]
+    pub fn copy_active_from(&mut self, src: &Self) {
+        let n = src.active();
+        self.n = n;
+        for i in 0..3 {
+            self.w[i].as_mut_slice()[..n].copy_from_slice(&src.w[i].as_slice()[..n]);
+        }
+    }
+}
+
 impl crate::ode::OdeState for Weights {
     fn set_axpy(&mut self, base: &Self, a: f64, d: &Self) {
-        let n = base.n;
+        let n = base.active();
         self.n = n;
         for i in 0..3 {
             for j in 0..n {
@@ -590,7 +609,7 @@ impl crate::ode::OdeState for Weights {
         }
     }
     fn add_scaled(&mut self, a: f64, d: &Self) {
-        let n = self.n;
+        let n = self.active();
         for i in 0..3 {
             for j in 0..n {
                 self.w[i][j] += a * d.w[i][j];

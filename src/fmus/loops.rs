@@ -12,7 +12,7 @@ use crate::model::{require, DefaultExperiment, Model, ModelError, ModelInfo, Ste
 use crate::plant::PlantParams;
 use crate::presets::{self, Preset};
 use crate::variables::{Dependencies, Variable};
-use serde::{de::DeserializeOwned, Deserialize, Serialize};
+use serde::{Deserialize, Serialize};
 use std::fmt::Debug;
 use std::marker::PhantomData;
 use std::sync::OnceLock;
