@@ -1,0 +1,319 @@
+"""Co-simulation of the servo FMUs (and a load FMU) under three masters, with one system
+description for all of them:
+
+* libcosim through libcosimpy (``run_libcosim``),
+* ecos through ecospy (``run_ecos``),
+* a small Python master over ``fmpy.fmi2.FMU2Slave`` (``run_python``), which either
+  reproduces the fixed-step Jacobi scheme both third-party masters use (``scheme="jacobi"``)
+  or couples without lag (``scheme="gauss-seidel"``: outputs read, fed through and applied at
+  the start of each step, in the order the components are listed).
+
+A *system* is a dict ``{instance: fmu_path}``, a list of connections
+``(src_instance, src_variable, dst_instance, dst_variable)``, and per-instance start values
+``{instance: {variable: value}}``. Variables are addressed by name; value references and
+types come from each FMU's modelDescription.xml.
+
+What the Jacobi scheme means here (verified in tests/python/test_masters.py): every
+component steps [t_k, t_k + h] with the inputs it was given after the previous step; after
+the step each output is read once and written to the connected inputs. A direct-feedthrough
+output (the controller's ``u``) is therefore read *before* its own inputs change, so the
+plant applies over [t_k, t_k + h] the command computed from the measurements of t_{k-1}:
+a one-step lag across the loop. libcosim's observer reports the values read after the step
+(before the transfer); ecos's ``get_real`` reports the values after the transfer (the
+controller's monitors then already see the new measurements). ``run_python`` records both
+views ("pre" and "post").
+"""
+from __future__ import annotations
+
+import os
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# plant outputs -> controller inputs, controller u -> plant u (design/fmus.md)
+SERVO_CONNECTIONS = [
+    ("plant", "x", "controller", "x_meas"),
+    ("plant", "v", "controller", "v_meas"),
+    ("plant", "a", "controller", "a_meas"),
+    ("plant", "PL", "controller", "PL_meas"),
+    ("controller", "u", "plant", "u"),
+]
+# a load model between the rod motion and the plant's external force input
+LOAD_CONNECTIONS = [
+    ("plant", "x", "load", "x"),
+    ("plant", "v", "load", "v"),
+    ("load", "F_load", "plant", "F_load"),
+]
+# what the tests and figures watch on the controller
+MONITORS = [("controller", n) for n in
+            ("u", "z1", "z2", "z3", "ka1", "ka2", "ka3", "x_meas", "constraints_ok")]
+
+
+def servo_system(fmu_dir, load_fmu=None):
+    """The plant + controller system (+ the load when its FMU is given)."""
+    fmu_dir = Path(fmu_dir)
+    fmus = {"plant": str(fmu_dir / "HydraulicServo.fmu"),
+            "controller": str(fmu_dir / "TvblfController.fmu")}
+    conns = list(SERVO_CONNECTIONS)
+    if load_fmu is not None:
+        fmus["load"] = str(load_fmu)
+        conns += LOAD_CONNECTIONS
+    return fmus, conns
+
+
+@dataclass
+class Variable:
+    vr: int
+    type: str  # Real, Integer, Boolean, String
+    causality: str
+
+
+_MD_CACHE: dict = {}
+
+
+def variables(fmu_path) -> dict[str, Variable]:
+    """name -> Variable of an FMU (cached per path)."""
+    key = os.fspath(fmu_path)
+    if key not in _MD_CACHE:
+        md = read_model_description(key)
+        _MD_CACHE[key] = {v.name: Variable(v.valueReference, v.type, v.causality)
+                          for v in md.modelVariables}
+    return _MD_CACHE[key]
+
+
+@dataclass
+class Result:
+    """Samples after each step (t = h, 2h, ..., n h). ``values[(inst, var)]`` is an array;
+    for ``run_python`` ``post`` holds the values read after the connection transfer."""
+    time: np.ndarray
+    values: dict
+    post: dict = field(default_factory=dict)
+    log: str = ""
+
+    def __getitem__(self, key):
+        return self.values[key]
+
+
+def _check_names(fmus, connections, record, start_values):
+    for src, sv, dst, dv in connections:
+        for inst, name in ((src, sv), (dst, dv)):
+            if name not in variables(fmus[inst]):
+                raise KeyError(f"{inst} ({fmus[inst]}) has no variable {name!r}")
+    for inst, name in record:
+        if name not in variables(fmus[inst]):
+            raise KeyError(f"{inst} has no variable {name!r}")
+    for inst, vals in (start_values or {}).items():
+        for name in vals:
+            if name not in variables(fmus[inst]):
+                raise KeyError(f"{inst} has no variable {name!r}")
+
+
+# ---------------------------------------------------------------------------------------
+# libcosim
+
+def run_libcosim(fmus, connections, h, n, record, start_values=None, log_level="WARNING"):
+    """Steps the system n times at h with libcosim's fixed-step algorithm and records the
+    last-value observer after each step. Time in libcosim is integer nanoseconds: h must be
+    a whole number of ns."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    _check_names(fmus, connections, record, start_values)
+    log_output_level(getattr(CosimLogLevel, log_level))
+    h_ns = int(round(h * 1e9))
+    if abs(h_ns * 1e-9 - h) > 1e-15:
+        raise ValueError(f"step {h} s is not a whole number of nanoseconds")
+    ex = CosimExecution.from_step_size(step_size=h_ns)
+    idx = {inst: ex.add_local_slave(CosimLocalSlave(fmu_path=os.fspath(p), instance_name=inst))
+           for inst, p in fmus.items()}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    setter = {"Real": ex.real_initial_value, "Integer": ex.integer_initial_value,
+              "Boolean": ex.boolean_initial_value, "String": ex.string_initial_value}
+    for inst, vals in (start_values or {}).items():
+        for name, value in vals.items():
+            var = variables(fmus[inst])[name]
+            if not setter[var.type](idx[inst], var.vr, value):
+                raise RuntimeError(f"libcosim refused the initial value {inst}.{name} = {value}")
+    connect = {"Real": ex.connect_real_variables, "Integer": ex.connect_integer_variables,
+               "Boolean": ex.connect_boolean_variables}
+    for src, sv, dst, dv in connections:
+        a, b = variables(fmus[src])[sv], variables(fmus[dst])[dv]
+        status = connect[a.type](idx[src], a.vr, idx[dst], b.vr)
+        # libcosimpy returns the raw C status here: 0 is success
+        if status != 0:
+            raise RuntimeError(f"libcosim could not connect {src}.{sv} -> {dst}.{dv}")
+    getter = {"Real": obs.last_real_values, "Integer": obs.last_integer_values,
+              "Boolean": obs.last_boolean_values}
+    groups = {}
+    for inst, name in record:
+        var = variables(fmus[inst])[name]
+        groups.setdefault((inst, var.type), []).append((name, var.vr))
+    t = np.empty(n)
+    vals = {key: np.empty(n) for key in record}
+    for k in range(n):
+        if not ex.step(1):
+            raise RuntimeError(f"libcosim step {k} (t = {k * h} s) failed")
+        t[k] = ex.status().current_time * 1e-9
+        for (inst, typ), items in groups.items():
+            got = getter[typ](idx[inst], [vr for _, vr in items])
+            for (name, _), value in zip(items, got):
+                vals[(inst, name)][k] = value
+    return Result(t, vals)
+
+
+# ---------------------------------------------------------------------------------------
+# ecos
+
+def run_ecos(fmus, connections, h, n, record, start_values=None, log_level="warn"):
+    """Steps the system n times at h with ecos and records ``get_real``/``get_bool`` after
+    each step."""
+    from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
+
+    _check_names(fmus, connections, record, start_values)
+    EcosLib.set_log_level(log_level)
+    ss = EcosSimulationStructure()
+    for inst, p in fmus.items():
+        ss.add_model(inst, os.fspath(p))
+    make = {"Real": ss.make_real_connection, "Integer": ss.make_int_connection,
+            "Boolean": ss.make_bool_connection}
+    for src, sv, dst, dv in connections:
+        make[variables(fmus[src])[sv].type](f"{src}::{sv}", f"{dst}::{dv}")
+    pset = None
+    if start_values:
+        params = {}
+        for inst, vals in start_values.items():
+            for name, value in vals.items():
+                typ = variables(fmus[inst])[name].type
+                params[f"{inst}::{name}"] = {"Real": float, "Integer": int,
+                                             "Boolean": bool}[typ](value)
+        ss.add_parameter_set("start", params)
+        pset = "start"
+    t = np.empty(n)
+    vals = {key: np.empty(n) for key in record}
+    with EcosSimulation(structure=ss, step_size=h) as sim:
+        if sim.init(parameter_set=pset) is False:
+            raise RuntimeError(f"ecos init failed: {EcosLib.get_last_error()}")
+        get = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool}
+        kinds = [(key, get[variables(fmus[key[0]])[key[1]].type], f"{key[0]}::{key[1]}")
+                 for key in record]
+        for k in range(n):
+            t[k] = sim.step(1)
+            for key, g, ident in kinds:
+                vals[key][k] = g(ident)
+        sim.terminate()
+    return Result(t, vals)
+
+
+# ---------------------------------------------------------------------------------------
+# the Python reference master
+
+class _Slave:
+    def __init__(self, inst, path):
+        md = read_model_description(os.fspath(path))
+        self.path = os.fspath(path)
+        self.dir = extract(self.path)
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self.dir,
+                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=inst)
+        self.vars = variables(path)
+
+    def get(self, name):
+        var = self.vars[name]
+        return {"Real": self.fmu.getReal, "Integer": self.fmu.getInteger,
+                "Boolean": self.fmu.getBoolean}[var.type]([var.vr])[0]
+
+    def set(self, name, value):
+        var = self.vars[name]
+        {"Real": self.fmu.setReal, "Integer": self.fmu.setInteger,
+         "Boolean": self.fmu.setBoolean}[var.type]([var.vr], [value])
+
+
+def run_python(fmus, connections, h, n, record, start_values=None, scheme="jacobi"):
+    """The same system under a master written here over FMU2Slave.
+
+    ``scheme="jacobi"`` repeats the call sequence of libcosim's fixed-step algorithm:
+    initialization mode, one transfer of every connection, exit; then per step: DoStep on
+    every component, read every connected output, write the connected inputs. ``Result``
+    holds the recorded variables read before the transfer (libcosim's view) and, in
+    ``post``, after it (ecos's view).
+
+    ``scheme="gauss-seidel"``: per step, for each component in the listed order, its
+    connected inputs are set from the current outputs, then all components step; no lag
+    where the order follows the signal flow.
+    """
+    _check_names(fmus, connections, record, start_values)
+    slaves = {inst: _Slave(inst, p) for inst, p in fmus.items()}
+    try:
+        for inst, s in slaves.items():
+            s.fmu.instantiate()
+            for name, value in (start_values or {}).get(inst, {}).items():
+                s.set(name, value)
+            s.fmu.setupExperiment(startTime=0.0)
+            s.fmu.enterInitializationMode()
+
+        def transfer_all():
+            got = [slaves[src].get(sv) for src, sv, _, _ in connections]
+            for (_, _, dst, dv), value in zip(connections, got):
+                slaves[dst].set(dv, value)
+
+        def feed(dst_inst):
+            for src, sv, dst, dv in connections:
+                if dst == dst_inst:
+                    slaves[dst].set(dv, slaves[src].get(sv))
+
+        transfer_all()
+        for s in slaves.values():
+            s.fmu.exitInitializationMode()
+        t = np.empty(n)
+        pre = {key: np.empty(n) for key in record}
+        post = {key: np.empty(n) for key in record}
+        for k in range(n):
+            tk = k * h
+            if scheme == "gauss-seidel":
+                for inst in slaves:
+                    feed(inst)
+            for s in slaves.values():
+                s.fmu.doStep(tk, h)
+            t[k] = (k + 1) * h
+            for key in record:
+                pre[key][k] = slaves[key[0]].get(key[1])
+            if scheme == "jacobi":
+                transfer_all()
+            for key in record:
+                post[key][k] = slaves[key[0]].get(key[1])
+        for s in slaves.values():
+            s.fmu.terminate()
+        return Result(t, pre, post)
+    finally:
+        for s in slaves.values():
+            try:
+                s.fmu.freeInstance()
+            except Exception:  # noqa: BLE001 - already freed or never instantiated
+                pass
+
+
+def constraint_report(res: Result, post=False):
+    """min over the run of k_ai - |z_i| (i = 1..3) from the controller's monitors, and
+    whether constraints_ok stayed true."""
+    vals = res.post if post else res.values
+    margins = [float(np.min(vals[("controller", f"ka{i}")] - np.abs(vals[("controller", f"z{i}")])))
+               for i in (1, 2, 3)]
+    ok = bool(np.all(vals[("controller", "constraints_ok")] != 0))
+    return margins, ok
+
+
+if __name__ == "__main__":  # a quick look: python tools/cosim.py [FMU_DIR]
+    d = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "target" / "fmu"
+    f, c = servo_system(d)
+    for run in (run_libcosim, run_ecos):
+        r = run(f, c, 1e-4, 10000, MONITORS)
+        print(run.__name__, "t_end", r.time[-1], "margins", constraint_report(r))
