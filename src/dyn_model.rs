@@ -22,6 +22,9 @@ pub trait DynModel: Send {
     fn variable_count(&self) -> usize;
     /// Metadata and base type of a variable.
     fn variable(&self, vr: u32) -> Option<(&'static VarMeta, VarType)>;
+    /// Whether the variable has a setter (the FMI layer checks a whole Set array before
+    /// applying any of it).
+    fn has_setter(&self, vr: u32) -> bool;
 
     fn get_real(&self, vr: u32) -> Result<f64, AccessError>;
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), AccessError>;
@@ -62,6 +65,14 @@ impl<M: Model> DynModel for M {
         M::variables()
             .get(vr as usize)
             .map(|v| (&v.meta, v.access.var_type()))
+    }
+    fn has_setter(&self, vr: u32) -> bool {
+        matches!(
+            M::variables().get(vr as usize).map(|v| &v.access),
+            Some(Access::Real { set: Some(_), .. })
+                | Some(Access::Integer { set: Some(_), .. })
+                | Some(Access::Boolean { set: Some(_), .. })
+        )
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, AccessError> {

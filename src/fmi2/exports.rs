@@ -1,0 +1,1106 @@
+//! The 34 FMI 2.0 Co-Simulation functions (25 common + 9 CS), exported unprefixed.
+//!
+//! Every export: (1) checks the component pointer (NULL, misaligned or not carrying our
+//! cookie ⇒ `fmi2Error`, nothing dereferenced beyond the cookie word), (2) checks pointer
+//! arguments and array lengths (`n > 0` with a NULL array ⇒ logged `fmi2Error`; `n = 0` never
+//! touches the array), (3) runs the safe core inside `catch_unwind` (a panic is logged and
+//! becomes `fmi2Error`, instance state Error; `fmi2Instantiate` returns NULL). Nothing
+//! unwinds across the C boundary.
+//!
+//! Pointer validity that cannot be checked (documented contract, as for every C API):
+//! a non-NULL `fmi2Component` must come from `fmi2Instantiate` and not be freed yet; arrays
+//! must hold the announced number of elements; strings must be NUL-terminated. A non-NULL
+//! `fmi2FMUstate` that this instance did not create is accepted only if it carries the
+//! snapshot cookie and the same model GUID — but reading that cookie from a dangling or
+//! foreign pointer is undefined behaviour that no C library can rule out.
+//!
+//! FMU state ownership: a state created by `fmi2GetFMUstate` / `fmi2DeSerializeFMUstate`
+//! (with `*FMUstate == NULL`) belongs to the instance that created it; it is freed by
+//! `fmi2FreeFMUstate` on that instance or, at the latest, by its `fmi2FreeInstance`. Other
+//! instances of the same model may read (Set, Serialize) or overwrite (Get, DeSerialize) it,
+//! but not free it.
+#![allow(non_snake_case)]
+
+use super::instance::Instance;
+use super::logger::Logger;
+use super::snapshot::{Snapshot, SNAPSHOT_COOKIE};
+use super::state::{Function, Status};
+use super::types::*;
+use super::uri;
+use crate::fmus::ModelEntry;
+use std::any::Any;
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+const COMPONENT_COOKIE: u64 = u64::from_le_bytes(*b"SRVOINST");
+
+/// What an `fmi2Component` points to. `#[repr(C)]`: the cookie is the first word.
+#[repr(C)]
+struct Component {
+    cookie: u64,
+    instance: Instance,
+    /// FMU states created by this instance (freed at the latest with the instance).
+    owned_states: Vec<*mut Snapshot>,
+}
+
+impl Drop for Component {
+    fn drop(&mut self) {
+        for p in self.owned_states.drain(..) {
+            // SAFETY: every pointer in `owned_states` came from `Box::into_raw` in this
+            // module and is removed from the list when it is freed: live and owned here.
+            drop(unsafe { Box::from_raw(p) });
+        }
+        self.cookie = 0;
+    }
+}
+
+/// Runs a closure on the component behind `c` through [`guard`]; the closure is defined
+/// outside the `unsafe` block, so every unsafe operation inside it needs its own block.
+macro_rules! guarded {
+    ($c:expr, $f:expr, |$comp:ident| $body:expr) => {{
+        let body = |$comp: &mut Component| -> Status { $body };
+        // SAFETY: the export's contract: `c` is NULL or a live instance from
+        // `fmi2Instantiate`, not used concurrently.
+        unsafe { guard($c, $f, body) }
+    }};
+}
+
+/// How `fmi2Instantiate` finds a model by GUID.
+pub type ModelLookup = fn(&str) -> Option<&'static ModelEntry>;
+
+fn panic_message(payload: &(dyn Any + Send)) -> &str {
+    payload
+        .downcast_ref::<&str>()
+        .copied()
+        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
+        .unwrap_or("non-string panic payload")
+}
+
+/// The component behind `c`, if `c` looks like one of ours.
+///
+/// # Safety
+/// `c` is NULL or points to at least 8 readable bytes (FMI contract: a live instance).
+unsafe fn component_ptr(c: fmi2Component) -> Option<*mut Component> {
+    let p = c as *mut Component;
+    if p.is_null() || !p.is_aligned() {
+        return None;
+    }
+    // SAFETY: by the contract `c` is a live `Component`, whose first field (`repr(C)`) is
+    // the u64 cookie; only that word is read before the cookie is confirmed.
+    let cookie = unsafe { (c as *const u64).read() };
+    (cookie == COMPONENT_COOKIE).then_some(p)
+}
+
+/// Runs `body` on the component behind `c`, catching panics.
+///
+/// # Safety
+/// `c` is NULL or a live instance from `fmi2Instantiate`, not used concurrently.
+unsafe fn guard(
+    c: fmi2Component,
+    f: Function,
+    body: impl FnOnce(&mut Component) -> Status,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    let Some(p) = (unsafe { component_ptr(c) }) else {
+        return fmi2Status::fmi2Error;
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `p` is a live component, and FMI forbids concurrent calls on one
+        // instance, so this is the only reference to it.
+        body(unsafe { &mut *p })
+    }));
+    match result {
+        Ok(s) => s.into(),
+        Err(payload) => {
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                // SAFETY: the closure's reference ended with the unwind; `p` is still live.
+                let comp = unsafe { &mut *p };
+                comp.instance.after_panic(f, panic_message(&*payload));
+            }));
+            fmi2Status::fmi2Error
+        }
+    }
+}
+
+/// An input array of `n` elements (`n = 0`: empty, the pointer is not looked at).
+///
+/// # Safety
+/// If `p` is non-NULL and `n > 0`, it points to `n` initialised `T`s that stay valid and
+/// unmodified for `'a`.
+unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Result<&'a [T], &'static str> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err("NULL");
+    }
+    if !p.is_aligned() {
+        return Err("misaligned");
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err("too long");
+    }
+    // SAFETY: non-NULL, aligned, size fits isize; validity for `n` elements is the contract.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// An output array of `n` elements.
+///
+/// # Safety
+/// If `p` is non-NULL and `n > 0`, it points to `n` writable `T`s, not aliased for `'a`.
+unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], &'static str> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err("NULL");
+    }
+    if !p.is_aligned() {
+        return Err("misaligned");
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err("too long");
+    }
+    // SAFETY: as in `slice_in`, plus exclusive access is the caller's contract.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// A single output value.
+///
+/// # Safety
+/// If `p` is non-NULL it points to a writable, unaliased `T`.
+unsafe fn out_ref<'a, T>(p: *mut T) -> Result<&'a mut T, &'static str> {
+    if p.is_null() {
+        return Err("NULL");
+    }
+    if !p.is_aligned() {
+        return Err("misaligned");
+    }
+    // SAFETY: non-NULL and aligned; validity is the caller's contract.
+    Ok(unsafe { &mut *p })
+}
+
+fn bad_array(
+    inst: &mut Instance,
+    f: Function,
+    name: &str,
+    why: &str,
+    count: &str,
+    n: usize,
+) -> Status {
+    inst.error(
+        f,
+        format_args!("argument {name} is {why} but {count} = {n}"),
+    )
+}
+
+fn bad_pointer(inst: &mut Instance, f: Function, name: &str, why: &str) -> Status {
+    inst.error(f, format_args!("argument {name} is {why}"))
+}
+
+/// Resolves an `fmi2FMUstate` to a snapshot: one of this instance's own states, or a state
+/// of another instance that carries the snapshot cookie (the GUID is checked by the core).
+///
+/// # Safety
+/// `s` is non-NULL and, if not one of `comp`'s own states, a live state of this library.
+unsafe fn resolve<'a>(
+    comp: &mut Component,
+    f: Function,
+    s: fmi2FMUstate,
+) -> Result<&'a mut Snapshot, Status> {
+    let sp = s as *mut Snapshot;
+    if comp.owned_states.contains(&sp) {
+        // SAFETY: created and still owned by this instance: live; FMI forbids concurrent
+        // use, so no other reference exists during this call.
+        return Ok(unsafe { &mut *sp });
+    }
+    if !sp.is_aligned() {
+        return Err(bad_pointer(
+            &mut comp.instance,
+            f,
+            "FMUstate",
+            "not an FMU state of this FMU",
+        ));
+    }
+    // SAFETY: by the contract a foreign pointer is a live state of another instance of
+    // this library; only its first word (the cookie, `repr(C)`) is read before checking.
+    let cookie = unsafe { (s as *const u64).read() };
+    if cookie != SNAPSHOT_COOKIE {
+        return Err(bad_pointer(
+            &mut comp.instance,
+            f,
+            "FMUstate",
+            "not an FMU state of this FMU",
+        ));
+    }
+    // SAFETY: the cookie identifies a `Snapshot` allocated by this module (contract above).
+    Ok(unsafe { &mut *sp })
+}
+
+// ===== inquire platform and version =======================================================
+
+/// `const char* fmi2GetTypesPlatform(void)`: `"default"`.
+///
+/// # Safety
+/// None needed; `unsafe` only for uniformity with the other exports.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// `const char* fmi2GetVersion(void)`: `"2.0"`.
+///
+/// # Safety
+/// None needed; `unsafe` only for uniformity with the other exports.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+// ===== creation and destruction ===========================================================
+
+/// `fmi2SetDebugLogging`. Unknown category names are ignored with `fmi2Warning`.
+///
+/// # Safety
+/// `c` is NULL or a live instance; `categories` holds `nCategories` NULL or NUL-terminated strings.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    let f = Function::SetDebugLogging;
+    guarded!(c, f, |comp| {
+        // SAFETY: contract: `categories` holds `nCategories` pointers.
+        let cats = match unsafe { slice_in(categories, nCategories) } {
+            Ok(s) => s,
+            Err(w) => {
+                return bad_array(
+                    &mut comp.instance,
+                    f,
+                    "categories",
+                    w,
+                    "nCategories",
+                    nCategories,
+                )
+            }
+        };
+        let names: Vec<Option<&[u8]>> = cats
+            .iter()
+            .map(|&p| {
+                // SAFETY: contract: each non-NULL entry is a NUL-terminated string.
+                (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_bytes())
+            })
+            .collect();
+        comp.instance.set_debug_logging(loggingOn != 0, &names)
+    })
+}
+
+/// `fmi2Instantiate`: picks the model by GUID (`crate::fmus::find_by_guid`).
+///
+/// # Safety
+/// Strings are NULL or NUL-terminated; `functions` is NULL or points to a callbacks struct.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    // SAFETY: forwarded contract.
+    unsafe {
+        instantiate_with(
+            crate::fmus::find_by_guid,
+            instanceName,
+            fmuType,
+            fmuGUID,
+            fmuResourceLocation,
+            functions,
+            visible,
+            loggingOn,
+        )
+    }
+}
+
+/// `fmi2Instantiate` with a caller-supplied model lookup (tests, and hosts that register
+/// models of their own). The arguments are those of `fmi2Instantiate`.
+///
+/// # Safety
+/// As for [`fmi2Instantiate`].
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate_with(
+    lookup: ModelLookup,
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    // Copy the callback fields (the caller may free its struct after we return).
+    let callbacks = if functions.is_null() || !functions.is_aligned() {
+        None
+    } else {
+        // SAFETY: contract: a non-NULL `functions` points to an fmi2CallbackFunctions;
+        // every field is a nullable pointer, valid for any bit pattern a C caller sends.
+        Some(unsafe { functions.read() })
+    };
+    let name: Vec<u8> = if instanceName.is_null() {
+        Vec::new()
+    } else {
+        // SAFETY: contract: a non-NULL instanceName is NUL-terminated.
+        unsafe { CStr::from_ptr(instanceName) }.to_bytes().to_vec()
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let logger = Logger::from_callbacks(callbacks.as_ref(), &name, loggingOn != 0);
+        // SAFETY: forwarded contract for the two strings.
+        unsafe { instantiate_checked(lookup, logger, &name, fmuType, fmuGUID, fmuResourceLocation) }
+    }));
+    match result {
+        Ok(c) => c,
+        Err(payload) => {
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                Logger::from_callbacks(callbacks.as_ref(), &name, loggingOn != 0).status(
+                    Status::Error,
+                    format_args!(
+                        "fmi2Instantiate: internal error (panic: {})",
+                        panic_message(&*payload)
+                    ),
+                )
+            }));
+            ptr::null_mut()
+        }
+    }
+}
+
+/// # Safety
+/// `guid` and `resource` are NULL or NUL-terminated.
+unsafe fn instantiate_checked(
+    lookup: ModelLookup,
+    logger: Logger,
+    name: &[u8],
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource: fmi2String,
+) -> fmi2Component {
+    const F: &str = "fmi2Instantiate";
+    let fail = |args: std::fmt::Arguments<'_>| {
+        logger.status(Status::Error, format_args!("{F}: {args}"));
+        ptr::null_mut()
+    };
+    if name.is_empty() {
+        return fail(format_args!("argument instanceName is NULL or empty"));
+    }
+    if fmu_type != fmi2CoSimulation {
+        let kind = if fmu_type == fmi2ModelExchange {
+            "fmi2ModelExchange"
+        } else {
+            "unknown"
+        };
+        return fail(format_args!(
+            "fmuType = {fmu_type} ({kind}) is not supported: this FMU implements Co-Simulation only (fmi2CoSimulation = 1)"
+        ));
+    }
+    if guid.is_null() {
+        return fail(format_args!("argument fmuGUID is NULL"));
+    }
+    // SAFETY: contract: NUL-terminated.
+    let guid_bytes = unsafe { CStr::from_ptr(guid) }.to_bytes();
+    let Some(entry) = std::str::from_utf8(guid_bytes).ok().and_then(lookup) else {
+        let known: Vec<String> = crate::fmus::MODELS
+            .iter()
+            .map(|e| format!("{} {}", e.model_identifier, (e.guid)()))
+            .collect();
+        return fail(format_args!(
+            "wrong GUID '{}': no model in this binary has it (the binary and modelDescription.xml do not match); models here: {}",
+            String::from_utf8_lossy(guid_bytes),
+            if known.is_empty() { "none".to_owned() } else { known.join(", ") }
+        ));
+    };
+    let resource_path = if resource.is_null() {
+        None
+    } else {
+        // SAFETY: contract: NUL-terminated.
+        let bytes = unsafe { CStr::from_ptr(resource) }.to_bytes();
+        if bytes.is_empty() {
+            None
+        } else {
+            match uri::parse_file_uri(bytes) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    logger.status(
+                        Status::Warning,
+                        format_args!(
+                            "{F}: fmuResourceLocation = '{}' not understood ({e}); ignored (this model needs no resources)",
+                            String::from_utf8_lossy(bytes)
+                        ),
+                    );
+                    None
+                }
+            }
+        }
+    };
+    let model = (entry.create)();
+    logger.log(
+        Status::Ok,
+        super::logger::Category::Events,
+        format_args!(
+            "{F}: {} instantiated (GUID {})",
+            entry.model_identifier,
+            (entry.guid)()
+        ),
+    );
+    let instance = Instance::new(model, (entry.guid)(), logger, resource_path);
+    Box::into_raw(Box::new(Component {
+        cookie: COMPONENT_COOKIE,
+        instance,
+        owned_states: Vec::new(),
+    })) as fmi2Component
+}
+
+/// `fmi2FreeInstance`: frees the instance and the FMU states it created. NULL: no-op.
+///
+/// # Safety
+/// `c` is NULL or a live instance, not used afterwards.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    // SAFETY: forwarded contract.
+    let Some(p) = (unsafe { component_ptr(c) }) else {
+        return;
+    };
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `p` is live and exclusively ours during this call.
+        if unsafe { &mut *p }
+            .instance
+            .begin(Function::FreeInstance)
+            .is_ok()
+        {
+            // SAFETY: `p` came from `Box::into_raw` in `instantiate_checked`; the master
+            // gives it up with this call.
+            drop(unsafe { Box::from_raw(p) });
+        }
+    }));
+}
+
+// ===== simulation setup ===================================================================
+
+/// `fmi2SetupExperiment`.
+///
+/// # Safety
+/// `c` is NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    guarded!(c, Function::SetupExperiment, |comp| {
+        comp.instance.setup_experiment(
+            (toleranceDefined != 0).then_some(tolerance),
+            startTime,
+            (stopTimeDefined != 0).then_some(stopTime),
+        )
+    })
+}
+
+/// `fmi2EnterInitializationMode`.
+///
+/// # Safety
+/// `c` is NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    guarded!(c, Function::EnterInitializationMode, |comp| comp
+        .instance
+        .enter_initialization_mode())
+}
+
+/// `fmi2ExitInitializationMode`.
+///
+/// # Safety
+/// `c` is NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    guarded!(c, Function::ExitInitializationMode, |comp| comp
+        .instance
+        .exit_initialization_mode())
+}
+
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// `c` is NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    guarded!(c, Function::Terminate, |comp| comp.instance.terminate())
+}
+
+/// `fmi2Reset`.
+///
+/// # Safety
+/// `c` is NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    guarded!(c, Function::Reset, |comp| comp.instance.reset())
+}
+
+// ===== getting and setting values =========================================================
+
+macro_rules! get_values {
+    ($(#[$doc:meta])* $name:ident, $f:ident, $t:ty, $method:ident) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `vr` and `value` hold `nvr` elements.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
+            let f = Function::$f;
+            guarded!(c, f, |comp| {
+                    // SAFETY: contract: `vr` holds `nvr` value references.
+                    let vr = match unsafe { slice_in(vr, nvr) } {
+                        Ok(s) => s,
+                        Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
+                    };
+                    // SAFETY: contract: `value` has room for `nvr` values.
+                    let out = match unsafe { slice_out(value, nvr) } {
+                        Ok(s) => s,
+                        Err(w) => return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr),
+                    };
+                    comp.instance.$method(vr, out)
+            })
+        }
+    };
+}
+
+macro_rules! set_values {
+    ($(#[$doc:meta])* $name:ident, $f:ident, $t:ty, $method:ident) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `vr` and `value` hold `nvr` elements.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $t,
+        ) -> fmi2Status {
+            let f = Function::$f;
+            guarded!(c, f, |comp| {
+                    // SAFETY: contract: `vr` holds `nvr` value references.
+                    let vr = match unsafe { slice_in(vr, nvr) } {
+                        Ok(s) => s,
+                        Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
+                    };
+                    // SAFETY: contract: `value` holds `nvr` values.
+                    let values = match unsafe { slice_in(value, nvr) } {
+                        Ok(s) => s,
+                        Err(w) => return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr),
+                    };
+                    comp.instance.$method(vr, values)
+            })
+        }
+    };
+}
+
+get_values!(
+    /// `fmi2GetReal`.
+    fmi2GetReal, GetReal, fmi2Real, get_real
+);
+get_values!(
+    /// `fmi2GetInteger`.
+    fmi2GetInteger, GetInteger, fmi2Integer, get_integer
+);
+get_values!(
+    /// `fmi2GetBoolean` (values as C int 1/0).
+    fmi2GetBoolean, GetBoolean, fmi2Boolean, get_boolean
+);
+set_values!(
+    /// `fmi2SetReal`: NaN/inf refused; the whole array is checked before any value changes.
+    fmi2SetReal, SetReal, fmi2Real, set_real
+);
+set_values!(
+    /// `fmi2SetInteger`.
+    fmi2SetInteger, SetInteger, fmi2Integer, set_integer
+);
+set_values!(
+    /// `fmi2SetBoolean` (any nonzero value is true).
+    fmi2SetBoolean, SetBoolean, fmi2Boolean, set_boolean
+);
+
+/// `fmi2GetString`: the models have no String variables (nvr > 0 ⇒ unknown value reference).
+///
+/// # Safety
+/// `c` is NULL or a live instance; `vr` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let f = Function::GetString;
+    guarded!(c, f, |comp| {
+        // SAFETY: contract: `vr` holds `nvr` value references.
+        let vr = match unsafe { slice_in(vr, nvr) } {
+            Ok(s) => s,
+            Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
+        };
+        // SAFETY: contract: `value` has room for `nvr` pointers (not written).
+        if let Err(w) = unsafe { slice_out(value, nvr) } {
+            return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr);
+        }
+        comp.instance.get_string(vr)
+    })
+}
+
+/// `fmi2SetString`: the models have no String variables (nvr > 0 ⇒ unknown value reference).
+///
+/// # Safety
+/// `c` is NULL or a live instance; `vr` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    let f = Function::SetString;
+    guarded!(c, f, |comp| {
+        // SAFETY: contract: `vr` holds `nvr` value references.
+        let vr = match unsafe { slice_in(vr, nvr) } {
+            Ok(s) => s,
+            Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
+        };
+        // SAFETY: contract: `value` holds `nvr` pointers (not read).
+        if let Err(w) = unsafe { slice_in(value, nvr) } {
+            return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr);
+        }
+        comp.instance.set_string(vr)
+    })
+}
+
+// ===== FMU state ==========================================================================
+
+/// `fmi2GetFMUstate`: `*FMUstate == NULL` allocates a new state, else it is overwritten.
+///
+/// # Safety
+/// `c` is NULL or a live instance; `FMUstate` is NULL or points to an `fmi2FMUstate` that
+/// is NULL or a live state of this FMU.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let f = Function::GetFMUstate;
+    guarded!(c, f, |comp| {
+        // SAFETY: contract.
+        let slot = match unsafe { out_ref(FMUstate) } {
+            Ok(s) => s,
+            Err(w) => return bad_pointer(&mut comp.instance, f, "FMUstate", w),
+        };
+        if slot.is_null() {
+            match comp.instance.get_fmu_state() {
+                Ok(s) => {
+                    let p = Box::into_raw(Box::new(s));
+                    comp.owned_states.push(p);
+                    *slot = p as fmi2FMUstate;
+                    Status::Ok
+                }
+                Err(status) => status,
+            }
+        } else {
+            // SAFETY: contract: a non-NULL state is a live state of this FMU.
+            match unsafe { resolve(comp, f, *slot) } {
+                Ok(s) => comp.instance.get_fmu_state_into(s),
+                Err(status) => status,
+            }
+        }
+    })
+}
+
+/// `fmi2SetFMUstate`: restores a state (also from StepFailed and Error).
+///
+/// # Safety
+/// `c` is NULL or a live instance; `FMUstate` is NULL or a live state of this FMU.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    let f = Function::SetFMUstate;
+    guarded!(c, f, |comp| {
+        if FMUstate.is_null() {
+            return bad_pointer(&mut comp.instance, f, "FMUstate", "NULL");
+        }
+        // SAFETY: contract.
+        match unsafe { resolve(comp, f, FMUstate) } {
+            Ok(s) => comp.instance.set_fmu_state(s),
+            Err(status) => status,
+        }
+    })
+}
+
+/// `fmi2FreeFMUstate`: frees a state this instance created and sets `*FMUstate = NULL`
+/// (`*FMUstate == NULL`: nothing to do).
+///
+/// # Safety
+/// `c` is NULL or a live instance; `FMUstate` is NULL or points to an `fmi2FMUstate` that
+/// is NULL or a live state of this FMU.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let f = Function::FreeFMUstate;
+    guarded!(c, f, |comp| {
+        // SAFETY: contract.
+        let slot = match unsafe { out_ref(FMUstate) } {
+            Ok(s) => s,
+            Err(w) => return bad_pointer(&mut comp.instance, f, "FMUstate", w),
+        };
+        if slot.is_null() {
+            return match comp.instance.begin(f) {
+                Ok(()) => Status::Ok,
+                Err(s) => s,
+            };
+        }
+        let sp = *slot as *mut Snapshot;
+        let Some(pos) = comp.owned_states.iter().position(|&p| p == sp) else {
+            // SAFETY: contract.
+            return match unsafe { resolve(comp, f, *slot) } {
+                    Ok(_) => comp.instance.error(
+                        f,
+                        format_args!("the FMU state was created by another instance; free it through that instance"),
+                    ),
+                    Err(status) => status,
+                };
+        };
+        // SAFETY: owned by this instance, hence live.
+        let status = comp.instance.free_fmu_state(unsafe { &*sp });
+        if status == Status::Ok {
+            comp.owned_states.swap_remove(pos);
+            // SAFETY: created by `Box::into_raw` here, removed from the owner list just now.
+            drop(unsafe { Box::from_raw(sp) });
+            *slot = ptr::null_mut();
+        }
+        status
+    })
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// `c` is NULL or a live instance; `FMUstate` a live state of this FMU; `size` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    let f = Function::SerializedFMUstateSize;
+    guarded!(c, f, |comp| {
+        if FMUstate.is_null() {
+            return bad_pointer(&mut comp.instance, f, "FMUstate", "NULL");
+        }
+        // SAFETY: contract.
+        let size = match unsafe { out_ref(size) } {
+            Ok(s) => s,
+            Err(w) => return bad_pointer(&mut comp.instance, f, "size", w),
+        };
+        // SAFETY: contract.
+        let s = match unsafe { resolve(comp, f, FMUstate) } {
+            Ok(s) => s,
+            Err(status) => return status,
+        };
+        match comp.instance.serialize_fmu_state(f, s) {
+            Ok(bytes) => {
+                *size = bytes.len();
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    })
+}
+
+/// `fmi2SerializeFMUstate`: `size` must equal `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// `c` is NULL or a live instance; `FMUstate` a live state of this FMU; `serializedState`
+/// has room for `size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    let f = Function::SerializeFMUstate;
+    guarded!(c, f, |comp| {
+        if FMUstate.is_null() {
+            return bad_pointer(&mut comp.instance, f, "FMUstate", "NULL");
+        }
+        // SAFETY: contract: room for `size` bytes.
+        let out = match unsafe { slice_out(serializedState as *mut u8, size) } {
+            Ok(s) => s,
+            Err(w) => return bad_array(&mut comp.instance, f, "serializedState", w, "size", size),
+        };
+        // SAFETY: contract.
+        let s = match unsafe { resolve(comp, f, FMUstate) } {
+            Ok(s) => s,
+            Err(status) => return status,
+        };
+        match comp.instance.serialize_fmu_state(f, s) {
+                Ok(bytes) if bytes.len() == size => {
+                    out.copy_from_slice(&bytes);
+                    Status::Ok
+                }
+                Ok(bytes) => comp.instance.error(
+                    f,
+                    format_args!(
+                        "size = {size} but the serialized state has {} bytes (see fmi2SerializedFMUstateSize)",
+                        bytes.len()
+                    ),
+                ),
+                Err(status) => status,
+            }
+    })
+}
+
+/// `fmi2DeSerializeFMUstate`: `*FMUstate == NULL` allocates a new state, else it is
+/// overwritten. Refuses (fmi2Error) anything that is not an intact image of this model.
+///
+/// # Safety
+/// `c` is NULL or a live instance; `serializedState` holds `size` bytes; `FMUstate` is NULL
+/// or points to an `fmi2FMUstate` that is NULL or a live state of this FMU.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let f = Function::DeSerializeFMUstate;
+    guarded!(c, f, |comp| {
+        // SAFETY: contract: `size` readable bytes.
+        let bytes = match unsafe { slice_in(serializedState as *const u8, size) } {
+            Ok(s) => s,
+            Err(w) => return bad_array(&mut comp.instance, f, "serializedState", w, "size", size),
+        };
+        // SAFETY: contract.
+        let slot = match unsafe { out_ref(FMUstate) } {
+            Ok(s) => s,
+            Err(w) => return bad_pointer(&mut comp.instance, f, "FMUstate", w),
+        };
+        if slot.is_null() {
+            match comp.instance.deserialize_fmu_state(bytes) {
+                Ok(s) => {
+                    let p = Box::into_raw(Box::new(s));
+                    comp.owned_states.push(p);
+                    *slot = p as fmi2FMUstate;
+                    Status::Ok
+                }
+                Err(status) => status,
+            }
+        } else {
+            // SAFETY: contract.
+            match unsafe { resolve(comp, f, *slot) } {
+                Ok(s) => comp.instance.deserialize_fmu_state_into(bytes, s),
+                Err(status) => status,
+            }
+        }
+    })
+}
+
+// ===== capabilities not offered ===========================================================
+
+/// `fmi2GetDirectionalDerivative`: not supported (fmi2Error).
+///
+/// # Safety
+/// `c` is NULL or a live instance; the arrays are not accessed.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    let f = Function::GetDirectionalDerivative;
+    guarded!(c, f, |comp| {
+        comp.instance
+            .unsupported(f, "providesDirectionalDerivative=\"false\"")
+    })
+}
+
+/// `fmi2SetRealInputDerivatives`: not supported (fmi2Error).
+///
+/// # Safety
+/// `c` is NULL or a live instance; the arrays are not accessed.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    let f = Function::SetRealInputDerivatives;
+    guarded!(c, f, |comp| comp
+        .instance
+        .unsupported(f, "canInterpolateInputs=\"false\""))
+}
+
+/// `fmi2GetRealOutputDerivatives`: not supported (fmi2Error).
+///
+/// # Safety
+/// `c` is NULL or a live instance; the arrays are not accessed.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    let f = Function::GetRealOutputDerivatives;
+    guarded!(c, f, |comp| comp
+        .instance
+        .unsupported(f, "maxOutputDerivativeOrder=\"0\""))
+}
+
+/// `fmi2CancelStep`: not supported (no asynchronous steps; fmi2Error).
+///
+/// # Safety
+/// `c` is NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    let f = Function::CancelStep;
+    guarded!(c, f, |comp| comp
+        .instance
+        .unsupported(f, "canRunAsynchronuously=\"false\""))
+}
+
+// ===== stepping and status ================================================================
+
+/// `fmi2DoStep`. No allocation unless a message is logged.
+///
+/// # Safety
+/// `c` is NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    guarded!(c, Function::DoStep, |comp| {
+        comp.instance.do_step(
+            currentCommunicationPoint,
+            communicationStepSize,
+            noSetFMUStatePriorToCurrentPoint != 0,
+        )
+    })
+}
+
+macro_rules! status_query {
+    ($(#[$doc:meta])* $name:ident, $f:ident, $t:ty, |$inst:ident, $kind:ident, $out:ident| $body:expr) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `value` is NULL or writable.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component, s: fmi2StatusKind, value: *mut $t) -> fmi2Status {
+            let f = Function::$f;
+            guarded!(c, f, |comp| {
+                    // SAFETY: contract.
+                    let $out = match unsafe { out_ref(value) } {
+                        Ok(v) => v,
+                        Err(w) => return bad_pointer(&mut comp.instance, f, "value", w),
+                    };
+                    let $inst = &mut comp.instance;
+                    let $kind = s;
+                    $body
+            })
+        }
+    };
+}
+
+status_query!(
+    /// `fmi2GetStatus`: no asynchronous steps, so every kind is unavailable (fmi2Discard).
+    fmi2GetStatus, GetStatus, fmi2Status, |inst, kind, _out| inst.get_status(kind)
+);
+status_query!(
+    /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` (other kinds: fmi2Discard).
+    fmi2GetRealStatus, GetRealStatus, fmi2Real, |inst, kind, out| inst.get_real_status(kind, out)
+);
+status_query!(
+    /// `fmi2GetIntegerStatus`: no kinds defined in FMI 2.0 (fmi2Discard).
+    fmi2GetIntegerStatus, GetIntegerStatus, fmi2Integer, |inst, kind, _out| inst.get_integer_status(kind)
+);
+status_query!(
+    /// `fmi2GetBooleanStatus`: `fmi2Terminated` (other kinds: fmi2Discard).
+    fmi2GetBooleanStatus, GetBooleanStatus, fmi2Boolean, |inst, kind, out| {
+        let mut b = false;
+        let st = inst.get_boolean_status(kind, &mut b);
+        if st == Status::Ok {
+            *out = if b { fmi2True } else { fmi2False };
+        }
+        st
+    }
+);
+status_query!(
+    /// `fmi2GetStringStatus`: nothing pending, so unavailable (fmi2Discard).
+    fmi2GetStringStatus, GetStringStatus, fmi2String, |inst, kind, _out| inst.get_string_status(kind)
+);
+
+/// The 34 exported names (25 common + 9 Co-Simulation), for tests and the exporter.
+pub const EXPORTED_FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    // Co-Simulation
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
