@@ -1,1 +1,878 @@
-use super::*;
+//! Tests of the safe core ([`Instance`]) driven with the toy model of `tests/common/toy.rs`.
+
+use super::instance::Instance;
+use super::logger::Logger;
+use super::snapshot::{self, Snapshot};
+use super::state::{Function, MachineState, Status, STATE_TABLE};
+use super::toy::{vr, Lag};
+use super::types;
+use crate::fmus;
+use std::sync::{Arc, Mutex};
+
+type Log = Arc<Mutex<Vec<(Status, String, String)>>>;
+
+fn new_instance() -> (Instance, Log) {
+    let log: Log = Arc::default();
+    let l = log.clone();
+    let logger = Logger::rust(
+        Box::new(move |s, c, m| l.lock().unwrap().push((s, c.to_owned(), m.to_owned()))),
+        b"toy",
+        false,
+    );
+    let inst = Instance::new(Box::new(Lag::default()), fmus::guid::<Lag>(), logger, None);
+    (inst, log)
+}
+
+fn last_message(log: &Log) -> String {
+    log.lock()
+        .unwrap()
+        .last()
+        .map(|r| r.2.clone())
+        .unwrap_or_default()
+}
+
+fn real(inst: &mut Instance, r: u32) -> f64 {
+    let mut v = [f64::NAN];
+    assert!(inst.get_real(&[r], &mut v) <= Status::Warning);
+    v[0]
+}
+
+fn int(inst: &mut Instance, r: u32) -> i32 {
+    let mut v = [i32::MIN];
+    assert!(inst.get_integer(&[r], &mut v) <= Status::Warning);
+    v[0]
+}
+
+fn boolean(inst: &mut Instance, r: u32) -> i32 {
+    let mut v = [-1];
+    assert!(inst.get_boolean(&[r], &mut v) <= Status::Warning);
+    v[0]
+}
+
+fn initialized() -> (Instance, Log) {
+    let (mut inst, log) = new_instance();
+    assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    (inst, log)
+}
+
+/// An instance brought into `target` (the reachable states).
+fn in_state(target: MachineState) -> (Instance, Log) {
+    use MachineState as S;
+    let (mut inst, log) = new_instance();
+    match target {
+        S::Instantiated => {}
+        S::InitializationMode => assert_eq!(inst.enter_initialization_mode(), Status::Ok),
+        S::StepComplete => {
+            inst.enter_initialization_mode();
+            inst.exit_initialization_mode();
+        }
+        S::StepFailed => {
+            inst.set_real(&[vr::Y_MAX, vr::U], &[0.05, 1.0]);
+            inst.enter_initialization_mode();
+            inst.exit_initialization_mode();
+            assert_eq!(inst.do_step(0.0, 1.0, false), Status::Discard);
+        }
+        S::Terminated => {
+            inst.enter_initialization_mode();
+            inst.exit_initialization_mode();
+            assert_eq!(inst.terminate(), Status::Ok);
+        }
+        S::Error => {
+            assert_eq!(inst.do_step(0.0, 1.0, false), Status::Error);
+        }
+        other => panic!("{other} is not reachable"),
+    }
+    assert_eq!(inst.state(), target);
+    (inst, log)
+}
+
+const REACHABLE: [MachineState; 6] = [
+    MachineState::Instantiated,
+    MachineState::InitializationMode,
+    MachineState::StepComplete,
+    MachineState::StepFailed,
+    MachineState::Terminated,
+    MachineState::Error,
+];
+
+/// Calls `f` with harmless arguments.
+fn call(inst: &mut Instance, f: Function, snap: &Snapshot, image: &[u8]) -> Status {
+    use Function as F;
+    let flat = |r: Result<Snapshot, Status>| r.map(|_| Status::Ok).unwrap_or_else(|s| s);
+    match f {
+        F::SetDebugLogging => inst.set_debug_logging(true, &[]),
+        F::FreeInstance => Status::Ok,
+        F::SetupExperiment => inst.setup_experiment(None, 0.0, None),
+        F::EnterInitializationMode => inst.enter_initialization_mode(),
+        F::ExitInitializationMode => inst.exit_initialization_mode(),
+        F::Terminate => inst.terminate(),
+        F::Reset => inst.reset(),
+        F::GetReal => inst.get_real(&[], &mut []),
+        F::GetInteger => inst.get_integer(&[], &mut []),
+        F::GetBoolean => inst.get_boolean(&[], &mut []),
+        F::GetString => inst.get_string(&[]),
+        F::SetReal => inst.set_real(&[], &[]),
+        F::SetInteger => inst.set_integer(&[], &[]),
+        F::SetBoolean => inst.set_boolean(&[], &[]),
+        F::SetString => inst.set_string(&[]),
+        F::GetFMUstate => flat(inst.get_fmu_state()),
+        F::SetFMUstate => inst.set_fmu_state(snap),
+        F::FreeFMUstate => inst.free_fmu_state(snap),
+        F::SerializedFMUstateSize | F::SerializeFMUstate => inst
+            .serialize_fmu_state(f, snap)
+            .map(|_| Status::Ok)
+            .unwrap_or_else(|s| s),
+        F::DeSerializeFMUstate => flat(inst.deserialize_fmu_state(image)),
+        F::GetDirectionalDerivative
+        | F::SetRealInputDerivatives
+        | F::GetRealOutputDerivatives
+        | F::CancelStep => inst.unsupported(f, "x"),
+        F::DoStep => {
+            let t = inst.time();
+            inst.do_step(t, 0.01, false)
+        }
+        F::GetStatus => inst.get_status(types::fmi2DoStepStatus),
+        F::GetRealStatus => inst.get_real_status(types::fmi2LastSuccessfulTime, &mut 0.0),
+        F::GetIntegerStatus => inst.get_integer_status(types::fmi2DoStepStatus),
+        F::GetBooleanStatus => inst.get_boolean_status(types::fmi2Terminated, &mut false),
+        F::GetStringStatus => inst.get_string_status(types::fmi2PendingStatus),
+    }
+}
+
+#[test]
+fn every_call_in_every_reachable_state_follows_the_table() {
+    let (mut donor, _) = in_state(MachineState::StepComplete);
+    let snap = donor.get_fmu_state().unwrap();
+    let image = donor
+        .serialize_fmu_state(Function::SerializeFMUstate, &snap)
+        .unwrap();
+    let unsupported = [
+        Function::GetDirectionalDerivative,
+        Function::SetRealInputDerivatives,
+        Function::GetRealOutputDerivatives,
+        Function::CancelStep,
+    ];
+    let mut checked = 0;
+    for state in REACHABLE {
+        for rule in STATE_TABLE.iter() {
+            let f = rule.function;
+            if f == Function::FreeInstance || unsupported.contains(&f) {
+                continue;
+            }
+            let (mut inst, log) = in_state(state);
+            let status = call(&mut inst, f, &snap, &image);
+            if rule.allowed.contains(state) {
+                assert_ne!(
+                    status,
+                    Status::Error,
+                    "{f} in {state}: {}",
+                    last_message(&log)
+                );
+            } else {
+                assert_eq!(status, Status::Error, "{f} in {state} must be illegal");
+                assert_eq!(inst.state(), MachineState::Error, "{f} in {state}");
+                assert_eq!(
+                    last_message(&log),
+                    format!("{f}: illegal call in state {state}"),
+                    "{f} in {state}"
+                );
+                let rec = log.lock().unwrap();
+                assert_eq!(rec.last().unwrap().1, "logStatusError");
+            }
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, REACHABLE.len() * (STATE_TABLE.len() - 5));
+}
+
+#[test]
+fn unsupported_capabilities_are_errors_naming_the_function() {
+    for f in [
+        Function::GetDirectionalDerivative,
+        Function::SetRealInputDerivatives,
+        Function::GetRealOutputDerivatives,
+        Function::CancelStep,
+    ] {
+        let (mut inst, log) = in_state(MachineState::StepComplete);
+        assert_eq!(
+            inst.unsupported(f, "providesDirectionalDerivative=\"false\""),
+            Status::Error
+        );
+        let m = last_message(&log);
+        assert!(m.starts_with(&format!("{f}: not supported")), "{m}");
+        assert_eq!(inst.state(), MachineState::Error);
+    }
+}
+
+#[test]
+fn full_lifecycle() {
+    let (mut inst, log) = new_instance();
+    assert_eq!(inst.state(), MachineState::Instantiated);
+    assert_eq!(
+        inst.setup_experiment(Some(1e-6), 0.0, Some(1.0)),
+        Status::Ok
+    );
+    assert_eq!(
+        inst.set_real(&[vr::K, vr::T_CONST], &[1.0, 0.1]),
+        Status::Ok
+    );
+    assert_eq!(inst.set_integer(&[vr::N_SUB], &[10]), Status::Ok);
+    assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+    assert_eq!(inst.set_real(&[vr::U], &[0.5]), Status::Ok);
+    assert_eq!(real(&mut inst, vr::E), 0.5, "lazy feedthrough in init mode");
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    assert_eq!(inst.state(), MachineState::StepComplete);
+    let h = 0.01;
+    for i in 0..100 {
+        let s = inst.do_step(i as f64 * h, h, true);
+        assert_eq!(s, Status::Ok, "{}", last_message(&log));
+    }
+    assert!((inst.time() - 1.0).abs() < 1e-12);
+    // y -> K u (1 - exp(-t/T)) = 0.5 (1 - e^-10)
+    let y = real(&mut inst, vr::Y);
+    assert!((y - 0.5 * (1.0 - (-10.0f64).exp())).abs() < 2e-3, "{y}");
+    assert_eq!(int(&mut inst, vr::STEPS), 1000);
+    assert_eq!(boolean(&mut inst, vr::HIGH), 0);
+    let mut t_ok = 0.0;
+    assert_eq!(
+        inst.get_real_status(types::fmi2LastSuccessfulTime, &mut t_ok),
+        Status::Ok
+    );
+    assert!((t_ok - 1.0).abs() < 1e-12);
+    // the stop time is honoured
+    assert_eq!(inst.do_step(1.0, h, true), Status::Error);
+    assert!(
+        last_message(&log).contains("exceeds the stop time 1"),
+        "{}",
+        last_message(&log)
+    );
+    let (mut inst, _) = in_state(MachineState::StepComplete);
+    assert_eq!(inst.do_step(0.0, 0.5, false), Status::Ok);
+    assert_eq!(inst.terminate(), Status::Ok);
+    assert_eq!(inst.state(), MachineState::Terminated);
+    real(&mut inst, vr::Y);
+    assert_eq!(inst.reset(), Status::Ok);
+    assert_eq!(inst.state(), MachineState::Instantiated);
+}
+
+#[test]
+fn set_refuses_non_finite_values_and_changes_nothing() {
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let (mut inst, log) = in_state(MachineState::InitializationMode);
+        assert_eq!(
+            inst.set_real(&[vr::K, vr::U, vr::T_CONST], &[3.0, bad, 0.2]),
+            Status::Error
+        );
+        let m = last_message(&log);
+        assert!(m.starts_with("fmi2SetReal: u (vr 0) = "), "{m}");
+        assert!(m.contains(&format!("{bad}")), "{m}");
+        assert_eq!(inst.state(), MachineState::Error);
+        // K (first element, valid) untouched: the whole array is checked first
+        assert_eq!(real(&mut inst, vr::K), 2.0);
+        assert_eq!(real(&mut inst, vr::T_CONST), 0.5);
+    }
+}
+
+#[test]
+fn set_refusals_name_variable_and_state() {
+    // output
+    let (mut inst, log) = new_instance();
+    assert_eq!(inst.set_real(&[vr::Y], &[1.0]), Status::Error);
+    let m = last_message(&log);
+    assert!(
+        m.contains("fmi2SetReal: variable y (vr 1") && m.contains("state Instantiated"),
+        "{m}"
+    );
+    // fixed parameter after initialization
+    let (mut inst, log) = in_state(MachineState::StepComplete);
+    assert_eq!(inst.set_real(&[vr::T_CONST], &[1.0]), Status::Error);
+    let m = last_message(&log);
+    assert!(
+        m.contains("variable T (vr 3") && m.contains("state StepComplete"),
+        "{m}"
+    );
+    // fixed Integer parameter after initialization
+    let (mut inst, _) = in_state(MachineState::StepComplete);
+    assert_eq!(inst.set_integer(&[vr::N_SUB], &[3]), Status::Error);
+    // tunable parameter and input are fine after initialization
+    let (mut inst, _) = in_state(MachineState::StepComplete);
+    assert_eq!(inst.set_real(&[vr::K, vr::U], &[1.5, 0.25]), Status::Ok);
+    assert_eq!(inst.set_boolean(&[vr::ENABLED], &[0]), Status::Ok);
+    // a constant, even though the toy's table gives it a setter
+    let (mut inst, log) = new_instance();
+    assert_eq!(inst.set_integer(&[vr::VERSION], &[8]), Status::Error);
+    assert!(last_message(&log).contains("version"));
+    // a local calculated variable
+    let (mut inst, _) = in_state(MachineState::InitializationMode);
+    assert_eq!(inst.set_integer(&[vr::N_CALC], &[8]), Status::Error);
+    // unknown value reference
+    let (mut inst, log) = new_instance();
+    assert_eq!(inst.set_real(&[vr::U, 99], &[1.0, 1.0]), Status::Error);
+    assert!(
+        last_message(&log).contains("unknown value reference vr[1] = 99"),
+        "{}",
+        last_message(&log)
+    );
+    assert_eq!(inst.get_fmu_state().map(|_| ()), Ok(()));
+    // wrong type
+    let (mut inst, log) = new_instance();
+    assert_eq!(inst.set_real(&[vr::ENABLED], &[1.0]), Status::Error);
+    let m = last_message(&log);
+    assert!(
+        m.contains("(enabled) is a Boolean variable, not Real"),
+        "{m}"
+    );
+    // below min / above max (parameters)
+    let (mut inst, log) = new_instance();
+    assert_eq!(inst.set_real(&[vr::T_CONST], &[1e-4]), Status::Error);
+    assert!(last_message(&log).contains("T (vr 3) = 0.0001 is below its min = 0.001"));
+    let (mut inst, log) = new_instance();
+    assert_eq!(inst.set_integer(&[vr::N_SUB], &[5000]), Status::Error);
+    assert!(last_message(&log).contains("above its max"));
+    // a tunable change that the model rejects is undone
+    let (mut inst, log) = in_state(MachineState::StepComplete);
+    assert_eq!(
+        inst.set_real(&[vr::K, vr::Y_MAX], &[3.0, 0.0]),
+        Status::Error
+    );
+    assert!(
+        last_message(&log).contains("y_max"),
+        "{}",
+        last_message(&log)
+    );
+    assert_eq!(real(&mut inst, vr::Y_MAX), 10.0);
+    assert_eq!(real(&mut inst, vr::K), 2.0);
+    // strings
+    let (mut inst, log) = in_state(MachineState::StepComplete);
+    assert_eq!(inst.get_string(&[0]), Status::Error);
+    assert!(last_message(&log).contains("unknown value reference"));
+    let (mut inst, _) = in_state(MachineState::StepComplete);
+    assert_eq!(inst.set_string(&[5]), Status::Error);
+    let (mut inst, _) = in_state(MachineState::StepComplete);
+    assert_eq!(inst.get_string(&[]), Status::Ok);
+    // length mismatch
+    let (mut inst, _) = in_state(MachineState::StepComplete);
+    assert_eq!(inst.get_real(&[0, 1], &mut [0.0]), Status::Error);
+}
+
+#[test]
+fn get_errors() {
+    let (mut inst, log) = in_state(MachineState::StepComplete);
+    let mut v = [0.0; 2];
+    assert_eq!(inst.get_real(&[vr::Y, vr::COUNT], &mut v), Status::Error);
+    assert!(last_message(&log).starts_with("fmi2GetReal: unknown value reference vr[1] = 13"));
+    let (mut inst, log) = in_state(MachineState::StepComplete);
+    assert_eq!(inst.get_integer(&[vr::Y], &mut [0]), Status::Error);
+    assert!(last_message(&log).contains("(y) is a Real variable, not Integer"));
+}
+
+#[test]
+fn booleans_are_c_ints() {
+    let (mut inst, _) = new_instance();
+    assert_eq!(inst.set_boolean(&[vr::ENABLED], &[0]), Status::Ok);
+    assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+    assert_eq!(boolean(&mut inst, vr::ENABLED), 0);
+    assert_eq!(inst.set_boolean(&[vr::ENABLED], &[-7]), Status::Ok);
+    assert_eq!(boolean(&mut inst, vr::ENABLED), 1);
+}
+
+#[test]
+fn lazy_feedthrough_once_per_change() {
+    let (mut inst, log) = in_state(MachineState::InitializationMode);
+    assert_eq!(int(&mut inst, vr::N_CALC), 0);
+    inst.set_real(&[vr::U], &[1.0]);
+    inst.set_real(&[vr::U], &[2.0]);
+    assert_eq!(real(&mut inst, vr::E), 2.0);
+    assert_eq!(real(&mut inst, vr::E), 2.0);
+    assert_eq!(int(&mut inst, vr::N_CALC), 1);
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    let n = int(&mut inst, vr::N_CALC);
+    inst.set_real(&[vr::U], &[3.0]);
+    assert_eq!(real(&mut inst, vr::E), 3.0);
+    assert_eq!(int(&mut inst, vr::N_CALC), n + 1);
+    // a warning from calculate_values: logged once, that Get returns Warning
+    let before = log.lock().unwrap().len();
+    inst.set_real(&[vr::U], &[200.0]);
+    let mut v = [0.0];
+    assert_eq!(inst.get_real(&[vr::E], &mut v), Status::Warning);
+    assert_eq!(v[0], 200.0);
+    assert_eq!(inst.get_real(&[vr::E], &mut v), Status::Ok);
+    let rec = log.lock().unwrap();
+    assert_eq!(rec.len(), before + 1);
+    assert_eq!(rec[before].0, Status::Warning);
+    assert_eq!(rec[before].1, "logStatusWarning");
+    assert!(
+        rec[before].2.starts_with("fmi2GetReal: "),
+        "{}",
+        rec[before].2
+    );
+}
+
+#[test]
+fn do_step_feeds_through_pending_inputs_first() {
+    // The step sees outputs consistent with the latest inputs whether or not they were read.
+    let (mut a, _) = in_state(MachineState::StepComplete);
+    let (mut b, _) = in_state(MachineState::StepComplete);
+    a.set_real(&[vr::U], &[1.0]);
+    b.set_real(&[vr::U], &[1.0]);
+    real(&mut b, vr::E);
+    a.do_step(0.0, 0.1, false);
+    b.do_step(0.0, 0.1, false);
+    assert_eq!(real(&mut a, vr::Y).to_bits(), real(&mut b, vr::Y).to_bits());
+    assert_eq!(real(&mut a, vr::E).to_bits(), real(&mut b, vr::E).to_bits());
+}
+
+#[test]
+fn discard_sets_terminated_and_last_successful_time() {
+    let (mut inst, log) = new_instance();
+    inst.set_real(&[vr::Y_MAX, vr::U, vr::T_CONST], &[0.5, 1.0, 1.0]);
+    inst.enter_initialization_mode();
+    inst.exit_initialization_mode();
+    let mut terminated = true;
+    assert_eq!(
+        inst.get_boolean_status(types::fmi2Terminated, &mut terminated),
+        Status::Ok
+    );
+    assert!(!terminated);
+    let h = 0.1;
+    let mut k = 0;
+    let status = loop {
+        let s = inst.do_step(k as f64 * h, h, false);
+        if s != Status::Ok {
+            break s;
+        }
+        k += 1;
+        assert!(k < 100);
+    };
+    assert_eq!(status, Status::Discard);
+    assert_eq!(inst.state(), MachineState::StepFailed);
+    let rec = log.lock().unwrap().last().cloned().unwrap();
+    assert_eq!(rec.0, Status::Discard);
+    assert_eq!(rec.1, "logStatusDiscard");
+    assert!(rec.2.contains("barrier crossed at t = "), "{}", rec.2);
+    assert!(
+        rec.2.contains("z1 = ") && rec.2.contains("k_a1 = "),
+        "{}",
+        rec.2
+    );
+    assert!(
+        inst.get_boolean_status(types::fmi2Terminated, &mut terminated) == Status::Ok && terminated
+    );
+    let mut t_ok = 0.0;
+    assert_eq!(
+        inst.get_real_status(types::fmi2LastSuccessfulTime, &mut t_ok),
+        Status::Ok
+    );
+    let t_step = k as f64 * h;
+    assert!(
+        t_ok >= t_step && t_ok < t_step + h,
+        "t_ok {t_ok} step start {t_step}"
+    );
+    assert_eq!(t_ok, inst.model().last_consistent_time());
+    assert!(t_ok > t_step, "the model got some sub-steps done: {t_ok}");
+    // values are readable for debugging, stepping is over
+    assert!(real(&mut inst, vr::Y) <= 0.5);
+    assert_eq!(inst.get_status(types::fmi2DoStepStatus), Status::Discard);
+    assert_eq!(
+        inst.get_real_status(types::fmi2Terminated, &mut t_ok),
+        Status::Discard
+    );
+    assert_eq!(
+        inst.get_integer_status(types::fmi2LastSuccessfulTime),
+        Status::Discard
+    );
+    assert_eq!(
+        inst.get_string_status(types::fmi2PendingStatus),
+        Status::Discard
+    );
+    assert_eq!(
+        inst.get_boolean_status(42, &mut terminated),
+        Status::Discard
+    );
+    assert_eq!(
+        inst.terminate(),
+        Status::Ok,
+        "fmpy terminates after a Discard"
+    );
+}
+
+#[test]
+fn model_warning_in_a_step() {
+    let (mut inst, log) = new_instance();
+    inst.set_real(&[vr::U, vr::T_CONST], &[1.0, 0.2]);
+    inst.enter_initialization_mode();
+    inst.exit_initialization_mode();
+    let mut warnings = 0;
+    for k in 0..50 {
+        match inst.do_step(k as f64 * 0.1, 0.1, false) {
+            Status::Ok => {}
+            Status::Warning => warnings += 1,
+            s => panic!("{s:?}"),
+        }
+    }
+    assert_eq!(warnings, 1, "edge-triggered warning once");
+    let rec = log.lock().unwrap();
+    let w: Vec<_> = rec.iter().filter(|r| r.0 == Status::Warning).collect();
+    assert_eq!(w.len(), 1);
+    assert_eq!(w[0].1, "logStatusWarning");
+    assert!(w[0].2.starts_with("fmi2DoStep: at t = "), "{}", w[0].2);
+}
+
+#[test]
+fn exit_initialization_errors() {
+    let (mut inst, log) = new_instance();
+    inst.set_real(&[vr::Y0], &[20.0]);
+    inst.enter_initialization_mode();
+    assert_eq!(inst.exit_initialization_mode(), Status::Error);
+    assert_eq!(inst.state(), MachineState::Error);
+    let m = last_message(&log);
+    assert!(
+        m.starts_with("fmi2ExitInitializationMode: infeasible start"),
+        "{m}"
+    );
+    let (mut inst, log) = new_instance();
+    inst.set_real(&[vr::Y_MAX], &[0.0]);
+    inst.enter_initialization_mode();
+    assert_eq!(inst.exit_initialization_mode(), Status::Error);
+    let m = last_message(&log);
+    assert!(m.contains("invalid parameter y_max = 0e0"), "{m}");
+    // Reset gets out of Error
+    assert_eq!(inst.reset(), Status::Ok);
+    assert_eq!(inst.state(), MachineState::Instantiated);
+}
+
+#[test]
+fn setup_experiment_checks_and_defaults() {
+    let (mut inst, _) = new_instance();
+    assert_eq!(inst.setup_experiment(None, f64::NAN, None), Status::Error);
+    let (mut inst, _) = new_instance();
+    assert_eq!(inst.setup_experiment(None, 2.0, Some(1.0)), Status::Error);
+    let (mut inst, _) = new_instance();
+    assert_eq!(
+        inst.setup_experiment(None, 2.0, Some(f64::INFINITY)),
+        Status::Ok
+    );
+    assert_eq!(inst.layer().stop_time, None);
+    // start time used when stepping
+    inst.enter_initialization_mode();
+    inst.exit_initialization_mode();
+    assert_eq!(inst.time(), 2.0);
+    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Error);
+    // never called: start = 0
+    let (mut inst, _) = initialized();
+    assert_eq!(inst.time(), 0.0);
+    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Ok);
+}
+
+#[test]
+fn do_step_argument_checks() {
+    for h in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+        let (mut inst, log) = initialized();
+        assert_eq!(inst.do_step(0.0, h, false), Status::Error, "h = {h}");
+        let m = last_message(&log);
+        assert!(m.starts_with("fmi2DoStep: communicationStepSize = "), "{m}");
+    }
+    let (mut inst, log) = initialized();
+    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Ok);
+    assert_eq!(
+        inst.do_step(0.2, 0.1, false),
+        Status::Error,
+        "a skipped step"
+    );
+    let m = last_message(&log);
+    assert!(
+        m.contains("currentCommunicationPoint = 0.2 does not match the FMU's time 0.1"),
+        "{m}"
+    );
+    // rounding noise is accepted
+    let (mut inst, _) = initialized();
+    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Ok);
+    assert_eq!(inst.do_step(0.1 + 3e-12, 0.1, false), Status::Ok);
+    assert_eq!(inst.do_step(0.2 - 1e-12, 0.1, false), Status::Ok);
+    let (mut inst, _) = initialized();
+    assert_eq!(inst.do_step(f64::NAN, 0.1, false), Status::Error);
+    // stop time: a last step that ends at stop time up to rounding is fine
+    let (mut inst, _) = new_instance();
+    inst.setup_experiment(None, 0.0, Some(0.3));
+    inst.enter_initialization_mode();
+    inst.exit_initialization_mode();
+    for k in 0..3 {
+        assert_eq!(inst.do_step(k as f64 * 0.1, 0.1, false), Status::Ok);
+    }
+    assert_eq!(inst.do_step(0.3, 1e-3, false), Status::Error);
+}
+
+#[test]
+fn time_does_not_drift_over_a_million_steps() {
+    let (mut inst, log) = new_instance();
+    inst.set_integer(&[vr::N_SUB], &[1]);
+    inst.enter_initialization_mode();
+    inst.exit_initialization_mode();
+    let h = 1e-4;
+    for k in 0..1_000_000u32 {
+        let s = inst.do_step(k as f64 * h, h, true);
+        if s != Status::Ok {
+            panic!("step {k}: {s:?} {}", last_message(&log));
+        }
+    }
+    assert!((inst.time() - 100.0).abs() < 1e-9, "{}", inst.time());
+}
+
+fn trajectory(inst: &mut Instance, t0: f64, n: usize) -> Vec<u64> {
+    let h = 0.01;
+    let mut out = Vec::new();
+    for k in 0..n {
+        let t = t0 + k as f64 * h;
+        inst.set_real(&[vr::U], &[(3.0 * t).sin()]);
+        assert!(inst.do_step(t, h, false) <= Status::Warning);
+        out.push(real(inst, vr::Y).to_bits());
+        out.push(real(inst, vr::E).to_bits());
+        out.push(int(inst, vr::STEPS) as u64);
+    }
+    out
+}
+
+#[test]
+fn fmu_state_round_trips_reproduce_the_trajectory_bit_for_bit() {
+    let (mut inst, _) = initialized();
+    trajectory(&mut inst, 0.0, 50);
+    let t_mid = inst.time();
+    let snap = inst.get_fmu_state().unwrap();
+    let a = trajectory(&mut inst, t_mid, 50);
+    // restore in place
+    assert_eq!(inst.set_fmu_state(&snap), Status::Ok);
+    assert_eq!(inst.time(), t_mid);
+    let b = trajectory(&mut inst, t_mid, 50);
+    assert_eq!(a, b);
+    // overwrite an existing snapshot, then go back to it
+    let mut later = inst.get_fmu_state().unwrap();
+    assert_eq!(inst.get_fmu_state_into(&mut later), Status::Ok);
+    // serialize, deserialize in a fresh instance of the same model
+    let image = inst
+        .serialize_fmu_state(Function::SerializeFMUstate, &snap)
+        .unwrap();
+    let (mut other, _) = new_instance();
+    let restored = other.deserialize_fmu_state(&image).unwrap();
+    assert_eq!(other.set_fmu_state(&restored), Status::Ok);
+    assert_eq!(other.state(), MachineState::StepComplete);
+    let c = trajectory(&mut other, t_mid, 50);
+    assert_eq!(a, c);
+    // serialization is deterministic
+    let image2 = other
+        .serialize_fmu_state(Function::SerializeFMUstate, &restored)
+        .unwrap();
+    assert_eq!(image, image2);
+    // deserialize into an existing snapshot
+    let mut target = other.get_fmu_state().unwrap();
+    assert_eq!(
+        other.deserialize_fmu_state_into(&image, &mut target),
+        Status::Ok
+    );
+    assert_eq!(target.layer(), snap.layer());
+}
+
+#[test]
+fn set_fmu_state_leaves_step_failed_and_error() {
+    let (mut inst, _) = new_instance();
+    inst.set_real(&[vr::Y_MAX, vr::U], &[0.5, 1.0]);
+    inst.enter_initialization_mode();
+    inst.exit_initialization_mode();
+    let snap = inst.get_fmu_state().unwrap();
+    assert_eq!(inst.do_step(0.0, 10.0, false), Status::Discard);
+    assert_eq!(inst.set_fmu_state(&snap), Status::Ok);
+    assert_eq!(inst.state(), MachineState::StepComplete);
+    let mut terminated = true;
+    inst.get_boolean_status(types::fmi2Terminated, &mut terminated);
+    assert!(!terminated);
+    assert_eq!(inst.do_step(0.0, 0.01, false), Status::Ok);
+    // from Error
+    assert_eq!(inst.do_step(5.0, 0.01, false), Status::Error);
+    assert_eq!(inst.state(), MachineState::Error);
+    assert_eq!(inst.set_fmu_state(&snap), Status::Ok);
+    assert_eq!(inst.state(), MachineState::StepComplete);
+    assert_eq!(inst.time(), 0.0);
+}
+
+#[test]
+fn deserialize_refuses_bad_images() {
+    let (mut inst, _) = initialized();
+    let snap = inst.get_fmu_state().unwrap();
+    let image = inst
+        .serialize_fmu_state(Function::SerializeFMUstate, &snap)
+        .unwrap();
+    let cases: Vec<(Vec<u8>, &str)> = vec![
+        (
+            {
+                let mut b = image.clone();
+                b[0] ^= 1;
+                b
+            },
+            "bad magic",
+        ),
+        (
+            {
+                let mut b = image.clone();
+                b[8] = 9;
+                b
+            },
+            "version 9",
+        ),
+        (
+            {
+                let mut b = image.clone();
+                let n = b.len();
+                b[n - 1] ^= 0x40;
+                b
+            },
+            "checksum",
+        ),
+        (image[..image.len() - 1].to_vec(), "length mismatch"),
+        (image[..10].to_vec(), "truncated"),
+        (Vec::new(), "truncated"),
+        (
+            {
+                let mut b = image.clone();
+                b.push(0);
+                b
+            },
+            "length mismatch",
+        ),
+        (
+            {
+                let mut b = image.clone();
+                b[17] ^= 1;
+                b
+            },
+            "another model",
+        ),
+    ];
+    for (bytes, needle) in cases {
+        let (mut inst, log) = initialized();
+        assert!(inst.deserialize_fmu_state(&bytes).is_err(), "{needle}");
+        let m = last_message(&log);
+        assert!(m.starts_with("fmi2DeSerializeFMUstate: refused"), "{m}");
+        assert!(m.contains(needle), "expected '{needle}' in: {m}");
+        assert_eq!(inst.state(), MachineState::Error);
+    }
+    // a valid header around a garbage payload
+    let junk = snapshot::encode_image(&fmus::guid::<Lag>(), &[3, 0, 0, 0, 1, 2, 3, 4, 5]);
+    let (mut inst, log) = initialized();
+    assert!(inst.deserialize_fmu_state(&junk).is_err());
+    assert!(
+        last_message(&log).contains("cannot decode"),
+        "{}",
+        last_message(&log)
+    );
+    // a snapshot of another model (foreign GUID inside the struct)
+    let (mut inst, log) = initialized();
+    let alien = Snapshot::new(
+        "{other}".into(),
+        inst.layer().clone(),
+        Box::new(Lag::default()),
+    );
+    assert_eq!(inst.set_fmu_state(&alien), Status::Error);
+    assert!(last_message(&log).contains("belongs to another model"));
+}
+
+#[test]
+fn deserialize_never_panics_on_mutations() {
+    let (mut inst, _) = initialized();
+    trajectory(&mut inst, 0.0, 3);
+    let snap = inst.get_fmu_state().unwrap();
+    let image = inst
+        .serialize_fmu_state(Function::SerializeFMUstate, &snap)
+        .unwrap();
+    let payload_start = image.len() - snapshot::decode_image(&image, inst.guid()).unwrap().len();
+    // Corrupt each payload byte but fix the checksum, so the decoders themselves are hit.
+    for i in payload_start..image.len() {
+        for x in [0x01u8, 0xff] {
+            let mut payload = image[payload_start..].to_vec();
+            payload[i - payload_start] ^= x;
+            let bytes = snapshot::encode_image(inst.guid(), &payload);
+            let (mut fresh, _) = initialized();
+            let _ = fresh.deserialize_fmu_state(&bytes);
+        }
+    }
+}
+
+#[test]
+fn reset_is_deterministic_and_keeps_logging_settings() {
+    let (mut inst, log) = new_instance();
+    inst.set_debug_logging(true, &[Some(b"logEvents")]);
+    let run = |inst: &mut Instance| {
+        inst.set_real(&[vr::K], &[1.5]);
+        inst.setup_experiment(None, 0.0, Some(10.0));
+        inst.enter_initialization_mode();
+        inst.exit_initialization_mode();
+        trajectory(inst, 0.0, 30)
+    };
+    let a = run(&mut inst);
+    assert_eq!(inst.reset(), Status::Ok);
+    assert_eq!(inst.state(), MachineState::Instantiated);
+    assert_eq!(inst.layer(), &super::instance::LayerState::default());
+    assert_eq!(inst.model().get_real(vr::K), Ok(2.0), "start values back");
+    let before = log.lock().unwrap().len();
+    let b = run(&mut inst);
+    assert_eq!(a, b);
+    let rec = log.lock().unwrap();
+    assert!(
+        rec[before..].iter().any(|r| r.1 == "logEvents"),
+        "logging settings kept"
+    );
+}
+
+#[test]
+fn set_debug_logging_categories() {
+    let (mut inst, log) = new_instance();
+    assert_eq!(
+        inst.set_debug_logging(true, &[Some(b"logEvents"), Some(b"logNope")]),
+        Status::Warning
+    );
+    let m = last_message(&log);
+    assert!(
+        m.contains("unknown log category categories[1] = 'logNope' ignored"),
+        "{m}"
+    );
+    assert_eq!(inst.set_debug_logging(true, &[None]), Status::Warning);
+    assert_eq!(
+        inst.state(),
+        MachineState::Instantiated,
+        "a warning keeps the state"
+    );
+    // logEvents was applied
+    let before = log.lock().unwrap().len();
+    inst.enter_initialization_mode();
+    assert!(log.lock().unwrap().len() > before);
+    // switching everything off silences info but not errors
+    assert_eq!(inst.set_debug_logging(false, &[]), Status::Ok);
+    let before = log.lock().unwrap().len();
+    inst.exit_initialization_mode();
+    assert_eq!(log.lock().unwrap().len(), before);
+    inst.do_step(1.0, 0.1, false);
+    assert_eq!(log.lock().unwrap().len(), before + 1);
+}
+
+#[test]
+fn instances_on_several_threads() {
+    let handles: Vec<_> = (0..4)
+        .map(|i| {
+            std::thread::spawn(move || {
+                let (mut inst, _) = new_instance();
+                inst.set_real(&[vr::K], &[1.0 + i as f64]);
+                inst.enter_initialization_mode();
+                inst.exit_initialization_mode();
+                trajectory(&mut inst, 0.0, 200)
+            })
+        })
+        .collect();
+    let results: Vec<Vec<u64>> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+    for (i, r) in results.iter().enumerate() {
+        let (mut inst, _) = new_instance();
+        inst.set_real(&[vr::K], &[1.0 + i as f64]);
+        inst.enter_initialization_mode();
+        inst.exit_initialization_mode();
+        assert_eq!(&trajectory(&mut inst, 0.0, 200), r);
+    }
+}

@@ -2,7 +2,8 @@
 // Shared by the library's unit tests (`src/fmi2/toy.rs` includes this file with
 // `use crate as servo_fmu;`) and the integration tests (`tests/common/mod.rs`).
 //
-//   y' = (K * u_eff - y) / T,   u_eff = if enabled { u } else { 0 }     (explicit Euler, n_sub sub-steps)
+//   y' = (K * u_held - y) / T,  u_held = e + y at the step start, i.e. u_eff = if enabled { u } else { 0 }
+//                               as the last calculate_values saw it   (explicit Euler, n_sub sub-steps)
 //   e  = u_eff - y                                                          (direct feedthrough, lazy)
 //   |y| > y_max during a step  -> BarrierViolated (Discard), model left at the last sub-step
 //   y crossing 1 upwards       -> a ModelWarning (edge-triggered)
@@ -10,7 +11,9 @@
 
 use serde::{Deserialize, Serialize};
 use servo_fmu::model::{DefaultExperiment, Model, ModelError, ModelInfo, ModelWarning, StepResult};
-use servo_fmu::variables::{Access, Causality, Dependencies, Initial, VarMeta, Variability, Variable};
+use servo_fmu::variables::{
+    Access, Causality, Dependencies, Initial, VarMeta, Variability, Variable,
+};
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Lag {
@@ -86,28 +89,40 @@ const fn meta(
 static LAG_VARIABLES: [Variable<Lag>; 13] = [
     Variable {
         meta: meta("u", Causality::Input, Variability::Continuous, None),
-        access: Access::Real { get: |m| m.u, set: Some(|m, v| m.u = v) },
+        access: Access::Real {
+            get: |m| m.u,
+            set: Some(|m, v| m.u = v),
+        },
     },
     Variable {
         meta: VarMeta {
             dependencies: Dependencies::None,
             ..meta("y", Causality::Output, Variability::Continuous, None)
         },
-        access: Access::Real { get: |m| m.y, set: None },
+        access: Access::Real {
+            get: |m| m.y,
+            set: None,
+        },
     },
     Variable {
         meta: VarMeta {
             dependencies: Dependencies::On(&["u"]),
             ..meta("e", Causality::Output, Variability::Continuous, None)
         },
-        access: Access::Real { get: |m| m.e, set: None },
+        access: Access::Real {
+            get: |m| m.e,
+            set: None,
+        },
     },
     Variable {
         meta: VarMeta {
             min: Some(1e-3),
             ..meta("T", Causality::Parameter, Variability::Fixed, None)
         },
-        access: Access::Real { get: |m| m.t_const, set: Some(|m, v| m.t_const = v) },
+        access: Access::Real {
+            get: |m| m.t_const,
+            set: Some(|m, v| m.t_const = v),
+        },
     },
     Variable {
         meta: VarMeta {
@@ -115,32 +130,47 @@ static LAG_VARIABLES: [Variable<Lag>; 13] = [
             max: Some(100.0),
             ..meta("K", Causality::Parameter, Variability::Tunable, None)
         },
-        access: Access::Real { get: |m| m.k, set: Some(|m, v| m.k = v) },
+        access: Access::Real {
+            get: |m| m.k,
+            set: Some(|m, v| m.k = v),
+        },
     },
     Variable {
         meta: meta("y0", Causality::Parameter, Variability::Fixed, None),
-        access: Access::Real { get: |m| m.y0, set: Some(|m, v| m.y0 = v) },
+        access: Access::Real {
+            get: |m| m.y0,
+            set: Some(|m, v| m.y0 = v),
+        },
     },
     Variable {
         meta: VarMeta {
             min: Some(0.0),
             ..meta("y_max", Causality::Parameter, Variability::Tunable, None)
         },
-        access: Access::Real { get: |m| m.y_max, set: Some(|m, v| m.y_max = v) },
+        access: Access::Real {
+            get: |m| m.y_max,
+            set: Some(|m, v| m.y_max = v),
+        },
     },
     Variable {
         meta: VarMeta {
             dependencies: Dependencies::None,
             ..meta("high", Causality::Output, Variability::Discrete, None)
         },
-        access: Access::Boolean { get: |m| m.high, set: None },
+        access: Access::Boolean {
+            get: |m| m.high,
+            set: None,
+        },
     },
     Variable {
         meta: VarMeta {
             dependencies: Dependencies::None,
             ..meta("steps", Causality::Output, Variability::Discrete, None)
         },
-        access: Access::Integer { get: |m| m.steps, set: None },
+        access: Access::Integer {
+            get: |m| m.steps,
+            set: None,
+        },
     },
     Variable {
         meta: VarMeta {
@@ -148,19 +178,41 @@ static LAG_VARIABLES: [Variable<Lag>; 13] = [
             max: Some(1000.0),
             ..meta("n_sub", Causality::Parameter, Variability::Fixed, None)
         },
-        access: Access::Integer { get: |m| m.n_sub, set: Some(|m, v| m.n_sub = v) },
+        access: Access::Integer {
+            get: |m| m.n_sub,
+            set: Some(|m, v| m.n_sub = v),
+        },
     },
     Variable {
         meta: meta("enabled", Causality::Parameter, Variability::Tunable, None),
-        access: Access::Boolean { get: |m| m.enabled, set: Some(|m, v| m.enabled = v) },
+        access: Access::Boolean {
+            get: |m| m.enabled,
+            set: Some(|m, v| m.enabled = v),
+        },
     },
     Variable {
-        meta: meta("n_calc", Causality::Local, Variability::Discrete, Some(Initial::Calculated)),
-        access: Access::Integer { get: |m| m.n_calc, set: None },
+        meta: meta(
+            "n_calc",
+            Causality::Local,
+            Variability::Discrete,
+            Some(Initial::Calculated),
+        ),
+        access: Access::Integer {
+            get: |m| m.n_calc,
+            set: None,
+        },
     },
     Variable {
-        meta: meta("version", Causality::Output, Variability::Constant, Some(Initial::Exact)),
-        access: Access::Integer { get: |_| 7, set: Some(|_, _| {}) },
+        meta: meta(
+            "version",
+            Causality::Output,
+            Variability::Constant,
+            Some(Initial::Exact),
+        ),
+        access: Access::Integer {
+            get: |_| 7,
+            set: Some(|_, _| {}),
+        },
     },
 ];
 
@@ -194,7 +246,12 @@ impl Model for Lag {
 
     fn validate(&self) -> Result<(), ModelError> {
         servo_fmu::model::require(self.t_const >= 1e-3, "T", self.t_const, "T >= 1e-3")?;
-        servo_fmu::model::require((0.0..=100.0).contains(&self.k), "K", self.k, "0 <= K <= 100")?;
+        servo_fmu::model::require(
+            (0.0..=100.0).contains(&self.k),
+            "K",
+            self.k,
+            "0 <= K <= 100",
+        )?;
         servo_fmu::model::require(self.y_max > 0.0, "y_max", self.y_max, "y_max > 0")?;
         servo_fmu::model::require(
             (1..=1000).contains(&self.n_sub),
@@ -208,7 +265,12 @@ impl Model for Lag {
     fn exit_initialization(&mut self, t0: f64) -> StepResult {
         self.validate()?;
         if self.y0.abs() >= self.y_max {
-            return Err(ModelError::InfeasibleStart { t: t0, i: 1, z: self.y0, ka: self.y_max });
+            return Err(ModelError::InfeasibleStart {
+                t: t0,
+                i: 1,
+                z: self.y0,
+                ka: self.y_max,
+            });
         }
         self.y = self.y0;
         self.t = t0;
@@ -222,21 +284,37 @@ impl Model for Lag {
         let n = self.n_sub.max(1);
         let dt = h / n as f64;
         let mut warning = None;
+        // the input as the held feedthrough output e saw it (like a controller's held u):
+        // a stale e would change the trajectory
+        let u_held = self.e + self.y;
         for i in 0..n {
-            let y_next = self.y + dt * (self.k * self.u_eff() - self.y) / self.t_const;
+            let y_next = self.y + dt * (self.k * u_held - self.y) / self.t_const;
             let t_next = t + (i + 1) as f64 * dt;
             if !y_next.is_finite() {
-                return Err(ModelError::NonFinite { t: t_next, name: "y", value: y_next });
+                return Err(ModelError::NonFinite {
+                    t: t_next,
+                    name: "y",
+                    value: y_next,
+                });
             }
             if y_next.abs() > self.y_max {
-                return Err(ModelError::BarrierViolated { t: t_next, i: 1, z: y_next, ka: self.y_max });
+                return Err(ModelError::BarrierViolated {
+                    t: t_next,
+                    i: 1,
+                    z: y_next,
+                    ka: self.y_max,
+                });
             }
             self.y = y_next;
             self.t_ok = t_next;
             self.steps += 1;
             let high = self.y > 1.0;
             if high && !self.high {
-                warning = Some(ModelWarning::VolumeNearZero { t: t_next, chamber: 1, volume: self.y });
+                warning = Some(ModelWarning::VolumeNearZero {
+                    t: t_next,
+                    chamber: 1,
+                    volume: self.y,
+                });
             }
             self.high = high;
         }
