@@ -451,9 +451,12 @@ unsafe fn instantiate_checked(
         Status::Ok,
         super::logger::Category::Events,
         format_args!(
-            "{F}: {} instantiated (GUID {})",
+            "{F}: {} instantiated (GUID {}), resources: {}",
             entry.model_identifier,
-            (entry.guid)()
+            (entry.guid)(),
+            resource_path
+                .as_ref()
+                .map_or("none".into(), |p| String::from_utf8_lossy(p.as_bytes()))
         ),
     );
     let instance = Instance::new(model, (entry.guid)(), logger, resource_path);

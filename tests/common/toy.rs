@@ -8,6 +8,7 @@
 //   |y| > y_max during a step  -> BarrierViolated (Discard), model left at the last sub-step
 //   y crossing 1 upwards       -> a ModelWarning (edge-triggered)
 //   |u| > 100 when computing e -> a ModelWarning from calculate_values
+//   h == PANIC_STEP            -> panics
 
 use serde::{Deserialize, Serialize};
 use servo_fmu::model::{DefaultExperiment, Model, ModelError, ModelInfo, ModelWarning, StepResult};
@@ -216,6 +217,9 @@ static LAG_VARIABLES: [Variable<Lag>; 13] = [
     },
 ];
 
+/// A step size that makes the toy panic (to test that panics never cross the ABI).
+pub const PANIC_STEP: f64 = 12345.0;
+
 impl Lag {
     fn u_eff(&self) -> f64 {
         if self.enabled {
@@ -281,6 +285,9 @@ impl Model for Lag {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> StepResult {
+        if h == PANIC_STEP {
+            panic!("toy model asked to panic");
+        }
         let n = self.n_sub.max(1);
         let dt = h / n as f64;
         let mut warning = None;
