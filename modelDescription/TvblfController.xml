@@ -42,12 +42,12 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Log events: initialization, steps, state changes"/>
-    <Category name="logStatusWarning" description="Log messages of calls that return fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Log messages of calls that return fmi2Discard"/>
-    <Category name="logStatusError" description="Log messages of calls that return fmi2Error"/>
-    <Category name="logStatusFatal" description="Log messages of calls that return fmi2Fatal"/>
-    <Category name="logAll" description="Log everything"/>
+    <Category name="logEvents" description="Informational messages: experiment setup, mode changes, state handling"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning, with the reason"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard (a step the model could not complete)"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal (always logged)"/>
+    <Category name="logAll" description="All of the above"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="50" stepSize="1e-4"/>
   <ModelVariables>

@@ -311,7 +311,7 @@ fn control_law_matches_independent_transcription_and_decreases_lyapunov() {
             let q = plain(&p, &r, &c, &m);
             let sc = p.net.scale;
             let f = [w.w[0][0] * sc[0], w.w[1][0] * sc[1], w.w[2][0] * sc[2]];
-            let [z1, z2, z3] = q.z;
+            let [_, z2, z3] = q.z;
             let ka = [c.ka[0][0], c.ka[1][0], c.ka[2][0]];
             // [M13], transcribed directly.
             let n = -q.beta[2] * z3 + f[0] * m.x2 + f[1] + q.alpha_dot[1]

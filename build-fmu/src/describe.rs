@@ -11,32 +11,7 @@ use servo_fmu::variables::{
 use std::collections::{HashMap, HashSet};
 
 /// The log categories declared in `<LogCategories>`: exactly those the FMI layer logs with.
-///
-/// Hook: when `src/fmi2` publishes its list, point this at it
-/// (e.g. `servo_fmu::fmi2::LOG_CATEGORIES`), keeping the `(name, description)` shape.
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logEvents",
-        "Log events: initialization, steps, state changes",
-    ),
-    (
-        "logStatusWarning",
-        "Log messages of calls that return fmi2Warning",
-    ),
-    (
-        "logStatusDiscard",
-        "Log messages of calls that return fmi2Discard",
-    ),
-    (
-        "logStatusError",
-        "Log messages of calls that return fmi2Error",
-    ),
-    (
-        "logStatusFatal",
-        "Log messages of calls that return fmi2Fatal",
-    ),
-    ("logAll", "Log everything"),
-];
+pub use servo_fmu::fmi2::LOG_CATEGORIES;
 
 /// `author` of every FMU.
 pub const AUTHOR: &str = "servo-fmu contributors";
