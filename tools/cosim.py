@@ -237,7 +237,8 @@ class _Slave:
          "Boolean": self.fmu.setBoolean}[var.type]([var.vr], [value])
 
 
-def run_python(fmus, connections, h, n, record, start_values=None, scheme="jacobi"):
+def run_python(fmus, connections, h, n, record, start_values=None, scheme="jacobi",
+               order=None):
     """The same system under a master written here over FMU2Slave.
 
     ``scheme="jacobi"`` repeats the call sequence of libcosim's fixed-step algorithm:
@@ -246,9 +247,10 @@ def run_python(fmus, connections, h, n, record, start_values=None, scheme="jacob
     holds the recorded variables read before the transfer (libcosim's view) and, in
     ``post``, after it (ecos's view).
 
-    ``scheme="gauss-seidel"``: per step, for each component in the listed order, its
-    connected inputs are set from the current outputs, then all components step; no lag
-    where the order follows the signal flow.
+    ``scheme="gauss-seidel"``: per step, for each component in ``order`` (default: as
+    listed), its connected inputs are set from the current outputs, then all components
+    step. With the direct-feedthrough components first (the controller, the load) and the
+    plant last, the plant applies u(t_k) computed from x(t_k): no lag.
     """
     _check_names(fmus, connections, record, start_values)
     slaves = {inst: _Slave(inst, p) for inst, p in fmus.items()}
@@ -279,7 +281,7 @@ def run_python(fmus, connections, h, n, record, start_values=None, scheme="jacob
         for k in range(n):
             tk = k * h
             if scheme == "gauss-seidel":
-                for inst in slaves:
+                for inst in order or slaves:
                     feed(inst)
             for s in slaves.values():
                 s.fmu.doStep(tk, h)
