@@ -152,6 +152,10 @@ def run_libcosim(fmus, connections, h, n, record, start_values=None, log_level="
         # libcosimpy returns the raw C status here: 0 is success
         if status != 0:
             raise RuntimeError(f"libcosim could not connect {src}.{sv} -> {dst}.{dv}")
+    return _libcosim_steps(ex, obs, idx, fmus, h, n, record)
+
+
+def _libcosim_steps(ex, obs, idx, fmus, h, n, record):
     getter = {"Real": obs.last_real_values, "Integer": obs.last_integer_values,
               "Boolean": obs.last_boolean_values}
     groups = {}
@@ -168,6 +172,51 @@ def run_libcosim(fmus, connections, h, n, record, start_values=None, log_level="
             got = getter[typ](idx[inst], [vr for _, vr in items])
             for (name, _), value in zip(items, got):
                 vals[(inst, name)][k] = value
+    return Result(t, vals)
+
+
+def run_libcosim_file(path, fmus, h, n, record, kind="osp", log_level="WARNING"):
+    """libcosim on a system file: ``kind="osp"`` an OspSystemStructure.xml
+    (CosimExecution.from_osp_config_file), ``kind="ssp"`` an .ssp/.ssd
+    (CosimExecution.from_ssp_file at the fixed step h). ``fmus`` ({instance: fmu_path})
+    only serves to look up value references of the recorded variables."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(getattr(CosimLogLevel, log_level))
+    if kind == "osp":
+        ex = CosimExecution.from_osp_config_file(os.fspath(path))
+    else:
+        ex = CosimExecution.from_ssp_file(os.fspath(path), step_size=int(round(h * 1e9)))
+    idx = {}
+    for info in ex.slave_infos():
+        name = info.name.decode() if isinstance(info.name, bytes) else info.name
+        idx[name] = info.index
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    return _libcosim_steps(ex, obs, idx, fmus, h, n, record)
+
+
+def run_ecos_ssp(path, fmus, h, n, record, parameter_set=None, log_level="warn"):
+    """ecos on an .ssp (EcosSimulation(ssp_path=...)); SSV bindings apply only for the
+    parameter set named here."""
+    from ecospy import EcosLib, EcosSimulation
+
+    EcosLib.set_log_level(log_level)
+    t = np.empty(n)
+    vals = {key: np.empty(n) for key in record}
+    with EcosSimulation(ssp_path=os.fspath(path), step_size=h) as sim:
+        if sim.init(parameter_set=parameter_set) is False:
+            raise RuntimeError(f"ecos init failed: {EcosLib.get_last_error()}")
+        get = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool}
+        kinds = [(key, get[variables(fmus[key[0]])[key[1]].type], f"{key[0]}::{key[1]}")
+                 for key in record]
+        for k in range(n):
+            t[k] = sim.step(1)
+            for key, g, ident in kinds:
+                vals[key][k] = g(ident)
+        sim.terminate()
     return Result(t, vals)
 
 

@@ -1,0 +1,301 @@
+"""SSP 1.0 packages of the servo system, generated from the FMUs' modelDescription.xml.
+
+    python tools/ssp.py OUT.ssp [--fmu-dir target/fmu] [--load RodLoad.fmu]
+                        [--set inst.var=value ...]
+
+The archive holds
+  SystemStructure.ssd   components (plant, controller, optional load), their connectors with
+                        types and units, the connections of design/fmus.md, the unit
+                        definitions, and a default experiment;
+  resources/<Model>.fmu the FMUs;
+  resources/<inst>.ssv  one parameter set per component: every parameter of the FMU with its
+                        start value from modelDescription.xml, plus the overrides given;
+                        bound to the component with ssd:ParameterBindings. All sets are
+                        named PARAMETER_SET ("initial"): ecos applies SSV bindings only for
+                        the set named at init, libcosim applies every binding.
+A load FMU without units (PythonFMU writes none) gets its connectors' units from the
+connected plant connectors.
+
+``read_ssp`` is a small reader that returns the system in the form tools/cosim.py runs
+(``fmus, connections, start_values``), and ``validate_ssp`` checks the .ssd and .ssv files
+against the SSP 1.0 XSDs that fmpy ships (fmpy/ssp/schema).
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+
+from fmpy import read_model_description
+from lxml import etree
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import cosim  # noqa: E402
+
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+}
+FMU_TYPE = "application/x-fmu-sharedlibrary"
+BASE_UNITS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
+# every component's SSV carries this set name: ecos applies SSV bindings only for the set
+# named at init (EcosSimulation.init(parameter_set=PARAMETER_SET)); libcosim applies them all
+PARAMETER_SET = "initial"
+
+
+def _q(prefix, tag):
+    return f"{{{NS[prefix]}}}{tag}"
+
+
+def _fmt(value, typ):
+    if typ == "Boolean":
+        return "true" if value in (True, 1, "true", "1") else "false"
+    if typ == "Integer":
+        return str(int(value))
+    return repr(float(value))
+
+
+def _connectors(md):
+    """(name, kind, type, unit) of the inputs and outputs of a model description."""
+    out = []
+    for v in md.modelVariables:
+        if v.causality in ("input", "output"):
+            out.append((v.name, v.causality, v.type, v.unit))
+    return out
+
+
+def _parameters(md):
+    return [(v.name, v.type, v.start) for v in md.modelVariables
+            if v.causality == "parameter" and v.start is not None]
+
+
+def build_ssd(fmus: dict, connections, overrides=None, stop_time=5.0, name="servo"):
+    """The SystemStructure.ssd tree and the per-component SSV trees.
+    fmus: {instance: fmu_path}; overrides: {instance: {parameter: value}}."""
+    overrides = overrides or {}
+    mds = {inst: read_model_description(os.fspath(p)) for inst, p in fmus.items()}
+    # units: the FMU's own, else the connected partner's
+    unit_of = {}
+    for inst, md in mds.items():
+        for cname, _, _, unit in _connectors(md):
+            unit_of[(inst, cname)] = unit
+    for src, sv, dst, dv in connections:
+        a, b = unit_of.get((src, sv)), unit_of.get((dst, dv))
+        if a is None and b is not None:
+            unit_of[(src, sv)] = b
+        if b is None and a is not None:
+            unit_of[(dst, dv)] = a
+    unit_defs = {}
+    for md in mds.values():
+        for u in md.unitDefinitions:
+            unit_defs.setdefault(u.name, u)
+    used_units = {u for u in unit_of.values() if u is not None}
+    missing = used_units - set(unit_defs)
+    if missing:
+        raise ValueError(f"units without a definition in any modelDescription: {missing}")
+
+    root = etree.Element(_q("ssd", "SystemStructureDescription"), nsmap=NS, version="1.0",
+                         name=name, generationTool="servo-fmu tools/ssp.py")
+    system = etree.SubElement(root, _q("ssd", "System"), name=name,
+                              description="hydraulic servo plant under the TVBLF controller")
+    elements = etree.SubElement(system, _q("ssd", "Elements"))
+    ssvs = {}
+    for inst, md in mds.items():
+        src = f"resources/{Path(fmus[inst]).name}"
+        comp = etree.SubElement(elements, _q("ssd", "Component"), name=inst, type=FMU_TYPE,
+                                source=src)
+        conns = etree.SubElement(comp, _q("ssd", "Connectors"))
+        for cname, kind, typ, _ in _connectors(md):
+            c = etree.SubElement(conns, _q("ssd", "Connector"), name=cname, kind=kind)
+            attrs = {}
+            if typ == "Real" and unit_of.get((inst, cname)):
+                attrs["unit"] = unit_of[(inst, cname)]
+            etree.SubElement(c, _q("ssc", typ), **attrs)
+        params = _parameters(md)
+        unknown = set(overrides.get(inst, {})) - {p for p, _, _ in params}
+        if unknown:
+            raise KeyError(f"{inst} has no parameters {sorted(unknown)}")
+        if params:
+            ssvs[inst] = build_ssv(inst, params, overrides.get(inst, {}), md)
+            pbs = etree.SubElement(comp, _q("ssd", "ParameterBindings"))
+            etree.SubElement(pbs, _q("ssd", "ParameterBinding"), source=f"resources/{inst}.ssv")
+    cs = etree.SubElement(system, _q("ssd", "Connections"))
+    for src, sv, dst, dv in connections:
+        etree.SubElement(cs, _q("ssd", "Connection"), startElement=src, startConnector=sv,
+                         endElement=dst, endConnector=dv)
+    if used_units:
+        units = etree.SubElement(root, _q("ssd", "Units"))
+        for uname in sorted(used_units):
+            u = unit_defs[uname]
+            ue = etree.SubElement(units, _q("ssc", "Unit"), name=uname)
+            bu = u.baseUnit
+            attrs = {}
+            if bu is not None:
+                for b in BASE_UNITS:
+                    e = getattr(bu, b, 0)
+                    if e:
+                        attrs[b] = str(int(e))
+                if getattr(bu, "factor", 1.0) != 1.0:
+                    attrs["factor"] = repr(float(bu.factor))
+                if getattr(bu, "offset", 0.0) != 0.0:
+                    attrs["offset"] = repr(float(bu.offset))
+            etree.SubElement(ue, _q("ssc", "BaseUnit"), **attrs)
+    etree.SubElement(root, _q("ssd", "DefaultExperiment"), startTime="0",
+                     stopTime=repr(float(stop_time)))
+    return root, ssvs
+
+
+def build_ssv(inst, params, overrides, md):
+    units = {v.name: v.unit for v in md.modelVariables}
+    root = etree.Element(_q("ssv", "ParameterSet"), nsmap={"ssv": NS["ssv"], "ssc": NS["ssc"]},
+                         version="1.0", name=PARAMETER_SET)
+    ps = etree.SubElement(root, _q("ssv", "Parameters"))
+    for pname, typ, start in params:
+        value = overrides.get(pname, start)
+        if typ == "Boolean" and isinstance(value, str):
+            value = value.lower() == "true"
+        p = etree.SubElement(ps, _q("ssv", "Parameter"), name=pname)
+        attrs = {"value": _fmt(value, typ)}
+        if typ == "Real" and units.get(pname):
+            attrs["unit"] = units[pname]
+        etree.SubElement(p, _q("ssv", typ), **attrs)
+    return root
+
+
+def _xml_bytes(tree):
+    return etree.tostring(tree, xml_declaration=True, encoding="UTF-8", pretty_print=True)
+
+
+def write_ssp(out, fmus, connections, overrides=None, stop_time=5.0):
+    """Writes the .ssp archive; returns its path."""
+    out = Path(out)
+    ssd, ssvs = build_ssd(fmus, connections, overrides, stop_time)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", _xml_bytes(ssd))
+        for inst, tree in ssvs.items():
+            z.writestr(f"resources/{inst}.ssv", _xml_bytes(tree))
+        for p in fmus.values():
+            z.write(p, f"resources/{Path(p).name}")
+    return out
+
+
+def schema_dir():
+    import fmpy
+    return Path(fmpy.__file__).parent / "ssp" / "schema"
+
+
+def validate_ssp(path):
+    """Problems found by the SSP 1.0 XSDs in SystemStructure.ssd and every .ssv, plus
+    references that the schemas cannot check (sources present, connections naming existing
+    connectors); [] when none."""
+    problems = []
+    sd = schema_dir()
+    schemas = {"ssd": etree.XMLSchema(etree.parse(str(sd / "SystemStructureDescription.xsd"))),
+               "ssv": etree.XMLSchema(etree.parse(str(sd / "SystemStructureParameterValues.xsd")))}
+    with zipfile.ZipFile(path) as z:
+        names = set(z.namelist())
+        if "SystemStructure.ssd" not in names:
+            return ["no SystemStructure.ssd at the archive root"]
+        ssd = etree.fromstring(z.read("SystemStructure.ssd"))
+        if not schemas["ssd"].validate(ssd):
+            problems += [f"SystemStructure.ssd: {e.message} (line {e.line})"
+                         for e in schemas["ssd"].error_log]
+        connectors = {}
+        for comp in ssd.iterfind(".//ssd:Component", NS):
+            if comp.get("source") not in names:
+                problems.append(f"component {comp.get('name')}: {comp.get('source')} missing")
+            connectors[comp.get("name")] = {c.get("name"): c.get("kind")
+                                            for c in comp.iterfind("ssd:Connectors/ssd:Connector", NS)}
+            for pb in comp.iterfind("ssd:ParameterBindings/ssd:ParameterBinding", NS):
+                src = pb.get("source")
+                if src not in names:
+                    problems.append(f"component {comp.get('name')}: {src} missing")
+                    continue
+                ssv = etree.fromstring(z.read(src))
+                if not schemas["ssv"].validate(ssv):
+                    problems += [f"{src}: {e.message} (line {e.line})"
+                                 for e in schemas["ssv"].error_log]
+        for c in ssd.iterfind(".//ssd:Connection", NS):
+            for end, kind in (("start", "output"), ("end", "input")):
+                el, cn = c.get(f"{end}Element"), c.get(f"{end}Connector")
+                if connectors.get(el, {}).get(cn) != kind:
+                    problems.append(f"connection {el}.{cn}: no {kind} connector of that name")
+    return problems
+
+
+def read_ssp(path, workdir=None):
+    """The system in a .ssp as (fmus, connections, start_values) for tools/cosim.py:
+    FMUs extracted to workdir, connections by instance and connector name, start values
+    from the components' SSV parameter bindings (typed as the SSV says)."""
+    workdir = Path(workdir or tempfile.mkdtemp(prefix="ssp_"))
+    with zipfile.ZipFile(path) as z:
+        z.extractall(workdir)
+    ssd = etree.parse(str(workdir / "SystemStructure.ssd")).getroot()
+    fmus, start_values = {}, {}
+    conv = {"Real": float, "Integer": int, "Boolean": lambda s: s.lower() == "true",
+            "String": str}
+    for comp in ssd.iterfind(".//ssd:Component", NS):
+        inst = comp.get("name")
+        if comp.get("type", FMU_TYPE) != FMU_TYPE:
+            raise ValueError(f"{inst}: unsupported component type {comp.get('type')}")
+        fmus[inst] = str(workdir / comp.get("source"))
+        vals = {}
+        for pb in comp.iterfind("ssd:ParameterBindings/ssd:ParameterBinding", NS):
+            prefix = pb.get("prefix", "")
+            ssv = etree.parse(str(workdir / pb.get("source"))).getroot()
+            for p in ssv.iterfind(".//ssv:Parameter", NS):
+                typed = p[0]
+                typ = etree.QName(typed).localname
+                name = p.get("name")
+                if prefix and name.startswith(prefix):
+                    name = name[len(prefix):]
+                vals[name] = conv[typ](typed.get("value"))
+        if vals:
+            start_values[inst] = vals
+    connections = [(c.get("startElement"), c.get("startConnector"), c.get("endElement"),
+                    c.get("endConnector")) for c in ssd.iterfind(".//ssd:Connection", NS)]
+    return fmus, connections, start_values
+
+
+def parse_sets(items):
+    """["controller.constraint.c1=0.03", ...] -> {"controller": {"constraint.c1": 0.03}}"""
+    out = {}
+    for item in items or []:
+        key, value = item.split("=", 1)
+        inst, name = key.split(".", 1)
+        v = value.strip()
+        if v.lower() in ("true", "false"):
+            val = v.lower() == "true"
+        else:
+            try:
+                val = int(v)
+            except ValueError:
+                val = float(v)
+        out.setdefault(inst, {})[name] = val
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("out")
+    ap.add_argument("--fmu-dir", default=str(cosim.ROOT / "target" / "fmu"))
+    ap.add_argument("--load", help="a load FMU (x, v in; F_load out) to include")
+    ap.add_argument("--set", nargs="*", default=[], help="inst.parameter=value overrides")
+    ap.add_argument("--stop-time", type=float, default=5.0)
+    a = ap.parse_args(argv)
+    fmus, conns = cosim.servo_system(a.fmu_dir, a.load)
+    path = write_ssp(a.out, fmus, conns, parse_sets(a.set), a.stop_time)
+    problems = validate_ssp(path)
+    for p in problems:
+        print("problem:", p)
+    print(path)
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
