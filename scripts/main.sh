@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The main job: the paper reproduction. On a fresh machine (Rust and Python 3 only):
+# builds the four FMUs, simulates PaperExample and ServoLoop through fmpy (0..50 s),
+# writes the results to out/PaperExample.csv and out/ServoLoop.csv, draws the paper's
+# Figures 1-6 for both into out/figures/, compares PaperExample with servo-sim --preset
+# paper, and prints the constraint summary table (also in out/summary.md).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+step() { printf '\n== %s ==\n' "$*"; }
+
+step "build the FMUs"
+cargo run --release -q -p build-fmu -- --out target/fmu
+
+step "python environment"
+bash scripts/python-env.sh
+
+mkdir -p out/figures
+step "servo-sim --preset paper (the same loop without the FMI layer, for comparison)"
+cargo run --release -q --bin servo-sim -- --preset paper --out out/servo-sim-paper.csv --every 0.01
+
+step "simulate PaperExample and ServoLoop through fmpy, draw Figures 1-6, summarize"
+start=$(date +%s)
+.venv/bin/python tools/paper_figures.py --fmu-dir target/fmu --out out \
+  --compare out/servo-sim-paper.csv
+echo
+echo "results: out/PaperExample.csv out/ServoLoop.csv out/servo-sim-paper.csv"
+echo "figures: out/figures/ ($(ls out/figures/*.png | wc -l) PNG files)"
+echo "simulation and figures took $(( $(date +%s) - start )) s"
