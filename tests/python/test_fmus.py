@@ -43,15 +43,18 @@ def test_cli_simulate_runs_the_default_experiment(fmu_path, model, tmp_path):
     r = subprocess.run([FMPY, "simulate", fmu_path(model), "--output-file", str(out)],
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
-    data = np.genfromtxt(out, delimiter=",", names=True)
+    data = np.genfromtxt(out, delimiter=",", names=True, dtype=None, encoding=None)
     md = read_model_description(fmu_path(model))
     for name in data.dtype.names:
-        assert np.all(np.isfinite(data[name])), f"{model}: {name} not finite"
+        if data[name].dtype.kind == "f":
+            assert np.all(np.isfinite(data[name])), f"{model}: {name} not finite"
+    if model in ("ServoLoop", "PaperExample"):
+        assert np.all(np.char.lower(data["constraints_ok"].astype(str)) == "true")
     if model == "TvblfController":
         assert data["time"][-1] < 1.0
         assert "barrier crossed" in r.stdout + r.stderr
     else:
-        assert data["time"][-1] == pytest.approx(md.defaultExperiment.stopTime)
+        assert data["time"][-1] == pytest.approx(float(md.defaultExperiment.stopTime))
 
 
 def test_cli_simulate_controller_with_external_reference(fmu_path, tmp_path):
@@ -62,7 +65,7 @@ def test_cli_simulate_controller_with_external_reference(fmu_path, tmp_path):
                         "--start-values", "reference.external", "true"],
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
-    data = np.genfromtxt(out, delimiter=",", names=True)
+    data = np.genfromtxt(out, delimiter=",", names=True, dtype=None, encoding=None)
     assert data["time"][-1] == pytest.approx(50.0)
     assert np.all(data["u"] == 0.0)
 
@@ -132,33 +135,54 @@ def cosimulate(fmu_path, t_stop, h):
         if k == n:
             break
         plant.setReal([pv["u"]], [u])
-        assert plant.doStep(t, h) == 0
-        assert ctrl.doStep(t, h) == 0
+        plant.doStep(t, h)  # fmpy raises on any status above Warning
+        ctrl.doStep(t, h)
     for s in (plant, ctrl):
         s.terminate()
         s.freeInstance()
     return rec
 
 
+def _servo_loop(fmu_path, t_stop, h, names):
+    return simulate_fmu(fmu_path("ServoLoop"), stop_time=t_stop, output_interval=h,
+                        start_values={"disturbance.w_amp": 0.0, "solver.step": h},
+                        output=names)
+
+
 def test_cosimulated_plant_and_controller_reproduce_servo_loop(fmu_path):
     """Plant and controller as two FMU2Slaves at h = 1e-4 s against ServoLoop. The master
     reads the plant at t_k, feeds the controller and applies u_k over [t_k, t_k + h]: the
-    command is the same zero-order hold as inside ServoLoop. What differs is the weight
-    law: the controller FMU integrates [M14] with its inputs held at x(t_k), ServoLoop with
-    the RK4 stage states, an O(h) difference per unit time in W (Theta3 = 1e-5, sigma = 1e-3
-    make W slow). Tolerance: 1 % of the position barrier k_a1 on x1 and z1, and 1e-3 V on u."""
+    command is the same zero-order hold as inside ServoLoop. What differs is the weight law
+    [M14]: the controller FMU integrates it with its inputs held at x(t_k), ServoLoop with
+    the RK4 stage states. That is a first-order (O(h)) coupling error, so the deviation must
+    halve when h halves (checked below), and at 1e-4 s it stays below 1 % of the position
+    barrier k_a1 (x1, z1) and 1e-3 V (u). ServoLoop's built-in flow error w(t) is switched
+    off, since the plant FMU takes it as the input Q_error (0 here)."""
     t_stop, h = 5.0, 1e-4
     rec = cosimulate(fmu_path, t_stop, h)
-    ref = simulate_fmu(fmu_path("ServoLoop"), stop_time=t_stop, output_interval=h,
-                       output=["x1", "u", "z1", "ka1"])
+    ref = _servo_loop(fmu_path, t_stop, h, ["x1", "u", "z1", "ka1"])
     assert len(ref) == len(rec)
     np.testing.assert_allclose(ref["time"], rec[:, 0], atol=1e-9)
     ka1 = ref["ka1"].min()
-    assert np.abs(rec[:, 1] - ref["x1"]).max() < 0.01 * ka1
+    dev = np.abs(rec[:, 1] - ref["x1"]).max()
+    print(f"co-simulation vs ServoLoop: max |x1 deviation| = {dev:.3e} m, k_a1 >= {ka1:.3e} m")
+    assert dev < 0.01 * ka1
     assert np.abs(rec[:, 3] - ref["z1"]).max() < 0.01 * ka1
     assert np.abs(rec[:, 2] - ref["u"]).max() < 1e-3
     # the co-simulated loop keeps its barrier
     assert np.all(np.abs(rec[:, 3]) < rec[:, 4])
+
+
+def test_cosimulation_error_is_first_order_in_the_step(fmu_path):
+    """The deviation from ServoLoop comes from the zero-order hold of the controller's inputs
+    during its weight integration: halving h must halve it (ratio 2 +- 20 %)."""
+    devs = []
+    for h in (2e-4, 1e-4):
+        rec = cosimulate(fmu_path, 2.0, h)
+        ref = _servo_loop(fmu_path, 2.0, h, ["x1"])
+        devs.append(np.abs(rec[:, 1] - ref["x1"]).max())
+    ratio = devs[0] / devs[1]
+    assert 1.6 < ratio < 2.4, devs
 
 
 def test_barrier_crossing_stops_fmpy_cleanly_with_a_reason(fmu_path, capfd):
