@@ -25,7 +25,16 @@ static void logger(void *env, const char *name, fmi2Status s, const char *cat, c
   fprintf(stderr, "[%s][%d][%s] %s\n", name, s, cat, msg);
 }
 
-#define LOAD(T, name) T name = (T)dlsym(lib, #name); if (!name) { fprintf(stderr, "missing %s\n", #name); return 2; }
+typedef fmi2Component (*Instantiate)(const char *, int, const char *, const char *,
+                                     const fmi2CallbackFunctions *, int, int);
+typedef fmi2Status (*SetupExperiment)(fmi2Component, int, double, double, int, double);
+typedef fmi2Status (*Mode)(fmi2Component);
+typedef fmi2Status (*DoStep)(fmi2Component, double, double, int);
+typedef fmi2Status (*GetReal)(fmi2Component, const unsigned *, size_t, double *);
+typedef fmi2Status (*SetBoolean)(fmi2Component, const unsigned *, size_t, const int *);
+typedef void (*FreeInstance)(fmi2Component);
+
+#define LOAD(T, var, sym) T var = (T)dlsym(lib, sym); if (!var) { fprintf(stderr, "missing %s\n", sym); return 2; }
 
 static double now(void) {
   struct timespec ts;
@@ -42,14 +51,14 @@ int main(int argc, char **argv) {
   if (argc < 7) { fprintf(stderr, "usage: %s LIB GUID STEP NSTEPS TRUE_VR VR...\n", argv[0]); return 2; }
   void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
   if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
-  LOAD(fmi2Component (*)(const char *, int, const char *, const char *, const fmi2CallbackFunctions *, int, int), fmi2Instantiate)
-  LOAD(fmi2Status (*)(fmi2Component, int, double, double, int, double), fmi2SetupExperiment)
-  LOAD(fmi2Status (*)(fmi2Component), fmi2EnterInitializationMode)
-  LOAD(fmi2Status (*)(fmi2Component), fmi2ExitInitializationMode)
-  LOAD(fmi2Status (*)(fmi2Component, double, double, int), fmi2DoStep)
-  LOAD(fmi2Status (*)(fmi2Component, const unsigned *, size_t, double *), fmi2GetReal)
-  LOAD(void (*)(fmi2Component), fmi2FreeInstance)
-  LOAD(fmi2Status (*)(fmi2Component, const unsigned *, size_t, const int *), fmi2SetBoolean)
+  LOAD(Instantiate, fmi2Instantiate, "fmi2Instantiate")
+  LOAD(SetupExperiment, fmi2SetupExperiment, "fmi2SetupExperiment")
+  LOAD(Mode, fmi2EnterInitializationMode, "fmi2EnterInitializationMode")
+  LOAD(Mode, fmi2ExitInitializationMode, "fmi2ExitInitializationMode")
+  LOAD(DoStep, fmi2DoStep, "fmi2DoStep")
+  LOAD(GetReal, fmi2GetReal, "fmi2GetReal")
+  LOAD(FreeInstance, fmi2FreeInstance, "fmi2FreeInstance")
+  LOAD(SetBoolean, fmi2SetBoolean, "fmi2SetBoolean")
   double h = atof(argv[3]);
   long n = atol(argv[4]);
   long true_vr = atol(argv[5]);

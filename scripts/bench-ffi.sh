@@ -9,7 +9,7 @@ cargo build --release --lib -q
 lib="$root/target/release/libservo_fmu.so"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-gcc -O2 -o "$work/harness" benches/ffi_harness.c -ldl
+gcc -O2 -Wall -Werror -o "$work/harness" benches/ffi_harness.c -ldl
 printf '%-18s %10s %8s %14s\n' model "step [s]" steps "C ABI ns/step"
 for model in HydraulicServo TvblfController ServoLoop PaperExample; do
   read -r guid step true_vr vrs < <(python3 - "$root/modelDescription/$model.xml" <<'PY'

@@ -27,6 +27,9 @@ pub trait DynModel: Send {
     fn has_setter(&self, vr: u32) -> bool;
 
     fn get_real(&self, vr: u32) -> Result<f64, AccessError>;
+    /// Reads several Reals at once (one table lookup for the whole array): on failure the
+    /// index into `vr` and the reason.
+    fn get_reals(&self, vr: &[u32], out: &mut [f64]) -> Result<(), (usize, AccessError)>;
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), AccessError>;
     fn get_integer(&self, vr: u32) -> Result<i32, AccessError>;
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), AccessError>;
@@ -82,6 +85,24 @@ impl<M: Model> DynModel for M {
                 actual: a.var_type(),
             }),
         }
+    }
+    fn get_reals(&self, vr: &[u32], out: &mut [f64]) -> Result<(), (usize, AccessError)> {
+        let table = M::variables();
+        for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
+            match table.get(r as usize).map(|v| &v.access) {
+                Some(Access::Real { get, .. }) => *o = get(self),
+                Some(a) => {
+                    return Err((
+                        i,
+                        AccessError::WrongType {
+                            actual: a.var_type(),
+                        },
+                    ))
+                }
+                None => return Err((i, AccessError::UnknownReference)),
+            }
+        }
+        Ok(())
     }
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), AccessError> {
         match row::<M>(vr)?.access {

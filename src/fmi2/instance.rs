@@ -566,11 +566,8 @@ impl Instance {
             self.begin(f)?;
             self.lengths(f, vr.len(), out.len())?;
             let status = self.refresh(f)?;
-            for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
-                match self.model.get_real(r) {
-                    Ok(v) => *o = v,
-                    Err(e) => return Err(self.access_error(f, i, r, VarType::Real, e)),
-                }
+            if let Err((i, e)) = self.model.get_reals(vr, out) {
+                return Err(self.access_error(f, i, vr[i], VarType::Real, e));
             }
             Ok(status)
         })())
