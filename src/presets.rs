@@ -199,10 +199,103 @@ pub fn gaussian_network(n: usize, p: &Preset) -> NetworkConfig {
     }
 }
 
-/// The physical preset with Gaussian RBF networks (model.md 3.2), tuned so that it tracks
-/// at least as well as the constant basis (README, "Gaussian networks").
+/// The network of [`physical_gaussian`]: 3 x 3 Gaussian nodes over X = (x1/c_1, x2/c_2)
+/// (c_i the state constraints' centres of [M8]; x3 is not an input), centres on
+/// {-1, 0, 1}^2, width eta = 1 (the centre spacing), normalised basis (partition of unity),
+/// unit amplitudes. docs/gaussian-tuning.md gives the reasoning.
+pub fn physical_gaussian_network(p: &Preset) -> NetworkConfig {
+    let c = p.controller.kb_c;
+    NetworkConfig {
+        kind: BasisKind::Gaussian,
+        grid: [3, 3, 1],
+        input_scale: [c[0], c[1], f64::INFINITY],
+        span: 1.0,
+        width: 1.0,
+        normalized: true,
+        scale: [1.0; 3],
+    }
+}
+
+/// [M14] adaptation gains of [`physical_gaussian`]: Theta2 and Theta3 are 1000 times the
+/// constant-basis preset's. With the normalised basis, f_hat_i changes at the rate
+/// Theta_i sum_j phi_j^2 (mean sum_j phi_j^2 ~ 0.19 along the physical trajectory), so the
+/// common mode of W2 adapts ~190 times faster than the constant basis' W2, fast enough to
+/// follow the time-varying flow error w(t) of [M5]/[M6]; W1 keeps Theta1 = 1 (a faster W1
+/// makes the tail error worse: W1 and W3 are only identifiable through their ratio in u).
+pub const PHYSICAL_GAUSSIAN_THETA: [f64; 3] = [1.0, 1000.0, 1e-2];
+
+/// The physical preset with Gaussian RBF networks (model.md 3.2): [`physical`] with the
+/// network [`physical_gaussian_network`] and the gains [`PHYSICAL_GAUSSIAN_THETA`];
+/// everything else (plant, gamma, delta, sigma, m_f3, W(0), constraints) is unchanged.
+/// Tuned so that it tracks better than the constant basis with the flow error on and off
+/// (docs/gaussian-tuning.md).
 pub fn physical_gaussian() -> Preset {
     let mut p = physical();
-    p.controller.net = gaussian_network(27, &p);
+    p.controller.net = physical_gaussian_network(&p);
+    p.controller.theta = PHYSICAL_GAUSSIAN_THETA;
     p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::closed_loop::ClosedLoop;
+
+    #[test]
+    fn physical_gaussian_changes_only_the_networks_and_their_gains() {
+        let (c, g) = (physical(), physical_gaussian());
+        assert_eq!(c.plant, g.plant);
+        assert_eq!(
+            (c.w_amp, c.d, c.step, c.t_stop),
+            (g.w_amp, g.d, g.step, g.t_stop)
+        );
+        let (cc, gc) = (c.controller, g.controller);
+        assert_eq!(cc.net.kind, BasisKind::Constant);
+        assert_eq!(gc.net.kind, BasisKind::Gaussian);
+        assert_eq!(gc.net.nodes(), 9);
+        let mut same = gc;
+        same.net = cc.net;
+        same.theta = cc.theta;
+        assert_eq!(same, cc);
+        gc.validate().unwrap();
+        // The reference stays inside the grid: |yd|, |yd'| < span in normalised units
+        // ([M7]: |yd| <= Ad pi/4 and |yd'| <= |a'| + |a| |b'| <= Ad (wd + pi/4)).
+        let q = std::f64::consts::FRAC_PI_4;
+        let x1 = cc.ad * q / gc.net.input_scale[0];
+        let x2 = cc.ad * (cc.wd + q) / gc.net.input_scale[1];
+        assert!(x1 < gc.net.span && x2 < gc.net.span, "{x1} {x2}");
+        assert!(gc.net.input_scale[2].is_infinite());
+    }
+
+    /// RMS z1 over the last 10 s and whether every constraint held over 0..50 s.
+    fn tail_rms(p: Preset) -> (f64, bool) {
+        let mut cl = ClosedLoop::new(p, 0.0).unwrap();
+        let mut s = crate::summary::Summary::new(50.0);
+        s.add(&cl.sample());
+        let n = (50.0 / p.step).round() as u64;
+        for k in 0..n {
+            cl.step_to(p.step, (k + 1) as f64 * p.step).unwrap();
+            s.add(&cl.sample());
+        }
+        (s.rms_z1_tail(), s.constraints_held())
+    }
+
+    /// The improvement docs/gaussian-tuning.md reports is at least a factor 5 in RMS z1 of
+    /// the last 10 s, flow error on and off (1e6 RK4 steps: release builds only).
+    #[test]
+    #[cfg_attr(debug_assertions, ignore = "long closed-loop run; use --release")]
+    fn physical_gaussian_reduces_the_tail_error_by_a_factor_5() {
+        for w_amp in [physical().w_amp, 0.0] {
+            let mut c = physical();
+            c.w_amp = w_amp;
+            let mut g = physical_gaussian();
+            g.w_amp = w_amp;
+            let ((rc, okc), (rg, okg)) = (tail_rms(c), tail_rms(g));
+            assert!(okc && okg, "w_amp {w_amp}: constraints");
+            assert!(
+                5.0 * rg < rc,
+                "w_amp {w_amp}: Gaussian {rg:e}, constant {rc:e}"
+            );
+        }
+    }
 }
