@@ -1,7 +1,7 @@
 //! `servo-sim`: runs the closed loop (plant + TVBLF controller) of a preset and writes CSV.
 //!
 //! ```text
-//! servo-sim --preset paper|physical --out FILE.csv [--step H] [--stop T] [--every DT]
+//! servo-sim --preset paper|physical|physical-gaussian --out FILE.csv [--step H] [--stop T] [--every DT]
 //!           [--nodes N] [--no-w]
 //! ```
 //! Prints a summary: min over t of k_bi - |x_i| and of k_ai - |z_i|, max|z1|, RMS z1 over the
@@ -24,7 +24,8 @@ struct Args {
     no_w: bool,
 }
 
-const USAGE: &str = "usage: servo-sim --preset paper|physical [--out FILE.csv] [--step H] \
+const USAGE: &str =
+    "usage: servo-sim --preset paper|physical|physical-gaussian [--out FILE.csv] [--step H] \
 [--stop T] [--every DT] [--nodes N] [--no-w]";
 
 fn parse_args() -> Result<Args, String> {
@@ -76,7 +77,12 @@ fn build_preset(a: &Args) -> Result<Preset, String> {
     let mut p = match a.preset.as_str() {
         "paper" => presets::paper(),
         "physical" => presets::physical(),
-        other => return Err(format!("unknown preset '{other}' (paper|physical)")),
+        "physical-gaussian" => presets::physical_gaussian(),
+        other => {
+            return Err(format!(
+                "unknown preset '{other}' (paper|physical|physical-gaussian)"
+            ))
+        }
     };
     if let Some(h) = a.step {
         p.step = h;
@@ -85,7 +91,11 @@ fn build_preset(a: &Args) -> Result<Preset, String> {
         p.t_stop = t;
     }
     if let Some(n) = a.nodes {
+        // n Gaussian nodes with the tuned adaptation gains of the physical-gaussian preset
         p.controller.net = presets::gaussian_network(n, &p);
+        if a.preset != "paper" {
+            p.controller.theta = presets::PHYSICAL_GAUSSIAN_THETA;
+        }
     }
     if a.no_w {
         p.w_amp = 0.0;
