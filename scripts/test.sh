@@ -19,6 +19,9 @@ cargo clippy --workspace --all-targets -- -D warnings
 step "cargo test (release: closed-loop runs are long)"
 cargo test --workspace --release
 
+step "closed-loop margins (printed)"
+cargo test --release --test closed_loop -- --nocapture --test-threads 1 2>&1 | grep -E '^(\||[a-z].*:$|  min|  max|  RMS|  constraints|physical @|test result)'
+
 step "build the FMUs"
 cargo run --release -p build-fmu -- --out target/fmu
 
