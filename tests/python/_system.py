@@ -11,7 +11,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 sys.path.insert(0, str(ROOT / "tools" / "load_fmu"))
 
 import cosim  # noqa: E402
-from build import build_load_fmu  # noqa: E402
+from build_load import build_load_fmu  # noqa: E402
 
 H = 1e-4       # communication step [s]
 T_END = 5.0    # experiment length [s]

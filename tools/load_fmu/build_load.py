@@ -1,7 +1,7 @@
 """Builds tools/load_fmu/RodLoad.py into RodLoad.fmu with `pythonfmu build` (a different
 exporter than build-fmu), rebuilding only when the script changed.
 
-    python tools/load_fmu/build.py [DEST_DIR]      (default: target/load)
+    python tools/load_fmu/build_load.py [DEST_DIR]      (default: target/load)
 """
 import hashlib
 import subprocess
