@@ -11,10 +11,12 @@
 //!
 //! Time is t_k = t_start + k h within an interval ([`SubSteps`]), never an accumulated sum.
 
-use crate::controller::{Constraints, ControlOutput, Measurement, Reference, Weights};
+use crate::controller::{
+    Constraints, ControlOutput, Measurement, NodeVec, Reference, RkStage, Weights,
+};
 use crate::model::{finite, ModelError, StepResult};
 use crate::ode::{OdeState, OdeSystem, Rk4, SubSteps};
-use crate::plant::{PlantInputs, PlantOutputs, PlantParams, PlantState, WarningLatch};
+use crate::plant::{PlantCoeffs, PlantInputs, PlantOutputs, PlantParams, PlantState, WarningLatch};
 use crate::presets::Preset;
 use serde::{Deserialize, Serialize};
 
@@ -94,8 +96,33 @@ impl TimeCache {
 /// The coupled RHS for one step: the command is held.
 struct Coupled<'a> {
     p: &'a Preset,
+    /// The plant's derived constants, built once per step.
+    k: &'a PlantCoeffs,
     u: f64,
     cache: &'a mut TimeCache,
+    /// Set when the controller has been evaluated at the step's start (t, x, W) (the first
+    /// RK4 stage's point): that stage reuses the evaluation's chain instead of rebuilding it.
+    first: Option<FirstStage>,
+}
+
+/// What the adaptive law [M14] needs from the chain at the step's start, taken from the
+/// evaluation of [M13] at the same point (bit-identical to rebuilding it).
+#[derive(Clone, Copy)]
+struct FirstStage {
+    /// s3 = z3/(k_a3^2 - z3^2) (3.3).
+    s3: f64,
+}
+
+impl FirstStage {
+    /// From an evaluation at the stage's point: z3 and k_a3 as `Chain` computed them.
+    #[inline]
+    fn from_output(out: &ControlOutput) -> Self {
+        let z3 = out.z[2];
+        let ka3 = out.ka[2];
+        FirstStage {
+            s3: z3 / ((ka3 - z3) * (ka3 + z3)), // 3.3: s3 = z3/(k_a3^2 - z3^2), as in Chain
+        }
+    }
 }
 
 impl OdeSystem<LoopState> for Coupled<'_> {
@@ -105,15 +132,40 @@ impl OdeSystem<LoopState> for Coupled<'_> {
         let ts = self.cache.get(t, p);
         let inp = PlantInputs {
             u: self.u,
-            d: self.p.d,
+            d: p.d,
             d_dot: 0.0,
             w: ts.w,
         };
-        p.plant.rhs(t, &s.x, &inp, &mut ds.x)?;
-        let m = p.plant.measure(&s.x);
-        ds.w.n = s.w.n;
-        p.controller
-            .weight_rhs(t, &ts.r, &ts.c, &m, self.u, &s.w, &mut ds.w)
+        self.k.rhs(t, &s.x, &inp, &mut ds.x)?;
+        let m = self.k.measure(&s.x);
+        match self.first.take() {
+            Some(f) => p
+                .controller
+                .weight_rhs_evaluated(t, f.s3, &m, self.u, &s.w, &mut ds.w),
+            None => {
+                ds.w.n = s.w.n;
+                p.controller
+                    .weight_rhs(t, &ts.r, &ts.c, &m, self.u, &s.w, &mut ds.w)
+            }
+        }
+    }
+}
+
+/// Scratch space of the fused step ([`ClosedLoop::step_to`]): the new state as RK4
+/// accumulates it, the stage point, and the basis values phi (after an evaluation: at
+/// (t, state), for the next step's first stage).
+#[derive(Debug, Clone)]
+struct Fused {
+    acc: LoopState,
+    tmp: LoopState,
+    phi: NodeVec,
+}
+
+fn fused_scratch() -> Fused {
+    Fused {
+        acc: zero_state(),
+        tmp: zero_state(),
+        phi: NodeVec::zeros(),
     }
 }
 
@@ -135,6 +187,12 @@ pub struct ClosedLoop {
     /// The state before the current step (restored if the step fails).
     #[serde(skip, default = "zero_state")]
     backup: LoopState,
+    /// `out` is the successful evaluation at (t, state) (not serialised: a restored loop
+    /// rebuilds the first stage's chain, with the same result).
+    #[serde(skip)]
+    evaluated: bool,
+    #[serde(skip, default = "fused_scratch")]
+    fused: Fused,
 }
 
 fn zero_state() -> LoopState {
@@ -197,6 +255,8 @@ impl ClosedLoop {
             cache: TimeCache::default(),
             rk: scratch(),
             backup: zero_state(),
+            evaluated: false,
+            fused: fused_scratch(),
         };
         let _ = me.evaluate();
         me
@@ -220,44 +280,192 @@ impl ClosedLoop {
 
     /// Evaluates the control law at (t, state) and stores it in `out`.
     fn evaluate(&mut self) -> Result<(), ModelError> {
-        let m = self.measure();
+        let k = self.preset.plant.coeffs();
+        self.evaluate_with(&k)
+    }
+
+    /// [`Self::evaluate`] with the plant's derived constants at hand.
+    #[inline]
+    fn evaluate_with(&mut self, k: &PlantCoeffs) -> Result<(), ModelError> {
+        self.evaluated = false;
+        let m = k.measure(&self.state.x);
         let ts = self.cache.get(self.t, &self.preset);
-        self.out = self
-            .preset
-            .controller
-            .evaluate(self.t, &ts.r, &ts.c, &m, &self.state.w)?;
+        let ctl = &self.preset.controller;
+        // phi kept for the next step's first stage; f_hat as `evaluate` computes it
+        let phi = &mut self.fused.phi;
+        ctl.net.for_each_phi(&m, |j, v| phi[j] = v);
+        let f = ctl.f_hat_from_phi(phi.as_slice(), &self.state.w);
+        self.out = ctl.evaluate_with_f_hat(self.t, &ts.r, &ts.c, &m, &self.state.w, f)?;
         self.reference = ts.r;
+        self.evaluated = true;
         Ok(())
     }
 
     /// One solver step of size `h` from `self.t`, ending at `t_end` (passed so that times
     /// are computed as start + k h by the caller). On error the state is unchanged.
+    ///
+    /// The step runs fused (RK4 stages and the adaptive law in one pass over the weights,
+    /// the first stage's chain taken from the last evaluation) and, if anything on that
+    /// path is not clearly fine (an error, a non-finite value, a norm projection), redoes
+    /// the step on the checked path, which reports the error. Both compute the same
+    /// values in the same order.
     pub fn step_to(&mut self, h: f64, t_end: f64) -> StepResult {
+        // the preset is public and may change between steps: derive its constants here
+        let k = self.preset.plant.coeffs();
+        if !self.fused_step(&k, h, t_end) {
+            self.checked_step(&k, h, t_end)?;
+        }
+        Ok(self
+            .preset
+            .plant
+            .check_state(t_end, &self.state.x, &mut self.latch))
+    }
+
+    /// The checked step: generic RK4 over [`Coupled`], then the W3 floor, the finiteness
+    /// check and the evaluation at `t_end`. On error the state is restored.
+    fn checked_step(&mut self, k: &PlantCoeffs, h: f64, t_end: f64) -> Result<(), ModelError> {
         let t = self.t;
         self.backup.copy_active_from(&self.state);
         let mut sys = Coupled {
             p: &self.preset,
+            k,
             u: self.out.u,
             cache: &mut self.cache,
+            first: self.evaluated.then(|| FirstStage::from_output(&self.out)),
         };
         // RK4 changes the state only after all four stages succeeded
         self.rk.step(&mut sys, t, &mut self.state, h)?;
         self.preset.controller.apply_w3_floor(&mut self.state.w);
         let checked = self.check_finite(t_end).and_then(|()| {
             self.t = t_end;
-            self.evaluate()
+            self.evaluate_with(k)
         });
         if let Err(e) = checked {
             // keep the last consistent point: the state before this step
             self.state.copy_active_from(&self.backup);
             self.t = t;
-            let _ = self.evaluate();
+            let _ = self.evaluate_with(k);
             return Err(e);
         }
-        Ok(self
-            .preset
-            .plant
-            .check_state(t_end, &self.state.x, &mut self.latch))
+        Ok(())
+    }
+
+    /// The fused step: RK4 with the stage updates written straight into the accumulated
+    /// new state `acc` and the next stage point `tmp` (no stored k_i), the adaptive law
+    /// fused into the weight update, the first stage from the last evaluation (chain and
+    /// phi). Changes nothing but scratch space (and the time cache, a memo) unless the
+    /// whole step, with the evaluation at `t_end`, succeeds; returns whether it did.
+    #[inline]
+    fn fused_step(&mut self, k: &PlantCoeffs, h: f64, t_end: f64) -> bool {
+        let ClosedLoop {
+            preset: p,
+            state: base,
+            t,
+            out,
+            reference,
+            cache,
+            evaluated,
+            fused,
+            ..
+        } = self;
+        let ctl = &p.controller;
+        let n = base.w.active();
+        if !*evaluated
+            || ctl.w_norm_max.iter().any(|m| m.is_finite())
+            || ctl.net.nodes() != n
+            || n == 0
+        {
+            return false;
+        }
+        let Fused { acc, tmp, phi } = fused;
+        let t0 = *t;
+        let u = out.u;
+        let half = 0.5 * h;
+        let (h6, h3) = (h / 6.0, h / 3.0);
+        let inputs = |w: f64| PlantInputs {
+            u,
+            d: p.d,
+            d_dot: 0.0,
+            w,
+        };
+        let mut dx = PlantState::zeros();
+
+        // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
+        let w = cache.get(t0, p).w;
+        if k.rhs(t0, &base.x, &inputs(w), &mut dx).is_err() {
+            return false;
+        }
+        let m = k.measure(&base.x);
+        let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
+        let c = ctl.tau_coeffs(m.x2, FirstStage::from_output(out).s3, g, u);
+        for i in 0..5 {
+            acc.x[i] = base.x[i] + h6 * dx[i]; // RK4: x + h/6 k1
+            tmp.x[i] = base.x[i] + half * dx[i]; // RK4: x + h/2 k1
+        }
+        let phi_s = &phi.as_slice()[..n];
+        if !ctl.fused_weight_stage(
+            RkStage::First,
+            &c,
+            phi_s,
+            &base.w,
+            &mut tmp.w,
+            &mut acc.w,
+            h6,
+            half,
+        ) {
+            return false;
+        }
+
+        // k2, k3, k4 at the stage points
+        let stages = [
+            (t0 + half, h3, half, RkStage::Mid),
+            (t0 + half, h3, h, RkStage::Mid),
+            (t0 + h, h6, 0.0, RkStage::Last),
+        ];
+        for (ts, bk, ck, stage) in stages {
+            let smp = cache.get(ts, p);
+            if k.rhs(ts, &tmp.x, &inputs(smp.w), &mut dx).is_err() {
+                return false;
+            }
+            let m = k.measure(&tmp.x);
+            let Some(s3) = ctl.stage_s3(ts, &smp.r, &smp.c, &m) else {
+                return false;
+            };
+            let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
+            let c = ctl.tau_coeffs(m.x2, s3, g, u);
+            ctl.net.for_each_phi(&m, |j, v| phi[j] = v);
+            if stage == RkStage::Last {
+                for i in 0..5 {
+                    acc.x[i] += bk * dx[i]; // RK4: + h/6 k4
+                }
+            } else {
+                for i in 0..5 {
+                    acc.x[i] += bk * dx[i]; // RK4: + h/3 k2, k3
+                    tmp.x[i] = base.x[i] + ck * dx[i]; // RK4: x + h/2 k2, x + h k3
+                }
+            }
+            let phi_s = &phi.as_slice()[..n];
+            if !ctl.fused_weight_stage(stage, &c, phi_s, &base.w, &mut tmp.w, &mut acc.w, bk, ck) {
+                return false;
+            }
+        }
+        if !acc.x.iter().all(|v| v.is_finite()) {
+            return false;
+        }
+
+        // [M13] at (t_end, new state)
+        let m = k.measure(&acc.x);
+        let smp = cache.get(t_end, p);
+        ctl.net.for_each_phi(&m, |j, v| phi[j] = v);
+        let f = ctl.f_hat_from_phi(&phi.as_slice()[..n], &acc.w);
+        let Ok(o) = ctl.evaluate_with_f_hat(t_end, &smp.r, &smp.c, &m, &acc.w, f) else {
+            return false;
+        };
+        base.copy_active_from(acc);
+        *t = t_end;
+        *out = o;
+        *reference = smp.r;
+        true
     }
 
     fn check_finite(&self, t: f64) -> Result<(), ModelError> {

@@ -9,6 +9,7 @@ use servo_fmu::presets::{self, Preset};
 use servo_fmu::summary::Summary;
 
 /// Runs a preset from 0 to `t_stop`, sampling the summary at every solver step.
+#[allow(clippy::result_large_err)] // a test helper: the summary up to the failure is the point
 fn run(p: Preset, t_stop: f64) -> Result<Summary, (ModelError, Summary)> {
     let mut cl = ClosedLoop::new(p, 0.0).map_err(|e| (e, Summary::new(t_stop)))?;
     let mut s = Summary::new(t_stop);

@@ -1,7 +1,8 @@
 //! The adaptive laws [M14] (model.md 3.3): sigma-modification, optional norm projection of
 //! W1, W2 and the componentwise floor of W3. Loops touch only the first n nodes.
 
-use super::{ControllerParams, Measurement, Weights, MAX_NODES};
+use super::backstep::Chain;
+use super::{Constraints, ControllerParams, Measurement, Reference, Weights, MAX_NODES};
 use crate::model::ModelError;
 
 /// The stage quantities the adaptive law [M14] needs.
@@ -20,6 +21,43 @@ pub(crate) struct Stage {
 
 const DW_NAMES: [&str; 3] = ["dW1", "dW2", "dW3"];
 
+/// [M14] as tau_ij = a_i phi_j + b_i W_ij (Phi_i = scale_i phi, 3.2), before the W3 floor.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TauCoeffs {
+    pub a: [f64; 3],
+    pub b: [f64; 3],
+}
+
+/// Which stage of a classical RK4 step a fused weight update serves (see
+/// [`ControllerParams::fused_weight_stage`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum RkStage {
+    /// k1 at the base point: `acc = base + bk k1`, `tmp = base + ck k1`.
+    First,
+    /// k2, k3 at `tmp`: `acc += bk k`, `tmp = base + ck k`.
+    Mid,
+    /// k4 at `tmp`: `acc += bk k4`, then the W3 floor of 3.3 on `acc`.
+    Last,
+}
+
+/// The fused update gives up (and the caller takes the checked path) when some
+/// |tau_ij| exceeds this: with n <= 256 terms below it, the checked path's sums of |tau|
+/// cannot overflow, so both paths accept exactly the same stages.
+const TAU_LIMIT: f64 = 1e300;
+/// ... and when some stage weight |W_ij| exceeds this: below it ||W||^2 cannot overflow, so
+/// the checked path's norm projection test (M = +inf) is false as the fused path assumes.
+const W_LIMIT: f64 = 1e150;
+
+/// 3.3: W3j' = 0 if W3j <= m_f3 and tau3j < 0 (network index `i` = 2 only).
+#[inline(always)]
+fn w3_rule(i: usize, tau: f64, w: f64, m_f3: f64) -> f64 {
+    if i == 2 && w <= m_f3 && tau < 0.0 {
+        0.0
+    } else {
+        tau
+    }
+}
+
 impl ControllerParams {
     /// [M14] with the projections, given the stage quantities (s3, g at the stage and the
     /// held command u). `dw.w[0]` is used as scratch for phi first.
@@ -34,16 +72,7 @@ impl ControllerParams {
         let Stage { t, n, s3, g, u } = *stage;
         let n = n.min(MAX_NODES);
         dw.n = n;
-        let sc = &self.net.scale;
-        let th = &self.theta;
-        let sg = &self.sigma;
-        // tau_ij = a_i phi_j + b_i W_ij, i.e. [M14] with Phi_i = scale_i phi (3.2):
-        let a = [
-            -th[0] * sc[0] * m.x2 * s3, // [M14] tau1 = -Theta1 (Phi1 x2 s3 + sigma1 W1)
-            -th[1] * sc[1] * s3,        // [M14] tau2 = -Theta2 (Phi2 s3 + sigma2 W2)
-            th[2] * sc[2] * s3 * g * u, // [M14] tau3 = Theta3 (Phi3 s3 g u - sigma3 W3)
-        ];
-        let b = [-th[0] * sg[0], -th[1] * sg[1], -th[2] * sg[2]];
+        let TauCoeffs { a, b } = self.tau_coeffs(m.x2, s3, g, u);
 
         // phi(X) once (3.2), parked in dw.w[0].
         let phi = &mut dw.w[0];
@@ -93,6 +122,153 @@ impl ControllerParams {
             }
         }
         Ok(())
+    }
+
+    /// s3 = z3/(k_a3^2 - z3^2) (3.3) of the chain at a stage, or `None` where
+    /// [`ControllerParams::weight_rhs`] would fail in the chain (the caller then takes the
+    /// checked path, which reports the error).
+    #[inline]
+    pub(crate) fn stage_s3(
+        &self,
+        t: f64,
+        r: &Reference,
+        c: &Constraints,
+        m: &Measurement,
+    ) -> Option<f64> {
+        let ch = Chain::new(t, r, c, m).ok()?;
+        Some(ch.z[2] / ch.d3) // 3.3: s3 = z3/(k_a3^2 - z3^2)
+    }
+
+    /// The coefficients a_i, b_i of tau_ij = a_i phi_j + b_i W_ij ([M14]) at a stage.
+    #[inline]
+    pub(crate) fn tau_coeffs(&self, x2: f64, s3: f64, g: f64, u: f64) -> TauCoeffs {
+        let sc = &self.net.scale;
+        let th = &self.theta;
+        let sg = &self.sigma;
+        TauCoeffs {
+            a: [
+                -th[0] * sc[0] * x2 * s3,   // [M14] tau1 = -Theta1 (Phi1 x2 s3 + sigma1 W1)
+                -th[1] * sc[1] * s3,        // [M14] tau2 = -Theta2 (Phi2 s3 + sigma2 W2)
+                th[2] * sc[2] * s3 * g * u, // [M14] tau3 = Theta3 (Phi3 s3 g u - sigma3 W3)
+            ],
+            b: [-th[0] * sg[0], -th[1] * sg[1], -th[2] * sg[2]],
+        }
+    }
+
+    /// The network estimates W_i^T Phi_i from basis values `phi` (the first n entries, in
+    /// the order and with the arithmetic of [`ControllerParams::f_hat`], so the result is the
+    /// same).
+    #[inline]
+    pub(crate) fn f_hat_from_phi(&self, phi: &[f64], w: &Weights) -> [f64; 3] {
+        let n = w.active().min(phi.len());
+        let [w1, w2, w3] = &w.w;
+        let (w1, w2, w3) = (
+            &w1.as_slice()[..n],
+            &w2.as_slice()[..n],
+            &w3.as_slice()[..n],
+        );
+        let mut acc = [0.0_f64; 3];
+        for (j, &p) in phi[..n].iter().enumerate() {
+            acc[0] += w1[j] * p; // (12) W_i^T phi
+            acc[1] += w2[j] * p;
+            acc[2] += w3[j] * p;
+        }
+        let sc = &self.net.scale;
+        [acc[0] * sc[0], acc[1] * sc[1], acc[2] * sc[2]] // 3.2: Phi_i = scale_i phi
+    }
+
+    /// One RK4 stage of the weights with the adaptive law [M14] fused into the stage update
+    /// (no stored k_i): tau at the stage point (`base` for [`RkStage::First`], `tmp`
+    /// otherwise) from `phi` and `c`, the W3 rule of 3.3, then the [`RkStage`] update with
+    /// the RK4 weights `bk` (into `acc`) and `ck` (the next stage point, into `tmp`). The
+    /// operations and their order are those of `Rk4::step` over `weight_rhs` followed by
+    /// `apply_w3_floor`, so the result is the same. Valid only without norm projection
+    /// (w_norm_max = +inf). Returns false if some |tau_ij| > 1e300 or |W_ij| > 1e150 (or one
+    /// is not finite), or
+    /// (last stage) a weight is not finite: the caller then redoes the step on the checked
+    /// path, which reports the error.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(crate) fn fused_weight_stage(
+        &self,
+        stage: RkStage,
+        c: &TauCoeffs,
+        phi: &[f64],
+        base: &Weights,
+        tmp: &mut Weights,
+        acc: &mut Weights,
+        bk: f64,
+        ck: f64,
+    ) -> bool {
+        let n = base.active().min(phi.len());
+        tmp.n = n;
+        acc.n = n;
+        let phi = &phi[..n];
+        let mf3 = self.m_f3;
+        let mut ok = true;
+        for i in 0..3 {
+            let (a, b) = (c.a[i], c.b[i]);
+            let base = &base.w[i].as_slice()[..n];
+            let tmp = &mut tmp.w[i].as_mut_slice()[..n];
+            let acc = &mut acc.w[i].as_mut_slice()[..n];
+            // One pass per network (three independent loops vectorise better than one
+            // loop over the three).
+            match stage {
+                RkStage::First => {
+                    for j in 0..n {
+                        let wj = base[j];
+                        let tau = w3_rule(i, a * phi[j] + b * wj, wj, mf3); // [M14], 3.3
+                        ok &= (tau.abs() <= TAU_LIMIT) & (wj.abs() <= W_LIMIT);
+                        acc[j] = wj + bk * tau; // RK4: x + h/6 k1
+                        tmp[j] = wj + ck * tau; // RK4: x + h/2 k1
+                    }
+                }
+                RkStage::Mid => {
+                    for j in 0..n {
+                        let wj = tmp[j];
+                        let tau = w3_rule(i, a * phi[j] + b * wj, wj, mf3); // [M14], 3.3
+                        ok &= (tau.abs() <= TAU_LIMIT) & (wj.abs() <= W_LIMIT);
+                        acc[j] += bk * tau; // RK4: + h/3 k2 (k3)
+                        tmp[j] = base[j] + ck * tau; // RK4: x + h/2 k2, x + h k3
+                    }
+                }
+                RkStage::Last => {
+                    for j in 0..n {
+                        let wj = tmp[j];
+                        let tau = w3_rule(i, a * phi[j] + b * wj, wj, mf3); // [M14], 3.3
+                        ok &= (tau.abs() <= TAU_LIMIT) & (wj.abs() <= W_LIMIT);
+                        let mut v = acc[j] + bk * tau; // RK4: + h/6 k4
+                        if i == 2 && v < mf3 {
+                            v = mf3; // 3.3: W3j <- max(W3j, m_f3) after the step
+                        }
+                        ok &= v.is_finite();
+                        acc[j] = v;
+                    }
+                }
+            }
+        }
+        ok
+    }
+
+    /// [`ControllerParams::weight_rhs`] at a point where [`ControllerParams::evaluate`] has
+    /// just succeeded with the same (t, r, c, m, w) and returned `u_held` (the closed loop's
+    /// first RK4 stage): the chain, the barrier checks and the node count are the
+    /// evaluation's, so only s3 = z3/(k_a3^2 - z3^2) is passed in. Same result as
+    /// `weight_rhs`.
+    #[inline]
+    pub(crate) fn weight_rhs_evaluated(
+        &self,
+        t: f64,
+        s3: f64,
+        m: &Measurement,
+        u_held: f64,
+        w: &Weights,
+        dw: &mut Weights,
+    ) -> Result<(), ModelError> {
+        let n = w.active();
+        let u = u_held;
+        let g = self.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
+        self.adaptive_law(&Stage { t, n, s3, g, u }, m, w, dw)
     }
 
     /// After each integration step (3.3): W3j <- max(W3j, m_f3); and, where a norm bound

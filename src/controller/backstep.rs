@@ -101,6 +101,71 @@ impl Chain {
         c: &Constraints,
         m: &Measurement,
     ) -> Result<Chain, ModelError> {
+        match Self::unchecked(r, c, m) {
+            Some(ch) => Ok(ch),
+            None => Self::checked(t, r, c, m),
+        }
+    }
+
+    /// The chain with all checks of [`Chain::checked`] folded into one test at the end
+    /// (the arithmetic has no side effects, so computing past a failed check is harmless):
+    /// `Some` exactly when `checked` succeeds, with the same values; `None` sends the caller
+    /// to `checked` for the error.
+    #[inline(always)]
+    fn unchecked(r: &Reference, c: &Constraints, m: &Measurement) -> Option<Chain> {
+        let gn = &c.gains;
+        let yd = &r.yd;
+        let ka1 = c.ka[0][0];
+        let ka2 = c.ka[1][0];
+        let ka3 = c.ka[2][0];
+        let z1 = m.x1 - yd[0]; // [M10] z1 = x1 - yd
+        let alpha1 = -gn.beta[0] * z1 + yd[1]; // [M10] (18) alpha1 = -beta1 z1 + yd'
+        let z1d = m.x2 - yd[1]; // 3.1: z1' = x2 - yd'
+                                // 3.1: alpha1' = -gbar1' z1 - beta1 z1' + yd''
+        let alpha1d = -gn.gbar_dot[0] * z1 - gn.beta[0] * z1d + yd[2];
+        let z2 = m.x2 - alpha1; // [M11] z2 = x2 - alpha1
+        let inv_d1 = 1.0 / ((ka1 - z1) * (ka1 + z1)); // 1/(k_a1^2 - z1^2)
+        let d2 = (ka2 - z2) * (ka2 + z2); // k_a2^2 - z2^2
+        let rho12 = d2 * inv_d1; // [M11] rho12 = (k_a2^2 - z2^2)/(k_a1^2 - z1^2)
+        let alpha2 = -gn.beta[1] * z2 + alpha1d - rho12 * z1; // [M11] (19)
+        let z3 = m.x3 - alpha2; // [M12] z3 = x3 - alpha2
+        let d3 = (ka3 - z3) * (ka3 + z3); // k_a3^2 - z3^2
+                                          // model.md 5: inputs finite (v 0 is 0 exactly for finite v, NaN otherwise), the
+                                          // gains valid, |z_i| < k_ai < inf (false for a NaN or infinite z_i or k_ai).
+        let zero = |v: f64| v * 0.0;
+        let inputs = (zero(m.x1) + zero(m.x2)) + (zero(m.x3) + zero(m.pl));
+        let refs = (zero(yd[0]) + zero(yd[1])) + (zero(yd[2]) + zero(yd[3]));
+        let ok = (inputs + refs == 0.0)
+            & (gn.beta[0] > 0.0)
+            & (z1.abs() < ka1)
+            & (z2.abs() < ka2)
+            & (z3.abs() < ka3)
+            & (ka1 < f64::INFINITY)
+            & (ka2 < f64::INFINITY)
+            & (ka3 < f64::INFINITY);
+        ok.then_some(Chain {
+            z: [z1, z2, z3],
+            z1d,
+            alpha1,
+            alpha1d,
+            alpha2,
+            rho12,
+            inv_d1,
+            d2,
+            d3,
+        })
+    }
+
+    /// The chain with each check where the original order puts it (the first failure is
+    /// the one reported).
+    #[cold]
+    #[inline(never)]
+    fn checked(
+        t: f64,
+        r: &Reference,
+        c: &Constraints,
+        m: &Measurement,
+    ) -> Result<Chain, ModelError> {
         check_inputs(t, r, m)?;
         let gn = &c.gains;
         if gn.beta[0].is_nan() || gn.beta[0] <= 0.0 {

@@ -26,6 +26,7 @@ mod rbf;
 mod reference;
 
 use crate::model::{finite, require, ModelError};
+pub(crate) use adaptive::RkStage;
 use adaptive::Stage;
 use backstep::Chain;
 use nalgebra::SVector;
@@ -507,10 +508,24 @@ impl ControllerParams {
         m: &Measurement,
         w: &Weights,
     ) -> Result<ControlOutput, ModelError> {
+        self.evaluate_with_f_hat(t, r, c, m, w, self.f_hat(m, w))
+    }
+
+    /// [`ControllerParams::evaluate`] with the network estimates `f = self.f_hat(m, w)`
+    /// already computed (the closed loop computes them from basis values it keeps).
+    #[inline]
+    pub(crate) fn evaluate_with_f_hat(
+        &self,
+        t: f64,
+        r: &Reference,
+        c: &Constraints,
+        m: &Measurement,
+        w: &Weights,
+        f: [f64; 3],
+    ) -> Result<ControlOutput, ModelError> {
         let ch = Chain::new(t, r, c, m)?;
         let tl = ch.tail(r, c, m);
         self.node_count(w)?;
-        let f = self.f_hat(m, w);
         for (k, v) in f.iter().enumerate() {
             finite(t, F_HAT[k], *v)?;
         }
