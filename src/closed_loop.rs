@@ -12,7 +12,8 @@
 //! Time is t_k = t_start + k h within an interval ([`SubSteps`]), never an accumulated sum.
 
 use crate::controller::{
-    Constraints, ControlOutput, Measurement, NodeVec, Reference, RkStage, Weights,
+    Constraints, ControlOutput, Measurement, NodeVec, PhaseStep, Phases, Reference, RkStage,
+    Weights,
 };
 use crate::model::{finite, ModelError, StepResult};
 use crate::ode::{OdeState, OdeSystem, Rk4, SubSteps};
@@ -49,47 +50,93 @@ impl OdeState for LoopState {
     }
 }
 
-/// Time-dependent signals at one instant: reference, constraints and flow error w(t).
+/// Time-dependent signals at one instant: reference, constraints and flow error w(t), and
+/// the phases they were computed from.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 struct TimeSample {
     t: f64,
+    ph: Phases,
     r: Reference,
     c: Constraints,
     w: f64,
 }
 
+impl TimeSample {
+    #[inline]
+    fn fill(&mut self, t: f64, ph: Phases, p: &Preset) {
+        self.t = t;
+        self.ph = ph;
+        self.r = p.controller.reference_from(&ph);
+        self.c = p.controller.constraints_from(&ph);
+        // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
+        self.w = p.w_amp * (ph.s1 + 2.0);
+    }
+}
+
 /// A two-slot memo of [`TimeSample`]s: RK4 asks for t, t + h/2 (twice) and t + h, and the
 /// next step starts where this one ended, so two slots remove most transcendental calls.
+/// The midpoint t + h/2 is computed from the phases at t advanced by h/2 (angle addition),
+/// so that a step needs new transcendental calls only at t + h (and the atan of [M7]).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 struct TimeCache {
     slots: [TimeSample; 2],
     valid: [bool; 2],
     next: usize,
+    /// The phases of the half step h/2 (rebuilt when h changes).
+    #[serde(skip)]
+    half: Option<PhaseStep>,
 }
 
 impl TimeCache {
+    /// The slot holding t, if any: RK4's last stage t + h and the step's end t0 + (k+1) h
+    /// differ by an ulp or so: treat them as one instant (1e-15 relative is far below any
+    /// effect on the loop).
     #[inline]
-    fn get(&mut self, t: f64, p: &Preset) -> &TimeSample {
-        // RK4's last stage t + h and the step's end t0 + (k+1) h differ by an ulp or so:
-        // treat them as one instant (1e-15 relative is far below any effect on the loop)
+    fn find(&self, t: f64) -> Option<usize> {
         let tol = 4.0 * f64::EPSILON * t.abs().max(1.0);
-        for k in 0..2 {
-            if self.valid[k] && (self.slots[k].t - t).abs() <= tol {
-                return &self.slots[k];
-            }
-        }
-        let s = TimeSample {
-            t,
-            r: p.controller.reference(t),
-            c: p.controller.constraints(t),
-            // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
-            w: p.w_amp * (t.sin() + 2.0),
-        };
+        (0..2).find(|&k| self.valid[k] && (self.slots[k].t - t).abs() <= tol)
+    }
+
+    #[inline]
+    fn insert(&mut self, t: f64, ph: Phases, p: &Preset) -> &TimeSample {
         let k = self.next;
-        self.slots[k] = s;
+        self.slots[k].fill(t, ph, p);
         self.valid[k] = true;
         self.next = 1 - k;
         &self.slots[k]
+    }
+
+    #[inline]
+    fn get(&mut self, t: f64, p: &Preset) -> &TimeSample {
+        match self.find(t) {
+            Some(k) => &self.slots[k],
+            None => self.insert(t, p.controller.phases(t), p),
+        }
+    }
+
+    /// The sample at the midpoint `t0 + half` of a step from `t0`: from the phases at t0
+    /// (which the step's first stage has just looked up) advanced by `half`.
+    #[inline]
+    fn get_mid(&mut self, t0: f64, half: f64, p: &Preset) -> &TimeSample {
+        let t = t0 + half;
+        if let Some(k) = self.find(t) {
+            return &self.slots[k];
+        }
+        let ph = match self.find(t0) {
+            Some(k) => {
+                let st = match self.half {
+                    Some(st) if st.dt == half => st,
+                    _ => {
+                        let st = p.controller.phase_step(half);
+                        self.half = Some(st);
+                        st
+                    }
+                };
+                self.slots[k].ph.advanced(&st)
+            }
+            None => p.controller.phases(t),
+        };
+        self.insert(t, ph, p)
     }
 }
 
@@ -100,6 +147,9 @@ struct Coupled<'a> {
     k: &'a PlantCoeffs,
     u: f64,
     cache: &'a mut TimeCache,
+    /// Start and half size of the step (RK4 asks for t0 + half at its midpoint stages).
+    t0: f64,
+    half: f64,
     /// Set when the controller has been evaluated at the step's start (t, x, W) (the first
     /// RK4 stage's point): that stage reuses the evaluation's chain instead of rebuilding it.
     first: Option<FirstStage>,
@@ -129,7 +179,11 @@ impl OdeSystem<LoopState> for Coupled<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, s: &LoopState, ds: &mut LoopState) -> Result<(), ModelError> {
         let p = self.p;
-        let ts = self.cache.get(t, p);
+        let ts = if t == self.t0 + self.half {
+            self.cache.get_mid(self.t0, self.half, p)
+        } else {
+            self.cache.get(t, p)
+        };
         let inp = PlantInputs {
             u: self.u,
             d: p.d,
@@ -293,8 +347,9 @@ impl ClosedLoop {
         let ctl = &self.preset.controller;
         // phi kept for the next step's first stage; f_hat as `evaluate` computes it
         let phi = &mut self.fused.phi;
+        let phi = phi.as_mut_slice();
         ctl.net.for_each_phi(&m, |j, v| phi[j] = v);
-        let f = ctl.f_hat_from_phi(phi.as_slice(), &self.state.w);
+        let f = ctl.f_hat_from_phi(phi, &self.state.w);
         self.out = ctl.evaluate_with_f_hat(self.t, &ts.r, &ts.c, &m, &self.state.w, f)?;
         self.reference = ts.r;
         self.evaluated = true;
@@ -331,6 +386,8 @@ impl ClosedLoop {
             k,
             u: self.out.u,
             cache: &mut self.cache,
+            t0: t,
+            half: 0.5 * h,
             first: self.evaluated.then(|| FirstStage::from_output(&self.out)),
         };
         // RK4 changes the state only after all four stages succeeded
@@ -423,7 +480,11 @@ impl ClosedLoop {
             (t0 + h, h6, 0.0, RkStage::Last),
         ];
         for (ts, bk, ck, stage) in stages {
-            let smp = cache.get(ts, p);
+            let smp = if stage == RkStage::Mid {
+                cache.get_mid(t0, half, p)
+            } else {
+                cache.get(ts, p)
+            };
             if k.rhs(ts, &tmp.x, &inputs(smp.w), &mut dx).is_err() {
                 return false;
             }
@@ -433,7 +494,8 @@ impl ClosedLoop {
             };
             let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
             let c = ctl.tau_coeffs(m.x2, s3, g, u);
-            ctl.net.for_each_phi(&m, |j, v| phi[j] = v);
+            let phi_w = phi.as_mut_slice();
+            ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
             if stage == RkStage::Last {
                 for i in 0..5 {
                     acc.x[i] += bk * dx[i]; // RK4: + h/6 k4
@@ -456,7 +518,8 @@ impl ClosedLoop {
         // [M13] at (t_end, new state)
         let m = k.measure(&acc.x);
         let smp = cache.get(t_end, p);
-        ctl.net.for_each_phi(&m, |j, v| phi[j] = v);
+        let phi_w = phi.as_mut_slice();
+        ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
         let f = ctl.f_hat_from_phi(&phi.as_slice()[..n], &acc.w);
         let Ok(o) = ctl.evaluate_with_f_hat(t_end, &smp.r, &smp.c, &m, &acc.w, f) else {
             return false;
@@ -533,5 +596,70 @@ impl ClosedLoop {
     /// The plant parameters.
     pub fn plant(&self) -> &PlantParams {
         &self.preset.plant
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    fn cases() -> Vec<Preset> {
+        let mut g = presets::physical();
+        g.controller.net = presets::gaussian_network(27, &g);
+        vec![presets::paper(), presets::physical(), g]
+    }
+
+    /// The fused step and the checked step (generic RK4 over `Coupled`) compute the same
+    /// values, bit for bit.
+    #[test]
+    fn fused_and_checked_steps_agree() {
+        for p in cases() {
+            let mut a = ClosedLoop::new(p, 0.0).unwrap();
+            let mut b = a.clone();
+            for k in 0..3000 {
+                let t_end = (k + 1) as f64 * p.step;
+                let ka = a.preset.plant.coeffs();
+                assert!(
+                    a.fused_step(&ka, p.step, t_end),
+                    "fused path gave up at {k}"
+                );
+                let kb = b.preset.plant.coeffs();
+                b.checked_step(&kb, p.step, t_end).unwrap();
+                assert_eq!(a.t, b.t);
+                assert_eq!(a.state, b.state, "step {k}");
+                assert_eq!(a.out, b.out, "step {k}");
+                assert_eq!(a.reference, b.reference);
+            }
+        }
+    }
+
+    /// A step that fails (the physical preset at 1e-3 s crosses a barrier, model.md 5)
+    /// reports the checked path's error and keeps the state before the step, as a loop
+    /// that only takes the checked path.
+    #[test]
+    fn failing_step_reports_the_checked_error() {
+        let mut p = presets::physical();
+        p.step = 1e-3;
+        let mut a = ClosedLoop::new(p, 0.0).unwrap();
+        let mut b = a.clone();
+        for k in 0..50_000 {
+            let t_end = (k + 1) as f64 * p.step;
+            let ra = a.step_to(p.step, t_end);
+            let kb = b.preset.plant.coeffs();
+            let rb = b.checked_step(&kb, p.step, t_end);
+            assert_eq!(a.state, b.state);
+            assert_eq!(a.out, b.out);
+            match (ra, rb) {
+                (Ok(_), Ok(())) => {}
+                (Err(ea), Err(eb)) => {
+                    assert_eq!(ea, eb);
+                    assert!(matches!(ea, ModelError::BarrierViolated { .. }), "{ea}");
+                    return;
+                }
+                (ra, rb) => panic!("step {k}: {ra:?} vs {rb:?}"),
+            }
+        }
+        panic!("the coarse step was expected to cross a barrier");
     }
 }

@@ -58,6 +58,92 @@ fn w3_rule(i: usize, tau: f64, w: f64, m_f3: f64) -> f64 {
     }
 }
 
+/// One node of [`ControllerParams::fused_weight_stage`] for network `i`: tau at the stage
+/// weight (`base` at the first stage, `tmp` otherwise), the W3 rule, the stage update.
+/// Returns false where the fused path must give up.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn fused_node(
+    stage: RkStage,
+    i: usize,
+    c: &TauCoeffs,
+    mf3: f64,
+    bk: f64,
+    ck: f64,
+    phi: f64,
+    base: f64,
+    tmp: &mut f64,
+    acc: &mut f64,
+) -> bool {
+    let wj = if stage == RkStage::First { base } else { *tmp };
+    let tau = w3_rule(i, c.a[i] * phi + c.b[i] * wj, wj, mf3); // [M14] tau_ij, 3.3
+    let mut ok = (tau.abs() <= TAU_LIMIT) & (wj.abs() <= W_LIMIT);
+    match stage {
+        RkStage::First => {
+            *acc = wj + bk * tau; // RK4: x + h/6 k1
+            *tmp = wj + ck * tau; // RK4: x + h/2 k1
+        }
+        RkStage::Mid => {
+            *acc += bk * tau; // RK4: + h/3 k2 (k3)
+            *tmp = base + ck * tau; // RK4: x + h/2 k2, x + h k3
+        }
+        RkStage::Last => {
+            let mut v = *acc + bk * tau; // RK4: + h/6 k4
+            if i == 2 && v < mf3 {
+                v = mf3; // 3.3: W3j <- max(W3j, m_f3) after the step
+            }
+            ok &= v.is_finite();
+            *acc = v;
+        }
+    }
+    ok
+}
+
+const FIRST: u8 = 0;
+const MID: u8 = 1;
+const LAST: u8 = 2;
+
+/// One network's pass of [`ControllerParams::fused_weight_stage`] over n nodes (`phi`,
+/// `base`, `tmp`, `acc` of equal length), the same operations as [`fused_node`] without
+/// branches: `k` = (a_i, b_i, m_f3, bk, ck), `W3` = the network is W3 (3.3 rules).
+#[inline(always)]
+fn pass<const STAGE: u8, const W3: bool>(
+    k: (f64, f64, f64, f64, f64),
+    phi: &[f64],
+    base: &[f64],
+    tmp: &mut [f64],
+    acc: &mut [f64],
+) -> bool {
+    let (a, b, mf3, bk, ck) = k;
+    let n = phi.len().min(base.len()).min(tmp.len()).min(acc.len());
+    let (phi, base, tmp, acc) = (&phi[..n], &base[..n], &mut tmp[..n], &mut acc[..n]);
+    let mut ok = true;
+    for j in 0..n {
+        let wj = if STAGE == FIRST { base[j] } else { tmp[j] };
+        let t = a * phi[j] + b * wj; // [M14] tau_ij
+                                     // 3.3: W3j' = 0 if W3j <= m_f3 and tau3j < 0
+        let tau = if W3 && (wj <= mf3) & (t < 0.0) {
+            0.0
+        } else {
+            t
+        };
+        ok &= (tau.abs() <= TAU_LIMIT) & (wj.abs() <= W_LIMIT); // false for NaN too
+        if STAGE == FIRST {
+            acc[j] = wj + bk * tau; // RK4: x + h/6 k1
+            tmp[j] = wj + ck * tau; // RK4: x + h/2 k1
+        } else if STAGE == MID {
+            acc[j] += bk * tau; // RK4: + h/3 k2 (k3)
+            tmp[j] = base[j] + ck * tau; // RK4: x + h/2 k2, x + h k3
+        } else {
+            let v = acc[j] + bk * tau; // RK4: + h/6 k4
+            let v = if W3 && v < mf3 { mf3 } else { v }; // 3.3: W3j <- max(W3j, m_f3)
+            ok &= v.is_finite();
+            acc[j] = v;
+        }
+    }
+    ok
+}
+
 impl ControllerParams {
     /// [M14] with the projections, given the stage quantities (s3, g at the stage and the
     /// held command u). `dw.w[0]` is used as scratch for phi first.
@@ -203,49 +289,34 @@ impl ControllerParams {
         let n = base.active().min(phi.len());
         tmp.n = n;
         acc.n = n;
-        let phi = &phi[..n];
         let mf3 = self.m_f3;
         let mut ok = true;
+        if n == 1 {
+            // one node (the constant basis): no loops
+            let p = phi[0];
+            for i in 0..3 {
+                let (t, a) = (&mut tmp.w[i][0], &mut acc.w[i][0]);
+                ok &= fused_node(stage, i, c, mf3, bk, ck, p, base.w[i][0], t, a);
+            }
+            return ok;
+        }
+        let phi = &phi[..n];
         for i in 0..3 {
-            let (a, b) = (c.a[i], c.b[i]);
             let base = &base.w[i].as_slice()[..n];
             let tmp = &mut tmp.w[i].as_mut_slice()[..n];
             let acc = &mut acc.w[i].as_mut_slice()[..n];
-            // One pass per network (three independent loops vectorise better than one
-            // loop over the three).
-            match stage {
-                RkStage::First => {
-                    for j in 0..n {
-                        let wj = base[j];
-                        let tau = w3_rule(i, a * phi[j] + b * wj, wj, mf3); // [M14], 3.3
-                        ok &= (tau.abs() <= TAU_LIMIT) & (wj.abs() <= W_LIMIT);
-                        acc[j] = wj + bk * tau; // RK4: x + h/6 k1
-                        tmp[j] = wj + ck * tau; // RK4: x + h/2 k1
-                    }
-                }
-                RkStage::Mid => {
-                    for j in 0..n {
-                        let wj = tmp[j];
-                        let tau = w3_rule(i, a * phi[j] + b * wj, wj, mf3); // [M14], 3.3
-                        ok &= (tau.abs() <= TAU_LIMIT) & (wj.abs() <= W_LIMIT);
-                        acc[j] += bk * tau; // RK4: + h/3 k2 (k3)
-                        tmp[j] = base[j] + ck * tau; // RK4: x + h/2 k2, x + h k3
-                    }
-                }
-                RkStage::Last => {
-                    for j in 0..n {
-                        let wj = tmp[j];
-                        let tau = w3_rule(i, a * phi[j] + b * wj, wj, mf3); // [M14], 3.3
-                        ok &= (tau.abs() <= TAU_LIMIT) & (wj.abs() <= W_LIMIT);
-                        let mut v = acc[j] + bk * tau; // RK4: + h/6 k4
-                        if i == 2 && v < mf3 {
-                            v = mf3; // 3.3: W3j <- max(W3j, m_f3) after the step
-                        }
-                        ok &= v.is_finite();
-                        acc[j] = v;
-                    }
-                }
-            }
+            let (a, b) = (c.a[i], c.b[i]);
+            let k = (a, b, mf3, bk, ck);
+            // One branch-free pass per network, with the stage and the W3 rule constant in
+            // each loop (so that it vectorises).
+            ok &= match (stage, i == 2) {
+                (RkStage::First, false) => pass::<FIRST, false>(k, phi, base, tmp, acc),
+                (RkStage::First, true) => pass::<FIRST, true>(k, phi, base, tmp, acc),
+                (RkStage::Mid, false) => pass::<MID, false>(k, phi, base, tmp, acc),
+                (RkStage::Mid, true) => pass::<MID, true>(k, phi, base, tmp, acc),
+                (RkStage::Last, false) => pass::<LAST, false>(k, phi, base, tmp, acc),
+                (RkStage::Last, true) => pass::<LAST, true>(k, phi, base, tmp, acc),
+            };
         }
         ok
     }

@@ -143,7 +143,10 @@ impl Chain {
             & (ka1 < f64::INFINITY)
             & (ka2 < f64::INFINITY)
             & (ka3 < f64::INFINITY);
-        ok.then_some(Chain {
+        if !ok {
+            return None;
+        }
+        Some(Chain {
             z: [z1, z2, z3],
             z1d,
             alpha1,

@@ -25,6 +25,8 @@ mod backstep;
 mod rbf;
 mod reference;
 
+pub use reference::{PhaseStep, Phases};
+
 use crate::model::{finite, require, ModelError};
 pub(crate) use adaptive::RkStage;
 use adaptive::Stage;
@@ -356,12 +358,14 @@ impl ControllerParams {
     /// In [`ReferenceMode::External`] callers do not use this: they pass the externally
     /// supplied yd..yd''' as a [`Reference`] to `evaluate`/`weight_rhs`/`check_feasible`
     /// (this function still returns [M7] with `ad`, `wd`).
+    #[inline]
     pub fn reference(&self, t: f64) -> Reference {
         reference::builtin_reference(self.ad, self.wd, t)
     }
 
     /// The constraints [M8]-[M9] and their exact derivatives at t, with their time-only
     /// gains ([`TimeGains`]).
+    #[inline]
     pub fn constraints(&self, t: f64) -> Constraints {
         let mut c =
             reference::sinusoidal_constraints(&self.kb_c, &self.kb_a, self.kb_w, &self.d, t);

@@ -16,6 +16,8 @@ use super::{BasisKind, Measurement, NetworkConfig, MAX_NODES};
 /// Storage for the per-dimension factors: grid[0] + grid[1] + grid[2] <= MAX_NODES + 2 when
 /// the product is <= MAX_NODES.
 const FACTOR_LEN: usize = MAX_NODES + 2;
+/// Factor storage for grids with grid[0] + grid[1] + grid[2] <= 32 (all of `presets::grid_for`).
+const SMALL_FACTOR_LEN: usize = 32;
 
 impl NetworkConfig {
     /// Number of nodes n: 1 for the constant basis, the grid product for Gaussian nodes
@@ -63,9 +65,22 @@ impl NetworkConfig {
         if n == 0 || n > MAX_NODES {
             return;
         }
+        // factor scratch sized to the grid (zeroing all FACTOR_LEN entries on every call
+        // was a quarter of a Gaussian closed-loop step); grid[d] >= 1 here, so the sum
+        // is <= n + 2
+        if self.grid.iter().sum::<usize>() <= SMALL_FACTOR_LEN {
+            self.phi_with::<SMALL_FACTOR_LEN, F>(m, visit)
+        } else {
+            self.phi_with::<FACTOR_LEN, F>(m, visit)
+        }
+    }
+
+    /// [`Self::for_each_phi`] for a valid grid with grid[0] + grid[1] + grid[2] <= L.
+    #[inline]
+    fn phi_with<const L: usize, F: FnMut(usize, f64)>(&self, m: &Measurement, mut visit: F) {
         let x = self.input(m);
         let inv_eta2 = 1.0 / (self.width * self.width);
-        let mut f = [0.0_f64; FACTOR_LEN];
+        let mut f = [0.0_f64; L];
         let off = [0, self.grid[0], self.grid[0] + self.grid[1]];
         let mut norm = 1.0;
         for d in 0..3 {

@@ -1,7 +1,8 @@
 //! The built-in reference [M7] and the time-varying constraints [M8]-[M9], each with its
 //! exact derivatives up to the third (model.md 2).
 
-use super::{Constraints, Reference};
+use super::{Constraints, ControllerParams, Reference, TimeGains};
+use serde::{Deserialize, Serialize};
 
 /// [M7] yd = Ad atan(sin(wd t)) (1 - e^{-t}) and yd', yd'', yd''' at t.
 ///
@@ -9,6 +10,12 @@ use super::{Constraints, Reference};
 #[inline]
 pub fn builtin_reference(ad: f64, wd: f64, t: f64) -> Reference {
     let (s, c) = (wd * t).sin_cos();
+    builtin_reference_from(ad, wd, s, c, (-t).exp())
+}
+
+/// [M7] from s = sin(wd t), c = cos(wd t) and e = e^{-t}.
+#[inline]
+pub fn builtin_reference_from(ad: f64, wd: f64, s: f64, c: f64, e: f64) -> Reference {
     let s2 = s * s;
     let q = 1.0 + s2; // [M7] q = 1 + s^2
     let iq = 1.0 / q;
@@ -16,7 +23,6 @@ pub fn builtin_reference(ad: f64, wd: f64, t: f64) -> Reference {
     let a1 = ad * wd * c * iq; // [M7] a' = Ad wd c/q
     let a2 = -ad * wd * wd * s * (3.0 - s2) * iq * iq; // [M7] a'' = -Ad wd^2 s (3 - s^2)/q^2
     let a3 = -ad * wd * wd * wd * c * (3.0 - 12.0 * s2 + s2 * s2) * iq * iq * iq; // [M7] a'''
-    let e = (-t).exp();
     let b0 = 1.0 - e; // [M7] b = 1 - e^{-t}
     let (b1, b2, b3) = (e, -e, e); // [M7] b' = e^{-t}, b'' = -e^{-t}, b''' = e^{-t}
     Reference {
@@ -41,16 +47,116 @@ pub fn sinusoidal_constraints(
     t: f64,
 ) -> Constraints {
     let (s, co) = (wk * t).sin_cos();
-    let mut out = Constraints::default();
-    for i in 0..3 {
-        let kb = [
+    sinusoidal_constraints_from(c, a, wk, d, s, co)
+}
+
+/// [M8]-[M9] from s = sin(w_k t), co = cos(w_k t) (time gains left at their default).
+#[inline]
+pub fn sinusoidal_constraints_from(
+    c: &[f64; 3],
+    a: &[f64; 3],
+    wk: f64,
+    d: &[f64; 3],
+    s: f64,
+    co: f64,
+) -> Constraints {
+    let kb = |i: usize| {
+        [
             c[i] + a[i] * s,           // [M8] k_bi
             a[i] * wk * co,            // [M8] k_bi'
             -a[i] * wk * wk * s,       // [M8] k_bi''
             -a[i] * wk * wk * wk * co, // [M8] k_bi'''
-        ];
-        out.kb[i] = kb;
-        out.ka[i] = [kb[0] - d[i], kb[1], kb[2], kb[3]]; // [M9] k_ai = k_bi - D_i (D_i constant)
+        ]
+    };
+    let kb = [kb(0), kb(1), kb(2)];
+    // [M9] k_ai = k_bi - D_i (D_i constant)
+    let ka = |i: usize| [kb[i][0] - d[i], kb[i][1], kb[i][2], kb[i][3]];
+    Constraints {
+        kb,
+        ka: [ka(0), ka(1), ka(2)],
+        gains: TimeGains::default(),
     }
-    out
+}
+
+/// The sinusoids and the exponential of the time-varying signals at one instant
+/// (model.md 2, 4): sin/cos of wd t ([M7]), of w_k t ([M8]) and of t (the flow error
+/// w(t) = w_amp (sin t + 2) of 4.1/4.2), and e^{-t} ([M7]).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Phases {
+    pub sd: f64,
+    pub cd: f64,
+    pub sk: f64,
+    pub ck: f64,
+    pub s1: f64,
+    pub c1: f64,
+    pub e: f64,
+}
+
+/// [`Phases`] of a fixed time step dt, to advance phases by dt with the angle-addition
+/// formulas instead of new transcendental calls.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PhaseStep {
+    pub dt: f64,
+    pub ph: Phases,
+}
+
+impl Phases {
+    /// The phases dt later: sin(a + b) = sin a cos b + cos a sin b,
+    /// cos(a + b) = cos a cos b - sin a sin b, e^{-(t + dt)} = e^{-t} e^{-dt} (a few
+    /// roundings: the accuracy of a direct evaluation).
+    #[inline]
+    pub fn advanced(&self, st: &PhaseStep) -> Phases {
+        let d = &st.ph;
+        Phases {
+            sd: self.sd * d.cd + self.cd * d.sd,
+            cd: self.cd * d.cd - self.sd * d.sd,
+            sk: self.sk * d.ck + self.ck * d.sk,
+            ck: self.ck * d.ck - self.sk * d.sk,
+            s1: self.s1 * d.c1 + self.c1 * d.s1,
+            c1: self.c1 * d.c1 - self.s1 * d.s1,
+            e: self.e * d.e,
+        }
+    }
+}
+
+impl ControllerParams {
+    /// The [`Phases`] at t (three sin/cos pairs, one exp).
+    #[inline]
+    pub fn phases(&self, t: f64) -> Phases {
+        let (sd, cd) = (self.wd * t).sin_cos();
+        let (sk, ck) = (self.kb_w * t).sin_cos();
+        let (s1, c1) = t.sin_cos();
+        Phases {
+            sd,
+            cd,
+            sk,
+            ck,
+            s1,
+            c1,
+            e: (-t).exp(),
+        }
+    }
+
+    /// The [`PhaseStep`] of dt.
+    pub fn phase_step(&self, dt: f64) -> PhaseStep {
+        PhaseStep {
+            dt,
+            ph: self.phases(dt),
+        }
+    }
+
+    /// [`ControllerParams::reference`] from the phases at t.
+    #[inline]
+    pub fn reference_from(&self, ph: &Phases) -> Reference {
+        builtin_reference_from(self.ad, self.wd, ph.sd, ph.cd, ph.e)
+    }
+
+    /// [`ControllerParams::constraints`] from the phases at t.
+    #[inline]
+    pub fn constraints_from(&self, ph: &Phases) -> Constraints {
+        let mut c =
+            sinusoidal_constraints_from(&self.kb_c, &self.kb_a, self.kb_w, &self.d, ph.sk, ph.ck);
+        c.gains = self.time_gains(&c.ka);
+        c
+    }
 }
