@@ -10,6 +10,15 @@
 //!    (t_{k+1}, x_{k+1}, W_{k+1}) for the outputs and the next step.
 //!
 //! Time is t_k = t_start + k h within an interval ([`SubSteps`]), never an accumulated sum.
+//!
+//! Cost (see benches/closed_loop.rs): a step normally runs fused — the RK4 stage updates
+//! are written straight into the new state and the next stage point, the adaptive law is
+//! fused into the weight update (one pass per network over the n active nodes), the first
+//! stage reuses the last evaluation's chain and basis values — and falls back to the
+//! checked, generic path ([`crate::ode::Rk4`] over the coupled right-hand side) for anything
+//! unusual, which also reports every error. Both compute the same values in the same order
+//! (unit tests below). The t-only signals come from a memo; the midpoint t + h/2 advances the phases
+//! at t by angle addition, so new sin/cos/exp calls are needed only at t + h.
 
 use crate::controller::{
     Constraints, ControlOutput, Measurement, NodeVec, PhaseStep, Phases, Reference, RkStage,
