@@ -1176,63 +1176,6 @@ fn bad_parameters_are_named() {
     set(&|p| p.u_max = f64::INFINITY).validate().unwrap();
 }
 
-/// Cost of one closed-loop step's controller work (1 evaluate + 4 weight_rhs, the caller
-/// caching reference and constraints at 3 times). Run with
-/// `cargo test --release --test controller -- --ignored --nocapture`.
-#[test]
-#[ignore]
-fn bench_controller_step() {
-    use std::hint::black_box;
-    use std::time::Instant;
-    for (label, p) in [
-        ("paper constant", paper()),
-        ("physical constant", physical()),
-        ("paper gaussian 27", gaussian(paper(), [3, 3, 3], true)),
-        ("paper gaussian 256", gaussian(paper(), [4, 8, 8], true)),
-    ] {
-        let mut w = p.initial_weights();
-        let mut dw = Weights::zeros(w.n);
-        let h = 1e-4;
-        let eps = if label.starts_with("physical") {
-            1e-4
-        } else {
-            0.5
-        };
-        let steps = 50_000;
-        // Pre-computed inputs so that only the controller is timed.
-        let (r0, c0, m0) = synthetic(&p, eps, 1.0);
-        let (r1, c1, m1) = synthetic(&p, eps, 1.0 + h / 2.0);
-        let (r2, c2, m2) = synthetic(&p, eps, 1.0 + h);
-        let mut acc = 0.0;
-        let mut per = f64::INFINITY; // best of 7 runs (the machine may be shared)
-        for _ in 0..7 {
-            let start = Instant::now();
-            for k in 0..steps {
-                let t = 1.0 + black_box(k as f64 * 0.0);
-                let out = p.evaluate(t, &r0, &c0, &m0, &w).unwrap();
-                p.weight_rhs(t, &r0, &c0, &m0, out.u, &w, &mut dw).unwrap();
-                p.weight_rhs(t, &r1, &c1, &m1, out.u, &w, &mut dw).unwrap();
-                p.weight_rhs(t, &r1, &c1, &m1, out.u, &w, &mut dw).unwrap();
-                p.weight_rhs(t, &r2, &c2, &m2, out.u, &w, &mut dw).unwrap();
-                acc += out.u + dw.w[0][0];
-                black_box(&mut w);
-            }
-            per = per.min(start.elapsed().as_nanos() as f64 / steps as f64);
-        }
-        let start = Instant::now();
-        for k in 0..steps {
-            let t = black_box(1.0 + k as f64 * 1e-9);
-            let r = p.reference(t);
-            let c = p.constraints(t);
-            acc += r.yd[3] + c.ka[2][3];
-        }
-        let per_rc = start.elapsed().as_nanos() as f64 / steps as f64;
-        println!(
-            "{label}: evaluate + 4 weight_rhs = {per:.0} ns/step; reference + constraints = {per_rc:.0} ns/call ({acc:e})"
-        );
-    }
-}
-
 #[test]
 fn invalid_grid_never_panics() {
     let p = gaussian(paper(), [300, 1, 1], true);
