@@ -397,9 +397,3 @@ fn reports_all_problems_at_once() {
     assert!(msg.starts_with("model Toy: 2 problem(s)"), "{msg}");
 }
 
-#[test]
-#[ignore = "prints the toy XML and HTML for inspection"]
-fn dump_toy() {
-    println!("{}", xml(&toy()));
-    println!("{}", build_fmu::docs::index_html(&toy()));
-}

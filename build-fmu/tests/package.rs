@@ -245,13 +245,3 @@ fn documentation_is_self_contained_and_escaped() {
     }
     assert!(h.contains(&desc.guid));
 }
-
-#[test]
-#[ignore = "writes target/tmp/build-fmu-tests/toy-fmu/Toy.fmu for a manual `fmpy validate`"]
-fn write_toy_fmu() {
-    let root = scratch("toy-fmu");
-    let lib = fake_lib(&root);
-    let i = inputs(EPOCH);
-    let (p, _) = package_fmu(&contents(&i, &lib, None, EPOCH), &root).unwrap();
-    println!("{}", p.display());
-}

@@ -7,13 +7,12 @@ use crate::controller::{BasisKind, ControllerParams, GMode, ReferenceMode};
 use crate::plant::{PlantParams, PlantVariant};
 use crate::variables::{Access, Causality, Dependencies, Initial, VarMeta, Variability, Variable};
 
-/// A fixed Real parameter.
-pub fn param<M>(
+/// A fixed parameter of any type.
+fn parameter<M>(
     name: &'static str,
     description: &'static str,
     unit: Option<&'static str>,
-    get: fn(&M) -> f64,
-    set: fn(&mut M, f64),
+    access: Access<M>,
 ) -> Variable<M> {
     Variable {
         meta: VarMeta {
@@ -23,11 +22,27 @@ pub fn param<M>(
             unit,
             ..VarMeta::new(name, description)
         },
-        access: Access::Real {
+        access,
+    }
+}
+
+/// A fixed Real parameter.
+pub fn param<M>(
+    name: &'static str,
+    description: &'static str,
+    unit: Option<&'static str>,
+    get: fn(&M) -> f64,
+    set: fn(&mut M, f64),
+) -> Variable<M> {
+    parameter(
+        name,
+        description,
+        unit,
+        Access::Real {
             get,
             set: Some(set),
         },
-    }
+    )
 }
 
 /// A fixed Boolean parameter.
@@ -37,18 +52,15 @@ pub fn bool_param<M>(
     get: fn(&M) -> bool,
     set: fn(&mut M, bool),
 ) -> Variable<M> {
-    Variable {
-        meta: VarMeta {
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            ..VarMeta::new(name, description)
-        },
-        access: Access::Boolean {
+    parameter(
+        name,
+        description,
+        None,
+        Access::Boolean {
             get,
             set: Some(set),
         },
-    }
+    )
 }
 
 /// A fixed Integer parameter.
@@ -58,18 +70,15 @@ pub fn int_param<M>(
     get: fn(&M) -> i32,
     set: fn(&mut M, i32),
 ) -> Variable<M> {
-    Variable {
-        meta: VarMeta {
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            ..VarMeta::new(name, description)
-        },
-        access: Access::Integer {
+    parameter(
+        name,
+        description,
+        None,
+        Access::Integer {
             get,
             set: Some(set),
         },
-    }
+    )
 }
 
 /// A continuous Real input.
