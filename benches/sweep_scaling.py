@@ -70,14 +70,21 @@ def main(argv=None) -> int:
         res, _ = min(runs[w], key=lambda r: r[0].wall_seconds)
         n_ok = sum(r["ok"] for r in res.records)
         per_sim = statistics.median(t["seconds"] for t in res.timings)
+        cpu_sim = statistics.median(t["cpu_seconds"] for t in res.timings)
+        cores = sum(t["cpu_seconds"] for t in res.timings) / res.wall_seconds
         startup = statistics.median(s for _, s in runs[w])
-        rows.append((w, res.wall_seconds, a.samples / res.wall_seconds, per_sim, startup, n_ok))
+        rows.append((w, res.wall_seconds, a.samples / res.wall_seconds, per_sim, cpu_sim, cores, startup, n_ok))
     print(f"load average (1 min) before: {load_before}, after: {_load()}")
 
     base = rows[0][2]
-    print(f"{'workers':>7} {'wall [s]':>9} {'sims/s':>8} {'speed-up':>9} {'median s/sim':>13} {'startup [s]':>12} {'ok':>5}")
-    for w, wall, rate, per_sim, startup, n_ok in rows:
-        print(f"{w:>7} {wall:>9.2f} {rate:>8.2f} {rate / base:>9.2f} {per_sim:>13.4f} {startup:>12.2f} {n_ok:>5}")
+    print(f"{'workers':>7} {'wall [s]':>9} {'sims/s':>8} {'speed-up':>9} {'median s/sim':>13} "
+          f"{'cpu s/sim':>10} {'cores used':>11} {'startup [s]':>12} {'ok':>5}")
+    for w, wall, rate, per_sim, cpu_sim, cores, startup, n_ok in rows:
+        print(f"{w:>7} {wall:>9.2f} {rate:>8.2f} {rate / base:>9.2f} {per_sim:>13.4f} {cpu_sim:>10.4f} "
+              f"{cores:>11.2f} {startup:>12.2f} {n_ok:>5}")
+    print("(median s/sim: wall clock per simulation inside a worker; cpu s/sim: that thread's CPU time. "
+          "A wall time well above the CPU time means the worker waited for a core, i.e. other load; "
+          "cores used = the workers' simulation CPU time / wall time.)")
     print("records identical across worker counts: yes")
     speedup = rows[-1][2] / base
     verdict = "meets" if speedup >= a.target else "BELOW"

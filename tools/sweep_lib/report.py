@@ -50,9 +50,10 @@ def write_csv(path, records, param_names) -> None:
 def write_timing_csv(path, timings) -> None:
     with open(path, "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
-        w.writerow(["sample", "seconds", "pid", "reused_instance"])
+        w.writerow(["sample", "seconds", "cpu_seconds", "pid", "reused_instance"])
         for t in timings:
-            w.writerow([t["sample"], f"{t['seconds']:.6f}", t["pid"], int(bool(t["reused"]))])
+            w.writerow([t["sample"], f"{t['seconds']:.6f}", f"{t['cpu_seconds']:.6f}", t["pid"],
+                        int(bool(t["reused"]))])
 
 
 def read_csv(path) -> list[dict]:
@@ -132,27 +133,33 @@ def summary_text(summary: dict, ranges=None, extra: str = "") -> str:
 
 
 def plot(path, records, ranges, title: str = "Monte Carlo sweep") -> None:
-    """Per varied parameter (columns): the relative error margin and max|z1| (rows) of
-    every sample; failed samples as red crosses (at the bottom of the axis if the value
-    is not finite, e.g. an initialization error)."""
+    """Per varied parameter (columns): the relative error margin, max|z1| and (if any sample
+    failed) the time reached (rows) of every sample; failed samples as red crosses (at the
+    bottom of the axis if the value is not finite, e.g. an initialization error; margins
+    below -1 are drawn at -1)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     varied = [v for v in ranges if v.hi > v.lo] or list(ranges)
-    rows = (("min_error_margin_rel", "min rel. error margin\n1 - max |z_i|/k_ai"),
-            ("max_abs_z1", "max |z1| [mm]"))
-    fig, axes = plt.subplots(len(rows), len(varied), figsize=(3.2 * len(varied), 5.6),
-                             squeeze=False, sharey="row")
     ok = np.array([r["ok"] for r in records], dtype=bool)
+    rows = [("min_error_margin_rel", "min rel. error margin\n1 - max |z_i|/k_ai"),
+            ("max_abs_z1", "max |z1| [mm]")]
+    if (~ok).any():
+        rows.append(("t_end", "time reached [s]"))
+    fig, axes = plt.subplots(len(rows), len(varied), figsize=(3.2 * len(varied), 2.8 * len(rows)),
+                             squeeze=False, sharey="row")
     for i, (col, label) in enumerate(rows):
         y = np.array([r[col] for r in records], dtype=float)
         if col == "max_abs_z1":
             y = y * 1e3
         fin = np.isfinite(y)
         bottom = np.nanmin(y[fin]) if fin.any() else 0.0
-        y_plot = np.where(fin, y, bottom)
+        if col == "min_error_margin_rel" and bottom < -1.0:
+            bottom = -1.0  # far across a barrier: drawn at -1
+            label += "\n(clipped at -1)"
+        y_plot = np.where(fin, np.maximum(y, bottom), bottom)
         for j, v in enumerate(varied):
             ax = axes[i][j]
             x = np.array([r[v.name] for r in records], dtype=float)

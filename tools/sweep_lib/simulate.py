@@ -402,15 +402,14 @@ def run_sample(fmu_bytes: bytes, key: str, index: int, params: dict[str, float],
                interval: float) -> tuple[dict, dict]:
     """One sample on this thread's cached instance. Never raises: a failure of any kind is
     a result with `ok = False`. Returns (record, timing)."""
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     try:
         e, inst = _instance(fmu_bytes, key)
     except Exception as ex:  # noqa: BLE001 - cannot even load the FMU: report it per sample
         rec = {"status": "exception", "failed_call": "instantiate", "t_end": math.nan, "ok": False,
                "message": f"{type(ex).__name__}: {ex}", "n_warnings": 0, "warning": ""}
         rec.update(_metrics(np.empty((0, len(REAL_OUTPUTS))), np.empty((0, 1), dtype=bool)))
-        return _finish(index, params, rec), {"sample": index, "seconds": time.perf_counter() - t0,
-                                             "pid": os.getpid(), "reused": False}
+        return _finish(index, params, rec), _timing(index, t0, c0, False)
     reused = not inst.fresh
     try:
         rec = _sample(e, inst, params, stop_time, interval)
@@ -423,8 +422,12 @@ def run_sample(fmu_bytes: bytes, key: str, index: int, params: dict[str, float],
                "message": f"{type(ex).__name__}: {ex}" + (f" | {log}" if log else ""),
                "n_warnings": 0, "warning": ""}
         rec.update(_metrics(np.empty((0, len(REAL_OUTPUTS))), np.empty((0, 1), dtype=bool)))
-    return _finish(index, params, rec), {"sample": index, "seconds": time.perf_counter() - t0,
-                                         "pid": os.getpid(), "reused": reused}
+    return _finish(index, params, rec), _timing(index, t0, c0, reused)
+
+
+def _timing(index, t0, c0, reused):
+    return {"sample": int(index), "seconds": time.perf_counter() - t0,
+            "cpu_seconds": time.thread_time() - c0, "pid": os.getpid(), "reused": reused}
 
 
 def _finish(index, params, rec):
