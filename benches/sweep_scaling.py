@@ -38,6 +38,8 @@ def main(argv=None) -> int:
     p.add_argument("--workers", default="1,2", help="comma-separated worker counts (default 1,2)")
     p.add_argument("--repeat", type=int, default=1, help="runs per worker count; the best is reported")
     p.add_argument("--target", type=float, default=1.7, help="speed-up expected of the last entry")
+    p.add_argument("--no-calibrate", action="store_true",
+                   help="skip the check of how many cores the machine really gives (pure-Python CPU loops)")
     a = p.parse_args(argv)
 
     md = simulate.read_model(a.fmu)
@@ -49,6 +51,10 @@ def main(argv=None) -> int:
     print(f"{md.modelName}: {a.samples} samples, 0..{a.stop_time:g} s at {a.output_interval:g} s "
           f"(internal step {simulate.nominal_values(md).get('solver.step', float('nan')):g} s); "
           f"{os.cpu_count()} cores, {platform.processor() or platform.machine()}, Python {platform.python_version()}")
+    if not a.no_calibrate:
+        cap = _capacity(max(counts))
+        print(f"machine check: {max(counts)} parallel pure-Python CPU loops ran {cap:.2f}x as fast as 1 "
+              f"(the ceiling for any speed-up right now; < {max(counts)} means other load or shared cores)")
     # interleaved (1, 2, 1, 2, ...) so that load from other processes hits every count alike
     runs = {w: [] for w in counts}
     reference = None
@@ -90,6 +96,25 @@ def main(argv=None) -> int:
     verdict = "meets" if speedup >= a.target else "BELOW"
     print(f"speed-up {rows[-1][0]} vs {rows[0][0]} workers: {speedup:.2f}x ({verdict} the {a.target:g}x target)")
     return 0
+
+
+_BURN = "import time\nt = time.perf_counter()\nx = 0\nfor i in range(8_000_000): x += i\nprint(time.perf_counter() - t)"
+
+
+def _capacity(k: int) -> float:
+    """Throughput of k concurrent CPU-bound processes relative to one (k = ideal)."""
+    import subprocess
+
+    def run(n):
+        t0 = time.perf_counter()
+        ps = [subprocess.Popen([sys.executable, "-c", _BURN], stdout=subprocess.DEVNULL) for _ in range(n)]
+        for q in ps:
+            q.wait()
+        return time.perf_counter() - t0
+
+    one = min(run(1) for _ in range(2))
+    many = min(run(k) for _ in range(2))
+    return k * one / many
 
 
 def _load() -> str:
