@@ -396,4 +396,3 @@ fn reports_all_problems_at_once() {
     .to_string();
     assert!(msg.starts_with("model Toy: 2 problem(s)"), "{msg}");
 }
-

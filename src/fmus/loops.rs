@@ -109,8 +109,8 @@ impl<K: LoopKind> Model for LoopFmu<K> {
 
     fn validate(&self) -> Result<(), ModelError> {
         let p = &self.preset;
-        p.plant.validate()?;
-        p.controller.validate()?;
+        p.plant.validate().map_err(rows::plant_error)?;
+        p.controller.validate().map_err(rows::controller_error)?;
         require(
             p.step > 0.0 && p.step.is_finite(),
             "solver.step",

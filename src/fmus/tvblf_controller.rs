@@ -391,7 +391,7 @@ impl Model for TvblfController {
     }
 
     fn validate(&self) -> Result<(), ModelError> {
-        self.ctrl.validate()?;
+        self.ctrl.validate().map_err(rows::controller_error)?;
         require(
             self.step > 0.0 && self.step.is_finite(),
             "solver.step",
