@@ -1,9 +1,11 @@
 //! HTML fragments for each FMU's `documentation/index.html`: what the model is and its
 //! equations by model.md number. The exporter adds the variable table.
 
-/// `HydraulicServo`.
-pub const HYDRAULIC_SERVO: &str = r#"
-<h2>Equations (model.md section 1)</h2>
+/// The plant's equations (model.md section 1), shared by `HydraulicServo` and `ServoLoop`.
+macro_rules! plant_equations {
+    () => {
+        r#"
+<h2>Plant equations (model.md section 1)</h2>
 <p>Mechanics [M1]: <code>m x'' = A PL - b x' - d</code>, with <code>PL = P1 - P2</code> and the
 external load force <code>d</code> (input <code>F_load</code>).</p>
 <p>Valve [M2] (spool position proportional to the command, <code>Kf = kf ks</code>; the square root
@@ -18,15 +20,16 @@ P2' = (Bv/V2) ( A x' + Cm PL - Q2 + w/2)</pre>
 <p>Optional command saturation <code>|u| &lt;= u_max</code> and first-order spool lag
 <code>tau_v x_s' = u - x_s</code>. Pressures leaving [Pr, Ps] and chamber volumes near zero are
 reported as warnings; a chamber volume reaching zero stops the step (stroke limit).</p>
-<h2>Co-simulation</h2>
-<p>Inputs are held over each communication step; the FMU integrates with fixed RK4 steps of
-<code>solver.step</code> (plus a shorter last one). Outputs are computed at the end of the step, so
-no output depends directly on an input.</p>
-"#;
+"#
+    };
+}
 
-/// `TvblfController`.
-pub const TVBLF_CONTROLLER: &str = r#"
-<h2>Equations (model.md sections 2-3)</h2>
+/// The controller's equations (model.md sections 2-3), shared by `TvblfController`,
+/// `ServoLoop` and `PaperExample`.
+macro_rules! controller_equations {
+    () => {
+        r#"
+<h2>Controller equations (model.md sections 2-3)</h2>
 <p>Reference [M7]: <code>yd = Ad atan(sin(wd t)) (1 - e^-t)</code> (or external inputs
 <code>yd, yd_d, yd_dd, yd_ddd</code>). Constraints [M8] <code>k_bi = c_i + a_i sin(w_k t)</code>,
 error barriers [M9] <code>k_ai = k_bi - D_i</code>.</p>
@@ -45,15 +48,34 @@ W2' = -Theta2 (Phi2 s3 + sigma2 W2)
 W3' =  Theta3 (Phi3 s3 g u - sigma3 W3),  W3j &gt;= m_f3</pre>
 <p>Networks (3.2): one node with a constant basis (the paper's), or Gaussian nodes
 <code>exp(-||X - mu_j||^2/eta^2)</code> on a grid over the normalised measured states.</p>
-<h2>Co-simulation</h2>
+"#
+    };
+}
+
+/// `HydraulicServo`.
+pub const HYDRAULIC_SERVO: &str = concat!(
+    plant_equations!(),
+    r#"<h2>Co-simulation</h2>
+<p>Inputs are held over each communication step; the FMU integrates with fixed RK4 steps of
+<code>solver.step</code> (plus a shorter last one). Outputs are computed at the end of the step, so
+no output depends directly on an input.</p>
+"#
+);
+
+/// `TvblfController`.
+pub const TVBLF_CONTROLLER: &str = concat!(
+    controller_equations!(),
+    r#"<h2>Co-simulation</h2>
 <p><code>u</code> is a direct-feedthrough output, recomputed from new inputs on the next read.
 <code>fmi2DoStep</code> integrates the weights with the inputs and <code>u</code> held (zero-order hold,
 model.md 3.3). If an error reaches its barrier (<code>|z_i| &gt;= k_ai</code>) the step returns
 <code>fmi2Discard</code>, the FMU reports itself terminated, and the log names t, i, z_i and k_ai.</p>
-"#;
+"#
+);
 
 /// `ServoLoop`.
-pub const SERVO_LOOP: &str = r#"
+pub const SERVO_LOOP: &str = concat!(
+    r#"
 <h2>What it is</h2>
 <p>The two-chamber plant (model.md [M1], [M2], [M5]) and the TVBLF controller ([M7]-[M14]) coupled
 inside one FMU, with the physical preset of model.md 4.2 (SI units, Ps = 7 MPa, m = 40 kg,
@@ -61,10 +83,14 @@ A = 2 cm^2). At every internal step the controller evaluates u = [M13] from the 
 held while RK4 integrates the plant and the weights together (model.md 3.3).</p>
 <p>Outputs carry the paper's symbols (yd, x1..x3, z1..z3, ka, kb, u, W1..W3) so results read like
 its figures. A barrier crossing stops the simulation with <code>fmi2Discard</code> and a message.</p>
-"#;
+"#,
+    plant_equations!(),
+    controller_equations!()
+);
 
 /// `PaperExample`.
-pub const PAPER_EXAMPLE: &str = r#"
+pub const PAPER_EXAMPLE: &str = concat!(
+    r#"
 <h2>What it is</h2>
 <p>The paper's simulation example as it can actually run (model.md 4.1): the third-order state
 form [M6] with f1, f3 and the PL and w coefficients of f2 from Table 1 (corrected), d = 0,
@@ -76,4 +102,6 @@ constant bases (0.2, 0.4, 0.06), W(0) = (-100, 20, 10), m_f3 = 3, D_i = 0; RK4 a
      f2 = 4 A Bv Cm PL/(m Ve) + 4 A Bv w/(m Ve) + b A PL/m^2 - (b/m^2) d + d'/m</pre>
 <p>Constraints [M8]: k_b = (40 + 2 sin 5t, 60 + 2 sin 5t, 150 + 4 sin 5t); reference [M7]
 yd = 40 atan(sin(0.4 pi t))(1 - e^-t).</p>
-"#;
+"#,
+    controller_equations!()
+);
