@@ -28,6 +28,7 @@ print(md.get("guid"), step, true_vr, " ".join(vrs))
 PY
 )
   n=200000
+  echo "$guid $step $true_vr $vrs" > "$work/$model.args"
   # shellcheck disable=SC2086
   ns=$("$work/harness" "$lib" "$guid" "$step" "$n" "$true_vr" $vrs 2>/dev/null | awk '/ns_per_step/ {print $2}')
   printf '%-18s %10s %8s %14s\n' "$model" "$step" "$n" "$ns"
@@ -35,3 +36,30 @@ done
 echo
 echo "same models stepped directly in Rust (no FMI layer):"
 cargo bench -q --bench fmu_direct
+
+# Instruction counts (callgrind: deterministic, unlike times on a shared machine): what the
+# FMI layer itself costs per call, i.e. fmi2DoStep minus the model's do_step and fmi2GetReal
+# minus the reads through the variable table.
+if command -v valgrind >/dev/null 2>&1 && command -v callgrind_annotate >/dev/null 2>&1; then
+  echo
+  echo "instructions per step (callgrind, 20000 steps x 5 runs):"
+  printf '%-18s %10s %12s %12s %12s\n' model DoStep "model step" GetReal "table reads"
+  for model in HydraulicServo TvblfController ServoLoop PaperExample; do
+    read -r guid step true_vr vrs < "$work/$model.args"
+    # shellcheck disable=SC2086
+    valgrind --tool=callgrind --callgrind-out-file="$work/$model.cg" "$work/harness" "$lib" \
+      "$guid" "$step" 20000 "$true_vr" $vrs >/dev/null 2>&1
+    callgrind_annotate --inclusive=yes "$work/$model.cg" 2>/dev/null | python3 -c '
+import re, sys
+cost = {}
+for line in sys.stdin:
+    m = re.match(r"\s*([\d,]+) \(\s*[\d.]+%\)\s+\S*?:(.*?) \[", line)
+    if m:
+        cost.setdefault(m.group(2).strip(), int(m.group(1).replace(",", "")))
+def get(pat):
+    return next((v for k, v in cost.items() if re.search(pat, k)), 0) / 1e5
+print("%-18s %10.0f %12.0f %12.0f %12.0f" % (sys.argv[1], get(r"^fmi2DoStep$"),
+      get(r"DynModel>::do_step$"), get(r"^fmi2GetReal$"), get(r"DynModel>::get_reals$")))
+' "$model"
+  done
+fi
