@@ -80,7 +80,16 @@ pub struct Instance {
     logger: Logger,
     resource: Option<ResourcePath>,
     layer: LayerState,
+    /// Value references of the Real outputs (checked for finiteness after every step).
+    outputs: Vec<u32>,
+    /// The Real parameter `solver.step` (internal fixed step), if the model has one.
+    solver_step: Option<u32>,
 }
+
+/// The most internal solver steps one `fmi2DoStep` may take (`h / solver.step`): beyond it
+/// the call would not return for minutes or hours (a tiny `solver.step` such as 1e-300, or
+/// a huge `h`), so the step is refused with fmi2Error instead of hanging the host.
+pub const MAX_INTERNAL_STEPS: f64 = 1e8;
 
 /// Result of the inner steps of a call: `Err(status)` stops the call with that status (the
 /// message has been logged).
@@ -116,12 +125,25 @@ impl Instance {
         logger: Logger,
         resource: Option<ResourcePath>,
     ) -> Instance {
+        let mut outputs = Vec::new();
+        let mut solver_step = None;
+        for vr in 0..model.variable_count() as u32 {
+            if let Some((meta, VarType::Real)) = model.variable(vr) {
+                if meta.causality == Causality::Output {
+                    outputs.push(vr);
+                } else if meta.causality == Causality::Parameter && meta.name == "solver.step" {
+                    solver_step = Some(vr);
+                }
+            }
+        }
         Instance {
             model,
             guid,
             logger,
             resource,
             layer: LayerState::default(),
+            outputs,
+            solver_step,
         }
     }
 
@@ -388,9 +410,69 @@ impl Instance {
                     self.layer.dirty = false;
                     Ok(self.warning_status(f, w))
                 }
-                Err(e) => Err(self.error(f, format_args!("{e}"))),
+                Err(e) => {
+                    let hint = self.parameter_hint(&e);
+                    Err(self.error(f, format_args!("{e}{hint}")))
+                }
             }
         })())
+    }
+
+    /// For an invalid parameter, the FMI variable(s) it is set through (the models name
+    /// their internal fields, e.g. `kb_c1` for `constraint.c1`): the parameters whose
+    /// current value is the refused value, narrowed by name if that is ambiguous.
+    fn parameter_hint(&self, e: &ModelError) -> String {
+        let ModelError::InvalidParameter { name, value, .. } = *e else {
+            return String::new();
+        };
+        let norm = |s: &str| -> String {
+            s.chars()
+                .filter(char::is_ascii_alphanumeric)
+                .map(|c| c.to_ascii_lowercase())
+                .collect()
+        };
+        let last = |s: &str| norm(s.rsplit('.').next().unwrap_or(s));
+        let mut by_value: Vec<&'static str> = Vec::new();
+        for vr in 0..self.model.variable_count() as u32 {
+            let Some((meta, ty)) = self.model.variable(vr) else {
+                continue;
+            };
+            if meta.causality != Causality::Parameter {
+                continue;
+            }
+            if meta.name == name {
+                return String::new(); // the message already names the variable
+            }
+            let v = match ty {
+                VarType::Real => self.model.get_real(vr).ok(),
+                VarType::Integer => self.model.get_integer(vr).ok().map(f64::from),
+                VarType::Boolean => None,
+            };
+            // 0 stands for +inf in the "0 = none" parameters
+            if v.is_some_and(|v| v == value || (v == 0.0 && value == f64::INFINITY)) {
+                by_value.push(meta.name);
+            }
+        }
+        let (want, want_last) = (norm(name), last(name));
+        let same_last: Vec<_> = by_value
+            .iter()
+            .copied()
+            .filter(|n| last(n) == want_last)
+            .collect();
+        let similar: Vec<_> = by_value
+            .iter()
+            .copied()
+            .filter(|n| want.ends_with(&last(n)) || norm(n).ends_with(&want_last))
+            .collect();
+        let names = [same_last, similar, by_value]
+            .into_iter()
+            .find(|v| !v.is_empty())
+            .unwrap_or_default();
+        match names.len() {
+            0 => String::new(),
+            1 => format!(" (variable {})", names[0]),
+            _ => format!(" (one of the variables {})", names.join(", ")),
+        }
     }
 
     pub fn terminate(&mut self) -> Status {
@@ -451,6 +533,19 @@ impl Instance {
                     ));
                 }
             }
+            if let Some(vr) = self.solver_step {
+                let step = self.model.get_real(vr).unwrap_or(f64::NAN);
+                if step > 0.0 && h / step > MAX_INTERNAL_STEPS {
+                    return Err(self.error(
+                        f,
+                        format_args!(
+                            "communicationStepSize = {h} would take {:e} internal steps of solver.step = {step} s \
+                             (at most {MAX_INTERNAL_STEPS:e} per call); use a shorter communication step or a larger solver.step",
+                            h / step
+                        ),
+                    ));
+                }
+            }
             let mut status = Status::Ok;
             if self.layer.dirty {
                 // the step holds outputs consistent with the latest inputs (zero-order hold),
@@ -458,13 +553,31 @@ impl Instance {
                 let r = self.model.calculate_values();
                 status = self.step_outcome(f, now, h, r)?;
             }
-            let r = self.model.do_step(now, h);
+            let mut r = self.model.do_step(now, h);
+            if matches!(r, Ok(_)) {
+                if let Some(e) = self.non_finite_output(now + h) {
+                    r = Err(e);
+                }
+            }
             status = status.worst(self.step_outcome(f, now, h, r)?);
             self.layer.clock.advance(h);
             self.layer.last_successful_time = self.layer.clock.now();
             self.layer.dirty = false;
             Ok(status)
         })())
+    }
+
+    /// The first Real output that is NaN or infinite (a safety net: a step the model
+    /// reports as successful must not hand NaN to the master).
+    fn non_finite_output(&self, t: f64) -> Option<ModelError> {
+        self.outputs.iter().find_map(|&vr| {
+            let v = self.model.get_real(vr).ok()?;
+            (!v.is_finite()).then(|| ModelError::NonFinite {
+                t,
+                name: self.model.variable(vr).map_or("?", |(m, _)| m.name),
+                value: v,
+            })
+        })
     }
 
     fn step_outcome(&mut self, f: Function, now: f64, h: f64, r: StepResult) -> Flow<Status> {
@@ -566,11 +679,29 @@ impl Instance {
             self.begin(f)?;
             self.lengths(f, vr.len(), out.len())?;
             let status = self.refresh(f)?;
+            let mut bad = None;
             for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
                 match self.model.get_real(r) {
-                    Ok(v) => *o = v,
+                    Ok(v) => {
+                        *o = v;
+                        if !v.is_finite() && bad.is_none() {
+                            bad = Some((r, v));
+                        }
+                    }
                     Err(e) => return Err(self.access_error(f, i, r, VarType::Real, e)),
                 }
+            }
+            if let Some((r, v)) = bad {
+                let name = self.model.variable(r).map_or("?", |(m, _)| m.name);
+                self.logger.status(
+                    Status::Warning,
+                    format_args!(
+                        "{f}: {name} (vr {r}) = {v} is not a finite number (state {}, t = {} s; see the previous messages)",
+                        self.layer.machine,
+                        self.time()
+                    ),
+                );
+                return Ok(status.worst(Status::Warning));
             }
             Ok(status)
         })())

@@ -2,6 +2,7 @@
 //! `instantiate_with`, and a logger callback that records messages.
 #![allow(dead_code, unused_imports)]
 
+pub mod fmu;
 pub mod toy;
 
 use servo_fmu::fmi2::types::*;
