@@ -19,6 +19,22 @@ cargo clippy --workspace --all-targets -- -D warnings
 step "cargo test (release: closed-loop runs are long)"
 cargo test --workspace --release
 
+step "reliability: bad-input matrix (cases per function), concurrency, numerics"
+log=target/reliability-tests.log
+if ! cargo test --release --test reliability_matrix --test reliability_concurrency \
+    --test reliability_numerics -- --nocapture --test-threads 2 >"$log" 2>&1; then
+    tail -n 80 "$log"
+    echo "reliability tests FAILED (full output: $log)"
+    exit 1
+fi
+grep -E '^([A-Za-z].*: [0-9]+ cases$|  fmi2|HydraulicServo: [0-9]+ steps|.*bit-identical|statics in)' "$log"
+
+step "reliability: valgrind memcheck of the C ABI (scripts/memcheck.sh)"
+bash scripts/memcheck.sh
+
+step "reliability: short fuzz runs (scripts/fuzz.sh; nightly + cargo-fuzz)"
+FUZZ_SECONDS=${FUZZ_SECONDS:-45} bash scripts/fuzz.sh
+
 step "build the FMUs"
 cargo run --release -p build-fmu -- --out target/fmu
 

@@ -100,7 +100,7 @@ fn do_step_get_real_set_real_do_not_allocate_toy() {
 }
 
 #[test]
-fn do_step_get_real_do_not_allocate_real_models() {
+fn do_step_get_real_set_real_do_not_allocate_real_models() {
     for e in servo_fmu::fmus::MODELS {
         let rec = Recorder::default();
         let c = instantiate(servo_fmu::fmus::find_by_guid, &(e.guid)(), &rec);
@@ -111,7 +111,17 @@ fn do_step_get_real_do_not_allocate_real_models() {
             .filter(|v| v.var_type == servo_fmu::variables::VarType::Real)
             .map(|v| v.vr)
             .collect();
+        let inputs: Vec<u32> = d
+            .variables
+            .iter()
+            .filter(|v| {
+                v.var_type == servo_fmu::variables::VarType::Real
+                    && v.meta.causality == servo_fmu::variables::Causality::Input
+            })
+            .map(|v| v.vr)
+            .collect();
         let mut out = vec![0.0; reals.len()];
+        let mut held = vec![0.0; inputs.len()];
         let h = d.info.default_experiment.step_size;
         unsafe {
             assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
@@ -122,6 +132,14 @@ fn do_step_get_real_do_not_allocate_real_models() {
             }
             let before = allocations();
             for k in 20..220 {
+                // SetReal of every input (with their current values, which keep every model
+                // inside its barriers)
+                assert_eq!(
+                    fmi2GetReal(c, inputs.as_ptr(), inputs.len(), held.as_mut_ptr()),
+                    fmi2Status::fmi2OK
+                );
+                let st0 = fmi2SetReal(c, inputs.as_ptr(), inputs.len(), held.as_ptr());
+                assert_eq!(st0, fmi2Status::fmi2OK, "{} SetReal", e.model_identifier);
                 let st = fmi2DoStep(c, k as f64 * h, h, 1);
                 let st2 = fmi2GetReal(c, reals.as_ptr(), reals.len(), out.as_mut_ptr());
                 if st != fmi2Status::fmi2OK || st2 != fmi2Status::fmi2OK {

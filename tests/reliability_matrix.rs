@@ -402,10 +402,12 @@ fn null_pointer_arguments() {
                 fmu.step(fmu.h);
                 let mut a = Args::valid(&mut fmu);
                 a.null = arg;
-                if f.starts_with("fmi2Get") && !f.ends_with("Status") || f.starts_with("fmi2Set") {
-                    if f.ends_with("Integer") || f.ends_with("Boolean") || f.ends_with("String") {
-                        a.vr = vec![u32::MAX]; // the NULL check comes first
-                    }
+                let get_set =
+                    f.starts_with("fmi2Get") && !f.ends_with("Status") || f.starts_with("fmi2Set");
+                if get_set
+                    && (f.ends_with("Integer") || f.ends_with("Boolean") || f.ends_with("String"))
+                {
+                    a.vr = vec![u32::MAX]; // the NULL check comes first
                 }
                 fmu.rec.clear();
                 let s = call(fmu.c, fmu.t, f, &mut a);
@@ -746,9 +748,12 @@ fn values_of_every_input_and_parameter() {
                             } else {
                                 "above its max"
                             };
-                            refused(&mut fmu, s, "fmi2SetReal", &format!("{name} (vr {})", v.vr))
-                                .and_then(|_| ensure(fmu.rec.all().is_empty() || true, String::new))
-                                .and_then(|_| ensure(bound.len() > 0, String::new))
+                            refused(
+                                &mut fmu,
+                                s,
+                                "fmi2SetReal",
+                                &format!("{name} (vr {}) = {x} is {bound}", v.vr),
+                            )
                         } else {
                             ensure(s == OK, || format!("Set gave {s:?}: {:?}", fmu.rec.all()))
                                 .and_then(|_| run_defined(&mut fmu, input, 10))

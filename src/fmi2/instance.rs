@@ -89,7 +89,7 @@ pub struct Instance {
 /// The most internal solver steps one `fmi2DoStep` may take (`h / solver.step`): beyond it
 /// the call would not return for minutes or hours (a tiny `solver.step` such as 1e-300, or
 /// a huge `h`), so the step is refused with fmi2Error instead of hanging the host.
-pub const MAX_INTERNAL_STEPS: f64 = 1e8;
+pub const MAX_INTERNAL_STEPS: f64 = 1e7;
 
 /// Result of the inner steps of a call: `Err(status)` stops the call with that status (the
 /// message has been logged).
@@ -539,7 +539,7 @@ impl Instance {
                     return Err(self.error(
                         f,
                         format_args!(
-                            "communicationStepSize = {h} would take {:e} internal steps of solver.step = {step} s \
+                            "communicationStepSize = {h} would take {:.3e} internal steps of solver.step = {step} s \
                              (at most {MAX_INTERNAL_STEPS:e} per call); use a shorter communication step or a larger solver.step",
                             h / step
                         ),
@@ -554,7 +554,7 @@ impl Instance {
                 status = self.step_outcome(f, now, h, r)?;
             }
             let mut r = self.model.do_step(now, h);
-            if matches!(r, Ok(_)) {
+            if r.is_ok() {
                 if let Some(e) = self.non_finite_output(now + h) {
                     r = Err(e);
                 }

@@ -95,7 +95,7 @@ impl Fmu {
         self.desc
             .variables
             .iter()
-            .filter(|v| v.var_type == ty && causality.is_none_or(|c| v.meta.causality == c))
+            .filter(|v| v.var_type == ty && causality.map_or(true, |c| v.meta.causality == c))
             .map(|v| v.vr)
             .collect()
     }

@@ -1,0 +1,359 @@
+//! Random sequences of FMI calls with random arguments on up to three instances (of any of
+//! the four models), in-process. Checks: no crash or panic, every status is a valid
+//! fmi2Status, every fmi2Error returned by a live instance was logged, every message is a
+//! well-formed printf format with a declared category, a step that returned OK/Warning
+//! leaves finite outputs, and a GetReal that returns a non-finite value says so (Warning).
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use servo_fmu::fmi2::types::*;
+use servo_fmu::fmi2::*;
+use servo_fmu::variables::{Causality, VarType};
+use servo_fmu_fuzz::{callbacks, errors_logged, valid_status, Bytes};
+use std::ffi::{c_char, CString};
+use std::ptr::{null, null_mut};
+
+struct Inst {
+    c: fmi2Component,
+    model: usize,
+    n: u32,
+    outputs: Vec<u32>,
+    t: f64,
+}
+
+struct State {
+    s: fmi2FMUstate,
+    owner: usize,
+}
+
+const MAX_CALLS: usize = 200;
+
+fuzz_target!(|data: &[u8]| {
+    servo_fmu_fuzz::allow_known_contained_panics();
+    let mut b = Bytes::new(data);
+    let models = servo_fmu::fmus::MODELS;
+    let descs: Vec<_> = models.iter().map(|e| (e.describe)()).collect();
+    let mut slots: [Option<Inst>; 3] = [None, None, None];
+    let mut states: Vec<State> = Vec::new();
+    let mut images: Vec<Vec<u8>> = Vec::new();
+    let name = CString::new("fuzz%s#r1#").unwrap();
+    let cats = [
+        c"logEvents".as_ptr(),
+        c"logAll".as_ptr(),
+        c"nope".as_ptr(),
+        null(),
+    ];
+
+    for _ in 0..MAX_CALLS {
+        if b.is_empty() {
+            break;
+        }
+        let op = b.u8() % 24;
+        let k = (b.u8() % 3) as usize;
+        if op == 0 {
+            // Instantiate (replaces the slot; frees the old instance and forgets its states)
+            if let Some(old) = slots[k].take() {
+                states.retain(|s| s.owner != k);
+                // SAFETY: live instance, freed once.
+                unsafe { fmi2FreeInstance(old.c) };
+            }
+            let m = b.u8() as usize % models.len();
+            let guid = CString::new((models[m].guid)()).unwrap();
+            let cb = callbacks();
+            let ty = if b.u8() % 16 == 0 {
+                b.u32() as i32
+            } else {
+                fmi2CoSimulation
+            };
+            // SAFETY: valid strings and callbacks.
+            let c = unsafe {
+                fmi2Instantiate(
+                    name.as_ptr(),
+                    ty,
+                    guid.as_ptr(),
+                    c"file:///tmp/x%20y".as_ptr(),
+                    &cb,
+                    0,
+                    b.u8() as i32 % 2,
+                )
+            };
+            if ty == fmi2CoSimulation {
+                assert!(!c.is_null());
+            } else {
+                assert!(c.is_null());
+                continue;
+            }
+            let d = &descs[m];
+            let outputs = d
+                .variables
+                .iter()
+                .filter(|v| v.var_type == VarType::Real && v.meta.causality == Causality::Output)
+                .map(|v| v.vr)
+                .collect();
+            slots[k] = Some(Inst {
+                c,
+                model: m,
+                n: d.variables.len() as u32,
+                outputs,
+                t: 0.0,
+            });
+            continue;
+        }
+        let Some(inst) = slots[k].as_mut() else {
+            continue;
+        };
+        let c = inst.c;
+        let errors_before = errors_logged();
+        // SAFETY: `c` is a live instance; every array passed holds `n` elements; FMU
+        // states passed are live (states of freed instances are forgotten).
+        let status = unsafe {
+            match op {
+                1 => {
+                    states.retain(|s| s.owner != k);
+                    fmi2FreeInstance(c);
+                    slots[k] = None;
+                    continue;
+                }
+                2 => {
+                    let start = if b.u8() % 4 == 0 { b.f64() } else { 0.0 };
+                    inst.t = start;
+                    fmi2SetupExperiment(
+                        c,
+                        b.u8() as i32 % 2,
+                        b.f64(),
+                        start,
+                        b.u8() as i32 % 2,
+                        b.f64(),
+                    )
+                }
+                3 => fmi2EnterInitializationMode(c),
+                4 => fmi2ExitInitializationMode(c),
+                5 => fmi2Terminate(c),
+                6 => {
+                    inst.t = 0.0;
+                    fmi2Reset(c)
+                }
+                7 | 8 | 9 => {
+                    let h = match b.u8() % 4 {
+                        0 => b.f64(),
+                        1 => 1e-4,
+                        2 => 1e-3,
+                        _ => 1e-2,
+                    };
+                    let tc = if b.u8() % 8 == 0 { b.f64() } else { inst.t };
+                    let s = fmi2DoStep(c, tc, h, b.u8() as i32 % 2);
+                    if s as i32 <= 1 {
+                        inst.t = tc + h;
+                        // a successful step leaves finite outputs
+                        let mut v = vec![0.0; inst.outputs.len()];
+                        let g = fmi2GetReal(c, inst.outputs.as_ptr(), v.len(), v.as_mut_ptr());
+                        assert!(
+                            g as i32 <= 1 && v.iter().all(|x| x.is_finite()),
+                            "{g:?} {v:?}"
+                        );
+                    }
+                    s
+                }
+                10 => {
+                    let n = (b.u8() % 8) as usize;
+                    let vrs: Vec<u32> = (0..n).map(|_| b.vr(inst.n)).collect();
+                    let mut v = vec![0.0; n];
+                    let s = fmi2GetReal(c, vrs.as_ptr(), n, v.as_mut_ptr());
+                    if s == fmi2Status::fmi2OK {
+                        assert!(
+                            v.iter().all(|x| x.is_finite()),
+                            "non-finite value with fmi2OK: {vrs:?} {v:?}"
+                        );
+                    }
+                    s
+                }
+                11 | 12 => {
+                    let n = (b.u8() % 4) as usize;
+                    let vrs: Vec<u32> = (0..n).map(|_| b.vr(inst.n)).collect();
+                    let v: Vec<f64> = (0..n).map(|_| b.f64()).collect();
+                    fmi2SetReal(c, vrs.as_ptr(), n, v.as_ptr())
+                }
+                13 => {
+                    let n = (b.u8() % 4) as usize;
+                    let vrs: Vec<u32> = (0..n).map(|_| b.vr(inst.n)).collect();
+                    let mut v = vec![0; n];
+                    if b.u8() % 2 == 0 {
+                        fmi2GetInteger(c, vrs.as_ptr(), n, v.as_mut_ptr())
+                    } else {
+                        fmi2GetBoolean(c, vrs.as_ptr(), n, v.as_mut_ptr())
+                    }
+                }
+                14 => {
+                    let n = (b.u8() % 3) as usize;
+                    let vrs: Vec<u32> = (0..n).map(|_| b.vr(inst.n)).collect();
+                    let v: Vec<i32> = (0..n)
+                        .map(|_| {
+                            if b.u8() % 2 == 0 {
+                                b.u32() as i32
+                            } else {
+                                (b.u8() % 8) as i32
+                            }
+                        })
+                        .collect();
+                    if b.u8() % 2 == 0 {
+                        fmi2SetInteger(c, vrs.as_ptr(), n, v.as_ptr())
+                    } else {
+                        fmi2SetBoolean(c, vrs.as_ptr(), n, v.as_ptr())
+                    }
+                }
+                15 => {
+                    let vrs = [b.vr(inst.n)];
+                    let mut s: [fmi2String; 1] = [null()];
+                    if b.u8() % 2 == 0 {
+                        fmi2GetString(c, vrs.as_ptr(), 1, s.as_mut_ptr())
+                    } else {
+                        fmi2SetString(c, vrs.as_ptr(), 1, [c"x".as_ptr()].as_ptr())
+                    }
+                }
+                16 => {
+                    // GetFMUstate: new, or overwrite an existing one (maybe of another instance)
+                    if !states.is_empty() && b.u8() % 2 == 0 {
+                        let j = b.u8() as usize % states.len();
+                        let mut s = states[j].s;
+                        let st = fmi2GetFMUstate(c, &mut s);
+                        assert_eq!(s, states[j].s, "GetFMUstate replaced the pointer");
+                        st
+                    } else {
+                        let mut s: fmi2FMUstate = null_mut();
+                        let st = fmi2GetFMUstate(c, &mut s);
+                        if st == fmi2Status::fmi2OK {
+                            states.push(State { s, owner: k });
+                        } else {
+                            assert!(s.is_null());
+                        }
+                        st
+                    }
+                }
+                17 => {
+                    if states.is_empty() {
+                        continue;
+                    }
+                    let j = b.u8() as usize % states.len();
+                    let s = fmi2SetFMUstate(c, states[j].s);
+                    if s == fmi2Status::fmi2OK {
+                        let mut t = inst.t;
+                        let _ = fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut t);
+                        inst.t = t;
+                    }
+                    s
+                }
+                18 => {
+                    if states.is_empty() {
+                        continue;
+                    }
+                    let j = b.u8() as usize % states.len();
+                    let mut s = states[j].s;
+                    let st = fmi2FreeFMUstate(c, &mut s);
+                    if st == fmi2Status::fmi2OK {
+                        assert!(
+                            s.is_null() && states[j].owner == k,
+                            "freed a state of another instance"
+                        );
+                        states.swap_remove(j);
+                    }
+                    st
+                }
+                19 => {
+                    if states.is_empty() {
+                        continue;
+                    }
+                    let j = b.u8() as usize % states.len();
+                    let mut size = 0;
+                    let st = fmi2SerializedFMUstateSize(c, states[j].s, &mut size);
+                    if st != fmi2Status::fmi2OK {
+                        st
+                    } else {
+                        let wrong = b.u8() % 8 == 0;
+                        let n = if wrong { size + 1 } else { size };
+                        let mut img = vec![0u8; n];
+                        let st = fmi2SerializeFMUstate(
+                            c,
+                            states[j].s,
+                            img.as_mut_ptr() as *mut c_char,
+                            n,
+                        );
+                        assert_eq!(st == fmi2Status::fmi2OK, !wrong);
+                        if st == fmi2Status::fmi2OK && images.len() < 8 {
+                            images.push(img);
+                        }
+                        st
+                    }
+                }
+                20 => {
+                    // DeSerialize an image (maybe corrupted) into a new or an existing state
+                    let mut img = if images.is_empty() || b.u8() % 4 == 0 {
+                        b.take(64).to_vec()
+                    } else {
+                        images[b.u8() as usize % images.len()].clone()
+                    };
+                    if !img.is_empty() && b.u8() % 2 == 0 {
+                        let at = b.u8() as usize % img.len();
+                        img[at] ^= b.u8();
+                    }
+                    if !states.is_empty() && b.u8() % 2 == 0 {
+                        let j = b.u8() as usize % states.len();
+                        let mut s = states[j].s;
+                        fmi2DeSerializeFMUstate(c, img.as_ptr() as *const c_char, img.len(), &mut s)
+                    } else {
+                        let mut s: fmi2FMUstate = null_mut();
+                        let st = fmi2DeSerializeFMUstate(
+                            c,
+                            img.as_ptr() as *const c_char,
+                            img.len(),
+                            &mut s,
+                        );
+                        if st == fmi2Status::fmi2OK {
+                            states.push(State { s, owner: k });
+                        }
+                        st
+                    }
+                }
+                21 => {
+                    let kind = if b.u8() % 4 == 0 {
+                        b.u32() as i32
+                    } else {
+                        (b.u8() % 4) as i32
+                    };
+                    let mut st = fmi2Status::fmi2OK;
+                    let mut r = 0.0;
+                    let mut i = 0;
+                    let mut s: fmi2String = null();
+                    match b.u8() % 5 {
+                        0 => fmi2GetStatus(c, kind, &mut st),
+                        1 => fmi2GetRealStatus(c, kind, &mut r),
+                        2 => fmi2GetIntegerStatus(c, kind, &mut i),
+                        3 => fmi2GetBooleanStatus(c, kind, &mut i),
+                        _ => fmi2GetStringStatus(c, kind, &mut s),
+                    }
+                }
+                22 => {
+                    let n = (b.u8() % 5) as usize;
+                    fmi2SetDebugLogging(c, b.u8() as i32 % 3, n, cats.as_ptr())
+                }
+                _ => match b.u8() % 4 {
+                    0 => fmi2CancelStep(c),
+                    1 => fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut()),
+                    2 => fmi2SetRealInputDerivatives(c, null(), 0, null(), null()),
+                    _ => fmi2GetRealOutputDerivatives(c, null(), 0, null(), null_mut()),
+                },
+            }
+        };
+        assert!(valid_status(status), "op {op}: status {}", status as i32);
+        if status == fmi2Status::fmi2Error {
+            assert!(
+                errors_logged() > errors_before,
+                "op {op} on model {} returned fmi2Error without a message",
+                inst.model
+            );
+        }
+    }
+    for inst in slots.into_iter().flatten() {
+        // SAFETY: live instance, freed once (frees the states it owns).
+        unsafe { fmi2FreeInstance(inst.c) };
+    }
+});
