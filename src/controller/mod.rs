@@ -25,7 +25,10 @@ mod backstep;
 mod rbf;
 mod reference;
 
+pub use reference::{PhaseStep, Phases};
+
 use crate::model::{finite, require, ModelError};
+pub(crate) use adaptive::RkStage;
 use adaptive::Stage;
 use backstep::Chain;
 use nalgebra::SVector;
@@ -355,12 +358,14 @@ impl ControllerParams {
     /// In [`ReferenceMode::External`] callers do not use this: they pass the externally
     /// supplied yd..yd''' as a [`Reference`] to `evaluate`/`weight_rhs`/`check_feasible`
     /// (this function still returns [M7] with `ad`, `wd`).
+    #[inline]
     pub fn reference(&self, t: f64) -> Reference {
         reference::builtin_reference(self.ad, self.wd, t)
     }
 
     /// The constraints [M8]-[M9] and their exact derivatives at t, with their time-only
     /// gains ([`TimeGains`]).
+    #[inline]
     pub fn constraints(&self, t: f64) -> Constraints {
         let mut c =
             reference::sinusoidal_constraints(&self.kb_c, &self.kb_a, self.kb_w, &self.d, t);
@@ -507,10 +512,24 @@ impl ControllerParams {
         m: &Measurement,
         w: &Weights,
     ) -> Result<ControlOutput, ModelError> {
+        self.evaluate_with_f_hat(t, r, c, m, w, self.f_hat(m, w))
+    }
+
+    /// [`ControllerParams::evaluate`] with the network estimates `f = self.f_hat(m, w)`
+    /// already computed (the closed loop computes them from basis values it keeps).
+    #[inline]
+    pub(crate) fn evaluate_with_f_hat(
+        &self,
+        t: f64,
+        r: &Reference,
+        c: &Constraints,
+        m: &Measurement,
+        w: &Weights,
+        f: [f64; 3],
+    ) -> Result<ControlOutput, ModelError> {
         let ch = Chain::new(t, r, c, m)?;
         let tl = ch.tail(r, c, m);
         self.node_count(w)?;
-        let f = self.f_hat(m, w);
         for (k, v) in f.iter().enumerate() {
             finite(t, F_HAT[k], *v)?;
         }

@@ -679,19 +679,12 @@ impl Instance {
             self.begin(f)?;
             self.lengths(f, vr.len(), out.len())?;
             let status = self.refresh(f)?;
-            let mut bad = None;
-            for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
-                match self.model.get_real(r) {
-                    Ok(v) => {
-                        *o = v;
-                        if !v.is_finite() && bad.is_none() {
-                            bad = Some((r, v));
-                        }
-                    }
-                    Err(e) => return Err(self.access_error(f, i, r, VarType::Real, e)),
-                }
+            if let Err((i, e)) = self.model.get_reals(vr, out) {
+                return Err(self.access_error(f, i, vr[i], VarType::Real, e));
             }
-            if let Some((r, v)) = bad {
+            // a non-finite value (e.g. outputs after a failed step) comes with a Warning
+            let bad = vr.iter().zip(out.iter()).find(|(_, v)| !v.is_finite());
+            if let Some((&r, &v)) = bad {
                 let name = self.model.variable(r).map_or("?", |(m, _)| m.name);
                 self.logger.status(
                     Status::Warning,
