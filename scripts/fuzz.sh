@@ -21,8 +21,12 @@ if ! cargo fuzz --version >/dev/null 2>&1; then
     cargo install cargo-fuzz --locked
 fi
 
+# fresh valid images of the current models as extra seeds (past the checksum)
+SEED_DIR="$root/target/fuzz-corpus" cargo test --release --test reliability_fuzz_seeds \
+    -- --ignored --quiet >/dev/null
+
 cd fuzz
-cargo +nightly fuzz build -O "${targets[@]/#/}" 2>/dev/null || cargo +nightly fuzz build -O
+cargo +nightly fuzz build -O
 for t in "${targets[@]}"; do
     work="$root/target/fuzz-corpus/$t"
     log="$root/target/fuzz-$t.log"

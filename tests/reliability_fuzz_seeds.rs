@@ -1,8 +1,10 @@
 //! Writes the seed corpora of the fuzz targets (`fuzz/corpus/<target>/`): valid FMU-state
 //! images and payloads of every model (so that the fuzzer starts past the checksum), call
 //! sequences that run a model through its life cycle, and resource URIs.
-//! Run `cargo test --release --test reliability_fuzz_seeds -- --ignored` to regenerate; the
-//! default test only checks that the committed seeds still decode.
+//! Run `cargo test --release --test reliability_fuzz_seeds -- --ignored` to regenerate the
+//! committed ones; scripts/fuzz.sh writes fresh ones (SEED_DIR) before every run, so a
+//! change of a model's state layout never sends the fuzzer back to the checksum. The
+//! default test only reports committed image seeds that no longer decode.
 
 mod common;
 
@@ -106,8 +108,8 @@ fn write_seed_corpora() {
 
 #[test]
 fn committed_image_seeds_still_decode() {
-    // a seed image that no longer decodes (the format or a model changed) makes the fuzzer
-    // start at the checksum again: regenerate the corpora then
+    // a seed image that no longer decodes (a model's state layout changed) is only
+    // reported: scripts/fuzz.sh seeds its runs with fresh images anyway
     let dir = corpus("deserialize");
     let Ok(entries) = std::fs::read_dir(&dir) else {
         return;

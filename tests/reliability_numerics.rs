@@ -245,6 +245,8 @@ fn known_contained_panic_time_cache_index() {
     let st = unsafe {
         fmi2DeSerializeFMUstate(f.c, image.as_ptr() as *const c_char, image.len(), &mut s)
     };
+    // (a reproducer goes stale when the model's state layout changes: it is then refused at
+    // DeSerialize; find a fresh one with FUZZ_STRICT=1 bash scripts/fuzz.sh deserialize_payload)
     let outcome = if st == OK {
         // SAFETY: live instance and state.
         assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, OK);

@@ -78,7 +78,8 @@ impl<'a> Bytes<'a> {
 /// Panics inside the FMU that are known, reported and contained (the FMI layer's guard
 /// turns them into fmi2Error with an "internal error (panic: ...)" message; the instance
 /// works again after fmi2Reset). They do not stop the fuzzer; any other panic does
-/// (libFuzzer's hook aborts). Remove an entry once its bug is fixed.
+/// (libFuzzer's hook aborts). Remove an entry once its bug is fixed; `FUZZ_STRICT=1`
+/// disables the list.
 /// - `src/closed_loop.rs` `TimeCache::get`: a deserialized state with `cache.next >= 2`
 ///   indexes out of bounds at the next step (reported; reproducer in
 ///   tests/reliability_numerics.rs `known_contained_panic_time_cache_index`).
@@ -89,6 +90,9 @@ pub const KNOWN_CONTAINED_PANICS: &[&str] = &["src/closed_loop.rs"];
 pub fn allow_known_contained_panics() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
+        if std::env::var_os("FUZZ_STRICT").is_some() {
+            return; // FUZZ_STRICT=1: every panic is a finding (to check a fix)
+        }
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
             let known = info
