@@ -20,6 +20,13 @@
 //!   singular control) are fmi2Discard + StepFailed + `fmi2Terminated = true` +
 //!   `fmi2LastSuccessfulTime = model.last_consistent_time()`; InvalidParameter and
 //!   InfeasibleStart are fmi2Error. Unsupported capabilities are fmi2Error.
+//! - Safety nets (tests/reliability_*.rs): a `fmi2DoStep` that would take more than
+//!   [`instance::MAX_INTERNAL_STEPS`] internal steps (`h / solver.step`, e.g. a legal but tiny
+//!   `solver.step = 1e-300`) is refused with fmi2Error instead of hanging the host; a step the
+//!   model reports as successful but that leaves a non-finite output becomes a Discard; a
+//!   `fmi2GetReal` that returns a non-finite value (outputs after a failed step) returns
+//!   fmi2Warning with a message; an invalid internal parameter at ExitInitializationMode is
+//!   traced back to the FMI variable(s) holding that value.
 //! - Argument order: component pointer, then pointer/array arguments, then the state table,
 //!   then values. `nvr = 0` never touches the arrays; an illegal state is still an error.
 //! - Set: the whole array is checked (type, settability rule 1-3, finite, parameter
