@@ -22,8 +22,7 @@ if ! cargo fuzz --version >/dev/null 2>&1; then
 fi
 
 # fresh valid images of the current models as extra seeds (past the checksum)
-SEED_DIR="$root/target/fuzz-corpus" cargo test --release --test reliability_fuzz_seeds \
-    -- --ignored --quiet >/dev/null
+cargo run -q --release --example fuzz_seeds -- "$root/target/fuzz-corpus" >/dev/null
 
 cd fuzz
 cargo +nightly fuzz build -O

@@ -108,7 +108,8 @@ impl TimeCache {
 
     #[inline]
     fn insert(&mut self, t: f64, ph: Phases, p: &Preset) -> &TimeSample {
-        let k = self.next;
+        // `& 1`: a deserialized state cannot point outside the two slots
+        let k = self.next & 1;
         self.slots[k].fill(t, ph, p);
         self.valid[k] = true;
         self.next = 1 - k;
@@ -578,7 +579,7 @@ impl ClosedLoop {
     /// The current values in the paper's symbols.
     pub fn sample(&self) -> Sample {
         let m = self.measure();
-        let n = self.state.w.n;
+        let n = self.state.w.active();
         let w = |i: usize| -> f64 {
             if n == 1 {
                 self.state.w.w[i][0]
@@ -670,5 +671,25 @@ mod tests {
             }
         }
         panic!("the coarse step was expected to cross a barrier");
+    }
+}
+
+#[cfg(test)]
+mod corrupt_state_tests {
+    use super::*;
+
+    /// A deserialized state may carry any node count or cache index (found by fuzzing):
+    /// reading outputs and stepping must stay in bounds and end in a status, not a panic.
+    #[test]
+    fn out_of_range_node_count_and_cache_index_cannot_panic() {
+        let mut cl = ClosedLoop::new(crate::presets::physical(), 0.0).unwrap();
+        cl.state.w.n = 100_000;
+        cl.cache.next = 7;
+        let s = cl.sample();
+        assert!(s.w.iter().all(|w| w.is_finite()));
+        let _ = cl.step_to(1e-4, 1e-4);
+        cl.state.w.n = 0;
+        let _ = cl.sample();
+        let _ = cl.step_to(1e-4, 2e-4);
     }
 }

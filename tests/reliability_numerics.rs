@@ -223,14 +223,13 @@ fn pressure_limits_and_stroke_end() {
     }
 }
 
-/// Reproducer of a bug found by the `deserialize_payload` fuzz target (reported, not in the
-/// FMI layer): a serialized PaperExample state whose closed-loop time cache index
-/// (`TimeCache::next`, src/closed_loop.rs) is out of range passes validation; the next step
-/// indexes out of bounds. The FMI layer contains it: fmi2Error with an "internal error"
-/// message, the instance works again after Reset. When the model is fixed, the image is
-/// refused at DeSerialize or the step works — both pass.
+/// Reproducer of a bug found by the `deserialize_payload` fuzz target: a serialized
+/// PaperExample state whose closed-loop time cache index (`TimeCache::next`,
+/// src/closed_loop.rs) was out of range passed validation and the next step indexed out of
+/// bounds (contained by the FMI layer's panic guard as an "internal error"). Fixed: the step
+/// must now work or be refused with a message, never through the panic guard.
 #[test]
-fn known_contained_panic_time_cache_index() {
+fn time_cache_index_from_a_foreign_image_cannot_panic() {
     let data = std::fs::read(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/time-cache-next-out-of-range.bin"
@@ -257,6 +256,11 @@ fn known_contained_panic_time_cache_index() {
         if st == ERROR {
             assert!(!f.rec.all().is_empty(), "Error without a message");
         }
+        assert!(
+            !f.rec.all().iter().any(|r| r.message.contains("panic")),
+            "a panic reached the guard: {:?}",
+            f.rec.all().last().map(|r| r.message.clone())
+        );
         format!(
             "step {st:?}: {}",
             f.rec.all().last().map_or("-".into(), |r| r.message.clone())

@@ -80,10 +80,9 @@ impl<'a> Bytes<'a> {
 /// works again after fmi2Reset). They do not stop the fuzzer; any other panic does
 /// (libFuzzer's hook aborts). Remove an entry once its bug is fixed; `FUZZ_STRICT=1`
 /// disables the list.
-/// - `src/closed_loop.rs` `TimeCache::get`: a deserialized state with `cache.next >= 2`
-///   indexes out of bounds at the next step (reported; reproducer in
-///   tests/reliability_numerics.rs `known_contained_panic_time_cache_index`).
-pub const KNOWN_CONTAINED_PANICS: &[&str] = &["src/closed_loop.rs"];
+/// (Empty: the one entry it had, `TimeCache::next` out of range in a deserialized state,
+/// is fixed; regression test `time_cache_index_from_a_foreign_image_cannot_panic`.)
+pub const KNOWN_CONTAINED_PANICS: &[&str] = &[];
 
 /// Installs (once) a panic hook that lets the known contained panics unwind into the FMI
 /// guard and hands every other panic to the previous hook (libFuzzer's: abort).
