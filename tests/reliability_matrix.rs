@@ -138,41 +138,14 @@ fn outputs_defined(fmu: &Fmu) -> Result<(), String> {
 
 // ===== the functions and their arguments ==================================================
 
-/// Every exported function that takes an instance (fmi2Instantiate is its own class).
-const FUNCS: [&str; 32] = [
-    "fmi2SetDebugLogging",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-    "fmi2GetTypesPlatform",
-];
+/// Every exported function but fmi2Instantiate (its own class) and fmi2GetVersion
+/// (instance-free: fmi2GetTypesPlatform stays in as the instance-free probe).
+fn funcs() -> impl Iterator<Item = &'static str> {
+    servo_fmu::fmi2::EXPORTED_FUNCTIONS
+        .iter()
+        .copied()
+        .filter(|f| !matches!(*f, "fmi2Instantiate" | "fmi2GetVersion"))
+}
 
 /// The pointer arguments of each function that the FMU must check (NULL with n > 0).
 fn pointer_args(f: &str) -> &'static [&'static str] {
@@ -372,7 +345,7 @@ fn bad_component_pointers() {
     // an instance only for building valid arguments (an FMU state, an image)
     let mut owner = Fmu::new(&real_models()[0]);
     owner.init();
-    for f in FUNCS {
+    for f in funcs() {
         if f == "fmi2GetTypesPlatform" {
             continue;
         }
@@ -396,7 +369,7 @@ fn null_pointer_arguments() {
     let mut m = Matrix::default();
     for e in real_models() {
         let mut fmu = Fmu::new(e);
-        for f in FUNCS {
+        for f in funcs() {
             for &arg in pointer_args(f) {
                 fmu.init();
                 fmu.step(fmu.h);
@@ -921,7 +894,7 @@ fn every_call_in_every_state() {
         MachineState::Terminated,
         MachineState::Error,
     ];
-    for f in FUNCS {
+    for f in funcs() {
         if let Some(func) = by_name(f) {
             let func: Function = func;
             for (i, s) in ms.iter().enumerate() {
@@ -938,7 +911,7 @@ fn every_call_in_every_state() {
     models.push(&TOY);
     for e in models {
         let mut fmu = Fmu::new(e);
-        for f in FUNCS {
+        for f in funcs() {
             for (i, state) in STATES.iter().enumerate() {
                 if std::ptr::eq(e, &TOY) && *state == "StepFailed" {
                     // the toy's barrier: y_max small
