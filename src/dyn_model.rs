@@ -30,6 +30,9 @@ pub trait DynModel: Send {
     /// Reads several Reals at once (one table lookup for the whole array): on failure the
     /// index into `vr` and the reason.
     fn get_reals(&self, vr: &[u32], out: &mut [f64]) -> Result<(), (usize, AccessError)>;
+    /// The first of these Real variables whose value is NaN or infinite (one table pass;
+    /// value references that are not Reals are skipped).
+    fn first_non_finite(&self, vr: &[u32]) -> Option<u32>;
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), AccessError>;
     fn get_integer(&self, vr: u32) -> Result<i32, AccessError>;
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), AccessError>;
@@ -103,6 +106,15 @@ impl<M: Model> DynModel for M {
             }
         }
         Ok(())
+    }
+    fn first_non_finite(&self, vr: &[u32]) -> Option<u32> {
+        let table = M::variables();
+        vr.iter()
+            .copied()
+            .find(|&r| match table.get(r as usize).map(|v| &v.access) {
+                Some(Access::Real { get, .. }) => !get(self).is_finite(),
+                _ => false,
+            })
     }
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), AccessError> {
         match row::<M>(vr)?.access {

@@ -570,13 +570,11 @@ impl Instance {
     /// The first Real output that is NaN or infinite (a safety net: a step the model
     /// reports as successful must not hand NaN to the master).
     fn non_finite_output(&self, t: f64) -> Option<ModelError> {
-        self.outputs.iter().find_map(|&vr| {
-            let v = self.model.get_real(vr).ok()?;
-            (!v.is_finite()).then(|| ModelError::NonFinite {
-                t,
-                name: self.model.variable(vr).map_or("?", |(m, _)| m.name),
-                value: v,
-            })
+        let vr = self.model.first_non_finite(&self.outputs)?;
+        Some(ModelError::NonFinite {
+            t,
+            name: self.model.variable(vr).map_or("?", |(m, _)| m.name),
+            value: self.model.get_real(vr).unwrap_or(f64::NAN),
         })
     }
 

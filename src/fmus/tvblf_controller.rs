@@ -121,10 +121,9 @@ impl TvblfController {
         };
         for k in 0..n {
             let (tk, dt) = plan.step(t, k);
-            let mut next = self.weights.clone();
-            self.rk.step(&mut sys, tk, &mut next, dt)?;
-            self.ctrl.apply_w3_floor(&mut next);
-            self.weights = next;
+            // RK4 changes the weights only after all four stages succeeded (no 6 KB copy)
+            self.rk.step(&mut sys, tk, &mut self.weights, dt)?;
+            self.ctrl.apply_w3_floor(&mut self.weights);
             self.t = if k + 1 == n { t + h } else { tk + dt };
         }
         Ok(())
