@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Scaling of the Monte Carlo sweep (tools/sweep.py) with the number of Dask workers.
+"""Scaling of the Monte Carlo sweep (servo-sweep, servo_tools.sweep) with the number of Dask workers.
 
 Runs the same sweep (same seed, same design) on a LocalCluster with 1 worker and with 2
 workers (or --workers LIST), prints the throughput in simulations/s and the speed-up over
@@ -22,10 +22,9 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
+from servo_tools.sweep import runner, sampling, simulate
 
-from sweep_lib import runner, sampling, simulate  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def main(argv=None) -> int:

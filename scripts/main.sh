@@ -21,8 +21,7 @@ cargo run --release -q --bin servo-sim -- --preset paper --out out/servo-sim-pap
 
 step "simulate PaperExample and ServoLoop through fmpy, draw Figures 1-6, summarize"
 start=$(date +%s)
-.venv/bin/python tools/paper_figures.py --fmu-dir target/fmu --out out \
-  --compare out/servo-sim-paper.csv
+.venv/bin/servo-figures --fmu-dir target/fmu --out out --compare out/servo-sim-paper.csv
 echo
 echo "results: out/PaperExample.csv out/ServoLoop.csv out/servo-sim-paper.csv"
 echo "figures: out/figures/ ($(ls out/figures/*.png | wc -l) PNG files)"

@@ -1,17 +1,10 @@
-"""Helpers for the system-level tests (masters, load, SSP/OSP): the tools/ modules on the
-path, the common experiment, and reference runs."""
-import sys
-from pathlib import Path
-
+"""Helpers for the system-level tests (masters, load, SSP/OSP): the common experiment and
+reference runs."""
 import numpy as np
 from fmpy import simulate_fmu
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
-sys.path.insert(0, str(ROOT / "tools" / "load_fmu"))
-
-import cosim  # noqa: E402
-from build_load import build_load_fmu  # noqa: E402
+from servo_tools import cosim
+from servo_tools.load import build_load_fmu  # noqa: F401  (re-exported for the tests)
 
 H = 1e-4       # communication step [s]
 T_END = 5.0    # experiment length [s]

@@ -1,6 +1,13 @@
-"""Shared fixtures: the built FMUs (target/fmu, built by scripts/test.sh before pytest or on
-demand here) and servo-sim reference runs."""
+"""Shared fixtures: the built FMUs and servo-sim reference runs.
+
+The FMUs are (re)built by build-fmu at the start of every session, into target/fmu (or
+$SERVO_FMU_DIR): cargo decides what is stale (the library, the exporter, their
+dependencies), so the tests never see archives older than the sources, and the build
+packages fresh archives from the library it just built. The list of models is the exporter's
+(build-fmu reports every archive it writes); test_tooling.py checks it against
+servo_tools.models.MODELS, the one Python copy."""
 import os
+import re
 import subprocess
 from pathlib import Path
 
@@ -9,21 +16,41 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = Path(os.environ.get("SERVO_FMU_DIR", ROOT / "target" / "fmu"))
-MODELS = ["HydraulicServo", "TvblfController", "ServoLoop", "PaperExample"]
+# build-fmu's line per archive: "built    <path> (<size> bytes, GUID <guid>)", and on stderr
+# "build-fmu: timestamp <stamp> (<source>), library <path>"
+_BUILT = re.compile(r"^built\s+(?P<path>.+) \((?P<size>\d+) bytes, GUID (?P<guid>\S+)\)$")
+_LIBRARY = re.compile(r"^build-fmu: timestamp .*, library (?P<path>.+)$", re.M)
 
 
-def _build_fmus():
-    subprocess.run(
-        ["cargo", "run", "--release", "-q", "-p", "build-fmu", "--", "--out", str(FMU_DIR)],
-        cwd=ROOT,
-        check=True,
+def build_fmus(out_dir) -> tuple:
+    """Runs build-fmu into out_dir: (the library it packaged, {modelIdentifier: (archive
+    path, GUID)} in the order the exporter wrote them)."""
+    r = subprocess.run(
+        ["cargo", "run", "--release", "-q", "-p", "build-fmu", "--", "--out", str(out_dir)],
+        cwd=ROOT, capture_output=True, text=True,
     )
+    if r.returncode != 0:
+        raise RuntimeError(f"build-fmu failed ({r.returncode}):\n{r.stdout}{r.stderr}")
+    built = {}
+    for line in r.stdout.splitlines():
+        m = _BUILT.match(line.strip())
+        if m:
+            path = Path(m["path"])
+            built[path.stem] = (path, m["guid"])
+    lib = _LIBRARY.search(r.stderr)
+    if not built or not lib:
+        raise RuntimeError(f"build-fmu reported no library or no archive:\n{r.stdout}{r.stderr}")
+    return Path(lib["path"]), built
 
 
 @pytest.fixture(scope="session")
-def fmu_dir():
-    if not all((FMU_DIR / f"{m}.fmu").exists() for m in MODELS):
-        _build_fmus()
+def built_fmus():
+    """The session's build: (library, {modelIdentifier: (archive path, GUID)})."""
+    return build_fmus(FMU_DIR)
+
+
+@pytest.fixture(scope="session")
+def fmu_dir(built_fmus):
     return FMU_DIR
 
 

@@ -13,7 +13,7 @@ from fmpy.util import fmu_info
 from fmpy.validation import validate_fmu
 from fmpy import extract
 
-from conftest import MODELS
+from servo_tools.models import MODELS
 
 FMPY = str(Path(sys.executable).with_name("fmpy"))
 

@@ -1,4 +1,4 @@
-"""A third-party load model (RodLoad, exported by PythonFMU from tools/load_fmu/RodLoad.py)
+"""A third-party load model (RodLoad, exported by PythonFMU from tools/servo_tools/load/RodLoad.py)
 attached to the plant's rod: x, v in, F_load out (design/fmus.md). Co-simulated with plant
 and controller under libcosim, ecos and the Python FMU2Slave master."""
 import subprocess

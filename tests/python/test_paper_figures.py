@@ -1,13 +1,12 @@
-"""tools/paper_figures.py: the reference derivatives it draws, the summary it prints, and
-the figures it writes, from an fmpy run and from a servo-sim CSV."""
+"""servo-figures (servo_tools.paper_figures): the reference derivatives it draws, the summary
+it prints, and the figures it writes, from an fmpy run and from a servo-sim CSV."""
 import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from _system import ROOT  # noqa: F401  (puts tools/ on the path)
-from conftest import run_servo_sim
+from servo_tools import paper_figures as pf
 
-import paper_figures as pf  # noqa: E402
+from conftest import run_servo_sim
 
 
 def test_reference_derivatives_match_finite_differences():

@@ -1,5 +1,5 @@
 """System packages generated from the FMUs' modelDescription.xml: an SSP 1.0 archive
-(tools/ssp.py) and an OspSystemStructure.xml (tools/osp.py). Both are validated against
+(servo_tools.ssp) and an OspSystemStructure.xml (servo_tools.osp). Both are validated against
 their schemas (SSP 1.0 XSDs shipped with fmpy; libcosim's own OSP XSD, read from the
 installed libcosimc) and run: the SSP by our reader over fmpy, by libcosim and by ecos; the
 OSP file by libcosim."""
@@ -12,10 +12,9 @@ from fmpy import read_model_description
 from fmpy.ssp.ssd import read_ssd
 from lxml import etree
 
-from _system import H, assert_constraints_kept, build_load_fmu, cosim
+from servo_tools import osp, ssp
 
-import osp  # noqa: E402  (tools/, on the path through _system)
-import ssp  # noqa: E402
+from _system import H, assert_constraints_kept, build_load_fmu, cosim
 
 N_SHORT = 5000  # 0.5 s
 # an override that must reach the controller in every reader: a wider position barrier

@@ -1,4 +1,4 @@
-"""tools/sweep.py: the Monte Carlo sweep of ServoLoop on Dask.
+"""servo-sweep (servo_tools.sweep): the Monte Carlo sweep of ServoLoop on Dask.
 
 Pure parts (ranges, design, CSV, summary) without an FMU; the worker side (one reused
 FMU2Slave with fmi2Reset) against fmpy's own simulate_fmu; and the CLI end to end on a
@@ -16,12 +16,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "tools"))
+from servo_tools.sweep import report, sampling, simulate
 
-from sweep_lib import report, sampling, simulate  # noqa: E402
-
-SWEEP = str(ROOT / "tools" / "sweep.py")
+# the installed console command, in the same environment as the tests
+SWEEP = str(Path(sys.executable).with_name("servo-sweep"))
 DEFAULTS = ["load.m", "oil.Bv", "valve.Kf", "supply.Ps", "disturbance.w_amp"]
 MARGINS = [f"state_margin{i}" for i in (1, 2, 3)] + [f"error_margin{i}" for i in (1, 2, 3)]
 NOMINAL = {"load.m": 40.0, "oil.Bv": 2e8, "valve.Kf": 1.2e-8, "supply.Ps": 7e6, "disturbance.w_amp": 2e-7}
@@ -250,7 +248,7 @@ def test_failures_are_records_with_status_call_and_message(loop_fmu):
 
 def _sweep(tmp_path, name, *args, plot=False, timeout=120):
     out = tmp_path / f"{name}.csv"
-    r = subprocess.run([sys.executable, SWEEP, "--out", str(out), "--quiet", *([] if plot else ["--no-plot"]),
+    r = subprocess.run([SWEEP, "--out", str(out), "--quiet", *([] if plot else ["--no-plot"]),
                         *args], capture_output=True, text=True, timeout=timeout, cwd=tmp_path)
     assert r.returncode == 0, r.stdout + r.stderr
     return out, r.stdout
@@ -332,10 +330,10 @@ def test_cli_failing_samples_are_reported_not_fatal(loop_fmu, tmp_path):
 
 
 def test_cli_rejects_unknown_parameters_and_bad_arguments(loop_fmu, tmp_path):
-    r = subprocess.run([sys.executable, SWEEP, "--fmu", loop_fmu[0], "--samples", "2", "--out",
+    r = subprocess.run([SWEEP, "--fmu", loop_fmu[0], "--samples", "2", "--out",
                         str(tmp_path / "x.csv"), "--vary", "load.mass=1:2"], capture_output=True, text=True)
     assert r.returncode != 0 and "load.mass" in r.stderr and "not a variable" in r.stderr
-    r = subprocess.run([sys.executable, SWEEP, "--fmu", loop_fmu[0], "--samples", "2", "--out",
+    r = subprocess.run([SWEEP, "--fmu", loop_fmu[0], "--samples", "2", "--out",
                         str(tmp_path / "x.csv"), "--vary", "yd=1:2"], capture_output=True, text=True)
     assert r.returncode != 0 and "only Real parameters" in r.stderr
     assert not (tmp_path / "x.csv").exists()
@@ -371,6 +369,10 @@ def test_cli_against_an_existing_scheduler(loop_fmu, tmp_path, small_sweep):
                              "--seed", "7", "--scheduler", address)
         assert out.read_bytes() == small_sweep[0].read_bytes()
         assert "2 worker thread(s)" in stdout
+        # what the workers ran came from the uploaded zip, not from this environment's install
+        with Client(address, timeout=30) as c:
+            where = c.run(lambda: __import__("servo_tools.sweep.simulate").sweep.simulate.__file__)
+        assert len(where) == 2 and all(".zip" in f for f in where.values()), where
     finally:
         for p in reversed(procs):
             p.terminate()

@@ -1,8 +1,8 @@
 """OspSystemStructure.xml for libcosim (CosimExecution.from_osp_config_file), generated from
 the FMUs' modelDescription.xml.
 
-    python tools/osp.py OUT_DIR [--fmu-dir target/fmu] [--load RodLoad.fmu] [--copy]
-                        [--step 1e-4] [--set inst.var=value ...]
+    servo-osp OUT_DIR [--fmu-dir target/fmu] [--load RodLoad.fmu] [--copy]
+                  [--step 1e-4] [--set inst.var=value ...]
 
 Writes OUT_DIR/OspSystemStructure.xml with the simulators (source = the FMU, relative to
 OUT_DIR; with --copy the FMUs are copied next to it), the fixed-step algorithm at the given
@@ -20,14 +20,12 @@ import argparse
 import os
 import re
 import shutil
-import sys
 from pathlib import Path
 
 from lxml import etree
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import cosim  # noqa: E402
-from ssp import parse_sets  # noqa: E402
+from . import cosim
+from .cli import default_fmu_dir, parse_sets, report_problems
 
 NS = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
 
@@ -115,20 +113,16 @@ def validate_osp(path):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("out_dir")
-    ap.add_argument("--fmu-dir", default=str(cosim.ROOT / "target" / "fmu"))
+    ap.add_argument("--fmu-dir", default=str(default_fmu_dir()))
     ap.add_argument("--load")
     ap.add_argument("--copy", action="store_true", help="copy the FMUs next to the file")
     ap.add_argument("--step", type=float, default=1e-4)
     ap.add_argument("--set", nargs="*", default=[])
     a = ap.parse_args(argv)
+    try:
+        overrides = parse_sets(a.set)
+    except ValueError as e:
+        ap.error(str(e))
     fmus, conns = cosim.servo_system(a.fmu_dir, a.load)
-    path = write_osp(a.out_dir, fmus, conns, a.step, parse_sets(a.set), a.copy)
-    problems = validate_osp(path)
-    for p in problems:
-        print("problem:", p)
-    print(path)
-    return 1 if problems else 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+    path = write_osp(a.out_dir, fmus, conns, a.step, overrides, a.copy)
+    return report_problems(validate_osp(path), path)

@@ -1,7 +1,7 @@
 """SSP 1.0 packages of the servo system, generated from the FMUs' modelDescription.xml.
 
-    python tools/ssp.py OUT.ssp [--fmu-dir target/fmu] [--load RodLoad.fmu]
-                        [--set inst.var=value ...]
+    servo-ssp OUT.ssp [--fmu-dir target/fmu] [--load RodLoad.fmu]
+                  [--set inst.var=value ...]
 
 The archive holds
   SystemStructure.ssd   components (plant, controller, optional load), their connectors with
@@ -16,7 +16,7 @@ The archive holds
 A load FMU without units (PythonFMU writes none) gets its connectors' units from the
 connected plant connectors.
 
-``read_ssp`` is a small reader that returns the system in the form tools/cosim.py runs
+``read_ssp`` is a small reader that returns the system in the form servo_tools.cosim runs
 (``fmus, connections, start_values``), and ``validate_ssp`` checks the .ssd and .ssv files
 against the SSP 1.0 XSDs that fmpy ships (fmpy/ssp/schema).
 """
@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import tempfile
 import zipfile
 from pathlib import Path
@@ -32,8 +31,8 @@ from pathlib import Path
 from fmpy import read_model_description
 from lxml import etree
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import cosim  # noqa: E402
+from . import cosim
+from .cli import default_fmu_dir, parse_sets, report_problems
 
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -262,40 +261,18 @@ def read_ssp(path, workdir=None):
     return fmus, connections, start_values
 
 
-def parse_sets(items):
-    """["controller.constraint.c1=0.03", ...] -> {"controller": {"constraint.c1": 0.03}}"""
-    out = {}
-    for item in items or []:
-        key, value = item.split("=", 1)
-        inst, name = key.split(".", 1)
-        v = value.strip()
-        if v.lower() in ("true", "false"):
-            val = v.lower() == "true"
-        else:
-            try:
-                val = int(v)
-            except ValueError:
-                val = float(v)
-        out.setdefault(inst, {})[name] = val
-    return out
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("out")
-    ap.add_argument("--fmu-dir", default=str(cosim.ROOT / "target" / "fmu"))
+    ap.add_argument("--fmu-dir", default=str(default_fmu_dir()))
     ap.add_argument("--load", help="a load FMU (x, v in; F_load out) to include")
     ap.add_argument("--set", nargs="*", default=[], help="inst.parameter=value overrides")
     ap.add_argument("--stop-time", type=float, default=5.0)
     a = ap.parse_args(argv)
+    try:
+        overrides = parse_sets(a.set)
+    except ValueError as e:
+        ap.error(str(e))
     fmus, conns = cosim.servo_system(a.fmu_dir, a.load)
-    path = write_ssp(a.out, fmus, conns, parse_sets(a.set), a.stop_time)
-    problems = validate_ssp(path)
-    for p in problems:
-        print("problem:", p)
-    print(path)
-    return 1 if problems else 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+    path = write_ssp(a.out, fmus, conns, overrides, a.stop_time)
+    return report_problems(validate_ssp(path), path)

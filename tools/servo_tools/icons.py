@@ -1,9 +1,9 @@
 """Draws the FMUs' model.png icons (matplotlib, 256 x 256 px) into build-fmu/assets/, where
 the exporter picks them up as <modelIdentifier>.png.
 
-    python tools/icons.py [OUT_DIR]
+    servo-icons [OUT_DIR]          (default: build-fmu/assets of the checkout)
 """
-import sys
+import argparse
 from pathlib import Path
 
 import matplotlib
@@ -12,8 +12,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Polygon, Rectangle  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-MODELS = ["HydraulicServo", "TvblfController", "ServoLoop", "PaperExample"]
+from .cli import project_root  # noqa: E402
+from .models import MODELS  # noqa: E402
+
 STEEL, OIL, DARK, ACCENT, CTRL = "#9aa5b1", "#e0a32e", "#2b3440", "#c0392b", "#2e86c1"
 
 
@@ -112,8 +113,10 @@ DRAW = {"HydraulicServo": hydraulic_servo, "TvblfController": tvblf_controller,
         "ServoLoop": servo_loop, "PaperExample": paper_example}
 
 
-def main(out=ROOT / "build-fmu" / "assets"):
-    out = Path(out)
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description="draws the FMUs' model.png icons")
+    ap.add_argument("out_dir", nargs="?", default=str(project_root() / "build-fmu" / "assets"))
+    out = Path(ap.parse_args(argv).out_dir)
     out.mkdir(parents=True, exist_ok=True)
     for model in MODELS:
         fig = DRAW[model]()
@@ -121,7 +124,4 @@ def main(out=ROOT / "build-fmu" / "assets"):
         fig.savefig(p, dpi=100)
         plt.close(fig)
         print(p)
-
-
-if __name__ == "__main__":
-    main(*sys.argv[1:2])
+    return 0

@@ -1,11 +1,10 @@
-#!/usr/bin/env python3
 """Monte Carlo parameter sweep of an FMI 2.0 Co-Simulation FMU (the closed loop ServoLoop)
 on Dask: one simulation per sample through fmpy, each worker reusing one extracted FMU and
 one FMU2Slave instance (fmi2Reset between samples).
 
-    python3 tools/sweep.py --fmu target/fmu/ServoLoop.fmu --samples 200 --out results.csv
-    python3 tools/sweep.py --fmu ... --samples 1000 --scheduler tcp://10.0.0.5:8786 --out r.csv
-    python3 tools/sweep.py --fmu ... --vary load.m=20:60 --vary solver.step=1e-3:1e-3 ...
+    servo-sweep --fmu target/fmu/ServoLoop.fmu --samples 200 --out results.csv
+    servo-sweep --fmu ... --samples 1000 --scheduler tcp://10.0.0.5:8786 --out r.csv
+    servo-sweep --fmu ... --vary load.m=20:60 --vary solver.step=1e-3:1e-3 ...
 
 Writes results.csv (deterministic: same seed => same file for any worker count),
 results.timing.csv (wall clock per sample), results.png and results.summary.txt, and prints
@@ -18,9 +17,7 @@ import os
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from sweep_lib import report, runner, sampling, simulate  # noqa: E402
+from . import report, runner, sampling, simulate
 
 
 def parse_args(argv=None):
@@ -115,6 +112,3 @@ def main(argv=None) -> int:
     print(f"wrote {out}" + ("" if a.no_plot else f", {report.sidecar(out, '.png')}"), file=sys.stderr)
     return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -8,8 +8,10 @@ Modules:
 - `simulate`: the worker side: one extracted FMU and one instantiated `FMU2Slave` per worker
   thread, `fmi2Reset` between samples, per-sample metrics and captured log messages;
 - `runner`: Dask orchestration (a `LocalCluster` or an existing scheduler);
-- `report`: the CSV, the summary table and the PNG.
+- `report`: the CSV, the summary table and the PNG;
+- `cli`: the `servo-sweep` command.
 
-The worker side (`simulate`) needs only numpy and fmpy; this package is shipped to the
-workers with `Client.upload_file`, so remote workers need no checkout of the project.
+The worker side (`simulate`) needs only numpy and fmpy; `servo_tools.sweep` (with the empty
+top-level `servo_tools/__init__.py`) is shipped to the workers with `Client.upload_file`, so
+remote workers need neither a checkout of the project nor this package installed.
 """

@@ -1,7 +1,7 @@
 """The paper's Figures 1-6 and a constraint summary, from PaperExample and ServoLoop runs.
 
-    python tools/paper_figures.py [--fmu-dir target/fmu] [--out out] [--stop-time 50]
-                                  [--csv FILE.csv --model PaperExample|ServoLoop]
+    servo-figures [--fmu-dir target/fmu] [--out out] [--stop-time 50]
+                  [--csv FILE.csv --model PaperExample|ServoLoop]
 
 Without --csv it simulates PaperExample and ServoLoop through fmpy (0..stop time, output
 interval 0.01 s), writes out/<Model>.csv, draws out/figures/<prefix>_fig<N>_*.png
@@ -24,13 +24,13 @@ PaperExample is in mm, mm/s, mm/s^2; ServoLoop (SI) is drawn in the same mm unit
 from __future__ import annotations
 
 import argparse
-import sys
 from math import comb
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
+from .cli import default_fmu_dir, project_root
+
 OUTPUTS = ["yd", "x1", "x2", "x3", "z1", "z2", "z3", "ka1", "ka2", "ka3", "kb1", "kb2", "kb3",
            "u", "W1", "W2", "W3", "PL"]
 # per model: factor from the FMU's units to the drawn units, and the drawn units
@@ -231,8 +231,8 @@ def draw(res, model, fmu, out_dir):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--fmu-dir", default=str(ROOT / "target" / "fmu"))
-    ap.add_argument("--out", default=str(ROOT / "out"))
+    ap.add_argument("--fmu-dir", default=str(default_fmu_dir()))
+    ap.add_argument("--out", default=str(project_root() / "out"))
     ap.add_argument("--stop-time", type=float, default=50.0)
     ap.add_argument("--csv", help="draw from this result file instead of simulating")
     ap.add_argument("--model", default="PaperExample", choices=list(UNITS))
@@ -271,6 +271,3 @@ def main(argv=None):
     (out / "summary.md").write_text(table + "\n")
     return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())

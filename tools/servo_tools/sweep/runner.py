@@ -24,7 +24,8 @@ import numpy as np
 
 from . import simulate
 
-PACKAGE_DIR = Path(__file__).resolve().parent
+SWEEP_DIR = Path(__file__).resolve().parent        # servo_tools/sweep
+TOP_DIR = SWEEP_DIR.parent                         # servo_tools
 
 
 @dataclass
@@ -38,11 +39,14 @@ class SweepResult:
 
 
 def _package_zip(directory: str) -> str:
-    """Zip this package so `Client.upload_file` can ship it to the workers."""
-    path = os.path.join(directory, "sweep_lib.zip")
+    """Zip servo_tools/__init__.py and this subpackage so `Client.upload_file` can ship them
+    to the workers (the worker imports `servo_tools` from the zip, which then comes first
+    on its path)."""
+    path = os.path.join(directory, f"{TOP_DIR.name}.zip")
     with zipfile.ZipFile(path, "w") as z:
-        for f in sorted(PACKAGE_DIR.glob("*.py")):
-            z.write(f, f"sweep_lib/{f.name}")
+        z.write(TOP_DIR / "__init__.py", f"{TOP_DIR.name}/__init__.py")
+        for f in sorted(SWEEP_DIR.glob("*.py")):
+            z.write(f, f"{TOP_DIR.name}/{SWEEP_DIR.name}/{f.name}")
     return path
 
 

@@ -25,16 +25,14 @@ views ("pre" and "post").
 """
 from __future__ import annotations
 
+import argparse
 import os
-import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
-
-ROOT = Path(__file__).resolve().parents[1]
 
 # plant outputs -> controller inputs, controller u -> plant u (design/fmus.md)
 SERVO_CONNECTIONS = [
@@ -362,9 +360,16 @@ def constraint_report(res: Result, post=False):
     return margins, ok
 
 
-if __name__ == "__main__":  # a quick look: python tools/cosim.py [FMU_DIR]
-    d = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "target" / "fmu"
-    f, c = servo_system(d)
+def main(argv=None) -> int:
+    """servo-cosim: a quick look, plant + controller under libcosim and ecos."""
+    from .cli import default_fmu_dir
+
+    ap = argparse.ArgumentParser(description="plant + controller co-simulated by libcosim and ecos "
+                                             "(1 s at h = 1e-4 s): the constraint margins")
+    ap.add_argument("fmu_dir", nargs="?", default=str(default_fmu_dir()))
+    a = ap.parse_args(argv)
+    f, c = servo_system(a.fmu_dir)
     for run in (run_libcosim, run_ecos):
         r = run(f, c, 1e-4, 10000, MONITORS)
         print(run.__name__, "t_end", r.time[-1], "margins", constraint_report(r))
+    return 0
