@@ -1,5 +1,6 @@
-"""What the console commands share: where the checkout is (for their default paths) and
-the `inst.var=value` override syntax of servo-ssp and servo-osp."""
+"""What the console commands share: where the checkout is (for their default paths), and
+the system arguments of servo-ssp and servo-osp (`--fmu-dir`, `--load`, `--set
+inst.var=value ...`)."""
 from __future__ import annotations
 
 import os
@@ -43,6 +44,28 @@ def parse_sets(items) -> dict:
             raise ValueError(f"override {item!r} is not of the form instance.variable=value")
         out.setdefault(inst, {})[name] = parse_value(value)
     return out
+
+
+def add_system_arguments(ap) -> None:
+    """--fmu-dir, --load and --set on an argparse parser."""
+    ap.add_argument("--fmu-dir", default=str(default_fmu_dir()),
+                    help="the servo FMUs (default: target/fmu of the checkout)")
+    ap.add_argument("--load", help="a load FMU (x, v in; F_load out) to include")
+    ap.add_argument("--set", nargs="*", default=[], metavar="INST.VAR=VALUE",
+                    help="start-value overrides")
+
+
+def system_from_arguments(ap, a):
+    """(fmus, connections, overrides) of servo_tools.cosim.servo_system from the parsed
+    arguments; a malformed override is a usage error."""
+    from .cosim import servo_system
+
+    try:
+        overrides = parse_sets(a.set)
+    except ValueError as e:
+        ap.error(str(e))
+    fmus, conns = servo_system(a.fmu_dir, a.load)
+    return fmus, conns, overrides
 
 
 def report_problems(problems, path) -> int:

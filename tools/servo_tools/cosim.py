@@ -119,7 +119,6 @@ def run_libcosim(fmus, connections, h, n, record, start_values=None, log_level="
     """Steps the system n times at h with libcosim's fixed-step algorithm and records the
     last-value observer after each step. Time in libcosim is integer nanoseconds: h must be
     a whole number of ns."""
-    from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -202,19 +201,26 @@ def run_ecos_ssp(path, fmus, h, n, record, parameter_set=None, log_level="warn")
     from ecospy import EcosLib, EcosSimulation
 
     EcosLib.set_log_level(log_level)
+    with EcosSimulation(ssp_path=os.fspath(path), step_size=h) as sim:
+        return _ecos_steps(sim, parameter_set, fmus, n, record)
+
+
+def _ecos_steps(sim, parameter_set, fmus, n, record):
+    """Initializes an EcosSimulation, steps it n times and records after each step."""
+    from ecospy import EcosLib
+
+    if sim.init(parameter_set=parameter_set) is False:
+        raise RuntimeError(f"ecos init failed: {EcosLib.get_last_error()}")
     t = np.empty(n)
     vals = {key: np.empty(n) for key in record}
-    with EcosSimulation(ssp_path=os.fspath(path), step_size=h) as sim:
-        if sim.init(parameter_set=parameter_set) is False:
-            raise RuntimeError(f"ecos init failed: {EcosLib.get_last_error()}")
-        get = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool}
-        kinds = [(key, get[variables(fmus[key[0]])[key[1]].type], f"{key[0]}::{key[1]}")
-                 for key in record]
-        for k in range(n):
-            t[k] = sim.step(1)
-            for key, g, ident in kinds:
-                vals[key][k] = g(ident)
-        sim.terminate()
+    get = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool}
+    kinds = [(key, get[variables(fmus[key[0]])[key[1]].type], f"{key[0]}::{key[1]}")
+             for key in record]
+    for k in range(n):
+        t[k] = sim.step(1)
+        for key, g, ident in kinds:
+            vals[key][k] = g(ident)
+    sim.terminate()
     return Result(t, vals)
 
 
@@ -245,20 +251,8 @@ def run_ecos(fmus, connections, h, n, record, start_values=None, log_level="warn
                                              "Boolean": bool}[typ](value)
         ss.add_parameter_set("start", params)
         pset = "start"
-    t = np.empty(n)
-    vals = {key: np.empty(n) for key in record}
     with EcosSimulation(structure=ss, step_size=h) as sim:
-        if sim.init(parameter_set=pset) is False:
-            raise RuntimeError(f"ecos init failed: {EcosLib.get_last_error()}")
-        get = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool}
-        kinds = [(key, get[variables(fmus[key[0]])[key[1]].type], f"{key[0]}::{key[1]}")
-                 for key in record]
-        for k in range(n):
-            t[k] = sim.step(1)
-            for key, g, ident in kinds:
-                vals[key][k] = g(ident)
-        sim.terminate()
-    return Result(t, vals)
+        return _ecos_steps(sim, pset, fmus, n, record)
 
 
 # ---------------------------------------------------------------------------------------

@@ -25,7 +25,7 @@ from pathlib import Path
 from lxml import etree
 
 from . import cosim
-from .cli import default_fmu_dir, parse_sets, report_problems
+from .cli import add_system_arguments, report_problems, system_from_arguments
 
 NS = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
 
@@ -113,16 +113,10 @@ def validate_osp(path):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("out_dir")
-    ap.add_argument("--fmu-dir", default=str(default_fmu_dir()))
-    ap.add_argument("--load")
+    add_system_arguments(ap)
     ap.add_argument("--copy", action="store_true", help="copy the FMUs next to the file")
     ap.add_argument("--step", type=float, default=1e-4)
-    ap.add_argument("--set", nargs="*", default=[])
     a = ap.parse_args(argv)
-    try:
-        overrides = parse_sets(a.set)
-    except ValueError as e:
-        ap.error(str(e))
-    fmus, conns = cosim.servo_system(a.fmu_dir, a.load)
+    fmus, conns, overrides = system_from_arguments(ap, a)
     path = write_osp(a.out_dir, fmus, conns, a.step, overrides, a.copy)
     return report_problems(validate_osp(path), path)

@@ -31,8 +31,7 @@ from pathlib import Path
 from fmpy import read_model_description
 from lxml import etree
 
-from . import cosim
-from .cli import default_fmu_dir, parse_sets, report_problems
+from .cli import add_system_arguments, report_problems, system_from_arguments
 
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -98,7 +97,7 @@ def build_ssd(fmus: dict, connections, overrides=None, stop_time=5.0, name="serv
         raise ValueError(f"units without a definition in any modelDescription: {missing}")
 
     root = etree.Element(_q("ssd", "SystemStructureDescription"), nsmap=NS, version="1.0",
-                         name=name, generationTool="servo-fmu tools/ssp.py")
+                         name=name, generationTool="servo-fmu servo_tools.ssp")
     system = etree.SubElement(root, _q("ssd", "System"), name=name,
                               description="hydraulic servo plant under the TVBLF controller")
     elements = etree.SubElement(system, _q("ssd", "Elements"))
@@ -228,7 +227,7 @@ def validate_ssp(path):
 
 
 def read_ssp(path, workdir=None):
-    """The system in a .ssp as (fmus, connections, start_values) for tools/cosim.py:
+    """The system in a .ssp as (fmus, connections, start_values) for servo_tools.cosim:
     FMUs extracted to workdir, connections by instance and connector name, start values
     from the components' SSV parameter bindings (typed as the SSV says)."""
     workdir = Path(workdir or tempfile.mkdtemp(prefix="ssp_"))
@@ -264,15 +263,9 @@ def read_ssp(path, workdir=None):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("out")
-    ap.add_argument("--fmu-dir", default=str(default_fmu_dir()))
-    ap.add_argument("--load", help="a load FMU (x, v in; F_load out) to include")
-    ap.add_argument("--set", nargs="*", default=[], help="inst.parameter=value overrides")
+    add_system_arguments(ap)
     ap.add_argument("--stop-time", type=float, default=5.0)
     a = ap.parse_args(argv)
-    try:
-        overrides = parse_sets(a.set)
-    except ValueError as e:
-        ap.error(str(e))
-    fmus, conns = cosim.servo_system(a.fmu_dir, a.load)
+    fmus, conns, overrides = system_from_arguments(ap, a)
     path = write_ssp(a.out, fmus, conns, overrides, a.stop_time)
     return report_problems(validate_ssp(path), path)
