@@ -3,9 +3,15 @@
 //! fmi2Status, every fmi2Error returned by a live instance was logged, every message is a
 //! well-formed printf format with a declared category, a step that returned OK/Warning
 //! leaves finite outputs, and a GetReal that returns a non-finite value says so (Warning).
+//!
+//! The work one input asks for is bounded (see [`Steps`]): a legal `fmi2DoStep` takes
+//! `h / solver.step` internal steps, up to the FMU's budget of 1e7 per call (seconds in a
+//! release build, a minute in the instrumented fuzz build): legitimate work for a host,
+//! but a libFuzzer timeout here (fuzz/corpus/fmi_calls/timeout-*: h = 5100 s, 5.1e6 steps).
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
+use servo_fmu::fmi2::instance::MAX_INTERNAL_STEPS;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
 use servo_fmu::variables::{Causality, VarType};
@@ -19,23 +25,99 @@ struct Inst {
     n: u32,
     outputs: Vec<u32>,
     t: f64,
+    step: Steps,
 }
 
 struct State {
     s: fmi2FMUstate,
     owner: usize,
+    step: Steps,
 }
 
 const MAX_CALLS: usize = 200;
+
+// ----- the work bound (issue 14: the fmi_calls timeout) --------------------------------
+
+/// Internal solver steps the legal `fmi2DoStep`s of one input may take together (about
+/// 0.1 s in the fuzz build with the default networks, 2 s with 256 Gaussian nodes).
+const STEPS_PER_INPUT: f64 = 2e4;
+
+/// The values `solver.step` of an instance (or an FMU state, or an image) may have, as a
+/// range `lo..=hi` tracked by the harness without asking the FMU: its start value, the
+/// values the input passed to fmi2SetReal for it, those of the states restored into it.
+/// Only positive finite values pass the FMU's validation, so only those count.
+#[derive(Clone, Copy)]
+struct Steps {
+    lo: f64,
+    hi: f64,
+}
+
+impl Steps {
+    /// Nothing known: any positive step.
+    const ANY: Steps = Steps {
+        lo: f64::MIN_POSITIVE * f64::EPSILON,
+        hi: f64::MAX,
+    };
+    fn of(start: Option<f64>) -> Steps {
+        let mut s = Steps {
+            lo: f64::INFINITY,
+            hi: 0.0,
+        };
+        if let Some(x) = start {
+            s.saw(x);
+        }
+        s
+    }
+    fn saw(&mut self, x: f64) {
+        if x > 0.0 && x.is_finite() {
+            self.lo = self.lo.min(x);
+            self.hi = self.hi.max(x);
+        }
+    }
+    fn union(self, o: Steps) -> Steps {
+        Steps {
+            lo: self.lo.min(o.lo),
+            hi: self.hi.max(o.hi),
+        }
+    }
+    /// Whether to make an `fmi2DoStep` of `h`: yes if the FMU refuses it whatever the
+    /// step (`h` not positive, NaN, or beyond the budget even at the largest step), or if
+    /// its internal steps fit in what is left of the input's `spent`; no otherwise. (No
+    /// known step, `hi` = 0: a model without `solver.step`, nothing to bound.)
+    fn allow(&self, h: f64, spent: &mut f64) -> bool {
+        if h.is_nan() || h <= 0.0 || h / self.hi > MAX_INTERNAL_STEPS {
+            return true;
+        }
+        let steps = (h / self.lo).ceil();
+        if *spent + steps > STEPS_PER_INPUT {
+            return false;
+        }
+        *spent += steps;
+        true
+    }
+}
+
+/// The value reference of a model's `solver.step` and its start value.
+fn solver_step(d: &servo_fmu::fmus::FmuDescriptor) -> Option<(u32, Option<f64>)> {
+    let v = d.variables.iter().find(|v| v.meta.name == "solver.step")?;
+    let start = match v.start {
+        Some(servo_fmu::variables::Value::Real(x)) => Some(x),
+        _ => None,
+    };
+    Some((v.vr, start))
+}
 
 fuzz_target!(|data: &[u8]| {
     servo_fmu_fuzz::allow_known_contained_panics();
     let mut b = Bytes::new(data);
     let models = servo_fmu::fmus::MODELS;
     let descs: Vec<_> = models.iter().map(|e| (e.describe)()).collect();
+    let step_vars: Vec<_> = descs.iter().map(solver_step).collect();
+    let start_step = |m: usize| Steps::of(step_vars[m].and_then(|(_, s)| s));
+    let mut spent = 0.0;
     let mut slots: [Option<Inst>; 3] = [None, None, None];
     let mut states: Vec<State> = Vec::new();
-    let mut images: Vec<Vec<u8>> = Vec::new();
+    let mut images: Vec<(Vec<u8>, Steps)> = Vec::new();
     let name = CString::new("fuzz%s#r1#").unwrap();
     let cats = [
         c"logEvents".as_ptr(),
@@ -96,6 +178,7 @@ fuzz_target!(|data: &[u8]| {
                 n: d.variables.len() as u32,
                 outputs,
                 t: 0.0,
+                step: start_step(m),
             });
             continue;
         }
@@ -131,7 +214,11 @@ fuzz_target!(|data: &[u8]| {
                 5 => fmi2Terminate(c),
                 6 => {
                     inst.t = 0.0;
-                    fmi2Reset(c)
+                    let s = fmi2Reset(c);
+                    if s == fmi2Status::fmi2OK {
+                        inst.step = start_step(inst.model);
+                    }
+                    s
                 }
                 7 | 8 | 9 => {
                     let h = match b.u8() % 4 {
@@ -141,7 +228,11 @@ fuzz_target!(|data: &[u8]| {
                         _ => 1e-2,
                     };
                     let tc = if b.u8() % 8 == 0 { b.f64() } else { inst.t };
-                    let s = fmi2DoStep(c, tc, h, b.u8() as i32 % 2);
+                    let no_prior = b.u8() as i32 % 2;
+                    if !inst.step.allow(h, &mut spent) {
+                        continue;
+                    }
+                    let s = fmi2DoStep(c, tc, h, no_prior);
                     if s as i32 <= 1 {
                         inst.t = tc + h;
                         // a successful step leaves finite outputs
@@ -171,6 +262,11 @@ fuzz_target!(|data: &[u8]| {
                     let n = (b.u8() % 4) as usize;
                     let vrs: Vec<u32> = (0..n).map(|_| b.vr(inst.n)).collect();
                     let v: Vec<f64> = (0..n).map(|_| b.f64()).collect();
+                    if let Some((step_vr, _)) = step_vars[inst.model] {
+                        for (_, &x) in vrs.iter().zip(&v).filter(|(&r, _)| r == step_vr) {
+                            inst.step.saw(x);
+                        }
+                    }
                     fmi2SetReal(c, vrs.as_ptr(), n, v.as_ptr())
                 }
                 13 => {
@@ -217,12 +313,19 @@ fuzz_target!(|data: &[u8]| {
                         let mut s = states[j].s;
                         let st = fmi2GetFMUstate(c, &mut s);
                         assert_eq!(s, states[j].s, "GetFMUstate replaced the pointer");
+                        if st == fmi2Status::fmi2OK {
+                            states[j].step = states[j].step.union(inst.step);
+                        }
                         st
                     } else {
                         let mut s: fmi2FMUstate = null_mut();
                         let st = fmi2GetFMUstate(c, &mut s);
                         if st == fmi2Status::fmi2OK {
-                            states.push(State { s, owner: k });
+                            states.push(State {
+                                s,
+                                owner: k,
+                                step: inst.step,
+                            });
                         } else {
                             assert!(s.is_null());
                         }
@@ -236,6 +339,7 @@ fuzz_target!(|data: &[u8]| {
                     let j = b.u8() as usize % states.len();
                     let s = fmi2SetFMUstate(c, states[j].s);
                     if s == fmi2Status::fmi2OK {
+                        inst.step = inst.step.union(states[j].step);
                         let mut t = inst.t;
                         let _ = fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut t);
                         inst.t = t;
@@ -279,15 +383,15 @@ fuzz_target!(|data: &[u8]| {
                         );
                         assert_eq!(st == fmi2Status::fmi2OK, !wrong);
                         if st == fmi2Status::fmi2OK && images.len() < 8 {
-                            images.push(img);
+                            images.push((img, states[j].step));
                         }
                         st
                     }
                 }
                 20 => {
                     // DeSerialize an image (maybe corrupted) into a new or an existing state
-                    let mut img = if images.is_empty() || b.u8() % 4 == 0 {
-                        b.take(64).to_vec()
+                    let (mut img, step) = if images.is_empty() || b.u8() % 4 == 0 {
+                        (b.take(64).to_vec(), Steps::ANY)
                     } else {
                         images[b.u8() as usize % images.len()].clone()
                     };
@@ -298,7 +402,16 @@ fuzz_target!(|data: &[u8]| {
                     if !states.is_empty() && b.u8() % 2 == 0 {
                         let j = b.u8() as usize % states.len();
                         let mut s = states[j].s;
-                        fmi2DeSerializeFMUstate(c, img.as_ptr() as *const c_char, img.len(), &mut s)
+                        let st = fmi2DeSerializeFMUstate(
+                            c,
+                            img.as_ptr() as *const c_char,
+                            img.len(),
+                            &mut s,
+                        );
+                        if st == fmi2Status::fmi2OK {
+                            states[j].step = states[j].step.union(step);
+                        }
+                        st
                     } else {
                         let mut s: fmi2FMUstate = null_mut();
                         let st = fmi2DeSerializeFMUstate(
@@ -308,7 +421,7 @@ fuzz_target!(|data: &[u8]| {
                             &mut s,
                         );
                         if st == fmi2Status::fmi2OK {
-                            states.push(State { s, owner: k });
+                            states.push(State { s, owner: k, step });
                         }
                         st
                     }
