@@ -48,7 +48,7 @@ def test_stale_archives_are_rebuilt_even_when_newer_than_the_sources(tmp_path, f
     """Archives that exist but do not match the sources (one a truncated copy, one an old
     build of another model, one garbage; all with mtimes in the future, so no timestamp rule
     would touch them) are replaced by the fixture's build; a missing one is written."""
-    good = {m: (fmu_dir / f"{m}.fmu").read_bytes() for m in MODELS}
+    good = {m: (fmu_dir / f"{m}.fmu").read_bytes() for m in MODELS}  # the session's build
     stale = {
         MODELS[0]: good[MODELS[0]][: len(good[MODELS[0]]) // 2],
         MODELS[1]: good[MODELS[2]],
@@ -62,8 +62,15 @@ def test_stale_archives_are_rebuilt_even_when_newer_than_the_sources(tmp_path, f
     _, built = build_fmus(tmp_path)
     assert tuple(built) == MODELS
     for model in MODELS:
-        data = (tmp_path / f"{model}.fmu").read_bytes()
-        assert data == good[model], f"{model}.fmu was not rebuilt"
+        assert _members(tmp_path / f"{model}.fmu") == _members(fmu_dir / f"{model}.fmu"), \
+            f"{model}.fmu was not rebuilt"
+
+
+def _members(fmu) -> dict:
+    """The archive's members and contents, without the build time (the exporter stamps the
+    last commit's time, which may differ between two builds of the same sources)."""
+    with zipfile.ZipFile(fmu) as z:
+        return {n: re.sub(rb'generationDateTime="[^"]*"', b"", z.read(n)) for n in z.namelist()}
 
 
 # ---------------------------------------------------------------------------------------
