@@ -5,7 +5,7 @@
 //! timeout-5100s and slow-5100s) ran 34 s and 26 s in the fuzz build. Both decode to
 //! PaperExample: instantiate, initialize, `fmi2DoStep(0, 5100 s)`, then short calls on a
 //! second instance. The long step is legal: 5100 s / solver.step 1e-3 = 5.1e6 internal
-//! steps, under the layer's budget of 1e7 per call, about a second in a release build and
+//! steps, under the layer's budget of 1e7 per call, a few seconds in a release build and
 //! half a minute in the instrumented fuzz build. The FMU does exactly the work the host
 //! asked for (these tests check that it completes, with every status as FMI 2.0 wants);
 //! the harness now bounds the internal steps an input may ask for.
