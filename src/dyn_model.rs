@@ -2,7 +2,7 @@
 //! the FMU models behind a `Box<dyn DynModel>`. Safe code; no FMI types.
 
 use crate::model::{Model, ModelError, ModelInfo, StepResult};
-use crate::variables::{Access, Causality, VarMeta, VarType, Variability};
+use crate::variables::{check_parameter_ranges, Access, VarMeta, VarType};
 
 /// Why a Get or Set by value reference was refused.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -39,11 +39,16 @@ pub trait DynModel: Send {
     fn get_boolean(&self, vr: u32) -> Result<bool, AccessError>;
     fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), AccessError>;
 
+    /// The declared ranges of the parameters ([`check_parameter_ranges`]), then
+    /// [`Model::validate`].
     fn validate(&self) -> Result<(), ModelError>;
+    /// The declared ranges, then [`Model::exit_initialization`].
     fn exit_initialization(&mut self, t0: f64) -> StepResult;
     fn do_step(&mut self, t: f64, h: f64) -> StepResult;
     fn calculate_values(&mut self) -> StepResult;
     fn last_consistent_time(&self) -> f64;
+    /// See [`Model::solver_step`].
+    fn solver_step(&self) -> Option<f64>;
 
     /// Back to the state right after instantiation (all start values).
     fn reset(&mut self);
@@ -170,9 +175,11 @@ impl<M: Model> DynModel for M {
     }
 
     fn validate(&self) -> Result<(), ModelError> {
+        check_parameter_ranges(M::variables(), self)?;
         Model::validate(self)
     }
     fn exit_initialization(&mut self, t0: f64) -> StepResult {
+        check_parameter_ranges(M::variables(), self)?;
         Model::exit_initialization(self, t0)
     }
     fn do_step(&mut self, t: f64, h: f64) -> StepResult {
@@ -183,6 +190,9 @@ impl<M: Model> DynModel for M {
     }
     fn last_consistent_time(&self) -> f64 {
         Model::last_consistent_time(self)
+    }
+    fn solver_step(&self) -> Option<f64> {
+        Model::solver_step(self)
     }
 
     fn reset(&mut self) {
@@ -198,38 +208,8 @@ impl<M: Model> DynModel for M {
     }
     fn deserialize_from(&mut self, bytes: &[u8]) -> Result<(), String> {
         let m: M = postcard::from_bytes(bytes).map_err(|e| e.to_string())?;
-        Model::validate(&m).map_err(|e| e.to_string())?;
+        DynModel::validate(&m).map_err(|e| e.to_string())?;
         *self = m;
         Ok(())
-    }
-}
-
-/// Whether a variable may be set in the given phase (FMI 2.0 CS settability rules 1-3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Phase {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-}
-
-/// FMI 2.0 CS settability (checklist section 2, rules 1-3), derived from the variable's
-/// causality, variability and initial.
-pub fn settable(meta: &VarMeta, phase: Phase) -> bool {
-    use crate::variables::{effective_initial, Initial};
-    let init = effective_initial(meta);
-    let not_const = meta.variability != Variability::Constant;
-    match phase {
-        Phase::Instantiated => {
-            meta.causality == Causality::Input
-                || (not_const && matches!(init, Some(Initial::Exact) | Some(Initial::Approx)))
-        }
-        Phase::InitializationMode => {
-            meta.causality == Causality::Input || (not_const && init == Some(Initial::Exact))
-        }
-        Phase::StepComplete => {
-            meta.causality == Causality::Input
-                || (meta.causality == Causality::Parameter
-                    && meta.variability == Variability::Tunable)
-        }
     }
 }

@@ -19,8 +19,13 @@ pub mod model;
 pub mod ode;
 pub mod plant;
 pub mod presets;
+pub mod signals;
 pub mod summary;
 pub mod variables;
+
+/// The test harness (feature `test-support`): see [`fmi2::test_support`].
+#[cfg(any(test, feature = "test-support"))]
+pub use fmi2::test_support;
 
 /// Version of this crate (the FMUs' `version` in modelDescription.xml).
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -8,6 +8,33 @@ use crate::variables::Variable;
 use serde::{de::DeserializeOwned, Serialize};
 use std::fmt;
 
+/// The log categories of every FMU of this library (name, description): the exporter
+/// declares exactly these in `<LogCategories>`, and the FMI layer's logger files every
+/// message under one of them (`crate::fmi2::logger::Category`, same order).
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logEvents",
+        "Informational messages: experiment setup, mode changes, state handling",
+    ),
+    (
+        "logStatusWarning",
+        "Calls that returned fmi2Warning, with the reason",
+    ),
+    (
+        "logStatusDiscard",
+        "Calls that returned fmi2Discard (a step the model could not complete)",
+    ),
+    (
+        "logStatusError",
+        "Calls that returned fmi2Error (always logged)",
+    ),
+    (
+        "logStatusFatal",
+        "Calls that returned fmi2Fatal (always logged)",
+    ),
+    ("logAll", "All of the above"),
+];
+
 /// Everything the FMI 2.0 `modelDescription.xml` header, `DefaultExperiment` and the
 /// FMU's documentation need to know about one model.
 #[derive(Debug, Clone, Copy)]
@@ -71,6 +98,13 @@ pub trait Model: Clone + Default + Send + Serialize + DeserializeOwned + 'static
         Ok(None)
     }
 
+    /// The fixed internal solver step of [`Model::do_step`] [s], if it has one: the driver
+    /// refuses a communication step that would take too many of them (e.g. a legal but
+    /// tiny step such as 1e-300) instead of hanging.
+    fn solver_step(&self) -> Option<f64> {
+        None
+    }
+
     /// Time of the last consistent state (after a failed `do_step`: the last successful
     /// internal step).
     fn last_consistent_time(&self) -> f64;
@@ -85,6 +119,13 @@ pub enum ModelError {
         name: &'static str,
         value: f64,
         requirement: &'static str,
+    },
+    /// A parameter is outside the range its variable declares (`min` / `max`).
+    OutOfRange {
+        name: &'static str,
+        value: f64,
+        min: Option<f64>,
+        max: Option<f64>,
     },
     /// The controller cannot start: |z_i(0)| >= k_ai(0) or k_ai(0) <= 0 (model.md section 2, [M9]).
     InfeasibleStart { t: f64, i: usize, z: f64, ka: f64 },
@@ -113,6 +154,20 @@ impl fmt::Display for ModelError {
                 f,
                 "invalid parameter {name} = {value:e}: it must satisfy {requirement}"
             ),
+            ModelError::OutOfRange {
+                name,
+                value,
+                min,
+                max,
+            } => {
+                let bound = |b: Option<f64>, inf: &str| b.map_or(inf.to_owned(), |b| b.to_string());
+                write!(
+                    f,
+                    "invalid parameter {name} = {value:e}: outside its range [{}, {}]",
+                    bound(min, "-inf"),
+                    bound(max, "inf")
+                )
+            }
             ModelError::InfeasibleStart { t, i, z, ka } => write!(
                 f,
                 "infeasible start at t = {t} s: constraint i = {i} needs |z{i}| < k_a{i} > 0, \

@@ -5,6 +5,9 @@
 //! [`Access`] (plain `fn` pointers into the model struct). Start values are not written
 //! here: they are read from `M::default()` through the getters, so each literal exists once.
 
+use crate::model::ModelError;
+use std::fmt;
+
 /// FMI 2.0 causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Causality {
@@ -90,6 +93,58 @@ impl VarMeta {
             dependencies: Dependencies::NotApplicable,
         }
     }
+}
+
+/// A value outside the range a variable declares (its `min` / `max`, which the XML
+/// declares too).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum OutOfRange {
+    BelowMin(f64),
+    AboveMax(f64),
+}
+
+impl fmt::Display for OutOfRange {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            OutOfRange::BelowMin(min) => write!(f, "is below its min = {min}"),
+            OutOfRange::AboveMax(max) => write!(f, "is above its max = {max}"),
+        }
+    }
+}
+
+/// THE range check of a variable's value: every place that checks a value against the
+/// declared range (`fmi2Set*`, initialization, loading a state) calls this, so a range
+/// added to a table row is enforced everywhere. NaN is not in any range.
+pub fn check_range(meta: &VarMeta, value: f64) -> Result<(), OutOfRange> {
+    if let Some(min) = meta.min.filter(|m| !(value >= *m)) {
+        return Err(OutOfRange::BelowMin(min));
+    }
+    if let Some(max) = meta.max.filter(|m| !(value <= *m)) {
+        return Err(OutOfRange::AboveMax(max));
+    }
+    Ok(())
+}
+
+/// Checks the current value of every Real and Integer parameter of a table against its
+/// declared range; the error names the FMI variable, its value and the range.
+pub fn check_parameter_ranges<M>(table: &[Variable<M>], model: &M) -> Result<(), ModelError> {
+    for v in table
+        .iter()
+        .filter(|v| v.meta.causality == Causality::Parameter)
+    {
+        let value = match v.access {
+            Access::Real { get, .. } => get(model),
+            Access::Integer { get, .. } => f64::from(get(model)),
+            Access::Boolean { .. } => continue,
+        };
+        check_range(&v.meta, value).map_err(|_| ModelError::OutOfRange {
+            name: v.meta.name,
+            value,
+            min: v.meta.min,
+            max: v.meta.max,
+        })?;
+    }
+    Ok(())
 }
 
 /// Typed access to the model field behind a variable.

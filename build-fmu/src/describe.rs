@@ -11,7 +11,7 @@ use servo_fmu::variables::{
 use std::collections::{HashMap, HashSet};
 
 /// The log categories declared in `<LogCategories>`: exactly those the FMI layer logs with.
-pub use servo_fmu::fmi2::LOG_CATEGORIES;
+pub use servo_fmu::model::LOG_CATEGORIES;
 
 /// `author` of every FMU.
 pub const AUTHOR: &str = "servo-fmu contributors";

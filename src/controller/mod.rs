@@ -39,15 +39,8 @@ pub const MAX_NODES: usize = 256;
 /// Storage for one network's weights or basis values (only the first `n` entries are used).
 pub type NodeVec = SVector<f64, MAX_NODES>;
 
-/// What the controller measures (model.md 3: x1, x2, x3 and PL).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct Measurement {
-    pub x1: f64,
-    pub x2: f64,
-    pub x3: f64,
-    /// Load pressure PL [Pa] (used by g of [M6]/[M13] in the physical preset).
-    pub pl: f64,
-}
+/// What the controller measures (defined in the neutral [`crate::signals`]).
+pub use crate::signals::Measurement;
 
 /// The reference and its first three derivatives: yd[k] = yd^(k) ([M7], or external).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]

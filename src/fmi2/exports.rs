@@ -23,8 +23,9 @@
 
 use super::instance::Instance;
 use super::logger::Logger;
+use super::outcome::{Done, Failure, Outcome, Status};
 use super::snapshot::{Snapshot, SNAPSHOT_COOKIE};
-use super::state::{Function, Status};
+use super::state::Function;
 use super::types::*;
 use super::uri;
 use crate::fmus::ModelEntry;
@@ -44,6 +45,15 @@ struct Component {
     owned_states: Vec<*mut Snapshot>,
 }
 
+impl Component {
+    /// Takes ownership of a new FMU state; the pointer the master receives.
+    fn own(&mut self, s: Snapshot) -> fmi2FMUstate {
+        let p = Box::into_raw(Box::new(s));
+        self.owned_states.push(p);
+        p as fmi2FMUstate
+    }
+}
+
 impl Drop for Component {
     fn drop(&mut self) {
         for p in self.owned_states.drain(..) {
@@ -59,15 +69,16 @@ impl Drop for Component {
 /// outside the `unsafe` block, so every unsafe operation inside it needs its own block.
 macro_rules! guarded {
     ($c:expr, $f:expr, |$comp:ident| $body:expr) => {{
-        let body = |$comp: &mut Component| -> Status { $body };
+        let body = |$comp: &mut Component| -> Outcome { $body };
         // SAFETY: the export's contract: `c` is NULL or a live instance from
         // `fmi2Instantiate`, not used concurrently.
         unsafe { guard($c, $f, body) }
     }};
 }
 
-/// How `fmi2Instantiate` finds a model by GUID.
-pub type ModelLookup = fn(&str) -> Option<&'static ModelEntry>;
+/// The models `fmi2Instantiate` chooses from by GUID ([`crate::fmus::MODELS`], or a
+/// registry of test models).
+pub type Registry = &'static [ModelEntry];
 
 fn panic_message(payload: &(dyn Any + Send)) -> &str {
     payload
@@ -92,14 +103,16 @@ unsafe fn component_ptr(c: fmi2Component) -> Option<*mut Component> {
     (cookie == COMPONENT_COOKIE).then_some(p)
 }
 
-/// Runs `body` on the component behind `c`, catching panics.
+/// THE helper every instance function goes through: finds the component behind `c`, runs
+/// `body` on it catching panics, lets the core settle the outcome (Error moves the
+/// instance to state Error) and maps it to `fmi2Status`.
 ///
 /// # Safety
 /// `c` is NULL or a live instance from `fmi2Instantiate`, not used concurrently.
 unsafe fn guard(
     c: fmi2Component,
     f: Function,
-    body: impl FnOnce(&mut Component) -> Status,
+    body: impl FnOnce(&mut Component) -> Outcome,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     let Some(p) = (unsafe { component_ptr(c) }) else {
@@ -108,10 +121,13 @@ unsafe fn guard(
     let result = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `p` is a live component, and FMI forbids concurrent calls on one
         // instance, so this is the only reference to it.
-        body(unsafe { &mut *p })
+        let comp = unsafe { &mut *p };
+        let outcome = body(comp);
+        comp.instance.settle(&outcome);
+        outcome
     }));
     match result {
-        Ok(s) => s.into(),
+        Ok(outcome) => Status::from(outcome).into(),
         Err(payload) => {
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 // SAFETY: the closure's reference ended with the unwind; `p` is still live.
@@ -182,20 +198,20 @@ unsafe fn out_ref<'a, T>(p: *mut T) -> Result<&'a mut T, &'static str> {
 }
 
 fn bad_array(
-    inst: &mut Instance,
+    inst: &Instance,
     f: Function,
     name: &str,
     why: &str,
     count: &str,
     n: usize,
-) -> Status {
+) -> Failure {
     inst.error(
         f,
         format_args!("argument {name} is {why} but {count} = {n}"),
     )
 }
 
-fn bad_pointer(inst: &mut Instance, f: Function, name: &str, why: &str) -> Status {
+fn bad_pointer(inst: &Instance, f: Function, name: &str, why: &str) -> Failure {
     inst.error(f, format_args!("argument {name} is {why}"))
 }
 
@@ -208,7 +224,7 @@ unsafe fn resolve<'a>(
     comp: &mut Component,
     f: Function,
     s: fmi2FMUstate,
-) -> Result<&'a mut Snapshot, Status> {
+) -> Outcome<&'a mut Snapshot> {
     let sp = s as *mut Snapshot;
     if comp.owned_states.contains(&sp) {
         // SAFETY: created and still owned by this instance: live; FMI forbids concurrent
@@ -217,7 +233,7 @@ unsafe fn resolve<'a>(
     }
     if !sp.is_aligned() {
         return Err(bad_pointer(
-            &mut comp.instance,
+            &comp.instance,
             f,
             "FMUstate",
             "not an FMU state of this FMU",
@@ -228,7 +244,7 @@ unsafe fn resolve<'a>(
     let cookie = unsafe { (s as *const u64).read() };
     if cookie != SNAPSHOT_COOKIE {
         return Err(bad_pointer(
-            &mut comp.instance,
+            &comp.instance,
             f,
             "FMUstate",
             "not an FMU state of this FMU",
@@ -277,14 +293,14 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         let cats = match unsafe { slice_in(categories, nCategories) } {
             Ok(s) => s,
             Err(w) => {
-                return bad_array(
-                    &mut comp.instance,
+                return Err(bad_array(
+                    &comp.instance,
                     f,
                     "categories",
                     w,
                     "nCategories",
                     nCategories,
-                )
+                ))
             }
         };
         let names: Vec<Option<&[u8]>> = cats
@@ -315,7 +331,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     // SAFETY: forwarded contract.
     unsafe {
         instantiate_with(
-            crate::fmus::find_by_guid,
+            crate::fmus::MODELS,
             instanceName,
             fmuType,
             fmuGUID,
@@ -327,14 +343,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
     }
 }
 
-/// `fmi2Instantiate` with a caller-supplied model lookup (tests, and hosts that register
-/// models of their own). The arguments are those of `fmi2Instantiate`.
+/// `fmi2Instantiate` choosing from a caller-supplied registry (tests, and hosts that
+/// register models of their own). The other arguments are those of `fmi2Instantiate`.
 ///
 /// # Safety
 /// As for [`fmi2Instantiate`].
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate_with(
-    lookup: ModelLookup,
+    registry: Registry,
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -360,7 +376,16 @@ pub unsafe fn instantiate_with(
     let result = catch_unwind(AssertUnwindSafe(|| {
         let logger = Logger::from_callbacks(callbacks.as_ref(), &name, loggingOn != 0);
         // SAFETY: forwarded contract for the two strings.
-        unsafe { instantiate_checked(lookup, logger, &name, fmuType, fmuGUID, fmuResourceLocation) }
+        unsafe {
+            instantiate_checked(
+                registry,
+                logger,
+                &name,
+                fmuType,
+                fmuGUID,
+                fmuResourceLocation,
+            )
+        }
     }));
     match result {
         Ok(c) => c,
@@ -382,7 +407,7 @@ pub unsafe fn instantiate_with(
 /// # Safety
 /// `guid` and `resource` are NULL or NUL-terminated.
 unsafe fn instantiate_checked(
-    lookup: ModelLookup,
+    registry: Registry,
     logger: Logger,
     name: &[u8],
     fmu_type: fmi2Type,
@@ -412,10 +437,14 @@ unsafe fn instantiate_checked(
     }
     // SAFETY: contract: NUL-terminated.
     let guid_bytes = unsafe { CStr::from_ptr(guid) }.to_bytes();
-    let Some(entry) = std::str::from_utf8(guid_bytes).ok().and_then(lookup) else {
-        let known: Vec<String> = crate::fmus::MODELS
+    let found = std::str::from_utf8(guid_bytes)
+        .ok()
+        .and_then(|g| crate::fmus::find_in(registry, g));
+    let Some(entry) = found else {
+        // the models of the registry this call chose from (not necessarily MODELS)
+        let known: Vec<String> = registry
             .iter()
-            .map(|e| format!("{} {}", e.model_identifier, (e.guid)()))
+            .map(|e| format!("{} {}", e.model_identifier, e.guid()))
             .collect();
         return fail(format_args!(
             "wrong GUID '{}': no model in this binary has it (the binary and modelDescription.xml do not match); models here: {}",
@@ -453,13 +482,13 @@ unsafe fn instantiate_checked(
         format_args!(
             "{F}: {} instantiated (GUID {}), resources: {}",
             entry.model_identifier,
-            (entry.guid)(),
+            entry.guid(),
             resource_path
                 .as_ref()
                 .map_or("none".into(), |p| String::from_utf8_lossy(p.as_bytes()))
         ),
     );
-    let instance = Instance::new(model, (entry.guid)(), logger, resource_path);
+    let instance = Instance::new(model, entry.guid().to_owned(), logger, resource_path);
     Box::into_raw(Box::new(Component {
         cookie: COMPONENT_COOKIE,
         instance,
@@ -575,12 +604,12 @@ macro_rules! get_values {
                     // SAFETY: contract: `vr` holds `nvr` value references.
                     let vr = match unsafe { slice_in(vr, nvr) } {
                         Ok(s) => s,
-                        Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
+                        Err(w) => return Err(bad_array(&comp.instance, f, "vr", w, "nvr", nvr)),
                     };
                     // SAFETY: contract: `value` has room for `nvr` values.
                     let out = match unsafe { slice_out(value, nvr) } {
                         Ok(s) => s,
-                        Err(w) => return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr),
+                        Err(w) => return Err(bad_array(&comp.instance, f, "value", w, "nvr", nvr)),
                     };
                     comp.instance.$method(vr, out)
             })
@@ -606,12 +635,12 @@ macro_rules! set_values {
                     // SAFETY: contract: `vr` holds `nvr` value references.
                     let vr = match unsafe { slice_in(vr, nvr) } {
                         Ok(s) => s,
-                        Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
+                        Err(w) => return Err(bad_array(&comp.instance, f, "vr", w, "nvr", nvr)),
                     };
                     // SAFETY: contract: `value` holds `nvr` values.
                     let values = match unsafe { slice_in(value, nvr) } {
                         Ok(s) => s,
-                        Err(w) => return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr),
+                        Err(w) => return Err(bad_array(&comp.instance, f, "value", w, "nvr", nvr)),
                     };
                     comp.instance.$method(vr, values)
             })
@@ -660,11 +689,11 @@ pub unsafe extern "C" fn fmi2GetString(
         // SAFETY: contract: `vr` holds `nvr` value references.
         let vr = match unsafe { slice_in(vr, nvr) } {
             Ok(s) => s,
-            Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
+            Err(w) => return Err(bad_array(&comp.instance, f, "vr", w, "nvr", nvr)),
         };
         // SAFETY: contract: `value` has room for `nvr` pointers (not written).
         if let Err(w) = unsafe { slice_out(value, nvr) } {
-            return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr);
+            return Err(bad_array(&comp.instance, f, "value", w, "nvr", nvr));
         }
         comp.instance.get_string(vr)
     })
@@ -686,11 +715,11 @@ pub unsafe extern "C" fn fmi2SetString(
         // SAFETY: contract: `vr` holds `nvr` value references.
         let vr = match unsafe { slice_in(vr, nvr) } {
             Ok(s) => s,
-            Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
+            Err(w) => return Err(bad_array(&comp.instance, f, "vr", w, "nvr", nvr)),
         };
         // SAFETY: contract: `value` holds `nvr` pointers (not read).
         if let Err(w) = unsafe { slice_in(value, nvr) } {
-            return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr);
+            return Err(bad_array(&comp.instance, f, "value", w, "nvr", nvr));
         }
         comp.instance.set_string(vr)
     })
@@ -713,24 +742,16 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         // SAFETY: contract.
         let slot = match unsafe { out_ref(FMUstate) } {
             Ok(s) => s,
-            Err(w) => return bad_pointer(&mut comp.instance, f, "FMUstate", w),
+            Err(w) => return Err(bad_pointer(&comp.instance, f, "FMUstate", w)),
         };
         if slot.is_null() {
-            match comp.instance.get_fmu_state() {
-                Ok(s) => {
-                    let p = Box::into_raw(Box::new(s));
-                    comp.owned_states.push(p);
-                    *slot = p as fmi2FMUstate;
-                    Status::Ok
-                }
-                Err(status) => status,
-            }
+            let s = comp.instance.get_fmu_state()?;
+            *slot = comp.own(s);
+            Ok(Done::Ok)
         } else {
             // SAFETY: contract: a non-NULL state is a live state of this FMU.
-            match unsafe { resolve(comp, f, *slot) } {
-                Ok(s) => comp.instance.get_fmu_state_into(s),
-                Err(status) => status,
-            }
+            let s = unsafe { resolve(comp, f, *slot) }?;
+            comp.instance.get_fmu_state_into(s)
         }
     })
 }
@@ -744,13 +765,11 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
     let f = Function::SetFMUstate;
     guarded!(c, f, |comp| {
         if FMUstate.is_null() {
-            return bad_pointer(&mut comp.instance, f, "FMUstate", "NULL");
+            return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
         }
         // SAFETY: contract.
-        match unsafe { resolve(comp, f, FMUstate) } {
-            Ok(s) => comp.instance.set_fmu_state(s),
-            Err(status) => status,
-        }
+        let s = unsafe { resolve(comp, f, FMUstate) }?;
+        comp.instance.set_fmu_state(s)
     })
 }
 
@@ -770,28 +789,26 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         // SAFETY: contract.
         let slot = match unsafe { out_ref(FMUstate) } {
             Ok(s) => s,
-            Err(w) => return bad_pointer(&mut comp.instance, f, "FMUstate", w),
+            Err(w) => return Err(bad_pointer(&comp.instance, f, "FMUstate", w)),
         };
         if slot.is_null() {
-            return match comp.instance.begin(f) {
-                Ok(()) => Status::Ok,
-                Err(s) => s,
-            };
+            comp.instance.begin(f)?;
+            return Ok(Done::Ok);
         }
         let sp = *slot as *mut Snapshot;
         let Some(pos) = comp.owned_states.iter().position(|&p| p == sp) else {
             // SAFETY: contract.
-            return match unsafe { resolve(comp, f, *slot) } {
-                    Ok(_) => comp.instance.error(
-                        f,
-                        format_args!("the FMU state was created by another instance; free it through that instance"),
-                    ),
-                    Err(status) => status,
-                };
+            unsafe { resolve(comp, f, *slot) }?;
+            return Err(comp.instance.error(
+                f,
+                format_args!(
+                    "the FMU state was created by another instance; free it through that instance"
+                ),
+            ));
         };
         // SAFETY: owned by this instance, hence live.
         let status = comp.instance.free_fmu_state(unsafe { &*sp });
-        if status == Status::Ok {
+        if status.is_ok() {
             comp.owned_states.swap_remove(pos);
             // SAFETY: created by `Box::into_raw` here, removed from the owner list just now.
             drop(unsafe { Box::from_raw(sp) });
@@ -814,25 +831,17 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     let f = Function::SerializedFMUstateSize;
     guarded!(c, f, |comp| {
         if FMUstate.is_null() {
-            return bad_pointer(&mut comp.instance, f, "FMUstate", "NULL");
+            return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
         }
         // SAFETY: contract.
         let size = match unsafe { out_ref(size) } {
             Ok(s) => s,
-            Err(w) => return bad_pointer(&mut comp.instance, f, "size", w),
+            Err(w) => return Err(bad_pointer(&comp.instance, f, "size", w)),
         };
         // SAFETY: contract.
-        let s = match unsafe { resolve(comp, f, FMUstate) } {
-            Ok(s) => s,
-            Err(status) => return status,
-        };
-        match comp.instance.serialize_fmu_state(f, s) {
-            Ok(bytes) => {
-                *size = bytes.len();
-                Status::Ok
-            }
-            Err(status) => status,
-        }
+        let s = unsafe { resolve(comp, f, FMUstate) }?;
+        *size = comp.instance.serialize_fmu_state(f, s)?.len();
+        Ok(Done::Ok)
     })
 }
 
@@ -851,32 +860,36 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     let f = Function::SerializeFMUstate;
     guarded!(c, f, |comp| {
         if FMUstate.is_null() {
-            return bad_pointer(&mut comp.instance, f, "FMUstate", "NULL");
+            return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
         }
         // SAFETY: contract: room for `size` bytes.
         let out = match unsafe { slice_out(serializedState as *mut u8, size) } {
             Ok(s) => s,
-            Err(w) => return bad_array(&mut comp.instance, f, "serializedState", w, "size", size),
+            Err(w) => {
+                return Err(bad_array(
+                    &comp.instance,
+                    f,
+                    "serializedState",
+                    w,
+                    "size",
+                    size,
+                ))
+            }
         };
         // SAFETY: contract.
-        let s = match unsafe { resolve(comp, f, FMUstate) } {
-            Ok(s) => s,
-            Err(status) => return status,
-        };
-        match comp.instance.serialize_fmu_state(f, s) {
-                Ok(bytes) if bytes.len() == size => {
-                    out.copy_from_slice(&bytes);
-                    Status::Ok
-                }
-                Ok(bytes) => comp.instance.error(
-                    f,
-                    format_args!(
-                        "size = {size} but the serialized state has {} bytes (see fmi2SerializedFMUstateSize)",
-                        bytes.len()
-                    ),
+        let s = unsafe { resolve(comp, f, FMUstate) }?;
+        let bytes = comp.instance.serialize_fmu_state(f, s)?;
+        if bytes.len() != size {
+            return Err(comp.instance.error(
+                f,
+                format_args!(
+                    "size = {size} but the serialized state has {} bytes (see fmi2SerializedFMUstateSize)",
+                    bytes.len()
                 ),
-                Err(status) => status,
-            }
+            ));
+        }
+        out.copy_from_slice(&bytes);
+        Ok(Done::Ok)
     })
 }
 
@@ -898,29 +911,30 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         // SAFETY: contract: `size` readable bytes.
         let bytes = match unsafe { slice_in(serializedState as *const u8, size) } {
             Ok(s) => s,
-            Err(w) => return bad_array(&mut comp.instance, f, "serializedState", w, "size", size),
+            Err(w) => {
+                return Err(bad_array(
+                    &comp.instance,
+                    f,
+                    "serializedState",
+                    w,
+                    "size",
+                    size,
+                ))
+            }
         };
         // SAFETY: contract.
         let slot = match unsafe { out_ref(FMUstate) } {
             Ok(s) => s,
-            Err(w) => return bad_pointer(&mut comp.instance, f, "FMUstate", w),
+            Err(w) => return Err(bad_pointer(&comp.instance, f, "FMUstate", w)),
         };
         if slot.is_null() {
-            match comp.instance.deserialize_fmu_state(bytes) {
-                Ok(s) => {
-                    let p = Box::into_raw(Box::new(s));
-                    comp.owned_states.push(p);
-                    *slot = p as fmi2FMUstate;
-                    Status::Ok
-                }
-                Err(status) => status,
-            }
+            let s = comp.instance.deserialize_fmu_state(bytes)?;
+            *slot = comp.own(s);
+            Ok(Done::Ok)
         } else {
             // SAFETY: contract.
-            match unsafe { resolve(comp, f, *slot) } {
-                Ok(s) => comp.instance.deserialize_fmu_state_into(bytes, s),
-                Err(status) => status,
-            }
+            let s = unsafe { resolve(comp, f, *slot) }?;
+            comp.instance.deserialize_fmu_state_into(bytes, s)
         }
     })
 }
@@ -1031,7 +1045,7 @@ macro_rules! status_query {
                     // SAFETY: contract.
                     let $out = match unsafe { out_ref(value) } {
                         Ok(v) => v,
-                        Err(w) => return bad_pointer(&mut comp.instance, f, "value", w),
+                        Err(w) => return Err(bad_pointer(&comp.instance, f, "value", w)),
                     };
                     let $inst = &mut comp.instance;
                     let $kind = s;
@@ -1057,11 +1071,9 @@ status_query!(
     /// `fmi2GetBooleanStatus`: `fmi2Terminated` (other kinds: fmi2Discard).
     fmi2GetBooleanStatus, GetBooleanStatus, fmi2Boolean, |inst, kind, out| {
         let mut b = false;
-        let st = inst.get_boolean_status(kind, &mut b);
-        if st == Status::Ok {
-            *out = if b { fmi2True } else { fmi2False };
-        }
-        st
+        let outcome = inst.get_boolean_status(kind, &mut b)?;
+        *out = if b { fmi2True } else { fmi2False };
+        Ok(outcome)
     }
 );
 status_query!(

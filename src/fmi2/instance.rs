@@ -2,76 +2,24 @@
 //! machine, settability rules, time keeping, logging and FMU states. No pointers, no FFI:
 //! the export layer converts C arguments into slices and calls these methods.
 //!
-//! Every method that returns [`Status::Error`] has logged a message naming the function,
-//! the offending argument / value reference / value, and has moved the instance to
-//! [`MachineState::Error`].
+//! Every public call runs through [`Instance::call`]: the state-table check, the body, then
+//! [`Instance::settle`] (an `Err(Failure::Error)` moves the instance to
+//! [`MachineState::Error`]). A [`Failure`] exists only with its logged message
+//! ([`Instance::error`], [`Instance::discard`]), which names the function, the offending
+//! argument / value reference / value.
 
 use super::clock::{time_tolerance, Clock};
+use super::layer::LayerState;
 use super::logger::{Category, Logger};
+use super::outcome::{Done, Failure, Outcome, Status};
 use super::snapshot::{self, Snapshot};
-use super::state::{Function, MachineState, Status};
+use super::state::{settable, Function, MachineState};
 use super::types;
 use super::uri::ResourcePath;
-use crate::dyn_model::{settable, AccessError, DynModel};
+use crate::dyn_model::{AccessError, DynModel};
 use crate::model::{ModelError, ModelWarning, StepResult};
-use crate::variables::{Causality, VarMeta, VarType};
-use serde::{Deserialize, Serialize};
+use crate::variables::{check_range, Causality, VarMeta, VarType};
 use std::fmt;
-
-/// The layer's part of an instance state (saved in snapshots next to the model).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct LayerState {
-    pub machine: MachineState,
-    pub clock: Clock,
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    /// Stored, not used: the models are fixed-step.
-    pub tolerance: Option<f64>,
-    /// The model asked to stop (`fmi2GetBooleanStatus(fmi2Terminated)`).
-    pub terminated: bool,
-    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
-    pub last_successful_time: f64,
-    /// A Set happened since the last `calculate_values` (lazy direct feedthrough).
-    pub dirty: bool,
-}
-
-impl Default for LayerState {
-    fn default() -> Self {
-        LayerState {
-            machine: MachineState::Instantiated,
-            clock: Clock::new(0.0),
-            start_time: 0.0,
-            stop_time: None,
-            tolerance: None,
-            terminated: false,
-            last_successful_time: 0.0,
-            dirty: false,
-        }
-    }
-}
-
-impl LayerState {
-    /// Plausibility of a decoded layer state.
-    pub fn validate(&self) -> Result<(), String> {
-        if !self.machine.restorable() {
-            return Err(format!("state {} cannot be restored", self.machine));
-        }
-        if !self.clock.is_valid() {
-            return Err(format!("invalid time {:?}", self.clock));
-        }
-        if !self.start_time.is_finite() || !self.last_successful_time.is_finite() {
-            return Err(format!(
-                "non-finite start time {} or last successful time {}",
-                self.start_time, self.last_successful_time
-            ));
-        }
-        if self.stop_time.is_some_and(|s| s.is_nan()) || self.tolerance.is_some_and(|t| t.is_nan())
-        {
-            return Err("NaN stop time or tolerance".into());
-        }
-        Ok(())
-    }
-}
 
 /// One FMU instance.
 pub struct Instance {
@@ -82,22 +30,12 @@ pub struct Instance {
     layer: LayerState,
     /// Value references of the Real outputs (checked for finiteness after every step).
     outputs: Vec<u32>,
-    /// The Real parameter `solver.step` (internal fixed step), if the model has one.
-    solver_step: Option<u32>,
 }
 
-/// The most internal solver steps one `fmi2DoStep` may take (`h / solver.step`): beyond it
-/// the call would not return for minutes or hours (a tiny `solver.step` such as 1e-300, or
-/// a huge `h`), so the step is refused with fmi2Error instead of hanging the host.
+/// The most internal solver steps one `fmi2DoStep` may take (`h / Model::solver_step`):
+/// beyond it the call would not return for minutes or hours (a tiny `solver.step` such as
+/// 1e-300, or a huge `h`), so the step is refused with fmi2Error instead of hanging the host.
 pub const MAX_INTERNAL_STEPS: f64 = 1e7;
-
-/// Result of the inner steps of a call: `Err(status)` stops the call with that status (the
-/// message has been logged).
-type Flow<T = ()> = Result<T, Status>;
-
-fn done(r: Flow<Status>) -> Status {
-    r.unwrap_or_else(|s| s)
-}
 
 fn type_name(t: VarType) -> &'static str {
     match t {
@@ -125,17 +63,11 @@ impl Instance {
         logger: Logger,
         resource: Option<ResourcePath>,
     ) -> Instance {
-        let mut outputs = Vec::new();
-        let mut solver_step = None;
-        for vr in 0..model.variable_count() as u32 {
-            if let Some((meta, VarType::Real)) = model.variable(vr) {
-                if meta.causality == Causality::Output {
-                    outputs.push(vr);
-                } else if meta.causality == Causality::Parameter && meta.name == "solver.step" {
-                    solver_step = Some(vr);
-                }
-            }
-        }
+        let outputs = (0..model.variable_count() as u32)
+            .filter(|&vr| {
+                matches!(model.variable(vr), Some((meta, VarType::Real)) if meta.causality == Causality::Output)
+            })
+            .collect();
         Instance {
             model,
             guid,
@@ -143,7 +75,6 @@ impl Instance {
             resource,
             layer: LayerState::default(),
             outputs,
-            solver_step,
         }
     }
 
@@ -178,19 +109,49 @@ impl Instance {
 
     // ----- common helpers ----------------------------------------------------------------
 
-    /// Logs an error `"<function>: <message>"` and moves to the Error state (Fatal stays).
-    pub fn error(&mut self, f: Function, args: fmt::Arguments<'_>) -> Status {
-        self.logger
-            .status(Status::Error, format_args!("{f}: {args}"));
-        if self.layer.machine != MachineState::Fatal {
-            self.layer.machine = MachineState::Error;
-        }
-        Status::Error
+    /// Runs one call: the state-table check for `f`, then `body`, then [`Self::settle`].
+    /// Every public call of the core goes through here (the Reference FMUs' `CALL`).
+    pub fn call<T>(
+        &mut self,
+        f: Function,
+        body: impl FnOnce(&mut Self) -> Outcome<T>,
+    ) -> Outcome<T> {
+        let r = self.begin(f).and_then(|()| body(self));
+        self.settle(&r);
+        r
     }
 
-    fn warn(&self, f: Function, w: &ModelWarning) {
+    /// The state change an outcome implies: Error moves to state Error, Fatal to Fatal
+    /// (Fatal stays). Discard has already moved the instance to StepFailed where it applies.
+    pub fn settle<T>(&mut self, r: &Outcome<T>) {
+        match r {
+            Err(Failure::Error) if self.layer.machine != MachineState::Fatal => {
+                self.layer.machine = MachineState::Error
+            }
+            Err(Failure::Fatal) => self.layer.machine = MachineState::Fatal,
+            _ => {}
+        }
+    }
+
+    /// Logs an error `"<function>: <message>"`; the [`Failure`] to return with it.
+    pub fn error(&self, f: Function, args: fmt::Arguments<'_>) -> Failure {
         self.logger
-            .status(Status::Warning, format_args!("{f}: {w}"));
+            .status(Status::Error, format_args!("{f}: {args}"));
+        Failure::Error
+    }
+
+    /// Logs why a request could not be completed; the [`Failure`] to return with it.
+    pub fn discard(&self, f: Function, args: fmt::Arguments<'_>) -> Failure {
+        self.logger
+            .status(Status::Discard, format_args!("{f}: {args}"));
+        Failure::Discard
+    }
+
+    /// Logs a warning; the [`Done`] to return with it.
+    pub fn warning(&self, f: Function, args: fmt::Arguments<'_>) -> Done {
+        self.logger
+            .status(Status::Warning, format_args!("{f}: {args}"));
+        Done::Warning
     }
 
     fn info(&self, f: Function, args: fmt::Arguments<'_>) {
@@ -198,8 +159,8 @@ impl Instance {
             .log(Status::Ok, Category::Events, format_args!("{f}: {args}"));
     }
 
-    /// The state-table check: `Err(Error)` (logged, state Error) if `f` is illegal now.
-    pub fn begin(&mut self, f: Function) -> Flow {
+    /// The state-table check: `Err(Error)` (logged) if `f` is illegal now.
+    pub fn begin(&self, f: Function) -> Outcome<()> {
         let s = self.layer.machine;
         if f.allowed_in(s) {
             Ok(())
@@ -210,23 +171,26 @@ impl Instance {
 
     /// Called by the export layer after catching a panic inside `f`.
     pub fn after_panic(&mut self, f: Function, message: &str) {
-        self.error(
+        let r: Outcome = Err(self.error(
             f,
             format_args!("internal error (panic: {message}); the instance is now in state Error, only Reset, SetFMUstate or FreeInstance can continue"),
-        );
+        ));
+        self.settle(&r);
     }
 
-    /// A capability this FMU does not offer.
-    pub fn unsupported(&mut self, f: Function, capability: &str) -> Status {
-        self.error(
+    /// A capability this FMU does not offer (in any state): fmi2Error.
+    pub fn unsupported(&mut self, f: Function, capability: &str) -> Outcome {
+        let r = Err(self.error(
             f,
             format_args!(
                 "not supported by this FMU ({capability} is false in modelDescription.xml)"
             ),
-        )
+        ));
+        self.settle(&r);
+        r
     }
 
-    fn lengths(&mut self, f: Function, nvr: usize, nvalues: usize) -> Flow {
+    fn lengths(&self, f: Function, nvr: usize, nvalues: usize) -> Outcome<()> {
         if nvr == nvalues {
             Ok(())
         } else {
@@ -238,13 +202,13 @@ impl Instance {
     }
 
     fn access_error(
-        &mut self,
+        &self,
         f: Function,
         i: usize,
         vr: u32,
         wanted: VarType,
         e: AccessError,
-    ) -> Status {
+    ) -> Failure {
         let n = self.model.variable_count();
         match e {
             AccessError::UnknownReference => self.error(
@@ -274,14 +238,14 @@ impl Instance {
 
     /// Lazy direct feedthrough: after a Set, the next Get (in InitializationMode or
     /// StepComplete) first recomputes the outputs, once per change.
-    fn refresh(&mut self, f: Function) -> Flow<Status> {
+    fn refresh(&mut self, f: Function) -> Outcome {
         if !self.layer.dirty
             || !matches!(
                 self.layer.machine,
                 MachineState::InitializationMode | MachineState::StepComplete
             )
         {
-            return Ok(Status::Ok);
+            return Ok(Done::Ok);
         }
         match self.model.calculate_values() {
             Ok(w) => {
@@ -295,45 +259,36 @@ impl Instance {
         }
     }
 
-    fn warning_status(&self, f: Function, w: Option<ModelWarning>) -> Status {
+    fn warning_status(&self, f: Function, w: Option<ModelWarning>) -> Done {
         match w {
-            None => Status::Ok,
-            Some(w) => {
-                self.warn(f, &w);
-                Status::Warning
-            }
+            None => Done::Ok,
+            Some(w) => self.warning(f, format_args!("{w}")),
         }
     }
 
     // ----- life cycle --------------------------------------------------------------------
 
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<&[u8]>]) -> Status {
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<&[u8]>]) -> Outcome {
         let f = Function::SetDebugLogging;
-        done((|| {
-            self.begin(f)?;
+        self.call(f, |this| {
             if categories.is_empty() {
-                self.logger.set_all(on);
-                return Ok(Status::Ok);
+                this.logger.set_all(on);
+                return Ok(Done::Ok);
             }
-            let mut status = Status::Ok;
+            let mut status = Done::Ok;
             for (i, c) in categories.iter().enumerate() {
                 match c {
                     None => {
-                        status = Status::Warning;
-                        self.logger.status(
-                            Status::Warning,
-                            format_args!("{f}: categories[{i}] is NULL; ignored"),
-                        );
+                        status = this.warning(f, format_args!("categories[{i}] is NULL; ignored"));
                     }
                     Some(name) => {
-                        if !self.logger.set_category(name, on) {
-                            status = Status::Warning;
+                        if !this.logger.set_category(name, on) {
                             let known: Vec<&str> =
-                                super::logger::LOG_CATEGORIES.iter().map(|c| c.0).collect();
-                            self.logger.status(
-                                Status::Warning,
+                                crate::model::LOG_CATEGORIES.iter().map(|c| c.0).collect();
+                            status = this.warning(
+                                f,
                                 format_args!(
-                                    "{f}: unknown log category categories[{i}] = '{}' ignored (known: {})",
+                                    "unknown log category categories[{i}] = '{}' ignored (known: {})",
                                     String::from_utf8_lossy(name),
                                     known.join(", ")
                                 ),
@@ -343,7 +298,7 @@ impl Instance {
                 }
             }
             Ok(status)
-        })())
+        })
     }
 
     pub fn setup_experiment(
@@ -351,18 +306,17 @@ impl Instance {
         tolerance: Option<f64>,
         start_time: f64,
         stop_time: Option<f64>,
-    ) -> Status {
+    ) -> Outcome {
         let f = Function::SetupExperiment;
-        done((|| {
-            self.begin(f)?;
+        self.call(f, |this| {
             if !start_time.is_finite() {
-                return Err(self.error(f, format_args!("startTime = {start_time} is not finite")));
+                return Err(this.error(f, format_args!("startTime = {start_time} is not finite")));
             }
             // stopTimeDefined with +inf is the same as no stop time
             let stop = stop_time.filter(|s| *s != f64::INFINITY);
             if let Some(stop) = stop {
                 if stop.is_nan() || stop < start_time {
-                    return Err(self.error(
+                    return Err(this.error(
                         f,
                         format_args!(
                             "stopTime = {stop} is not a time at or after startTime = {start_time}"
@@ -371,150 +325,85 @@ impl Instance {
                 }
             }
             if let Some(tol) = tolerance {
-                self.info(
+                this.info(
                     f,
                     format_args!("tolerance = {tol} stored but not used (the model integrates with a fixed step)"),
                 );
             }
-            self.layer.tolerance = tolerance;
-            self.layer.start_time = start_time;
-            self.layer.stop_time = stop;
-            self.layer.clock = Clock::new(start_time);
-            self.layer.last_successful_time = start_time;
-            Ok(Status::Ok)
-        })())
+            this.layer.tolerance = tolerance;
+            this.layer.start_time = start_time;
+            this.layer.stop_time = stop;
+            this.layer.clock = Clock::new(start_time);
+            this.layer.last_successful_time = start_time;
+            Ok(Done::Ok)
+        })
     }
 
-    pub fn enter_initialization_mode(&mut self) -> Status {
+    pub fn enter_initialization_mode(&mut self) -> Outcome {
         let f = Function::EnterInitializationMode;
-        done((|| {
-            self.begin(f)?;
-            self.layer.machine = MachineState::InitializationMode;
-            self.layer.clock = Clock::new(self.layer.start_time);
-            self.info(f, format_args!("start time {} s", self.layer.start_time));
-            Ok(Status::Ok)
-        })())
+        self.call(f, |this| {
+            this.layer.machine = MachineState::InitializationMode;
+            this.layer.clock = Clock::new(this.layer.start_time);
+            this.info(f, format_args!("start time {} s", this.layer.start_time));
+            Ok(Done::Ok)
+        })
     }
 
-    pub fn exit_initialization_mode(&mut self) -> Status {
+    pub fn exit_initialization_mode(&mut self) -> Outcome {
         let f = Function::ExitInitializationMode;
-        done((|| {
-            self.begin(f)?;
-            let t0 = self.layer.start_time;
-            match self.model.exit_initialization(t0) {
+        self.call(f, |this| {
+            let t0 = this.layer.start_time;
+            match this.model.exit_initialization(t0) {
                 Ok(w) => {
-                    self.layer.machine = MachineState::StepComplete;
-                    self.layer.clock = Clock::new(t0);
-                    self.layer.last_successful_time = t0;
-                    self.layer.terminated = false;
-                    self.layer.dirty = false;
-                    Ok(self.warning_status(f, w))
+                    this.layer.machine = MachineState::StepComplete;
+                    this.layer.clock = Clock::new(t0);
+                    this.layer.last_successful_time = t0;
+                    this.layer.terminated = false;
+                    this.layer.dirty = false;
+                    Ok(this.warning_status(f, w))
                 }
-                Err(e) => {
-                    let hint = self.parameter_hint(&e);
-                    Err(self.error(f, format_args!("{e}{hint}")))
-                }
+                Err(e) => Err(this.error(f, format_args!("{e}"))),
             }
-        })())
+        })
     }
 
-    /// For an invalid parameter, the FMI variable(s) it is set through (the models name
-    /// their internal fields, e.g. `kb_c1` for `constraint.c1`): the parameters whose
-    /// current value is the refused value, narrowed by name if that is ambiguous.
-    fn parameter_hint(&self, e: &ModelError) -> String {
-        let ModelError::InvalidParameter { name, value, .. } = *e else {
-            return String::new();
-        };
-        let norm = |s: &str| -> String {
-            s.chars()
-                .filter(char::is_ascii_alphanumeric)
-                .map(|c| c.to_ascii_lowercase())
-                .collect()
-        };
-        let last = |s: &str| norm(s.rsplit('.').next().unwrap_or(s));
-        let mut by_value: Vec<&'static str> = Vec::new();
-        for vr in 0..self.model.variable_count() as u32 {
-            let Some((meta, ty)) = self.model.variable(vr) else {
-                continue;
-            };
-            if meta.causality != Causality::Parameter {
-                continue;
-            }
-            if meta.name == name {
-                return String::new(); // the message already names the variable
-            }
-            let v = match ty {
-                VarType::Real => self.model.get_real(vr).ok(),
-                VarType::Integer => self.model.get_integer(vr).ok().map(f64::from),
-                VarType::Boolean => None,
-            };
-            // 0 stands for +inf in the "0 = none" parameters
-            if v.is_some_and(|v| v == value || (v == 0.0 && value == f64::INFINITY)) {
-                by_value.push(meta.name);
-            }
-        }
-        let (want, want_last) = (norm(name), last(name));
-        let same_last: Vec<_> = by_value
-            .iter()
-            .copied()
-            .filter(|n| last(n) == want_last)
-            .collect();
-        let similar: Vec<_> = by_value
-            .iter()
-            .copied()
-            .filter(|n| want.ends_with(&last(n)) || norm(n).ends_with(&want_last))
-            .collect();
-        let names = [same_last, similar, by_value]
-            .into_iter()
-            .find(|v| !v.is_empty())
-            .unwrap_or_default();
-        match names.len() {
-            0 => String::new(),
-            1 => format!(" (variable {})", names[0]),
-            _ => format!(" (one of the variables {})", names.join(", ")),
-        }
-    }
-
-    pub fn terminate(&mut self) -> Status {
+    pub fn terminate(&mut self) -> Outcome {
         let f = Function::Terminate;
-        done((|| {
-            self.begin(f)?;
-            self.layer.machine = MachineState::Terminated;
-            self.info(f, format_args!("terminated at t = {} s", self.time()));
-            Ok(Status::Ok)
-        })())
+        self.call(f, |this| {
+            this.layer.machine = MachineState::Terminated;
+            this.info(f, format_args!("terminated at t = {} s", this.time()));
+            Ok(Done::Ok)
+        })
     }
 
     /// Back to exactly the state after instantiation (model start values, layer state);
     /// the logger settings, instance name and resource path are kept.
-    pub fn reset(&mut self) -> Status {
+    pub fn reset(&mut self) -> Outcome {
         let f = Function::Reset;
-        done((|| {
-            self.begin(f)?;
-            self.model.reset();
-            self.layer = LayerState::default();
-            self.info(f, format_args!("back to state Instantiated"));
-            Ok(Status::Ok)
-        })())
+        self.call(f, |this| {
+            this.model.reset();
+            this.layer = LayerState::default();
+            this.info(f, format_args!("back to state Instantiated"));
+            Ok(Done::Ok)
+        })
     }
 
     // ----- stepping ----------------------------------------------------------------------
 
     /// `fmi2DoStep`. Allocates nothing unless it logs.
-    pub fn do_step(&mut self, tc: f64, h: f64, _no_set_prior: bool) -> Status {
+    pub fn do_step(&mut self, tc: f64, h: f64, _no_set_prior: bool) -> Outcome {
         let f = Function::DoStep;
-        done((|| {
-            self.begin(f)?;
+        self.call(f, |this| {
             if !(h.is_finite() && h > 0.0) {
-                return Err(self.error(
+                return Err(this.error(
                     f,
                     format_args!("communicationStepSize = {h} must be finite and > 0"),
                 ));
             }
-            let now = self.layer.clock.now();
+            let now = this.layer.clock.now();
             let tol = time_tolerance(now, h);
             if !tc.is_finite() || (tc - now).abs() > tol {
-                return Err(self.error(
+                return Err(this.error(
                     f,
                     format_args!(
                         "currentCommunicationPoint = {tc} does not match the FMU's time {now} (difference {:e} s, tolerance {tol:e} s)",
@@ -522,9 +411,9 @@ impl Instance {
                     ),
                 ));
             }
-            if let Some(stop) = self.layer.stop_time {
+            if let Some(stop) = this.layer.stop_time {
                 if now + h > stop + time_tolerance(stop, h) {
-                    return Err(self.error(
+                    return Err(this.error(
                         f,
                         format_args!(
                             "currentCommunicationPoint + communicationStepSize = {} exceeds the stop time {stop}",
@@ -533,38 +422,33 @@ impl Instance {
                     ));
                 }
             }
-            if let Some(vr) = self.solver_step {
-                let step = self.model.get_real(vr).unwrap_or(f64::NAN);
+            if let Some(step) = this.model.solver_step() {
                 if step > 0.0 && h / step > MAX_INTERNAL_STEPS {
-                    return Err(self.error(
+                    return Err(this.error(
                         f,
                         format_args!(
-                            "communicationStepSize = {h} would take {:.3e} internal steps of solver.step = {step} s \
-                             (at most {MAX_INTERNAL_STEPS:e} per call); use a shorter communication step or a larger solver.step",
+                            "communicationStepSize = {h} would take {:.3e} internal steps of the model's fixed step {step} s \
+                             (at most {MAX_INTERNAL_STEPS:e} per call); use a shorter communication step or a larger internal step",
                             h / step
                         ),
                     ));
                 }
             }
-            let mut status = Status::Ok;
-            if self.layer.dirty {
-                // the step holds outputs consistent with the latest inputs (zero-order hold),
-                // whether or not the master has read them
-                let r = self.model.calculate_values();
-                status = self.step_outcome(f, now, h, r)?;
-            }
-            let mut r = self.model.do_step(now, h);
+            // No `calculate_values` first: `Model::do_step` starts from the current inputs
+            // itself (a model with direct feedthrough evaluates it at the step's start), so
+            // the results do not depend on the master's Gets and nothing is evaluated twice.
+            let mut r = this.model.do_step(now, h);
             if r.is_ok() {
-                if let Some(e) = self.non_finite_output(now + h) {
+                if let Some(e) = this.non_finite_output(now + h) {
                     r = Err(e);
                 }
             }
-            status = status.worst(self.step_outcome(f, now, h, r)?);
-            self.layer.clock.advance(h);
-            self.layer.last_successful_time = self.layer.clock.now();
-            self.layer.dirty = false;
+            let status = this.step_outcome(f, now, h, r)?;
+            this.layer.clock.advance(h);
+            this.layer.last_successful_time = this.layer.clock.now();
+            this.layer.dirty = false;
             Ok(status)
-        })())
+        })
     }
 
     /// The first Real output that is NaN or infinite (a safety net: a step the model
@@ -578,12 +462,14 @@ impl Instance {
         })
     }
 
-    fn step_outcome(&mut self, f: Function, now: f64, h: f64, r: StepResult) -> Flow<Status> {
+    fn step_outcome(&mut self, f: Function, now: f64, h: f64, r: StepResult) -> Outcome {
         match r {
             Ok(w) => Ok(self.warning_status(f, w)),
-            Err(e @ (ModelError::InvalidParameter { .. } | ModelError::InfeasibleStart { .. })) => {
-                Err(self.error(f, format_args!("step [{now}, {}] s: {e}", now + h)))
-            }
+            Err(
+                e @ (ModelError::InvalidParameter { .. }
+                | ModelError::OutOfRange { .. }
+                | ModelError::InfeasibleStart { .. }),
+            ) => Err(self.error(f, format_args!("step [{now}, {}] s: {e}", now + h))),
             Err(e) => {
                 let mut t_ok = self.model.last_consistent_time();
                 if !t_ok.is_finite() {
@@ -592,169 +478,152 @@ impl Instance {
                 self.layer.machine = MachineState::StepFailed;
                 self.layer.terminated = true;
                 self.layer.last_successful_time = t_ok;
-                self.logger.status(
-                    Status::Discard,
+                Err(self.discard(
+                    f,
                     format_args!(
-                        "{f}: step [{now}, {}] s stopped: {e}. The model stays at t = {t_ok} s \
+                        "step [{now}, {}] s stopped: {e}. The model stays at t = {t_ok} s \
                          (fmi2Terminated = true, fmi2LastSuccessfulTime = {t_ok})",
                         now + h
                     ),
-                );
-                Err(Status::Discard)
+                ))
             }
         }
     }
 
     // ----- status queries ----------------------------------------------------------------
 
-    fn no_status(&self, f: Function, kind: types::fmi2StatusKind) -> Status {
-        self.logger.status(
-            Status::Discard,
+    fn no_status(&self, f: Function, kind: types::fmi2StatusKind) -> Failure {
+        self.discard(
+            f,
             format_args!(
-                "{f}: status kind {kind} ({}) is not available from this function (no asynchronous steps)",
+                "status kind {kind} ({}) is not available from this function (no asynchronous steps)",
                 status_kind_name(kind)
             ),
-        );
-        Status::Discard
+        )
     }
 
-    pub fn get_status(&mut self, kind: types::fmi2StatusKind) -> Status {
+    pub fn get_status(&mut self, kind: types::fmi2StatusKind) -> Outcome {
         let f = Function::GetStatus;
-        done((|| {
-            self.begin(f)?;
-            Ok(self.no_status(f, kind))
-        })())
+        self.call(f, |this| Err(this.no_status(f, kind)))
     }
 
-    pub fn get_real_status(&mut self, kind: types::fmi2StatusKind, value: &mut f64) -> Status {
+    pub fn get_real_status(&mut self, kind: types::fmi2StatusKind, value: &mut f64) -> Outcome {
         let f = Function::GetRealStatus;
-        done((|| {
-            self.begin(f)?;
+        self.call(f, |this| {
             if kind == types::fmi2LastSuccessfulTime {
-                *value = self.layer.last_successful_time;
-                Ok(Status::Ok)
+                *value = this.layer.last_successful_time;
+                Ok(Done::Ok)
             } else {
-                Ok(self.no_status(f, kind))
+                Err(this.no_status(f, kind))
             }
-        })())
+        })
     }
 
-    pub fn get_integer_status(&mut self, kind: types::fmi2StatusKind) -> Status {
+    pub fn get_integer_status(&mut self, kind: types::fmi2StatusKind) -> Outcome {
         let f = Function::GetIntegerStatus;
-        done((|| {
-            self.begin(f)?;
-            Ok(self.no_status(f, kind))
-        })())
+        self.call(f, |this| Err(this.no_status(f, kind)))
     }
 
-    pub fn get_boolean_status(&mut self, kind: types::fmi2StatusKind, value: &mut bool) -> Status {
+    pub fn get_boolean_status(&mut self, kind: types::fmi2StatusKind, value: &mut bool) -> Outcome {
         let f = Function::GetBooleanStatus;
-        done((|| {
-            self.begin(f)?;
+        self.call(f, |this| {
             if kind == types::fmi2Terminated {
-                *value = self.layer.terminated;
-                Ok(Status::Ok)
+                *value = this.layer.terminated;
+                Ok(Done::Ok)
             } else {
-                Ok(self.no_status(f, kind))
+                Err(this.no_status(f, kind))
             }
-        })())
+        })
     }
 
-    pub fn get_string_status(&mut self, kind: types::fmi2StatusKind) -> Status {
+    pub fn get_string_status(&mut self, kind: types::fmi2StatusKind) -> Outcome {
         let f = Function::GetStringStatus;
-        done((|| {
-            self.begin(f)?;
-            Ok(self.no_status(f, kind))
-        })())
+        self.call(f, |this| Err(this.no_status(f, kind)))
     }
 
     // ----- Get ---------------------------------------------------------------------------
 
     /// `fmi2GetReal`. Allocates nothing unless it logs.
-    pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Status {
+    pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Outcome {
         let f = Function::GetReal;
-        done((|| {
-            self.begin(f)?;
-            self.lengths(f, vr.len(), out.len())?;
-            let status = self.refresh(f)?;
-            if let Err((i, e)) = self.model.get_reals(vr, out) {
-                return Err(self.access_error(f, i, vr[i], VarType::Real, e));
+        self.call(f, |this| {
+            this.lengths(f, vr.len(), out.len())?;
+            let status = this.refresh(f)?;
+            if let Err((i, e)) = this.model.get_reals(vr, out) {
+                return Err(this.access_error(f, i, vr[i], VarType::Real, e));
             }
             // a non-finite value (e.g. outputs after a failed step) comes with a Warning
             let bad = vr.iter().zip(out.iter()).find(|(_, v)| !v.is_finite());
             if let Some((&r, &v)) = bad {
-                let name = self.model.variable(r).map_or("?", |(m, _)| m.name);
-                self.logger.status(
-                    Status::Warning,
+                let name = this.model.variable(r).map_or("?", |(m, _)| m.name);
+                let w = this.warning(
+                    f,
                     format_args!(
-                        "{f}: {name} (vr {r}) = {v} is not a finite number (state {}, t = {} s; see the previous messages)",
-                        self.layer.machine,
-                        self.time()
+                        "{name} (vr {r}) = {v} is not a finite number (state {}, t = {} s; see the previous messages)",
+                        this.layer.machine,
+                        this.time()
                     ),
                 );
-                return Ok(status.worst(Status::Warning));
+                return Ok(status.worst(w));
             }
             Ok(status)
-        })())
+        })
     }
 
-    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Status {
+    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome {
         let f = Function::GetInteger;
-        done((|| {
-            self.begin(f)?;
-            self.lengths(f, vr.len(), out.len())?;
-            let status = self.refresh(f)?;
+        self.call(f, |this| {
+            this.lengths(f, vr.len(), out.len())?;
+            let status = this.refresh(f)?;
             for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
-                match self.model.get_integer(r) {
+                match this.model.get_integer(r) {
                     Ok(v) => *o = v,
-                    Err(e) => return Err(self.access_error(f, i, r, VarType::Integer, e)),
+                    Err(e) => return Err(this.access_error(f, i, r, VarType::Integer, e)),
                 }
             }
             Ok(status)
-        })())
+        })
     }
 
     /// Booleans as `fmi2Boolean` (C int: 1 / 0).
-    pub fn get_boolean(&mut self, vr: &[u32], out: &mut [types::fmi2Boolean]) -> Status {
+    pub fn get_boolean(&mut self, vr: &[u32], out: &mut [types::fmi2Boolean]) -> Outcome {
         let f = Function::GetBoolean;
-        done((|| {
-            self.begin(f)?;
-            self.lengths(f, vr.len(), out.len())?;
-            let status = self.refresh(f)?;
+        self.call(f, |this| {
+            this.lengths(f, vr.len(), out.len())?;
+            let status = this.refresh(f)?;
             for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
-                match self.model.get_boolean(r) {
+                match this.model.get_boolean(r) {
                     Ok(v) => *o = if v { types::fmi2True } else { types::fmi2False },
-                    Err(e) => return Err(self.access_error(f, i, r, VarType::Boolean, e)),
+                    Err(e) => return Err(this.access_error(f, i, r, VarType::Boolean, e)),
                 }
             }
             Ok(status)
-        })())
+        })
     }
 
     /// The models have no String variables: any value reference is unknown.
-    pub fn get_string(&mut self, vr: &[u32]) -> Status {
+    pub fn get_string(&mut self, vr: &[u32]) -> Outcome {
         self.no_strings(Function::GetString, vr)
     }
 
-    pub fn set_string(&mut self, vr: &[u32]) -> Status {
+    pub fn set_string(&mut self, vr: &[u32]) -> Outcome {
         self.no_strings(Function::SetString, vr)
     }
 
-    fn no_strings(&mut self, f: Function, vr: &[u32]) -> Status {
-        done((|| {
-            self.begin(f)?;
+    fn no_strings(&mut self, f: Function, vr: &[u32]) -> Outcome {
+        self.call(f, |this| {
             if let Some(&r) = vr.first() {
-                let what = match self.model.variable(r) {
+                let what = match this.model.variable(r) {
                     Some((m, t)) => format!(" ({} is a {} variable)", m.name, type_name(t)),
                     None => String::new(),
                 };
-                return Err(self.error(
+                return Err(this.error(
                     f,
                     format_args!("unknown value reference vr[0] = {r}: this model has no String variables{what}"),
                 ));
             }
-            Ok(Status::Ok)
-        })())
+            Ok(Done::Ok)
+        })
     }
 
     // ----- Set ---------------------------------------------------------------------------
@@ -762,14 +631,14 @@ impl Instance {
     /// Checks one element of a Set array: the variable exists, has the right type, may be
     /// set in the current state, and (for parameters) respects min/max.
     fn check_settable(
-        &mut self,
+        &self,
         f: Function,
         i: usize,
         vr: u32,
         wanted: VarType,
         value: Option<f64>,
         shown: &dyn fmt::Display,
-    ) -> Flow<&'static VarMeta> {
+    ) -> Outcome<&'static VarMeta> {
         let state = self.layer.machine;
         let Some((meta, ty)) = self.model.variable(vr) else {
             return Err(self.access_error(f, i, vr, wanted, AccessError::UnknownReference));
@@ -801,22 +670,10 @@ impl Instance {
                 ));
             }
             if meta.causality == Causality::Parameter {
-                if let Some(min) = meta.min.filter(|m| v < *m) {
+                if let Err(e) = check_range(meta, v) {
                     return Err(self.error(
                         f,
-                        format_args!(
-                            "{} (vr {vr}) = {shown} is below its min = {min}; nothing was set",
-                            meta.name
-                        ),
-                    ));
-                }
-                if let Some(max) = meta.max.filter(|m| v > *m) {
-                    return Err(self.error(
-                        f,
-                        format_args!(
-                            "{} (vr {vr}) = {shown} is above its max = {max}; nothing was set",
-                            meta.name
-                        ),
+                        format_args!("{} (vr {vr}) = {shown} {e}; nothing was set", meta.name),
                     ));
                 }
             }
@@ -826,9 +683,9 @@ impl Instance {
 
     /// After tunable parameters changed in StepComplete: the model must still validate,
     /// else the old values come back.
-    fn revalidate(&mut self, f: Function, undo: Vec<(u32, OldValue)>) -> Flow<Status> {
+    fn revalidate(&mut self, f: Function, undo: Vec<(u32, OldValue)>) -> Outcome {
         if undo.is_empty() {
-            return Ok(Status::Ok);
+            return Ok(Done::Ok);
         }
         if let Err(e) = self.model.validate() {
             for (vr, old) in undo.into_iter().rev() {
@@ -840,7 +697,7 @@ impl Instance {
             }
             return Err(self.error(f, format_args!("{e}; the previous values were kept")));
         }
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     fn record_old(&self, meta: &VarMeta, vr: u32, undo: &mut Vec<(u32, OldValue)>) {
@@ -858,76 +715,73 @@ impl Instance {
         }
     }
 
-    pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status {
+    pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Outcome {
         let f = Function::SetReal;
-        done((|| {
-            self.begin(f)?;
-            self.lengths(f, vr.len(), values.len())?;
+        self.call(f, |this| {
+            this.lengths(f, vr.len(), values.len())?;
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                self.check_settable(f, i, r, VarType::Real, Some(v), &v)?;
+                this.check_settable(f, i, r, VarType::Real, Some(v), &v)?;
             }
             let mut undo = Vec::new();
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                if let Some((meta, _)) = self.model.variable(r) {
-                    self.record_old(meta, r, &mut undo);
+                if let Some((meta, _)) = this.model.variable(r) {
+                    this.record_old(meta, r, &mut undo);
                 }
-                if let Err(e) = self.model.set_real(r, v) {
-                    return Err(self.access_error(f, i, r, VarType::Real, e));
+                if let Err(e) = this.model.set_real(r, v) {
+                    return Err(this.access_error(f, i, r, VarType::Real, e));
                 }
             }
-            self.layer.dirty |= !vr.is_empty();
-            self.revalidate(f, undo)
-        })())
+            this.layer.dirty |= !vr.is_empty();
+            this.revalidate(f, undo)
+        })
     }
 
-    pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status {
+    pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Outcome {
         let f = Function::SetInteger;
-        done((|| {
-            self.begin(f)?;
-            self.lengths(f, vr.len(), values.len())?;
+        self.call(f, |this| {
+            this.lengths(f, vr.len(), values.len())?;
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                self.check_settable(f, i, r, VarType::Integer, Some(v as f64), &v)?;
+                this.check_settable(f, i, r, VarType::Integer, Some(v as f64), &v)?;
             }
             let mut undo = Vec::new();
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                if let Some((meta, _)) = self.model.variable(r) {
-                    self.record_old(meta, r, &mut undo);
+                if let Some((meta, _)) = this.model.variable(r) {
+                    this.record_old(meta, r, &mut undo);
                 }
-                if let Err(e) = self.model.set_integer(r, v) {
-                    return Err(self.access_error(f, i, r, VarType::Integer, e));
+                if let Err(e) = this.model.set_integer(r, v) {
+                    return Err(this.access_error(f, i, r, VarType::Integer, e));
                 }
             }
-            self.layer.dirty |= !vr.is_empty();
-            self.revalidate(f, undo)
-        })())
+            this.layer.dirty |= !vr.is_empty();
+            this.revalidate(f, undo)
+        })
     }
 
     /// Booleans as `fmi2Boolean`: any nonzero value is true.
-    pub fn set_boolean(&mut self, vr: &[u32], values: &[types::fmi2Boolean]) -> Status {
+    pub fn set_boolean(&mut self, vr: &[u32], values: &[types::fmi2Boolean]) -> Outcome {
         let f = Function::SetBoolean;
-        done((|| {
-            self.begin(f)?;
-            self.lengths(f, vr.len(), values.len())?;
+        self.call(f, |this| {
+            this.lengths(f, vr.len(), values.len())?;
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                self.check_settable(f, i, r, VarType::Boolean, None, &v)?;
+                this.check_settable(f, i, r, VarType::Boolean, None, &v)?;
             }
             let mut undo = Vec::new();
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                if let Some((meta, _)) = self.model.variable(r) {
-                    self.record_old(meta, r, &mut undo);
+                if let Some((meta, _)) = this.model.variable(r) {
+                    this.record_old(meta, r, &mut undo);
                 }
-                if let Err(e) = self.model.set_boolean(r, v != 0) {
-                    return Err(self.access_error(f, i, r, VarType::Boolean, e));
+                if let Err(e) = this.model.set_boolean(r, v != 0) {
+                    return Err(this.access_error(f, i, r, VarType::Boolean, e));
                 }
             }
-            self.layer.dirty |= !vr.is_empty();
-            self.revalidate(f, undo)
-        })())
+            this.layer.dirty |= !vr.is_empty();
+            this.revalidate(f, undo)
+        })
     }
 
     // ----- FMU states --------------------------------------------------------------------
 
-    fn check_snapshot(&mut self, f: Function, s: &Snapshot) -> Flow {
+    fn check_snapshot(&self, f: Function, s: &Snapshot) -> Outcome<()> {
         if !s.cookie_ok() {
             return Err(self.error(f, format_args!("the FMU state is not a state of this FMU")));
         }
@@ -953,59 +807,59 @@ impl Instance {
     }
 
     /// `fmi2GetFMUstate` with `*state == NULL`: a new snapshot.
-    pub fn get_fmu_state(&mut self) -> Result<Snapshot, Status> {
-        self.begin(Function::GetFMUstate)?;
-        Ok(self.take_snapshot())
+    pub fn get_fmu_state(&mut self) -> Outcome<Snapshot> {
+        self.call(Function::GetFMUstate, |this| Ok(this.take_snapshot()))
     }
 
     /// `fmi2GetFMUstate` with an existing snapshot: overwrite it.
-    pub fn get_fmu_state_into(&mut self, s: &mut Snapshot) -> Status {
+    pub fn get_fmu_state_into(&mut self, s: &mut Snapshot) -> Outcome {
         let f = Function::GetFMUstate;
-        done((|| {
-            self.begin(f)?;
-            self.check_snapshot(f, s)?;
-            *s = self.take_snapshot();
-            Ok(Status::Ok)
-        })())
+        self.call(f, |this| {
+            this.check_snapshot(f, s)?;
+            *s = this.take_snapshot();
+            Ok(Done::Ok)
+        })
     }
 
     /// `fmi2SetFMUstate`: restores model and layer state (also from StepFailed / Error).
-    pub fn set_fmu_state(&mut self, s: &Snapshot) -> Status {
+    pub fn set_fmu_state(&mut self, s: &Snapshot) -> Outcome {
         let f = Function::SetFMUstate;
-        done((|| {
-            self.begin(f)?;
-            self.check_snapshot(f, s)?;
-            self.model = s.model.clone_box();
-            self.layer = s.layer.clone();
-            Ok(Status::Ok)
-        })())
+        self.call(f, |this| {
+            this.check_snapshot(f, s)?;
+            this.model = s.model.clone_box();
+            this.layer = s.layer.clone();
+            Ok(Done::Ok)
+        })
     }
 
     /// The state check of `fmi2FreeFMUstate` (the export layer frees the memory).
-    pub fn free_fmu_state(&mut self, s: &Snapshot) -> Status {
+    pub fn free_fmu_state(&mut self, s: &Snapshot) -> Outcome {
         let f = Function::FreeFMUstate;
-        done((|| {
-            self.begin(f)?;
-            self.check_snapshot(f, s)?;
-            Ok(Status::Ok)
-        })())
+        self.call(f, |this| {
+            this.check_snapshot(f, s)?;
+            Ok(Done::Ok)
+        })
     }
 
     /// The byte image of a snapshot (for `fmi2SerializedFMUstateSize` and
     /// `fmi2SerializeFMUstate`).
-    pub fn serialize_fmu_state(&mut self, f: Function, s: &Snapshot) -> Result<Vec<u8>, Status> {
-        self.begin(f)?;
-        self.check_snapshot(f, s)?;
-        match snapshot::encode_payload(&s.layer, &*s.model) {
-            Ok(payload) => Ok(snapshot::encode_image(&self.guid, &payload)),
-            Err(e) => Err(self.error(f, format_args!("cannot serialize the state: {e}"))),
-        }
+    pub fn serialize_fmu_state(&mut self, f: Function, s: &Snapshot) -> Outcome<Vec<u8>> {
+        self.call(f, |this| {
+            this.check_snapshot(f, s)?;
+            match snapshot::encode_payload(&s.layer, &*s.model) {
+                Ok(payload) => Ok(snapshot::encode_image(&this.guid, &payload)),
+                Err(e) => Err(this.error(f, format_args!("cannot serialize the state: {e}"))),
+            }
+        })
     }
 
     /// `fmi2DeSerializeFMUstate` into a new snapshot.
-    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<Snapshot, Status> {
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Outcome<Snapshot> {
         let f = Function::DeSerializeFMUstate;
-        self.begin(f)?;
+        self.call(f, |this| this.decode_state(f, bytes))
+    }
+
+    fn decode_state(&self, f: Function, bytes: &[u8]) -> Outcome<Snapshot> {
         let decoded = snapshot::decode_image(bytes, &self.guid).and_then(snapshot::decode_payload);
         let (layer, model_bytes) = match decoded {
             Ok(x) => x,
@@ -1030,14 +884,13 @@ impl Instance {
     }
 
     /// `fmi2DeSerializeFMUstate` into an existing snapshot.
-    pub fn deserialize_fmu_state_into(&mut self, bytes: &[u8], s: &mut Snapshot) -> Status {
+    pub fn deserialize_fmu_state_into(&mut self, bytes: &[u8], s: &mut Snapshot) -> Outcome {
         let f = Function::DeSerializeFMUstate;
-        done((|| {
-            self.begin(f)?;
-            self.check_snapshot(f, s)?;
-            *s = self.deserialize_fmu_state(bytes)?;
-            Ok(Status::Ok)
-        })())
+        self.call(f, |this| {
+            this.check_snapshot(f, s)?;
+            *s = this.decode_state(f, bytes)?;
+            Ok(Done::Ok)
+        })
     }
 }
 

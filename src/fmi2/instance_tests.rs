@@ -2,9 +2,10 @@
 
 use super::instance::Instance;
 use super::logger::Logger;
+use super::outcome::{Done, Failure, Status};
 use super::snapshot::{self, Snapshot};
-use super::state::{Function, MachineState, Status, STATE_TABLE};
-use super::toy::{vr, Lag};
+use super::state::{Function, MachineState, STATE_TABLE};
+use super::test_support::{vr, Lag};
 use super::types;
 use crate::fmus;
 use std::sync::{Arc, Mutex};
@@ -65,18 +66,18 @@ fn in_state(target: MachineState) -> (Instance, Log) {
         S::Instantiated => {}
         S::InitializationMode => assert_eq!(inst.enter_initialization_mode(), Status::Ok),
         S::StepComplete => {
-            inst.enter_initialization_mode();
-            inst.exit_initialization_mode();
+            let _ = inst.enter_initialization_mode();
+            let _ = inst.exit_initialization_mode();
         }
         S::StepFailed => {
-            inst.set_real(&[vr::Y_MAX, vr::U], &[0.05, 1.0]);
-            inst.enter_initialization_mode();
-            inst.exit_initialization_mode();
+            let _ = inst.set_real(&[vr::Y_MAX, vr::U], &[0.05, 1.0]);
+            let _ = inst.enter_initialization_mode();
+            let _ = inst.exit_initialization_mode();
             assert_eq!(inst.do_step(0.0, 1.0, false), Status::Discard);
         }
         S::Terminated => {
-            inst.enter_initialization_mode();
-            inst.exit_initialization_mode();
+            let _ = inst.enter_initialization_mode();
+            let _ = inst.exit_initialization_mode();
             assert_eq!(inst.terminate(), Status::Ok);
         }
         S::Error => {
@@ -100,10 +101,10 @@ const REACHABLE: [MachineState; 6] = [
 /// Calls `f` with harmless arguments.
 fn call(inst: &mut Instance, f: Function, snap: &Snapshot, image: &[u8]) -> Status {
     use Function as F;
-    let flat = |r: Result<Snapshot, Status>| r.map(|_| Status::Ok).unwrap_or_else(|s| s);
-    match f {
+    let flat = |r: Result<Snapshot, Failure>| r.map(|_| Done::Ok);
+    let outcome = match f {
         F::SetDebugLogging => inst.set_debug_logging(true, &[]),
-        F::FreeInstance => Status::Ok,
+        F::FreeInstance => Ok(Done::Ok),
         F::SetupExperiment => inst.setup_experiment(None, 0.0, None),
         F::EnterInitializationMode => inst.enter_initialization_mode(),
         F::ExitInitializationMode => inst.exit_initialization_mode(),
@@ -120,10 +121,9 @@ fn call(inst: &mut Instance, f: Function, snap: &Snapshot, image: &[u8]) -> Stat
         F::GetFMUstate => flat(inst.get_fmu_state()),
         F::SetFMUstate => inst.set_fmu_state(snap),
         F::FreeFMUstate => inst.free_fmu_state(snap),
-        F::SerializedFMUstateSize | F::SerializeFMUstate => inst
-            .serialize_fmu_state(f, snap)
-            .map(|_| Status::Ok)
-            .unwrap_or_else(|s| s),
+        F::SerializedFMUstateSize | F::SerializeFMUstate => {
+            inst.serialize_fmu_state(f, snap).map(|_| Done::Ok)
+        }
         F::DeSerializeFMUstate => flat(inst.deserialize_fmu_state(image)),
         F::GetDirectionalDerivative
         | F::SetRealInputDerivatives
@@ -138,7 +138,8 @@ fn call(inst: &mut Instance, f: Function, snap: &Snapshot, image: &[u8]) -> Stat
         F::GetIntegerStatus => inst.get_integer_status(types::fmi2DoStepStatus),
         F::GetBooleanStatus => inst.get_boolean_status(types::fmi2Terminated, &mut false),
         F::GetStringStatus => inst.get_string_status(types::fmi2PendingStatus),
-    }
+    };
+    outcome.into()
 }
 
 #[test]
@@ -198,7 +199,7 @@ fn unsupported_capabilities_are_errors_naming_the_function() {
         let (mut inst, log) = in_state(MachineState::StepComplete);
         assert_eq!(
             inst.unsupported(f, "providesDirectionalDerivative=\"false\""),
-            Status::Error
+            Err(Failure::Error)
         );
         let m = last_message(&log);
         assert!(m.starts_with(&format!("{f}: not supported")), "{m}");
@@ -362,7 +363,8 @@ fn get_errors() {
     let (mut inst, log) = in_state(MachineState::StepComplete);
     let mut v = [0.0; 2];
     assert_eq!(inst.get_real(&[vr::Y, vr::COUNT], &mut v), Status::Error);
-    assert!(last_message(&log).starts_with("fmi2GetReal: unknown value reference vr[1] = 13"));
+    let expected = format!("fmi2GetReal: unknown value reference vr[1] = {}", vr::COUNT);
+    assert!(last_message(&log).starts_with(&expected));
     let (mut inst, log) = in_state(MachineState::StepComplete);
     assert_eq!(inst.get_integer(&[vr::Y], &mut [0]), Status::Error);
     assert!(last_message(&log).contains("(y) is a Real variable, not Integer"));
@@ -382,19 +384,19 @@ fn booleans_are_c_ints() {
 fn lazy_feedthrough_once_per_change() {
     let (mut inst, log) = in_state(MachineState::InitializationMode);
     assert_eq!(int(&mut inst, vr::N_CALC), 0);
-    inst.set_real(&[vr::U], &[1.0]);
-    inst.set_real(&[vr::U], &[2.0]);
+    let _ = inst.set_real(&[vr::U], &[1.0]);
+    let _ = inst.set_real(&[vr::U], &[2.0]);
     assert_eq!(real(&mut inst, vr::E), 2.0);
     assert_eq!(real(&mut inst, vr::E), 2.0);
     assert_eq!(int(&mut inst, vr::N_CALC), 1);
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     let n = int(&mut inst, vr::N_CALC);
-    inst.set_real(&[vr::U], &[3.0]);
+    let _ = inst.set_real(&[vr::U], &[3.0]);
     assert_eq!(real(&mut inst, vr::E), 3.0);
     assert_eq!(int(&mut inst, vr::N_CALC), n + 1);
     // a warning from calculate_values: logged once, that Get returns Warning
     let before = log.lock().unwrap().len();
-    inst.set_real(&[vr::U], &[200.0]);
+    let _ = inst.set_real(&[vr::U], &[200.0]);
     let mut v = [0.0];
     assert_eq!(inst.get_real(&[vr::E], &mut v), Status::Warning);
     assert_eq!(v[0], 200.0);
@@ -415,11 +417,11 @@ fn do_step_feeds_through_pending_inputs_first() {
     // The step sees outputs consistent with the latest inputs whether or not they were read.
     let (mut a, _) = in_state(MachineState::StepComplete);
     let (mut b, _) = in_state(MachineState::StepComplete);
-    a.set_real(&[vr::U], &[1.0]);
-    b.set_real(&[vr::U], &[1.0]);
+    let _ = a.set_real(&[vr::U], &[1.0]);
+    let _ = b.set_real(&[vr::U], &[1.0]);
     real(&mut b, vr::E);
-    a.do_step(0.0, 0.1, false);
-    b.do_step(0.0, 0.1, false);
+    let _ = a.do_step(0.0, 0.1, false);
+    let _ = b.do_step(0.0, 0.1, false);
     assert_eq!(real(&mut a, vr::Y).to_bits(), real(&mut b, vr::Y).to_bits());
     assert_eq!(real(&mut a, vr::E).to_bits(), real(&mut b, vr::E).to_bits());
 }
@@ -427,9 +429,9 @@ fn do_step_feeds_through_pending_inputs_first() {
 #[test]
 fn discard_sets_terminated_and_last_successful_time() {
     let (mut inst, log) = new_instance();
-    inst.set_real(&[vr::Y_MAX, vr::U, vr::T_CONST], &[0.5, 1.0, 1.0]);
-    inst.enter_initialization_mode();
-    inst.exit_initialization_mode();
+    let _ = inst.set_real(&[vr::Y_MAX, vr::U, vr::T_CONST], &[0.5, 1.0, 1.0]);
+    let _ = inst.enter_initialization_mode();
+    let _ = inst.exit_initialization_mode();
     let mut terminated = true;
     assert_eq!(
         inst.get_boolean_status(types::fmi2Terminated, &mut terminated),
@@ -501,14 +503,14 @@ fn discard_sets_terminated_and_last_successful_time() {
 #[test]
 fn model_warning_in_a_step() {
     let (mut inst, log) = new_instance();
-    inst.set_real(&[vr::U, vr::T_CONST], &[1.0, 0.2]);
-    inst.enter_initialization_mode();
-    inst.exit_initialization_mode();
+    let _ = inst.set_real(&[vr::U, vr::T_CONST], &[1.0, 0.2]);
+    let _ = inst.enter_initialization_mode();
+    let _ = inst.exit_initialization_mode();
     let mut warnings = 0;
     for k in 0..50 {
         match inst.do_step(k as f64 * 0.1, 0.1, false) {
-            Status::Ok => {}
-            Status::Warning => warnings += 1,
+            Ok(Done::Ok) => {}
+            Ok(Done::Warning) => warnings += 1,
             s => panic!("{s:?}"),
         }
     }
@@ -523,8 +525,8 @@ fn model_warning_in_a_step() {
 #[test]
 fn exit_initialization_errors() {
     let (mut inst, log) = new_instance();
-    inst.set_real(&[vr::Y0], &[20.0]);
-    inst.enter_initialization_mode();
+    let _ = inst.set_real(&[vr::Y0], &[20.0]);
+    let _ = inst.enter_initialization_mode();
     assert_eq!(inst.exit_initialization_mode(), Status::Error);
     assert_eq!(inst.state(), MachineState::Error);
     let m = last_message(&log);
@@ -533,8 +535,8 @@ fn exit_initialization_errors() {
         "{m}"
     );
     let (mut inst, log) = new_instance();
-    inst.set_real(&[vr::Y_MAX], &[0.0]);
-    inst.enter_initialization_mode();
+    let _ = inst.set_real(&[vr::Y_MAX], &[0.0]);
+    let _ = inst.enter_initialization_mode();
     assert_eq!(inst.exit_initialization_mode(), Status::Error);
     let m = last_message(&log);
     assert!(m.contains("invalid parameter y_max = 0e0"), "{m}");
@@ -556,8 +558,8 @@ fn setup_experiment_checks_and_defaults() {
     );
     assert_eq!(inst.layer().stop_time, None);
     // start time used when stepping
-    inst.enter_initialization_mode();
-    inst.exit_initialization_mode();
+    let _ = inst.enter_initialization_mode();
+    let _ = inst.exit_initialization_mode();
     assert_eq!(inst.time(), 2.0);
     assert_eq!(inst.do_step(0.0, 0.1, false), Status::Error);
     // never called: start = 0
@@ -595,9 +597,9 @@ fn do_step_argument_checks() {
     assert_eq!(inst.do_step(f64::NAN, 0.1, false), Status::Error);
     // stop time: a last step that ends at stop time up to rounding is fine
     let (mut inst, _) = new_instance();
-    inst.setup_experiment(None, 0.0, Some(0.3));
-    inst.enter_initialization_mode();
-    inst.exit_initialization_mode();
+    let _ = inst.setup_experiment(None, 0.0, Some(0.3));
+    let _ = inst.enter_initialization_mode();
+    let _ = inst.exit_initialization_mode();
     for k in 0..3 {
         assert_eq!(inst.do_step(k as f64 * 0.1, 0.1, false), Status::Ok);
     }
@@ -607,9 +609,9 @@ fn do_step_argument_checks() {
 #[test]
 fn time_does_not_drift_over_a_million_steps() {
     let (mut inst, log) = new_instance();
-    inst.set_integer(&[vr::N_SUB], &[1]);
-    inst.enter_initialization_mode();
-    inst.exit_initialization_mode();
+    let _ = inst.set_integer(&[vr::N_SUB], &[1]);
+    let _ = inst.enter_initialization_mode();
+    let _ = inst.exit_initialization_mode();
     let h = 1e-4;
     for k in 0..1_000_000u32 {
         let s = inst.do_step(k as f64 * h, h, true);
@@ -625,7 +627,7 @@ fn trajectory(inst: &mut Instance, t0: f64, n: usize) -> Vec<u64> {
     let mut out = Vec::new();
     for k in 0..n {
         let t = t0 + k as f64 * h;
-        inst.set_real(&[vr::U], &[(3.0 * t).sin()]);
+        let _ = inst.set_real(&[vr::U], &[(3.0 * t).sin()]);
         assert!(inst.do_step(t, h, false) <= Status::Warning);
         out.push(real(inst, vr::Y).to_bits());
         out.push(real(inst, vr::E).to_bits());
@@ -676,15 +678,15 @@ fn fmu_state_round_trips_reproduce_the_trajectory_bit_for_bit() {
 #[test]
 fn set_fmu_state_leaves_step_failed_and_error() {
     let (mut inst, _) = new_instance();
-    inst.set_real(&[vr::Y_MAX, vr::U], &[0.5, 1.0]);
-    inst.enter_initialization_mode();
-    inst.exit_initialization_mode();
+    let _ = inst.set_real(&[vr::Y_MAX, vr::U], &[0.5, 1.0]);
+    let _ = inst.enter_initialization_mode();
+    let _ = inst.exit_initialization_mode();
     let snap = inst.get_fmu_state().unwrap();
     assert_eq!(inst.do_step(0.0, 10.0, false), Status::Discard);
     assert_eq!(inst.set_fmu_state(&snap), Status::Ok);
     assert_eq!(inst.state(), MachineState::StepComplete);
     let mut terminated = true;
-    inst.get_boolean_status(types::fmi2Terminated, &mut terminated);
+    let _ = inst.get_boolean_status(types::fmi2Terminated, &mut terminated);
     assert!(!terminated);
     assert_eq!(inst.do_step(0.0, 0.01, false), Status::Ok);
     // from Error
@@ -800,18 +802,18 @@ fn deserialize_never_panics_on_mutations() {
 #[test]
 fn reset_is_deterministic_and_keeps_logging_settings() {
     let (mut inst, log) = new_instance();
-    inst.set_debug_logging(true, &[Some(b"logEvents")]);
+    let _ = inst.set_debug_logging(true, &[Some(b"logEvents")]);
     let run = |inst: &mut Instance| {
-        inst.set_real(&[vr::K], &[1.5]);
-        inst.setup_experiment(None, 0.0, Some(10.0));
-        inst.enter_initialization_mode();
-        inst.exit_initialization_mode();
+        let _ = inst.set_real(&[vr::K], &[1.5]);
+        let _ = inst.setup_experiment(None, 0.0, Some(10.0));
+        let _ = inst.enter_initialization_mode();
+        let _ = inst.exit_initialization_mode();
         trajectory(inst, 0.0, 30)
     };
     let a = run(&mut inst);
     assert_eq!(inst.reset(), Status::Ok);
     assert_eq!(inst.state(), MachineState::Instantiated);
-    assert_eq!(inst.layer(), &super::instance::LayerState::default());
+    assert_eq!(inst.layer(), &super::layer::LayerState::default());
     assert_eq!(inst.model().get_real(vr::K), Ok(2.0), "start values back");
     let before = log.lock().unwrap().len();
     let b = run(&mut inst);
@@ -843,14 +845,14 @@ fn set_debug_logging_categories() {
     );
     // logEvents was applied
     let before = log.lock().unwrap().len();
-    inst.enter_initialization_mode();
+    let _ = inst.enter_initialization_mode();
     assert!(log.lock().unwrap().len() > before);
     // switching everything off silences info but not errors
     assert_eq!(inst.set_debug_logging(false, &[]), Status::Ok);
     let before = log.lock().unwrap().len();
-    inst.exit_initialization_mode();
+    let _ = inst.exit_initialization_mode();
     assert_eq!(log.lock().unwrap().len(), before);
-    inst.do_step(1.0, 0.1, false);
+    let _ = inst.do_step(1.0, 0.1, false);
     assert_eq!(log.lock().unwrap().len(), before + 1);
 }
 
@@ -860,9 +862,9 @@ fn instances_on_several_threads() {
         .map(|i| {
             std::thread::spawn(move || {
                 let (mut inst, _) = new_instance();
-                inst.set_real(&[vr::K], &[1.0 + i as f64]);
-                inst.enter_initialization_mode();
-                inst.exit_initialization_mode();
+                let _ = inst.set_real(&[vr::K], &[1.0 + i as f64]);
+                let _ = inst.enter_initialization_mode();
+                let _ = inst.exit_initialization_mode();
                 trajectory(&mut inst, 0.0, 200)
             })
         })
@@ -870,9 +872,40 @@ fn instances_on_several_threads() {
     let results: Vec<Vec<u64>> = handles.into_iter().map(|h| h.join().unwrap()).collect();
     for (i, r) in results.iter().enumerate() {
         let (mut inst, _) = new_instance();
-        inst.set_real(&[vr::K], &[1.0 + i as f64]);
-        inst.enter_initialization_mode();
-        inst.exit_initialization_mode();
+        let _ = inst.set_real(&[vr::K], &[1.0 + i as f64]);
+        let _ = inst.enter_initialization_mode();
+        let _ = inst.exit_initialization_mode();
         assert_eq!(&trajectory(&mut inst, 0.0, 200), r);
     }
+}
+
+#[test]
+fn the_internal_step_guard_uses_the_models_typed_hook() {
+    // regression (issue 15, defect 5): the guard used to look for a variable named
+    // "solver.step"; the toy names its fixed step "integrator.dt"
+    let (mut inst, log) = new_instance();
+    assert_eq!(inst.set_real(&[vr::DT], &[1e-9]), Status::Ok);
+    let _ = inst.enter_initialization_mode();
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 1.0, false), Status::Error);
+    let m = last_message(&log);
+    assert!(m.contains("would take 1.000e9 internal steps"), "{m}");
+    assert_eq!(inst.state(), MachineState::Error);
+}
+
+#[test]
+fn a_step_after_new_inputs_evaluates_the_model_once() {
+    // regression (issue 15, defect 7): DoStep used to call calculate_values before the
+    // model's own step, which evaluates the inputs again
+    let (mut inst, _) = initialized();
+    let before = int(&mut inst, vr::N_CALC);
+    assert_eq!(inst.set_real(&[vr::U], &[0.5]), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Ok);
+    assert_eq!(int(&mut inst, vr::N_CALC), before);
+    // and the step used the new input: the same as after a Get that refreshed e
+    let (mut other, _) = initialized();
+    assert_eq!(other.set_real(&[vr::U], &[0.5]), Status::Ok);
+    let _ = real(&mut other, vr::E);
+    assert_eq!(other.do_step(0.0, 0.1, false), Status::Ok);
+    assert_eq!(real(&mut inst, vr::Y), real(&mut other, vr::Y));
 }

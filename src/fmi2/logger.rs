@@ -17,36 +17,11 @@
 //!   `logAll` stands for every category. An unknown name is ignored with a Warning (the
 //!   known names in the same call are still applied).
 
-use super::state::Status;
+use super::outcome::Status;
 use super::types::{fmi2CallbackFunctions, fmi2ComponentEnvironment};
+use crate::model::LOG_CATEGORIES;
 use std::ffi::{CStr, CString};
 use std::fmt;
-
-/// The log categories this FMU uses. The XML generator must declare exactly these in
-/// `<LogCategories>` (name, description).
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logEvents",
-        "Informational messages: experiment setup, mode changes, state handling",
-    ),
-    (
-        "logStatusWarning",
-        "Calls that returned fmi2Warning, with the reason",
-    ),
-    (
-        "logStatusDiscard",
-        "Calls that returned fmi2Discard (a step the model could not complete)",
-    ),
-    (
-        "logStatusError",
-        "Calls that returned fmi2Error (always logged)",
-    ),
-    (
-        "logStatusFatal",
-        "Calls that returned fmi2Fatal (always logged)",
-    ),
-    ("logAll", "All of the above"),
-];
 
 /// One of [`LOG_CATEGORIES`] (same order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -89,7 +64,7 @@ impl Category {
     /// The category of a message that explains a returned status.
     pub fn for_status(status: Status) -> Category {
         match status {
-            Status::Ok | Status::Pending => Category::Events,
+            Status::Ok => Category::Events,
             Status::Warning => Category::StatusWarning,
             Status::Discard => Category::StatusDiscard,
             Status::Error => Category::StatusError,
@@ -216,9 +191,9 @@ impl Logger {
         if matches!(self.sink, Sink::None) {
             return false;
         }
-        status >= Status::Error
-            || self.enabled[category as usize]
-            || self.enabled[Category::All as usize]
+        // `logAll` is no filter of its own: switching it switches every category (so a
+        // category switched off afterwards stays off)
+        status >= Status::Error || self.enabled[category as usize]
     }
 
     /// Logs a message explaining `status` (category from the status).
@@ -348,6 +323,25 @@ mod tests {
         l.status(Status::Discard, format_args!("discard shown"));
         let msgs: Vec<String> = rec.lock().unwrap().iter().map(|r| r.2.clone()).collect();
         assert_eq!(msgs, ["one", "fatal shown", "discard shown"]);
+    }
+
+    #[test]
+    fn a_category_can_be_switched_off_after_logging_on() {
+        // regression (issue 15, defect 1): `logAll` used to keep every category on
+        let (mut l, rec) = recording(true);
+        assert!(l.set_category(b"logEvents", false));
+        assert!(l.set_category(b"logStatusWarning", false));
+        assert!(l.set_category(b"logStatusDiscard", false));
+        l.log(Status::Ok, Category::Events, format_args!("event"));
+        l.status(Status::Warning, format_args!("warning"));
+        l.status(Status::Discard, format_args!("discard"));
+        l.status(Status::Error, format_args!("error"));
+        let msgs: Vec<String> = rec.lock().unwrap().iter().map(|r| r.2.clone()).collect();
+        assert_eq!(msgs, ["error"]);
+        // and `logAll` switches them all on again
+        assert!(l.set_category(b"logAll", true));
+        l.log(Status::Ok, Category::Events, format_args!("event again"));
+        assert_eq!(rec.lock().unwrap().len(), 2);
     }
 
     #[test]

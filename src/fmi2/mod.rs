@@ -54,7 +54,9 @@
 pub mod clock;
 pub mod exports;
 pub mod instance;
+pub mod layer;
 pub mod logger;
+pub mod outcome;
 pub mod snapshot;
 pub mod state;
 pub mod types;
@@ -62,8 +64,8 @@ pub mod uri;
 
 #[cfg(test)]
 mod instance_tests;
-#[cfg(test)]
-pub(crate) mod toy;
+#[cfg(any(test, feature = "test-support"))]
+pub mod test_support;
 
+pub use crate::model::LOG_CATEGORIES;
 pub use exports::*;
-pub use logger::LOG_CATEGORIES;

@@ -20,7 +20,7 @@
 //! Payload: layer-state length (u32) + layer state (postcard) + model image
 //! (`DynModel::serialize_into`, postcard). The image must be exactly 40+n+m bytes long.
 
-use super::instance::LayerState;
+use super::layer::LayerState;
 use crate::dyn_model::DynModel;
 use crate::variables::fnv1a128;
 use std::fmt;
@@ -63,6 +63,16 @@ impl Snapshot {
     }
     pub fn model(&self) -> &dyn DynModel {
         &*self.model
+    }
+}
+
+impl Drop for Snapshot {
+    /// Clears the cookie, as `Component` does: a pointer to a freed state no longer passes
+    /// the cookie check while its memory has not been reused. (Still undefined by
+    /// contract: passing a freed state at all; once the allocator reuses the memory the
+    /// check can see anything.)
+    fn drop(&mut self) {
+        self.cookie = 0;
     }
 }
 
@@ -211,6 +221,22 @@ pub fn decode_payload(payload: &[u8]) -> Result<(LayerState, &[u8]), ImageError>
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_dropped_snapshot_fails_the_cookie_check() {
+        // regression (issue 15, defect 6): the cookie used to survive the drop
+        let layer = LayerState::default();
+        let model: Box<dyn DynModel> = Box::new(crate::test_support::toy::Lag::default());
+        let mut s = std::mem::ManuallyDrop::new(Snapshot::new(G.into(), layer, model));
+        assert!(s.cookie_ok());
+        // SAFETY: dropped exactly once; afterwards only the plain u64 cookie field of the
+        // still allocated (stack) memory is read, as the export layer's check would.
+        unsafe { std::mem::ManuallyDrop::drop(&mut s) };
+        // SAFETY: the memory is live (ManuallyDrop on the stack); `cookie` is a u64 that
+        // `drop` wrote last.
+        let cookie = unsafe { std::ptr::addr_of!(s.cookie).read() };
+        assert_eq!(cookie, 0);
+    }
 
     const G: &str = "{01234567-89ab-cdef-0123-456789abcdef}";
 

@@ -2,29 +2,13 @@
 //! for every instance function, the set of states in which it may be called.
 //!
 //! Which *variables* a Set may touch in a legal state is decided separately, per variable,
-//! by [`crate::dyn_model::settable`] (rules 1-3).
+//! by [`settable`] (rules 1-3, from the variable's causality, variability and initial).
+//! Both are FMI 2.0 Co-Simulation rules: a Model Exchange or FMI 3.0 face brings its own
+//! table and phases, the model layer knows none of them.
 
-use crate::dyn_model::Phase;
+use crate::variables::{effective_initial, Causality, Initial, VarMeta, Variability};
 use serde::{Deserialize, Serialize};
 use std::fmt;
-
-/// Status of a call, in the safe core (converted to `fmi2Status` at the ABI).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Status {
-    Ok,
-    Warning,
-    Discard,
-    Error,
-    Fatal,
-    Pending,
-}
-
-impl Status {
-    /// The worse of two statuses (OK < Warning < Discard < Error < Fatal).
-    pub fn worst(self, other: Status) -> Status {
-        self.max(other)
-    }
-}
 
 /// The state of one instance (checklist section 2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -251,6 +235,35 @@ impl fmt::Display for Function {
     }
 }
 
+/// The states in which Set calls are legal, as the settability rules name them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+}
+
+/// FMI 2.0 CS settability (checklist section 2, rules 1-3), derived from the variable's
+/// causality, variability and initial.
+pub fn settable(meta: &VarMeta, phase: Phase) -> bool {
+    let init = effective_initial(meta);
+    let not_const = meta.variability != Variability::Constant;
+    match phase {
+        Phase::Instantiated => {
+            meta.causality == Causality::Input
+                || (not_const && matches!(init, Some(Initial::Exact) | Some(Initial::Approx)))
+        }
+        Phase::InitializationMode => {
+            meta.causality == Causality::Input || (not_const && init == Some(Initial::Exact))
+        }
+        Phase::StepComplete => {
+            meta.causality == Causality::Input
+                || (meta.causality == Causality::Parameter
+                    && meta.variability == Variability::Tunable)
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -346,11 +359,5 @@ mod tests {
             // Set is legal exactly where a settability phase exists.
             assert_eq!(Function::SetReal.allowed_in(s), s.phase().is_some(), "{s}");
         }
-    }
-
-    #[test]
-    fn status_order() {
-        assert_eq!(Status::Ok.worst(Status::Warning), Status::Warning);
-        assert_eq!(Status::Error.worst(Status::Warning), Status::Error);
     }
 }

@@ -23,7 +23,8 @@ pub type fmi2Byte = c_char;
 pub const fmi2True: fmi2Boolean = 1;
 pub const fmi2False: fmi2Boolean = 0;
 
-/// `fmi2Status` (returned by almost every function).
+/// `fmi2Status` (returned by almost every function; `fmi2Pending` is part of the C enum but
+/// never returned: this FMU has no asynchronous steps).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum fmi2Status {
@@ -35,17 +36,16 @@ pub enum fmi2Status {
     fmi2Pending = 5,
 }
 
-impl From<super::state::Status> for fmi2Status {
+impl From<super::outcome::Status> for fmi2Status {
     #[inline]
-    fn from(s: super::state::Status) -> fmi2Status {
-        use super::state::Status;
+    fn from(s: super::outcome::Status) -> fmi2Status {
+        use super::outcome::Status;
         match s {
             Status::Ok => fmi2Status::fmi2OK,
             Status::Warning => fmi2Status::fmi2Warning,
             Status::Discard => fmi2Status::fmi2Discard,
             Status::Error => fmi2Status::fmi2Error,
             Status::Fatal => fmi2Status::fmi2Fatal,
-            Status::Pending => fmi2Status::fmi2Pending,
         }
     }
 }

@@ -284,6 +284,10 @@ impl Model for HydraulicServo {
         result
     }
 
+    fn solver_step(&self) -> Option<f64> {
+        Some(self.step)
+    }
+
     fn last_consistent_time(&self) -> f64 {
         self.t
     }

@@ -163,6 +163,10 @@ impl<K: LoopKind> Model for LoopFmu<K> {
         r
     }
 
+    fn solver_step(&self) -> Option<f64> {
+        Some(self.preset.step)
+    }
+
     fn last_consistent_time(&self) -> f64 {
         self.cl.t
     }

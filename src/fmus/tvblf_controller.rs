@@ -427,6 +427,10 @@ impl Model for TvblfController {
         Ok(None)
     }
 
+    fn solver_step(&self) -> Option<f64> {
+        Some(self.step)
+    }
+
     fn last_consistent_time(&self) -> f64 {
         self.t
     }

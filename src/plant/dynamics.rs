@@ -56,8 +56,8 @@
 
 use super::valve::{chamber_flows, load_flow, root_drop, saturate};
 use super::{PlantInputs, PlantOutputs, PlantParams, PlantState, PlantVariant};
-use crate::controller::Measurement;
 use crate::model::ModelError;
+use crate::signals::Measurement;
 use serde::{Deserialize, Serialize};
 
 /// Constants derived from [`PlantParams`] once, so that the right-hand side needs no

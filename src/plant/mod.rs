@@ -238,7 +238,7 @@ impl PlantParams {
     /// What the controller measures: x1 = x, x2 = v, x3 = (A PL - b v)/m (pressure sensors,
     /// no knowledge of d; StateSpace: the state x3), PL (Pa). StateSpace: PL =
     /// (m x3 + b x2)/(λ A), exact for d = 0 (the paper preset).
-    pub fn measure(&self, x: &PlantState) -> crate::controller::Measurement {
+    pub fn measure(&self, x: &PlantState) -> crate::signals::Measurement {
         self.coeffs().measure(x)
     }
 

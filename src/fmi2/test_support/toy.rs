@@ -1,20 +1,21 @@
-// A tiny first-order-lag model for testing the FMI 2.0 layer without the real FMU models.
-// Shared by the library's unit tests (`src/fmi2/toy.rs` includes this file with
-// `use crate as servo_fmu;`) and the integration tests (`tests/common/mod.rs`).
-//
-//   y' = (K * u_held - y) / T,  u_held = e + y at the step start, i.e. u_eff = if enabled { u } else { 0 }
-//                               as the last calculate_values saw it   (explicit Euler, n_sub sub-steps)
-//   e  = u_eff - y                                                          (direct feedthrough, lazy)
-//   |y| > y_max during a step  -> BarrierViolated (Discard), model left at the last sub-step
-//   y crossing 1 upwards       -> a ModelWarning (edge-triggered)
-//   |u| > 100 when computing e -> a ModelWarning from calculate_values
-//   h == PANIC_STEP            -> panics
+//! A tiny first-order-lag model for testing the FMI layer without the real FMU models
+//! (the one copy: the library's unit tests, the integration tests, the fuzz targets).
+//!
+//! ```text
+//!   y' = (K * u_held - y) / T,  u_held = u_eff at the step start, u_eff = if enabled { u } else { 0 }
+//!                               (explicit Euler, n_sub sub-steps, or steps of integrator.dt if > 0)
+//!   e  = u_eff - y                                                  (direct feedthrough, lazy)
+//!   |y| > y_max during a step  -> BarrierViolated (Discard), model left at the last sub-step
+//!   y crossing 1 upwards       -> a ModelWarning (edge-triggered)
+//!   |u| > 100 when computing e -> a ModelWarning from calculate_values
+//!   h == PANIC_STEP            -> panics
+//! ```
+//! `integrator.dt` is the toy's fixed internal step, announced through the typed hook
+//! `Model::solver_step` under a name other than `solver.step`.
 
+use crate::model::{DefaultExperiment, Model, ModelError, ModelInfo, ModelWarning, StepResult};
+use crate::variables::{Access, Causality, Dependencies, Initial, VarMeta, Variability, Variable};
 use serde::{Deserialize, Serialize};
-use servo_fmu::model::{DefaultExperiment, Model, ModelError, ModelInfo, ModelWarning, StepResult};
-use servo_fmu::variables::{
-    Access, Causality, Dependencies, Initial, VarMeta, Variability, Variable,
-};
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Lag {
@@ -30,6 +31,8 @@ pub struct Lag {
     pub n_sub: i32,
     pub enabled: bool,
     pub n_calc: i32,
+    /// `integrator.dt`: fixed internal step [s]; 0 = n_sub sub-steps per call.
+    pub dt: f64,
     pub t: f64,
     pub t_ok: f64,
 }
@@ -49,6 +52,7 @@ impl Default for Lag {
             n_sub: 4,
             enabled: true,
             n_calc: 0,
+            dt: 0.0,
             t: 0.0,
             t_ok: 0.0,
         }
@@ -70,7 +74,8 @@ pub mod vr {
     pub const ENABLED: u32 = 10;
     pub const N_CALC: u32 = 11;
     pub const VERSION: u32 = 12;
-    pub const COUNT: u32 = 13;
+    pub const DT: u32 = 13;
+    pub const COUNT: u32 = 14;
 }
 
 const fn meta(
@@ -87,7 +92,7 @@ const fn meta(
     }
 }
 
-static LAG_VARIABLES: [Variable<Lag>; 13] = [
+static LAG_VARIABLES: [Variable<Lag>; 14] = [
     Variable {
         meta: meta("u", Causality::Input, Variability::Continuous, None),
         access: Access::Real {
@@ -215,6 +220,21 @@ static LAG_VARIABLES: [Variable<Lag>; 13] = [
             set: Some(|_, _| {}),
         },
     },
+    Variable {
+        meta: VarMeta {
+            min: Some(0.0),
+            ..meta(
+                "integrator.dt",
+                Causality::Parameter,
+                Variability::Fixed,
+                None,
+            )
+        },
+        access: Access::Real {
+            get: |m| m.dt,
+            set: Some(|m, v| m.dt = v),
+        },
+    },
 ];
 
 /// A step size that makes the toy panic (to test that panics never cross the ABI).
@@ -249,15 +269,15 @@ impl Model for Lag {
     }
 
     fn validate(&self) -> Result<(), ModelError> {
-        servo_fmu::model::require(self.t_const >= 1e-3, "T", self.t_const, "T >= 1e-3")?;
-        servo_fmu::model::require(
+        crate::model::require(self.t_const >= 1e-3, "T", self.t_const, "T >= 1e-3")?;
+        crate::model::require(
             (0.0..=100.0).contains(&self.k),
             "K",
             self.k,
             "0 <= K <= 100",
         )?;
-        servo_fmu::model::require(self.y_max > 0.0, "y_max", self.y_max, "y_max > 0")?;
-        servo_fmu::model::require(
+        crate::model::require(self.y_max > 0.0, "y_max", self.y_max, "y_max > 0")?;
+        crate::model::require(
             (1..=1000).contains(&self.n_sub),
             "n_sub",
             self.n_sub as f64,
@@ -288,12 +308,25 @@ impl Model for Lag {
         if h == PANIC_STEP {
             panic!("toy model asked to panic");
         }
-        let n = self.n_sub.max(1);
+        let n = if self.dt > 0.0 {
+            let n = (h / self.dt).ceil();
+            if n > 1e9 {
+                // a guard of last resort (the FMI layer refuses such steps before)
+                return Err(ModelError::InvalidParameter {
+                    name: "integrator.dt",
+                    value: self.dt,
+                    requirement: "at most 1e9 internal steps per call",
+                });
+            }
+            n as i32
+        } else {
+            self.n_sub.max(1)
+        };
         let dt = h / n as f64;
         let mut warning = None;
-        // the input as the held feedthrough output e saw it (like a controller's held u):
-        // a stale e would change the trajectory
-        let u_held = self.e + self.y;
+        // the input at the step's start, held over the step (like a controller's held u);
+        // it does not depend on whether a Get refreshed e before
+        let u_held = self.u_eff();
         for i in 0..n {
             let y_next = self.y + dt * (self.k * u_held - self.y) / self.t_const;
             let t_next = t + (i + 1) as f64 * dt;
@@ -344,6 +377,10 @@ impl Model for Lag {
             }));
         }
         Ok(None)
+    }
+
+    fn solver_step(&self) -> Option<f64> {
+        (self.dt > 0.0).then_some(self.dt)
     }
 
     fn last_consistent_time(&self) -> f64 {

@@ -1,14 +1,13 @@
 //! An owned FMU instance of a real model (through `fmi2Instantiate`, or of the toy model
-//! through `instantiate_with`) with a recording logger, for the `reliability_*` tests.
+//! through `instantiate_with`) with a recording logger, for the tests and the benches.
 //! Every method is a thin wrapper around one exported C function.
 
-use super::{callbacks, toy_lookup, Recorder, TOY};
-use servo_fmu::fmi2::types::*;
-use servo_fmu::fmi2::*;
-use servo_fmu::fmus::{FmuDescriptor, ModelEntry};
-use servo_fmu::variables::{Causality, VarType};
-use std::ffi::CString;
-use std::ptr::{null, null_mut};
+use super::{instantiate, Recorder};
+use crate::fmi2::types::*;
+use crate::fmi2::*;
+use crate::fmus::{FmuDescriptor, ModelEntry};
+use crate::variables::{Causality, VarType};
+use std::ptr::null_mut;
 
 pub const OK: fmi2Status = fmi2Status::fmi2OK;
 pub const WARNING: fmi2Status = fmi2Status::fmi2Warning;
@@ -18,7 +17,7 @@ pub const ERROR: fmi2Status = fmi2Status::fmi2Error;
 /// The models under test: the four real ones and (for states the real models reach only
 /// with effort) the toy model.
 pub fn real_models() -> &'static [ModelEntry] {
-    servo_fmu::fmus::MODELS
+    crate::fmus::MODELS
 }
 
 /// One live instance; freed on drop (unless already freed through [`Fmu::free`]).
@@ -43,36 +42,7 @@ impl Fmu {
 
     pub fn named(entry: &'static ModelEntry, name: &str) -> Fmu {
         let rec = Box::<Recorder>::default();
-        let cb = callbacks(&rec);
-        let name = CString::new(name).unwrap();
-        let guid = CString::new((entry.guid)()).unwrap();
-        let is_toy = std::ptr::eq(entry, &TOY);
-        // SAFETY: valid NUL-terminated strings and callbacks; the recorder outlives the
-        // instance (both live in the returned Fmu, the instance is freed first).
-        let c = unsafe {
-            if is_toy {
-                instantiate_with(
-                    toy_lookup,
-                    name.as_ptr(),
-                    fmi2CoSimulation,
-                    guid.as_ptr(),
-                    null(),
-                    &cb,
-                    fmi2False,
-                    fmi2False,
-                )
-            } else {
-                fmi2Instantiate(
-                    name.as_ptr(),
-                    fmi2CoSimulation,
-                    guid.as_ptr(),
-                    null(),
-                    &cb,
-                    fmi2False,
-                    fmi2False,
-                )
-            }
-        };
+        let c = instantiate(entry, name, &rec);
         assert!(!c.is_null(), "{}: {:?}", entry.model_identifier, rec.all());
         let desc = (entry.describe)();
         let h = desc.info.default_experiment.step_size;
