@@ -49,7 +49,7 @@ fn image(i: usize, steps: usize) -> Vec<u8> {
 }
 
 fn payload(i: usize, img: &[u8]) -> Vec<u8> {
-    let guid_len = (real_models()[i].guid)().len();
+    let guid_len = real_models()[i].guid().len();
     img[40 + guid_len..].to_vec()
 }
 

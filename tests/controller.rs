@@ -1113,29 +1113,29 @@ fn bad_parameters_are_named() {
         f(&mut p);
         p
     };
-    expect_invalid(set(&|p| p.gamma[0] = 0.0), "gamma1", 0.0);
-    expect_invalid(set(&|p| p.gamma[2] = f64::NAN), "gamma3", f64::NAN);
-    expect_invalid(set(&|p| p.delta[1] = 0.0), "delta2", 0.0);
-    expect_invalid(set(&|p| p.theta[2] = -1.0), "theta3", -1.0);
-    expect_invalid(set(&|p| p.sigma[0] = -0.1), "sigma1", -0.1);
-    expect_invalid(set(&|p| p.d[1] = -1.0), "d2", -1.0);
+    expect_invalid(set(&|p| p.gamma[0] = 0.0), "gain.gamma1", 0.0);
+    expect_invalid(set(&|p| p.gamma[2] = f64::NAN), "gain.gamma3", f64::NAN);
+    expect_invalid(set(&|p| p.delta[1] = 0.0), "gain.delta2", 0.0);
+    expect_invalid(set(&|p| p.theta[2] = -1.0), "adapt.Theta3", -1.0);
+    expect_invalid(set(&|p| p.sigma[0] = -0.1), "adapt.sigma1", -0.1);
+    expect_invalid(set(&|p| p.d[1] = -1.0), "constraint.D2", -1.0);
     // c_2 - |a_2| - D_2 = 60 - 2 - 58.5 < 0: k_a2(t) would reach 0.
-    expect_invalid(set(&|p| p.d[1] = 58.5), "kb_c2", 60.0);
-    expect_invalid(set(&|p| p.kb_a[0] = -41.0), "kb_c1", 40.0);
-    expect_invalid(set(&|p| p.kb_a[2] = f64::INFINITY), "kb_a3", f64::INFINITY);
-    expect_invalid(set(&|p| p.wd = f64::NAN), "wd", f64::NAN);
-    expect_invalid(set(&|p| p.kb_w = f64::INFINITY), "kb_w", f64::INFINITY);
-    expect_invalid(set(&|p| p.ad = f64::INFINITY), "ad", f64::INFINITY);
-    expect_invalid(set(&|p| p.m_f3 = 0.0), "m_f3", 0.0);
-    expect_invalid(set(&|p| p.w0[2] = 2.0), "w0_3", 2.0);
-    expect_invalid(set(&|p| p.u_max = 0.0), "u_max", 0.0);
-    expect_invalid(set(&|p| p.u_max = f64::NAN), "u_max", f64::NAN);
-    expect_invalid(set(&|p| p.net.scale[2] = 0.0), "net.scale3", 0.0);
+    expect_invalid(set(&|p| p.d[1] = 58.5), "constraint.c2", 60.0);
+    expect_invalid(set(&|p| p.kb_a[0] = -41.0), "constraint.c1", 40.0);
+    expect_invalid(set(&|p| p.kb_a[2] = f64::INFINITY), "constraint.a3", f64::INFINITY);
+    expect_invalid(set(&|p| p.wd = f64::NAN), "reference.wd", f64::NAN);
+    expect_invalid(set(&|p| p.kb_w = f64::INFINITY), "constraint.w", f64::INFINITY);
+    expect_invalid(set(&|p| p.ad = f64::INFINITY), "reference.Ad", f64::INFINITY);
+    expect_invalid(set(&|p| p.m_f3 = 0.0), "adapt.mf3", 0.0);
+    expect_invalid(set(&|p| p.w0[2] = 2.0), "adapt.W3_start", 2.0);
+    expect_invalid(set(&|p| p.u_max = 0.0), "command.u_max", 0.0);
+    expect_invalid(set(&|p| p.u_max = f64::NAN), "command.u_max", f64::NAN);
+    expect_invalid(set(&|p| p.net.scale[2] = 0.0), "net.Phi3", 0.0);
     expect_invalid(set(&|p| p.net.width = 0.0), "net.width", 0.0);
     expect_invalid(set(&|p| p.net.span = -1.0), "net.span", -1.0);
     expect_invalid(
         set(&|p| p.net.input_scale[1] = 0.0),
-        "net.input_scale2",
+        "net.scale_x2",
         0.0,
     );
     expect_invalid(set(&|p| p.g = GMode::Constant(0.0)), "g", 0.0);
@@ -1146,7 +1146,7 @@ fn bad_parameters_are_named() {
                 floor: 0.1,
             }
         }),
-        "g.ps",
+        "g.Ps",
         -1.0,
     );
     expect_invalid(
@@ -1169,9 +1169,9 @@ fn bad_parameters_are_named() {
         "g.floor",
         1.5,
     );
-    expect_invalid(set(&|p| p.w_norm_max[1] = 0.0), "w_norm_max2", 0.0);
+    expect_invalid(set(&|p| p.w_norm_max[1] = 0.0), "adapt.M2", 0.0);
     // Initial weights outside the projection ball.
-    expect_invalid(set(&|p| p.w_norm_max[0] = 50.0), "w0_1", -100.0);
+    expect_invalid(set(&|p| p.w_norm_max[0] = 50.0), "adapt.W1_start", -100.0);
     // u_max = +inf and w_norm_max = +inf are legal.
     set(&|p| p.u_max = f64::INFINITY).validate().unwrap();
 }
@@ -1187,7 +1187,7 @@ fn invalid_grid_never_panics() {
     assert!(matches!(
         p.evaluate(0.0, &r, &c, &m, &w),
         Err(ModelError::InvalidParameter {
-            name: "net.grid",
+            name: "net.grid1*net.grid2*net.grid3",
             ..
         })
     ));

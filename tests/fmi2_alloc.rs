@@ -8,8 +8,6 @@ use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::ffi::CString;
-use std::ptr::null;
 
 struct Counting;
 
@@ -42,35 +40,11 @@ fn allocations() -> u64 {
     ALLOCATIONS.with(|c| c.get())
 }
 
-fn instantiate(
-    lookup: servo_fmu::fmi2::exports::ModelLookup,
-    guid: &str,
-    rec: &Recorder,
-) -> fmi2Component {
-    let cb = callbacks(rec);
-    let name = CString::new("alloc").unwrap();
-    let guid = CString::new(guid).unwrap();
-    // logging on: the success path must not even format a message it would not log
-    let c = unsafe {
-        instantiate_with(
-            lookup,
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &cb,
-            0,
-            1,
-        )
-    };
-    assert!(!c.is_null());
-    c
-}
-
 #[test]
 fn do_step_get_real_set_real_do_not_allocate_toy() {
     let rec = Recorder::default();
-    let c = instantiate(toy_lookup, &(TOY.guid)(), &rec);
+    // logging on: the success path must not even format a message it would not log
+    let c = instantiate_logging(&TOY, "alloc", &rec, true);
     unsafe {
         assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);
@@ -103,7 +77,7 @@ fn do_step_get_real_set_real_do_not_allocate_toy() {
 fn do_step_get_real_set_real_do_not_allocate_real_models() {
     for e in servo_fmu::fmus::MODELS {
         let rec = Recorder::default();
-        let c = instantiate(servo_fmu::fmus::find_by_guid, &(e.guid)(), &rec);
+        let c = instantiate_logging(e, "alloc", &rec, true);
         let d = (e.describe)();
         let reals: Vec<u32> = d
             .variables

@@ -29,11 +29,11 @@ impl Toy {
         let rec = Box::<Recorder>::default();
         let cb = callbacks(&rec);
         let name = CString::new("toy1").unwrap();
-        let guid = toy_guid();
+        let guid = guid_c(&TOY);
         let uri = uri.map(|u| CString::new(u).unwrap());
         let c = unsafe {
             instantiate_with(
-                toy_lookup,
+                TOY_REGISTRY,
                 name.as_ptr(),
                 fmi2CoSimulation,
                 guid.as_ptr(),
@@ -125,15 +125,42 @@ fn wrong_guid_returns_null_and_logs() {
 }
 
 #[test]
+fn a_wrong_guid_lists_the_models_of_the_registry_given() {
+    // regression (issue 15, defect 3): instantiate_with used to list the built-in models
+    let rec = Recorder::default();
+    let cb = callbacks(&rec);
+    let name = CString::new("inst").unwrap();
+    let guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    let c = unsafe {
+        instantiate_with(
+            TOY_REGISTRY,
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            null(),
+            &cb,
+            0,
+            0,
+        )
+    };
+    assert!(c.is_null());
+    let m = rec.last().message;
+    assert!(m.contains(&format!("models here: ToyLag {}", TOY.guid())), "{m}");
+    for e in servo_fmu::fmus::MODELS {
+        assert!(!m.contains(e.model_identifier), "{m}");
+    }
+}
+
+#[test]
 fn wrong_fmu_type_returns_null() {
     for t in [fmi2ModelExchange, 7, -1] {
         let rec = Recorder::default();
         let cb = callbacks(&rec);
         let name = CString::new("inst").unwrap();
-        let guid = toy_guid();
+        let guid = guid_c(&TOY);
         let c = unsafe {
             instantiate_with(
-                toy_lookup,
+                TOY_REGISTRY,
                 name.as_ptr(),
                 t,
                 guid.as_ptr(),
@@ -159,10 +186,10 @@ fn null_or_empty_instance_name_returns_null() {
     for name in [null(), empty.as_ptr()] {
         let rec = Recorder::default();
         let cb = callbacks(&rec);
-        let guid = toy_guid();
+        let guid = guid_c(&TOY);
         let c = unsafe {
             instantiate_with(
-                toy_lookup,
+                TOY_REGISTRY,
                 name,
                 fmi2CoSimulation,
                 guid.as_ptr(),
@@ -186,7 +213,7 @@ fn null_or_empty_instance_name_returns_null() {
 #[test]
 fn null_callbacks_or_null_logger_mean_no_logging() {
     let name = CString::new("quiet").unwrap();
-    let guid = toy_guid();
+    let guid = guid_c(&TOY);
     let no_logger = fmi2CallbackFunctions {
         logger: None,
         allocateMemory: None,
@@ -197,7 +224,7 @@ fn null_callbacks_or_null_logger_mean_no_logging() {
     for functions in [null(), &no_logger as *const fmi2CallbackFunctions] {
         unsafe {
             let c = instantiate_with(
-                toy_lookup,
+                TOY_REGISTRY,
                 name.as_ptr(),
                 fmi2CoSimulation,
                 guid.as_ptr(),
@@ -217,7 +244,7 @@ fn null_callbacks_or_null_logger_mean_no_logging() {
             // failures without a logger do not crash either
             let bad = CString::new("{nope}").unwrap();
             let c = instantiate_with(
-                toy_lookup,
+                TOY_REGISTRY,
                 name.as_ptr(),
                 fmi2CoSimulation,
                 bad.as_ptr(),
@@ -235,12 +262,12 @@ fn null_callbacks_or_null_logger_mean_no_logging() {
 fn callbacks_struct_is_copied() {
     let rec = Box::<Recorder>::default();
     let name = CString::new("copy").unwrap();
-    let guid = toy_guid();
+    let guid = guid_c(&TOY);
     let c = {
         let cb = Box::new(callbacks(&rec));
         let c = unsafe {
             instantiate_with(
-                toy_lookup,
+                TOY_REGISTRY,
                 name.as_ptr(),
                 fmi2CoSimulation,
                 guid.as_ptr(),
@@ -878,7 +905,7 @@ fn real_models_through_fmi2_instantiate() {
         let rec = Recorder::default();
         let cb = callbacks(&rec);
         let name = CString::new(e.model_identifier).unwrap();
-        let guid = CString::new((e.guid)()).unwrap();
+        let guid = CString::new(e.guid()).unwrap();
         let desc = (e.describe)();
         let exp = desc.info.default_experiment;
         unsafe {
@@ -983,7 +1010,7 @@ fn real_models_through_fmi2_instantiate() {
                 .filter(|o| o.model_identifier != e.model_identifier)
             {
                 let oname = CString::new("other").unwrap();
-                let oguid = CString::new((other.guid)()).unwrap();
+                let oguid = CString::new(other.guid()).unwrap();
                 let o = fmi2Instantiate(
                     oname.as_ptr(),
                     fmi2CoSimulation,

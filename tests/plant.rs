@@ -550,33 +550,33 @@ fn bad_parameters_give_the_named_error() {
     let base = physical();
     type Edit = fn(&mut PlantParams);
     let cases: &[(Edit, &str, f64)] = &[
-        (|p| p.m = 0.0, "m", 0.0),
-        (|p| p.m = f64::INFINITY, "m", f64::INFINITY),
-        (|p| p.area = -2e-4, "A", -2e-4),
-        (|p| p.bv = f64::NAN, "Bv", f64::NAN),
-        (|p| p.b = -1.0, "b", -1.0),
-        (|p| p.v01 = 0.0, "V01", 0.0),
-        (|p| p.v02 = -4e-5, "V02", -4e-5),
-        (|p| p.ps = 0.0, "Ps", 0.0),
-        (|p| p.pr = 8e6, "Ps", 7e6),
-        (|p| p.pr = -1.0, "Pr", -1.0),
-        (|p| p.cm = -1e-12, "Cm", -1e-12),
-        (|p| p.kf = f64::NAN, "Kf", f64::NAN),
-        (|p| p.u_max = 0.0, "u_max", 0.0),
-        (|p| p.u_max = f64::NAN, "u_max", f64::NAN),
-        (|p| p.tau_v = -1e-3, "tau_v", -1e-3),
-        (|p| p.tau_v = f64::INFINITY, "tau_v", f64::INFINITY),
+        (|p| p.m = 0.0, "load.m", 0.0),
+        (|p| p.m = f64::INFINITY, "load.m", f64::INFINITY),
+        (|p| p.area = -2e-4, "cylinder.A", -2e-4),
+        (|p| p.bv = f64::NAN, "oil.Bv", f64::NAN),
+        (|p| p.b = -1.0, "load.b", -1.0),
+        (|p| p.v01 = 0.0, "cylinder.V01", 0.0),
+        (|p| p.v02 = -4e-5, "cylinder.V02", -4e-5),
+        (|p| p.ps = 0.0, "supply.Ps", 0.0),
+        (|p| p.pr = 8e6, "supply.Ps", 7e6),
+        (|p| p.pr = -1.0, "supply.Pr", -1.0),
+        (|p| p.cm = -1e-12, "cylinder.Cm", -1e-12),
+        (|p| p.kf = f64::NAN, "valve.Kf", f64::NAN),
+        (|p| p.u_max = 0.0, "valve.u_max", 0.0),
+        (|p| p.u_max = f64::NAN, "valve.u_max", f64::NAN),
+        (|p| p.tau_v = -1e-3, "valve.tau", -1e-3),
+        (|p| p.tau_v = f64::INFINITY, "valve.tau", f64::INFINITY),
         (|p| p.length_scale = 0.0, "length_scale", 0.0),
-        (|p| p.stroke = f64::INFINITY, "stroke", f64::INFINITY),
-        (|p| p.stroke = 0.0, "stroke", 0.0),
+        (|p| p.stroke = f64::INFINITY, "cylinder.stroke", f64::INFINITY),
+        (|p| p.stroke = 0.0, "cylinder.stroke", 0.0),
         // A stroke = 2e-4 * 0.25 = 5e-5 > V01 = 4e-5: chamber 1 would reach zero volume.
-        (|p| p.stroke = 0.25, "stroke", 0.25),
+        (|p| p.stroke = 0.25, "cylinder.stroke", 0.25),
         (
             |p| {
                 p.v02 = 1e-5;
                 p.stroke = 0.1
             },
-            "stroke",
+            "cylinder.stroke",
             0.1,
         ),
     ];

@@ -215,9 +215,15 @@ fn no_mutable_global_state() {
                 || l.starts_with("pub static ")
                 || l.starts_with("pub(crate) static ");
             if is_static || l.contains("static mut") || l.contains("thread_local!") {
+                // allowed: the variable tables (built once) and the model registries
+                // (constant rows; each GUID computed once into a OnceLock); the test
+                // support is not part of a shipped FMU
+                let test_support = f.components().any(|c| c.as_os_str() == "test_support");
                 let ok = is_static
-                    && l.contains(": OnceLock<Vec<Variable<")
-                    && !l.contains("static mut");
+                    && !l.contains("static mut")
+                    && (l.contains(": OnceLock<Vec<Variable<")
+                        || l.contains("ModelEntry")
+                        || test_support);
                 statics.push((f.display().to_string(), n + 1, l.to_string(), ok));
             }
         }
@@ -225,10 +231,10 @@ fn no_mutable_global_state() {
     let bad: Vec<_> = statics.iter().filter(|s| !s.3).collect();
     assert!(
         bad.is_empty(),
-        "global state other than the OnceLock variable tables: {bad:#?}"
+        "global state other than the OnceLock variable tables and the registries: {bad:#?}"
     );
     println!(
-        "statics in src/: {} (all OnceLock variable tables)",
+        "statics in src/: {} (OnceLock variable tables and model registries)",
         statics.len()
     );
     // the tables are shared, read-only and identical from any thread

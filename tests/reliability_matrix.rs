@@ -1048,7 +1048,7 @@ fn instantiate_arguments() {
     let mut m = Matrix::default();
     const F: &str = "fmi2Instantiate";
     for e in real_models() {
-        let guid = (e.guid)();
+        let guid = e.guid();
         let g = guid.as_bytes();
         // GUIDs
         let long = vec![b'{'; 100_000];

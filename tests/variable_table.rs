@@ -37,11 +37,11 @@ fn four_models_with_distinct_identifiers_and_guids() {
         );
         assert_eq!(
             m.guid,
-            (MODELS
+            MODELS
                 .iter()
                 .find(|e| e.model_identifier == m.info.model_identifier)
                 .unwrap()
-                .guid)()
+                .guid()
         );
     }
 }

@@ -56,7 +56,7 @@ pub fn packaged_xml(desc: &FmuDescriptor, epoch: i64) -> Result<String> {
 /// Describes a registry entry and checks that the registry and the descriptor agree.
 /// A panic while describing (e.g. a `todo!()` in a model's `Default`) becomes an error.
 pub fn describe_entry(entry: &ModelEntry) -> Result<FmuDescriptor> {
-    let described = std::panic::catch_unwind(|| ((entry.describe)(), (entry.guid)()));
+    let described = std::panic::catch_unwind(|| ((entry.describe)(), entry.guid().to_owned()));
     let (desc, guid) = described.map_err(|panic| {
         let why = panic
             .downcast_ref::<&str>()
@@ -99,7 +99,7 @@ pub fn check_registry(models: &[ModelEntry]) -> Result<()> {
             if a.model_identifier == b.model_identifier {
                 problems.push(format!("modelIdentifier {} twice", a.model_identifier));
             }
-            if (a.guid)() == (b.guid)() {
+            if a.guid() == b.guid() {
                 problems.push(format!(
                     "{} and {} have the same GUID",
                     a.model_identifier, b.model_identifier

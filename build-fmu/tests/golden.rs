@@ -88,7 +88,7 @@ fn generated_xml_parses_back_with_the_registry_guid() {
         let desc = describe_entry(entry).unwrap_or_else(|e| panic!("{e}"));
         for xml in [golden_xml(&desc).unwrap(), packaged_xml(&desc, 0).unwrap()] {
             let md = parse_xml(&xml).unwrap_or_else(|e| panic!("{}: {e}", entry.model_identifier));
-            assert_eq!(md.guid, (entry.guid)(), "{}", entry.model_identifier);
+            assert_eq!(md.guid, entry.guid(), "{}", entry.model_identifier);
             assert_eq!(md.co_simulation.model_identifier, entry.model_identifier);
             let found = find_by_guid(&md.guid).map(|e| e.model_identifier);
             assert_eq!(found, Some(entry.model_identifier));

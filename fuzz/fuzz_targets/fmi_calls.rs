@@ -58,7 +58,7 @@ fuzz_target!(|data: &[u8]| {
                 unsafe { fmi2FreeInstance(old.c) };
             }
             let m = b.u8() as usize % models.len();
-            let guid = CString::new((models[m].guid)()).unwrap();
+            let guid = CString::new(models[m].guid()).unwrap();
             let cb = callbacks();
             let ty = if b.u8() % 16 == 0 {
                 b.u32() as i32

@@ -195,7 +195,7 @@ use std::ptr::{null, null_mut};
 /// An instance of model `m` (index into `MODELS`, modulo).
 pub fn instantiate(m: usize, name: &CString) -> fmi2Component {
     let models = servo_fmu::fmus::MODELS;
-    let guid = CString::new((models[m % models.len()].guid)()).unwrap();
+    let guid = CString::new(models[m % models.len()].guid()).unwrap();
     let cb = callbacks();
     // SAFETY: valid strings and callbacks (copied by the FMU).
     let c = unsafe {

@@ -224,28 +224,31 @@ impl Weights {
     }
 }
 
-const GAMMA: [&str; 3] = ["gamma1", "gamma2", "gamma3"];
-const DELTA: [&str; 3] = ["delta1", "delta2", "delta3"];
-const THETA: [&str; 3] = ["theta1", "theta2", "theta3"];
-const SIGMA: [&str; 3] = ["sigma1", "sigma2", "sigma3"];
-const KB_C: [&str; 3] = ["kb_c1", "kb_c2", "kb_c3"];
-const KB_A: [&str; 3] = ["kb_a1", "kb_a2", "kb_a3"];
-const D: [&str; 3] = ["d1", "d2", "d3"];
-const W0: [&str; 3] = ["w0_1", "w0_2", "w0_3"];
-const W_NORM_MAX: [&str; 2] = ["w_norm_max1", "w_norm_max2"];
-const SCALE: [&str; 3] = ["net.scale1", "net.scale2", "net.scale3"];
+const GAMMA: [&str; 3] = ["gain.gamma1", "gain.gamma2", "gain.gamma3"];
+const DELTA: [&str; 3] = ["gain.delta1", "gain.delta2", "gain.delta3"];
+const THETA: [&str; 3] = ["adapt.Theta1", "adapt.Theta2", "adapt.Theta3"];
+const SIGMA: [&str; 3] = ["adapt.sigma1", "adapt.sigma2", "adapt.sigma3"];
+const KB_C: [&str; 3] = ["constraint.c1", "constraint.c2", "constraint.c3"];
+const KB_A: [&str; 3] = ["constraint.a1", "constraint.a2", "constraint.a3"];
+const D: [&str; 3] = ["constraint.D1", "constraint.D2", "constraint.D3"];
+const W0: [&str; 3] = ["adapt.W1_start", "adapt.W2_start", "adapt.W3_start"];
+const W_NORM_MAX: [&str; 2] = ["adapt.M1", "adapt.M2"];
+const SCALE: [&str; 3] = ["net.Phi1", "net.Phi2", "net.Phi3"];
 const GRID: [&str; 3] = ["net.grid1", "net.grid2", "net.grid3"];
-const INPUT_SCALE: [&str; 3] = ["net.input_scale1", "net.input_scale2", "net.input_scale3"];
+const INPUT_SCALE: [&str; 3] = ["net.scale_x1", "net.scale_x2", "net.scale_x3"];
+/// The node count is the product of the grid counts: the error names all three.
+pub const NODES: &str = "net.grid1*net.grid2*net.grid3";
 const F_HAT: [&str; 3] = ["f1_hat", "f2_hat", "f3_hat"];
 
 impl ControllerParams {
     /// Checks all parameters (gains > 0 where model.md needs it, D_i >= 0, k_ai(t) > 0
     /// for all t, network shape 1..=256 nodes, m_f3 > 0, u_max > 0, ...), naming the
-    /// offending one (1-based index in the name: "gamma1", "kb_c2", "net.width").
+    /// offending one by its FMI variable name ("gain.gamma1", "constraint.c2", "net.width";
+    /// the node count as [`NODES`]).
     pub fn validate(&self) -> Result<(), ModelError> {
-        require(self.ad.is_finite(), "ad", self.ad, "finite")?; // [M7]
-        require(self.wd.is_finite(), "wd", self.wd, "finite")?; // [M7]
-        require(self.kb_w.is_finite(), "kb_w", self.kb_w, "finite")?; // [M8]
+        require(self.ad.is_finite(), "reference.Ad", self.ad, "finite")?; // [M7]
+        require(self.wd.is_finite(), "reference.wd", self.wd, "finite")?; // [M7]
+        require(self.kb_w.is_finite(), "constraint.w", self.kb_w, "finite")?; // [M8]
         for i in 0..3 {
             let (c, a, d) = (self.kb_c[i], self.kb_a[i], self.d[i]);
             require(c.is_finite(), KB_C[i], c, "finite")?; // [M8]
@@ -256,7 +259,7 @@ impl ControllerParams {
                 c - a.abs() - d > 0.0,
                 KB_C[i],
                 c,
-                "kb_c_i - |kb_a_i| - d_i > 0 (k_ai(t) > 0 for all t, [M8]-[M9])",
+                "constraint.c_i - |constraint.a_i| - constraint.D_i > 0 (k_ai(t) > 0 for all t, [M8]-[M9])",
             )?;
             let g = self.gamma[i];
             require(g.is_finite() && g > 0.0, GAMMA[i], g, "finite and > 0")?; // (20)
@@ -271,18 +274,18 @@ impl ControllerParams {
             require(w0.is_finite(), W0[i], w0, "finite")?;
         }
         let mf = self.m_f3;
-        require(mf.is_finite() && mf > 0.0, "m_f3", mf, "finite and > 0")?; // 3.3
+        require(mf.is_finite() && mf > 0.0, "adapt.mf3", mf, "finite and > 0")?; // 3.3
         require(
             self.w0[2] >= mf,
             W0[2],
             self.w0[2],
-            ">= m_f3 (3.3: W3 starts above its floor)",
+            ">= adapt.mf3 (3.3: W3 starts above its floor)",
         )?;
-        require(self.u_max > 0.0, "u_max", self.u_max, "> 0 (+inf allowed)")?;
+        require(self.u_max > 0.0, "command.u_max", self.u_max, "> 0 (+inf allowed)")?;
         match self.g {
             GMode::Constant(g) => require(g.is_finite() && g > 0.0, "g", g, "finite and > 0")?,
             GMode::Pressure { ps, floor } => {
-                require(ps.is_finite() && ps > 0.0, "g.ps", ps, "finite and > 0")?;
+                require(ps.is_finite() && ps > 0.0, "g.Ps", ps, "finite and > 0")?;
                 require(
                     floor > 0.0 && floor <= 1.0,
                     "g.floor",
@@ -304,9 +307,9 @@ impl ControllerParams {
         let n = net.nodes();
         require(
             (1..=MAX_NODES).contains(&n),
-            "net.grid",
+            NODES,
             n as f64,
-            "1 <= grid[0] grid[1] grid[2] <= 256 nodes",
+            "1 <= net.grid1 net.grid2 net.grid3 <= 256 nodes",
         )?;
         require(
             net.width.is_finite() && net.width > 0.0,
@@ -329,7 +332,7 @@ impl ControllerParams {
                 norm0 <= mk,
                 W0[k],
                 self.w0[k],
-                "|w0_i| sqrt(n) <= w_norm_max_i (initial weights inside the projection ball)",
+                "|adapt.Wi_start| sqrt(nodes) <= adapt.Mi (initial weights inside the projection ball)",
             )?;
         }
         Ok(())
@@ -467,9 +470,9 @@ impl ControllerParams {
         let n = self.net.nodes();
         if n == 0 || n > MAX_NODES {
             return Err(ModelError::InvalidParameter {
-                name: "net.grid",
+                name: NODES,
                 value: n as f64,
-                requirement: "1 <= grid[0] grid[1] grid[2] <= 256 nodes",
+                requirement: "1 <= net.grid1 net.grid2 net.grid3 <= 256 nodes",
             });
         }
         if w.n != n {

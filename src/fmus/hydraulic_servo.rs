@@ -234,7 +234,7 @@ impl Model for HydraulicServo {
     }
 
     fn validate(&self) -> Result<(), ModelError> {
-        self.plant.validate().map_err(rows::plant_error)?;
+        self.plant.validate()?;
         if self.plant.variant == crate::plant::PlantVariant::StateSpace {
             return Err(ModelError::InvalidParameter {
                 name: "plant.variant",

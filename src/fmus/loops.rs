@@ -109,8 +109,8 @@ impl<K: LoopKind> Model for LoopFmu<K> {
 
     fn validate(&self) -> Result<(), ModelError> {
         let p = &self.preset;
-        p.plant.validate().map_err(rows::plant_error)?;
-        p.controller.validate().map_err(rows::controller_error)?;
+        p.plant.validate()?;
+        p.controller.validate()?;
         require(
             p.step > 0.0 && p.step.is_finite(),
             "solver.step",

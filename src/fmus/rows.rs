@@ -4,7 +4,6 @@
 //! through a small accessor trait.
 
 use crate::controller::{BasisKind, ControllerParams, GMode, ReferenceMode};
-use crate::model::ModelError;
 use crate::plant::{PlantParams, PlantVariant};
 use crate::variables::{Access, Causality, Dependencies, Initial, VarMeta, Variability, Variable};
 
@@ -356,123 +355,56 @@ pub fn g_pressure_rows<M: HasController>() -> Vec<Variable<M>> {
     ]
 }
 
-/// The FMI variable names of the plant's parameters, by the model.md symbols that
-/// `PlantParams::validate` reports.
-const PLANT_NAMES: &[(&str, &str)] = &[
-    ("m", "load.m"),
-    ("b", "load.b"),
-    ("A", "cylinder.A"),
-    ("V01", "cylinder.V01"),
-    ("V02", "cylinder.V02"),
-    ("Cm", "cylinder.Cm"),
-    ("stroke", "cylinder.stroke"),
-    ("Bv", "oil.Bv"),
-    ("Ps", "supply.Ps"),
-    ("Pr", "supply.Pr"),
-    ("Kf", "valve.Kf"),
-    ("u_max", "valve.u_max"),
-    ("tau_v", "valve.tau"),
-];
-
-/// The FMI variable names of the controller's parameters, by the names that
-/// `ControllerParams::validate` reports.
-const CONTROLLER_NAMES: &[(&str, &str)] = &[
-    ("ad", "reference.Ad"),
-    ("wd", "reference.wd"),
-    ("kb_w", "constraint.w"),
-    ("kb_c1", "constraint.c1"),
-    ("kb_c2", "constraint.c2"),
-    ("kb_c3", "constraint.c3"),
-    ("kb_a1", "constraint.a1"),
-    ("kb_a2", "constraint.a2"),
-    ("kb_a3", "constraint.a3"),
-    ("d1", "constraint.D1"),
-    ("d2", "constraint.D2"),
-    ("d3", "constraint.D3"),
-    ("gamma1", "gain.gamma1"),
-    ("gamma2", "gain.gamma2"),
-    ("gamma3", "gain.gamma3"),
-    ("delta1", "gain.delta1"),
-    ("delta2", "gain.delta2"),
-    ("delta3", "gain.delta3"),
-    ("theta1", "adapt.Theta1"),
-    ("theta2", "adapt.Theta2"),
-    ("theta3", "adapt.Theta3"),
-    ("sigma1", "adapt.sigma1"),
-    ("sigma2", "adapt.sigma2"),
-    ("sigma3", "adapt.sigma3"),
-    ("w0_1", "adapt.W1_start"),
-    ("w0_2", "adapt.W2_start"),
-    ("w0_3", "adapt.W3_start"),
-    ("w_norm_max1", "adapt.M1"),
-    ("w_norm_max2", "adapt.M2"),
-    ("m_f3", "adapt.mf3"),
-    ("u_max", "command.u_max"),
-    ("g.ps", "g.Ps"),
-    ("g.floor", "g.floor"),
-    ("net.scale1", "net.Phi1"),
-    ("net.scale2", "net.Phi2"),
-    ("net.scale3", "net.Phi3"),
-    ("net.grid", "net.grid1"),
-    ("net.input_scale1", "net.scale_x1"),
-    ("net.input_scale2", "net.scale_x2"),
-    ("net.input_scale3", "net.scale_x3"),
-];
-
-fn rename(e: ModelError, names: &[(&str, &'static str)]) -> ModelError {
-    match e {
-        ModelError::InvalidParameter {
-            name,
-            value,
-            requirement,
-        } => ModelError::InvalidParameter {
-            name: names
-                .iter()
-                .find(|(core, _)| *core == name)
-                .map_or(name, |(_, fmi)| fmi),
-            value,
-            requirement,
-        },
-        other => other,
-    }
-}
-
-/// A plant validation error with the parameter named as in the FMU's variable table.
-pub fn plant_error(e: ModelError) -> ModelError {
-    rename(e, PLANT_NAMES)
-}
-
-/// A controller validation error with the parameter named as in the FMU's variable table.
-pub fn controller_error(e: ModelError) -> ModelError {
-    rename(e, CONTROLLER_NAMES)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::fmus::{HydraulicServo, TvblfController};
-    use crate::model::Model;
+    use crate::model::{Model, ModelError};
 
     fn names<M: Model>() -> Vec<&'static str> {
         M::variables().iter().map(|v| v.meta.name).collect()
     }
 
+    /// Every parameter name a validation reports is a variable of the FMU (one name per
+    /// parameter: the core validates under the FMI names).
     #[test]
-    fn every_renamed_parameter_is_a_variable() {
+    fn validation_names_are_variables() {
+        use crate::controller::NODES;
         let plant = names::<HydraulicServo>();
-        for (_, fmi) in PLANT_NAMES {
-            assert!(
-                plant.contains(fmi),
-                "{fmi} is not a HydraulicServo variable"
-            );
-        }
         let ctrl = names::<TvblfController>();
-        for (_, fmi) in CONTROLLER_NAMES {
-            assert!(
-                ctrl.contains(fmi),
-                "{fmi} is not a TvblfController variable"
-            );
+        for name in NODES.split('*') {
+            assert!(ctrl.contains(&name), "{name}");
         }
+        let mut p = HydraulicServo::default();
+        for (edit, name) in [
+            (|p: &mut HydraulicServo| p.plant.tau_v = -1.0, "valve.tau"),
+            (|p: &mut HydraulicServo| p.plant.bv = 0.0, "oil.Bv"),
+            (|p: &mut HydraulicServo| p.plant.stroke = 1.0, "cylinder.stroke"),
+        ] {
+            let mut q = p.clone();
+            edit(&mut q);
+            match Model::validate(&q) {
+                Err(ModelError::InvalidParameter { name: n, .. }) => {
+                    assert_eq!(n, name);
+                    assert!(plant.contains(&n), "{n}");
+                }
+                other => panic!("{name}: {other:?}"),
+            }
+        }
+        p.plant.m = 1.0;
+        Model::validate(&p).unwrap();
+    }
+
+    #[test]
+    fn the_node_count_is_reported_as_the_product_of_the_grids() {
+        // regression (issue 15, item 10): it used to be reported as net.grid1
+        let mut c = TvblfController::default();
+        c.ctrl.net.grid = [16, 16, 2];
+        let e = Model::validate(&c).unwrap_err().to_string();
+        assert!(
+            e.contains("net.grid1*net.grid2*net.grid3 = 5.12e2"),
+            "{e}"
+        );
     }
 
     #[test]

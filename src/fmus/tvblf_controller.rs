@@ -390,7 +390,7 @@ impl Model for TvblfController {
     }
 
     fn validate(&self) -> Result<(), ModelError> {
-        self.ctrl.validate().map_err(rows::controller_error)?;
+        self.ctrl.validate()?;
         require(
             self.step > 0.0 && self.step.is_finite(),
             "solver.step",

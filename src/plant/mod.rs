@@ -127,32 +127,33 @@ impl PlantParams {
     /// b >= 0; u_max > 0 (may be +inf); tau_v >= 0; length_scale > 0; stroke > 0 (+inf only for
     /// Lumped/StateSpace) and, for TwoChamber, A stroke < V01 and A stroke < V02 so that V1, V2
     /// stay positive over the stroke; everything else finite; NaN is always an error.
-    /// The error names the parameter by its model.md symbol and gives its value.
+    /// The error names the parameter by its FMI variable name (`load.m`, `cylinder.A`, ...:
+    /// one name per parameter) and gives its value.
     pub fn validate(&self) -> Result<(), ModelError> {
         let pos = |v: f64| v > 0.0 && v.is_finite();
         let nonneg = |v: f64| v >= 0.0 && v.is_finite();
-        require(pos(self.m), "m", self.m, "0 < m < inf")?;
-        require(pos(self.area), "A", self.area, "0 < A < inf")?;
-        require(nonneg(self.b), "b", self.b, "0 <= b < inf")?;
-        require(pos(self.bv), "Bv", self.bv, "0 < Bv < inf")?;
-        require(nonneg(self.pr), "Pr", self.pr, "0 <= Pr < inf")?;
+        require(pos(self.m), "load.m", self.m, "0 < m < inf")?;
+        require(pos(self.area), "cylinder.A", self.area, "0 < A < inf")?;
+        require(nonneg(self.b), "load.b", self.b, "0 <= b < inf")?;
+        require(pos(self.bv), "oil.Bv", self.bv, "0 < Bv < inf")?;
+        require(nonneg(self.pr), "supply.Pr", self.pr, "0 <= Pr < inf")?;
         require(
             self.ps > self.pr && self.ps.is_finite(),
-            "Ps",
+            "supply.Ps",
             self.ps,
             "Pr < Ps < inf",
         )?;
-        require(pos(self.v01), "V01", self.v01, "0 < V01 < inf")?;
-        require(pos(self.v02), "V02", self.v02, "0 < V02 < inf")?;
-        require(nonneg(self.cm), "Cm", self.cm, "0 <= Cm < inf")?;
-        require(nonneg(self.kf), "Kf", self.kf, "0 <= Kf < inf")?;
+        require(pos(self.v01), "cylinder.V01", self.v01, "0 < V01 < inf")?;
+        require(pos(self.v02), "cylinder.V02", self.v02, "0 < V02 < inf")?;
+        require(nonneg(self.cm), "cylinder.Cm", self.cm, "0 <= Cm < inf")?;
+        require(nonneg(self.kf), "valve.Kf", self.kf, "0 <= Kf < inf")?;
         require(
             self.u_max > 0.0,
-            "u_max",
+            "valve.u_max",
             self.u_max,
             "u_max > 0 (+inf: none)",
         )?;
-        require(nonneg(self.tau_v), "tau_v", self.tau_v, "0 <= tau_v < inf")?;
+        require(nonneg(self.tau_v), "valve.tau", self.tau_v, "0 <= tau_v < inf")?;
         require(
             pos(self.length_scale),
             "length_scale",
@@ -163,19 +164,19 @@ impl PlantParams {
             PlantVariant::TwoChamber => {
                 require(
                     pos(self.stroke),
-                    "stroke",
+                    "cylinder.stroke",
                     self.stroke,
                     "0 < stroke < inf (two-chamber model)",
                 )?;
                 require(
                     self.v01 - self.area * self.stroke > 0.0,
-                    "stroke",
+                    "cylinder.stroke",
                     self.stroke,
                     "A stroke < V01 (chamber 1 volume V1 = V01 + A x > 0 for |x| <= stroke, [M5])",
                 )?;
                 require(
                     self.v02 - self.area * self.stroke > 0.0,
-                    "stroke",
+                    "cylinder.stroke",
                     self.stroke,
                     "A stroke < V02 (chamber 2 volume V2 = V02 - A x > 0 for |x| <= stroke, [M5])",
                 )?;
@@ -183,7 +184,7 @@ impl PlantParams {
             PlantVariant::Lumped | PlantVariant::StateSpace => {
                 require(
                     self.stroke > 0.0,
-                    "stroke",
+                    "cylinder.stroke",
                     self.stroke,
                     "stroke > 0 (+inf: none)",
                 )?;

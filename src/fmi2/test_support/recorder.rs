@@ -219,6 +219,17 @@ pub fn guid_c(entry: &ModelEntry) -> CString {
 /// entry (the toy) through `instantiate_with` and a registry of that one entry. NULL if
 /// the FMU refused (the reason is in `rec`).
 pub fn instantiate(entry: &'static ModelEntry, name: &str, rec: &Recorder) -> fmi2Component {
+    instantiate_logging(entry, name, rec, false)
+}
+
+/// [`instantiate`] with the given `loggingOn`.
+pub fn instantiate_logging(
+    entry: &'static ModelEntry,
+    name: &str,
+    rec: &Recorder,
+    logging_on: bool,
+) -> fmi2Component {
+    let logging_on = if logging_on { fmi2True } else { fmi2False };
     let cb = callbacks(rec);
     let name = CString::new(name).expect("instance names have no NUL");
     let guid = guid_c(entry);
@@ -234,7 +245,7 @@ pub fn instantiate(entry: &'static ModelEntry, name: &str, rec: &Recorder) -> fm
                 null(),
                 &cb,
                 fmi2False,
-                fmi2False,
+                logging_on,
             )
         } else {
             instantiate_with(
@@ -245,7 +256,7 @@ pub fn instantiate(entry: &'static ModelEntry, name: &str, rec: &Recorder) -> fm
                 null(),
                 &cb,
                 fmi2False,
-                fmi2False,
+                logging_on,
             )
         }
     }
