@@ -4,7 +4,8 @@
 //! Layout: the physics and control core (`plant`, `controller`, `closed_loop`, `presets`,
 //! `ode`) is plain safe Rust that knows nothing of FMI. `fmus` wraps the core into the four
 //! FMU models, each with one variable table (`variables`). `fmi2` is the only module with
-//! `unsafe` code: the C ABI, the state machine, logging and snapshots.
+//! `unsafe` code: the C ABI, the state machine, logging and snapshots (and the test support
+//! behind the feature `test-support`). `signals` holds what plant and controller exchange.
 #![deny(unsafe_code)]
 // model.md equation numbers such as [M7] are citations, not links
 #![allow(rustdoc::broken_intra_doc_links)]

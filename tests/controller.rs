@@ -1122,10 +1122,22 @@ fn bad_parameters_are_named() {
     // c_2 - |a_2| - D_2 = 60 - 2 - 58.5 < 0: k_a2(t) would reach 0.
     expect_invalid(set(&|p| p.d[1] = 58.5), "constraint.c2", 60.0);
     expect_invalid(set(&|p| p.kb_a[0] = -41.0), "constraint.c1", 40.0);
-    expect_invalid(set(&|p| p.kb_a[2] = f64::INFINITY), "constraint.a3", f64::INFINITY);
+    expect_invalid(
+        set(&|p| p.kb_a[2] = f64::INFINITY),
+        "constraint.a3",
+        f64::INFINITY,
+    );
     expect_invalid(set(&|p| p.wd = f64::NAN), "reference.wd", f64::NAN);
-    expect_invalid(set(&|p| p.kb_w = f64::INFINITY), "constraint.w", f64::INFINITY);
-    expect_invalid(set(&|p| p.ad = f64::INFINITY), "reference.Ad", f64::INFINITY);
+    expect_invalid(
+        set(&|p| p.kb_w = f64::INFINITY),
+        "constraint.w",
+        f64::INFINITY,
+    );
+    expect_invalid(
+        set(&|p| p.ad = f64::INFINITY),
+        "reference.Ad",
+        f64::INFINITY,
+    );
     expect_invalid(set(&|p| p.m_f3 = 0.0), "adapt.mf3", 0.0);
     expect_invalid(set(&|p| p.w0[2] = 2.0), "adapt.W3_start", 2.0);
     expect_invalid(set(&|p| p.u_max = 0.0), "command.u_max", 0.0);
@@ -1133,11 +1145,7 @@ fn bad_parameters_are_named() {
     expect_invalid(set(&|p| p.net.scale[2] = 0.0), "net.Phi3", 0.0);
     expect_invalid(set(&|p| p.net.width = 0.0), "net.width", 0.0);
     expect_invalid(set(&|p| p.net.span = -1.0), "net.span", -1.0);
-    expect_invalid(
-        set(&|p| p.net.input_scale[1] = 0.0),
-        "net.scale_x2",
-        0.0,
-    );
+    expect_invalid(set(&|p| p.net.input_scale[1] = 0.0), "net.scale_x2", 0.0);
     expect_invalid(set(&|p| p.g = GMode::Constant(0.0)), "g", 0.0);
     expect_invalid(
         set(&|p| {

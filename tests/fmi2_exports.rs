@@ -32,16 +32,14 @@ impl Toy {
         let guid = guid_c(&TOY);
         let uri = uri.map(|u| CString::new(u).unwrap());
         let c = unsafe {
-            instantiate_with(
-                TOY_REGISTRY,
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                uri.as_ref().map_or(null(), |u| u.as_ptr()),
-                &cb,
-                fmi2False,
-                logging_on as fmi2Boolean,
-            )
+            Instantiate {
+                name: name.as_ptr(),
+                guid: guid.as_ptr(),
+                resource: uri.as_ref().map_or(null(), |u| u.as_ptr()),
+                logging_on,
+                ..Instantiate::toy(&cb)
+            }
+            .call()
         };
         assert!(!c.is_null(), "{:?}", rec.all());
         Toy { c, rec }
@@ -89,15 +87,13 @@ fn wrong_guid_returns_null_and_logs() {
     let name = CString::new("inst").unwrap();
     let guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &cb,
-            0,
-            0,
-        )
+        Instantiate {
+            registry: None,
+            name: name.as_ptr(),
+            guid: guid.as_ptr(),
+            ..Instantiate::toy(&cb)
+        }
+        .call()
     };
     assert!(c.is_null());
     let r = rec.last();
@@ -132,20 +128,19 @@ fn a_wrong_guid_lists_the_models_of_the_registry_given() {
     let name = CString::new("inst").unwrap();
     let guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     let c = unsafe {
-        instantiate_with(
-            TOY_REGISTRY,
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &cb,
-            0,
-            0,
-        )
+        Instantiate {
+            name: name.as_ptr(),
+            guid: guid.as_ptr(),
+            ..Instantiate::toy(&cb)
+        }
+        .call()
     };
     assert!(c.is_null());
     let m = rec.last().message;
-    assert!(m.contains(&format!("models here: ToyLag {}", TOY.guid())), "{m}");
+    assert!(
+        m.contains(&format!("models here: ToyLag {}", TOY.guid())),
+        "{m}"
+    );
     for e in servo_fmu::fmus::MODELS {
         assert!(!m.contains(e.model_identifier), "{m}");
     }
@@ -159,16 +154,13 @@ fn wrong_fmu_type_returns_null() {
         let name = CString::new("inst").unwrap();
         let guid = guid_c(&TOY);
         let c = unsafe {
-            instantiate_with(
-                TOY_REGISTRY,
-                name.as_ptr(),
-                t,
-                guid.as_ptr(),
-                null(),
-                &cb,
-                0,
-                0,
-            )
+            Instantiate {
+                name: name.as_ptr(),
+                guid: guid.as_ptr(),
+                fmu_type: t,
+                ..Instantiate::toy(&cb)
+            }
+            .call()
         };
         assert!(c.is_null());
         let m = rec.last().message;
@@ -188,16 +180,12 @@ fn null_or_empty_instance_name_returns_null() {
         let cb = callbacks(&rec);
         let guid = guid_c(&TOY);
         let c = unsafe {
-            instantiate_with(
-                TOY_REGISTRY,
-                name,
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                &cb,
-                0,
-                0,
-            )
+            Instantiate {
+                name: name,
+                guid: guid.as_ptr(),
+                ..Instantiate::toy(&cb)
+            }
+            .call()
         };
         assert!(c.is_null());
         let r = rec.last();
@@ -223,16 +211,13 @@ fn null_callbacks_or_null_logger_mean_no_logging() {
     };
     for functions in [null(), &no_logger as *const fmi2CallbackFunctions] {
         unsafe {
-            let c = instantiate_with(
-                TOY_REGISTRY,
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                functions,
-                0,
-                1,
-            );
+            let c = Instantiate {
+                name: name.as_ptr(),
+                guid: guid.as_ptr(),
+                logging_on: true,
+                ..Instantiate::toy(functions)
+            }
+            .call();
             assert!(!c.is_null());
             assert_eq!(
                 fmi2DoStep(c, 0.0, 0.1, 0),
@@ -243,16 +228,13 @@ fn null_callbacks_or_null_logger_mean_no_logging() {
             fmi2FreeInstance(c);
             // failures without a logger do not crash either
             let bad = CString::new("{nope}").unwrap();
-            let c = instantiate_with(
-                TOY_REGISTRY,
-                name.as_ptr(),
-                fmi2CoSimulation,
-                bad.as_ptr(),
-                null(),
-                functions,
-                0,
-                1,
-            );
+            let c = Instantiate {
+                name: name.as_ptr(),
+                guid: bad.as_ptr(),
+                logging_on: true,
+                ..Instantiate::toy(functions)
+            }
+            .call();
             assert!(c.is_null());
         }
     }
@@ -266,16 +248,12 @@ fn callbacks_struct_is_copied() {
     let c = {
         let cb = Box::new(callbacks(&rec));
         let c = unsafe {
-            instantiate_with(
-                TOY_REGISTRY,
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                &*cb,
-                0,
-                0,
-            )
+            Instantiate {
+                name: name.as_ptr(),
+                guid: guid.as_ptr(),
+                ..Instantiate::toy(&*cb)
+            }
+            .call()
         };
         drop(cb); // the master may free its struct right away
         c
@@ -909,15 +887,14 @@ fn real_models_through_fmi2_instantiate() {
         let desc = (e.describe)();
         let exp = desc.info.default_experiment;
         unsafe {
-            let c = fmi2Instantiate(
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                c"file:///tmp/x/resources".as_ptr(),
-                &cb,
-                0,
-                0,
-            );
+            let c = Instantiate {
+                registry: None,
+                name: name.as_ptr(),
+                guid: guid.as_ptr(),
+                resource: c"file:///tmp/x/resources".as_ptr(),
+                ..Instantiate::toy(&cb)
+            }
+            .call();
             assert!(!c.is_null(), "{}: {:?}", e.model_identifier, rec.all());
             assert_eq!(
                 fmi2SetupExperiment(c, 0, 0.0, exp.start_time, 1, exp.stop_time),
@@ -1011,15 +988,13 @@ fn real_models_through_fmi2_instantiate() {
             {
                 let oname = CString::new("other").unwrap();
                 let oguid = CString::new(other.guid()).unwrap();
-                let o = fmi2Instantiate(
-                    oname.as_ptr(),
-                    fmi2CoSimulation,
-                    oguid.as_ptr(),
-                    null(),
-                    &cb,
-                    0,
-                    0,
-                );
+                let o = Instantiate {
+                    registry: None,
+                    name: oname.as_ptr(),
+                    guid: oguid.as_ptr(),
+                    ..Instantiate::toy(&cb)
+                }
+                .call();
                 assert!(!o.is_null());
                 assert_eq!(fmi2SetFMUstate(o, s), ERROR);
                 let mut s3: fmi2FMUstate = null_mut();

@@ -567,7 +567,11 @@ fn bad_parameters_give_the_named_error() {
         (|p| p.tau_v = -1e-3, "valve.tau", -1e-3),
         (|p| p.tau_v = f64::INFINITY, "valve.tau", f64::INFINITY),
         (|p| p.length_scale = 0.0, "length_scale", 0.0),
-        (|p| p.stroke = f64::INFINITY, "cylinder.stroke", f64::INFINITY),
+        (
+            |p| p.stroke = f64::INFINITY,
+            "cylinder.stroke",
+            f64::INFINITY,
+        ),
         (|p| p.stroke = 0.0, "cylinder.stroke", 0.0),
         // A stroke = 2e-4 * 0.25 = 5e-5 > V01 = 4e-5: chamber 1 would reach zero volume.
         (|p| p.stroke = 0.25, "cylinder.stroke", 0.25),
@@ -598,7 +602,7 @@ fn bad_parameters_give_the_named_error() {
     l.stroke = f64::INFINITY;
     l.validate().unwrap();
     l.stroke = f64::NAN;
-    expect_invalid(&l, "stroke", f64::NAN);
+    expect_invalid(&l, "cylinder.stroke", f64::NAN);
     let mut s = paper();
     s.length_scale = f64::NAN;
     expect_invalid(&s, "length_scale", f64::NAN);

@@ -1661,7 +1661,7 @@ fn scalar_arguments() {
             ("logAll", vec![c"logAll".as_ptr()], OK),
             (
                 "all known",
-                servo_fmu::fmi2::LOG_CATEGORIES
+                servo_fmu::model::LOG_CATEGORIES
                     .iter()
                     .map(|(n, _)| CString::new(*n).unwrap().into_raw() as fmi2String)
                     .collect(),

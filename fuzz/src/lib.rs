@@ -1,10 +1,11 @@
 //! Shared support for the fuzz targets: a byte reader that turns the fuzzer's input into
-//! choices, and a C logger that checks every message the FMU sends.
+//! choices; the logger and the instantiate helper come from the library's test support
+//! (feature `test-support`).
 #![allow(clippy::missing_safety_doc)]
 
 use servo_fmu::fmi2::types::*;
-use std::ffi::{c_void, CStr};
-use std::sync::atomic::{AtomicU64, Ordering};
+use servo_fmu::test_support::{self, Recorder};
+use std::sync::LazyLock;
 
 /// Reads choices from the fuzz input; past its end every read gives 0.
 pub struct Bytes<'a> {
@@ -104,83 +105,18 @@ pub fn allow_known_contained_panics() {
     });
 }
 
-/// Messages received, and messages with status >= fmi2Error.
-pub static MESSAGES: AtomicU64 = AtomicU64::new(0);
-pub static ERRORS: AtomicU64 = AtomicU64::new(0);
-
-const CATEGORIES: [&str; 6] = [
-    "logEvents",
-    "logStatusWarning",
-    "logStatusDiscard",
-    "logStatusError",
-    "logStatusFatal",
-    "logAll",
-];
-
-/// Defined without the trailing `...` (stable Rust cannot define C-variadic functions) and
-/// transmuted to the variadic type in [`callbacks`]: sound on x86_64 and aarch64, where
-/// the fixed arguments of a variadic call are passed as for a non-variadic one, and the
-/// FMU passes no variadic arguments.
-unsafe extern "C" fn check_logger(
-    _env: fmi2ComponentEnvironment,
-    instance: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    message: fmi2String,
-) {
-    assert!(!instance.is_null() && !category.is_null() && !message.is_null());
-    // SAFETY: the FMU passes NUL-terminated strings valid during the call.
-    let (cat, msg) = unsafe { (CStr::from_ptr(category), CStr::from_ptr(message)) };
-    let cat = cat.to_str().expect("category is UTF-8");
-    assert!(CATEGORIES.contains(&cat), "undeclared category {cat}");
-    // a printf format: every % is escaped as %%
-    let m = msg.to_bytes();
-    let mut i = 0;
-    while i < m.len() {
-        if m[i] == b'%' {
-            assert!(m.get(i + 1) == Some(&b'%'), "unescaped % in {msg:?}");
-            i += 1;
-        }
-        i += 1;
-    }
-    assert!(!m.is_empty(), "empty message");
-    MESSAGES.fetch_add(1, Ordering::Relaxed);
-    if status as i32 >= fmi2Status::fmi2Error as i32 {
-        ERRORS.fetch_add(1, Ordering::Relaxed);
-    }
-}
-
-type Plain =
-    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+/// The master's logger of every fuzzed instance: the C recording logger of the library's
+/// test support (a real C-variadic function), counting the messages and aborting on a
+/// broken logging rule (undeclared category, unescaped `%`, NULL string, empty message).
+static RECORDER: LazyLock<Recorder> = LazyLock::new(Recorder::strict_counter);
 
 pub fn callbacks() -> fmi2CallbackFunctions {
-    #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
-    compile_error!("the non-variadic logger transmute is only argued for x86_64 and aarch64");
-    // SAFETY: function pointers of the same size; calling convention argued above.
-    let logger = unsafe {
-        std::mem::transmute::<
-            Plain,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(check_logger)
-    };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut::<c_void>(),
-    }
+    test_support::callbacks(&RECORDER)
 }
 
+/// Messages with status >= fmi2Error logged so far.
 pub fn errors_logged() -> u64 {
-    ERRORS.load(Ordering::Relaxed)
+    RECORDER.errors()
 }
 
 /// Statuses the FMU may return (never Pending: no asynchronous steps).
@@ -190,25 +126,13 @@ pub fn valid_status(s: fmi2Status) -> bool {
 
 use servo_fmu::fmi2::*;
 use std::ffi::{c_char, CString};
-use std::ptr::{null, null_mut};
+use std::ptr::null_mut;
 
 /// An instance of model `m` (index into `MODELS`, modulo).
 pub fn instantiate(m: usize, name: &CString) -> fmi2Component {
     let models = servo_fmu::fmus::MODELS;
-    let guid = CString::new(models[m % models.len()].guid()).unwrap();
-    let cb = callbacks();
-    // SAFETY: valid strings and callbacks (copied by the FMU).
-    let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &cb,
-            0,
-            0,
-        )
-    };
+    let name = name.to_str().expect("UTF-8 instance name");
+    let c = test_support::instantiate(&models[m % models.len()], name, &RECORDER);
     assert!(!c.is_null());
     c
 }

@@ -274,14 +274,24 @@ impl ControllerParams {
             require(w0.is_finite(), W0[i], w0, "finite")?;
         }
         let mf = self.m_f3;
-        require(mf.is_finite() && mf > 0.0, "adapt.mf3", mf, "finite and > 0")?; // 3.3
+        require(
+            mf.is_finite() && mf > 0.0,
+            "adapt.mf3",
+            mf,
+            "finite and > 0",
+        )?; // 3.3
         require(
             self.w0[2] >= mf,
             W0[2],
             self.w0[2],
             ">= adapt.mf3 (3.3: W3 starts above its floor)",
         )?;
-        require(self.u_max > 0.0, "command.u_max", self.u_max, "> 0 (+inf allowed)")?;
+        require(
+            self.u_max > 0.0,
+            "command.u_max",
+            self.u_max,
+            "> 0 (+inf allowed)",
+        )?;
         match self.g {
             GMode::Constant(g) => require(g.is_finite() && g > 0.0, "g", g, "finite and > 0")?,
             GMode::Pressure { ps, floor } => {

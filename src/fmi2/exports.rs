@@ -211,6 +211,52 @@ fn bad_array(
     )
 }
 
+/// An input array argument: [`slice_in`], or a logged Error naming the argument.
+///
+/// # Safety
+/// As for [`slice_in`].
+unsafe fn array_in<'a, T>(
+    inst: &Instance,
+    f: Function,
+    name: &str,
+    p: *const T,
+    count: &str,
+    n: usize,
+) -> Outcome<&'a [T]> {
+    // SAFETY: forwarded contract.
+    unsafe { slice_in(p, n) }.map_err(|why| bad_array(inst, f, name, why, count, n))
+}
+
+/// An output array argument: [`slice_out`], or a logged Error naming the argument.
+///
+/// # Safety
+/// As for [`slice_out`].
+unsafe fn array_out<'a, T>(
+    inst: &Instance,
+    f: Function,
+    name: &str,
+    p: *mut T,
+    count: &str,
+    n: usize,
+) -> Outcome<&'a mut [T]> {
+    // SAFETY: forwarded contract.
+    unsafe { slice_out(p, n) }.map_err(|why| bad_array(inst, f, name, why, count, n))
+}
+
+/// A single output value: [`out_ref`], or a logged Error naming the argument.
+///
+/// # Safety
+/// As for [`out_ref`].
+unsafe fn pointer_out<'a, T>(
+    inst: &Instance,
+    f: Function,
+    name: &str,
+    p: *mut T,
+) -> Outcome<&'a mut T> {
+    // SAFETY: forwarded contract.
+    unsafe { out_ref(p) }.map_err(|why| bad_pointer(inst, f, name, why))
+}
+
 fn bad_pointer(inst: &Instance, f: Function, name: &str, why: &str) -> Failure {
     inst.error(f, format_args!("argument {name} is {why}"))
 }
@@ -290,19 +336,16 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     let f = Function::SetDebugLogging;
     guarded!(c, f, |comp| {
         // SAFETY: contract: `categories` holds `nCategories` pointers.
-        let cats = match unsafe { slice_in(categories, nCategories) } {
-            Ok(s) => s,
-            Err(w) => {
-                return Err(bad_array(
-                    &comp.instance,
-                    f,
-                    "categories",
-                    w,
-                    "nCategories",
-                    nCategories,
-                ))
-            }
-        };
+        let cats = unsafe {
+            array_in(
+                &comp.instance,
+                f,
+                "categories",
+                categories,
+                "nCategories",
+                nCategories,
+            )
+        }?;
         let names: Vec<Option<&[u8]>> = cats
             .iter()
             .map(|&p| {
@@ -314,7 +357,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
-/// `fmi2Instantiate`: picks the model by GUID (`crate::fmus::find_by_guid`).
+/// `fmi2Instantiate`: picks the model by GUID in [`crate::fmus::MODELS`].
 ///
 /// # Safety
 /// Strings are NULL or NUL-terminated; `functions` is NULL or points to a callbacks struct.
@@ -602,15 +645,9 @@ macro_rules! get_values {
             let f = Function::$f;
             guarded!(c, f, |comp| {
                     // SAFETY: contract: `vr` holds `nvr` value references.
-                    let vr = match unsafe { slice_in(vr, nvr) } {
-                        Ok(s) => s,
-                        Err(w) => return Err(bad_array(&comp.instance, f, "vr", w, "nvr", nvr)),
-                    };
+                    let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
                     // SAFETY: contract: `value` has room for `nvr` values.
-                    let out = match unsafe { slice_out(value, nvr) } {
-                        Ok(s) => s,
-                        Err(w) => return Err(bad_array(&comp.instance, f, "value", w, "nvr", nvr)),
-                    };
+                    let out = unsafe { array_out(&comp.instance, f, "value", value, "nvr", nvr) }?;
                     comp.instance.$method(vr, out)
             })
         }
@@ -633,15 +670,9 @@ macro_rules! set_values {
             let f = Function::$f;
             guarded!(c, f, |comp| {
                     // SAFETY: contract: `vr` holds `nvr` value references.
-                    let vr = match unsafe { slice_in(vr, nvr) } {
-                        Ok(s) => s,
-                        Err(w) => return Err(bad_array(&comp.instance, f, "vr", w, "nvr", nvr)),
-                    };
+                    let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
                     // SAFETY: contract: `value` holds `nvr` values.
-                    let values = match unsafe { slice_in(value, nvr) } {
-                        Ok(s) => s,
-                        Err(w) => return Err(bad_array(&comp.instance, f, "value", w, "nvr", nvr)),
-                    };
+                    let values = unsafe { array_in(&comp.instance, f, "value", value, "nvr", nvr) }?;
                     comp.instance.$method(vr, values)
             })
         }
@@ -687,14 +718,9 @@ pub unsafe extern "C" fn fmi2GetString(
     let f = Function::GetString;
     guarded!(c, f, |comp| {
         // SAFETY: contract: `vr` holds `nvr` value references.
-        let vr = match unsafe { slice_in(vr, nvr) } {
-            Ok(s) => s,
-            Err(w) => return Err(bad_array(&comp.instance, f, "vr", w, "nvr", nvr)),
-        };
+        let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
         // SAFETY: contract: `value` has room for `nvr` pointers (not written).
-        if let Err(w) = unsafe { slice_out(value, nvr) } {
-            return Err(bad_array(&comp.instance, f, "value", w, "nvr", nvr));
-        }
+        unsafe { array_out(&comp.instance, f, "value", value, "nvr", nvr) }?;
         comp.instance.get_string(vr)
     })
 }
@@ -713,14 +739,9 @@ pub unsafe extern "C" fn fmi2SetString(
     let f = Function::SetString;
     guarded!(c, f, |comp| {
         // SAFETY: contract: `vr` holds `nvr` value references.
-        let vr = match unsafe { slice_in(vr, nvr) } {
-            Ok(s) => s,
-            Err(w) => return Err(bad_array(&comp.instance, f, "vr", w, "nvr", nvr)),
-        };
+        let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
         // SAFETY: contract: `value` holds `nvr` pointers (not read).
-        if let Err(w) = unsafe { slice_in(value, nvr) } {
-            return Err(bad_array(&comp.instance, f, "value", w, "nvr", nvr));
-        }
+        unsafe { array_in(&comp.instance, f, "value", value, "nvr", nvr) }?;
         comp.instance.set_string(vr)
     })
 }
@@ -740,10 +761,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     let f = Function::GetFMUstate;
     guarded!(c, f, |comp| {
         // SAFETY: contract.
-        let slot = match unsafe { out_ref(FMUstate) } {
-            Ok(s) => s,
-            Err(w) => return Err(bad_pointer(&comp.instance, f, "FMUstate", w)),
-        };
+        let slot = unsafe { pointer_out(&comp.instance, f, "FMUstate", FMUstate) }?;
         if slot.is_null() {
             let s = comp.instance.get_fmu_state()?;
             *slot = comp.own(s);
@@ -787,10 +805,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     let f = Function::FreeFMUstate;
     guarded!(c, f, |comp| {
         // SAFETY: contract.
-        let slot = match unsafe { out_ref(FMUstate) } {
-            Ok(s) => s,
-            Err(w) => return Err(bad_pointer(&comp.instance, f, "FMUstate", w)),
-        };
+        let slot = unsafe { pointer_out(&comp.instance, f, "FMUstate", FMUstate) }?;
         if slot.is_null() {
             comp.instance.begin(f)?;
             return Ok(Done::Ok);
@@ -834,10 +849,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
         }
         // SAFETY: contract.
-        let size = match unsafe { out_ref(size) } {
-            Ok(s) => s,
-            Err(w) => return Err(bad_pointer(&comp.instance, f, "size", w)),
-        };
+        let size = unsafe { pointer_out(&comp.instance, f, "size", size) }?;
         // SAFETY: contract.
         let s = unsafe { resolve(comp, f, FMUstate) }?;
         *size = comp.instance.serialize_fmu_state(f, s)?.len();
@@ -863,19 +875,16 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
             return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
         }
         // SAFETY: contract: room for `size` bytes.
-        let out = match unsafe { slice_out(serializedState as *mut u8, size) } {
-            Ok(s) => s,
-            Err(w) => {
-                return Err(bad_array(
-                    &comp.instance,
-                    f,
-                    "serializedState",
-                    w,
-                    "size",
-                    size,
-                ))
-            }
-        };
+        let out = unsafe {
+            array_out(
+                &comp.instance,
+                f,
+                "serializedState",
+                serializedState as *mut u8,
+                "size",
+                size,
+            )
+        }?;
         // SAFETY: contract.
         let s = unsafe { resolve(comp, f, FMUstate) }?;
         let bytes = comp.instance.serialize_fmu_state(f, s)?;
@@ -909,24 +918,18 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     let f = Function::DeSerializeFMUstate;
     guarded!(c, f, |comp| {
         // SAFETY: contract: `size` readable bytes.
-        let bytes = match unsafe { slice_in(serializedState as *const u8, size) } {
-            Ok(s) => s,
-            Err(w) => {
-                return Err(bad_array(
-                    &comp.instance,
-                    f,
-                    "serializedState",
-                    w,
-                    "size",
-                    size,
-                ))
-            }
-        };
+        let bytes = unsafe {
+            array_in(
+                &comp.instance,
+                f,
+                "serializedState",
+                serializedState as *const u8,
+                "size",
+                size,
+            )
+        }?;
         // SAFETY: contract.
-        let slot = match unsafe { out_ref(FMUstate) } {
-            Ok(s) => s,
-            Err(w) => return Err(bad_pointer(&comp.instance, f, "FMUstate", w)),
-        };
+        let slot = unsafe { pointer_out(&comp.instance, f, "FMUstate", FMUstate) }?;
         if slot.is_null() {
             let s = comp.instance.deserialize_fmu_state(bytes)?;
             *slot = comp.own(s);
@@ -1043,10 +1046,7 @@ macro_rules! status_query {
             let f = Function::$f;
             guarded!(c, f, |comp| {
                     // SAFETY: contract.
-                    let $out = match unsafe { out_ref(value) } {
-                        Ok(v) => v,
-                        Err(w) => return Err(bad_pointer(&comp.instance, f, "value", w)),
-                    };
+                    let $out = unsafe { pointer_out(&comp.instance, f, "value", value) }?;
                     let $inst = &mut comp.instance;
                     let $kind = s;
                     $body

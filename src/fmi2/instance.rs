@@ -716,62 +716,64 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Outcome {
-        let f = Function::SetReal;
-        self.call(f, |this| {
-            this.lengths(f, vr.len(), values.len())?;
-            for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                this.check_settable(f, i, r, VarType::Real, Some(v), &v)?;
-            }
-            let mut undo = Vec::new();
-            for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                if let Some((meta, _)) = this.model.variable(r) {
-                    this.record_old(meta, r, &mut undo);
-                }
-                if let Err(e) = this.model.set_real(r, v) {
-                    return Err(this.access_error(f, i, r, VarType::Real, e));
-                }
-            }
-            this.layer.dirty |= !vr.is_empty();
-            this.revalidate(f, undo)
-        })
+        self.set_values(
+            Function::SetReal,
+            VarType::Real,
+            vr,
+            values,
+            Some,
+            |m, r, v| m.set_real(r, v),
+        )
     }
 
     pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Outcome {
-        let f = Function::SetInteger;
-        self.call(f, |this| {
-            this.lengths(f, vr.len(), values.len())?;
-            for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                this.check_settable(f, i, r, VarType::Integer, Some(v as f64), &v)?;
-            }
-            let mut undo = Vec::new();
-            for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                if let Some((meta, _)) = this.model.variable(r) {
-                    this.record_old(meta, r, &mut undo);
-                }
-                if let Err(e) = this.model.set_integer(r, v) {
-                    return Err(this.access_error(f, i, r, VarType::Integer, e));
-                }
-            }
-            this.layer.dirty |= !vr.is_empty();
-            this.revalidate(f, undo)
-        })
+        let real = |v: i32| Some(f64::from(v));
+        self.set_values(
+            Function::SetInteger,
+            VarType::Integer,
+            vr,
+            values,
+            real,
+            |m, r, v| m.set_integer(r, v),
+        )
     }
 
     /// Booleans as `fmi2Boolean`: any nonzero value is true.
     pub fn set_boolean(&mut self, vr: &[u32], values: &[types::fmi2Boolean]) -> Outcome {
-        let f = Function::SetBoolean;
+        self.set_values(
+            Function::SetBoolean,
+            VarType::Boolean,
+            vr,
+            values,
+            |_| None,
+            |m, r, v| m.set_boolean(r, v != 0),
+        )
+    }
+
+    /// The one Set: checks the whole array (lengths, then every element: type,
+    /// settability, finite, range), then applies it, then revalidates tunable changes.
+    /// `real`: the value as a number for the checks (None: Booleans).
+    fn set_values<T: Copy + fmt::Display>(
+        &mut self,
+        f: Function,
+        ty: VarType,
+        vr: &[u32],
+        values: &[T],
+        real: fn(T) -> Option<f64>,
+        set: fn(&mut dyn DynModel, u32, T) -> Result<(), AccessError>,
+    ) -> Outcome {
         self.call(f, |this| {
             this.lengths(f, vr.len(), values.len())?;
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
-                this.check_settable(f, i, r, VarType::Boolean, None, &v)?;
+                this.check_settable(f, i, r, ty, real(v), &v)?;
             }
             let mut undo = Vec::new();
             for (i, (&r, &v)) in vr.iter().zip(values).enumerate() {
                 if let Some((meta, _)) = this.model.variable(r) {
                     this.record_old(meta, r, &mut undo);
                 }
-                if let Err(e) = this.model.set_boolean(r, v != 0) {
-                    return Err(this.access_error(f, i, r, VarType::Boolean, e));
+                if let Err(e) = set(&mut *this.model, r, v) {
+                    return Err(this.access_error(f, i, r, ty, e));
                 }
             }
             this.layer.dirty |= !vr.is_empty();

@@ -1,4 +1,4 @@
-//! Tests of the safe core ([`Instance`]) driven with the toy model of `tests/common/toy.rs`.
+//! Tests of the safe core ([`Instance`]) driven with the toy model of the test support (`test_support::toy`).
 
 use super::instance::Instance;
 use super::logger::Logger;

@@ -376,11 +376,13 @@ mod tests {
             assert!(ctrl.contains(&name), "{name}");
         }
         let mut p = HydraulicServo::default();
-        for (edit, name) in [
-            (|p: &mut HydraulicServo| p.plant.tau_v = -1.0, "valve.tau"),
-            (|p: &mut HydraulicServo| p.plant.bv = 0.0, "oil.Bv"),
-            (|p: &mut HydraulicServo| p.plant.stroke = 1.0, "cylinder.stroke"),
-        ] {
+        type Edit = fn(&mut HydraulicServo);
+        let cases: [(Edit, &str); 3] = [
+            (|p| p.plant.tau_v = -1.0, "valve.tau"),
+            (|p| p.plant.bv = 0.0, "oil.Bv"),
+            (|p| p.plant.stroke = 1.0, "cylinder.stroke"),
+        ];
+        for (edit, name) in cases {
             let mut q = p.clone();
             edit(&mut q);
             match Model::validate(&q) {
@@ -399,12 +401,10 @@ mod tests {
     fn the_node_count_is_reported_as_the_product_of_the_grids() {
         // regression (issue 15, item 10): it used to be reported as net.grid1
         let mut c = TvblfController::default();
+        c.ctrl.net.kind = BasisKind::Gaussian;
         c.ctrl.net.grid = [16, 16, 2];
         let e = Model::validate(&c).unwrap_err().to_string();
-        assert!(
-            e.contains("net.grid1*net.grid2*net.grid3 = 5.12e2"),
-            "{e}"
-        );
+        assert!(e.contains("net.grid1*net.grid2*net.grid3 = 5.12e2"), "{e}");
     }
 
     #[test]

@@ -153,7 +153,12 @@ impl PlantParams {
             self.u_max,
             "u_max > 0 (+inf: none)",
         )?;
-        require(nonneg(self.tau_v), "valve.tau", self.tau_v, "0 <= tau_v < inf")?;
+        require(
+            nonneg(self.tau_v),
+            "valve.tau",
+            self.tau_v,
+            "0 <= tau_v < inf",
+        )?;
         require(
             pos(self.length_scale),
             "length_scale",

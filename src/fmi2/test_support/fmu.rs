@@ -74,6 +74,16 @@ impl Fmu {
         self.vrs(VarType::Real, Some(Causality::Output))
     }
 
+    /// The value reference of the variable called `name`.
+    pub fn vr_of(&self, name: &str) -> u32 {
+        self.desc
+            .variables
+            .iter()
+            .find(|v| v.meta.name == name)
+            .unwrap_or_else(|| panic!("{}: no variable {name}", self.id()))
+            .vr
+    }
+
     pub fn name_of(&self, vr: u32) -> &'static str {
         self.desc.variables[vr as usize].meta.name
     }
@@ -127,6 +137,12 @@ impl Fmu {
         // SAFETY: arrays of nvr elements.
         let s = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (s, v)
+    }
+    /// `fmi2GetReal` into a caller's buffer (no allocation; for the benches).
+    pub fn get_real_into(&self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: arrays of nvr elements.
+        unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
     }
     pub fn real(&self, vr: u32) -> f64 {
         let (s, v) = self.get_real(&[vr]);

@@ -1,13 +1,13 @@
 //! The recording logger and the instantiate helpers.
 
 use crate::fmi2::types::*;
-use crate::fmi2::{fmi2Instantiate, instantiate_with};
+use crate::fmi2::{fmi2Instantiate, instantiate_with, Registry};
 use crate::fmus::{ModelEntry, MODELS};
 use crate::model::LOG_CATEGORIES;
 use std::ffi::{c_int, c_void, CStr, CString};
 use std::ptr::null;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::Mutex;
+use std::sync::{Mutex, OnceLock};
 
 extern "C" {
     /// `recording_logger.c`: `void servo_test_logger(void*, fmi2String, fmi2Status,
@@ -214,10 +214,96 @@ pub fn guid_c(entry: &ModelEntry) -> CString {
     CString::new(entry.guid()).expect("GUIDs have no NUL")
 }
 
+/// The arguments of one `fmi2Instantiate` call, for tests that vary one or two of them
+/// (`Instantiate { fmu_type: 7, ..Instantiate::of(&TOY, &name, &guid, &cb) }`).
+#[derive(Clone, Copy)]
+pub struct Instantiate {
+    /// `None`: the exported `fmi2Instantiate` (the models of [`MODELS`]); `Some`:
+    /// `instantiate_with` and this registry.
+    pub registry: Option<Registry>,
+    pub name: fmi2String,
+    pub fmu_type: fmi2Type,
+    pub guid: fmi2String,
+    pub resource: fmi2String,
+    pub functions: *const fmi2CallbackFunctions,
+    pub logging_on: bool,
+}
+
+impl Instantiate {
+    /// Co-Simulation, no resources, logging off; `entry` decides the way in: a model of
+    /// [`MODELS`] through `fmi2Instantiate`, any other (the toy) through `instantiate_with`
+    /// with a registry of that one entry.
+    pub fn of(
+        entry: &'static ModelEntry,
+        name: &CStr,
+        guid: &CStr,
+        functions: *const fmi2CallbackFunctions,
+    ) -> Instantiate {
+        let registered = MODELS.iter().any(|m| std::ptr::eq(m, entry));
+        Instantiate {
+            registry: (!registered).then(|| std::slice::from_ref(entry)),
+            name: name.as_ptr(),
+            fmu_type: fmi2CoSimulation,
+            guid: guid.as_ptr(),
+            resource: null(),
+            functions,
+            logging_on: false,
+        }
+    }
+
+    /// The toy model through `instantiate_with` and [`super::TOY_REGISTRY`]: instance name
+    /// "inst", the toy's GUID, Co-Simulation, no resources, logging off.
+    pub fn toy(functions: *const fmi2CallbackFunctions) -> Instantiate {
+        static GUID: OnceLock<CString> = OnceLock::new();
+        let guid = GUID.get_or_init(|| guid_c(&super::TOY));
+        Instantiate {
+            registry: Some(super::TOY_REGISTRY),
+            name: c"inst".as_ptr(),
+            fmu_type: fmi2CoSimulation,
+            guid: guid.as_ptr(),
+            resource: null(),
+            functions,
+            logging_on: false,
+        }
+    }
+
+    /// Makes the call.
+    ///
+    /// # Safety
+    /// The string pointers are NULL or NUL-terminated and `functions` is NULL or valid,
+    /// for the duration of the call (as for `fmi2Instantiate`).
+    pub unsafe fn call(&self) -> fmi2Component {
+        let logging_on = if self.logging_on { fmi2True } else { fmi2False };
+        // SAFETY: the caller's contract is that of fmi2Instantiate.
+        unsafe {
+            match self.registry {
+                None => fmi2Instantiate(
+                    self.name,
+                    self.fmu_type,
+                    self.guid,
+                    self.resource,
+                    self.functions,
+                    fmi2False,
+                    logging_on,
+                ),
+                Some(r) => instantiate_with(
+                    r,
+                    self.name,
+                    self.fmu_type,
+                    self.guid,
+                    self.resource,
+                    self.functions,
+                    fmi2False,
+                    logging_on,
+                ),
+            }
+        }
+    }
+}
+
 /// An instance of `entry` named `name`, logging into `rec` (which must outlive it), with
-/// `loggingOn = fmi2False`: a model of [`MODELS`] through `fmi2Instantiate`, any other
-/// entry (the toy) through `instantiate_with` and a registry of that one entry. NULL if
-/// the FMU refused (the reason is in `rec`).
+/// `loggingOn = fmi2False` (see [`Instantiate::of`] for the way in). NULL if the FMU
+/// refused (the reason is in `rec`).
 pub fn instantiate(entry: &'static ModelEntry, name: &str, rec: &Recorder) -> fmi2Component {
     instantiate_logging(entry, name, rec, false)
 }
@@ -229,37 +315,16 @@ pub fn instantiate_logging(
     rec: &Recorder,
     logging_on: bool,
 ) -> fmi2Component {
-    let logging_on = if logging_on { fmi2True } else { fmi2False };
     let cb = callbacks(rec);
     let name = CString::new(name).expect("instance names have no NUL");
     let guid = guid_c(entry);
-    let registered = MODELS.iter().any(|m| std::ptr::eq(m, entry));
-    // SAFETY: valid NUL-terminated strings and callbacks (copied by the FMU); the recorder
-    // outlives the instance (the caller's contract).
-    unsafe {
-        if registered {
-            fmi2Instantiate(
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                &cb,
-                fmi2False,
-                logging_on,
-            )
-        } else {
-            instantiate_with(
-                std::slice::from_ref(entry),
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                &cb,
-                fmi2False,
-                logging_on,
-            )
-        }
-    }
+    let args = Instantiate {
+        logging_on,
+        ..Instantiate::of(entry, &name, &guid, &cb)
+    };
+    // SAFETY: valid NUL-terminated strings and callbacks (copied by the FMU), alive for
+    // the call; the recorder outlives the instance (the caller's contract).
+    unsafe { args.call() }
 }
 
 #[cfg(test)]
