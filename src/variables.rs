@@ -114,12 +114,13 @@ impl fmt::Display for OutOfRange {
 
 /// THE range check of a variable's value: every place that checks a value against the
 /// declared range (`fmi2Set*`, initialization, loading a state) calls this, so a range
-/// added to a table row is enforced everywhere. NaN is not in any range.
+/// added to a table row is enforced everywhere. (NaN is not refused here: finiteness is
+/// checked by `fmi2Set*` and by the models' validation.)
 pub fn check_range(meta: &VarMeta, value: f64) -> Result<(), OutOfRange> {
-    if let Some(min) = meta.min.filter(|m| !(value >= *m)) {
+    if let Some(min) = meta.min.filter(|m| value < *m) {
         return Err(OutOfRange::BelowMin(min));
     }
-    if let Some(max) = meta.max.filter(|m| !(value <= *m)) {
+    if let Some(max) = meta.max.filter(|m| value > *m) {
         return Err(OutOfRange::AboveMax(max));
     }
     Ok(())

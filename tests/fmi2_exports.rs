@@ -118,18 +118,10 @@ fn wrong_guid_returns_null_and_logs() {
     for e in servo_fmu::fmus::MODELS {
         assert!(r.message.contains(e.model_identifier), "{}", r.message);
     }
-}
-
-#[test]
-fn a_wrong_guid_lists_the_models_of_the_registry_given() {
-    // regression (issue 15, defect 3): instantiate_with used to list the built-in models
-    let rec = Recorder::default();
-    let cb = callbacks(&rec);
-    let name = CString::new("inst").unwrap();
-    let guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    // regression (issue 15, defect 3): instantiate_with lists the models of the registry
+    // it was given, not the built-in ones
     let c = unsafe {
         Instantiate {
-            name: name.as_ptr(),
             guid: guid.as_ptr(),
             ..Instantiate::toy(&cb)
         }
@@ -181,7 +173,7 @@ fn null_or_empty_instance_name_returns_null() {
         let guid = guid_c(&TOY);
         let c = unsafe {
             Instantiate {
-                name: name,
+                name,
                 guid: guid.as_ptr(),
                 ..Instantiate::toy(&cb)
             }

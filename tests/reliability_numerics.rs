@@ -237,7 +237,7 @@ fn time_cache_index_from_a_foreign_image_cannot_panic() {
     .unwrap();
     let (&m, payload) = data.split_first().unwrap();
     let e = &real_models()[m as usize % real_models().len()];
-    let image = encode_image(&e.guid(), payload);
+    let image = encode_image(e.guid(), payload);
     let mut f = Fmu::new(e);
     let mut s: fmi2FMUstate = null_mut();
     // SAFETY: live instance; `image` holds image.len() bytes.

@@ -13,6 +13,6 @@ fuzz_target!(|data: &[u8]| {
     };
     let models = servo_fmu::fmus::MODELS;
     let entry = &models[m as usize % models.len()];
-    let image = encode_image(&entry.guid(), payload);
+    let image = encode_image(entry.guid(), payload);
     check_image(m as usize, &image);
 });

@@ -23,14 +23,10 @@ extern "C" {
     );
 }
 
-type RecordFn = unsafe extern "C" fn(
-    env: *mut c_void,
-    instance: fmi2String,
-    status: c_int,
-    category: fmi2String,
-    message: fmi2String,
-    text: fmi2String,
-);
+/// The record function at the start of a [`Recorder`] (env, instance, status, category,
+/// raw message, formatted text).
+type RecordFn = unsafe extern "C" fn(*mut c_void, Str, c_int, Str, Str, Str);
+type Str = fmi2String;
 
 /// One logged message, as the C logger received it.
 #[derive(Debug, Clone)]
@@ -273,28 +269,21 @@ impl Instantiate {
     /// The string pointers are NULL or NUL-terminated and `functions` is NULL or valid,
     /// for the duration of the call (as for `fmi2Instantiate`).
     pub unsafe fn call(&self) -> fmi2Component {
-        let logging_on = if self.logging_on { fmi2True } else { fmi2False };
+        let on = if self.logging_on { fmi2True } else { fmi2False };
+        let s = self;
         // SAFETY: the caller's contract is that of fmi2Instantiate.
         unsafe {
-            match self.registry {
-                None => fmi2Instantiate(
-                    self.name,
-                    self.fmu_type,
-                    self.guid,
-                    self.resource,
-                    self.functions,
-                    fmi2False,
-                    logging_on,
-                ),
+            match s.registry {
+                None => fmi2Instantiate(s.name, s.fmu_type, s.guid, s.resource, s.functions, 0, on),
                 Some(r) => instantiate_with(
                     r,
-                    self.name,
-                    self.fmu_type,
-                    self.guid,
-                    self.resource,
-                    self.functions,
-                    fmi2False,
-                    logging_on,
+                    s.name,
+                    s.fmu_type,
+                    s.guid,
+                    s.resource,
+                    s.functions,
+                    0,
+                    on,
                 ),
             }
         }
