@@ -21,15 +21,15 @@
 //! but not free it.
 #![allow(non_snake_case)]
 
+use super::args::{array_in, array_out, bad_pointer, panic_message, pointer_out};
 use super::instance::Instance;
 use super::logger::Logger;
-use super::outcome::{Done, Failure, Outcome, Status};
+use super::outcome::{Done, Outcome, Status};
 use super::snapshot::{Snapshot, SNAPSHOT_COOKIE};
 use super::state::Function;
 use super::types::*;
 use super::uri;
 use crate::fmus::ModelEntry;
-use std::any::Any;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -80,14 +80,6 @@ macro_rules! guarded {
 /// registry of test models).
 pub type Registry = &'static [ModelEntry];
 
-fn panic_message(payload: &(dyn Any + Send)) -> &str {
-    payload
-        .downcast_ref::<&str>()
-        .copied()
-        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
-        .unwrap_or("non-string panic payload")
-}
-
 /// The component behind `c`, if `c` looks like one of ours.
 ///
 /// # Safety
@@ -137,128 +129,6 @@ unsafe fn guard(
             fmi2Status::fmi2Error
         }
     }
-}
-
-/// An input array of `n` elements (`n = 0`: empty, the pointer is not looked at).
-///
-/// # Safety
-/// If `p` is non-NULL and `n > 0`, it points to `n` initialised `T`s that stay valid and
-/// unmodified for `'a`.
-unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Result<&'a [T], &'static str> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err("NULL");
-    }
-    if !p.is_aligned() {
-        return Err("misaligned");
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err("too long");
-    }
-    // SAFETY: non-NULL, aligned, size fits isize; validity for `n` elements is the contract.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// An output array of `n` elements.
-///
-/// # Safety
-/// If `p` is non-NULL and `n > 0`, it points to `n` writable `T`s, not aliased for `'a`.
-unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], &'static str> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err("NULL");
-    }
-    if !p.is_aligned() {
-        return Err("misaligned");
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err("too long");
-    }
-    // SAFETY: as in `slice_in`, plus exclusive access is the caller's contract.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// A single output value.
-///
-/// # Safety
-/// If `p` is non-NULL it points to a writable, unaliased `T`.
-unsafe fn out_ref<'a, T>(p: *mut T) -> Result<&'a mut T, &'static str> {
-    if p.is_null() {
-        return Err("NULL");
-    }
-    if !p.is_aligned() {
-        return Err("misaligned");
-    }
-    // SAFETY: non-NULL and aligned; validity is the caller's contract.
-    Ok(unsafe { &mut *p })
-}
-
-fn bad_array(
-    inst: &Instance,
-    f: Function,
-    name: &str,
-    why: &str,
-    count: &str,
-    n: usize,
-) -> Failure {
-    inst.error(
-        f,
-        format_args!("argument {name} is {why} but {count} = {n}"),
-    )
-}
-
-/// An input array argument: [`slice_in`], or a logged Error naming the argument.
-///
-/// # Safety
-/// As for [`slice_in`].
-unsafe fn array_in<'a, T>(
-    inst: &Instance,
-    f: Function,
-    name: &str,
-    p: *const T,
-    count: &str,
-    n: usize,
-) -> Outcome<&'a [T]> {
-    // SAFETY: forwarded contract.
-    unsafe { slice_in(p, n) }.map_err(|why| bad_array(inst, f, name, why, count, n))
-}
-
-/// An output array argument: [`slice_out`], or a logged Error naming the argument.
-///
-/// # Safety
-/// As for [`slice_out`].
-unsafe fn array_out<'a, T>(
-    inst: &Instance,
-    f: Function,
-    name: &str,
-    p: *mut T,
-    count: &str,
-    n: usize,
-) -> Outcome<&'a mut [T]> {
-    // SAFETY: forwarded contract.
-    unsafe { slice_out(p, n) }.map_err(|why| bad_array(inst, f, name, why, count, n))
-}
-
-/// A single output value: [`out_ref`], or a logged Error naming the argument.
-///
-/// # Safety
-/// As for [`out_ref`].
-unsafe fn pointer_out<'a, T>(
-    inst: &Instance,
-    f: Function,
-    name: &str,
-    p: *mut T,
-) -> Outcome<&'a mut T> {
-    // SAFETY: forwarded contract.
-    unsafe { out_ref(p) }.map_err(|why| bad_pointer(inst, f, name, why))
-}
-
-fn bad_pointer(inst: &Instance, f: Function, name: &str, why: &str) -> Failure {
-    inst.error(f, format_args!("argument {name} is {why}"))
 }
 
 /// Resolves an `fmi2FMUstate` to a snapshot: one of this instance's own states, or a state

@@ -10,6 +10,9 @@
 //! - [`snapshot`]: FMU states and their byte images; [`layer`]: the layer's part of an
 //!   instance state (saved in snapshots); [`clock`]: drift-free time; [`uri`]: the
 //!   resource-location parser.
+//! - [`args`]: the argument checks at the C boundary (`array_in`, `array_out`,
+//!   `pointer_out`: NULL, alignment and length checks, each failure a logged Error naming
+//!   the argument).
 //! - The value tables are the models' variable tables ([`crate::variables`]), reached
 //!   through [`crate::dyn_model::DynModel`]; ranges are checked by
 //!   [`crate::variables::check_range`] only.
@@ -21,11 +24,11 @@
 //! - [`instance`]: [`instance::Instance`], the safe core of one CS instance (time keeping,
 //!   settability, stepping, FMU states) over any `Box<dyn DynModel>`. Today it holds the CS
 //!   rules directly; a Model Exchange face adds its own state table and calls next to these.
-//! - [`exports`]: the 34 `#[no_mangle] extern "C"` functions: pointer and length checks
-//!   (`slice_in`, `slice_out`, `out_ref`, the component and snapshot cookies), then one
-//!   call of the core.
+//! - [`exports`]: the 34 `#[no_mangle] extern "C"` functions: the component and snapshot
+//!   cookies, the argument checks of [`args`], then one call of the core.
 //!
-//! Where the `unsafe` is: the exported functions and their pointer helpers ([`exports`]);
+//! Where the `unsafe` is: the exported functions ([`exports`]) and the argument checks
+//! ([`args`]);
 //! the call of the master's C-variadic logger and the `unsafe impl Send for Logger`
 //! ([`logger`]); one unit test of [`snapshot`] that reads the cookie of a dropped state; and
 //! the test support ([`test_support`], feature `test-support`, not in a shipped FMU).
@@ -35,7 +38,7 @@
 //! ```text
 //! fmi2SetReal(c, vr, nvr, value)                       exports.rs
 //!   guarded!/guard(c, f, body)  component cookie check, catch_unwind
-//!     body: slice_in(vr, nvr)?, slice_in(value, nvr)?  (Err(bad_array(..)): logged Error)
+//!     body: array_in(vr, nvr)?, array_in(value, nvr)?  args.rs (Err: logged Error)
 //!           Instance::set_real(vr, values)             instance.rs
 //!             Instance::call(f, |inst| ..)             state-table check (state.rs)
 //!               check_settable: type, settable(meta, phase), finite, check_range
@@ -102,6 +105,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(clippy::undocumented_unsafe_blocks)]
 
+pub mod args;
 pub mod clock;
 pub mod exports;
 pub mod instance;
