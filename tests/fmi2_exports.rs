@@ -29,19 +29,17 @@ impl Toy {
         let rec = Box::<Recorder>::default();
         let cb = callbacks(&rec);
         let name = CString::new("toy1").unwrap();
-        let guid = toy_guid();
+        let guid = guid_c(&TOY);
         let uri = uri.map(|u| CString::new(u).unwrap());
         let c = unsafe {
-            instantiate_with(
-                toy_lookup,
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                uri.as_ref().map_or(null(), |u| u.as_ptr()),
-                &cb,
-                fmi2False,
-                logging_on as fmi2Boolean,
-            )
+            Instantiate {
+                name: name.as_ptr(),
+                guid: guid.as_ptr(),
+                resource: uri.as_ref().map_or(null(), |u| u.as_ptr()),
+                logging_on,
+                ..Instantiate::toy(&cb)
+            }
+            .call()
         };
         assert!(!c.is_null(), "{:?}", rec.all());
         Toy { c, rec }
@@ -89,15 +87,13 @@ fn wrong_guid_returns_null_and_logs() {
     let name = CString::new("inst").unwrap();
     let guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            null(),
-            &cb,
-            0,
-            0,
-        )
+        Instantiate {
+            registry: None,
+            name: name.as_ptr(),
+            guid: guid.as_ptr(),
+            ..Instantiate::toy(&cb)
+        }
+        .call()
     };
     assert!(c.is_null());
     let r = rec.last();
@@ -122,6 +118,24 @@ fn wrong_guid_returns_null_and_logs() {
     for e in servo_fmu::fmus::MODELS {
         assert!(r.message.contains(e.model_identifier), "{}", r.message);
     }
+    // regression (issue 15, defect 3): instantiate_with lists the models of the registry
+    // it was given, not the built-in ones
+    let c = unsafe {
+        Instantiate {
+            guid: guid.as_ptr(),
+            ..Instantiate::toy(&cb)
+        }
+        .call()
+    };
+    assert!(c.is_null());
+    let m = rec.last().message;
+    assert!(
+        m.contains(&format!("models here: ToyLag {}", TOY.guid())),
+        "{m}"
+    );
+    for e in servo_fmu::fmus::MODELS {
+        assert!(!m.contains(e.model_identifier), "{m}");
+    }
 }
 
 #[test]
@@ -130,18 +144,15 @@ fn wrong_fmu_type_returns_null() {
         let rec = Recorder::default();
         let cb = callbacks(&rec);
         let name = CString::new("inst").unwrap();
-        let guid = toy_guid();
+        let guid = guid_c(&TOY);
         let c = unsafe {
-            instantiate_with(
-                toy_lookup,
-                name.as_ptr(),
-                t,
-                guid.as_ptr(),
-                null(),
-                &cb,
-                0,
-                0,
-            )
+            Instantiate {
+                name: name.as_ptr(),
+                guid: guid.as_ptr(),
+                fmu_type: t,
+                ..Instantiate::toy(&cb)
+            }
+            .call()
         };
         assert!(c.is_null());
         let m = rec.last().message;
@@ -159,18 +170,14 @@ fn null_or_empty_instance_name_returns_null() {
     for name in [null(), empty.as_ptr()] {
         let rec = Recorder::default();
         let cb = callbacks(&rec);
-        let guid = toy_guid();
+        let guid = guid_c(&TOY);
         let c = unsafe {
-            instantiate_with(
-                toy_lookup,
+            Instantiate {
                 name,
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                &cb,
-                0,
-                0,
-            )
+                guid: guid.as_ptr(),
+                ..Instantiate::toy(&cb)
+            }
+            .call()
         };
         assert!(c.is_null());
         let r = rec.last();
@@ -186,7 +193,7 @@ fn null_or_empty_instance_name_returns_null() {
 #[test]
 fn null_callbacks_or_null_logger_mean_no_logging() {
     let name = CString::new("quiet").unwrap();
-    let guid = toy_guid();
+    let guid = guid_c(&TOY);
     let no_logger = fmi2CallbackFunctions {
         logger: None,
         allocateMemory: None,
@@ -196,16 +203,13 @@ fn null_callbacks_or_null_logger_mean_no_logging() {
     };
     for functions in [null(), &no_logger as *const fmi2CallbackFunctions] {
         unsafe {
-            let c = instantiate_with(
-                toy_lookup,
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                functions,
-                0,
-                1,
-            );
+            let c = Instantiate {
+                name: name.as_ptr(),
+                guid: guid.as_ptr(),
+                logging_on: true,
+                ..Instantiate::toy(functions)
+            }
+            .call();
             assert!(!c.is_null());
             assert_eq!(
                 fmi2DoStep(c, 0.0, 0.1, 0),
@@ -216,16 +220,13 @@ fn null_callbacks_or_null_logger_mean_no_logging() {
             fmi2FreeInstance(c);
             // failures without a logger do not crash either
             let bad = CString::new("{nope}").unwrap();
-            let c = instantiate_with(
-                toy_lookup,
-                name.as_ptr(),
-                fmi2CoSimulation,
-                bad.as_ptr(),
-                null(),
-                functions,
-                0,
-                1,
-            );
+            let c = Instantiate {
+                name: name.as_ptr(),
+                guid: bad.as_ptr(),
+                logging_on: true,
+                ..Instantiate::toy(functions)
+            }
+            .call();
             assert!(c.is_null());
         }
     }
@@ -235,20 +236,16 @@ fn null_callbacks_or_null_logger_mean_no_logging() {
 fn callbacks_struct_is_copied() {
     let rec = Box::<Recorder>::default();
     let name = CString::new("copy").unwrap();
-    let guid = toy_guid();
+    let guid = guid_c(&TOY);
     let c = {
         let cb = Box::new(callbacks(&rec));
         let c = unsafe {
-            instantiate_with(
-                toy_lookup,
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                &*cb,
-                0,
-                0,
-            )
+            Instantiate {
+                name: name.as_ptr(),
+                guid: guid.as_ptr(),
+                ..Instantiate::toy(&*cb)
+            }
+            .call()
         };
         drop(cb); // the master may free its struct right away
         c
@@ -878,19 +875,18 @@ fn real_models_through_fmi2_instantiate() {
         let rec = Recorder::default();
         let cb = callbacks(&rec);
         let name = CString::new(e.model_identifier).unwrap();
-        let guid = CString::new((e.guid)()).unwrap();
+        let guid = CString::new(e.guid()).unwrap();
         let desc = (e.describe)();
         let exp = desc.info.default_experiment;
         unsafe {
-            let c = fmi2Instantiate(
-                name.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                c"file:///tmp/x/resources".as_ptr(),
-                &cb,
-                0,
-                0,
-            );
+            let c = Instantiate {
+                registry: None,
+                name: name.as_ptr(),
+                guid: guid.as_ptr(),
+                resource: c"file:///tmp/x/resources".as_ptr(),
+                ..Instantiate::toy(&cb)
+            }
+            .call();
             assert!(!c.is_null(), "{}: {:?}", e.model_identifier, rec.all());
             assert_eq!(
                 fmi2SetupExperiment(c, 0, 0.0, exp.start_time, 1, exp.stop_time),
@@ -983,16 +979,14 @@ fn real_models_through_fmi2_instantiate() {
                 .filter(|o| o.model_identifier != e.model_identifier)
             {
                 let oname = CString::new("other").unwrap();
-                let oguid = CString::new((other.guid)()).unwrap();
-                let o = fmi2Instantiate(
-                    oname.as_ptr(),
-                    fmi2CoSimulation,
-                    oguid.as_ptr(),
-                    null(),
-                    &cb,
-                    0,
-                    0,
-                );
+                let oguid = CString::new(other.guid()).unwrap();
+                let o = Instantiate {
+                    registry: None,
+                    name: oname.as_ptr(),
+                    guid: oguid.as_ptr(),
+                    ..Instantiate::toy(&cb)
+                }
+                .call();
                 assert!(!o.is_null());
                 assert_eq!(fmi2SetFMUstate(o, s), ERROR);
                 let mut s3: fmi2FMUstate = null_mut();

@@ -1048,7 +1048,7 @@ fn instantiate_arguments() {
     let mut m = Matrix::default();
     const F: &str = "fmi2Instantiate";
     for e in real_models() {
-        let guid = (e.guid)();
+        let guid = e.guid();
         let g = guid.as_bytes();
         // GUIDs
         let long = vec![b'{'; 100_000];
@@ -1661,7 +1661,7 @@ fn scalar_arguments() {
             ("logAll", vec![c"logAll".as_ptr()], OK),
             (
                 "all known",
-                servo_fmu::fmi2::LOG_CATEGORIES
+                servo_fmu::model::LOG_CATEGORIES
                     .iter()
                     .map(|(n, _)| CString::new(*n).unwrap().into_raw() as fmi2String)
                     .collect(),

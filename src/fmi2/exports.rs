@@ -21,14 +21,15 @@
 //! but not free it.
 #![allow(non_snake_case)]
 
+use super::args::{array_in, array_out, bad_pointer, panic_message, pointer_out};
 use super::instance::Instance;
 use super::logger::Logger;
+use super::outcome::{Done, Outcome, Status};
 use super::snapshot::{Snapshot, SNAPSHOT_COOKIE};
-use super::state::{Function, Status};
+use super::state::Function;
 use super::types::*;
 use super::uri;
 use crate::fmus::ModelEntry;
-use std::any::Any;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -42,6 +43,15 @@ struct Component {
     instance: Instance,
     /// FMU states created by this instance (freed at the latest with the instance).
     owned_states: Vec<*mut Snapshot>,
+}
+
+impl Component {
+    /// Takes ownership of a new FMU state; the pointer the master receives.
+    fn own(&mut self, s: Snapshot) -> fmi2FMUstate {
+        let p = Box::into_raw(Box::new(s));
+        self.owned_states.push(p);
+        p as fmi2FMUstate
+    }
 }
 
 impl Drop for Component {
@@ -59,23 +69,16 @@ impl Drop for Component {
 /// outside the `unsafe` block, so every unsafe operation inside it needs its own block.
 macro_rules! guarded {
     ($c:expr, $f:expr, |$comp:ident| $body:expr) => {{
-        let body = |$comp: &mut Component| -> Status { $body };
+        let body = |$comp: &mut Component| -> Outcome { $body };
         // SAFETY: the export's contract: `c` is NULL or a live instance from
         // `fmi2Instantiate`, not used concurrently.
         unsafe { guard($c, $f, body) }
     }};
 }
 
-/// How `fmi2Instantiate` finds a model by GUID.
-pub type ModelLookup = fn(&str) -> Option<&'static ModelEntry>;
-
-fn panic_message(payload: &(dyn Any + Send)) -> &str {
-    payload
-        .downcast_ref::<&str>()
-        .copied()
-        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
-        .unwrap_or("non-string panic payload")
-}
+/// The models `fmi2Instantiate` chooses from by GUID ([`crate::fmus::MODELS`], or a
+/// registry of test models).
+pub type Registry = &'static [ModelEntry];
 
 /// The component behind `c`, if `c` looks like one of ours.
 ///
@@ -92,14 +95,16 @@ unsafe fn component_ptr(c: fmi2Component) -> Option<*mut Component> {
     (cookie == COMPONENT_COOKIE).then_some(p)
 }
 
-/// Runs `body` on the component behind `c`, catching panics.
+/// THE helper every instance function goes through: finds the component behind `c`, runs
+/// `body` on it catching panics, lets the core settle the outcome (Error moves the
+/// instance to state Error) and maps it to `fmi2Status`.
 ///
 /// # Safety
 /// `c` is NULL or a live instance from `fmi2Instantiate`, not used concurrently.
 unsafe fn guard(
     c: fmi2Component,
     f: Function,
-    body: impl FnOnce(&mut Component) -> Status,
+    body: impl FnOnce(&mut Component) -> Outcome,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     let Some(p) = (unsafe { component_ptr(c) }) else {
@@ -108,10 +113,13 @@ unsafe fn guard(
     let result = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `p` is a live component, and FMI forbids concurrent calls on one
         // instance, so this is the only reference to it.
-        body(unsafe { &mut *p })
+        let comp = unsafe { &mut *p };
+        let outcome = body(comp);
+        comp.instance.settle(&outcome);
+        outcome
     }));
     match result {
-        Ok(s) => s.into(),
+        Ok(outcome) => Status::from(outcome).into(),
         Err(payload) => {
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 // SAFETY: the closure's reference ended with the unwind; `p` is still live.
@@ -123,82 +131,6 @@ unsafe fn guard(
     }
 }
 
-/// An input array of `n` elements (`n = 0`: empty, the pointer is not looked at).
-///
-/// # Safety
-/// If `p` is non-NULL and `n > 0`, it points to `n` initialised `T`s that stay valid and
-/// unmodified for `'a`.
-unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Result<&'a [T], &'static str> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err("NULL");
-    }
-    if !p.is_aligned() {
-        return Err("misaligned");
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err("too long");
-    }
-    // SAFETY: non-NULL, aligned, size fits isize; validity for `n` elements is the contract.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// An output array of `n` elements.
-///
-/// # Safety
-/// If `p` is non-NULL and `n > 0`, it points to `n` writable `T`s, not aliased for `'a`.
-unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], &'static str> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err("NULL");
-    }
-    if !p.is_aligned() {
-        return Err("misaligned");
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err("too long");
-    }
-    // SAFETY: as in `slice_in`, plus exclusive access is the caller's contract.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// A single output value.
-///
-/// # Safety
-/// If `p` is non-NULL it points to a writable, unaliased `T`.
-unsafe fn out_ref<'a, T>(p: *mut T) -> Result<&'a mut T, &'static str> {
-    if p.is_null() {
-        return Err("NULL");
-    }
-    if !p.is_aligned() {
-        return Err("misaligned");
-    }
-    // SAFETY: non-NULL and aligned; validity is the caller's contract.
-    Ok(unsafe { &mut *p })
-}
-
-fn bad_array(
-    inst: &mut Instance,
-    f: Function,
-    name: &str,
-    why: &str,
-    count: &str,
-    n: usize,
-) -> Status {
-    inst.error(
-        f,
-        format_args!("argument {name} is {why} but {count} = {n}"),
-    )
-}
-
-fn bad_pointer(inst: &mut Instance, f: Function, name: &str, why: &str) -> Status {
-    inst.error(f, format_args!("argument {name} is {why}"))
-}
-
 /// Resolves an `fmi2FMUstate` to a snapshot: one of this instance's own states, or a state
 /// of another instance that carries the snapshot cookie (the GUID is checked by the core).
 ///
@@ -208,7 +140,7 @@ unsafe fn resolve<'a>(
     comp: &mut Component,
     f: Function,
     s: fmi2FMUstate,
-) -> Result<&'a mut Snapshot, Status> {
+) -> Outcome<&'a mut Snapshot> {
     let sp = s as *mut Snapshot;
     if comp.owned_states.contains(&sp) {
         // SAFETY: created and still owned by this instance: live; FMI forbids concurrent
@@ -217,7 +149,7 @@ unsafe fn resolve<'a>(
     }
     if !sp.is_aligned() {
         return Err(bad_pointer(
-            &mut comp.instance,
+            &comp.instance,
             f,
             "FMUstate",
             "not an FMU state of this FMU",
@@ -228,7 +160,7 @@ unsafe fn resolve<'a>(
     let cookie = unsafe { (s as *const u64).read() };
     if cookie != SNAPSHOT_COOKIE {
         return Err(bad_pointer(
-            &mut comp.instance,
+            &comp.instance,
             f,
             "FMUstate",
             "not an FMU state of this FMU",
@@ -274,19 +206,16 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     let f = Function::SetDebugLogging;
     guarded!(c, f, |comp| {
         // SAFETY: contract: `categories` holds `nCategories` pointers.
-        let cats = match unsafe { slice_in(categories, nCategories) } {
-            Ok(s) => s,
-            Err(w) => {
-                return bad_array(
-                    &mut comp.instance,
-                    f,
-                    "categories",
-                    w,
-                    "nCategories",
-                    nCategories,
-                )
-            }
-        };
+        let cats = unsafe {
+            array_in(
+                &comp.instance,
+                f,
+                "categories",
+                categories,
+                "nCategories",
+                nCategories,
+            )
+        }?;
         let names: Vec<Option<&[u8]>> = cats
             .iter()
             .map(|&p| {
@@ -298,7 +227,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
-/// `fmi2Instantiate`: picks the model by GUID (`crate::fmus::find_by_guid`).
+/// `fmi2Instantiate`: picks the model by GUID in [`crate::fmus::MODELS`].
 ///
 /// # Safety
 /// Strings are NULL or NUL-terminated; `functions` is NULL or points to a callbacks struct.
@@ -315,7 +244,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     // SAFETY: forwarded contract.
     unsafe {
         instantiate_with(
-            crate::fmus::find_by_guid,
+            crate::fmus::MODELS,
             instanceName,
             fmuType,
             fmuGUID,
@@ -327,14 +256,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
     }
 }
 
-/// `fmi2Instantiate` with a caller-supplied model lookup (tests, and hosts that register
-/// models of their own). The arguments are those of `fmi2Instantiate`.
+/// `fmi2Instantiate` choosing from a caller-supplied registry (tests, and hosts that
+/// register models of their own). The other arguments are those of `fmi2Instantiate`.
 ///
 /// # Safety
 /// As for [`fmi2Instantiate`].
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate_with(
-    lookup: ModelLookup,
+    registry: Registry,
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -360,7 +289,16 @@ pub unsafe fn instantiate_with(
     let result = catch_unwind(AssertUnwindSafe(|| {
         let logger = Logger::from_callbacks(callbacks.as_ref(), &name, loggingOn != 0);
         // SAFETY: forwarded contract for the two strings.
-        unsafe { instantiate_checked(lookup, logger, &name, fmuType, fmuGUID, fmuResourceLocation) }
+        unsafe {
+            instantiate_checked(
+                registry,
+                logger,
+                &name,
+                fmuType,
+                fmuGUID,
+                fmuResourceLocation,
+            )
+        }
     }));
     match result {
         Ok(c) => c,
@@ -382,7 +320,7 @@ pub unsafe fn instantiate_with(
 /// # Safety
 /// `guid` and `resource` are NULL or NUL-terminated.
 unsafe fn instantiate_checked(
-    lookup: ModelLookup,
+    registry: Registry,
     logger: Logger,
     name: &[u8],
     fmu_type: fmi2Type,
@@ -412,10 +350,14 @@ unsafe fn instantiate_checked(
     }
     // SAFETY: contract: NUL-terminated.
     let guid_bytes = unsafe { CStr::from_ptr(guid) }.to_bytes();
-    let Some(entry) = std::str::from_utf8(guid_bytes).ok().and_then(lookup) else {
-        let known: Vec<String> = crate::fmus::MODELS
+    let found = std::str::from_utf8(guid_bytes)
+        .ok()
+        .and_then(|g| crate::fmus::find_in(registry, g));
+    let Some(entry) = found else {
+        // the models of the registry this call chose from (not necessarily MODELS)
+        let known: Vec<String> = registry
             .iter()
-            .map(|e| format!("{} {}", e.model_identifier, (e.guid)()))
+            .map(|e| format!("{} {}", e.model_identifier, e.guid()))
             .collect();
         return fail(format_args!(
             "wrong GUID '{}': no model in this binary has it (the binary and modelDescription.xml do not match); models here: {}",
@@ -453,13 +395,13 @@ unsafe fn instantiate_checked(
         format_args!(
             "{F}: {} instantiated (GUID {}), resources: {}",
             entry.model_identifier,
-            (entry.guid)(),
+            entry.guid(),
             resource_path
                 .as_ref()
                 .map_or("none".into(), |p| String::from_utf8_lossy(p.as_bytes()))
         ),
     );
-    let instance = Instance::new(model, (entry.guid)(), logger, resource_path);
+    let instance = Instance::new(model, entry.guid().to_owned(), logger, resource_path);
     Box::into_raw(Box::new(Component {
         cookie: COMPONENT_COOKIE,
         instance,
@@ -573,15 +515,9 @@ macro_rules! get_values {
             let f = Function::$f;
             guarded!(c, f, |comp| {
                     // SAFETY: contract: `vr` holds `nvr` value references.
-                    let vr = match unsafe { slice_in(vr, nvr) } {
-                        Ok(s) => s,
-                        Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
-                    };
+                    let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
                     // SAFETY: contract: `value` has room for `nvr` values.
-                    let out = match unsafe { slice_out(value, nvr) } {
-                        Ok(s) => s,
-                        Err(w) => return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr),
-                    };
+                    let out = unsafe { array_out(&comp.instance, f, "value", value, "nvr", nvr) }?;
                     comp.instance.$method(vr, out)
             })
         }
@@ -604,15 +540,9 @@ macro_rules! set_values {
             let f = Function::$f;
             guarded!(c, f, |comp| {
                     // SAFETY: contract: `vr` holds `nvr` value references.
-                    let vr = match unsafe { slice_in(vr, nvr) } {
-                        Ok(s) => s,
-                        Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
-                    };
+                    let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
                     // SAFETY: contract: `value` holds `nvr` values.
-                    let values = match unsafe { slice_in(value, nvr) } {
-                        Ok(s) => s,
-                        Err(w) => return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr),
-                    };
+                    let values = unsafe { array_in(&comp.instance, f, "value", value, "nvr", nvr) }?;
                     comp.instance.$method(vr, values)
             })
         }
@@ -658,14 +588,9 @@ pub unsafe extern "C" fn fmi2GetString(
     let f = Function::GetString;
     guarded!(c, f, |comp| {
         // SAFETY: contract: `vr` holds `nvr` value references.
-        let vr = match unsafe { slice_in(vr, nvr) } {
-            Ok(s) => s,
-            Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
-        };
+        let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
         // SAFETY: contract: `value` has room for `nvr` pointers (not written).
-        if let Err(w) = unsafe { slice_out(value, nvr) } {
-            return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr);
-        }
+        unsafe { array_out(&comp.instance, f, "value", value, "nvr", nvr) }?;
         comp.instance.get_string(vr)
     })
 }
@@ -684,14 +609,9 @@ pub unsafe extern "C" fn fmi2SetString(
     let f = Function::SetString;
     guarded!(c, f, |comp| {
         // SAFETY: contract: `vr` holds `nvr` value references.
-        let vr = match unsafe { slice_in(vr, nvr) } {
-            Ok(s) => s,
-            Err(w) => return bad_array(&mut comp.instance, f, "vr", w, "nvr", nvr),
-        };
+        let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
         // SAFETY: contract: `value` holds `nvr` pointers (not read).
-        if let Err(w) = unsafe { slice_in(value, nvr) } {
-            return bad_array(&mut comp.instance, f, "value", w, "nvr", nvr);
-        }
+        unsafe { array_in(&comp.instance, f, "value", value, "nvr", nvr) }?;
         comp.instance.set_string(vr)
     })
 }
@@ -711,26 +631,15 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     let f = Function::GetFMUstate;
     guarded!(c, f, |comp| {
         // SAFETY: contract.
-        let slot = match unsafe { out_ref(FMUstate) } {
-            Ok(s) => s,
-            Err(w) => return bad_pointer(&mut comp.instance, f, "FMUstate", w),
-        };
+        let slot = unsafe { pointer_out(&comp.instance, f, "FMUstate", FMUstate) }?;
         if slot.is_null() {
-            match comp.instance.get_fmu_state() {
-                Ok(s) => {
-                    let p = Box::into_raw(Box::new(s));
-                    comp.owned_states.push(p);
-                    *slot = p as fmi2FMUstate;
-                    Status::Ok
-                }
-                Err(status) => status,
-            }
+            let s = comp.instance.get_fmu_state()?;
+            *slot = comp.own(s);
+            Ok(Done::Ok)
         } else {
             // SAFETY: contract: a non-NULL state is a live state of this FMU.
-            match unsafe { resolve(comp, f, *slot) } {
-                Ok(s) => comp.instance.get_fmu_state_into(s),
-                Err(status) => status,
-            }
+            let s = unsafe { resolve(comp, f, *slot) }?;
+            comp.instance.get_fmu_state_into(s)
         }
     })
 }
@@ -744,13 +653,11 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
     let f = Function::SetFMUstate;
     guarded!(c, f, |comp| {
         if FMUstate.is_null() {
-            return bad_pointer(&mut comp.instance, f, "FMUstate", "NULL");
+            return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
         }
         // SAFETY: contract.
-        match unsafe { resolve(comp, f, FMUstate) } {
-            Ok(s) => comp.instance.set_fmu_state(s),
-            Err(status) => status,
-        }
+        let s = unsafe { resolve(comp, f, FMUstate) }?;
+        comp.instance.set_fmu_state(s)
     })
 }
 
@@ -768,30 +675,25 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     let f = Function::FreeFMUstate;
     guarded!(c, f, |comp| {
         // SAFETY: contract.
-        let slot = match unsafe { out_ref(FMUstate) } {
-            Ok(s) => s,
-            Err(w) => return bad_pointer(&mut comp.instance, f, "FMUstate", w),
-        };
+        let slot = unsafe { pointer_out(&comp.instance, f, "FMUstate", FMUstate) }?;
         if slot.is_null() {
-            return match comp.instance.begin(f) {
-                Ok(()) => Status::Ok,
-                Err(s) => s,
-            };
+            comp.instance.begin(f)?;
+            return Ok(Done::Ok);
         }
         let sp = *slot as *mut Snapshot;
         let Some(pos) = comp.owned_states.iter().position(|&p| p == sp) else {
             // SAFETY: contract.
-            return match unsafe { resolve(comp, f, *slot) } {
-                    Ok(_) => comp.instance.error(
-                        f,
-                        format_args!("the FMU state was created by another instance; free it through that instance"),
-                    ),
-                    Err(status) => status,
-                };
+            unsafe { resolve(comp, f, *slot) }?;
+            return Err(comp.instance.error(
+                f,
+                format_args!(
+                    "the FMU state was created by another instance; free it through that instance"
+                ),
+            ));
         };
         // SAFETY: owned by this instance, hence live.
         let status = comp.instance.free_fmu_state(unsafe { &*sp });
-        if status == Status::Ok {
+        if status.is_ok() {
             comp.owned_states.swap_remove(pos);
             // SAFETY: created by `Box::into_raw` here, removed from the owner list just now.
             drop(unsafe { Box::from_raw(sp) });
@@ -814,25 +716,14 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     let f = Function::SerializedFMUstateSize;
     guarded!(c, f, |comp| {
         if FMUstate.is_null() {
-            return bad_pointer(&mut comp.instance, f, "FMUstate", "NULL");
+            return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
         }
         // SAFETY: contract.
-        let size = match unsafe { out_ref(size) } {
-            Ok(s) => s,
-            Err(w) => return bad_pointer(&mut comp.instance, f, "size", w),
-        };
+        let size = unsafe { pointer_out(&comp.instance, f, "size", size) }?;
         // SAFETY: contract.
-        let s = match unsafe { resolve(comp, f, FMUstate) } {
-            Ok(s) => s,
-            Err(status) => return status,
-        };
-        match comp.instance.serialize_fmu_state(f, s) {
-            Ok(bytes) => {
-                *size = bytes.len();
-                Status::Ok
-            }
-            Err(status) => status,
-        }
+        let s = unsafe { resolve(comp, f, FMUstate) }?;
+        *size = comp.instance.serialize_fmu_state(f, s)?.len();
+        Ok(Done::Ok)
     })
 }
 
@@ -851,32 +742,33 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     let f = Function::SerializeFMUstate;
     guarded!(c, f, |comp| {
         if FMUstate.is_null() {
-            return bad_pointer(&mut comp.instance, f, "FMUstate", "NULL");
+            return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
         }
         // SAFETY: contract: room for `size` bytes.
-        let out = match unsafe { slice_out(serializedState as *mut u8, size) } {
-            Ok(s) => s,
-            Err(w) => return bad_array(&mut comp.instance, f, "serializedState", w, "size", size),
-        };
+        let out = unsafe {
+            array_out(
+                &comp.instance,
+                f,
+                "serializedState",
+                serializedState as *mut u8,
+                "size",
+                size,
+            )
+        }?;
         // SAFETY: contract.
-        let s = match unsafe { resolve(comp, f, FMUstate) } {
-            Ok(s) => s,
-            Err(status) => return status,
-        };
-        match comp.instance.serialize_fmu_state(f, s) {
-                Ok(bytes) if bytes.len() == size => {
-                    out.copy_from_slice(&bytes);
-                    Status::Ok
-                }
-                Ok(bytes) => comp.instance.error(
-                    f,
-                    format_args!(
-                        "size = {size} but the serialized state has {} bytes (see fmi2SerializedFMUstateSize)",
-                        bytes.len()
-                    ),
+        let s = unsafe { resolve(comp, f, FMUstate) }?;
+        let bytes = comp.instance.serialize_fmu_state(f, s)?;
+        if bytes.len() != size {
+            return Err(comp.instance.error(
+                f,
+                format_args!(
+                    "size = {size} but the serialized state has {} bytes (see fmi2SerializedFMUstateSize)",
+                    bytes.len()
                 ),
-                Err(status) => status,
-            }
+            ));
+        }
+        out.copy_from_slice(&bytes);
+        Ok(Done::Ok)
     })
 }
 
@@ -896,31 +788,26 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     let f = Function::DeSerializeFMUstate;
     guarded!(c, f, |comp| {
         // SAFETY: contract: `size` readable bytes.
-        let bytes = match unsafe { slice_in(serializedState as *const u8, size) } {
-            Ok(s) => s,
-            Err(w) => return bad_array(&mut comp.instance, f, "serializedState", w, "size", size),
-        };
+        let bytes = unsafe {
+            array_in(
+                &comp.instance,
+                f,
+                "serializedState",
+                serializedState as *const u8,
+                "size",
+                size,
+            )
+        }?;
         // SAFETY: contract.
-        let slot = match unsafe { out_ref(FMUstate) } {
-            Ok(s) => s,
-            Err(w) => return bad_pointer(&mut comp.instance, f, "FMUstate", w),
-        };
+        let slot = unsafe { pointer_out(&comp.instance, f, "FMUstate", FMUstate) }?;
         if slot.is_null() {
-            match comp.instance.deserialize_fmu_state(bytes) {
-                Ok(s) => {
-                    let p = Box::into_raw(Box::new(s));
-                    comp.owned_states.push(p);
-                    *slot = p as fmi2FMUstate;
-                    Status::Ok
-                }
-                Err(status) => status,
-            }
+            let s = comp.instance.deserialize_fmu_state(bytes)?;
+            *slot = comp.own(s);
+            Ok(Done::Ok)
         } else {
             // SAFETY: contract.
-            match unsafe { resolve(comp, f, *slot) } {
-                Ok(s) => comp.instance.deserialize_fmu_state_into(bytes, s),
-                Err(status) => status,
-            }
+            let s = unsafe { resolve(comp, f, *slot) }?;
+            comp.instance.deserialize_fmu_state_into(bytes, s)
         }
     })
 }
@@ -1029,10 +916,7 @@ macro_rules! status_query {
             let f = Function::$f;
             guarded!(c, f, |comp| {
                     // SAFETY: contract.
-                    let $out = match unsafe { out_ref(value) } {
-                        Ok(v) => v,
-                        Err(w) => return bad_pointer(&mut comp.instance, f, "value", w),
-                    };
+                    let $out = unsafe { pointer_out(&comp.instance, f, "value", value) }?;
                     let $inst = &mut comp.instance;
                     let $kind = s;
                     $body
@@ -1057,11 +941,9 @@ status_query!(
     /// `fmi2GetBooleanStatus`: `fmi2Terminated` (other kinds: fmi2Discard).
     fmi2GetBooleanStatus, GetBooleanStatus, fmi2Boolean, |inst, kind, out| {
         let mut b = false;
-        let st = inst.get_boolean_status(kind, &mut b);
-        if st == Status::Ok {
-            *out = if b { fmi2True } else { fmi2False };
-        }
-        st
+        let outcome = inst.get_boolean_status(kind, &mut b)?;
+        *out = if b { fmi2True } else { fmi2False };
+        Ok(outcome)
     }
 );
 status_query!(

@@ -234,7 +234,7 @@ impl Model for HydraulicServo {
     }
 
     fn validate(&self) -> Result<(), ModelError> {
-        self.plant.validate().map_err(rows::plant_error)?;
+        self.plant.validate()?;
         if self.plant.variant == crate::plant::PlantVariant::StateSpace {
             return Err(ModelError::InvalidParameter {
                 name: "plant.variant",
@@ -282,6 +282,10 @@ impl Model for HydraulicServo {
         // outputs always describe the last consistent state, also after a failure
         self.out = self.plant.outputs(&self.state, &self.inputs);
         result
+    }
+
+    fn solver_step(&self) -> Option<f64> {
+        Some(self.step)
     }
 
     fn last_consistent_time(&self) -> f64 {

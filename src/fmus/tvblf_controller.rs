@@ -390,7 +390,7 @@ impl Model for TvblfController {
     }
 
     fn validate(&self) -> Result<(), ModelError> {
-        self.ctrl.validate().map_err(rows::controller_error)?;
+        self.ctrl.validate()?;
         require(
             self.step > 0.0 && self.step.is_finite(),
             "solver.step",
@@ -425,6 +425,10 @@ impl Model for TvblfController {
         self.integrate(t, h)?;
         self.evaluate()?;
         Ok(None)
+    }
+
+    fn solver_step(&self) -> Option<f64> {
+        Some(self.step)
     }
 
     fn last_consistent_time(&self) -> f64 {
