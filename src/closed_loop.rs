@@ -21,8 +21,8 @@
 //! at t by angle addition, so new sin/cos/exp calls are needed only at t + h.
 
 use crate::controller::{
-    Constraints, ControlOutput, Measurement, NodeVec, PhaseStep, Phases, Reference, RkStage,
-    Weights,
+    BasisKind, Constraints, ControlOutput, ControllerParams, Measurement, NodeVec, PhaseStep,
+    Phases, Reference, RkStage, TauCoeffs, Weights,
 };
 use crate::model::{finite, ModelError, StepResult};
 use crate::ode::{OdeState, OdeSystem, Rk4, SubSteps};
@@ -257,6 +257,17 @@ pub struct ClosedLoop {
     evaluated: bool,
     #[serde(skip, default = "fused_scratch")]
     fused: Fused,
+    /// The plant's derived constants and the parameters they belong to (rebuilt when
+    /// `preset.plant` changes; not serialised).
+    #[serde(skip)]
+    coeffs: Option<CoeffsMemo>,
+}
+
+/// [`PlantCoeffs`] with the [`PlantParams`] they were derived from.
+#[derive(Debug, Clone, Copy)]
+struct CoeffsMemo {
+    of: PlantParams,
+    k: PlantCoeffs,
 }
 
 fn zero_state() -> LoopState {
@@ -321,6 +332,7 @@ impl ClosedLoop {
             backup: zero_state(),
             evaluated: false,
             fused: fused_scratch(),
+            coeffs: None,
         };
         let _ = me.evaluate();
         me
@@ -329,7 +341,39 @@ impl ClosedLoop {
     /// The controller's measurement of the current plant state.
     #[inline]
     pub fn measure(&self) -> Measurement {
-        self.preset.plant.measure(&self.state.x)
+        self.with_coeffs(|k| k.measure(&self.state.x))
+    }
+
+    /// Calls `f` with the plant's derived constants: the memo if it belongs to the current
+    /// parameters, else freshly built ones.
+    #[inline]
+    fn with_coeffs<R>(&self, f: impl FnOnce(&PlantCoeffs) -> R) -> R {
+        match &self.coeffs {
+            Some(m) if m.of == self.preset.plant => f(&m.k),
+            _ => f(&self.preset.plant.coeffs()),
+        }
+    }
+
+    /// Makes the memo of the plant's derived constants belong to `preset.plant` (public: it
+    /// may change between steps), so that a step does not rebuild them (4 divisions and a
+    /// square root).
+    #[inline]
+    fn refresh_coeffs(&mut self) {
+        if !matches!(&self.coeffs, Some(m) if m.of == self.preset.plant) {
+            self.rebuild_coeffs();
+        }
+    }
+
+    /// A copy of the plant's derived constants (for the checked path).
+    fn coeffs_copy(&self) -> PlantCoeffs {
+        self.with_coeffs(|k| *k)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn rebuild_coeffs(&mut self) {
+        let of = self.preset.plant;
+        self.coeffs = Some(CoeffsMemo { of, k: of.coeffs() });
     }
 
     /// Plant inputs at the current time with the current command.
@@ -338,13 +382,14 @@ impl ClosedLoop {
             u: self.out.u,
             d: self.preset.d,
             d_dot: 0.0,
-            w: self.preset.w_amp * (self.t.sin() + 2.0),
+            w: self.preset.w_amp * (crate::math::sin(self.t) + 2.0),
         }
     }
 
     /// Evaluates the control law at (t, state) and stores it in `out`.
     fn evaluate(&mut self) -> Result<(), ModelError> {
-        let k = self.preset.plant.coeffs();
+        self.refresh_coeffs();
+        let k = self.coeffs_copy();
         self.evaluate_with(&k)
     }
 
@@ -375,9 +420,10 @@ impl ClosedLoop {
     /// the step on the checked path, which reports the error. Both compute the same
     /// values in the same order.
     pub fn step_to(&mut self, h: f64, t_end: f64) -> StepResult {
-        // the preset is public and may change between steps: derive its constants here
-        let k = self.preset.plant.coeffs();
-        if !self.fused_step(&k, h, t_end) {
+        // the preset is public and may change between steps: its constants are checked here
+        self.refresh_coeffs();
+        if !self.fused_step(h, t_end) {
+            let k = self.coeffs_copy();
             self.checked_step(&k, h, t_end)?;
         }
         Ok(self
@@ -420,10 +466,23 @@ impl ClosedLoop {
     /// The fused step: RK4 with the stage updates written straight into the accumulated
     /// new state `acc` and the next stage point `tmp` (no stored k_i), the adaptive law
     /// fused into the weight update, the first stage from the last evaluation (chain and
-    /// phi). Changes nothing but scratch space (and the time cache, a memo) unless the
-    /// whole step, with the evaluation at `t_end`, succeeds; returns whether it did.
+    /// phi), the stages written out one by one (the stage kind known at compile time) and
+    /// the final evaluation of [M13] with its checks folded into one
+    /// ([`ControllerParams::evaluate_fast`]). Changes nothing but scratch space (and the
+    /// time cache, a memo) unless the whole step, with the evaluation at `t_end`, succeeds;
+    /// returns whether it did. Needs the plant constants refreshed (`refresh_coeffs`).
     #[inline]
-    fn fused_step(&mut self, k: &PlantCoeffs, h: f64, t_end: f64) -> bool {
+    fn fused_step(&mut self, h: f64, t_end: f64) -> bool {
+        if self.preset.controller.net.kind == BasisKind::Constant {
+            self.fused_step_with::<true>(h, t_end)
+        } else {
+            self.fused_step_with::<false>(h, t_end)
+        }
+    }
+
+    /// [`Self::fused_step`]; `UNIT`: the constant basis (phi = 1, one node).
+    #[inline(always)]
+    fn fused_step_with<const UNIT: bool>(&mut self, h: f64, t_end: f64) -> bool {
         let ClosedLoop {
             preset: p,
             state: base,
@@ -433,8 +492,13 @@ impl ClosedLoop {
             cache,
             evaluated,
             fused,
+            coeffs,
             ..
         } = self;
+        let Some(memo) = coeffs.as_ref() else {
+            return false;
+        };
+        let k = &memo.k;
         let ctl = &p.controller;
         let n = base.w.active();
         if !*evaluated
@@ -455,6 +519,8 @@ impl ClosedLoop {
             d_dot: 0.0,
             w,
         };
+        let tc = ctl.tau_consts();
+        let positive = u >= 0.0;
         let mut dx = PlantState::zeros();
 
         // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
@@ -463,8 +529,9 @@ impl ClosedLoop {
             return false;
         }
         let m = k.measure(&base.x);
-        let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
-        let c = ctl.tau_coeffs(m.x2, FirstStage::from_output(out).s3, g, u);
+        let g = ctl.g_value(positive, m.pl); // [M6] g with sgn(u) of the held command
+        let s3 = FirstStage::from_output(out).s3;
+        let c = ControllerParams::tau_coeffs_with(&tc, m.x2, s3, g, u);
         for i in 0..5 {
             acc.x[i] = base.x[i] + h6 * dx[i]; // RK4: x + h/6 k1
             tmp.x[i] = base.x[i] + half * dx[i]; // RK4: x + h/2 k1
@@ -473,6 +540,7 @@ impl ClosedLoop {
         if !ctl.fused_weight_stage(
             RkStage::First,
             &c,
+            UNIT,
             phi_s,
             &base.w,
             &mut tmp.w,
@@ -483,43 +551,93 @@ impl ClosedLoop {
             return false;
         }
 
-        // k2, k3, k4 at the stage points
-        let stages = [
-            (t0 + half, h3, half, RkStage::Mid),
-            (t0 + half, h3, h, RkStage::Mid),
-            (t0 + h, h6, 0.0, RkStage::Last),
-        ];
-        for (ts, bk, ck, stage) in stages {
-            let smp = if stage == RkStage::Mid {
-                cache.get_mid(t0, half, p)
-            } else {
-                cache.get(ts, p)
-            };
-            if k.rhs(ts, &tmp.x, &inputs(smp.w), &mut dx).is_err() {
-                return false;
+        // The stage quantities at a stage point (plant derivative into dx, tau
+        // coefficients, phi), or None where the checked path must take over.
+        let stage = |ts: f64,
+                     smp: &TimeSample,
+                     x: &PlantState,
+                     dx: &mut PlantState,
+                     phi: &mut NodeVec|
+         -> Option<TauCoeffs> {
+            k.rhs(ts, x, &inputs(smp.w), dx).ok()?;
+            let m = k.measure(x);
+            let s3 = ctl.stage_s3(ts, &smp.r, &smp.c, &m)?;
+            let g = ctl.g_value(positive, m.pl); // [M6] g with sgn(u) of the held command
+            if !UNIT {
+                let phi_w = phi.as_mut_slice();
+                ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
             }
-            let m = k.measure(&tmp.x);
-            let Some(s3) = ctl.stage_s3(ts, &smp.r, &smp.c, &m) else {
-                return false;
-            };
-            let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
-            let c = ctl.tau_coeffs(m.x2, s3, g, u);
-            let phi_w = phi.as_mut_slice();
-            ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
-            if stage == RkStage::Last {
-                for i in 0..5 {
-                    acc.x[i] += bk * dx[i]; // RK4: + h/6 k4
-                }
-            } else {
-                for i in 0..5 {
-                    acc.x[i] += bk * dx[i]; // RK4: + h/3 k2, k3
-                    tmp.x[i] = base.x[i] + ck * dx[i]; // RK4: x + h/2 k2, x + h k3
-                }
-            }
-            let phi_s = &phi.as_slice()[..n];
-            if !ctl.fused_weight_stage(stage, &c, phi_s, &base.w, &mut tmp.w, &mut acc.w, bk, ck) {
-                return false;
-            }
+            Some(ControllerParams::tau_coeffs_with(&tc, m.x2, s3, g, u))
+        };
+
+        // k2 and k3 at t + h/2 (one time sample for both)
+        let tm = t0 + half;
+        let smp = cache.get_mid(t0, half, p);
+        let Some(c) = stage(tm, smp, &tmp.x, &mut dx, phi) else {
+            return false;
+        };
+        for i in 0..5 {
+            acc.x[i] += h3 * dx[i]; // RK4: + h/3 k2
+            tmp.x[i] = base.x[i] + half * dx[i]; // RK4: x + h/2 k2
+        }
+        let phi_s = &phi.as_slice()[..n];
+        if !ctl.fused_weight_stage(
+            RkStage::Mid,
+            &c,
+            UNIT,
+            phi_s,
+            &base.w,
+            &mut tmp.w,
+            &mut acc.w,
+            h3,
+            half,
+        ) {
+            return false;
+        }
+        let Some(c) = stage(tm, smp, &tmp.x, &mut dx, phi) else {
+            return false;
+        };
+        for i in 0..5 {
+            acc.x[i] += h3 * dx[i]; // RK4: + h/3 k3
+            tmp.x[i] = base.x[i] + h * dx[i]; // RK4: x + h k3
+        }
+        let phi_s = &phi.as_slice()[..n];
+        if !ctl.fused_weight_stage(
+            RkStage::Mid,
+            &c,
+            UNIT,
+            phi_s,
+            &base.w,
+            &mut tmp.w,
+            &mut acc.w,
+            h3,
+            h,
+        ) {
+            return false;
+        }
+
+        // k4 at t + h
+        let tl = t0 + h;
+        let smp = cache.get(tl, p);
+        let Some(c) = stage(tl, smp, &tmp.x, &mut dx, phi) else {
+            return false;
+        };
+        for i in 0..5 {
+            acc.x[i] += h6 * dx[i]; // RK4: + h/6 k4
+        }
+        let phi_s = &phi.as_slice()[..n];
+        if !ctl.fused_weight_stage(
+            RkStage::Last,
+            &c,
+            UNIT,
+            phi_s,
+            &base.w,
+            &mut tmp.w,
+            &mut acc.w,
+            h6,
+            0.0,
+        ) {
+            return false;
         }
         if !acc.x.iter().all(|v| v.is_finite()) {
             return false;
@@ -528,15 +646,30 @@ impl ClosedLoop {
         // [M13] at (t_end, new state)
         let m = k.measure(&acc.x);
         let smp = cache.get(t_end, p);
-        let phi_w = phi.as_mut_slice();
-        ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
-        let f = ctl.f_hat_from_phi(&phi.as_slice()[..n], &acc.w);
-        let Ok(o) = ctl.evaluate_with_f_hat(t_end, &smp.r, &smp.c, &m, &acc.w, f) else {
-            return false;
+        if !UNIT {
+            let phi_w = phi.as_mut_slice();
+            ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
+        }
+        // the constant basis: phi = 1 (3.2), whatever the buffer holds
+        let phi_s = if UNIT {
+            &[1.0][..]
+        } else {
+            &phi.as_slice()[..n]
         };
-        base.copy_active_from(acc);
+        let f = ctl.f_hat_from_phi(phi_s, &acc.w);
+        if !ctl.evaluate_fast(&smp.r, &smp.c, &m, acc.w.n, f, out) {
+            return false;
+        }
+        base.x = acc.x;
+        if n == 1 {
+            base.w.n = 1;
+            for i in 0..3 {
+                base.w.w[i][0] = acc.w.w[i][0];
+            }
+        } else {
+            base.w.copy_active_from(&acc.w);
+        }
         *t = t_end;
-        *out = o;
         *reference = smp.r;
         true
     }
@@ -578,7 +711,13 @@ impl ClosedLoop {
 
     /// The current values in the paper's symbols.
     pub fn sample(&self) -> Sample {
-        let m = self.measure();
+        self.with_coeffs(|k| self.sample_with(k))
+    }
+
+    /// [`Self::sample`] with the plant's derived constants at hand.
+    #[inline]
+    fn sample_with(&self, k: &PlantCoeffs) -> Sample {
+        let m = k.measure(&self.state.x);
         let n = self.state.w.active();
         let w = |i: usize| -> f64 {
             if n == 1 {
@@ -596,10 +735,16 @@ impl ClosedLoop {
             kb: self.out.kb,
             u: self.out.u,
             w: [w(0), w(1), w(2)],
-            plant: self
-                .preset
-                .plant
-                .outputs(&self.state.x, &self.plant_inputs()),
+            // the outputs read u and d only: the flow error w (a sine of t) is left at 0
+            plant: k.outputs(
+                &self.state.x,
+                &PlantInputs {
+                    u: self.out.u,
+                    d: self.preset.d,
+                    d_dot: 0.0,
+                    w: 0.0,
+                },
+            ),
         }
     }
 
@@ -629,11 +774,8 @@ mod tests {
             let mut b = a.clone();
             for k in 0..3000 {
                 let t_end = (k + 1) as f64 * p.step;
-                let ka = a.preset.plant.coeffs();
-                assert!(
-                    a.fused_step(&ka, p.step, t_end),
-                    "fused path gave up at {k}"
-                );
+                a.refresh_coeffs();
+                assert!(a.fused_step(p.step, t_end), "fused path gave up at {k}");
                 let kb = b.preset.plant.coeffs();
                 b.checked_step(&kb, p.step, t_end).unwrap();
                 assert_eq!(a.t, b.t);

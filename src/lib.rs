@@ -15,6 +15,7 @@ pub mod dyn_model;
 #[allow(unsafe_code)]
 pub mod fmi2;
 pub mod fmus;
+pub mod math;
 pub mod model;
 pub mod ode;
 pub mod plant;

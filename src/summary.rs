@@ -1,6 +1,6 @@
 //! Run statistics of a closed-loop trajectory: constraint margins and tracking figures.
 
-use crate::closed_loop::Sample;
+use crate::closed_loop::{ClosedLoop, Sample};
 
 /// Accumulates the figures `servo-sim` prints, sample by sample (no storage of the run).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,19 +38,41 @@ impl Summary {
     }
 
     pub fn add(&mut self, s: &Sample) {
+        self.add_values(s.t, &s.x, &s.z, &s.ka, &s.kb, s.u);
+    }
+
+    /// [`Summary::add`] of the loop's current [`ClosedLoop::sample`], without building the
+    /// sample (its weight norms and plant outputs are not needed here): the same figures.
+    #[inline]
+    pub fn add_loop(&mut self, cl: &ClosedLoop) {
+        let m = cl.measure();
+        let o = &cl.out;
+        self.add_values(cl.t, &[m.x1, m.x2, m.x3], &o.z, &o.ka, &o.kb, o.u);
+    }
+
+    #[inline]
+    fn add_values(
+        &mut self,
+        t: f64,
+        x: &[f64; 3],
+        z: &[f64; 3],
+        ka: &[f64; 3],
+        kb: &[f64; 3],
+        u: f64,
+    ) {
         for i in 0..3 {
-            self.state_margin[i] = self.state_margin[i].min(s.kb[i] - s.x[i].abs());
-            self.error_margin[i] = self.error_margin[i].min(s.ka[i] - s.z[i].abs());
+            self.state_margin[i] = self.state_margin[i].min(kb[i] - x[i].abs());
+            self.error_margin[i] = self.error_margin[i].min(ka[i] - z[i].abs());
         }
-        self.max_abs_z1 = self.max_abs_z1.max(s.z[0].abs());
-        self.max_abs_u = self.max_abs_u.max(s.u.abs());
-        self.sum_z1_sq += s.z[0] * s.z[0];
+        self.max_abs_z1 = self.max_abs_z1.max(z[0].abs());
+        self.max_abs_u = self.max_abs_u.max(u.abs());
+        self.sum_z1_sq += z[0] * z[0];
         self.count += 1;
-        if s.t >= self.tail_start {
-            self.sum_z1_sq_tail += s.z[0] * s.z[0];
+        if t >= self.tail_start {
+            self.sum_z1_sq_tail += z[0] * z[0];
             self.count_tail += 1;
         }
-        self.t_last = s.t;
+        self.t_last = t;
     }
 
     /// RMS of z1 over all samples.

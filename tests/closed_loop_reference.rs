@@ -38,8 +38,9 @@ fn parse(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
 
 fn compare(preset: &str) {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let reference = std::fs::read_to_string(root.join(format!("tests/data/reference-{preset}.csv")))
-        .expect("committed reference values (scripts/reference-data.sh)");
+    let reference =
+        std::fs::read_to_string(root.join(format!("tests/data/reference-{preset}.csv")))
+            .expect("committed reference values (scripts/reference-data.sh)");
     let out = std::env::temp_dir().join(format!(
         "servo-fmu-reference-{preset}-{}.csv",
         std::process::id()

@@ -179,9 +179,11 @@ fn run(a: &Args) -> Result<Summary, String> {
                 result = Err(e);
                 break 'outer;
             }
-            summary.add(&cl.sample());
+            summary.add_loop(&cl); // the figures of summary.add(&cl.sample()), cheaper
         }
-        write(&mut out, &row(&cl.sample(), two_chamber))?;
+        if out.is_some() {
+            write(&mut out, &row(&cl.sample(), two_chamber))?;
+        }
     }
     if let Some(f) = out.as_mut() {
         f.flush().map_err(|e| format!("write error: {e}"))?;

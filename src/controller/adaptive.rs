@@ -28,6 +28,16 @@ pub(crate) struct TauCoeffs {
     pub b: [f64; 3],
 }
 
+/// The parameter products of [`TauCoeffs`] that do not depend on the stage: -Theta1
+/// scale1, -Theta2 scale2, Theta3 scale3 and b_i = -Theta_i sigma_i ([M14], 3.2), computed
+/// once per step instead of at each stage (the same roundings: the stage factors multiply
+/// these products in the order of [`ControllerParams::tau_coeffs`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TauConsts {
+    pub ts: [f64; 3],
+    pub b: [f64; 3],
+}
+
 /// Which stage of a classical RK4 step a fused weight update serves (see
 /// [`ControllerParams::fused_weight_stage`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -241,6 +251,32 @@ impl ControllerParams {
         }
     }
 
+    /// The stage-independent products of [`ControllerParams::tau_coeffs`].
+    #[inline]
+    pub(crate) fn tau_consts(&self) -> TauConsts {
+        let sc = &self.net.scale;
+        let th = &self.theta;
+        let sg = &self.sigma;
+        TauConsts {
+            ts: [-th[0] * sc[0], -th[1] * sc[1], th[2] * sc[2]],
+            b: [-th[0] * sg[0], -th[1] * sg[1], -th[2] * sg[2]],
+        }
+    }
+
+    /// [`ControllerParams::tau_coeffs`] from [`ControllerParams::tau_consts`] (the same
+    /// values: the products are formed left to right in both).
+    #[inline(always)]
+    pub(crate) fn tau_coeffs_with(k: &TauConsts, x2: f64, s3: f64, g: f64, u: f64) -> TauCoeffs {
+        TauCoeffs {
+            a: [
+                k.ts[0] * x2 * s3,    // [M14] tau1 = -Theta1 (Phi1 x2 s3 + sigma1 W1)
+                k.ts[1] * s3,         // [M14] tau2 = -Theta2 (Phi2 s3 + sigma2 W2)
+                k.ts[2] * s3 * g * u, // [M14] tau3 = Theta3 (Phi3 s3 g u - sigma3 W3)
+            ],
+            b: k.b,
+        }
+    }
+
     /// The network estimates W_i^T Phi_i from basis values `phi` (the first n entries, in
     /// the order and with the arithmetic of [`ControllerParams::f_hat`], so the result is the
     /// same).
@@ -272,13 +308,15 @@ impl ControllerParams {
     /// (w_norm_max = +inf). Returns false if some |tau_ij| > 1e300 or |W_ij| > 1e150 (or one
     /// is not finite), or
     /// (last stage) a weight is not finite: the caller then redoes the step on the checked
-    /// path, which reports the error.
+    /// path, which reports the error. `unit_phi`: the basis is the constant phi = 1 (3.2),
+    /// so that a_i phi is a_i exactly and the product is left out.
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[inline(always)]
     pub(crate) fn fused_weight_stage(
         &self,
         stage: RkStage,
         c: &TauCoeffs,
+        unit_phi: bool,
         phi: &[f64],
         base: &Weights,
         tmp: &mut Weights,
@@ -292,12 +330,14 @@ impl ControllerParams {
         let mf3 = self.m_f3;
         let mut ok = true;
         if n == 1 {
-            // one node (the constant basis): no loops
-            let p = phi[0];
-            for i in 0..3 {
-                let (t, a) = (&mut tmp.w[i][0], &mut acc.w[i][0]);
-                ok &= fused_node(stage, i, c, mf3, bk, ck, p, base.w[i][0], t, a);
-            }
+            // one node: no loops; the constant basis with phi = 1 (a 1.0 = a exactly)
+            let p = if unit_phi { 1.0 } else { phi[0] };
+            let [b1, b2, b3] = [base.w[0][0], base.w[1][0], base.w[2][0]];
+            let [t1, t2, t3] = &mut tmp.w;
+            let [a1, a2, a3] = &mut acc.w;
+            ok &= fused_node(stage, 0, c, mf3, bk, ck, p, b1, &mut t1[0], &mut a1[0]);
+            ok &= fused_node(stage, 1, c, mf3, bk, ck, p, b2, &mut t2[0], &mut a2[0]);
+            ok &= fused_node(stage, 2, c, mf3, bk, ck, p, b3, &mut t3[0], &mut a3[0]);
             return ok;
         }
         let phi = &phi[..n];

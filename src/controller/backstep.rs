@@ -112,7 +112,7 @@ impl Chain {
     /// `Some` exactly when `checked` succeeds, with the same values; `None` sends the caller
     /// to `checked` for the error.
     #[inline(always)]
-    fn unchecked(r: &Reference, c: &Constraints, m: &Measurement) -> Option<Chain> {
+    pub(crate) fn unchecked(r: &Reference, c: &Constraints, m: &Measurement) -> Option<Chain> {
         let gn = &c.gains;
         let yd = &r.yd;
         let ka1 = c.ka[0][0];

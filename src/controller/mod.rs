@@ -28,8 +28,8 @@ mod reference;
 pub use reference::{PhaseStep, Phases};
 
 use crate::model::{finite, require, ModelError};
-pub(crate) use adaptive::RkStage;
 use adaptive::Stage;
+pub(crate) use adaptive::{RkStage, TauCoeffs};
 use backstep::Chain;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -574,6 +574,77 @@ impl ControllerParams {
             u_unsat,
             alpha_dot: [ch.alpha1d, tl.alpha2d],
         })
+    }
+
+    /// [`ControllerParams::evaluate_with_f_hat`] for the closed loop's fused step: the same
+    /// values in the same order, with every check (barriers, finiteness, node count, the
+    /// sign of the denominator) folded into one test at the end. Writes `out` and returns
+    /// true exactly when `evaluate_with_f_hat` would succeed with the same `out`; otherwise
+    /// leaves `out` unchanged and returns false (the caller then takes the checked path,
+    /// which reports the error). `n_w` is the weights' node count.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub(crate) fn evaluate_fast(
+        &self,
+        r: &Reference,
+        c: &Constraints,
+        m: &Measurement,
+        n_w: usize,
+        f: [f64; 3],
+        out: &mut ControlOutput,
+    ) -> bool {
+        let Some(ch) = Chain::unchecked(r, c, m) else {
+            return false;
+        };
+        let tl = ch.tail(r, c, m);
+        let n = self.net.nodes();
+        let [z1, z2, z3] = ch.z;
+        // [M13] N = -beta3 z3 + W1^T Phi1 x2 + W2^T Phi2 + alpha2' - rho23 z2 - z3/(2 (k_a3^2 - z3^2))
+        let numerator = -c.gains.beta[2] * z3 + f[0] * m.x2 + f[1] + tl.alpha2d
+            - tl.rho23 * z2
+            - z3 / (2.0 * ch.d3);
+        // [M13] evaluation order: sgn(u) = sgn(N) (denominator > 0), sgn(0) = +1.
+        let g = self.g_value(numerator >= 0.0, m.pl);
+        let den = f[2] * g; // [M13] W3^T Phi3 g
+        let u_unsat = numerator / den; // [M13] u = N/(W3^T Phi3 g)
+                                       // model.md 5: f_hat, N and u finite (v 0 is 0 exactly for finite v, NaN otherwise),
+                                       // den > 0 (false for NaN), the node count that of the configuration
+        let zero = |v: f64| v * 0.0;
+        let ok = ((zero(f[0]) + zero(f[1])) + (zero(f[2]) + zero(numerator)) + zero(u_unsat)
+            == 0.0)
+            & (den > 0.0)
+            & (n != 0)
+            & (n <= MAX_NODES)
+            & (n_w == n);
+        if !ok {
+            return false;
+        }
+        let um = self.u_max;
+        let u = if u_unsat > um {
+            um
+        } else if u_unsat < -um {
+            -um
+        } else {
+            u_unsat
+        }; // 1.2 command saturation |u| <= u_max
+        let ka = [c.ka[0][0], c.ka[1][0], c.ka[2][0]];
+        let usage = (z1.abs() / ka[0])
+            .max(z2.abs() / ka[1])
+            .max(z3.abs() / ka[2]);
+        *out = ControlOutput {
+            u,
+            z: ch.z,
+            alpha: [ch.alpha1, ch.alpha2],
+            ka,
+            kb: [c.kb[0][0], c.kb[1][0], c.kb[2][0]],
+            g,
+            f_hat: f,
+            barrier_usage: usage,
+            numerator,
+            u_unsat,
+            alpha_dot: [ch.alpha1d, tl.alpha2d],
+        };
+        true
     }
 
     /// The adaptive laws [M14] with the projections: dw = W' at a stage, with u the command

@@ -100,7 +100,7 @@ impl NetworkConfig {
             let shift = if self.normalized { e_min } else { 0.0 };
             let mut sum = 0.0;
             for fk in fd.iter_mut() {
-                *fk = (shift - *fk).exp(); // (13) factor exp(-(X_d - mu_d)^2/eta^2), shifted
+                *fk = crate::math::exp(shift - *fk); // (13) factor exp(-(X_d - mu_d)^2/eta^2), shifted
                 sum += *fk;
             }
             norm *= sum;

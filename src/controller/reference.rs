@@ -2,6 +2,7 @@
 //! exact derivatives up to the third (model.md 2).
 
 use super::{Constraints, ControllerParams, Reference, TimeGains};
+use crate::math;
 use serde::{Deserialize, Serialize};
 
 /// [M7] yd = Ad atan(sin(wd t)) (1 - e^{-t}) and yd', yd'', yd''' at t.
@@ -9,8 +10,8 @@ use serde::{Deserialize, Serialize};
 /// Cost: one sin/cos pair, one atan, one exp.
 #[inline]
 pub fn builtin_reference(ad: f64, wd: f64, t: f64) -> Reference {
-    let (s, c) = (wd * t).sin_cos();
-    builtin_reference_from(ad, wd, s, c, (-t).exp())
+    let (s, c) = math::sin_cos(wd * t);
+    builtin_reference_from(ad, wd, s, c, math::exp(-t))
 }
 
 /// [M7] from s = sin(wd t), c = cos(wd t) and e = e^{-t}.
@@ -19,7 +20,7 @@ pub fn builtin_reference_from(ad: f64, wd: f64, s: f64, c: f64, e: f64) -> Refer
     let s2 = s * s;
     let q = 1.0 + s2; // [M7] q = 1 + s^2
     let iq = 1.0 / q;
-    let a0 = ad * s.atan(); // [M7] a = Ad atan(s)
+    let a0 = ad * math::atan(s); // [M7] a = Ad atan(s)
     let a1 = ad * wd * c * iq; // [M7] a' = Ad wd c/q
     let a2 = -ad * wd * wd * s * (3.0 - s2) * iq * iq; // [M7] a'' = -Ad wd^2 s (3 - s^2)/q^2
     let a3 = -ad * wd * wd * wd * c * (3.0 - 12.0 * s2 + s2 * s2) * iq * iq * iq; // [M7] a'''
@@ -46,7 +47,7 @@ pub fn sinusoidal_constraints(
     d: &[f64; 3],
     t: f64,
 ) -> Constraints {
-    let (s, co) = (wk * t).sin_cos();
+    let (s, co) = math::sin_cos(wk * t);
     sinusoidal_constraints_from(c, a, wk, d, s, co)
 }
 
@@ -123,9 +124,9 @@ impl ControllerParams {
     /// The [`Phases`] at t (three sin/cos pairs, one exp).
     #[inline]
     pub fn phases(&self, t: f64) -> Phases {
-        let (sd, cd) = (self.wd * t).sin_cos();
-        let (sk, ck) = (self.kb_w * t).sin_cos();
-        let (s1, c1) = t.sin_cos();
+        let (sd, cd) = math::sin_cos(self.wd * t);
+        let (sk, ck) = math::sin_cos(self.kb_w * t);
+        let (s1, c1) = math::sin_cos(t);
         Phases {
             sd,
             cd,
@@ -133,7 +134,7 @@ impl ControllerParams {
             ck,
             s1,
             c1,
-            e: (-t).exp(),
+            e: math::exp(-t),
         }
     }
 
