@@ -22,7 +22,7 @@
 
 use crate::controller::{
     BasisKind, Constraints, ControlOutput, ControllerParams, Measurement, NodeVec, PhaseStep,
-    Phases, Reference, RkStage, TauCoeffs, Weights,
+    Phases, Reference, RkStage, TauCoeffs, TauConsts, Weights,
 };
 use crate::model::{finite, ModelError, StepResult};
 use crate::ode::{OdeState, OdeSystem, Rk4, SubSteps};
@@ -76,8 +76,8 @@ impl TimeSample {
         self.t = t;
         self.ph = ph;
         self.r = p.controller.reference_from(&ph);
-        self.c = p.controller.constraints_from(&ph);
-        // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
+        p.controller.constraints_into(&ph, &mut self.c); // in place: no 312-byte copy
+                                                         // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
         self.w = p.w_amp * (ph.s1 + 2.0);
     }
 }
@@ -100,10 +100,17 @@ impl TimeCache {
     /// The slot holding t, if any: RK4's last stage t + h and the step's end t0 + (k+1) h
     /// differ by an ulp or so: treat them as one instant (1e-15 relative is far below any
     /// effect on the loop).
-    #[inline]
+    #[inline(always)]
     fn find(&self, t: f64) -> Option<usize> {
         let tol = 4.0 * f64::EPSILON * t.abs().max(1.0);
-        (0..2).find(|&k| self.valid[k] && (self.slots[k].t - t).abs() <= tol)
+        let hit = |k: usize| self.valid[k] & ((self.slots[k].t - t).abs() <= tol);
+        if hit(0) {
+            Some(0)
+        } else if hit(1) {
+            Some(1)
+        } else {
+            None
+        }
     }
 
     #[inline]
@@ -116,7 +123,7 @@ impl TimeCache {
         &self.slots[k]
     }
 
-    #[inline]
+    #[inline(always)]
     fn get(&mut self, t: f64, p: &Preset) -> &TimeSample {
         match self.find(t) {
             Some(k) => &self.slots[k],
@@ -126,7 +133,7 @@ impl TimeCache {
 
     /// The sample at the midpoint `t0 + half` of a step from `t0`: from the phases at t0
     /// (which the step's first stage has just looked up) advanced by `half`.
-    #[inline]
+    #[inline(always)]
     fn get_mid(&mut self, t0: f64, half: f64, p: &Preset) -> &TimeSample {
         let t = t0 + half;
         if let Some(k) = self.find(t) {
@@ -147,6 +154,48 @@ impl TimeCache {
             None => p.controller.phases(t),
         };
         self.insert(t, ph, p)
+    }
+}
+
+/// What the stages of a fused step share: the plant and controller constants and the held
+/// command.
+struct Held<'a> {
+    k: &'a PlantCoeffs,
+    ctl: &'a ControllerParams,
+    tc: &'a TauConsts,
+    u: f64,
+    d: f64,
+}
+
+impl Held<'_> {
+    /// The stage quantities at a stage point (plant derivative into `dx`, the tau
+    /// coefficients of [M14], phi unless `UNIT`), or None where the checked path must take
+    /// over.
+    #[inline(always)]
+    fn stage<const UNIT: bool>(
+        &self,
+        ts: f64,
+        smp: &TimeSample,
+        x: &PlantState,
+        dx: &mut PlantState,
+        phi: &mut NodeVec,
+    ) -> Option<TauCoeffs> {
+        let (k, ctl, u) = (self.k, self.ctl, self.u);
+        let inp = PlantInputs {
+            u,
+            d: self.d,
+            d_dot: 0.0,
+            w: smp.w,
+        };
+        k.rhs(ts, x, &inp, dx).ok()?;
+        let m = k.measure(x);
+        let s3 = ctl.stage_s3(ts, &smp.r, &smp.c, &m)?;
+        let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
+        if !UNIT {
+            let phi_w = phi.as_mut_slice();
+            ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
+        }
+        Some(ControllerParams::tau_coeffs_with(self.tc, m.x2, s3, g, u))
     }
 }
 
@@ -263,6 +312,54 @@ pub struct ClosedLoop {
     coeffs: Option<CoeffsMemo>,
 }
 
+/// Whether two parameter sets are the same bits (so that their derived constants are the
+/// same, NaN included): one branch-free comparison instead of fourteen.
+#[inline(always)]
+fn same_params(a: &PlantParams, b: &PlantParams) -> bool {
+    // exhaustive: a new parameter field does not compile until it is compared here
+    let f = |p: &PlantParams| {
+        let PlantParams {
+            variant: _,
+            m,
+            area,
+            b,
+            bv,
+            ps,
+            pr,
+            v01,
+            v02,
+            cm,
+            kf,
+            u_max,
+            tau_v,
+            stroke,
+            length_scale,
+        } = *p;
+        [
+            m,
+            area,
+            b,
+            bv,
+            ps,
+            pr,
+            v01,
+            v02,
+            cm,
+            kf,
+            u_max,
+            tau_v,
+            stroke,
+            length_scale,
+        ]
+    };
+    let (fa, fb) = (f(a), f(b));
+    let mut diff = 0u64;
+    for i in 0..fa.len() {
+        diff |= fa[i].to_bits() ^ fb[i].to_bits();
+    }
+    diff == 0 && a.variant == b.variant
+}
+
 /// [`PlantCoeffs`] with the [`PlantParams`] they were derived from.
 #[derive(Debug, Clone, Copy)]
 struct CoeffsMemo {
@@ -349,7 +446,7 @@ impl ClosedLoop {
     #[inline]
     fn with_coeffs<R>(&self, f: impl FnOnce(&PlantCoeffs) -> R) -> R {
         match &self.coeffs {
-            Some(m) if m.of == self.preset.plant => f(&m.k),
+            Some(m) if same_params(&m.of, &self.preset.plant) => f(&m.k),
             _ => f(&self.preset.plant.coeffs()),
         }
     }
@@ -359,7 +456,7 @@ impl ClosedLoop {
     /// square root).
     #[inline]
     fn refresh_coeffs(&mut self) {
-        if !matches!(&self.coeffs, Some(m) if m.of == self.preset.plant) {
+        if !matches!(&self.coeffs, Some(m) if same_params(&m.of, &self.preset.plant)) {
             self.rebuild_coeffs();
         }
     }
@@ -551,29 +648,18 @@ impl ClosedLoop {
             return false;
         }
 
-        // The stage quantities at a stage point (plant derivative into dx, tau
-        // coefficients, phi), or None where the checked path must take over.
-        let stage = |ts: f64,
-                     smp: &TimeSample,
-                     x: &PlantState,
-                     dx: &mut PlantState,
-                     phi: &mut NodeVec|
-         -> Option<TauCoeffs> {
-            k.rhs(ts, x, &inputs(smp.w), dx).ok()?;
-            let m = k.measure(x);
-            let s3 = ctl.stage_s3(ts, &smp.r, &smp.c, &m)?;
-            let g = ctl.g_value(positive, m.pl); // [M6] g with sgn(u) of the held command
-            if !UNIT {
-                let phi_w = phi.as_mut_slice();
-                ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
-            }
-            Some(ControllerParams::tau_coeffs_with(&tc, m.x2, s3, g, u))
+        let held = Held {
+            k,
+            ctl,
+            tc: &tc,
+            u,
+            d: p.d,
         };
 
         // k2 and k3 at t + h/2 (one time sample for both)
         let tm = t0 + half;
         let smp = cache.get_mid(t0, half, p);
-        let Some(c) = stage(tm, smp, &tmp.x, &mut dx, phi) else {
+        let Some(c) = held.stage::<UNIT>(tm, smp, &tmp.x, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
@@ -594,7 +680,7 @@ impl ClosedLoop {
         ) {
             return false;
         }
-        let Some(c) = stage(tm, smp, &tmp.x, &mut dx, phi) else {
+        let Some(c) = held.stage::<UNIT>(tm, smp, &tmp.x, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
@@ -619,7 +705,7 @@ impl ClosedLoop {
         // k4 at t + h
         let tl = t0 + h;
         let smp = cache.get(tl, p);
-        let Some(c) = stage(tl, smp, &tmp.x, &mut dx, phi) else {
+        let Some(c) = held.stage::<UNIT>(tl, smp, &tmp.x, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
@@ -783,6 +869,29 @@ mod tests {
                 assert_eq!(a.out, b.out, "step {k}");
                 assert_eq!(a.reference, b.reference);
             }
+        }
+    }
+
+    /// The plant constants are a memo: a parameter changed between steps (the preset is
+    /// public) takes effect at the next step, as with constants built afresh.
+    #[test]
+    fn plant_parameter_change_between_steps_takes_effect() {
+        let p = presets::physical();
+        let mut a = ClosedLoop::new(p, 0.0).unwrap();
+        for k in 0..100 {
+            a.step_to(p.step, (k + 1) as f64 * p.step).unwrap();
+        }
+        let mut b = a.clone();
+        a.preset.plant.bv *= 0.8;
+        b.preset.plant.bv *= 0.8;
+        for k in 100..300 {
+            let t_end = (k + 1) as f64 * p.step;
+            a.step_to(p.step, t_end).unwrap();
+            let kb = b.preset.plant.coeffs();
+            b.checked_step(&kb, p.step, t_end).unwrap();
+            assert_eq!(a.state, b.state, "step {k}");
+            assert_eq!(a.out, b.out, "step {k}");
+            assert_eq!(a.sample(), b.sample(), "step {k}");
         }
     }
 

@@ -68,26 +68,25 @@ fn w3_rule(i: usize, tau: f64, w: f64, m_f3: f64) -> f64 {
     }
 }
 
-/// One node of [`ControllerParams::fused_weight_stage`] for network `i`: tau at the stage
-/// weight (`base` at the first stage, `tmp` otherwise), the W3 rule, the stage update.
-/// Returns false where the fused path must give up.
+/// One node of [`ControllerParams::fused_weight_stage`] for network `i` (the one-node
+/// path): tau at the stage weight (`base` at the first stage, `tmp` otherwise), the W3
+/// rule, the stage update, with the checks left to the caller: returns
+/// (|tau|, |W| at the stage, the last stage's new weight is finite). `k` = (m_f3, bk, ck, phi).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn fused_node(
+fn fused_one(
     stage: RkStage,
     i: usize,
     c: &TauCoeffs,
-    mf3: f64,
-    bk: f64,
-    ck: f64,
-    phi: f64,
+    k: (f64, f64, f64, f64),
     base: f64,
     tmp: &mut f64,
     acc: &mut f64,
-) -> bool {
+) -> (f64, f64, bool) {
+    let (mf3, bk, ck, phi) = k;
     let wj = if stage == RkStage::First { base } else { *tmp };
     let tau = w3_rule(i, c.a[i] * phi + c.b[i] * wj, wj, mf3); // [M14] tau_ij, 3.3
-    let mut ok = (tau.abs() <= TAU_LIMIT) & (wj.abs() <= W_LIMIT);
+    let mut fin = true;
     match stage {
         RkStage::First => {
             *acc = wj + bk * tau; // RK4: x + h/6 k1
@@ -102,11 +101,11 @@ fn fused_node(
             if i == 2 && v < mf3 {
                 v = mf3; // 3.3: W3j <- max(W3j, m_f3) after the step
             }
-            ok &= v.is_finite();
+            fin = v.is_finite();
             *acc = v;
         }
     }
-    ok
+    (tau.abs(), wj.abs(), fin)
 }
 
 const FIRST: u8 = 0;
@@ -114,7 +113,7 @@ const MID: u8 = 1;
 const LAST: u8 = 2;
 
 /// One network's pass of [`ControllerParams::fused_weight_stage`] over n nodes (`phi`,
-/// `base`, `tmp`, `acc` of equal length), the same operations as [`fused_node`] without
+/// `base`, `tmp`, `acc` of equal length), the same operations as [`fused_one`] without
 /// branches: `k` = (a_i, b_i, m_f3, bk, ck), `W3` = the network is W3 (3.3 rules).
 #[inline(always)]
 fn pass<const STAGE: u8, const W3: bool>(
@@ -223,7 +222,7 @@ impl ControllerParams {
     /// s3 = z3/(k_a3^2 - z3^2) (3.3) of the chain at a stage, or `None` where
     /// [`ControllerParams::weight_rhs`] would fail in the chain (the caller then takes the
     /// checked path, which reports the error).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn stage_s3(
         &self,
         t: f64,
@@ -280,7 +279,7 @@ impl ControllerParams {
     /// The network estimates W_i^T Phi_i from basis values `phi` (the first n entries, in
     /// the order and with the arithmetic of [`ControllerParams::f_hat`], so the result is the
     /// same).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn f_hat_from_phi(&self, phi: &[f64], w: &Weights) -> [f64; 3] {
         let n = w.active().min(phi.len());
         let [w1, w2, w3] = &w.w;
@@ -335,10 +334,13 @@ impl ControllerParams {
             let [b1, b2, b3] = [base.w[0][0], base.w[1][0], base.w[2][0]];
             let [t1, t2, t3] = &mut tmp.w;
             let [a1, a2, a3] = &mut acc.w;
-            ok &= fused_node(stage, 0, c, mf3, bk, ck, p, b1, &mut t1[0], &mut a1[0]);
-            ok &= fused_node(stage, 1, c, mf3, bk, ck, p, b2, &mut t2[0], &mut a2[0]);
-            ok &= fused_node(stage, 2, c, mf3, bk, ck, p, b3, &mut t3[0], &mut a3[0]);
-            return ok;
+            let k = (mf3, bk, ck, p);
+            let (s1, w1, v1) = fused_one(stage, 0, c, k, b1, &mut t1[0], &mut a1[0]);
+            let (s2, w2, v2) = fused_one(stage, 1, c, k, b2, &mut t2[0], &mut a2[0]);
+            let (s3, w3, v3) = fused_one(stage, 2, c, k, b3, &mut t3[0], &mut a3[0]);
+            // one test for the three networks: the sums bound every term (and are NaN or
+            // infinite if one is)
+            return ((s1 + s2) + s3 <= TAU_LIMIT) & ((w1 + w2) + w3 <= W_LIMIT) & v1 & v2 & v3;
         }
         let phi = &phi[..n];
         for i in 0..3 {

@@ -130,12 +130,13 @@ impl Chain {
         let alpha2 = -gn.beta[1] * z2 + alpha1d - rho12 * z1; // [M11] (19)
         let z3 = m.x3 - alpha2; // [M12] z3 = x3 - alpha2
         let d3 = (ka3 - z3) * (ka3 + z3); // k_a3^2 - z3^2
-                                          // model.md 5: inputs finite (v 0 is 0 exactly for finite v, NaN otherwise), the
-                                          // gains valid, |z_i| < k_ai < inf (false for a NaN or infinite z_i or k_ai).
+                                          // model.md 5: inputs finite, the gains valid, |z_i| < k_ai < inf (false for a NaN or
+                                          // infinite z_i or k_ai). A non-finite x1, x2, x3, yd, yd' or yd'' makes z1, z2 or
+                                          // z3 non-finite (each enters one of them additively: x - y is non-finite whenever x
+                                          // or y is), so only PL and yd''' need a test of their own (v 0 is 0 exactly for
+                                          // finite v, NaN otherwise).
         let zero = |v: f64| v * 0.0;
-        let inputs = (zero(m.x1) + zero(m.x2)) + (zero(m.x3) + zero(m.pl));
-        let refs = (zero(yd[0]) + zero(yd[1])) + (zero(yd[2]) + zero(yd[3]));
-        let ok = (inputs + refs == 0.0)
+        let ok = (zero(m.pl) + zero(yd[3]) == 0.0)
             & (gn.beta[0] > 0.0)
             & (z1.abs() < ka1)
             & (z2.abs() < ka2)
@@ -215,7 +216,7 @@ impl Chain {
     }
 
     /// alpha1'', alpha2', rho12', rho23 (3.1, [M13]).
-    #[inline]
+    #[inline(always)]
     pub fn tail(&self, r: &Reference, c: &Constraints, m: &Measurement) -> Tail {
         let yd = &r.yd;
         let ka1 = &c.ka[0];

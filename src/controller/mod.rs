@@ -29,7 +29,7 @@ pub use reference::{PhaseStep, Phases};
 
 use crate::model::{finite, require, ModelError};
 use adaptive::Stage;
-pub(crate) use adaptive::{RkStage, TauCoeffs};
+pub(crate) use adaptive::{RkStage, TauCoeffs, TauConsts};
 use backstep::Chain;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -374,7 +374,7 @@ impl ControllerParams {
     }
 
     /// The time-only quantities of (20) and 3.1 for given k_ai..k_ai'''.
-    #[inline]
+    #[inline(always)]
     pub fn time_gains(&self, ka: &[[f64; 4]; 3]) -> TimeGains {
         let ik = [1.0 / ka[0][0], 1.0 / ka[1][0], 1.0 / ka[2][0]];
         let r = [ka[0][1] * ik[0], ka[1][1] * ik[1], ka[2][1] * ik[2]]; // 3: r_i = k_ai'/k_ai
@@ -457,7 +457,7 @@ impl ControllerParams {
 
     /// g of [M13] for a command of sign `positive` (sgn(0) = +1): constant, or
     /// sqrt(max(Ps - sgn(u) PL, floor Ps)/2) from the measured PL.
-    #[inline]
+    #[inline(always)]
     pub fn g_value(&self, positive: bool, pl: f64) -> f64 {
         match self.g {
             GMode::Constant(g) => g,
@@ -631,19 +631,18 @@ impl ControllerParams {
         let usage = (z1.abs() / ka[0])
             .max(z2.abs() / ka[1])
             .max(z3.abs() / ka[2]);
-        *out = ControlOutput {
-            u,
-            z: ch.z,
-            alpha: [ch.alpha1, ch.alpha2],
-            ka,
-            kb: [c.kb[0][0], c.kb[1][0], c.kb[2][0]],
-            g,
-            f_hat: f,
-            barrier_usage: usage,
-            numerator,
-            u_unsat,
-            alpha_dot: [ch.alpha1d, tl.alpha2d],
-        };
+        // field by field: no 224-byte temporary
+        out.u = u;
+        out.z = ch.z;
+        out.alpha = [ch.alpha1, ch.alpha2];
+        out.ka = ka;
+        out.kb = [c.kb[0][0], c.kb[1][0], c.kb[2][0]];
+        out.g = g;
+        out.f_hat = f;
+        out.barrier_usage = usage;
+        out.numerator = numerator;
+        out.u_unsat = u_unsat;
+        out.alpha_dot = [ch.alpha1d, tl.alpha2d];
         true
     }
 

@@ -1,7 +1,7 @@
 //! The built-in reference [M7] and the time-varying constraints [M8]-[M9], each with its
 //! exact derivatives up to the third (model.md 2).
 
-use super::{Constraints, ControllerParams, Reference, TimeGains};
+use super::{Constraints, ControllerParams, Reference};
 use crate::math;
 use serde::{Deserialize, Serialize};
 
@@ -61,21 +61,32 @@ pub fn sinusoidal_constraints_from(
     s: f64,
     co: f64,
 ) -> Constraints {
-    let kb = |i: usize| {
-        [
+    let mut out = Constraints::default();
+    sinusoidal_constraints_into(c, a, wk, d, s, co, &mut out);
+    out
+}
+
+/// [`sinusoidal_constraints_from`] written into `out.kb`, `out.ka` (gains untouched).
+#[inline(always)]
+pub fn sinusoidal_constraints_into(
+    c: &[f64; 3],
+    a: &[f64; 3],
+    wk: f64,
+    d: &[f64; 3],
+    s: f64,
+    co: f64,
+    out: &mut Constraints,
+) {
+    for i in 0..3 {
+        let kb = [
             c[i] + a[i] * s,           // [M8] k_bi
             a[i] * wk * co,            // [M8] k_bi'
             -a[i] * wk * wk * s,       // [M8] k_bi''
             -a[i] * wk * wk * wk * co, // [M8] k_bi'''
-        ]
-    };
-    let kb = [kb(0), kb(1), kb(2)];
-    // [M9] k_ai = k_bi - D_i (D_i constant)
-    let ka = |i: usize| [kb[i][0] - d[i], kb[i][1], kb[i][2], kb[i][3]];
-    Constraints {
-        kb,
-        ka: [ka(0), ka(1), ka(2)],
-        gains: TimeGains::default(),
+        ];
+        out.kb[i] = kb;
+        // [M9] k_ai = k_bi - D_i (D_i constant)
+        out.ka[i] = [kb[0] - d[i], kb[1], kb[2], kb[3]];
     }
 }
 
@@ -155,9 +166,15 @@ impl ControllerParams {
     /// [`ControllerParams::constraints`] from the phases at t.
     #[inline]
     pub fn constraints_from(&self, ph: &Phases) -> Constraints {
-        let mut c =
-            sinusoidal_constraints_from(&self.kb_c, &self.kb_a, self.kb_w, &self.d, ph.sk, ph.ck);
-        c.gains = self.time_gains(&c.ka);
+        let mut c = Constraints::default();
+        self.constraints_into(ph, &mut c);
         c
+    }
+
+    /// [`ControllerParams::constraints_from`] written into `c` (no copy of the result).
+    #[inline(always)]
+    pub fn constraints_into(&self, ph: &Phases, c: &mut Constraints) {
+        sinusoidal_constraints_into(&self.kb_c, &self.kb_a, self.kb_w, &self.d, ph.sk, ph.ck, c);
+        c.gains = self.time_gains(&c.ka);
     }
 }

@@ -201,7 +201,7 @@ impl PlantCoeffs {
     /// Right-hand side dx = f(t, x, inputs) of the module documentation's equations.
     /// Errors: V1 or V2 <= 0 (TwoChamber, [`ModelError::StrokeLimit`]); a non-finite
     /// derivative ([`ModelError::NonFinite`], named). No allocation, no panic.
-    #[inline]
+    #[inline(always)]
     pub fn rhs(
         &self,
         t: f64,
@@ -381,6 +381,7 @@ impl PlantCoeffs {
     }
 
     /// Measurement; see [`PlantParams::measure`].
+    #[inline(always)]
     pub fn measure(&self, x: &PlantState) -> Measurement {
         match self.variant {
             PlantVariant::TwoChamber | PlantVariant::Lumped => {

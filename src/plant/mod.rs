@@ -329,6 +329,37 @@ mod tests {
         (a - b).abs() <= rel * a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
     }
 
+    /// The outputs do not read the flow error w (the closed loop's sample leaves it at 0
+    /// instead of evaluating sin t): every variant, both command signs, with a spool lag.
+    #[test]
+    fn outputs_do_not_depend_on_the_flow_error() {
+        let mut lag = presets::physical().plant;
+        lag.tau_v = 3e-3;
+        let lumped = PlantParams {
+            variant: PlantVariant::Lumped,
+            ..presets::physical().plant
+        };
+        for p in [
+            presets::physical().plant,
+            presets::paper().plant,
+            lumped,
+            lag,
+        ] {
+            let x = p.initial_state(0.004, -0.02, 4.1e6, 2.6e6)
+                + PlantState::new(0.0, 0.0, 0.0, 0.0, 0.3);
+            for u in [1.7, -0.4] {
+                let a = PlantInputs {
+                    u,
+                    d: 12.0,
+                    d_dot: 0.0,
+                    w: 0.0,
+                };
+                let b = PlantInputs { w: 2.5e-6, ..a };
+                assert_eq!(p.outputs(&x, &a), p.outputs(&x, &b), "{:?}", p.variant);
+            }
+        }
+    }
+
     /// [M5] and [M1] written out term by term, independently of `PlantCoeffs`.
     #[test]
     fn two_chamber_rhs_matches_hand_evaluation() {
