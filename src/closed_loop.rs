@@ -187,7 +187,8 @@ impl Held<'_> {
             d_dot: 0.0,
             w: smp.w,
         };
-        k.rhs(ts, x, &inp, dx).ok()?;
+        // the new state's finiteness test covers the derivative's (see fused_step)
+        k.rhs_unchecked_finite(ts, x, &inp, dx).ok()?;
         let m = k.measure(x);
         let s3 = ctl.stage_s3(ts, &smp.r, &smp.c, &m)?;
         let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
@@ -622,7 +623,11 @@ impl ClosedLoop {
 
         // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
         let w = cache.get(t0, p).w;
-        if k.rhs(t0, &base.x, &inputs(w), &mut dx).is_err() {
+        // no finiteness test of the stage derivatives: a non-finite one makes the new state
+        // non-finite (acc accumulates h/6, h/3 of each), which is tested below
+        if k.rhs_unchecked_finite(t0, &base.x, &inputs(w), &mut dx)
+            .is_err()
+        {
             return false;
         }
         let m = k.measure(&base.x);

@@ -116,7 +116,7 @@ impl Phases {
     /// The phases dt later: sin(a + b) = sin a cos b + cos a sin b,
     /// cos(a + b) = cos a cos b - sin a sin b, e^{-(t + dt)} = e^{-t} e^{-dt} (a few
     /// roundings: the accuracy of a direct evaluation).
-    #[inline]
+    #[inline(always)]
     pub fn advanced(&self, st: &PhaseStep) -> Phases {
         let d = &st.ph;
         Phases {

@@ -209,6 +209,32 @@ impl PlantCoeffs {
         inp: &PlantInputs,
         dx: &mut PlantState,
     ) -> Result<(), ModelError> {
+        self.rhs_with::<true>(t, x, inp, dx)
+    }
+
+    /// [`PlantCoeffs::rhs`] without the finiteness test of the derivative (the stroke limit
+    /// is still checked): for a caller that tests what the derivatives flow into (the
+    /// closed loop's fused RK4 step tests the new state, which is non-finite whenever a
+    /// stage derivative is, and otherwise redoes the step with [`PlantCoeffs::rhs`]).
+    #[inline(always)]
+    pub(crate) fn rhs_unchecked_finite(
+        &self,
+        t: f64,
+        x: &PlantState,
+        inp: &PlantInputs,
+        dx: &mut PlantState,
+    ) -> Result<(), ModelError> {
+        self.rhs_with::<false>(t, x, inp, dx)
+    }
+
+    #[inline(always)]
+    fn rhs_with<const FINITE: bool>(
+        &self,
+        t: f64,
+        x: &PlantState,
+        inp: &PlantInputs,
+        dx: &mut PlantState,
+    ) -> Result<(), ModelError> {
         let (opening, dxs) = self.opening(x, inp.u);
         let names = match self.variant {
             PlantVariant::TwoChamber => {
@@ -276,7 +302,7 @@ impl PlantCoeffs {
         dx[4] = dxs;
         // One test on the sum in the common case; find the culprit only if it fails (the
         // sum of finite values can overflow, hence the fall-through).
-        if !(dx[0] + dx[1] + dx[2] + dx[3] + dx[4]).is_finite() {
+        if FINITE && !(dx[0] + dx[1] + dx[2] + dx[3] + dx[4]).is_finite() {
             for (i, name) in names.iter().enumerate() {
                 if !dx[i].is_finite() {
                     return Err(ModelError::NonFinite {
