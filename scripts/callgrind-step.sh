@@ -11,8 +11,9 @@
 # Rows:
 # - `cargo bench --bench closed_loop` configurations (paper, physical, physical with
 #   Gaussian networks of 1, 16, 64, 256 nodes): instructions per ClosedLoop::step_to;
-# - servo-sim end to end (the summary sampled at every step, CSV every 0.01 s written to
-#   /dev/null) for paper and physical: instructions per solver step of the whole program;
+# - servo-sim end to end (the summary sampled at every step; without --out, and with the CSV
+#   every 0.01 s written to /dev/null) for paper and physical: instructions per solver step
+#   of the whole program;
 # - fmi2DoStep of ServoLoop and PaperExample through the C ABI (benches/ffi_harness.c,
 #   dlopen of the release library), one internal step per call and the default output
 #   interval 1e-2 s: instructions per fmi2DoStep (inclusive), and per internal step.
@@ -58,15 +59,17 @@ fi
 if [[ $what == all || $what == sim ]]; then
   cargo build --release -q --bin servo-sim
   echo
-  echo "servo-sim end to end (summary at every step, CSV every 0.01 s to /dev/null):"
-  printf '%-32s %14s\n' preset "instr/step"
+  echo "servo-sim end to end (summary at every step; with and without the CSV every 0.01 s):"
+  printf '%-32s %14s %14s\n' preset "no CSV" "CSV /dev/null"
   for cfg in "paper|1e-3|2|6" "physical|1e-4|0.2|0.6"; do
     IFS='|' read -r preset step s1 s2 <<<"$cfg"
-    a=$(total target/release/servo-sim --preset "$preset" --stop "$s1" --out /dev/null)
-    b=$(total target/release/servo-sim --preset "$preset" --stop "$s2" --out /dev/null)
     n1=$(python3 -c "print(round($s1/$step))")
     n2=$(python3 -c "print(round($s2/$step))")
-    printf '%-32s %14s\n' "$preset" "$(per "$a" "$b" "$n1" "$n2")"
+    a=$(total target/release/servo-sim --preset "$preset" --stop "$s1")
+    b=$(total target/release/servo-sim --preset "$preset" --stop "$s2")
+    c=$(total target/release/servo-sim --preset "$preset" --stop "$s1" --out /dev/null)
+    d=$(total target/release/servo-sim --preset "$preset" --stop "$s2" --out /dev/null)
+    printf '%-32s %14s %14s\n' "$preset" "$(per "$a" "$b" "$n1" "$n2")" "$(per "$c" "$d" "$n1" "$n2")"
   done
 fi
 

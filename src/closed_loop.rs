@@ -620,23 +620,28 @@ impl ClosedLoop {
         let tc = ctl.tau_consts();
         let positive = u >= 0.0;
         let mut dx = PlantState::zeros();
+        // the plant parts of base, acc and tmp in locals (registers, no aliasing with the
+        // weights in memory)
+        let bx = base.x;
+        let mut ax = PlantState::zeros();
+        let mut tx = PlantState::zeros();
 
         // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
         let w = cache.get(t0, p).w;
         // no finiteness test of the stage derivatives: a non-finite one makes the new state
         // non-finite (acc accumulates h/6, h/3 of each), which is tested below
-        if k.rhs_unchecked_finite(t0, &base.x, &inputs(w), &mut dx)
+        if k.rhs_unchecked_finite(t0, &bx, &inputs(w), &mut dx)
             .is_err()
         {
             return false;
         }
-        let m = k.measure(&base.x);
+        let m = k.measure(&bx);
         let g = ctl.g_value(positive, m.pl); // [M6] g with sgn(u) of the held command
         let s3 = FirstStage::from_output(out).s3;
         let c = ControllerParams::tau_coeffs_with(&tc, m.x2, s3, g, u);
         for i in 0..5 {
-            acc.x[i] = base.x[i] + h6 * dx[i]; // RK4: x + h/6 k1
-            tmp.x[i] = base.x[i] + half * dx[i]; // RK4: x + h/2 k1
+            ax[i] = bx[i] + h6 * dx[i]; // RK4: x + h/6 k1
+            tx[i] = bx[i] + half * dx[i]; // RK4: x + h/2 k1
         }
         let phi_s = &phi.as_slice()[..n];
         if !ctl.fused_weight_stage(
@@ -664,12 +669,12 @@ impl ClosedLoop {
         // k2 and k3 at t + h/2 (one time sample for both)
         let tm = t0 + half;
         let smp = cache.get_mid(t0, half, p);
-        let Some(c) = held.stage::<UNIT>(tm, smp, &tmp.x, &mut dx, phi) else {
+        let Some(c) = held.stage::<UNIT>(tm, smp, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
-            acc.x[i] += h3 * dx[i]; // RK4: + h/3 k2
-            tmp.x[i] = base.x[i] + half * dx[i]; // RK4: x + h/2 k2
+            ax[i] += h3 * dx[i]; // RK4: + h/3 k2
+            tx[i] = bx[i] + half * dx[i]; // RK4: x + h/2 k2
         }
         let phi_s = &phi.as_slice()[..n];
         if !ctl.fused_weight_stage(
@@ -685,12 +690,12 @@ impl ClosedLoop {
         ) {
             return false;
         }
-        let Some(c) = held.stage::<UNIT>(tm, smp, &tmp.x, &mut dx, phi) else {
+        let Some(c) = held.stage::<UNIT>(tm, smp, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
-            acc.x[i] += h3 * dx[i]; // RK4: + h/3 k3
-            tmp.x[i] = base.x[i] + h * dx[i]; // RK4: x + h k3
+            ax[i] += h3 * dx[i]; // RK4: + h/3 k3
+            tx[i] = bx[i] + h * dx[i]; // RK4: x + h k3
         }
         let phi_s = &phi.as_slice()[..n];
         if !ctl.fused_weight_stage(
@@ -710,11 +715,11 @@ impl ClosedLoop {
         // k4 at t + h
         let tl = t0 + h;
         let smp = cache.get(tl, p);
-        let Some(c) = held.stage::<UNIT>(tl, smp, &tmp.x, &mut dx, phi) else {
+        let Some(c) = held.stage::<UNIT>(tl, smp, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
-            acc.x[i] += h6 * dx[i]; // RK4: + h/6 k4
+            ax[i] += h6 * dx[i]; // RK4: + h/6 k4
         }
         let phi_s = &phi.as_slice()[..n];
         if !ctl.fused_weight_stage(
@@ -730,12 +735,12 @@ impl ClosedLoop {
         ) {
             return false;
         }
-        if !acc.x.iter().all(|v| v.is_finite()) {
+        if !ax.iter().all(|v| v.is_finite()) {
             return false;
         }
 
         // [M13] at (t_end, new state)
-        let m = k.measure(&acc.x);
+        let m = k.measure(&ax);
         let smp = cache.get(t_end, p);
         if !UNIT {
             let phi_w = phi.as_mut_slice();
@@ -751,7 +756,7 @@ impl ClosedLoop {
         if !ctl.evaluate_fast(&smp.r, &smp.c, &m, acc.w.n, f, out) {
             return false;
         }
-        base.x = acc.x;
+        base.x = ax;
         if n == 1 {
             base.w.n = 1;
             for i in 0..3 {
