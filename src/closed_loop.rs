@@ -21,8 +21,8 @@
 //! at t by angle addition, so new sin/cos/exp calls are needed only at t + h.
 
 use crate::controller::{
-    Constraints, ControlOutput, Measurement, NodeVec, PhaseStep, Phases, Reference, RkStage,
-    Weights,
+    BasisKind, Constraints, ControlOutput, ControllerParams, Measurement, NodeVec, PhaseStep,
+    Phases, Reference, RkStage, TauCoeffs, TauConsts, Weights,
 };
 use crate::model::{finite, ModelError, StepResult};
 use crate::ode::{OdeState, OdeSystem, Rk4, SubSteps};
@@ -76,8 +76,8 @@ impl TimeSample {
         self.t = t;
         self.ph = ph;
         self.r = p.controller.reference_from(&ph);
-        self.c = p.controller.constraints_from(&ph);
-        // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
+        p.controller.constraints_into(&ph, &mut self.c); // in place: no 312-byte copy
+                                                         // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
         self.w = p.w_amp * (ph.s1 + 2.0);
     }
 }
@@ -100,10 +100,17 @@ impl TimeCache {
     /// The slot holding t, if any: RK4's last stage t + h and the step's end t0 + (k+1) h
     /// differ by an ulp or so: treat them as one instant (1e-15 relative is far below any
     /// effect on the loop).
-    #[inline]
+    #[inline(always)]
     fn find(&self, t: f64) -> Option<usize> {
         let tol = 4.0 * f64::EPSILON * t.abs().max(1.0);
-        (0..2).find(|&k| self.valid[k] && (self.slots[k].t - t).abs() <= tol)
+        let hit = |k: usize| self.valid[k] & ((self.slots[k].t - t).abs() <= tol);
+        if hit(0) {
+            Some(0)
+        } else if hit(1) {
+            Some(1)
+        } else {
+            None
+        }
     }
 
     #[inline]
@@ -116,7 +123,7 @@ impl TimeCache {
         &self.slots[k]
     }
 
-    #[inline]
+    #[inline(always)]
     fn get(&mut self, t: f64, p: &Preset) -> &TimeSample {
         match self.find(t) {
             Some(k) => &self.slots[k],
@@ -126,7 +133,7 @@ impl TimeCache {
 
     /// The sample at the midpoint `t0 + half` of a step from `t0`: from the phases at t0
     /// (which the step's first stage has just looked up) advanced by `half`.
-    #[inline]
+    #[inline(always)]
     fn get_mid(&mut self, t0: f64, half: f64, p: &Preset) -> &TimeSample {
         let t = t0 + half;
         if let Some(k) = self.find(t) {
@@ -147,6 +154,49 @@ impl TimeCache {
             None => p.controller.phases(t),
         };
         self.insert(t, ph, p)
+    }
+}
+
+/// What the stages of a fused step share: the plant and controller constants and the held
+/// command.
+struct Held<'a> {
+    k: &'a PlantCoeffs,
+    ctl: &'a ControllerParams,
+    tc: &'a TauConsts,
+    u: f64,
+    d: f64,
+}
+
+impl Held<'_> {
+    /// The stage quantities at a stage point (plant derivative into `dx`, the tau
+    /// coefficients of [M14], phi unless `UNIT`), or None where the checked path must take
+    /// over.
+    #[inline(always)]
+    fn stage<const UNIT: bool>(
+        &self,
+        ts: f64,
+        smp: &TimeSample,
+        x: &PlantState,
+        dx: &mut PlantState,
+        phi: &mut NodeVec,
+    ) -> Option<TauCoeffs> {
+        let (k, ctl, u) = (self.k, self.ctl, self.u);
+        let inp = PlantInputs {
+            u,
+            d: self.d,
+            d_dot: 0.0,
+            w: smp.w,
+        };
+        // the new state's finiteness test covers the derivative's (see fused_step)
+        k.rhs_unchecked_finite(ts, x, &inp, dx).ok()?;
+        let m = k.measure(x);
+        let s3 = ctl.stage_s3(ts, &smp.r, &smp.c, &m)?;
+        let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
+        if !UNIT {
+            let phi_w = phi.as_mut_slice();
+            ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
+        }
+        Some(ControllerParams::tau_coeffs_with(self.tc, m.x2, s3, g, u))
     }
 }
 
@@ -257,6 +307,65 @@ pub struct ClosedLoop {
     evaluated: bool,
     #[serde(skip, default = "fused_scratch")]
     fused: Fused,
+    /// The plant's derived constants and the parameters they belong to (rebuilt when
+    /// `preset.plant` changes; not serialised).
+    #[serde(skip)]
+    coeffs: Option<CoeffsMemo>,
+}
+
+/// Whether two parameter sets are the same bits (so that their derived constants are the
+/// same, NaN included): one branch-free comparison instead of fourteen.
+#[inline(always)]
+fn same_params(a: &PlantParams, b: &PlantParams) -> bool {
+    // exhaustive: a new parameter field does not compile until it is compared here
+    let f = |p: &PlantParams| {
+        let PlantParams {
+            variant: _,
+            m,
+            area,
+            b,
+            bv,
+            ps,
+            pr,
+            v01,
+            v02,
+            cm,
+            kf,
+            u_max,
+            tau_v,
+            stroke,
+            length_scale,
+        } = *p;
+        [
+            m,
+            area,
+            b,
+            bv,
+            ps,
+            pr,
+            v01,
+            v02,
+            cm,
+            kf,
+            u_max,
+            tau_v,
+            stroke,
+            length_scale,
+        ]
+    };
+    let (fa, fb) = (f(a), f(b));
+    let mut diff = 0u64;
+    for i in 0..fa.len() {
+        diff |= fa[i].to_bits() ^ fb[i].to_bits();
+    }
+    diff == 0 && a.variant == b.variant
+}
+
+/// [`PlantCoeffs`] with the [`PlantParams`] they were derived from.
+#[derive(Debug, Clone, Copy)]
+struct CoeffsMemo {
+    of: PlantParams,
+    k: PlantCoeffs,
 }
 
 fn zero_state() -> LoopState {
@@ -321,6 +430,7 @@ impl ClosedLoop {
             backup: zero_state(),
             evaluated: false,
             fused: fused_scratch(),
+            coeffs: None,
         };
         let _ = me.evaluate();
         me
@@ -329,7 +439,39 @@ impl ClosedLoop {
     /// The controller's measurement of the current plant state.
     #[inline]
     pub fn measure(&self) -> Measurement {
-        self.preset.plant.measure(&self.state.x)
+        self.with_coeffs(|k| k.measure(&self.state.x))
+    }
+
+    /// Calls `f` with the plant's derived constants: the memo if it belongs to the current
+    /// parameters, else freshly built ones.
+    #[inline]
+    fn with_coeffs<R>(&self, f: impl FnOnce(&PlantCoeffs) -> R) -> R {
+        match &self.coeffs {
+            Some(m) if same_params(&m.of, &self.preset.plant) => f(&m.k),
+            _ => f(&self.preset.plant.coeffs()),
+        }
+    }
+
+    /// Makes the memo of the plant's derived constants belong to `preset.plant` (public: it
+    /// may change between steps), so that a step does not rebuild them (4 divisions and a
+    /// square root).
+    #[inline]
+    fn refresh_coeffs(&mut self) {
+        if !matches!(&self.coeffs, Some(m) if same_params(&m.of, &self.preset.plant)) {
+            self.rebuild_coeffs();
+        }
+    }
+
+    /// A copy of the plant's derived constants (for the checked path).
+    fn coeffs_copy(&self) -> PlantCoeffs {
+        self.with_coeffs(|k| *k)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn rebuild_coeffs(&mut self) {
+        let of = self.preset.plant;
+        self.coeffs = Some(CoeffsMemo { of, k: of.coeffs() });
     }
 
     /// Plant inputs at the current time with the current command.
@@ -338,13 +480,14 @@ impl ClosedLoop {
             u: self.out.u,
             d: self.preset.d,
             d_dot: 0.0,
-            w: self.preset.w_amp * (self.t.sin() + 2.0),
+            w: self.preset.w_amp * (crate::math::sin(self.t) + 2.0),
         }
     }
 
     /// Evaluates the control law at (t, state) and stores it in `out`.
     fn evaluate(&mut self) -> Result<(), ModelError> {
-        let k = self.preset.plant.coeffs();
+        self.refresh_coeffs();
+        let k = self.coeffs_copy();
         self.evaluate_with(&k)
     }
 
@@ -375,9 +518,10 @@ impl ClosedLoop {
     /// the step on the checked path, which reports the error. Both compute the same
     /// values in the same order.
     pub fn step_to(&mut self, h: f64, t_end: f64) -> StepResult {
-        // the preset is public and may change between steps: derive its constants here
-        let k = self.preset.plant.coeffs();
-        if !self.fused_step(&k, h, t_end) {
+        // the preset is public and may change between steps: its constants are checked here
+        self.refresh_coeffs();
+        if !self.fused_step(h, t_end) {
+            let k = self.coeffs_copy();
             self.checked_step(&k, h, t_end)?;
         }
         Ok(self
@@ -420,10 +564,23 @@ impl ClosedLoop {
     /// The fused step: RK4 with the stage updates written straight into the accumulated
     /// new state `acc` and the next stage point `tmp` (no stored k_i), the adaptive law
     /// fused into the weight update, the first stage from the last evaluation (chain and
-    /// phi). Changes nothing but scratch space (and the time cache, a memo) unless the
-    /// whole step, with the evaluation at `t_end`, succeeds; returns whether it did.
+    /// phi), the stages written out one by one (the stage kind known at compile time) and
+    /// the final evaluation of [M13] with its checks folded into one
+    /// ([`ControllerParams::evaluate_fast`]). Changes nothing but scratch space (and the
+    /// time cache, a memo) unless the whole step, with the evaluation at `t_end`, succeeds;
+    /// returns whether it did. Needs the plant constants refreshed (`refresh_coeffs`).
     #[inline]
-    fn fused_step(&mut self, k: &PlantCoeffs, h: f64, t_end: f64) -> bool {
+    fn fused_step(&mut self, h: f64, t_end: f64) -> bool {
+        if self.preset.controller.net.kind == BasisKind::Constant {
+            self.fused_step_with::<true>(h, t_end)
+        } else {
+            self.fused_step_with::<false>(h, t_end)
+        }
+    }
+
+    /// [`Self::fused_step`]; `UNIT`: the constant basis (phi = 1, one node).
+    #[inline(always)]
+    fn fused_step_with<const UNIT: bool>(&mut self, h: f64, t_end: f64) -> bool {
         let ClosedLoop {
             preset: p,
             state: base,
@@ -433,8 +590,13 @@ impl ClosedLoop {
             cache,
             evaluated,
             fused,
+            coeffs,
             ..
         } = self;
+        let Some(memo) = coeffs.as_ref() else {
+            return false;
+        };
+        let k = &memo.k;
         let ctl = &p.controller;
         let n = base.w.active();
         if !*evaluated
@@ -455,24 +617,37 @@ impl ClosedLoop {
             d_dot: 0.0,
             w,
         };
+        let tc = ctl.tau_consts();
+        let positive = u >= 0.0;
         let mut dx = PlantState::zeros();
+        // the plant parts of base, acc and tmp in locals (registers, no aliasing with the
+        // weights in memory)
+        let bx = base.x;
+        let mut ax = PlantState::zeros();
+        let mut tx = PlantState::zeros();
 
         // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
         let w = cache.get(t0, p).w;
-        if k.rhs(t0, &base.x, &inputs(w), &mut dx).is_err() {
+        // no finiteness test of the stage derivatives: a non-finite one makes the new state
+        // non-finite (acc accumulates h/6, h/3 of each), which is tested below
+        if k.rhs_unchecked_finite(t0, &bx, &inputs(w), &mut dx)
+            .is_err()
+        {
             return false;
         }
-        let m = k.measure(&base.x);
-        let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
-        let c = ctl.tau_coeffs(m.x2, FirstStage::from_output(out).s3, g, u);
+        let m = k.measure(&bx);
+        let g = ctl.g_value(positive, m.pl); // [M6] g with sgn(u) of the held command
+        let s3 = FirstStage::from_output(out).s3;
+        let c = ControllerParams::tau_coeffs_with(&tc, m.x2, s3, g, u);
         for i in 0..5 {
-            acc.x[i] = base.x[i] + h6 * dx[i]; // RK4: x + h/6 k1
-            tmp.x[i] = base.x[i] + half * dx[i]; // RK4: x + h/2 k1
+            ax[i] = bx[i] + h6 * dx[i]; // RK4: x + h/6 k1
+            tx[i] = bx[i] + half * dx[i]; // RK4: x + h/2 k1
         }
         let phi_s = &phi.as_slice()[..n];
         if !ctl.fused_weight_stage(
             RkStage::First,
             &c,
+            UNIT,
             phi_s,
             &base.w,
             &mut tmp.w,
@@ -483,60 +658,114 @@ impl ClosedLoop {
             return false;
         }
 
-        // k2, k3, k4 at the stage points
-        let stages = [
-            (t0 + half, h3, half, RkStage::Mid),
-            (t0 + half, h3, h, RkStage::Mid),
-            (t0 + h, h6, 0.0, RkStage::Last),
-        ];
-        for (ts, bk, ck, stage) in stages {
-            let smp = if stage == RkStage::Mid {
-                cache.get_mid(t0, half, p)
-            } else {
-                cache.get(ts, p)
-            };
-            if k.rhs(ts, &tmp.x, &inputs(smp.w), &mut dx).is_err() {
-                return false;
-            }
-            let m = k.measure(&tmp.x);
-            let Some(s3) = ctl.stage_s3(ts, &smp.r, &smp.c, &m) else {
-                return false;
-            };
-            let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
-            let c = ctl.tau_coeffs(m.x2, s3, g, u);
-            let phi_w = phi.as_mut_slice();
-            ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
-            if stage == RkStage::Last {
-                for i in 0..5 {
-                    acc.x[i] += bk * dx[i]; // RK4: + h/6 k4
-                }
-            } else {
-                for i in 0..5 {
-                    acc.x[i] += bk * dx[i]; // RK4: + h/3 k2, k3
-                    tmp.x[i] = base.x[i] + ck * dx[i]; // RK4: x + h/2 k2, x + h k3
-                }
-            }
-            let phi_s = &phi.as_slice()[..n];
-            if !ctl.fused_weight_stage(stage, &c, phi_s, &base.w, &mut tmp.w, &mut acc.w, bk, ck) {
-                return false;
-            }
+        let held = Held {
+            k,
+            ctl,
+            tc: &tc,
+            u,
+            d: p.d,
+        };
+
+        // k2 and k3 at t + h/2 (one time sample for both)
+        let tm = t0 + half;
+        let smp = cache.get_mid(t0, half, p);
+        let Some(c) = held.stage::<UNIT>(tm, smp, &tx, &mut dx, phi) else {
+            return false;
+        };
+        for i in 0..5 {
+            ax[i] += h3 * dx[i]; // RK4: + h/3 k2
+            tx[i] = bx[i] + half * dx[i]; // RK4: x + h/2 k2
         }
-        if !acc.x.iter().all(|v| v.is_finite()) {
+        let phi_s = &phi.as_slice()[..n];
+        if !ctl.fused_weight_stage(
+            RkStage::Mid,
+            &c,
+            UNIT,
+            phi_s,
+            &base.w,
+            &mut tmp.w,
+            &mut acc.w,
+            h3,
+            half,
+        ) {
+            return false;
+        }
+        let Some(c) = held.stage::<UNIT>(tm, smp, &tx, &mut dx, phi) else {
+            return false;
+        };
+        for i in 0..5 {
+            ax[i] += h3 * dx[i]; // RK4: + h/3 k3
+            tx[i] = bx[i] + h * dx[i]; // RK4: x + h k3
+        }
+        let phi_s = &phi.as_slice()[..n];
+        if !ctl.fused_weight_stage(
+            RkStage::Mid,
+            &c,
+            UNIT,
+            phi_s,
+            &base.w,
+            &mut tmp.w,
+            &mut acc.w,
+            h3,
+            h,
+        ) {
+            return false;
+        }
+
+        // k4 at t + h
+        let tl = t0 + h;
+        let smp = cache.get(tl, p);
+        let Some(c) = held.stage::<UNIT>(tl, smp, &tx, &mut dx, phi) else {
+            return false;
+        };
+        for i in 0..5 {
+            ax[i] += h6 * dx[i]; // RK4: + h/6 k4
+        }
+        let phi_s = &phi.as_slice()[..n];
+        if !ctl.fused_weight_stage(
+            RkStage::Last,
+            &c,
+            UNIT,
+            phi_s,
+            &base.w,
+            &mut tmp.w,
+            &mut acc.w,
+            h6,
+            0.0,
+        ) {
+            return false;
+        }
+        if !ax.iter().all(|v| v.is_finite()) {
             return false;
         }
 
         // [M13] at (t_end, new state)
-        let m = k.measure(&acc.x);
+        let m = k.measure(&ax);
         let smp = cache.get(t_end, p);
-        let phi_w = phi.as_mut_slice();
-        ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
-        let f = ctl.f_hat_from_phi(&phi.as_slice()[..n], &acc.w);
-        let Ok(o) = ctl.evaluate_with_f_hat(t_end, &smp.r, &smp.c, &m, &acc.w, f) else {
-            return false;
+        if !UNIT {
+            let phi_w = phi.as_mut_slice();
+            ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
+        }
+        // the constant basis: phi = 1 (3.2), whatever the buffer holds
+        let phi_s = if UNIT {
+            &[1.0][..]
+        } else {
+            &phi.as_slice()[..n]
         };
-        base.copy_active_from(acc);
+        let f = ctl.f_hat_from_phi(phi_s, &acc.w);
+        if !ctl.evaluate_fast(&smp.r, &smp.c, &m, acc.w.n, f, out) {
+            return false;
+        }
+        base.x = ax;
+        if n == 1 {
+            base.w.n = 1;
+            for i in 0..3 {
+                base.w.w[i][0] = acc.w.w[i][0];
+            }
+        } else {
+            base.w.copy_active_from(&acc.w);
+        }
         *t = t_end;
-        *out = o;
         *reference = smp.r;
         true
     }
@@ -578,7 +807,13 @@ impl ClosedLoop {
 
     /// The current values in the paper's symbols.
     pub fn sample(&self) -> Sample {
-        let m = self.measure();
+        self.with_coeffs(|k| self.sample_with(k))
+    }
+
+    /// [`Self::sample`] with the plant's derived constants at hand.
+    #[inline]
+    fn sample_with(&self, k: &PlantCoeffs) -> Sample {
+        let m = k.measure(&self.state.x);
         let n = self.state.w.active();
         let w = |i: usize| -> f64 {
             if n == 1 {
@@ -596,10 +831,16 @@ impl ClosedLoop {
             kb: self.out.kb,
             u: self.out.u,
             w: [w(0), w(1), w(2)],
-            plant: self
-                .preset
-                .plant
-                .outputs(&self.state.x, &self.plant_inputs()),
+            // the outputs read u and d only: the flow error w (a sine of t) is left at 0
+            plant: k.outputs(
+                &self.state.x,
+                &PlantInputs {
+                    u: self.out.u,
+                    d: self.preset.d,
+                    d_dot: 0.0,
+                    w: 0.0,
+                },
+            ),
         }
     }
 
@@ -629,11 +870,8 @@ mod tests {
             let mut b = a.clone();
             for k in 0..3000 {
                 let t_end = (k + 1) as f64 * p.step;
-                let ka = a.preset.plant.coeffs();
-                assert!(
-                    a.fused_step(&ka, p.step, t_end),
-                    "fused path gave up at {k}"
-                );
+                a.refresh_coeffs();
+                assert!(a.fused_step(p.step, t_end), "fused path gave up at {k}");
                 let kb = b.preset.plant.coeffs();
                 b.checked_step(&kb, p.step, t_end).unwrap();
                 assert_eq!(a.t, b.t);
@@ -641,6 +879,29 @@ mod tests {
                 assert_eq!(a.out, b.out, "step {k}");
                 assert_eq!(a.reference, b.reference);
             }
+        }
+    }
+
+    /// The plant constants are a memo: a parameter changed between steps (the preset is
+    /// public) takes effect at the next step, as with constants built afresh.
+    #[test]
+    fn plant_parameter_change_between_steps_takes_effect() {
+        let p = presets::physical();
+        let mut a = ClosedLoop::new(p, 0.0).unwrap();
+        for k in 0..100 {
+            a.step_to(p.step, (k + 1) as f64 * p.step).unwrap();
+        }
+        let mut b = a.clone();
+        a.preset.plant.bv *= 0.8;
+        b.preset.plant.bv *= 0.8;
+        for k in 100..300 {
+            let t_end = (k + 1) as f64 * p.step;
+            a.step_to(p.step, t_end).unwrap();
+            let kb = b.preset.plant.coeffs();
+            b.checked_step(&kb, p.step, t_end).unwrap();
+            assert_eq!(a.state, b.state, "step {k}");
+            assert_eq!(a.out, b.out, "step {k}");
+            assert_eq!(a.sample(), b.sample(), "step {k}");
         }
     }
 

@@ -1,7 +1,8 @@
 //! The built-in reference [M7] and the time-varying constraints [M8]-[M9], each with its
 //! exact derivatives up to the third (model.md 2).
 
-use super::{Constraints, ControllerParams, Reference, TimeGains};
+use super::{Constraints, ControllerParams, Reference};
+use crate::math;
 use serde::{Deserialize, Serialize};
 
 /// [M7] yd = Ad atan(sin(wd t)) (1 - e^{-t}) and yd', yd'', yd''' at t.
@@ -9,8 +10,8 @@ use serde::{Deserialize, Serialize};
 /// Cost: one sin/cos pair, one atan, one exp.
 #[inline]
 pub fn builtin_reference(ad: f64, wd: f64, t: f64) -> Reference {
-    let (s, c) = (wd * t).sin_cos();
-    builtin_reference_from(ad, wd, s, c, (-t).exp())
+    let (s, c) = math::sin_cos(wd * t);
+    builtin_reference_from(ad, wd, s, c, math::exp(-t))
 }
 
 /// [M7] from s = sin(wd t), c = cos(wd t) and e = e^{-t}.
@@ -19,7 +20,7 @@ pub fn builtin_reference_from(ad: f64, wd: f64, s: f64, c: f64, e: f64) -> Refer
     let s2 = s * s;
     let q = 1.0 + s2; // [M7] q = 1 + s^2
     let iq = 1.0 / q;
-    let a0 = ad * s.atan(); // [M7] a = Ad atan(s)
+    let a0 = ad * math::atan(s); // [M7] a = Ad atan(s)
     let a1 = ad * wd * c * iq; // [M7] a' = Ad wd c/q
     let a2 = -ad * wd * wd * s * (3.0 - s2) * iq * iq; // [M7] a'' = -Ad wd^2 s (3 - s^2)/q^2
     let a3 = -ad * wd * wd * wd * c * (3.0 - 12.0 * s2 + s2 * s2) * iq * iq * iq; // [M7] a'''
@@ -46,7 +47,7 @@ pub fn sinusoidal_constraints(
     d: &[f64; 3],
     t: f64,
 ) -> Constraints {
-    let (s, co) = (wk * t).sin_cos();
+    let (s, co) = math::sin_cos(wk * t);
     sinusoidal_constraints_from(c, a, wk, d, s, co)
 }
 
@@ -60,21 +61,32 @@ pub fn sinusoidal_constraints_from(
     s: f64,
     co: f64,
 ) -> Constraints {
-    let kb = |i: usize| {
-        [
+    let mut out = Constraints::default();
+    sinusoidal_constraints_into(c, a, wk, d, s, co, &mut out);
+    out
+}
+
+/// [`sinusoidal_constraints_from`] written into `out.kb`, `out.ka` (gains untouched).
+#[inline(always)]
+pub fn sinusoidal_constraints_into(
+    c: &[f64; 3],
+    a: &[f64; 3],
+    wk: f64,
+    d: &[f64; 3],
+    s: f64,
+    co: f64,
+    out: &mut Constraints,
+) {
+    for i in 0..3 {
+        let kb = [
             c[i] + a[i] * s,           // [M8] k_bi
             a[i] * wk * co,            // [M8] k_bi'
             -a[i] * wk * wk * s,       // [M8] k_bi''
             -a[i] * wk * wk * wk * co, // [M8] k_bi'''
-        ]
-    };
-    let kb = [kb(0), kb(1), kb(2)];
-    // [M9] k_ai = k_bi - D_i (D_i constant)
-    let ka = |i: usize| [kb[i][0] - d[i], kb[i][1], kb[i][2], kb[i][3]];
-    Constraints {
-        kb,
-        ka: [ka(0), ka(1), ka(2)],
-        gains: TimeGains::default(),
+        ];
+        out.kb[i] = kb;
+        // [M9] k_ai = k_bi - D_i (D_i constant)
+        out.ka[i] = [kb[0] - d[i], kb[1], kb[2], kb[3]];
     }
 }
 
@@ -104,7 +116,7 @@ impl Phases {
     /// The phases dt later: sin(a + b) = sin a cos b + cos a sin b,
     /// cos(a + b) = cos a cos b - sin a sin b, e^{-(t + dt)} = e^{-t} e^{-dt} (a few
     /// roundings: the accuracy of a direct evaluation).
-    #[inline]
+    #[inline(always)]
     pub fn advanced(&self, st: &PhaseStep) -> Phases {
         let d = &st.ph;
         Phases {
@@ -123,9 +135,9 @@ impl ControllerParams {
     /// The [`Phases`] at t (three sin/cos pairs, one exp).
     #[inline]
     pub fn phases(&self, t: f64) -> Phases {
-        let (sd, cd) = (self.wd * t).sin_cos();
-        let (sk, ck) = (self.kb_w * t).sin_cos();
-        let (s1, c1) = t.sin_cos();
+        let (sd, cd) = math::sin_cos(self.wd * t);
+        let (sk, ck) = math::sin_cos(self.kb_w * t);
+        let (s1, c1) = math::sin_cos(t);
         Phases {
             sd,
             cd,
@@ -133,7 +145,7 @@ impl ControllerParams {
             ck,
             s1,
             c1,
-            e: (-t).exp(),
+            e: math::exp(-t),
         }
     }
 
@@ -154,9 +166,15 @@ impl ControllerParams {
     /// [`ControllerParams::constraints`] from the phases at t.
     #[inline]
     pub fn constraints_from(&self, ph: &Phases) -> Constraints {
-        let mut c =
-            sinusoidal_constraints_from(&self.kb_c, &self.kb_a, self.kb_w, &self.d, ph.sk, ph.ck);
-        c.gains = self.time_gains(&c.ka);
+        let mut c = Constraints::default();
+        self.constraints_into(ph, &mut c);
         c
+    }
+
+    /// [`ControllerParams::constraints_from`] written into `c` (no copy of the result).
+    #[inline(always)]
+    pub fn constraints_into(&self, ph: &Phases, c: &mut Constraints) {
+        sinusoidal_constraints_into(&self.kb_c, &self.kb_a, self.kb_w, &self.d, ph.sk, ph.ck, c);
+        c.gains = self.time_gains(&c.ka);
     }
 }
