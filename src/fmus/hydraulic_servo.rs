@@ -3,6 +3,10 @@
 //! Inputs u, F_load, Q_error are held over each communication step; the outputs are
 //! computed at the end of the step from the state and the held inputs, so no output
 //! depends directly on an input (ModelStructure: `dependencies=""` everywhere).
+//!
+//! The flow modelling error of [M4]/[M5] is w = w_amp (sin t + 2) + Q_error: the built-in
+//! part (`disturbance.w_amp`, default the physical preset's, as in `ServoLoop`) follows the
+//! time at every RK4 stage; the input `Q_error` is held and adds to it.
 
 use super::rows::{self, HasPlant};
 use crate::model::{
@@ -23,6 +27,8 @@ pub struct HydraulicServo {
     /// Internal solver step [s].
     pub step: f64,
     pub inputs: PlantInputs,
+    /// Amplitude of the built-in flow error w(t) = w_amp (sin t + 2) [m3/s] (model.md 4.2).
+    pub w_amp: f64,
     pub state: PlantState,
     pub t: f64,
     pub out: PlantOutputs,
@@ -43,6 +49,7 @@ impl Default for HydraulicServo {
             start: [p.x0, p.v0, p.p1_0, p.p2_0],
             step: p.step,
             inputs: PlantInputs::default(),
+            w_amp: p.w_amp,
             state: PlantState::zeros(),
             t: 0.0,
             out: PlantOutputs::default(),
@@ -70,6 +77,7 @@ impl HydraulicServo {
         let mut sys = HeldInputs {
             p: &self.plant,
             inp: self.inputs,
+            w_amp: self.w_amp,
         };
         for k in 0..n {
             let (tk, dt) = plan.step(t, k);
@@ -107,12 +115,18 @@ impl HasPlant for HydraulicServo {
 struct HeldInputs<'a> {
     p: &'a PlantParams,
     inp: PlantInputs,
+    w_amp: f64,
 }
 
 impl OdeSystem<PlantState> for HeldInputs<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, x: &PlantState, dx: &mut PlantState) -> Result<(), ModelError> {
-        self.p.rhs(t, x, &self.inp, dx)
+        let mut inp = self.inp;
+        // model.md 4.2: w(t) = w_amp (sin t + 2), plus the held input Q_error
+        if self.w_amp != 0.0 {
+            inp.w += self.w_amp * (t.sin() + 2.0);
+        }
+        self.p.rhs(t, x, &inp, dx)
     }
 }
 
@@ -138,7 +152,7 @@ fn table() -> Vec<Variable<HydraulicServo>> {
         ),
         input(
             "Q_error",
-            "Flow modelling error w [M4], [M5]",
+            "Flow modelling error added to the built-in w_amp (sin t + 2) [M4], [M5]",
             Some("m3/s"),
             |s: &M| s.inputs.w,
             |s, v| s.inputs.w = v,
@@ -209,6 +223,13 @@ fn table() -> Vec<Variable<HydraulicServo>> {
         param("solver.step", "Internal fixed RK4 step; communication steps are cut into steps of this size plus a shorter last one", Some("s"), |s: &M| s.step, |s, v| s.step = v)
             .min(0.0),
     );
+    v.push(param(
+        "disturbance.w_amp",
+        "Amplitude of the built-in flow modelling error w(t) = w_amp (sin t + 2) [M4], [M5] (model.md 4.2, as in ServoLoop); Q_error adds to it",
+        Some("m3/s"),
+        |s: &M| s.w_amp,
+        |s, v| s.w_amp = v,
+    ));
     v
 }
 
@@ -257,6 +278,12 @@ impl Model for HydraulicServo {
             "x_start",
             self.start[0],
             "|x_start| < cylinder.stroke",
+        )?;
+        require(
+            self.w_amp.is_finite(),
+            "disturbance.w_amp",
+            self.w_amp,
+            "a finite value",
         )?;
         for i in 0..3 {
             let v = [self.inputs.u, self.inputs.d, self.inputs.w][i];
