@@ -144,11 +144,30 @@ fn run(setup: &Setup, scheme: Scheme, h: f64, t_stop: f64) -> Outcome {
         }
         out.max_u = out.max_u.max(plant.inputs.u.abs());
         if let Err(e) = ctrl.do_step(tk, h) {
-            out.broke = fail(ctrl.last_consistent_time(), "controller", e);
+            out.broke = fail(Model::last_consistent_time(&ctrl), "controller", e);
             break;
         }
-        if let Err(e) = plant.do_step(tk, h) {
-            out.broke = fail(plant.last_consistent_time(), "plant", e);
+        // the plant holds its inputs over the step, so stepping it in m pieces of at most
+        // 1e-4 s is the same integration (same RK4 steps): z1 is sampled between the
+        // communication points too (an oscillation at the step's rate cannot hide)
+        let m = (h / 1e-4).round().max(1.0) as u64;
+        let hs = h / m as f64;
+        let mut plant_err = None;
+        for j in 0..m {
+            let ts = tk + j as f64 * hs;
+            if let Err(e) = Model::do_step(&mut plant, ts, hs) {
+                plant_err = Some(e);
+                break;
+            }
+            let t = ts + hs;
+            if t > tail + 1e-9 * h {
+                let z1 = plant.out.x - ctrl.ctrl.reference(t).yd[0];
+                sum += z1 * z1;
+                cnt += 1;
+            }
+        }
+        if let Some(e) = plant_err {
+            out.broke = fail(Model::last_consistent_time(&plant), "plant", e);
             break;
         }
         let t = (k + 1) as f64 * h;
@@ -185,11 +204,6 @@ fn run(setup: &Setup, scheme: Scheme, h: f64, t_stop: f64) -> Outcome {
                 ),
             ));
             break;
-        }
-        if t > tail + 1e-9 * h {
-            let z1 = plant.out.x - ctrl.ctrl.reference(t).yd[0];
-            sum += z1 * z1;
-            cnt += 1;
         }
     }
     if cnt > 0 && out.broke.is_none() {

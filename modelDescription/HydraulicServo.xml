@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydraulicServo" guid="{60e09be8-0084-4569-e12c-56751daddcb7}" description="Valve-controlled double-rod hydraulic cylinder driving a load mass (two-chamber [M5] or lumped load-pressure [M4] model, model.md section 1)" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="HydraulicServo" guid="{fc3c7cfc-9576-84b8-95ae-83eec8800f3d}" description="Valve-controlled double-rod hydraulic cylinder driving a load mass (two-chamber [M5] or lumped load-pressure [M4] model, model.md section 1)" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HydraulicServo" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -71,7 +71,7 @@
     <ScalarVariable name="F_load" valueReference="1" description="External load force d on the rod, from a load model [M1]" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="Q_error" valueReference="2" description="Flow modelling error w [M4], [M5]" causality="input" variability="continuous">
+    <ScalarVariable name="Q_error" valueReference="2" description="Flow modelling error added to the built-in w_amp (sin t + 2) [M4], [M5]" causality="input" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="x" valueReference="3" description="Piston position x [M1]" causality="output" variability="continuous" initial="calculated">
@@ -154,6 +154,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.step" valueReference="29" description="Internal fixed RK4 step; communication steps are cut into steps of this size plus a shorter last one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="1e-4"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance.w_amp" valueReference="30" description="Amplitude of the built-in flow modelling error w(t) = w_amp (sin t + 2) [M4], [M5] (model.md 4.2, as in ServoLoop); Q_error adds to it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/s" start="2e-7"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -142,7 +142,7 @@
       <Real unit="m/s" min="0" start="0.06"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.c3" valueReference="30" description="Centre c3 of the acceleration constraint k_b3 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="0.3"/>
+      <Real unit="m/s2" min="0" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.a1" valueReference="31" description="Amplitude a1 of k_b1 [M8]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.001"/>
@@ -166,7 +166,7 @@
       <Real unit="m/s2" min="0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma1" valueReference="38" description="Constant gain gamma1 of beta1 = gamma1 + gbar1 (20), [M10]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="20"/>
+      <Real unit="1/s" min="0" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma2" valueReference="39" description="Constant gain gamma2 (20), [M11]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="20"/>

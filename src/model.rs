@@ -88,8 +88,18 @@ pub enum ModelError {
     },
     /// The controller cannot start: |z_i(0)| >= k_ai(0) or k_ai(0) <= 0 (model.md section 2, [M9]).
     InfeasibleStart { t: f64, i: usize, z: f64, ka: f64 },
-    /// |z_i| reached its barrier k_ai at time t (model.md section 5).
+    /// |z_i| reached its barrier k_ai at time t (model.md section 5), in a loop sampled at
+    /// its own fixed solver step (ServoLoop, PaperExample, servo-sim, the core API).
     BarrierViolated { t: f64, i: usize, z: f64, ka: f64 },
+    /// The controller FMU's |z_i| reached k_ai at time t (model.md section 5), with what its
+    /// measurement inputs had done, so that the message can say what happened.
+    ControllerBarrier {
+        t: f64,
+        i: usize,
+        z: f64,
+        ka: f64,
+        inputs: MeasuredInputs,
+    },
     /// A computed quantity became NaN or infinite.
     NonFinite {
         t: f64,
@@ -100,6 +110,18 @@ pub enum ModelError {
     StrokeLimit { t: f64, chamber: usize, volume: f64 },
     /// The control law's denominator W3^T Phi3 g is not positive ([M13]).
     SingularControl { t: f64, denominator: f64 },
+}
+
+/// What the controller FMU's measurement inputs (x_meas, v_meas, a_meas, PL_meas) had done
+/// when a barrier was crossed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MeasuredInputs {
+    /// Unchanged since time `since` over more than one communication step: no plant is
+    /// driving them (the controller runs alone, or its inputs are not connected).
+    Frozen { since: f64 },
+    /// They changed at the last communication point; `h` is the communication step
+    /// (the length of the current fmi2DoStep).
+    Sampled { h: f64 },
 }
 
 impl fmt::Display for ModelError {
@@ -121,8 +143,49 @@ impl fmt::Display for ModelError {
             ModelError::BarrierViolated { t, i, z, ka } => write!(
                 f,
                 "barrier crossed at t = {t} s: |z{i}| >= k_a{i} with z{i} = {z:e}, k_a{i} = {ka:e} \
-                 (the sampled loop jumped across the constraint; try a smaller step)"
+                 (the loop, sampled at its fixed solver step with the command held, jumped \
+                 across the constraint between two steps; use a smaller solver step, \
+                 model.md 5)"
             ),
+            ModelError::ControllerBarrier {
+                t,
+                i,
+                z,
+                ka,
+                inputs,
+            } => {
+                write!(
+                    f,
+                    "barrier crossed at t = {t} s: |z{i}| >= k_a{i} with z{i} = {z:e}, \
+                     k_a{i} = {ka:e} "
+                )?;
+                match inputs {
+                    MeasuredInputs::Frozen { since } => write!(
+                        f,
+                        "(the measurements x_meas, v_meas, a_meas, PL_meas have not changed \
+                         since t = {since} s while the reference and the constraints moved on: \
+                         the controller is running without a plant. Connect them to the \
+                         plant's x, v, a, PL, or supply a reference that fits the held \
+                         measurements with reference.external = true)"
+                    ),
+                    MeasuredInputs::Sampled { h } => write!(
+                        f,
+                        "(the measurements changed across the barrier within one \
+                         communication step{}: either the step is too coarse for \
+                         this loop - the master holds u over the step, and a Jacobi master \
+                         such as libcosim or ecos applies it one step late; with the default \
+                         parameters the pair keeps its constraints up to 6e-3 s, model.md \
+                         4.3 - so use a smaller communication step, or the plant was driven \
+                         faster than the barrier k_a{i} allows, e.g. by a stiff load contact, \
+                         so widen constraint.c{i} or reduce the disturbance)",
+                        if h > 0.0 {
+                            format!(" of {h} s")
+                        } else {
+                            String::new()
+                        }
+                    ),
+                }
+            }
             ModelError::NonFinite { t, name, value } => {
                 write!(f, "non-finite value at t = {t} s: {name} = {value}")
             }

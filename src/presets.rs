@@ -1,4 +1,5 @@
-//! The two named configurations of model.md section 4.
+//! The named configurations of model.md section 4: paper (4.1), physical (4.2) and its
+//! Gaussian variant, and the split pair's defaults (4.3).
 
 use crate::controller::{BasisKind, ControllerParams, GMode, NetworkConfig, ReferenceMode};
 use crate::plant::{PlantParams, PlantVariant};
@@ -236,6 +237,26 @@ pub fn physical_gaussian() -> Preset {
     p
 }
 
+/// [M8] centre c_3 of the acceleration constraint k_b3 of [`physical_split`] [m/s^2]
+/// (physical: 0.30). model.md 4.3.
+pub const SPLIT_KB_C3: f64 = 3.0;
+/// (20) gain gamma_1 of [`physical_split`] [1/s] (physical: 20). model.md 4.3.
+pub const SPLIT_GAMMA1: f64 = 100.0;
+
+/// model.md 4.3: the defaults of the split pair (`HydraulicServo` + `TvblfController` as two
+/// FMUs under a co-simulation master): [`physical`] with the acceleration constraint's
+/// centre c_3 = [`SPLIT_KB_C3`] (k_a3 ~ 2.9 m/s^2 instead of ~0.2 m/s^2) and gamma_1 =
+/// [`SPLIT_GAMMA1`]; plant, flow error, the other gains, networks and adaptation unchanged.
+/// Keeps every constraint over 0..50 s with the flow error on under a Jacobi master (one
+/// step of loop lag) at every communication step from 1e-4 s to 6e-3 s
+/// (`examples/split_pair.rs`).
+pub fn physical_split() -> Preset {
+    let mut p = physical();
+    p.controller.kb_c[2] = SPLIT_KB_C3;
+    p.controller.gamma[0] = SPLIT_GAMMA1;
+    p
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -265,6 +286,19 @@ mod tests {
         let x2 = cc.ad * (cc.wd + q) / gc.net.input_scale[1];
         assert!(x1 < gc.net.span && x2 < gc.net.span, "{x1} {x2}");
         assert!(gc.net.input_scale[2].is_infinite());
+    }
+
+    #[test]
+    fn physical_split_changes_only_c3_and_gamma1() {
+        let (p, s) = (physical(), physical_split());
+        assert_eq!(p.plant, s.plant);
+        assert_eq!((p.w_amp, p.d, p.step, p.t_stop), (s.w_amp, s.d, s.step, s.t_stop));
+        let mut same = s.controller;
+        same.kb_c[2] = p.controller.kb_c[2];
+        same.gamma[0] = p.controller.gamma[0];
+        assert_eq!(same, p.controller);
+        assert_ne!(s.controller, p.controller);
+        s.controller.validate().unwrap();
     }
 
     /// RMS z1 over the last 10 s and whether every constraint held over 0..50 s.

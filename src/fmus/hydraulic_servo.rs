@@ -43,7 +43,8 @@ fn scratch() -> Rk4<PlantState> {
 
 impl Default for HydraulicServo {
     fn default() -> Self {
-        let p = crate::presets::physical();
+        // the split pair's defaults (model.md 4.3)
+        let p = crate::presets::physical_split();
         let mut me = HydraulicServo {
             plant: p.plant,
             start: [p.x0, p.v0, p.p1_0, p.p2_0],

@@ -11,7 +11,8 @@ use crate::controller::{
     Constraints, ControlOutput, ControllerParams, Measurement, Reference, ReferenceMode, Weights,
 };
 use crate::model::{
-    require, DefaultExperiment, Model, ModelError, ModelInfo, ModelWarning, StepResult,
+    require, DefaultExperiment, MeasuredInputs, Model, ModelError, ModelInfo, ModelWarning,
+    StepResult,
 };
 use crate::ode::{OdeSystem, Rk4, SubSteps};
 use crate::variables::{Dependencies, Variable};
@@ -35,6 +36,11 @@ pub struct TvblfController {
     pub reference: Reference,
     /// Whether the last evaluation kept every |z_i| < k_ai.
     pub ok: bool,
+    /// The measurements at the last communication point where they changed, that time,
+    /// and the last communication step: what a barrier message reports (model.md 5).
+    prev_meas: Measurement,
+    meas_since: f64,
+    h_last: f64,
     #[serde(skip, default = "scratch")]
     rk: Rk4<Weights>,
 }
@@ -48,7 +54,8 @@ fn scratch() -> Rk4<Weights> {
 
 impl Default for TvblfController {
     fn default() -> Self {
-        let p = crate::presets::physical();
+        // the split pair's defaults (model.md 4.3)
+        let p = crate::presets::physical_split();
         let mut me = TvblfController {
             ctrl: p.controller,
             step: p.step,
@@ -59,6 +66,9 @@ impl Default for TvblfController {
             out: ControlOutput::default(),
             reference: Reference::default(),
             ok: true,
+            prev_meas: Measurement::default(),
+            meas_since: 0.0,
+            h_last: 0.0,
             rk: scratch(),
         };
         // start values of the outputs: the evaluation at t = 0 with zero inputs
@@ -107,6 +117,36 @@ impl TvblfController {
                 self.ok = false;
                 Err(e)
             }
+        }
+    }
+
+    /// A barrier crossing with what the measurement inputs did (model.md 5): frozen since
+    /// `meas_since` when they did not change at the current communication point `t` (and
+    /// are not `changed` since it).
+    fn in_context(&self, t: f64, changed: bool, e: ModelError) -> ModelError {
+        match e {
+            ModelError::BarrierViolated { t: tb, i, z, ka } => ModelError::ControllerBarrier {
+                t: tb,
+                i,
+                z,
+                ka,
+                inputs: if !changed && self.meas_since < t {
+                    MeasuredInputs::Frozen {
+                        since: self.meas_since,
+                    }
+                } else {
+                    MeasuredInputs::Sampled { h: self.h_last }
+                },
+            },
+            e => e,
+        }
+    }
+
+    /// Notes whether the measurement inputs changed at communication point t.
+    fn note_inputs(&mut self, t: f64) {
+        if self.meas != self.prev_meas {
+            self.prev_meas = self.meas;
+            self.meas_since = t;
         }
     }
 
@@ -406,25 +446,39 @@ impl Model for TvblfController {
         let r = self.reference_at(t0);
         let c = self.ctrl.constraints(t0);
         self.ctrl.check_feasible(t0, &r, &c, &self.meas)?;
+        self.prev_meas = self.meas;
+        self.meas_since = t0;
+        self.h_last = 0.0;
         self.evaluate()?;
         Ok(None)
     }
 
     fn calculate_values(&mut self) -> StepResult {
         let was_ok = self.ok;
+        let t = self.t;
         match self.evaluate() {
             Ok(()) => Ok(None),
-            Err(e) if was_ok => Ok(Some(ModelWarning::Controller(e))),
+            Err(e) if was_ok => {
+                // the inputs were just set: changed ones are a sampled loop's new values
+                let changed = self.meas != self.prev_meas;
+                Ok(Some(ModelWarning::Controller(self.in_context(t, changed, e))))
+            }
             Err(_) => Ok(None),
         }
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> StepResult {
+        self.note_inputs(t);
+        self.h_last = h;
         // u from the inputs at the step's start (they may have changed since the last Get)
-        self.evaluate()?;
-        self.integrate(t, h)?;
-        self.evaluate()?;
-        Ok(None)
+        let r = self
+            .evaluate()
+            .and_then(|()| self.integrate(t, h))
+            .and_then(|()| self.evaluate());
+        match r {
+            Ok(()) => Ok(None),
+            Err(e) => Err(self.in_context(t, false, e)),
+        }
     }
 
     fn last_consistent_time(&self) -> f64 {
