@@ -316,3 +316,84 @@ impl Model for HydraulicServo {
         self.t
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::closed_loop::ClosedLoop;
+    use crate::controller::Measurement;
+    use crate::fmus::TvblfController;
+
+    /// Max |x_pair - x_loop| over 0..t_end: the split pair with its defaults under a
+    /// Gauss-Seidel master at 1e-4 s (plant `w_amp` as given) against ServoLoop's coupling
+    /// (`ClosedLoop`) of the same preset with the flow error on.
+    fn pair_vs_loop(w_amp: f64, t_end: f64) -> f64 {
+        let h = 1e-4;
+        let (mut p, mut c) = (HydraulicServo::default(), TvblfController::default());
+        p.w_amp = w_amp;
+        p.exit_initialization(0.0).unwrap();
+        c.exit_initialization(0.0).unwrap();
+        let mut cl = ClosedLoop::new(crate::presets::physical_split(), 0.0).unwrap();
+        let mut dev: f64 = 0.0;
+        for k in 0..(t_end / h).round() as u64 {
+            let t = k as f64 * h;
+            c.meas = Measurement {
+                x1: p.out.x,
+                x2: p.out.v,
+                x3: p.out.a,
+                pl: p.out.pl,
+            };
+            c.calculate_values().unwrap();
+            p.inputs.u = c.out.u;
+            c.do_step(t, h).unwrap();
+            p.do_step(t, h).unwrap();
+            cl.step_to(h, t + h).unwrap();
+            dev = dev.max((p.out.x - cl.sample().x[0]).abs());
+        }
+        dev
+    }
+
+    /// item 2 of issue 11: stepped finely, the split pair reproduces ServoLoop's coupling
+    /// without any flow-error source, and that rests on the built-in flow error: without
+    /// it the pair is visibly further away.
+    #[test]
+    #[cfg_attr(debug_assertions, ignore = "closed-loop run; use --release")]
+    fn split_pair_reproduces_the_coupled_loop_with_its_built_in_flow_error() {
+        let p = HydraulicServo::default();
+        assert_eq!(p.w_amp, crate::presets::physical().w_amp);
+        let ka1 = crate::presets::physical_split().controller.constraints(0.0).ka[0][0];
+        let on = pair_vs_loop(p.w_amp, 5.0);
+        let off = pair_vs_loop(0.0, 5.0);
+        assert!(on < 0.01 * ka1, "deviation {on:e} against ka1 {ka1:e}");
+        assert!(3.0 * on < off, "with w {on:e}, without {off:e}");
+    }
+
+    /// Q_error adds to the built-in flow error: the same constant extra flow changes the
+    /// state with the built-in part on and off.
+    #[test]
+    fn q_error_adds_to_the_built_in_flow_error() {
+        let run = |w_amp: f64, q: f64| {
+            let mut p = HydraulicServo::default();
+            p.w_amp = w_amp;
+            p.inputs.w = q;
+            p.exit_initialization(0.0).unwrap();
+            p.do_step(0.0, 1e-2).unwrap();
+            p.state
+        };
+        let (none, builtin, input, both) = (
+            run(0.0, 0.0),
+            run(2e-7, 0.0),
+            run(0.0, 3e-7),
+            run(2e-7, 3e-7),
+        );
+        assert_eq!(none[0], 0.0);
+        for s in [builtin, input, both] {
+            assert!((s - none).norm() > 0.0);
+        }
+        // [M5] is linear in w at a given state: over a short step the effects add up to
+        // second order
+        let sum = (builtin - none) + (input - none);
+        let d = both - none;
+        assert!((d - sum).norm() < 1e-3 * d.norm(), "{d} vs {sum}");
+    }
+}

@@ -485,3 +485,72 @@ impl Model for TvblfController {
         self.t
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmus::HydraulicServo;
+
+    /// The controller alone, its measurement inputs left at their start values while the
+    /// built-in reference moves: the barrier message says the inputs are frozen.
+    #[test]
+    fn barrier_message_for_frozen_measurements() {
+        let mut c = TvblfController::default();
+        c.exit_initialization(0.0).unwrap();
+        let h = 1e-3;
+        let err = (0..2000)
+            .find_map(|k| c.do_step(k as f64 * h, h).err())
+            .expect("the controller alone reaches a barrier");
+        match err {
+            ModelError::ControllerBarrier {
+                inputs: MeasuredInputs::Frozen { since },
+                ..
+            } => assert_eq!(since, 0.0),
+            e => panic!("expected a frozen-input barrier crossing, got {e:?}"),
+        }
+        let msg = err.to_string();
+        assert!(msg.contains("without a plant") && msg.contains("reference.external"));
+        assert!(!msg.contains("communication step"), "{msg}");
+    }
+
+    /// The pair under a Jacobi master at 7e-3 s, beyond the split preset's edge
+    /// (model.md 4.3): the message names the communication step and what to do.
+    #[test]
+    #[cfg_attr(debug_assertions, ignore = "closed-loop run; use --release")]
+    fn barrier_message_for_a_coarse_sampled_loop() {
+        let (mut p, mut c) = (HydraulicServo::default(), TvblfController::default());
+        let h = 7e-3;
+        p.exit_initialization(0.0).unwrap();
+        c.exit_initialization(0.0).unwrap();
+        let mut err = None;
+        for k in 0..1000 {
+            let t = k as f64 * h;
+            if let Err(e) = c.do_step(t, h) {
+                err = Some(e);
+                break;
+            }
+            p.do_step(t, h).unwrap();
+            c.meas = Measurement {
+                x1: p.out.x,
+                x2: p.out.v,
+                x3: p.out.a,
+                pl: p.out.pl,
+            };
+            p.inputs.u = c.out.u;
+        }
+        let err = err.expect("7e-3 s is beyond the edge");
+        assert!(
+            matches!(
+                err,
+                ModelError::ControllerBarrier {
+                    inputs: MeasuredInputs::Sampled { h: hh },
+                    ..
+                } if hh == h
+            ),
+            "{err:?}"
+        );
+        let msg = err.to_string();
+        assert!(msg.contains("communication step of 0.007 s"), "{msg}");
+        assert!(msg.contains("smaller communication step"), "{msg}");
+    }
+}
