@@ -17,9 +17,10 @@ H = 1e-4       # communication step [s]
 T_END = 5.0    # experiment length [s]
 N = int(round(T_END / H))
 RECORD = cosim.MONITORS + [("plant", "x")]
-# ServoLoop adds the flow disturbance w = w_amp (sin t + 2) inside; the co-simulated plant's
-# Q_error input stays 0, so the reference runs without it
-LOOP_START = {"disturbance.w_amp": 0.0}
+# ServoLoop with the split pair's defaults (docs/model.md 4.3: its physical preset with
+# constraint.c3 = 3.0 and gain.gamma1 = 100); both have the flow error w = w_amp (sin t + 2)
+# built in (HydraulicServo's disturbance.w_amp), so the reference keeps it on
+LOOP_START = {"constraint.c3": 3.0, "gain.gamma1": 100.0}
 
 
 def servo_loop(fmu_path, h=H, t_end=T_END):

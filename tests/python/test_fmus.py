@@ -145,7 +145,8 @@ def cosimulate(fmu_path, t_stop, h):
 
 def _servo_loop(fmu_path, t_stop, h, names):
     return simulate_fmu(fmu_path("ServoLoop"), stop_time=t_stop, output_interval=h,
-                        start_values={"disturbance.w_amp": 0.0, "solver.step": h},
+                        start_values={"constraint.c3": 3.0, "gain.gamma1": 100.0,
+                                      "solver.step": h},
                         output=names)
 
 
@@ -156,8 +157,9 @@ def test_cosimulated_plant_and_controller_reproduce_servo_loop(fmu_path):
     [M14]: the controller FMU integrates it with its inputs held at x(t_k), ServoLoop with
     the RK4 stage states. That is a first-order (O(h)) coupling error, so the deviation must
     halve when h halves (checked below), and at 1e-4 s it stays below 1 % of the position
-    barrier k_a1 (x1, z1) and 1e-3 V (u). ServoLoop's built-in flow error w(t) is switched
-    off, since the plant FMU takes it as the input Q_error (0 here)."""
+    barrier k_a1 (x1, z1) and 1e-3 V (u). ServoLoop runs with the split pair's controller
+    defaults (docs/model.md 4.3: constraint.c3 = 3.0, gain.gamma1 = 100); both have the flow
+    error w(t) built in (the plant FMU's disturbance.w_amp)."""
     t_stop, h = 5.0, 1e-4
     rec = cosimulate(fmu_path, t_stop, h)
     ref = _servo_loop(fmu_path, t_stop, h, ["x1", "u", "z1", "ka1"])
