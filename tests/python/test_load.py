@@ -144,20 +144,27 @@ def test_load_changes_the_motion(runs, system, fmu_dir):
 def test_press_contact_beyond_the_barrier_budget_stops_cleanly(system, capfd):
     """A stiff press contact (1e6 N/m from x = 10 mm) is where the controller cannot keep
     its constraints: on contact the load force rises at k_c v (~ 6e4 N/s), so the rod's
-    acceleration changes by ~ k_c v / m ~ 1.5e3 m/s^3, while the acceleration error may
-    only move within k_a3 ~ 0.2 m/s^2; the sampled loop jumps across the z3 barrier within
-    a few steps of contact. The controller FMU must stop the step with fmi2Discard and name
-    the barrier; the master stops there, not later, and never with non-finite values."""
+    acceleration changes by ~ k_c v / m ~ 1.5e3 m/s^3, far beyond what the controller can
+    follow inside its barriers (the physical preset's k_a3 ~ 0.2 m/s^2 is crossed first; with
+    the split pair's defaults, docs/model.md 4.3, k_a3 ~ 2.9 m/s^2 holds a little longer and
+    the velocity error z2 crosses k_a2 ~ 0.035 m/s as the contact stops the rod). The
+    controller FMU must stop the step with fmi2Discard and name the barrier; the master stops
+    there, not later, and never with non-finite values."""
     press = {"load": {"k": 0.0, "c": 0.0, "x_c": 0.01, "k_c": 1.0e6, "c_c": 2.0e3}}
     with pytest.raises(FMICallException) as exc:
         cosim.run_python(*system, H, N, [X], start_values=press)
     assert exc.value.status == 2  # fmi2Discard
     text = capfd.readouterr()
     log = text.out + text.err
-    assert "barrier crossed" in log and "z3" in log, log[-2000:]
+    assert "barrier crossed" in log and ("|z2| >= k_a2" in log or "|z3| >= k_a3" in log), \
+        log[-2000:]
+    assert "plant was driven faster than the barrier" in log, log[-2000:]
     # where: just after the rod first reaches the contact position
     fmus, conns = system
     free = cosim.run_python(fmus, conns, H, N, [X], start_values={"load": {"k": 0.0, "c": 0.0}})
     t_contact = free.time[np.argmax(free[X] > 0.01)]
     t_stop = float(log.split("barrier crossed at t = ")[1].split(" s")[0])
-    assert t_contact <= t_stop < t_contact + 0.1, (t_contact, t_stop)
+    # the physical preset stopped within 0.1 s of contact; the split defaults' wider z3
+    # barrier holds the contact for ~0.35 s until z2 crosses (measured: contact at 1.057 s,
+    # stop at 1.410 s)
+    assert t_contact <= t_stop < t_contact + 0.5, (t_contact, t_stop)
