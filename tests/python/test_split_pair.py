@@ -10,6 +10,11 @@ evaluated from the previous measurements), ecos's get_real those after it (from 
 current ones): both views are checked. The true tracking error x(t) - yd(t) is z1 + (x -
 x_meas) in either view (z1 = x_meas - yd(t)).
 
+ecos (ecospy 0.7.2) does not stop on an FMU's fmi2Discard: it keeps stepping the others and
+keeps reporting the failed FMU's last outputs (constraints_ok stays true in its view, u
+frozen). So the tests also check that the controller really stepped to every communication
+point: its monitor ka1 must follow k_a1(t) = c1 + a1 sin(w t) - D1 ([M8]-[M9]) at each t.
+
 Self-contained: drives libcosimpy and ecospy directly.
 """
 import numpy as np
@@ -19,6 +24,12 @@ from fmpy import read_model_description
 T_END = 50.0
 CONNECTIONS = [("x", "x_meas"), ("v", "v_meas"), ("a", "a_meas"), ("PL", "PL_meas")]
 MONITORS = ["z1", "z2", "z3", "ka1", "ka2", "ka3", "u", "x_meas"]
+
+
+def _starts(path):
+    md = read_model_description(str(path))
+    return {v.name: float(v.start) for v in md.modelVariables
+            if v.causality == "parameter" and v.type == "Real"}
 
 
 def _vrs(path):
@@ -100,13 +111,18 @@ def runs(fmu_dir):
 
 @pytest.mark.parametrize("h", [1e-3, 5e-3])
 @pytest.mark.parametrize("master", ["libcosim", "ecos"])
-def test_defaults_keep_every_constraint_over_50_s(master, h, runs):
+def test_defaults_keep_every_constraint_over_50_s(master, h, runs, fmu_dir):
     t, v = runs(master, h)
     n = int(round(T_END / h))
     assert np.all(np.isfinite(t)), f"{master} at {h} s stopped at t = {np.nanmax(t)} s"
     np.testing.assert_allclose(t, h * np.arange(1, n + 1), rtol=0, atol=1e-6)
     assert np.all(v["ok"] != 0), \
         f"{master} at {h} s: constraints_ok false first at t = {t[np.argmin(v['ok'])]} s"
+    # the controller stepped to every t (a stopped FMU's frozen outputs would not follow)
+    st = _starts(fmu_dir / "TvblfController.fmu")
+    ka1 = st["constraint.c1"] + st["constraint.a1"] * np.sin(st["constraint.w"] * t) \
+        - st["constraint.D1"]
+    np.testing.assert_allclose(v["ka1"], ka1, rtol=0, atol=1e-12)
     for i in (1, 2, 3):
         z, ka = v[f"z{i}"], v[f"ka{i}"]
         bad = np.flatnonzero(~(np.abs(z) < ka))
