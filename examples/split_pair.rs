@@ -79,12 +79,8 @@ fn set_by_name<M: Model>(m: &mut M, name: &str, value: f64) {
     );
     let vr = vr as u32;
     let r = match DynModel::variable(m, vr).map(|(_, t)| t) {
-        Some(servo_fmu::variables::VarType::Boolean) => {
-            DynModel::set_boolean(m, vr, value != 0.0)
-        }
-        Some(servo_fmu::variables::VarType::Integer) => {
-            DynModel::set_integer(m, vr, value as i32)
-        }
+        Some(servo_fmu::variables::VarType::Boolean) => DynModel::set_boolean(m, vr, value != 0.0),
+        Some(servo_fmu::variables::VarType::Integer) => DynModel::set_integer(m, vr, value as i32),
         _ => DynModel::set_real(m, vr, value),
     };
     r.unwrap_or_else(|e| panic!("set {name} = {value}: {e:?}"));
@@ -260,11 +256,7 @@ fn servo_loop_rms(setup: &Setup, t_stop: f64) -> Outcome {
     }
     out.rms_tail = s.rms_z1_tail();
     out.max_u = s.max_abs_u;
-    let ka = [
-        s.error_margin[0],
-        s.error_margin[1],
-        s.error_margin[2],
-    ];
+    let ka = [s.error_margin[0], s.error_margin[1], s.error_margin[2]];
     out.usage = ka; // margins, printed as such
     out
 }

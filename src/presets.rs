@@ -292,7 +292,10 @@ mod tests {
     fn physical_split_changes_only_c3_and_gamma1() {
         let (p, s) = (physical(), physical_split());
         assert_eq!(p.plant, s.plant);
-        assert_eq!((p.w_amp, p.d, p.step, p.t_stop), (s.w_amp, s.d, s.step, s.t_stop));
+        assert_eq!(
+            (p.w_amp, p.d, p.step, p.t_stop),
+            (s.w_amp, s.d, s.step, s.t_stop)
+        );
         let mut same = s.controller;
         same.kb_c[2] = p.controller.kb_c[2];
         same.gamma[0] = p.controller.gamma[0];

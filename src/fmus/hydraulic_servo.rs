@@ -361,7 +361,10 @@ mod tests {
     fn split_pair_reproduces_the_coupled_loop_with_its_built_in_flow_error() {
         let p = HydraulicServo::default();
         assert_eq!(p.w_amp, crate::presets::physical().w_amp);
-        let ka1 = crate::presets::physical_split().controller.constraints(0.0).ka[0][0];
+        let ka1 = crate::presets::physical_split()
+            .controller
+            .constraints(0.0)
+            .ka[0][0];
         let on = pair_vs_loop(p.w_amp, 5.0);
         let off = pair_vs_loop(0.0, 5.0);
         assert!(on < 0.01 * ka1, "deviation {on:e} against ka1 {ka1:e}");

@@ -461,7 +461,9 @@ impl Model for TvblfController {
             Err(e) if was_ok => {
                 // the inputs were just set: changed ones are a sampled loop's new values
                 let changed = self.meas != self.prev_meas;
-                Ok(Some(ModelWarning::Controller(self.in_context(t, changed, e))))
+                Ok(Some(ModelWarning::Controller(
+                    self.in_context(t, changed, e),
+                )))
             }
             Err(_) => Ok(None),
         }
