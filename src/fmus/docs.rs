@@ -59,6 +59,10 @@ pub const HYDRAULIC_SERVO: &str = concat!(
 <p>Inputs are held over each communication step; the FMU integrates with fixed RK4 steps of
 <code>solver.step</code> (plus a shorter last one). Outputs are computed at the end of the step, so
 no output depends directly on an input.</p>
+<p>The flow modelling error is <code>w = disturbance.w_amp (sin t + 2) + Q_error</code>: the built-in
+part (default 2e-7 m3/s, as in ServoLoop) follows the time within the step, the input
+<code>Q_error</code> is held and adds to it. Defaults: the split preset of model.md 4.3 (the physical
+plant of 4.2).</p>
 "#
 );
 
@@ -69,7 +73,12 @@ pub const TVBLF_CONTROLLER: &str = concat!(
 <p><code>u</code> is a direct-feedthrough output, recomputed from new inputs on the next read.
 <code>fmi2DoStep</code> integrates the weights with the inputs and <code>u</code> held (zero-order hold,
 model.md 3.3). If an error reaches its barrier (<code>|z_i| &gt;= k_ai</code>) the step returns
-<code>fmi2Discard</code>, the FMU reports itself terminated, and the log names t, i, z_i and k_ai.</p>
+<code>fmi2Discard</code>, the FMU reports itself terminated, and the log names t, i, z_i and k_ai and
+says whether the measurements had changed within the step (a step too coarse, or a plant driven
+faster than the barrier allows) or had been frozen (no plant connected).</p>
+<p>Defaults: the split preset of model.md 4.3 (the physical preset with <code>constraint.c3</code> =
+3.0 and <code>gain.gamma1</code> = 100), which keeps every constraint with a plant under a Jacobi
+master (one step of loop lag) at communication steps from 1e-4 s to 6e-3 s.</p>
 "#
 );
 
