@@ -23,6 +23,7 @@
 //! nice -n 10 cargo run --release --example split_pair -- sweep [--stop 50] [--scheme jacobi]
 //!     [--preset physical|split] [--ctrl gain.gamma1=60 ...] [--plant disturbance.w_amp=0 ...]
 //! nice -n 10 cargo run --release --example split_pair -- table         # before/after, README
+//! nice -n 10 cargo run --release --example split_pair -- loop          # ServoLoop's coupling
 //! ```
 
 use servo_fmu::closed_loop::ClosedLoop;
@@ -181,8 +182,8 @@ fn run(setup: &Setup, scheme: Scheme, h: f64, t_stop: f64) -> Outcome {
         let c = ctrl.ctrl.constraints(t);
         let xs = [plant.out.x, plant.out.v, plant.out.a];
         let mut state_broken = None;
-        for i in 0..3 {
-            let r = xs[i].abs() / c.kb[i][0];
+        for (i, x) in xs.iter().enumerate() {
+            let r = x.abs() / c.kb[i][0];
             out.x_usage[i] = out.x_usage[i].max(r);
             if r >= 1.0 && state_broken.is_none() {
                 state_broken = Some(i);
@@ -367,6 +368,45 @@ fn main() {
                 println!("{}", sc.name());
                 for h in [1e-4, 2e-4, 3e-4, 5e-4, 1e-3, 2e-3] {
                     println!("{}", line(h, &run(&s, sc, h, 5.0)));
+                }
+            }
+        }
+        "table" => {
+            // README "Plant and controller at real communication steps": largest step kept
+            // on the grid, RMS z1 over 40..50 s at 1, 2, 5 ms; before = the physical preset
+            const GRID: [f64; 14] = [
+                1e-4, 2e-4, 3e-4, 4e-4, 5e-4, 6e-4, 8e-4, 1e-3, 2e-3, 5e-3, 6e-3, 6.5e-3, 7e-3,
+                8e-3,
+            ];
+            for (name, s) in [("before", physical_setup()), ("after", Setup::default())] {
+                for sc in [Scheme::Jacobi, Scheme::GaussSeidel] {
+                    let mut largest = None;
+                    let mut first_broken = None;
+                    for &h in &GRID {
+                        let o = run(&s, sc, h, 50.0);
+                        match &o.broke {
+                            None if first_broken.is_none() => largest = Some(h),
+                            Some((t, _)) if first_broken.is_none() => first_broken = Some((h, *t)),
+                            _ => {}
+                        }
+                    }
+                    let rms: Vec<String> = [1e-3, 2e-3, 5e-3]
+                        .iter()
+                        .map(|&h| {
+                            let o = run(&s, sc, h, 50.0);
+                            match o.broke {
+                                None => format!("{:.4} mm", o.rms_tail * 1e3),
+                                Some((t, _)) => format!("crossed at {t:.3} s"),
+                            }
+                        })
+                        .collect();
+                    println!(
+                        "{name:6} {:22} largest {:?}, first crossing (H, t) {:?}; RMS z1 at 1/2/5 ms: {}",
+                        sc.name(),
+                        largest,
+                        first_broken,
+                        rms.join(" / ")
+                    );
                 }
             }
         }

@@ -376,8 +376,10 @@ mod tests {
     #[test]
     fn q_error_adds_to_the_built_in_flow_error() {
         let run = |w_amp: f64, q: f64| {
-            let mut p = HydraulicServo::default();
-            p.w_amp = w_amp;
+            let mut p = HydraulicServo {
+                w_amp,
+                ..Default::default()
+            };
             p.inputs.w = q;
             p.exit_initialization(0.0).unwrap();
             p.do_step(0.0, 1e-2).unwrap();
