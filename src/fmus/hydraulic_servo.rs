@@ -79,6 +79,7 @@ impl HydraulicServo {
             p: &self.plant,
             inp: self.inputs,
             w_amp: self.w_amp,
+            memo: (f64::NAN, 0.0),
         };
         for k in 0..n {
             let (tk, dt) = plan.step(t, k);
@@ -117,6 +118,9 @@ struct HeldInputs<'a> {
     p: &'a PlantParams,
     inp: PlantInputs,
     w_amp: f64,
+    /// (t, w_amp (sin t + 2)) of the last stage: RK4's two midpoint stages, and a step's
+    /// end and the next step's start, share their time.
+    memo: (f64, f64),
 }
 
 impl OdeSystem<PlantState> for HeldInputs<'_> {
@@ -125,7 +129,10 @@ impl OdeSystem<PlantState> for HeldInputs<'_> {
         let mut inp = self.inp;
         // model.md 4.2: w(t) = w_amp (sin t + 2), plus the held input Q_error
         if self.w_amp != 0.0 {
-            inp.w += self.w_amp * (t.sin() + 2.0);
+            if self.memo.0 != t {
+                self.memo = (t, self.w_amp * (t.sin() + 2.0));
+            }
+            inp.w += self.memo.1;
         }
         self.p.rhs(t, x, &inp, dx)
     }
