@@ -3,6 +3,10 @@
 //! Inputs u, F_load, Q_error are held over each communication step; the outputs are
 //! computed at the end of the step from the state and the held inputs, so no output
 //! depends directly on an input (ModelStructure: `dependencies=""` everywhere).
+//!
+//! The flow modelling error of [M4]/[M5] is w = w_amp (sin t + 2) + Q_error: the built-in
+//! part (`disturbance.w_amp`, default the physical preset's, as in `ServoLoop`) follows the
+//! time at every RK4 stage; the input `Q_error` is held and adds to it.
 
 use super::rows::{self, HasPlant};
 use crate::model::{
@@ -23,6 +27,8 @@ pub struct HydraulicServo {
     /// Internal solver step [s].
     pub step: f64,
     pub inputs: PlantInputs,
+    /// Amplitude of the built-in flow error w(t) = w_amp (sin t + 2) [m3/s] (model.md 4.2).
+    pub w_amp: f64,
     pub state: PlantState,
     pub t: f64,
     pub out: PlantOutputs,
@@ -37,12 +43,14 @@ fn scratch() -> Rk4<PlantState> {
 
 impl Default for HydraulicServo {
     fn default() -> Self {
-        let p = crate::presets::physical();
+        // the split pair's defaults (model.md 4.3)
+        let p = crate::presets::physical_split();
         let mut me = HydraulicServo {
             plant: p.plant,
             start: [p.x0, p.v0, p.p1_0, p.p2_0],
             step: p.step,
             inputs: PlantInputs::default(),
+            w_amp: p.w_amp,
             state: PlantState::zeros(),
             t: 0.0,
             out: PlantOutputs::default(),
@@ -70,6 +78,8 @@ impl HydraulicServo {
         let mut sys = HeldInputs {
             p: &self.plant,
             inp: self.inputs,
+            w_amp: self.w_amp,
+            memo: (f64::NAN, 0.0),
         };
         for k in 0..n {
             let (tk, dt) = plan.step(t, k);
@@ -107,12 +117,24 @@ impl HasPlant for HydraulicServo {
 struct HeldInputs<'a> {
     p: &'a PlantParams,
     inp: PlantInputs,
+    w_amp: f64,
+    /// (t, w_amp (sin t + 2)) of the last stage: RK4's two midpoint stages, and a step's
+    /// end and the next step's start, share their time.
+    memo: (f64, f64),
 }
 
 impl OdeSystem<PlantState> for HeldInputs<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, x: &PlantState, dx: &mut PlantState) -> Result<(), ModelError> {
-        self.p.rhs(t, x, &self.inp, dx)
+        let mut inp = self.inp;
+        // model.md 4.2: w(t) = w_amp (sin t + 2), plus the held input Q_error
+        if self.w_amp != 0.0 {
+            if self.memo.0 != t {
+                self.memo = (t, self.w_amp * (t.sin() + 2.0));
+            }
+            inp.w += self.memo.1;
+        }
+        self.p.rhs(t, x, &inp, dx)
     }
 }
 
@@ -138,7 +160,7 @@ fn table() -> Vec<Variable<HydraulicServo>> {
         ),
         input(
             "Q_error",
-            "Flow modelling error w [M4], [M5]",
+            "Flow modelling error added to the built-in w_amp (sin t + 2) [M4], [M5]",
             Some("m3/s"),
             |s: &M| s.inputs.w,
             |s, v| s.inputs.w = v,
@@ -209,6 +231,13 @@ fn table() -> Vec<Variable<HydraulicServo>> {
         param("solver.step", "Internal fixed RK4 step; communication steps are cut into steps of this size plus a shorter last one", Some("s"), |s: &M| s.step, |s, v| s.step = v)
             .min(0.0),
     );
+    v.push(param(
+        "disturbance.w_amp",
+        "Amplitude of the built-in flow modelling error w(t) = w_amp (sin t + 2) [M4], [M5] (model.md 4.2, as in ServoLoop); Q_error adds to it",
+        Some("m3/s"),
+        |s: &M| s.w_amp,
+        |s, v| s.w_amp = v,
+    ));
     v
 }
 
@@ -258,6 +287,12 @@ impl Model for HydraulicServo {
             self.start[0],
             "|x_start| < cylinder.stroke",
         )?;
+        require(
+            self.w_amp.is_finite(),
+            "disturbance.w_amp",
+            self.w_amp,
+            "a finite value",
+        )?;
         for i in 0..3 {
             let v = [self.inputs.u, self.inputs.d, self.inputs.w][i];
             require(
@@ -290,5 +325,91 @@ impl Model for HydraulicServo {
 
     fn last_consistent_time(&self) -> f64 {
         self.t
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::closed_loop::ClosedLoop;
+    use crate::controller::Measurement;
+    use crate::fmus::TvblfController;
+
+    /// Max |x_pair - x_loop| over 0..t_end: the split pair with its defaults under a
+    /// Gauss-Seidel master at 1e-4 s (plant `w_amp` as given) against ServoLoop's coupling
+    /// (`ClosedLoop`) of the same preset with the flow error on.
+    fn pair_vs_loop(w_amp: f64, t_end: f64) -> f64 {
+        let h = 1e-4;
+        let (mut p, mut c) = (HydraulicServo::default(), TvblfController::default());
+        p.w_amp = w_amp;
+        p.exit_initialization(0.0).unwrap();
+        c.exit_initialization(0.0).unwrap();
+        let mut cl = ClosedLoop::new(crate::presets::physical_split(), 0.0).unwrap();
+        let mut dev: f64 = 0.0;
+        for k in 0..(t_end / h).round() as u64 {
+            let t = k as f64 * h;
+            c.meas = Measurement {
+                x1: p.out.x,
+                x2: p.out.v,
+                x3: p.out.a,
+                pl: p.out.pl,
+            };
+            c.calculate_values().unwrap();
+            p.inputs.u = c.out.u;
+            c.do_step(t, h).unwrap();
+            p.do_step(t, h).unwrap();
+            cl.step_to(h, t + h).unwrap();
+            dev = dev.max((p.out.x - cl.sample().x[0]).abs());
+        }
+        dev
+    }
+
+    /// item 2 of issue 11: stepped finely, the split pair reproduces ServoLoop's coupling
+    /// without any flow-error source, and that rests on the built-in flow error: without
+    /// it the pair is visibly further away.
+    #[test]
+    #[cfg_attr(debug_assertions, ignore = "closed-loop run; use --release")]
+    fn split_pair_reproduces_the_coupled_loop_with_its_built_in_flow_error() {
+        let p = HydraulicServo::default();
+        assert_eq!(p.w_amp, crate::presets::physical().w_amp);
+        let ka1 = crate::presets::physical_split()
+            .controller
+            .constraints(0.0)
+            .ka[0][0];
+        let on = pair_vs_loop(p.w_amp, 5.0);
+        let off = pair_vs_loop(0.0, 5.0);
+        assert!(on < 0.01 * ka1, "deviation {on:e} against ka1 {ka1:e}");
+        assert!(3.0 * on < off, "with w {on:e}, without {off:e}");
+    }
+
+    /// Q_error adds to the built-in flow error: the same constant extra flow changes the
+    /// state with the built-in part on and off.
+    #[test]
+    fn q_error_adds_to_the_built_in_flow_error() {
+        let run = |w_amp: f64, q: f64| {
+            let mut p = HydraulicServo {
+                w_amp,
+                ..Default::default()
+            };
+            p.inputs.w = q;
+            p.exit_initialization(0.0).unwrap();
+            p.do_step(0.0, 1e-2).unwrap();
+            p.state
+        };
+        let (none, builtin, input, both) = (
+            run(0.0, 0.0),
+            run(2e-7, 0.0),
+            run(0.0, 3e-7),
+            run(2e-7, 3e-7),
+        );
+        assert_eq!(none[0], 0.0);
+        for s in [builtin, input, both] {
+            assert!((s - none).norm() > 0.0);
+        }
+        // [M5] is linear in w at a given state: over a short step the effects add up to
+        // second order
+        let sum = (builtin - none) + (input - none);
+        let d = both - none;
+        assert!((d - sum).norm() < 1e-3 * d.norm(), "{d} vs {sum}");
     }
 }
