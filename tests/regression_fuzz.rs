@@ -10,117 +10,51 @@
 //! asked for (these tests check that it completes, with every status as FMI 2.0 wants);
 //! the harness now bounds the internal steps an input may ask for.
 //!
-//! Self-contained (its own recording logger) while tests/common is being rewritten.
+//! On the shared test support (the C recording logger).
 
 use servo_fmu::fmi2::instance::MAX_INTERNAL_STEPS;
+use servo_fmu::fmi2::test_support::{callbacks, guid_c, Instantiate, Recorder};
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
-use std::ffi::{c_void, CStr, CString};
-use std::sync::Mutex;
 
 const OK: fmi2Status = fmi2Status::fmi2OK;
 const ERROR: fmi2Status = fmi2Status::fmi2Error;
 
-/// The messages logged to one test's instances, (status, message); its address is their
-/// `componentEnvironment`.
-#[derive(Default)]
-struct Log(Mutex<Vec<(i32, String)>>);
-
-impl Log {
-    fn len(&self) -> usize {
-        self.0.lock().unwrap().len()
-    }
-    /// The messages logged since `from` with status >= fmi2Error.
-    fn errors_since(&self, from: usize) -> Vec<String> {
-        self.0.lock().unwrap()[from..]
-            .iter()
-            .filter(|(s, _)| *s >= ERROR as i32)
-            .map(|(_, m)| m.clone())
-            .collect()
-    }
+/// The messages with status >= fmi2Error among the first `from` recorded ones onwards.
+fn errors_since(log: &Recorder, from: usize) -> Vec<String> {
+    log.all()[from..]
+        .iter()
+        .filter(|r| r.status as i32 >= ERROR as i32)
+        .map(|r| r.message.clone())
+        .collect()
 }
 
-/// Defined without the trailing `...` (stable Rust cannot define C-variadic functions) and
-/// transmuted to the variadic type in [`callbacks`]: on x86_64 and aarch64 the fixed
-/// arguments of a variadic call are passed as for a non-variadic one, and the FMU passes
-/// no variadic arguments (every `%` of its messages is escaped).
-unsafe extern "C" fn record(
-    env: fmi2ComponentEnvironment,
-    _instance: fmi2String,
-    status: fmi2Status,
-    _category: fmi2String,
-    message: fmi2String,
-) {
-    // SAFETY: the FMU passes a NUL-terminated string valid during the call, and the
-    // environment it was given: a `Log` that outlives the instance.
-    let (m, log) = unsafe {
-        (
-            CStr::from_ptr(message).to_string_lossy().into_owned(),
-            &*(env as *const Log),
-        )
-    };
-    log.0.lock().unwrap().push((status as i32, m));
-}
-
-type Plain =
-    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
-
-fn callbacks(log: &Log) -> fmi2CallbackFunctions {
-    #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
-    compile_error!("the non-variadic logger transmute is only argued for x86_64 and aarch64");
-    // SAFETY: function pointers of the same size; calling convention argued above.
-    let logger = unsafe {
-        std::mem::transmute::<
-            Plain,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(record)
-    };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: log as *const Log as *mut c_void,
-    }
+fn entry(model: &str) -> &'static servo_fmu::fmus::ModelEntry {
+    servo_fmu::fmus::MODELS
+        .iter()
+        .find(|e| e.model_identifier == model)
+        .expect("a model of the registry")
 }
 
 /// fmi2Instantiate as the harness calls it (its instance name and resource URI); the
 /// instance logs to `log`, which must outlive it.
-fn instantiate(model: &str, logging_on: bool, log: &Log) -> fmi2Component {
-    let entry = servo_fmu::fmus::MODELS
-        .iter()
-        .find(|e| e.model_identifier == model)
-        .expect("a model of the registry");
-    let guid = CString::new((entry.guid)()).unwrap();
+fn instantiate(model: &str, logging_on: bool, log: &Recorder) -> fmi2Component {
+    let e = entry(model);
+    let guid = guid_c(e);
     let cb = callbacks(log);
-    // SAFETY: valid NUL-terminated strings and callbacks (copied by the FMU).
-    let c = unsafe {
-        fmi2Instantiate(
-            c"fuzz%s#r1#".as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            c"file:///tmp/x%20y".as_ptr(),
-            &cb,
-            0,
-            logging_on as fmi2Boolean,
-        )
+    let args = Instantiate {
+        resource: c"file:///tmp/x%20y".as_ptr(),
+        logging_on,
+        ..Instantiate::of(e, c"fuzz%s#r1#", &guid, &cb)
     };
+    // SAFETY: valid NUL-terminated strings and callbacks (copied by the FMU).
+    let c = unsafe { args.call() };
     assert!(!c.is_null(), "{model}: fmi2Instantiate returned NULL");
     c
 }
 
 fn vr_of(model: &str, name: &str) -> u32 {
-    let entry = servo_fmu::fmus::MODELS
-        .iter()
-        .find(|e| e.model_identifier == model)
-        .unwrap();
+    let entry = entry(model);
     (entry.describe)()
         .variables
         .iter()
@@ -131,10 +65,7 @@ fn vr_of(model: &str, name: &str) -> u32 {
 
 /// Every Real output of the model is finite.
 fn assert_outputs_finite(c: fmi2Component, model: &str) {
-    let entry = servo_fmu::fmus::MODELS
-        .iter()
-        .find(|e| e.model_identifier == model)
-        .unwrap();
+    let entry = entry(model);
     let outputs: Vec<u32> = (entry.describe)()
         .variables
         .iter()
@@ -153,9 +84,9 @@ fn assert_outputs_finite(c: fmi2Component, model: &str) {
 
 /// The part both inputs share: PaperExample, initialized without fmi2SetupExperiment,
 /// one legal step of 5100 s (5.1e6 internal steps), one of 0.01 s, fmi2Reset.
-fn paper_example_long_step(log: &Log) -> fmi2Component {
+fn paper_example_long_step(log: &Recorder) -> fmi2Component {
     let c = instantiate("PaperExample", false, log);
-    let from = log.len();
+    let from = log.all().len();
     // SAFETY: `c` is a live instance; the out-pointer is valid.
     unsafe {
         assert_eq!(fmi2EnterInitializationMode(c), OK);
@@ -169,7 +100,7 @@ fn paper_example_long_step(log: &Log) -> fmi2Component {
         assert_eq!(fmi2DoStep(c, 5100.0, 0.01, fmi2True), OK);
         assert_eq!(fmi2Reset(c), OK);
     }
-    assert_eq!(log.errors_since(from), Vec::<String>::new());
+    assert_eq!(errors_since(log, from), Vec::<String>::new());
     c
 }
 
@@ -187,16 +118,16 @@ fn paper_example_again_and_free(c: fmi2Component) {
 /// (libFuzzer timeout, 34 s).
 #[test]
 fn fuzz_timeout_input_paper_example_5100_s_step() {
-    let log = Log::default();
+    let log = Recorder::default();
     let paper = paper_example_long_step(&log);
     let servo = instantiate("HydraulicServo", false, &log);
     let vrs = [4u32, 1_647_521_180];
     let mut v = [0.0; 2];
-    let from = log.len();
+    let from = log.all().len();
     // SAFETY: live instance; both arrays hold 2 elements.
     let st = unsafe { fmi2GetReal(servo, vrs.as_ptr(), 2, v.as_mut_ptr()) };
     assert_eq!(st, ERROR, "fmi2GetReal before initialization");
-    let errors = log.errors_since(from);
+    let errors = errors_since(&log, from);
     assert!(
         errors.len() == 1
             && errors[0].contains("fmi2GetReal")
@@ -212,17 +143,17 @@ fn fuzz_timeout_input_paper_example_5100_s_step() {
 /// (a slow unit, 26 s).
 #[test]
 fn fuzz_slow_input_paper_example_5100_s_step() {
-    let log = Log::default();
+    let log = Recorder::default();
     let paper = paper_example_long_step(&log);
     let servo = instantiate("HydraulicServo", true, &log);
-    let from = log.len();
+    let from = log.all().len();
     // SAFETY: live instance.
     unsafe {
         // fmi2DoStep before initialization: refused, with a message each
         assert_eq!(fmi2DoStep(servo, 0.0, 1e-4, fmi2False), ERROR);
         assert_eq!(fmi2DoStep(servo, 1e-4, 1e-4, fmi2False), ERROR);
     }
-    let errors = log.errors_since(from);
+    let errors = errors_since(&log, from);
     assert!(
         errors.len() == 2 && errors.iter().all(|m| m.contains("fmi2DoStep")),
         "{errors:?}"
@@ -236,11 +167,11 @@ fn fuzz_slow_input_paper_example_5100_s_step() {
 /// with a message naming the step size and solver.step; after fmi2Reset it works again.
 #[test]
 fn a_step_beyond_the_internal_step_budget_is_refused() {
-    let log = Log::default();
+    let log = Recorder::default();
     let c = instantiate("PaperExample", false, &log);
     let step = vr_of("PaperExample", "solver.step");
     let s = 1e-3;
-    let from = log.len();
+    let from = log.all().len();
     // SAFETY: live instance; one-element arrays.
     unsafe {
         assert_eq!(fmi2SetReal(c, [step].as_ptr(), 1, [s].as_ptr()), OK);
@@ -248,7 +179,7 @@ fn a_step_beyond_the_internal_step_budget_is_refused() {
         assert_eq!(fmi2ExitInitializationMode(c), OK);
         let h = MAX_INTERNAL_STEPS * s * (1.0 + 1e-9);
         assert_eq!(fmi2DoStep(c, 0.0, h, fmi2True), ERROR);
-        let errors = log.errors_since(from);
+        let errors = errors_since(&log, from);
         assert!(
             errors.len() == 1
                 && errors[0].contains("communicationStepSize")
