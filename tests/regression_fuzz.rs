@@ -164,7 +164,7 @@ fn fuzz_slow_input_paper_example_5100_s_step() {
 }
 
 /// The budget that bounds every legal step: just beyond it, PaperExample refuses the step
-/// with a message naming the step size and solver.step; after fmi2Reset it works again.
+/// with a message naming the step size and the model's internal step; after fmi2Reset it works again.
 #[test]
 fn a_step_beyond_the_internal_step_budget_is_refused() {
     let log = Recorder::default();
@@ -183,7 +183,7 @@ fn a_step_beyond_the_internal_step_budget_is_refused() {
         assert!(
             errors.len() == 1
                 && errors[0].contains("communicationStepSize")
-                && errors[0].contains("solver.step"),
+                && errors[0].contains("internal steps of the model's fixed step 0.001 s"),
             "{errors:?}"
         );
         // the instance reports itself failed (FMI 2.0: fmi2Error), and works after a reset
