@@ -1,29 +1,51 @@
-//! The built shared library exports exactly the 34 FMI 2.0 CS functions and depends on
-//! nothing beyond the C runtime (checklist sections 0-1; importers.md section 4).
-//! Needs `nm` and `readelf` (binutils); Linux only.
+//! The shipped libraries export exactly the 34 FMI 2.0 CS functions and depend on nothing
+//! beyond the platform's C runtime (checklist sections 0-1; importers.md section 4):
+//!
+//! - linux64 and aarch64 `.so`: dynamic symbols and NEEDED entries (`readelf`), every
+//!   undefined symbol versioned by glibc/libgcc, and the glibc version floor;
+//! - win64 `.dll`: export and import tables (`x86_64-w64-mingw32-objdump -p`): only Windows
+//!   system DLLs (libgcc and winpthread are linked statically).
+//!
+//! The cross libraries are built by `build-fmu --build-libs` (Debian's rustc-web; needs
+//! `bash scripts/cross-toolchain.sh`, else these tests fail saying so). Linux host only.
 #![cfg(target_os = "linux")]
 
 use servo_fmu::fmi2::exports::EXPORTED_FUNCTIONS;
-use std::collections::BTreeSet;
-use std::path::PathBuf;
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::{Mutex, OnceLock};
 
-/// target/<profile>/libservo_fmu.so next to this test binary (target/<profile>/deps/..);
-/// built with `cargo build --lib` if it is not there.
-fn shared_library() -> PathBuf {
+/// The glibc version floor of the `.so` files, as stated in the README ("Platforms"): no
+/// symbol needs a newer glibc than this.
+const GLIBC_FLOOR: (u32, u32) = (2, 34);
+
+/// target/<profile> of this test binary (target/<profile>/deps/<test>).
+fn profile_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("test binary path");
-    let profile_dir = exe
-        .parent()
+    exe.parent()
         .and_then(|deps| deps.parent())
         .expect("target/<profile>/deps/<test>")
-        .to_path_buf();
-    let so = profile_dir.join("libservo_fmu.so");
+        .to_path_buf()
+}
+
+fn is_release() -> bool {
+    profile_dir().file_name().is_some_and(|p| p == "release")
+}
+
+fn manifest() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml")
+}
+
+/// The host library: target/<profile>/libservo_fmu.so, built with `cargo build --lib` if
+/// it is not there.
+fn host_library() -> PathBuf {
+    let so = profile_dir().join("libservo_fmu.so");
     if !so.exists() {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let mut cmd = Command::new(cargo);
-        cmd.args(["build", "--lib", "--manifest-path"])
-            .arg(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml"));
-        if profile_dir.file_name().is_some_and(|p| p == "release") {
+        cmd.args(["build", "--lib", "--manifest-path"]).arg(manifest());
+        if is_release() {
             cmd.arg("--release");
         }
         let status = cmd.status().expect("run cargo build --lib");
@@ -33,12 +55,46 @@ fn shared_library() -> PathBuf {
     so
 }
 
-fn tool(name: &str, args: &[&str], so: &PathBuf) -> String {
+/// A cross library (`win64`, `aarch64`), always a release build: `build-fmu --build-libs
+/// --platforms P` builds it (or finds it up to date) and prints `P <path>`.
+fn cross_library(platform: &'static str) -> PathBuf {
+    static BUILT: OnceLock<Mutex<BTreeMap<&'static str, PathBuf>>> = OnceLock::new();
+    let built = BUILT.get_or_init(Default::default);
+    let mut built = built.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(p) = built.get(platform) {
+        return p.clone();
+    }
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = Command::new(cargo);
+    cmd.args(["run", "-q", "-p", "build-fmu", "--manifest-path"])
+        .arg(manifest());
+    if is_release() {
+        cmd.arg("--release");
+    }
+    cmd.args(["--", "--build-libs", "--platforms", platform]);
+    let out = cmd.output().expect("run build-fmu --build-libs");
+    assert!(
+        out.status.success(),
+        "build-fmu --build-libs --platforms {platform} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let path = stdout
+        .lines()
+        .find_map(|l| l.strip_prefix(platform)?.strip_prefix(' '))
+        .map(PathBuf::from)
+        .unwrap_or_else(|| panic!("no '{platform} <path>' line in:\n{stdout}"));
+    assert!(path.is_file(), "{} not found", path.display());
+    built.insert(platform, path.clone());
+    path
+}
+
+fn tool(name: &str, args: &[&str], file: &Path) -> String {
     let out = Command::new(name)
         .args(args)
-        .arg(so)
+        .arg(file)
         .output()
-        .unwrap_or_else(|e| panic!("cannot run {name}: {e}"));
+        .unwrap_or_else(|e| panic!("cannot run {name}: {e} (bash scripts/cross-toolchain.sh)"));
     assert!(
         out.status.success(),
         "{name} {args:?}: {}",
@@ -47,39 +103,73 @@ fn tool(name: &str, args: &[&str], so: &PathBuf) -> String {
     String::from_utf8(out.stdout).expect("utf-8 output")
 }
 
-#[test]
-fn exports_exactly_the_34_fmi2_functions() {
-    let so = shared_library();
-    let nm = tool("nm", &["-D", "--defined-only"], &so);
+/// The exported names are exactly the 34 FMI 2.0 CS functions.
+fn assert_exactly_fmi2(platform: &str, exported: &[String]) {
     let mut fmi2 = BTreeSet::new();
-    let mut others = Vec::new();
-    for line in nm.lines() {
-        let mut parts = line.split_whitespace().rev();
-        let (Some(name), Some(kind)) = (parts.next(), parts.next()) else {
-            continue;
-        };
-        if name.starts_with("fmi2") {
-            assert_eq!(kind, "T", "{name} should be a text symbol: {line}");
-            assert!(fmi2.insert(name.to_owned()), "{name} twice");
-        } else {
-            others.push(line.to_owned());
-        }
+    for name in exported {
+        assert!(
+            fmi2.insert(name.clone()),
+            "{platform}: {name} exported twice"
+        );
     }
     let expected: BTreeSet<String> = EXPORTED_FUNCTIONS.iter().map(|s| s.to_string()).collect();
     assert_eq!(expected.len(), 34);
     let missing: Vec<_> = expected.difference(&fmi2).collect();
+    // anything else (Rust cdylibs export only #[no_mangle] items) a host could trip over
     let extra: Vec<_> = fmi2.difference(&expected).collect();
     assert!(
         missing.is_empty() && extra.is_empty(),
-        "missing {missing:?}, extra {extra:?}"
+        "{platform}: missing {missing:?}, extra exports {extra:?}"
     );
-    // nothing else is exported either (Rust cdylibs export only #[no_mangle] items)
-    assert!(others.is_empty(), "other exported symbols: {others:?}");
 }
 
-#[test]
-fn depends_only_on_the_c_runtime() {
-    let so = shared_library();
+/// One dynamic symbol of an ELF file (`readelf --dyn-syms -W`).
+struct ElfSymbol {
+    kind: String,
+    bind: String,
+    defined: bool,
+    /// name, with `@VERSION` when versioned
+    name: String,
+}
+
+fn elf_dynamic_symbols(so: &Path) -> Vec<ElfSymbol> {
+    let text = tool("readelf", &["--dyn-syms", "-W"], so);
+    let mut out = Vec::new();
+    for line in text.lines() {
+        // Num: Value Size Type Bind Vis Ndx Name [(version index)]
+        let f: Vec<&str> = line.split_whitespace().collect();
+        if f.len() < 8 || !f[0].ends_with(':') || f[0] == "Num:" {
+            continue;
+        }
+        if f[7].is_empty() {
+            continue;
+        }
+        out.push(ElfSymbol {
+            kind: f[3].into(),
+            bind: f[4].into(),
+            defined: f[6] != "UND",
+            name: f[7].into(),
+        });
+    }
+    assert!(!out.is_empty(), "no dynamic symbols parsed from:\n{text}");
+    out
+}
+
+fn check_elf_exports(platform: &str, so: &Path) {
+    let syms = elf_dynamic_symbols(so);
+    let mut exported = Vec::new();
+    for s in syms.iter().filter(|s| s.defined && s.bind != "LOCAL") {
+        if s.name.starts_with("fmi2") {
+            assert_eq!(s.kind, "FUNC", "{platform}: {} should be a function", s.name);
+        }
+        exported.push(s.name.split('@').next().unwrap_or(&s.name).to_owned());
+    }
+    assert_exactly_fmi2(platform, &exported);
+}
+
+/// NEEDED entries only of the C runtime; every undefined symbol versioned by glibc/libgcc
+/// (or weak); returns the highest GLIBC_x.y version needed.
+fn check_elf_dependencies(platform: &str, so: &Path) -> (u32, u32) {
     const ALLOWED: &[&str] = &[
         "libc.so.6",
         "libm.so.6",
@@ -89,7 +179,7 @@ fn depends_only_on_the_c_runtime() {
         "ld-linux-x86-64.so.2",
         "ld-linux-aarch64.so.1",
     ];
-    let dynamic = tool("readelf", &["-d", "-W"], &so);
+    let dynamic = tool("readelf", &["-d", "-W"], so);
     let needed: Vec<String> = dynamic
         .lines()
         .filter(|l| l.contains("(NEEDED)"))
@@ -102,32 +192,158 @@ fn depends_only_on_the_c_runtime() {
         .collect();
     assert!(
         !needed.is_empty(),
-        "no NEEDED entries parsed from:\n{dynamic}"
+        "{platform}: no NEEDED entries parsed from:\n{dynamic}"
     );
     for n in &needed {
         assert!(
             ALLOWED.contains(&n.as_str()),
-            "unexpected dependency {n} (NEEDED: {needed:?})"
+            "{platform}: unexpected dependency {n} (NEEDED: {needed:?})"
         );
     }
-    // every undefined symbol is versioned by glibc / libgcc, or weak
-    let undefined = tool("nm", &["-D", "--undefined-only"], &so);
+    let mut floor = (0, 0);
     let mut count = 0;
-    for line in undefined.lines() {
-        let mut parts = line.split_whitespace().rev();
-        let (Some(name), Some(kind)) = (parts.next(), parts.next()) else {
-            continue;
-        };
+    for s in elf_dynamic_symbols(so).iter().filter(|s| !s.defined) {
         count += 1;
-        let versioned = name.contains("@GLIBC_") || name.contains("@GCC_");
-        let weak = matches!(kind, "w" | "v");
+        let version = s.name.split_once('@').map(|(_, v)| v.trim_start_matches('@'));
+        let versioned = version.is_some_and(|v| v.starts_with("GLIBC_") || v.starts_with("GCC_"));
         assert!(
-            versioned || weak,
-            "undefined symbol outside the C runtime: {line}"
+            versioned || s.bind == "WEAK",
+            "{platform}: undefined symbol outside the C runtime: {}",
+            s.name
         );
+        if let Some(v) = version.and_then(|v| v.strip_prefix("GLIBC_")) {
+            let mut parts = v.split('.').map(|p| p.parse::<u32>());
+            if let (Some(Ok(major)), Some(Ok(minor))) = (parts.next(), parts.next()) {
+                floor = floor.max((major, minor));
+            } else {
+                panic!("{platform}: unexpected glibc version in {}", s.name);
+            }
+        }
     }
     assert!(
         count > 0,
-        "nm found no undefined symbols at all (malloc?):\n{undefined}"
+        "{platform}: no undefined symbols at all (malloc?)"
     );
+    floor
+}
+
+fn check_glibc_floor(platform: &str, floor: (u32, u32)) {
+    println!("{platform}: needs glibc >= {}.{}", floor.0, floor.1);
+    assert!(
+        floor <= GLIBC_FLOOR && floor >= (2, 2),
+        "{platform}: needs glibc {}.{}, the README states {}.{}",
+        floor.0,
+        floor.1,
+        GLIBC_FLOOR.0,
+        GLIBC_FLOOR.1
+    );
+}
+
+#[test]
+fn linux64_exports_exactly_the_34_fmi2_functions() {
+    check_elf_exports("linux64", &host_library());
+}
+
+#[test]
+fn linux64_depends_only_on_the_c_runtime() {
+    let floor = check_elf_dependencies("linux64", &host_library());
+    check_glibc_floor("linux64", floor);
+}
+
+#[test]
+fn aarch64_exports_exactly_the_34_fmi2_functions() {
+    let so = cross_library("aarch64");
+    let header = tool("readelf", &["-h"], &so);
+    assert!(header.contains("AArch64"), "not an AArch64 ELF:\n{header}");
+    check_elf_exports("aarch64", &so);
+}
+
+#[test]
+fn aarch64_depends_only_on_the_c_runtime() {
+    let floor = check_elf_dependencies("aarch64", &cross_library("aarch64"));
+    check_glibc_floor("aarch64", floor);
+}
+
+/// Import table (DLL -> functions) and export names of a PE file.
+fn pe_tables(dll: &Path) -> (BTreeMap<String, BTreeSet<String>>, Vec<String>) {
+    let text = tool("x86_64-w64-mingw32-objdump", &["-p"], dll);
+    let mut imports: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    let mut exports = Vec::new();
+    enum Section {
+        None,
+        Import(String),
+        Export,
+    }
+    let mut section = Section::None;
+    for line in text.lines() {
+        let s = line.trim();
+        if let Some(name) = s.strip_prefix("DLL Name:") {
+            let name = name.trim().to_ascii_lowercase();
+            imports.entry(name.clone()).or_default();
+            section = Section::Import(name);
+        } else if s.starts_with("[Ordinal/Name Pointer] Table") {
+            section = Section::Export;
+        } else if s.is_empty() || s.starts_with("The ") || s.starts_with("PE File Base") {
+            if !matches!(section, Section::Import(_)) || s.starts_with("The ") {
+                section = Section::None;
+            }
+        } else {
+            match &section {
+                // "vma:  Hint/Ord  Member-Name  Bound-To" rows: hex, hint, name
+                Section::Import(dll) => {
+                    let f: Vec<&str> = s.split_whitespace().collect();
+                    if f.len() >= 3 && u64::from_str_radix(f[0], 16).is_ok() {
+                        if let Ok(_hint) = f[1].parse::<u32>() {
+                            imports.get_mut(dll).unwrap().insert(f[2].to_owned());
+                        }
+                    }
+                }
+                // "[   0] +base[   1] 0000 fmi2CancelStep"
+                Section::Export => {
+                    if let Some(name) = s.rsplit(' ').next().filter(|_| s.starts_with('[')) {
+                        exports.push(name.to_owned());
+                    }
+                }
+                Section::None => {}
+            }
+        }
+    }
+    (imports, exports)
+}
+
+#[test]
+fn win64_exports_exactly_the_34_fmi2_functions() {
+    let (_, exports) = pe_tables(&cross_library("win64"));
+    assert_exactly_fmi2("win64", &exports);
+}
+
+#[test]
+fn win64_imports_only_windows_system_dlls() {
+    // system DLLs of Windows 10 and newer; libgcc_s_seh-1.dll and libwinpthread-1.dll (which a
+    // host would not have) must not appear: they are linked statically
+    const SYSTEM: &[&str] = &[
+        "kernel32.dll",
+        "ntdll.dll",
+        "msvcrt.dll",
+        "userenv.dll",
+        "ws2_32.dll",
+        "advapi32.dll",
+        "bcryptprimitives.dll",
+        "api-ms-win-core-synch-l1-2-0.dll",
+    ];
+    let (imports, _) = pe_tables(&cross_library("win64"));
+    assert!(
+        imports.contains_key("kernel32.dll"),
+        "no import table parsed: {imports:?}"
+    );
+    let names: Vec<&String> = imports.keys().collect();
+    println!("win64 imports: {names:?}");
+    for (dll, functions) in &imports {
+        assert!(
+            SYSTEM.contains(&dll.as_str()),
+            "win64: imports {dll} ({} functions), not a Windows system DLL",
+            functions.len()
+        );
+        assert!(!functions.is_empty(), "win64: nothing parsed for {dll}");
+    }
 }

@@ -1,12 +1,16 @@
 //! `build-fmu`: builds the release cdylib and packages every model as an FMU.
 //!
 //! ```text
-//! cargo run --release -p build-fmu -- [--out DIR] [--only ID ...] [--lib PATH]
+//! cargo run --release -p build-fmu -- [--out DIR] [--only ID ...] [--platforms LIST]
+//!                                      [--lib [PLATFORM=]PATH ...] [--build-libs]
 //! cargo run -p build-fmu -- --check [--only ID ...]
 //! cargo run -p build-fmu -- --write-xml DIR [--only ID ...]
 //! ```
 
-use build_fmu::package::{find_icon, package_fmu, FmuContents};
+use build_fmu::package::{
+    archive_sets, find_icon, package_fmu, parse_platforms, FmuContents, Platform, PLATFORMS,
+    TOOLCHAIN_SCRIPT,
+};
 use build_fmu::time::{build_epoch, xs_date_time, EpochSource};
 use build_fmu::{
     assets_dir, check_registry, committed_xml_dir, describe_entry, docs, golden_xml, packaged_xml,
@@ -17,15 +21,23 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 const USAGE: &str = "\
-usage: build-fmu [--out DIR] [--only ID ...] [--lib PATH]
+usage: build-fmu [--out DIR] [--only ID ...] [--platforms LIST] [--lib [PLATFORM=]PATH ...]
+       build-fmu --build-libs [--platforms LIST]
        build-fmu --check [--only ID ...]
        build-fmu --write-xml DIR [--only ID ...]
 
-  (default)        build the release library (cargo build --release --lib -p servo_fmu)
-                   and write DIR/<modelIdentifier>.fmu for every model (DIR: <target>/fmu)
+  (default)        build the release library of every platform (cargo build --release --lib
+                   -p servo_fmu [--target T]) and write DIR/<modelIdentifier>.fmu for every
+                   model (DIR: <target>/fmu) with binaries/linux64 and binaries/win64, and
+                   DIR-aarch64/<modelIdentifier>.fmu with the aarch64 .so in binaries/linux64
   --out DIR        output directory for the .fmu files
   --only ID ...    only these modelIdentifiers (repeatable)
-  --lib PATH       package this library instead of building it
+  --platforms LIST linux64,win64,aarch64 (comma-separated); default: every platform whose
+                   toolchain is installed (or whose --lib is given); a listed platform whose
+                   toolchain is missing is an error (scripts/cross-toolchain.sh installs them)
+  --lib [P=]PATH   package this library for platform P (default linux64) instead of
+                   building it (repeatable)
+  --build-libs     only build the libraries and print <platform> <path> for each
   --check          validate every model and compare its XML with the committed
                    modelDescription/<modelIdentifier>.xml; builds nothing
   --write-xml DIR  write DIR/<modelIdentifier>.xml (the committed golden form)
@@ -35,7 +47,9 @@ usage: build-fmu [--out DIR] [--only ID ...] [--lib PATH]
 struct Args {
     out: Option<PathBuf>,
     only: Vec<String>,
-    lib: Option<PathBuf>,
+    libs: Vec<(&'static Platform, PathBuf)>,
+    platforms: Option<Vec<&'static Platform>>,
+    build_libs: bool,
     check: bool,
     write_xml: Option<PathBuf>,
 }
@@ -53,7 +67,26 @@ fn parse_args(args: &[String]) -> Result<Option<Args>> {
         match args[i].as_str() {
             "-h" | "--help" => return Ok(None),
             "--out" => a.out = Some(PathBuf::from(value(i, "--out")?)),
-            "--lib" => a.lib = Some(PathBuf::from(value(i, "--lib")?)),
+            "--lib" => {
+                let v = value(i, "--lib")?;
+                let (platform, path) = match v.split_once('=') {
+                    Some((name, path)) => (parse_platforms(name)?[0], path),
+                    None => (&PLATFORMS[0], v.as_str()),
+                };
+                if a.libs.iter().any(|(p, _)| *p == platform) {
+                    return Err(Error::Usage(format!(
+                        "--lib for {} given twice",
+                        platform.name
+                    )));
+                }
+                a.libs.push((platform, PathBuf::from(path)));
+            }
+            "--platforms" => a.platforms = Some(parse_platforms(&value(i, "--platforms")?)?),
+            "--build-libs" => {
+                a.build_libs = true;
+                i += 1;
+                continue;
+            }
             "--write-xml" => a.write_xml = Some(PathBuf::from(value(i, "--write-xml")?)),
             "--check" => {
                 a.check = true;
@@ -77,9 +110,10 @@ fn parse_args(args: &[String]) -> Result<Option<Args>> {
         }
         i += 2; // flag + value
     }
-    if a.check && a.write_xml.is_some() {
+    let modes = [a.check, a.write_xml.is_some(), a.build_libs];
+    if modes.iter().filter(|m| **m).count() > 1 {
         return Err(Error::Usage(
-            "--check and --write-xml exclude each other".into(),
+            "--check, --write-xml and --build-libs exclude each other".into(),
         ));
     }
     Ok(Some(a))
@@ -116,26 +150,169 @@ fn target_dir() -> PathBuf {
     }
 }
 
-fn build_library() -> Result<PathBuf> {
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let manifest = workspace_root().join("Cargo.toml");
-    eprintln!("build-fmu: cargo build --release --lib -p servo_fmu");
-    let status = Command::new(&cargo)
-        .args([
-            "build",
-            "--release",
-            "--lib",
-            "-p",
-            "servo_fmu",
-            "--manifest-path",
-        ])
-        .arg(&manifest)
-        .status()
-        .map_err(|e| Error::Build(format!("cannot run {}: {e}", Path::new(&cargo).display())))?;
-    if !status.success() {
-        return Err(Error::Build(format!("cargo build failed ({status})")));
+/// The cargo and rustc of the cross builds: Debian's rustc-web (`SERVO_CROSS_CARGO`,
+/// `SERVO_CROSS_RUSTC` override them). The rustup toolchain on PATH has no std for the
+/// cross targets, and Debian's std does not match it.
+fn cross_tools() -> (PathBuf, PathBuf) {
+    let get = |var: &str, default: &str| {
+        std::env::var_os(var)
+            .filter(|v| !v.is_empty())
+            .map_or_else(|| PathBuf::from(default), PathBuf::from)
+    };
+    (
+        get("SERVO_CROSS_CARGO", "/usr/bin/cargo"),
+        get("SERVO_CROSS_RUSTC", "/usr/bin/rustc"),
+    )
+}
+
+fn on_path(program: &str) -> bool {
+    std::env::var_os("PATH")
+        .is_some_and(|paths| std::env::split_paths(&paths).any(|d| d.join(program).is_file()))
+}
+
+/// What is missing to build `p` (empty: its toolchain is installed).
+fn missing_toolchain(p: &Platform) -> Vec<String> {
+    let Some(triple) = p.target else {
+        return Vec::new(); // the host build uses the cargo that runs build-fmu
+    };
+    let (cargo, rustc) = cross_tools();
+    let mut missing = Vec::new();
+    for tool in [&cargo, &rustc] {
+        if !tool.is_file() {
+            missing.push(tool.display().to_string());
+        }
     }
-    let lib = target_dir().join("release").join("libservo_fmu.so");
+    if let Some(linker) = p.linker.filter(|l| !on_path(l)) {
+        missing.push(linker.to_string());
+    }
+    if !missing.is_empty() {
+        return missing;
+    }
+    let sysroot = Command::new(&rustc)
+        .args(["--print", "sysroot"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()));
+    let Some(sysroot) = sysroot else {
+        return vec![format!("a working {}", rustc.display())];
+    };
+    let rustlib = sysroot.join("lib").join("rustlib");
+    if p.build_std {
+        if !rustlib.join("src/rust/library/std/Cargo.toml").is_file() {
+            missing.push("the std sources (rust-web-src)".into());
+        }
+    } else {
+        let has_std = std::fs::read_dir(rustlib.join(triple).join("lib")).is_ok_and(|d| {
+            d.flatten()
+                .any(|e| e.file_name().to_string_lossy().starts_with("libstd-"))
+        });
+        if !has_std {
+            missing.push(format!("the {triple} std (libstd-rust-web-dev)"));
+        }
+    }
+    missing
+}
+
+/// The platforms to build: `--platforms` (each must have its toolchain or a `--lib`), else
+/// every platform that has one of the two; and the line naming the skipped ones.
+/// `missing` says what a platform's toolchain lacks ([`missing_toolchain`]).
+fn choose_platforms(
+    args: &Args,
+    missing: impl Fn(&Platform) -> Vec<String>,
+) -> Result<(Vec<&'static Platform>, Option<String>)> {
+    let has_lib = |p: &Platform| args.libs.iter().any(|(q, _)| *q == p);
+    let candidates = args
+        .platforms
+        .clone()
+        .unwrap_or_else(|| PLATFORMS.iter().collect());
+    let mut chosen = Vec::new();
+    let mut skipped = Vec::new();
+    for p in candidates {
+        let missing = if has_lib(p) {
+            Vec::new()
+        } else {
+            missing(p)
+        };
+        if missing.is_empty() {
+            chosen.push(p);
+        } else {
+            skipped.push(format!("{} (missing {})", p.name, missing.join(", ")));
+        }
+    }
+    let why = |what: &str| {
+        format!(
+            "{what} {}; bash {TOOLCHAIN_SCRIPT} installs the toolchains",
+            skipped.join("; ")
+        )
+    };
+    if args.platforms.is_some() && !skipped.is_empty() {
+        return Err(Error::Build(why("cannot build")));
+    }
+    if chosen.is_empty() {
+        return Err(Error::Build(why("no platform to build:")));
+    }
+    for (p, _) in &args.libs {
+        if !chosen.contains(p) {
+            return Err(Error::Usage(format!(
+                "--lib given for {}, which --platforms does not list",
+                p.name
+            )));
+        }
+    }
+    let note = (!skipped.is_empty()).then(|| why("skipped"));
+    Ok((chosen, note))
+}
+
+/// Builds the release library for `p`: the host one with the cargo that runs build-fmu,
+/// a cross one with Debian's cargo/rustc into `<target>/cross-<platform>` (linker and
+/// runner from `.cargo/config.toml`, hence run in the workspace root).
+fn build_library(p: &Platform) -> Result<PathBuf> {
+    let root = workspace_root();
+    let (mut cmd, lib) = match p.target {
+        None => (
+            Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into())),
+            target_dir().join("release").join(p.cargo_file),
+        ),
+        Some(triple) => {
+            let dir = target_dir().join(format!("cross-{}", p.name));
+            let lib = dir.join(triple).join("release").join(p.cargo_file);
+            (Command::new(cross_tools().0), lib)
+        }
+    };
+    cmd.args(["build", "--release", "--lib", "-p", "servo_fmu", "--manifest-path"])
+        .arg(root.join("Cargo.toml"))
+        .current_dir(&root);
+    if let Some(triple) = p.target {
+        let dir = target_dir().join(format!("cross-{}", p.name));
+        cmd.args(["--target", triple, "--target-dir"])
+            .arg(dir)
+            .env("RUSTC", cross_tools().1)
+            .env_remove("RUSTUP_TOOLCHAIN")
+            .env_remove("CARGO_TARGET_DIR");
+        if p.build_std {
+            // Debian ships no prebuilt std for this target: build it from rust-web-src
+            cmd.env("RUSTC_BOOTSTRAP", "1")
+                .arg("-Zbuild-std=std,panic_unwind");
+        }
+    }
+    eprintln!(
+        "build-fmu: {}: cargo build --release --lib -p servo_fmu{}",
+        p.name,
+        p.target.map(|t| format!(" --target {t}")).unwrap_or_default()
+    );
+    let status = cmd.status().map_err(|e| {
+        Error::Build(format!(
+            "cannot run {}: {e}",
+            Path::new(cmd.get_program()).display()
+        ))
+    })?;
+    if !status.success() {
+        return Err(Error::Build(format!(
+            "cargo build for {} failed ({status})",
+            p.name
+        )));
+    }
     if !lib.is_file() {
         return Err(Error::Build(format!(
             "cargo build succeeded but {} does not exist",
@@ -143,6 +320,30 @@ fn build_library() -> Result<PathBuf> {
         )));
     }
     Ok(lib)
+}
+
+/// The library of every chosen platform: given with `--lib`, else built.
+fn libraries(args: &Args) -> Result<Vec<(&'static Platform, PathBuf)>> {
+    let (chosen, skipped) = choose_platforms(args, missing_toolchain)?;
+    if let Some(line) = skipped {
+        eprintln!("build-fmu: {line}");
+    }
+    let mut libs = Vec::new();
+    for p in chosen {
+        let lib = match args.libs.iter().find(|(q, _)| *q == p) {
+            Some((_, l)) if l.is_file() => l.clone(),
+            Some((_, l)) => {
+                return Err(Error::Build(format!(
+                    "library {} for {} does not exist",
+                    l.display(),
+                    p.name
+                )))
+            }
+            None => build_library(p)?,
+        };
+        libs.push((p, lib));
+    }
+    Ok(libs)
 }
 
 fn check(models: &[&ModelEntry]) -> Result<()> {
@@ -191,41 +392,43 @@ fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
         let html = docs::index_html(&desc);
         prepared.push((desc, xml, html));
     }
-    let lib = match &args.lib {
-        Some(l) if l.is_file() => l.clone(),
-        Some(l) => {
-            return Err(Error::Build(format!(
-                "library {} does not exist",
-                l.display()
-            )))
-        }
-        None => build_library()?,
-    };
+    let libs = libraries(args)?;
     let out = args.out.clone().unwrap_or_else(|| target_dir().join("fmu"));
-    eprintln!(
-        "build-fmu: timestamp {stamp} ({source}), library {}",
-        lib.display()
-    );
+    eprintln!("build-fmu: timestamp {stamp} ({source})");
+    for (p, lib) in &libs {
+        eprintln!("build-fmu: {:8} {}", p.name, lib.display());
+    }
     let assets = assets_dir();
-    for (desc, xml, html) in &prepared {
-        let id = desc.info.model_identifier;
-        let icon = find_icon(&assets, id);
-        let (path, size) = package_fmu(
-            &FmuContents {
-                model_identifier: id,
-                model_description_xml: xml,
-                documentation_html: html,
-                library: &lib,
-                icon: icon.as_deref(),
-                epoch,
-            },
-            &out,
-        )?;
-        println!(
-            "built    {} ({size} bytes, GUID {})",
-            path.display(),
-            desc.guid
-        );
+    let chosen: Vec<_> = libs.iter().map(|(p, _)| *p).collect();
+    for (_, set) in archive_sets(&chosen) {
+        let dir = set[0].set_dir(&out);
+        let set_libs: Vec<(&Platform, &Path)> = libs
+            .iter()
+            .filter(|(p, _)| set.contains(p))
+            .map(|(p, l)| (*p, l.as_path()))
+            .collect();
+        for (desc, xml, html) in &prepared {
+            let id = desc.info.model_identifier;
+            let icon = find_icon(&assets, id);
+            let (path, size) = package_fmu(
+                &FmuContents {
+                    model_identifier: id,
+                    model_description_xml: xml,
+                    documentation_html: html,
+                    libraries: &set_libs,
+                    icon: icon.as_deref(),
+                    epoch,
+                },
+                &dir,
+            )?;
+            let names: Vec<_> = set_libs.iter().map(|(p, _)| p.name).collect();
+            println!(
+                "built    {} ({size} bytes, {}, GUID {})",
+                path.display(),
+                names.join("+"),
+                desc.guid
+            );
+        }
     }
     Ok(())
 }
@@ -236,6 +439,12 @@ fn run() -> Result<()> {
         print!("{USAGE}");
         return Ok(());
     };
+    if args.build_libs {
+        for (p, lib) in libraries(&args)? {
+            println!("{} {}", p.name, lib.display());
+        }
+        return Ok(());
+    }
     let models = selected(&args.only)?;
     if args.check {
         check(&models)
@@ -277,8 +486,77 @@ mod tests {
             .unwrap()
             .unwrap();
         assert_eq!(a.write_xml, Some(PathBuf::from("modelDescription")));
-        assert_eq!(a.lib, Some(PathBuf::from("l.so")));
+        assert_eq!(a.libs, [(&PLATFORMS[0], PathBuf::from("l.so"))]);
         assert!(parse("--help").unwrap().is_none());
+        let a = parse("--platforms aarch64,linux64 --lib win64=w.dll --lib x.so --build-libs")
+            .unwrap()
+            .unwrap();
+        let names: Vec<_> = a.platforms.unwrap().iter().map(|p| p.name).collect();
+        assert_eq!(names, ["linux64", "aarch64"], "table order");
+        let libs: Vec<_> = a.libs.iter().map(|(p, l)| (p.name, l.clone())).collect();
+        assert_eq!(
+            libs,
+            [("win64", PathBuf::from("w.dll")), ("linux64", "x.so".into())]
+        );
+        assert!(a.build_libs);
+    }
+
+    /// A toolchain probe that knows only the given platforms.
+    fn installed(names: &'static [&'static str]) -> impl Fn(&Platform) -> Vec<String> {
+        move |p| {
+            if names.contains(&p.name) {
+                Vec::new()
+            } else {
+                vec![format!("{}-gcc", p.name)]
+            }
+        }
+    }
+
+    fn names(ps: &[&Platform]) -> Vec<&'static str> {
+        ps.iter().map(|p| p.name).collect()
+    }
+
+    #[test]
+    fn default_platforms_are_the_installed_ones_and_the_rest_is_named() {
+        let a = parse("").unwrap().unwrap();
+        let (all, note) = choose_platforms(&a, installed(&["linux64", "win64", "aarch64"])).unwrap();
+        assert_eq!(names(&all), ["linux64", "win64", "aarch64"]);
+        assert_eq!(note, None);
+        let (some, note) = choose_platforms(&a, installed(&["linux64"])).unwrap();
+        assert_eq!(names(&some), ["linux64"]);
+        let note = note.expect("a line naming the skipped platforms");
+        assert!(!note.contains('\n'), "one line: {note}");
+        for needle in ["skipped", "win64 (missing win64-gcc)", "aarch64", TOOLCHAIN_SCRIPT] {
+            assert!(note.contains(needle), "{needle:?} not in {note:?}");
+        }
+        // a --lib makes its platform available without the toolchain
+        let a = parse("--lib aarch64=x.so").unwrap().unwrap();
+        let (some, note) = choose_platforms(&a, installed(&["linux64"])).unwrap();
+        assert_eq!(names(&some), ["linux64", "aarch64"]);
+        assert!(note.unwrap().contains("win64"));
+    }
+
+    #[test]
+    fn asking_for_a_missing_platform_fails_naming_the_script() {
+        let a = parse("--platforms linux64,win64").unwrap().unwrap();
+        let (ok, note) = choose_platforms(&a, installed(&["linux64", "win64"])).unwrap();
+        assert_eq!((names(&ok), note), (vec!["linux64", "win64"], None));
+        let e = choose_platforms(&a, installed(&["linux64", "aarch64"])).unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            msg.contains("cannot build win64 (missing win64-gcc)") && msg.contains(TOOLCHAIN_SCRIPT),
+            "{msg}"
+        );
+        assert!(!msg.contains("aarch64"), "only the asked-for platforms: {msg}");
+        // nothing at all available
+        let a = parse("").unwrap().unwrap();
+        assert!(choose_platforms(&a, installed(&[])).is_err());
+        // a --lib for a platform that --platforms leaves out
+        let a = parse("--platforms linux64 --lib win64=w.dll").unwrap().unwrap();
+        assert!(matches!(
+            choose_platforms(&a, installed(&["linux64", "win64"])),
+            Err(Error::Usage(_))
+        ));
     }
 
     #[test]
@@ -289,6 +567,13 @@ mod tests {
             "--only --check",
             "--frobnicate",
             "--check --write-xml d",
+            "--check --build-libs",
+            "--platforms",
+            "--platforms win32",
+            "--platforms win64,win64",
+            "--platforms ,",
+            "--lib mac=x.dylib",
+            "--lib a.so --lib linux64=b.so",
         ] {
             assert!(matches!(parse(bad), Err(Error::Usage(_))), "{bad}");
         }

@@ -1,5 +1,6 @@
 //! The `.fmu` archive: a zip with a fixed entry order, fixed timestamps, fixed permissions
-//! and Deflate, so that the same inputs give the same bytes.
+//! and Deflate, so that the same inputs give the same bytes; and the table of binary
+//! platforms an archive can carry.
 
 use crate::error::{Error, Result};
 use crate::time::zip_date_time;
@@ -8,9 +9,181 @@ use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
-/// Platform folder and extension of the shipped binary.
-pub const PLATFORM: &str = "linux64";
-pub const LIB_EXTENSION: &str = "so";
+/// The file format and machine a platform's library must have (checked before packing, so
+/// that e.g. an aarch64 `.so` never lands in an x86_64 archive's `binaries/linux64`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BinaryFormat {
+    /// ELF shared object with this `e_machine` (62 x86_64, 183 AArch64).
+    Elf { machine: u16 },
+    /// PE/COFF DLL with this machine field (0x8664 x86_64).
+    Pe { machine: u16 },
+}
+
+impl BinaryFormat {
+    /// Checks the header of `bytes`; the error says what was found instead.
+    pub fn check(self, bytes: &[u8]) -> std::result::Result<(), String> {
+        let u16_at = |o: usize| {
+            bytes
+                .get(o..o + 2)
+                .map(|b| u16::from_le_bytes([b[0], b[1]]))
+        };
+        let found = match self {
+            BinaryFormat::Elf { .. } if !bytes.starts_with(b"\x7fELF") => {
+                return Err("not an ELF shared object".into())
+            }
+            BinaryFormat::Elf { .. } => u16_at(18),
+            BinaryFormat::Pe { .. } if !bytes.starts_with(b"MZ") => {
+                return Err("not a PE/COFF DLL".into())
+            }
+            BinaryFormat::Pe { .. } => bytes
+                .get(0x3c..0x40)
+                .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+                .filter(|&pe| bytes.get(pe..pe + 4) == Some(b"PE\0\0"))
+                .and_then(|pe| u16_at(pe + 4)),
+        };
+        let (want, kind) = match self {
+            BinaryFormat::Elf { machine } => (machine, "ELF"),
+            BinaryFormat::Pe { machine } => (machine, "PE"),
+        };
+        match found {
+            Some(m) if m == want => Ok(()),
+            Some(m) => Err(format!("{kind} machine {m:#x}, expected {want:#x}")),
+            None => Err(format!("truncated {kind} header")),
+        }
+    }
+}
+
+/// One platform whose binary an archive can carry.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Platform {
+    /// Name on the command line (`--platforms linux64,win64,aarch64`).
+    pub name: &'static str,
+    /// FMI 2.0 folder: `binaries/<folder>/<modelIdentifier>.<extension>`.
+    pub folder: &'static str,
+    pub extension: &'static str,
+    /// Rust target triple; `None` for the host build (the `cargo` that runs build-fmu).
+    pub target: Option<&'static str>,
+    /// The file cargo writes into `<target dir>/[<triple>/]release/`.
+    pub cargo_file: &'static str,
+    pub format: BinaryFormat,
+    /// Archive set: `""` for the main set (`--out`, default `target/fmu`), else the suffix
+    /// of its own directory (`<out>-aarch64`). FMI 2.0 has one folder for Linux
+    /// (`linux64`) and fmpy loads it on aarch64 too, so the aarch64 `.so` gets archives of
+    /// its own.
+    pub set: &'static str,
+    /// The linker (from `.cargo/config.toml`) that must be on PATH.
+    pub linker: Option<&'static str>,
+    /// The std comes from source (`-Zbuild-std`, Debian's `rust-web-src`) instead of a
+    /// prebuilt `libstd-rust-web-dev:<arch>`.
+    pub build_std: bool,
+}
+
+pub const LINUX64: Platform = Platform {
+    name: "linux64",
+    folder: "linux64",
+    extension: "so",
+    target: None,
+    cargo_file: "libservo_fmu.so",
+    format: BinaryFormat::Elf { machine: 62 },
+    set: "",
+    linker: None,
+    build_std: false,
+};
+
+pub const WIN64: Platform = Platform {
+    name: "win64",
+    folder: "win64",
+    extension: "dll",
+    target: Some("x86_64-pc-windows-gnu"),
+    cargo_file: "servo_fmu.dll",
+    format: BinaryFormat::Pe { machine: 0x8664 },
+    set: "",
+    linker: Some("x86_64-w64-mingw32-gcc"),
+    build_std: true,
+};
+
+pub const AARCH64: Platform = Platform {
+    name: "aarch64",
+    folder: "linux64",
+    extension: "so",
+    target: Some("aarch64-unknown-linux-gnu"),
+    cargo_file: "libservo_fmu.so",
+    format: BinaryFormat::Elf { machine: 183 },
+    set: "-aarch64",
+    linker: Some("aarch64-linux-gnu-gcc"),
+    build_std: false,
+};
+
+/// Every platform, in archive order.
+pub const PLATFORMS: &[Platform] = &[LINUX64, WIN64, AARCH64];
+
+/// The script that installs the cross toolchains.
+pub const TOOLCHAIN_SCRIPT: &str = "scripts/cross-toolchain.sh";
+
+impl Platform {
+    pub fn by_name(name: &str) -> Option<&'static Platform> {
+        PLATFORMS.iter().find(|p| p.name == name)
+    }
+
+    /// `binaries/<folder>/<modelIdentifier>.<extension>`
+    pub fn entry_name(&self, model_identifier: &str) -> String {
+        format!(
+            "binaries/{}/{model_identifier}.{}",
+            self.folder, self.extension
+        )
+    }
+
+    /// The directory of this platform's archive set.
+    pub fn set_dir(&self, out: &Path) -> PathBuf {
+        if self.set.is_empty() {
+            return out.to_path_buf();
+        }
+        match out.file_name() {
+            Some(name) => {
+                let mut name = name.to_os_string();
+                name.push(self.set);
+                out.with_file_name(name)
+            }
+            None => out.join(format!("fmu{}", self.set)),
+        }
+    }
+}
+
+/// Parses `--platforms` (comma- or space-separated names, no duplicates) into table order.
+pub fn parse_platforms(list: &str) -> Result<Vec<&'static Platform>> {
+    let mut chosen = Vec::new();
+    for name in list.split([',', ' ']).filter(|s| !s.is_empty()) {
+        let p = Platform::by_name(name).ok_or_else(|| {
+            let known: Vec<_> = PLATFORMS.iter().map(|p| p.name).collect();
+            Error::Usage(format!(
+                "unknown platform {name:?}; known: {}",
+                known.join(", ")
+            ))
+        })?;
+        if chosen.contains(&p) {
+            return Err(Error::Usage(format!("platform {name} given twice")));
+        }
+        chosen.push(p);
+    }
+    if chosen.is_empty() {
+        return Err(Error::Usage("--platforms needs at least one platform".into()));
+    }
+    chosen.sort_by_key(|p| PLATFORMS.iter().position(|q| q == *p));
+    Ok(chosen)
+}
+
+/// Splits the selected platforms into archive sets: (suffix, platforms), main set first.
+pub fn archive_sets<'p>(platforms: &[&'p Platform]) -> Vec<(&'static str, Vec<&'p Platform>)> {
+    let mut sets: Vec<(&'static str, Vec<&'p Platform>)> = Vec::new();
+    for p in platforms {
+        match sets.iter_mut().find(|(s, _)| *s == p.set) {
+            Some((_, v)) => v.push(p),
+            None => sets.push((p.set, vec![p])),
+        }
+    }
+    sets.sort_by_key(|(s, _)| !s.is_empty());
+    sets
+}
 
 /// What goes into one FMU.
 #[derive(Debug, Clone)]
@@ -20,8 +193,9 @@ pub struct FmuContents<'a> {
     pub model_description_xml: &'a str,
     /// Text of `documentation/index.html`.
     pub documentation_html: &'a str,
-    /// The compiled library, copied to `binaries/linux64/<modelIdentifier>.so`.
-    pub library: &'a Path,
+    /// The compiled libraries, each copied to `binaries/<folder>/<modelIdentifier>.<ext>`
+    /// of its platform; packed in table order, one per folder.
+    pub libraries: &'a [(&'a Platform, &'a Path)],
     /// Optional icon, copied to `model.png`.
     pub icon: Option<&'a Path>,
     /// Build epoch (seconds since 1970) for the entries' timestamps.
@@ -56,17 +230,30 @@ pub fn entries(c: &FmuContents<'_>) -> Result<Vec<(String, Vec<u8>)>> {
     if let Some(icon) = c.icon {
         out.push(("model.png".to_string(), read(icon, "read the icon")?));
     }
-    let lib = read(c.library, "read the library")?;
-    if !lib.starts_with(b"\x7fELF") {
-        return Err(Error::Build(format!(
-            "library {} is not an ELF shared object",
-            c.library.display()
-        )));
+    if c.libraries.is_empty() {
+        return Err(Error::Build("no library to pack".into()));
     }
-    out.push((
-        format!("binaries/{PLATFORM}/{}.{LIB_EXTENSION}", c.model_identifier),
-        lib,
-    ));
+    let mut libs: Vec<_> = c.libraries.to_vec();
+    libs.sort_by_key(|(p, _)| PLATFORMS.iter().position(|q| q == *p));
+    for (i, (p, path)) in libs.iter().enumerate() {
+        if libs[..i].iter().any(|(q, _)| q.folder == p.folder) {
+            return Err(Error::Build(format!(
+                "platforms {} and {} both need binaries/{}: they belong in separate archives",
+                libs[..i].iter().find(|(q, _)| q.folder == p.folder).unwrap().0.name,
+                p.name,
+                p.folder
+            )));
+        }
+        let lib = read(path, "read the library")?;
+        p.format.check(&lib).map_err(|why| {
+            Error::Build(format!(
+                "library {} for {}: {why}",
+                path.display(),
+                p.name
+            ))
+        })?;
+        out.push((p.entry_name(c.model_identifier), lib));
+    }
     out.push((
         "documentation/index.html".to_string(),
         c.documentation_html.as_bytes().to_vec(),

@@ -1,16 +1,38 @@
-//! The `.fmu` archive: reproducible bytes, exact entries, safe names. Uses a fake library
-//! file, so no cargo build is needed.
+//! The `.fmu` archive: reproducible bytes, exact entries, safe names, the platform table
+//! and its selection. Uses fake library files (valid headers only), so no cargo build is
+//! needed.
 
 mod common;
 
 use build_fmu::docs::index_html;
-use build_fmu::package::{archive, check_entry_name, find_icon, package_fmu, FmuContents};
+use build_fmu::package::{
+    archive, archive_sets, check_entry_name, find_icon, package_fmu, parse_platforms,
+    BinaryFormat, FmuContents, Platform, AARCH64, LINUX64, PLATFORMS, TOOLCHAIN_SCRIPT, WIN64,
+};
 use build_fmu::{packaged_xml, time};
 use common::{scratch, toy};
 use std::io::{Cursor, Read};
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::process::Command;
 
-const FAKE_SO: &[u8] = b"\x7fELF fake shared object for the packaging tests\n";
+/// An ELF header (64-bit, little endian, shared object) with this `e_machine`, then text.
+fn fake_elf(machine: u16) -> Vec<u8> {
+    let mut b = b"\x7fELF\x02\x01\x01\0\0\0\0\0\0\0\0\0\x03\0".to_vec();
+    b.extend_from_slice(&machine.to_le_bytes());
+    b.extend_from_slice(b" fake shared object for the packaging tests\n");
+    b
+}
+
+/// An MZ stub pointing at a PE header with this machine, then text.
+fn fake_pe(machine: u16) -> Vec<u8> {
+    let mut b = vec![0u8; 0x40];
+    b[..2].copy_from_slice(b"MZ");
+    b[0x3c..0x40].copy_from_slice(&0x40u32.to_le_bytes());
+    b.extend_from_slice(b"PE\0\0");
+    b.extend_from_slice(&machine.to_le_bytes());
+    b.extend_from_slice(b" fake DLL for the packaging tests\n");
+    b
+}
 const EPOCH: i64 = 1_709_251_199; // 2024-02-29T23:59:59Z
 
 struct Inputs {
@@ -26,25 +48,52 @@ fn inputs(epoch: i64) -> Inputs {
     }
 }
 
+/// The archive contents with these libraries (a leaked slice: tests only).
+fn contents_with<'a>(
+    i: &'a Inputs,
+    libs: &[(&'static Platform, PathBuf)],
+    icon: Option<&'a Path>,
+    epoch: i64,
+) -> FmuContents<'a> {
+    let libs: Vec<(&Platform, &Path)> = libs
+        .iter()
+        .map(|(p, l)| (*p, &*Box::leak(l.clone().into_boxed_path())))
+        .collect();
+    FmuContents {
+        model_identifier: "Toy",
+        model_description_xml: &i.xml,
+        documentation_html: &i.html,
+        libraries: Box::leak(libs.into_boxed_slice()),
+        icon,
+        epoch,
+    }
+}
+
+/// The archive contents with the linux64 library `lib` only.
 fn contents<'a>(
     i: &'a Inputs,
     lib: &'a Path,
     icon: Option<&'a Path>,
     epoch: i64,
 ) -> FmuContents<'a> {
-    FmuContents {
-        model_identifier: "Toy",
-        model_description_xml: &i.xml,
-        documentation_html: &i.html,
-        library: lib,
-        icon,
-        epoch,
-    }
+    contents_with(i, &[(&LINUX64, lib.to_path_buf())], icon, epoch)
 }
 
-fn fake_lib(dir: &Path) -> std::path::PathBuf {
+fn fake_lib(dir: &Path) -> PathBuf {
     let p = dir.join("libservo_fmu.so");
-    std::fs::write(&p, FAKE_SO).unwrap();
+    std::fs::write(&p, fake_elf(62)).unwrap();
+    p
+}
+
+fn fake_dll(dir: &Path) -> PathBuf {
+    let p = dir.join("servo_fmu.dll");
+    std::fs::write(&p, fake_pe(0x8664)).unwrap();
+    p
+}
+
+fn fake_aarch64(dir: &Path) -> PathBuf {
+    let p = dir.join("libservo_fmu-aarch64.so");
+    std::fs::write(&p, fake_elf(183)).unwrap();
     p
 }
 
@@ -119,7 +168,7 @@ fn archive_has_exactly_the_expected_entries() {
         ]
     );
     assert_eq!(es[0].1, i.xml.as_bytes());
-    assert_eq!(es[1].1, FAKE_SO);
+    assert_eq!(es[1].1, fake_elf(62));
     assert_eq!(es[2].1, i.html.as_bytes());
     let stamp = time::zip_date_time(EPOCH);
     for (name, _, mode, method, mtime) in &es {
@@ -220,6 +269,180 @@ fn missing_library_is_a_clear_error() {
         .unwrap_err()
         .to_string();
     assert!(msg.contains("not an ELF shared object"), "{msg}");
+}
+
+#[test]
+fn win64_dll_sits_next_to_the_linux64_so_reproducibly() {
+    let root = scratch("win64");
+    let (so, dll) = (fake_lib(&root), fake_dll(&root));
+    let i = inputs(EPOCH);
+    // given in any order, packed in table order
+    let libs = [(&WIN64, dll.clone()), (&LINUX64, so.clone())];
+    let bytes = archive(&contents_with(&i, &libs, None, EPOCH)).unwrap();
+    let es = entries(bytes.clone());
+    let names: Vec<_> = es.iter().map(|e| e.0.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "modelDescription.xml",
+            "binaries/linux64/Toy.so",
+            "binaries/win64/Toy.dll",
+            "documentation/index.html"
+        ]
+    );
+    assert_eq!(es[1].1, fake_elf(62));
+    assert_eq!(es[2].1, fake_pe(0x8664));
+    let again = archive(&contents_with(&inputs(EPOCH), &libs[..], None, EPOCH)).unwrap();
+    assert!(bytes == again, "two builds differ");
+    let reversed = [(&LINUX64, so), (&WIN64, dll)];
+    let third = archive(&contents_with(&inputs(EPOCH), &reversed, None, EPOCH)).unwrap();
+    assert!(bytes == third, "the order of --lib arguments changes the bytes");
+}
+
+#[test]
+fn a_library_of_the_wrong_machine_or_format_is_refused() {
+    let root = scratch("machine");
+    let (so, dll, arm) = (fake_lib(&root), fake_dll(&root), fake_aarch64(&root));
+    let i = inputs(EPOCH);
+    for (platform, lib, needle) in [
+        (&LINUX64, &arm, "ELF machine 0xb7, expected 0x3e"),
+        (&AARCH64, &so, "ELF machine 0x3e, expected 0xb7"),
+        (&WIN64, &so, "not a PE/COFF DLL"),
+        (&LINUX64, &dll, "not an ELF shared object"),
+    ] {
+        let msg = archive(&contents_with(&i, &[(platform, lib.clone())], None, EPOCH))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            msg.contains(needle) && msg.contains(platform.name),
+            "{}: {msg}",
+            platform.name
+        );
+    }
+    // a truncated PE header
+    let stub = root.join("stub.dll");
+    std::fs::write(&stub, b"MZ").unwrap();
+    let msg = archive(&contents_with(&i, &[(&WIN64, stub)], None, EPOCH))
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("truncated PE header"), "{msg}");
+    assert!(BinaryFormat::Pe { machine: 0x8664 }
+        .check(&fake_pe(0x8664))
+        .is_ok());
+    // linux64 and aarch64 both need binaries/linux64: never in one archive
+    let msg = archive(&contents_with(&i, &[(&LINUX64, so), (&AARCH64, arm)], None, EPOCH))
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("separate archives"), "{msg}");
+    let msg = archive(&contents_with(&i, &[], None, EPOCH))
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("no library"), "{msg}");
+}
+
+#[test]
+fn platform_table_and_archive_sets() {
+    let names: Vec<_> = PLATFORMS.iter().map(|p| p.name).collect();
+    assert_eq!(names, ["linux64", "win64", "aarch64"]);
+    assert_eq!(WIN64.entry_name("ServoLoop"), "binaries/win64/ServoLoop.dll");
+    assert_eq!(AARCH64.entry_name("ServoLoop"), "binaries/linux64/ServoLoop.so");
+    for p in PLATFORMS {
+        check_entry_name(&p.entry_name("A_b-1")).unwrap();
+    }
+    let out = Path::new("target").join("fmu");
+    assert_eq!(LINUX64.set_dir(&out), out);
+    assert_eq!(WIN64.set_dir(&out), out);
+    assert_eq!(AARCH64.set_dir(&out), Path::new("target").join("fmu-aarch64"));
+    assert_eq!(AARCH64.set_dir(Path::new("/")), Path::new("/fmu-aarch64"));
+
+    let all = parse_platforms("aarch64 , win64,linux64").unwrap();
+    let sets = archive_sets(&all);
+    let sets: Vec<(&str, Vec<&str>)> = sets
+        .iter()
+        .map(|(s, ps)| (*s, ps.iter().map(|p| p.name).collect()))
+        .collect();
+    assert_eq!(
+        sets,
+        [("", vec!["linux64", "win64"]), ("-aarch64", vec!["aarch64"])]
+    );
+    let only_arm = archive_sets(&parse_platforms("aarch64").unwrap());
+    assert_eq!(only_arm.len(), 1);
+    assert_eq!(only_arm[0].0, "-aarch64");
+    for bad in ["", ",", "linux32", "win64,win64", "Win64"] {
+        assert!(parse_platforms(bad).is_err(), "{bad:?} accepted");
+    }
+}
+
+/// Runs the build-fmu binary with a cross cargo that does not exist (as on a machine
+/// without the cross toolchain).
+fn build_fmu_without_cross_toolchain(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_build-fmu"))
+        .args(args)
+        .env("SERVO_CROSS_CARGO", "/nonexistent/cargo")
+        .env("SOURCE_DATE_EPOCH", EPOCH.to_string())
+        .output()
+        .expect("run build-fmu")
+}
+
+#[test]
+fn missing_toolchains_are_skipped_by_default_and_fail_when_asked_for() {
+    let root = scratch("selection");
+    let so = fake_lib(&root);
+    let so_arg = format!("linux64={}", so.display());
+    let out_dir = root.join("fmu");
+    let out_arg = out_dir.display().to_string();
+    // default: the platforms with a toolchain (here only linux64, given by --lib), one line
+    let r = build_fmu_without_cross_toolchain(&["--out", &out_arg, "--lib", &so_arg]);
+    let stderr = String::from_utf8_lossy(&r.stderr);
+    assert!(r.status.success(), "{stderr}");
+    let skipped: Vec<_> = stderr.lines().filter(|l| l.contains("skipped")).collect();
+    assert_eq!(skipped.len(), 1, "{stderr}");
+    for needle in ["win64", "aarch64", "/nonexistent/cargo", TOOLCHAIN_SCRIPT] {
+        assert!(skipped[0].contains(needle), "{needle:?} in {skipped:?}");
+    }
+    let z = std::fs::read(out_dir.join("ServoLoop.fmu")).unwrap();
+    let names: Vec<_> = entries(z).into_iter().map(|e| e.0).collect();
+    assert!(names.contains(&"binaries/linux64/ServoLoop.so".to_string()));
+    assert!(!names.iter().any(|n| n.contains("win64")), "{names:?}");
+    assert!(!root.join("fmu-aarch64").exists());
+    // asked for: an error naming the platform and the script, nothing built
+    let out2 = root.join("fmu2").display().to_string();
+    let r = build_fmu_without_cross_toolchain(&[
+        "--out",
+        &out2,
+        "--lib",
+        &so_arg,
+        "--platforms",
+        "linux64,win64",
+    ]);
+    let stderr = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success());
+    assert!(
+        stderr.contains("cannot build win64") && stderr.contains(TOOLCHAIN_SCRIPT),
+        "{stderr}"
+    );
+    assert!(!root.join("fmu2").exists());
+    // a --lib counts as the platform's binary: the main set carries both, aarch64 its own set
+    let dll_arg = format!("win64={}", fake_dll(&root).display());
+    let arm_arg = format!("aarch64={}", fake_aarch64(&root).display());
+    let out3 = root.join("all").display().to_string();
+    let r = build_fmu_without_cross_toolchain(&[
+        "--out", &out3, "--only", "ServoLoop", "--lib", &so_arg, "--lib", &dll_arg, "--lib",
+        &arm_arg,
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let main: Vec<_> = entries(std::fs::read(root.join("all").join("ServoLoop.fmu")).unwrap())
+        .into_iter()
+        .map(|e| e.0)
+        .collect();
+    assert!(main.contains(&"binaries/win64/ServoLoop.dll".to_string()), "{main:?}");
+    let arm = entries(std::fs::read(root.join("all-aarch64").join("ServoLoop.fmu")).unwrap());
+    let so_entry = arm
+        .iter()
+        .find(|e| e.0 == "binaries/linux64/ServoLoop.so")
+        .expect("aarch64 .so in binaries/linux64");
+    assert_eq!(so_entry.1, fake_elf(183));
+    assert!(!arm.iter().any(|e| e.0.contains("win64")));
 }
 
 #[test]
