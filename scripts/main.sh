@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The main job: the paper reproduction. On a fresh machine (Rust and Python 3 only):
-# builds the four FMUs, simulates PaperExample and ServoLoop through fmpy (0..50 s),
+# installs the cross toolchains (scripts/cross-toolchain.sh, Debian packages), builds the
+# four FMUs (binaries for linux64 and win64; aarch64 Linux in target/fmu-aarch64),
+# simulates PaperExample and ServoLoop through fmpy (0..50 s),
 # writes the results to out/PaperExample.csv and out/ServoLoop.csv, draws the paper's
 # Figures 1-6 for both into out/figures/, compares PaperExample with servo-sim --preset
 # paper, and prints the constraint summary table (also in out/summary.md).
@@ -9,8 +11,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 step() { printf '\n== %s ==\n' "$*"; }
 
-step "build the FMUs"
-cargo run --release -q -p build-fmu -- --out target/fmu
+step "build the FMUs (linux64 + win64 in target/fmu, aarch64 in target/fmu-aarch64)"
+bash scripts/cross-toolchain.sh
+cargo run --release -q -p build-fmu -- --platforms linux64,win64,aarch64 --out target/fmu
 
 step "python environment"
 bash scripts/python-env.sh

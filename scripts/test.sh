@@ -10,6 +10,9 @@ step() { printf '\n== %s ==\n' "$*"; }
 step "system packages"
 bash scripts/system-deps.sh
 
+step "cross toolchain (scripts/cross-toolchain.sh: win64 + aarch64 builds, wine, qemu)"
+bash scripts/cross-toolchain.sh
+
 step "cargo fmt --check"
 cargo fmt --all -- --check
 
@@ -38,11 +41,14 @@ bash scripts/memcheck.sh
 step "reliability: short fuzz runs (scripts/fuzz.sh; nightly + cargo-fuzz)"
 FUZZ_SECONDS=${FUZZ_SECONDS:-45} bash scripts/fuzz.sh
 
-step "build the FMUs"
-cargo run --release -p build-fmu -- --out target/fmu
+step "build the FMUs (linux64 + win64 in target/fmu, aarch64 in target/fmu-aarch64)"
+cargo run --release -p build-fmu -- --platforms linux64,win64,aarch64 --out target/fmu
 
 step "python environment"
 bash scripts/python-env.sh
 
 step "python tests"
 .venv/bin/python -m pytest -q tests/python
+
+step "cross platforms: win64 under wine, aarch64 under qemu (scripts/cross-test.sh)"
+bash scripts/cross-test.sh

@@ -8,9 +8,10 @@ experiment of ServoLoop and PaperExample (0..50 s). The results are compared wit
 
 - aarch64: bit-identical (same glibc libm; IEEE arithmetic without contraction in Rust).
 - win64: every Real output within WIN64_RTOL of the variable's range over the run. The only
-  difference is the C maths library: Rust's f64::sin, exp, atan, ... call the platform's libm,
-  and the win64 DLL takes them from msvcrt.dll (see MATH_FROM_MSVCRT, checked against the
-  DLL's import table), which rounds differently from glibc in the last bit.
+  difference is the C maths library: Rust's f64::sin, cos, exp, atan call the platform's libm;
+  the win64 DLL takes sin, exp, atan from msvcrt.dll and sin+cos pairs from mingw-w64's static
+  sincos (x87 fsincos), which round differently from glibc in the last bits (checked against
+  the DLL's import and symbol tables in test_win64_maths_sources).
 
 A crash, a missing symbol, a failed check or a differing number fails. Run by
 scripts/cross-test.sh (after build-fmu); needs scripts/cross-toolchain.sh.
@@ -29,10 +30,13 @@ FMU_DIR = Path(os.environ.get("SERVO_FMU_DIR", ROOT / "target" / "fmu"))
 AARCH64_DIR = Path(os.environ.get("SERVO_FMU_AARCH64_DIR", f"{FMU_DIR}-aarch64"))
 MODELS = ["HydraulicServo", "TvblfController", "ServoLoop", "PaperExample"]
 EXPERIMENTS = ["ServoLoop", "PaperExample"]
-WIN64_RTOL = 1e-9
-# the transcendental functions the win64 DLL imports from msvcrt.dll (the source of the
-# win64 differences); test_win64_maths_come_from_msvcrt checks this list
-MATH_FROM_MSVCRT = {"atan", "cos", "exp", "sin", "tanh"}
+WIN64_RTOL = 1e-11  # measured: at most 8.2e-14 of the range (ServoLoop x3), 2.6e-14 (PaperExample z2)
+# the transcendental functions the win64 DLL imports from msvcrt.dll; sin+cos pairs (sincos)
+# come from mingw-w64's static runtime (x87 fsincos). test_win64_maths_sources checks both.
+MATH_FROM_MSVCRT = {"atan", "exp", "sin"}
+TRANSCENDENTAL = {"sin", "cos", "tan", "exp", "log", "pow", "atan", "atan2", "tanh", "sinh",
+                  "cosh", "log10", "exp2", "log2", "asin", "acos", "cbrt", "hypot", "expm1",
+                  "log1p", "sincos"}
 
 PLATFORMS = {
     # name: (compiler, extra flags, binary folder in archive, library extension)
@@ -118,7 +122,10 @@ def experiment(harness, unzipped, platform, model):
 
 
 def test_archives_carry_the_platforms():
+    from fmpy.validation import validate_fmu
     for m in MODELS:
+        for d in (FMU_DIR, AARCH64_DIR):
+            assert validate_fmu(str(d / f"{m}.fmu")) == [], f"fmpy validate {d / m}.fmu"
         with zipfile.ZipFile(FMU_DIR / f"{m}.fmu") as z:
             names = z.namelist()
             xml = z.read("modelDescription.xml")
@@ -196,26 +203,28 @@ def test_win64_reproduces_linux64_to_the_tolerance(harness, unzipped, model):
     assert native[1][0] == win[1][0], "initial outputs bit-identical"
 
 
-def test_win64_maths_come_from_msvcrt(unzipped):
-    """The one source of the win64 differences: the transcendental functions the DLL
-    imports from msvcrt.dll (glibc's on Linux)."""
+def test_win64_maths_sources(unzipped):
+    """The sources of the win64 differences: the transcendental functions the DLL imports
+    from msvcrt.dll, and mingw-w64's static sincos (x87 fsincos), where glibc serves all of
+    them on Linux."""
     lib, _ = unzipped["win64", "ServoLoop"]
     dump = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", str(lib)], capture_output=True,
                           text=True, check=True).stdout
-    imports, dll = {}, None
+    msvcrt, dll = set(), None
     for line in dump.splitlines():
         s = line.strip()
         if s.startswith("DLL Name:"):
             dll = s.split(":", 1)[1].strip().lower()
-        elif dll and s and s.split()[0].isdigit() and len(s.split()) >= 3 and dll != "":
-            imports.setdefault(dll, set()).add(s.split()[-1])
-        elif s.startswith("The Export Tables") or not s and dll and imports.get(dll):
-            dll = None if s.startswith("The Export") else dll
-    msvcrt = imports.get("msvcrt.dll", set())
-    maths = {f for f in msvcrt if f in {"sin", "cos", "tan", "exp", "log", "pow", "atan", "atan2",
-                                          "tanh", "sinh", "cosh", "log10", "exp2", "log2", "sqrt",
-                                          "asin", "acos", "cbrt", "hypot", "expm1", "log1p"}}
+        elif s.startswith("The Export Tables"):
+            dll = None
+        elif dll == "msvcrt.dll" and len(s.split()) == 3 and s.split()[1].isdigit():
+            msvcrt.add(s.split()[2])
+    assert "calloc" in msvcrt, f"msvcrt import table not parsed: {sorted(msvcrt)}"
+    maths = msvcrt & TRANSCENDENTAL
     assert maths == MATH_FROM_MSVCRT, f"msvcrt maths imports: {sorted(maths)}"
+    syms = subprocess.run(["x86_64-w64-mingw32-nm", str(lib)], capture_output=True, text=True,
+                          check=True).stdout.split()
+    assert "sincos" in syms, "sin+cos pairs come from mingw-w64's static sincos"
 
 
 def test_tools_present():

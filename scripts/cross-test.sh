@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The FMUs where they will run: win64 under wine (headless), aarch64 Linux under qemu-aarch64.
+#  1. builds the archives of every platform (target/fmu: linux64 + win64, target/fmu-aarch64)
+#  2. tests/cross/test_cross.py: one C harness (gcc, mingw, aarch64 gcc) loads each FMU's
+#     binary from the unzipped archive: exports, full lifecycle, bad-input subset, and the
+#     default experiment of ServoLoop and PaperExample (0..50 s) compared with linux64
+#     (aarch64 bit-identical, win64 to a stated tolerance)
+#  3. the FMI-layer Rust tests (lib unit tests + FMI integration tests) built for both
+#     targets and run under wine and qemu (the cargo runners of .cargo/config.toml)
+# Needs scripts/cross-toolchain.sh (run here; idempotent) and the Python venv.
+#   CROSS_RUST_TESTS=0 skips step 3 (it then says so).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+sub() { printf -- '-- %s\n' "$*"; }
+tdir=${CARGO_TARGET_DIR:-$root/target}
+
+bash scripts/cross-toolchain.sh
+sub "FMUs for linux64, win64 and aarch64"
+cargo run --release -q -p build-fmu -- --platforms linux64,win64,aarch64 --out "$tdir/fmu"
+
+sub "harness under wine and qemu vs linux64 (tests/cross/test_cross.py)"
+[ -x .venv/bin/python ] || bash scripts/python-env.sh
+log="$tdir/cross-harness-tests.log"
+if ! SERVO_FMU_DIR="$tdir/fmu" .venv/bin/python -m pytest -q -rA -p no:cacheprovider \
+        tests/cross >"$log" 2>&1; then
+    tail -n 60 "$log"
+    echo "cross harness tests FAILED (full output: $log)"
+    exit 1
+fi
+grep -E '^((linux64|win64|aarch64) [A-Za-z]+: |[0-9]+ passed)' "$log"
+
+if [ "${CROSS_RUST_TESTS:-1}" = 0 ]; then
+    echo "CROSS_RUST_TESTS=0: the Rust tests under wine and qemu were NOT run"
+    exit 0
+fi
+# The FMI layer's unit tests and the integration tests that drive the C ABI. Release
+# profile: shares the std and dependencies with the build-fmu cross builds.
+rust_tests=(--lib --test fmi2_exports --test fmi2_alloc --test reliability_matrix)
+cross_cargo() { # platform triple args...
+    local platform=$1 triple=$2; shift 2
+    # as build-fmu does: the win64 std from source (rust-web-src)
+    local extra=() boot=()
+    [ "$platform" = win64 ] && extra=(-Zbuild-std=std,panic_unwind) boot=(RUSTC_BOOTSTRAP=1)
+    env RUSTC=/usr/bin/rustc "${boot[@]}" -u RUSTUP_TOOLCHAIN -u CARGO_TARGET_DIR \
+        /usr/bin/cargo "$@" --release --target "$triple" --target-dir "$tdir/cross-$platform" \
+        "${extra[@]}"
+}
+for spec in win64:x86_64-pc-windows-gnu aarch64:aarch64-unknown-linux-gnu; do
+    platform=${spec%%:*} triple=${spec#*:}
+    sub "FMI-layer Rust tests on $platform ($triple, $( [ "$platform" = win64 ] && echo wine || echo qemu-aarch64))"
+    log="$tdir/cross-$platform-tests.log"
+    start=$(date +%s)
+    if ! cross_cargo "$platform" "$triple" test "${rust_tests[@]}" >"$log" 2>&1; then
+        grep -E '^(test .*FAILED|failures:|---- |thread .* panicked|error)' "$log" | head -40
+        tail -n 20 "$log"
+        echo "Rust tests on $platform FAILED (full output: $log)"
+        exit 1
+    fi
+    grep -E '^(     Running|test result)' "$log" | sed 's/^ *//'
+    echo "$platform Rust tests: $(( $(date +%s) - start )) s"
+done
