@@ -25,8 +25,7 @@ gcc "${flags[@]}" -o "$work/h-linux64" "$src" -ldl -lm
 x86_64-w64-mingw32-gcc "${flags[@]}" -static -o "$work/h-win64.exe" "$src"
 aarch64-linux-gnu-gcc "${flags[@]}" -o "$work/h-aarch64" "$src" -ldl -lm
 for set in linux64:"$fmu" aarch64:"$fmu-aarch64"; do
-    mkdir -p "$work/${set%%:*}"
-    (cd "$work/${set%%:*}" && unzip -q "${set#*:}/$model.fmu")
+    python3 -m zipfile -e "${set#*:}/$model.fmu" "$work/${set%%:*}"
 done
 winpath() { echo "Z:$(echo "$1" | tr / '\\')"; }
 xml="$work/linux64/modelDescription.xml"

@@ -42,7 +42,7 @@ cross_cargo() { # platform triple args...
     # as build-fmu does: the win64 std from source (rust-web-src)
     local extra=() boot=()
     [ "$platform" = win64 ] && extra=(-Zbuild-std=std,panic_unwind) boot=(RUSTC_BOOTSTRAP=1)
-    env RUSTC=/usr/bin/rustc "${boot[@]}" -u RUSTUP_TOOLCHAIN -u CARGO_TARGET_DIR \
+    env -u RUSTUP_TOOLCHAIN -u CARGO_TARGET_DIR RUSTC=/usr/bin/rustc "${boot[@]}" \
         /usr/bin/cargo "$@" --release --target "$triple" --target-dir "$tdir/cross-$platform" \
         "${extra[@]}"
 }

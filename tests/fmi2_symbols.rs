@@ -44,7 +44,8 @@ fn host_library() -> PathBuf {
     if !so.exists() {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let mut cmd = Command::new(cargo);
-        cmd.args(["build", "--lib", "--manifest-path"]).arg(manifest());
+        cmd.args(["build", "--lib", "--manifest-path"])
+            .arg(manifest());
         if is_release() {
             cmd.arg("--release");
         }
@@ -160,7 +161,11 @@ fn check_elf_exports(platform: &str, so: &Path) {
     let mut exported = Vec::new();
     for s in syms.iter().filter(|s| s.defined && s.bind != "LOCAL") {
         if s.name.starts_with("fmi2") {
-            assert_eq!(s.kind, "FUNC", "{platform}: {} should be a function", s.name);
+            assert_eq!(
+                s.kind, "FUNC",
+                "{platform}: {} should be a function",
+                s.name
+            );
         }
         exported.push(s.name.split('@').next().unwrap_or(&s.name).to_owned());
     }
@@ -204,7 +209,10 @@ fn check_elf_dependencies(platform: &str, so: &Path) -> (u32, u32) {
     let mut count = 0;
     for s in elf_dynamic_symbols(so).iter().filter(|s| !s.defined) {
         count += 1;
-        let version = s.name.split_once('@').map(|(_, v)| v.trim_start_matches('@'));
+        let version = s
+            .name
+            .split_once('@')
+            .map(|(_, v)| v.trim_start_matches('@'));
         let versioned = version.is_some_and(|v| v.starts_with("GLIBC_") || v.starts_with("GCC_"));
         assert!(
             versioned || s.bind == "WEAK",

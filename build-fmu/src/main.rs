@@ -229,11 +229,7 @@ fn choose_platforms(
     let mut chosen = Vec::new();
     let mut skipped = Vec::new();
     for p in candidates {
-        let missing = if has_lib(p) {
-            Vec::new()
-        } else {
-            missing(p)
-        };
+        let missing = if has_lib(p) { Vec::new() } else { missing(p) };
         if missing.is_empty() {
             chosen.push(p);
         } else {
@@ -280,9 +276,16 @@ fn build_library(p: &Platform) -> Result<PathBuf> {
             (Command::new(cross_tools().0), lib)
         }
     };
-    cmd.args(["build", "--release", "--lib", "-p", "servo_fmu", "--manifest-path"])
-        .arg(root.join("Cargo.toml"))
-        .current_dir(&root);
+    cmd.args([
+        "build",
+        "--release",
+        "--lib",
+        "-p",
+        "servo_fmu",
+        "--manifest-path",
+    ])
+    .arg(root.join("Cargo.toml"))
+    .current_dir(&root);
     if let Some(triple) = p.target {
         let dir = target_dir().join(format!("cross-{}", p.name));
         cmd.args(["--target", triple, "--target-dir"])
@@ -299,7 +302,9 @@ fn build_library(p: &Platform) -> Result<PathBuf> {
     eprintln!(
         "build-fmu: {}: cargo build --release --lib -p servo_fmu{}",
         p.name,
-        p.target.map(|t| format!(" --target {t}")).unwrap_or_default()
+        p.target
+            .map(|t| format!(" --target {t}"))
+            .unwrap_or_default()
     );
     let status = cmd.status().map_err(|e| {
         Error::Build(format!(
@@ -496,7 +501,10 @@ mod tests {
         let libs: Vec<_> = a.libs.iter().map(|(p, l)| (p.name, l.clone())).collect();
         assert_eq!(
             libs,
-            [("win64", PathBuf::from("w.dll")), ("linux64", "x.so".into())]
+            [
+                ("win64", PathBuf::from("w.dll")),
+                ("linux64", "x.so".into())
+            ]
         );
         assert!(a.build_libs);
     }
@@ -519,14 +527,20 @@ mod tests {
     #[test]
     fn default_platforms_are_the_installed_ones_and_the_rest_is_named() {
         let a = parse("").unwrap().unwrap();
-        let (all, note) = choose_platforms(&a, installed(&["linux64", "win64", "aarch64"])).unwrap();
+        let (all, note) =
+            choose_platforms(&a, installed(&["linux64", "win64", "aarch64"])).unwrap();
         assert_eq!(names(&all), ["linux64", "win64", "aarch64"]);
         assert_eq!(note, None);
         let (some, note) = choose_platforms(&a, installed(&["linux64"])).unwrap();
         assert_eq!(names(&some), ["linux64"]);
         let note = note.expect("a line naming the skipped platforms");
         assert!(!note.contains('\n'), "one line: {note}");
-        for needle in ["skipped", "win64 (missing win64-gcc)", "aarch64", TOOLCHAIN_SCRIPT] {
+        for needle in [
+            "skipped",
+            "win64 (missing win64-gcc)",
+            "aarch64",
+            TOOLCHAIN_SCRIPT,
+        ] {
             assert!(note.contains(needle), "{needle:?} not in {note:?}");
         }
         // a --lib makes its platform available without the toolchain
@@ -544,15 +558,21 @@ mod tests {
         let e = choose_platforms(&a, installed(&["linux64", "aarch64"])).unwrap_err();
         let msg = e.to_string();
         assert!(
-            msg.contains("cannot build win64 (missing win64-gcc)") && msg.contains(TOOLCHAIN_SCRIPT),
+            msg.contains("cannot build win64 (missing win64-gcc)")
+                && msg.contains(TOOLCHAIN_SCRIPT),
             "{msg}"
         );
-        assert!(!msg.contains("aarch64"), "only the asked-for platforms: {msg}");
+        assert!(
+            !msg.contains("aarch64"),
+            "only the asked-for platforms: {msg}"
+        );
         // nothing at all available
         let a = parse("").unwrap().unwrap();
         assert!(choose_platforms(&a, installed(&[])).is_err());
         // a --lib for a platform that --platforms leaves out
-        let a = parse("--platforms linux64 --lib win64=w.dll").unwrap().unwrap();
+        let a = parse("--platforms linux64 --lib win64=w.dll")
+            .unwrap()
+            .unwrap();
         assert!(matches!(
             choose_platforms(&a, installed(&["linux64", "win64"])),
             Err(Error::Usage(_))

@@ -166,7 +166,9 @@ pub fn parse_platforms(list: &str) -> Result<Vec<&'static Platform>> {
         chosen.push(p);
     }
     if chosen.is_empty() {
-        return Err(Error::Usage("--platforms needs at least one platform".into()));
+        return Err(Error::Usage(
+            "--platforms needs at least one platform".into(),
+        ));
     }
     chosen.sort_by_key(|p| PLATFORMS.iter().position(|q| q == *p));
     Ok(chosen)
@@ -239,18 +241,19 @@ pub fn entries(c: &FmuContents<'_>) -> Result<Vec<(String, Vec<u8>)>> {
         if libs[..i].iter().any(|(q, _)| q.folder == p.folder) {
             return Err(Error::Build(format!(
                 "platforms {} and {} both need binaries/{}: they belong in separate archives",
-                libs[..i].iter().find(|(q, _)| q.folder == p.folder).unwrap().0.name,
+                libs[..i]
+                    .iter()
+                    .find(|(q, _)| q.folder == p.folder)
+                    .unwrap()
+                    .0
+                    .name,
                 p.name,
                 p.folder
             )));
         }
         let lib = read(path, "read the library")?;
         p.format.check(&lib).map_err(|why| {
-            Error::Build(format!(
-                "library {} for {}: {why}",
-                path.display(),
-                p.name
-            ))
+            Error::Build(format!("library {} for {}: {why}", path.display(), p.name))
         })?;
         out.push((p.entry_name(c.model_identifier), lib));
     }

@@ -6,8 +6,8 @@ mod common;
 
 use build_fmu::docs::index_html;
 use build_fmu::package::{
-    archive, archive_sets, check_entry_name, find_icon, package_fmu, parse_platforms,
-    BinaryFormat, FmuContents, Platform, AARCH64, LINUX64, PLATFORMS, TOOLCHAIN_SCRIPT, WIN64,
+    archive, archive_sets, check_entry_name, find_icon, package_fmu, parse_platforms, BinaryFormat,
+    FmuContents, Platform, AARCH64, LINUX64, PLATFORMS, TOOLCHAIN_SCRIPT, WIN64,
 };
 use build_fmu::{packaged_xml, time};
 use common::{scratch, toy};
@@ -296,7 +296,10 @@ fn win64_dll_sits_next_to_the_linux64_so_reproducibly() {
     assert!(bytes == again, "two builds differ");
     let reversed = [(&LINUX64, so), (&WIN64, dll)];
     let third = archive(&contents_with(&inputs(EPOCH), &reversed, None, EPOCH)).unwrap();
-    assert!(bytes == third, "the order of --lib arguments changes the bytes");
+    assert!(
+        bytes == third,
+        "the order of --lib arguments changes the bytes"
+    );
 }
 
 #[test]
@@ -330,9 +333,14 @@ fn a_library_of_the_wrong_machine_or_format_is_refused() {
         .check(&fake_pe(0x8664))
         .is_ok());
     // linux64 and aarch64 both need binaries/linux64: never in one archive
-    let msg = archive(&contents_with(&i, &[(&LINUX64, so), (&AARCH64, arm)], None, EPOCH))
-        .unwrap_err()
-        .to_string();
+    let msg = archive(&contents_with(
+        &i,
+        &[(&LINUX64, so), (&AARCH64, arm)],
+        None,
+        EPOCH,
+    ))
+    .unwrap_err()
+    .to_string();
     assert!(msg.contains("separate archives"), "{msg}");
     let msg = archive(&contents_with(&i, &[], None, EPOCH))
         .unwrap_err()
@@ -344,15 +352,24 @@ fn a_library_of_the_wrong_machine_or_format_is_refused() {
 fn platform_table_and_archive_sets() {
     let names: Vec<_> = PLATFORMS.iter().map(|p| p.name).collect();
     assert_eq!(names, ["linux64", "win64", "aarch64"]);
-    assert_eq!(WIN64.entry_name("ServoLoop"), "binaries/win64/ServoLoop.dll");
-    assert_eq!(AARCH64.entry_name("ServoLoop"), "binaries/linux64/ServoLoop.so");
+    assert_eq!(
+        WIN64.entry_name("ServoLoop"),
+        "binaries/win64/ServoLoop.dll"
+    );
+    assert_eq!(
+        AARCH64.entry_name("ServoLoop"),
+        "binaries/linux64/ServoLoop.so"
+    );
     for p in PLATFORMS {
         check_entry_name(&p.entry_name("A_b-1")).unwrap();
     }
     let out = Path::new("target").join("fmu");
     assert_eq!(LINUX64.set_dir(&out), out);
     assert_eq!(WIN64.set_dir(&out), out);
-    assert_eq!(AARCH64.set_dir(&out), Path::new("target").join("fmu-aarch64"));
+    assert_eq!(
+        AARCH64.set_dir(&out),
+        Path::new("target").join("fmu-aarch64")
+    );
     assert_eq!(AARCH64.set_dir(Path::new("/")), Path::new("/fmu-aarch64"));
 
     let all = parse_platforms("aarch64 , win64,linux64").unwrap();
@@ -363,7 +380,10 @@ fn platform_table_and_archive_sets() {
         .collect();
     assert_eq!(
         sets,
-        [("", vec!["linux64", "win64"]), ("-aarch64", vec!["aarch64"])]
+        [
+            ("", vec!["linux64", "win64"]),
+            ("-aarch64", vec!["aarch64"])
+        ]
     );
     let only_arm = archive_sets(&parse_platforms("aarch64").unwrap());
     assert_eq!(only_arm.len(), 1);
@@ -427,7 +447,15 @@ fn missing_toolchains_are_skipped_by_default_and_fail_when_asked_for() {
     let arm_arg = format!("aarch64={}", fake_aarch64(&root).display());
     let out3 = root.join("all").display().to_string();
     let r = build_fmu_without_cross_toolchain(&[
-        "--out", &out3, "--only", "ServoLoop", "--lib", &so_arg, "--lib", &dll_arg, "--lib",
+        "--out",
+        &out3,
+        "--only",
+        "ServoLoop",
+        "--lib",
+        &so_arg,
+        "--lib",
+        &dll_arg,
+        "--lib",
         &arm_arg,
     ]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
@@ -435,7 +463,10 @@ fn missing_toolchains_are_skipped_by_default_and_fail_when_asked_for() {
         .into_iter()
         .map(|e| e.0)
         .collect();
-    assert!(main.contains(&"binaries/win64/ServoLoop.dll".to_string()), "{main:?}");
+    assert!(
+        main.contains(&"binaries/win64/ServoLoop.dll".to_string()),
+        "{main:?}"
+    );
     let arm = entries(std::fs::read(root.join("all-aarch64").join("ServoLoop.fmu")).unwrap());
     let so_entry = arm
         .iter()

@@ -136,6 +136,8 @@ def test_archives_carry_the_platforms():
         pe = struct.unpack_from("<I", dll, 0x3C)[0]
         assert dll[:2] == b"MZ" and dll[pe:pe + 4] == b"PE\0\0"
         assert struct.unpack_from("<H", dll, pe + 4)[0] == 0x8664, "x86_64 PE"
+        # no link time in the COFF header (--no-insert-timestamp): reproducible bytes
+        assert struct.unpack_from("<I", dll, pe + 8)[0] == 0, "PE TimeDateStamp set"
         with zipfile.ZipFile(AARCH64_DIR / f"{m}.fmu") as z:
             assert sorted(z.namelist()) == sorted(n for n in names if "/win64/" not in n)
             assert z.read("modelDescription.xml") == xml, "same description in both sets"
