@@ -29,7 +29,7 @@ for set in linux64:"$fmu" aarch64:"$fmu-aarch64"; do
 done
 winpath() { echo "Z:$(echo "$1" | tr / '\\')"; }
 xml="$work/linux64/modelDescription.xml"
-printf '%-9s %-28s %14s\n' platform "runs as" "ns/step"
+printf '%-9s %-28s %14s %14s\n' platform "runs as" "wall ns/step" "CPU ns/step"
 for p in linux64 win64 aarch64; do
     case $p in
         linux64) how=native; cmd=("$work/h-linux64" bench "$work/linux64/binaries/linux64/$model.so" "$xml") ;;
@@ -42,8 +42,10 @@ for p in linux64 win64 aarch64; do
     esac
     steps=$n
     [ "$p" = aarch64 ] && steps=$(( n / 10 > 1000 ? n / 10 : 1000 ))
-    ns=$("${cmd[@]}" 1e-4 "$steps" 2>/dev/null | awk '/ns_per_step/ {print $2}')
-    printf '%-9s %-28s %14s\n' "$p" "$how" "${ns:-FAILED}"
+    read -r wall cpu < <("${cmd[@]}" 1e-4 "$steps" 2>/dev/null | tr -d '\r' |
+        awk '/^ns_per_step/ {print $2, $4}') || true
+    printf '%-9s %-28s %14s %14s\n' "$p" "$how" "${wall:-FAILED}" "${cpu:-FAILED}"
 done
 echo "($model, fmi2DoStep of 1e-4 s + fmi2GetReal of every output; median of 5 runs of" \
-     "$n steps, qemu $(( n / 10 > 1000 ? n / 10 : 1000 )))"
+     "$n steps, qemu $(( n / 10 > 1000 ? n / 10 : 1000 )); CPU = the process's user+system" \
+     "time, less disturbed than wall time on a shared machine)"

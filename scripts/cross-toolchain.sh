@@ -12,9 +12,11 @@ set -euo pipefail
 pkgs=(rustc-web cargo-web rust-web-src libstd-rust-web-dev:arm64
       gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 gcc-aarch64-linux-gnu
       libc6-dev-arm64-cross qemu-user wine64)
-installed() { dpkg-query -W -f='${db:Status-Abbrev}' "$1" 2>/dev/null | grep -q '^ii'; }
+status=$(dpkg-query -W -f='${binary:Package} ${db:Status-Abbrev}\n' "${pkgs[@]}" 2>/dev/null || true)
 need=()
-for p in "${pkgs[@]}"; do installed "$p" || need+=("$p"); done
+for p in "${pkgs[@]}"; do
+    grep -qxE "${p}(:amd64)? ii *" <<<"$status" || need+=("$p")
+done
 if [ ${#need[@]} -eq 0 ]; then
     [ "${1:-}" = "--check" ] || echo "cross toolchain: installed"
     exit 0

@@ -9,7 +9,8 @@
  *                                      "r <t> <v1> <v2> ..." of every Real output, as the hex
  *                                      bits of the doubles (exact on every platform)
  *   harness bench LIB MODEL_XML H N    ns per fmi2DoStep(H) + fmi2GetReal(all Real outputs),
- *                                      median of 5 runs of N steps; "ns_per_step <value>"
+ *                                      median of 5 runs of N steps, wall and process CPU
+ *                                      time: "ns_per_step <wall> cpu_ns_per_step <cpu>"
  *
  * MODEL_XML is the modelDescription.xml of the unzipped archive (GUID, Real inputs/outputs
  * and the default experiment are read from it). Exit status: 0 all fine, 1 a check failed,
@@ -40,6 +41,13 @@ static double now_seconds(void) {
     QueryPerformanceCounter(&c);
     return (double)c.QuadPart / (double)f.QuadPart;
 }
+static double cpu_seconds(void) { /* user + kernel time of the process */
+    FILETIME create, exit_, kernel, user;
+    GetProcessTimes(GetCurrentProcess(), &create, &exit_, &kernel, &user);
+    ULARGE_INTEGER k = {{kernel.dwLowDateTime, kernel.dwHighDateTime}};
+    ULARGE_INTEGER u = {{user.dwLowDateTime, user.dwHighDateTime}};
+    return 1e-7 * (double)(k.QuadPart + u.QuadPart);
+}
 #else
 #include <dlfcn.h>
 #include <time.h>
@@ -50,6 +58,11 @@ static const char *lib_error(void) { return dlerror(); }
 static double now_seconds(void) {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+static double cpu_seconds(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 #endif
@@ -394,11 +407,11 @@ static int cmp_double(const void *a, const void *b) {
 }
 
 static int do_bench(const Model *m, double h, long n) {
-    double runs[5], sink = 0, v[MAX_VARS];
+    double runs[5], cpu[5], sink = 0, v[MAX_VARS];
     for (int r = 0; r < 5; r++) {
         fmi2Component c = instantiate(m, "cross-bench");
         if (!c || !init(m, c)) return 1;
-        double t0 = now_seconds();
+        double t0 = now_seconds(), c0 = cpu_seconds();
         for (long k = 0; k < n; k++) {
             if (F.DoStep(c, m->start + (double)k * h, h, 1) > WARNING) {
                 fprintf(stderr, "fmi2DoStep failed at step %ld: %s\n", k, last_message);
@@ -408,10 +421,13 @@ static int do_bench(const Model *m, double h, long n) {
             sink += v[0];
         }
         runs[r] = (now_seconds() - t0) * 1e9 / (double)n;
+        cpu[r] = (cpu_seconds() - c0) * 1e9 / (double)n;
         F.FreeInstance(c);
     }
     qsort(runs, 5, sizeof runs[0], cmp_double);
-    printf("ns_per_step %.1f\n", runs[2]);
+    qsort(cpu, 5, sizeof cpu[0], cmp_double);
+    /* CPU time of the process: less disturbed than wall time on a shared machine */
+    printf("ns_per_step %.1f cpu_ns_per_step %.1f\n", runs[2], cpu[2]);
     fprintf(stderr, "(checksum %g)\n", sink);
     return 0;
 }
