@@ -34,8 +34,10 @@ if [ "${CROSS_RUST_TESTS:-1}" = 0 ]; then
     echo "CROSS_RUST_TESTS=0: the Rust tests under wine and qemu were NOT run"
     exit 0
 fi
-# The FMI layer's unit tests and the integration tests that drive the C ABI. Release
-# profile: shares the std and dependencies with the build-fmu cross builds.
+# The FMI layer's unit tests and the integration tests that drive the C ABI. Release profile
+# without fat LTO and with 16 codegen units: the test binaries get their own std and
+# dependency builds anyway (cargo does not reuse the cdylib's), and this halves their build
+# time; the numbers are the same.
 rust_tests=(--lib --test fmi2_exports --test fmi2_alloc --test reliability_matrix)
 cross_cargo() { # platform triple args...
     local platform=$1 triple=$2; shift 2
@@ -43,6 +45,7 @@ cross_cargo() { # platform triple args...
     local extra=() boot=()
     [ "$platform" = win64 ] && extra=(-Zbuild-std=std,panic_unwind) boot=(RUSTC_BOOTSTRAP=1)
     env -u RUSTUP_TOOLCHAIN -u CARGO_TARGET_DIR RUSTC=/usr/bin/rustc "${boot[@]}" \
+        CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
         /usr/bin/cargo "$@" --release --target "$triple" --target-dir "$tdir/cross-$platform" \
         "${extra[@]}"
 }
