@@ -39,22 +39,31 @@ fi
 # dependency builds anyway (cargo does not reuse the cdylib's), and this halves their build
 # time; the numbers are the same.
 rust_tests=(--lib --test fmi2_exports --test fmi2_alloc --test reliability_matrix)
-cross_cargo() { # platform triple args...
-    local platform=$1 triple=$2; shift 2
+cross_cargo() { # platform triple subcommand args... (args may end in "-- test filters")
+    local platform=$1 triple=$2 subcommand=$3; shift 3
     # as build-fmu does: the win64 std from source (rust-web-src)
     local extra=() boot=()
     [ "$platform" = win64 ] && extra=(-Zbuild-std=std,panic_unwind) boot=(RUSTC_BOOTSTRAP=1)
     env -u RUSTUP_TOOLCHAIN -u CARGO_TARGET_DIR RUSTC=/usr/bin/rustc "${boot[@]}" \
         CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
-        /usr/bin/cargo "$@" --release --target "$triple" --target-dir "$tdir/cross-$platform" \
-        "${extra[@]}"
+        /usr/bin/cargo "$subcommand" --release --target "$triple" \
+        --target-dir "$tdir/cross-$platform" "${extra[@]}" "$@"
 }
 for spec in win64:x86_64-pc-windows-gnu aarch64:aarch64-unknown-linux-gnu; do
     platform=${spec%%:*} triple=${spec#*:}
     sub "FMI-layer Rust tests on $platform ($triple, $( [ "$platform" = win64 ] && echo wine || echo qemu-aarch64))"
     log="$tdir/cross-$platform-tests.log"
     start=$(date +%s)
-    if ! cross_cargo "$platform" "$triple" test "${rust_tests[@]}" >"$log" 2>&1; then
+    if [ "$platform" = aarch64 ]; then
+        # qemu translates every instruction (~30x): of the unit tests only the FMI layer's
+        # (the models' long closed-loop tests are plain arithmetic, checked bit-identical
+        # through the harness above)
+        run() { cross_cargo "$platform" "$triple" test --lib -- fmi2:: &&
+                cross_cargo "$platform" "$triple" test "${rust_tests[@]:1}"; }
+    else
+        run() { cross_cargo "$platform" "$triple" test "${rust_tests[@]}"; }
+    fi
+    if ! run >"$log" 2>&1; then
         grep -E '^(test .*FAILED|failures:|---- |thread .* panicked|error)' "$log" | head -40
         tail -n 20 "$log"
         echo "Rust tests on $platform FAILED (full output: $log)"
