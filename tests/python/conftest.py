@@ -16,15 +16,17 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = Path(os.environ.get("SERVO_FMU_DIR", ROOT / "target" / "fmu"))
-# build-fmu's line per archive: "built    <path> (<size> bytes, GUID <guid>)", and on stderr
-# "build-fmu: timestamp <stamp> (<source>), library <path>"
-_BUILT = re.compile(r"^built\s+(?P<path>.+) \((?P<size>\d+) bytes, GUID (?P<guid>\S+)\)$")
-_LIBRARY = re.compile(r"^build-fmu: timestamp .*, library (?P<path>.+)$", re.M)
+# build-fmu's line per archive: "built    <path> (<size> bytes, <platforms>, GUID <guid>)",
+# and on stderr one line per platform library: "build-fmu: linux64  <path>"
+_BUILT = re.compile(
+    r"^built\s+(?P<path>.+) \((?P<size>\d+) bytes, (?P<platforms>[^,]+), GUID (?P<guid>\S+)\)$")
+_LIBRARY = re.compile(r"^build-fmu: linux64\s+(?P<path>\S.*)$", re.M)
 
 
 def build_fmus(out_dir) -> tuple:
-    """Runs build-fmu into out_dir: (the library it packaged, {modelIdentifier: (archive
-    path, GUID)} in the order the exporter wrote them)."""
+    """Runs build-fmu into out_dir (every platform whose toolchain is installed): (the linux64
+    library it packaged, {modelIdentifier: (archive path, GUID)} of the archives in out_dir,
+    in the order the exporter wrote them)."""
     r = subprocess.run(
         ["cargo", "run", "--release", "-q", "-p", "build-fmu", "--", "--out", str(out_dir)],
         cwd=ROOT, capture_output=True, text=True,
@@ -34,7 +36,8 @@ def build_fmus(out_dir) -> tuple:
     built = {}
     for line in r.stdout.splitlines():
         m = _BUILT.match(line.strip())
-        if m:
+        # archives of other sets (target/fmu-aarch64 beside out_dir) are not this set's
+        if m and Path(m["path"]).parent == Path(out_dir):
             path = Path(m["path"])
             built[path.stem] = (path, m["guid"])
     lib = _LIBRARY.search(r.stderr)
