@@ -1,7 +1,7 @@
 //! Type erasure of [`Model`]: an object-safe trait so that one FMI layer can host any of
 //! the FMU models behind a `Box<dyn DynModel>`. Safe code; no FMI types.
 
-use crate::model::{Model, ModelError, ModelInfo, StepResult};
+use crate::model::{MeKind, MeVariable, Model, ModelError, ModelExchange, ModelInfo, StepResult};
 use crate::variables::{check_parameter_ranges, Access, VarMeta, VarType};
 
 /// Why a Get or Set by value reference was refused.
@@ -57,6 +57,69 @@ pub trait DynModel: Send {
     fn serialize_into(&self, out: &mut Vec<u8>) -> Result<(), String>;
     /// Replaces the model state by a decoded image; on error the model is unchanged.
     fn deserialize_from(&mut self, bytes: &[u8]) -> Result<(), String>;
+
+    // ----- Model Exchange ([`ModelExchange`]) -------------------------------------------
+    /// Number of continuous states and of event indicators.
+    fn me_sizes(&self) -> (usize, usize);
+    /// The ME variables (value references `table length + k`).
+    fn me_variables(&self) -> &'static [MeVariable];
+    fn me_get_states(&self, x: &mut [f64]);
+    fn me_set_states(&mut self, x: &[f64]);
+    fn me_set_time(&mut self, t: f64);
+    fn me_derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError>;
+    fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError>;
+    fn me_update_outputs(&mut self) -> StepResult;
+    fn me_event_update(&mut self) -> Result<bool, ModelError>;
+}
+
+/// Upper bound on the number of continuous states of any model (stack buffers of the
+/// Get of state and derivative variables).
+pub const MAX_ME_STATES: usize = 1024;
+
+/// Values of ME rows for Get: states and derivatives, each computed at most once per call.
+struct MeValues {
+    states: Option<[f64; MAX_ME_STATES]>,
+    derivatives: Option<Result<[f64; MAX_ME_STATES], ModelError>>,
+}
+
+impl MeValues {
+    fn new() -> Self {
+        MeValues {
+            states: None,
+            derivatives: None,
+        }
+    }
+    fn value<M: ModelExchange>(&mut self, m: &M, kind: MeKind) -> f64 {
+        let n = M::STATES.min(MAX_ME_STATES);
+        match kind {
+            MeKind::State { index, .. } => {
+                let x = self.states.get_or_insert_with(|| {
+                    let mut x = [0.0; MAX_ME_STATES];
+                    m.me_get_states(&mut x[..n]);
+                    x
+                });
+                x.get(index).copied().unwrap_or(f64::NAN)
+            }
+            MeKind::Derivative { index } => {
+                let d = self.derivatives.get_or_insert_with(|| {
+                    let mut dx = [0.0; MAX_ME_STATES];
+                    m.me_derivatives(&mut dx[..n]).map(|()| dx)
+                });
+                match d {
+                    Ok(dx) => dx.get(index).copied().unwrap_or(f64::NAN),
+                    // a derivative that cannot be computed reads as NaN (the Get warns)
+                    Err(_) => f64::NAN,
+                }
+            }
+        }
+    }
+}
+
+/// The ME row of value reference `vr`, if it is one.
+fn me_row<M: ModelExchange>(vr: u32) -> Option<&'static MeVariable> {
+    (vr as usize)
+        .checked_sub(M::variables().len())
+        .and_then(|k| M::me_variables().get(k))
 }
 
 fn row<M: Model>(vr: u32) -> Result<&'static crate::variables::Variable<M>, AccessError> {
@@ -65,17 +128,18 @@ fn row<M: Model>(vr: u32) -> Result<&'static crate::variables::Variable<M>, Acce
         .ok_or(AccessError::UnknownReference)
 }
 
-impl<M: Model> DynModel for M {
+impl<M: Model + ModelExchange> DynModel for M {
     fn info(&self) -> &'static ModelInfo {
         &M::INFO
     }
     fn variable_count(&self) -> usize {
-        M::variables().len()
+        M::variables().len() + M::me_variables().len()
     }
     fn variable(&self, vr: u32) -> Option<(&'static VarMeta, VarType)> {
         M::variables()
             .get(vr as usize)
             .map(|v| (&v.meta, v.access.var_type()))
+            .or_else(|| me_row::<M>(vr).map(|v| (&v.meta, VarType::Real)))
     }
     fn has_setter(&self, vr: u32) -> bool {
         matches!(
@@ -87,6 +151,9 @@ impl<M: Model> DynModel for M {
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, AccessError> {
+        if let Some(me) = me_row::<M>(vr) {
+            return Ok(MeValues::new().value(self, me.kind));
+        }
         match row::<M>(vr)?.access {
             Access::Real { get, .. } => Ok(get(self)),
             ref a => Err(AccessError::WrongType {
@@ -96,9 +163,13 @@ impl<M: Model> DynModel for M {
     }
     fn get_reals(&self, vr: &[u32], out: &mut [f64]) -> Result<(), (usize, AccessError)> {
         let table = M::variables();
+        let mut me = MeValues::new();
         for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
             match table.get(r as usize).map(|v| &v.access) {
                 Some(Access::Real { get, .. }) => *o = get(self),
+                None if me_row::<M>(r).is_some() => {
+                    *o = me.value(self, me_row::<M>(r).map_or(MeKind::Derivative { index: usize::MAX }, |v| v.kind))
+                }
                 Some(a) => {
                     return Err((
                         i,
@@ -122,6 +193,10 @@ impl<M: Model> DynModel for M {
             })
     }
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), AccessError> {
+        if me_row::<M>(vr).is_some() {
+            // states are set with fmi2SetContinuousStates, derivatives are computed
+            return Err(AccessError::ReadOnly);
+        }
         match row::<M>(vr)?.access {
             Access::Real { set: Some(set), .. } => {
                 set(self, value);
@@ -134,6 +209,11 @@ impl<M: Model> DynModel for M {
         }
     }
     fn get_integer(&self, vr: u32) -> Result<i32, AccessError> {
+        if me_row::<M>(vr).is_some() {
+            return Err(AccessError::WrongType {
+                actual: VarType::Real,
+            });
+        }
         match row::<M>(vr)?.access {
             Access::Integer { get, .. } => Ok(get(self)),
             ref a => Err(AccessError::WrongType {
@@ -142,6 +222,11 @@ impl<M: Model> DynModel for M {
         }
     }
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), AccessError> {
+        if me_row::<M>(vr).is_some() {
+            return Err(AccessError::WrongType {
+                actual: VarType::Real,
+            });
+        }
         match row::<M>(vr)?.access {
             Access::Integer { set: Some(set), .. } => {
                 set(self, value);
@@ -154,6 +239,11 @@ impl<M: Model> DynModel for M {
         }
     }
     fn get_boolean(&self, vr: u32) -> Result<bool, AccessError> {
+        if me_row::<M>(vr).is_some() {
+            return Err(AccessError::WrongType {
+                actual: VarType::Real,
+            });
+        }
         match row::<M>(vr)?.access {
             Access::Boolean { get, .. } => Ok(get(self)),
             ref a => Err(AccessError::WrongType {
@@ -162,6 +252,11 @@ impl<M: Model> DynModel for M {
         }
     }
     fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), AccessError> {
+        if me_row::<M>(vr).is_some() {
+            return Err(AccessError::WrongType {
+                actual: VarType::Real,
+            });
+        }
         match row::<M>(vr)?.access {
             Access::Boolean { set: Some(set), .. } => {
                 set(self, value);
@@ -211,5 +306,33 @@ impl<M: Model> DynModel for M {
         DynModel::validate(&m).map_err(|e| e.to_string())?;
         *self = m;
         Ok(())
+    }
+
+    fn me_sizes(&self) -> (usize, usize) {
+        (M::STATES, M::EVENT_INDICATORS)
+    }
+    fn me_variables(&self) -> &'static [MeVariable] {
+        M::me_variables()
+    }
+    fn me_get_states(&self, x: &mut [f64]) {
+        ModelExchange::me_get_states(self, x)
+    }
+    fn me_set_states(&mut self, x: &[f64]) {
+        ModelExchange::me_set_states(self, x)
+    }
+    fn me_set_time(&mut self, t: f64) {
+        ModelExchange::me_set_time(self, t)
+    }
+    fn me_derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
+        ModelExchange::me_derivatives(self, dx)
+    }
+    fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
+        ModelExchange::me_event_indicators(self, z)
+    }
+    fn me_update_outputs(&mut self) -> StepResult {
+        ModelExchange::me_update_outputs(self)
+    }
+    fn me_event_update(&mut self) -> Result<bool, ModelError> {
+        ModelExchange::me_event_update(self)
     }
 }

@@ -267,3 +267,90 @@ pub fn require(
         })
     }
 }
+
+// ===== Model Exchange =====================================================================
+
+/// One Model Exchange variable: a continuous state or the derivative of one. These rows
+/// follow the model's variable table (value reference = table length + row index), so the
+/// Co-Simulation value references do not move.
+#[derive(Debug, Clone, Copy)]
+pub struct MeVariable {
+    pub meta: crate::variables::VarMeta,
+    pub kind: MeKind,
+}
+
+/// What a [`MeVariable`] is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MeKind {
+    /// Continuous state number `index` (0-based, the order of `fmi2GetContinuousStates`),
+    /// with the nominal value the solver's error control scales it by.
+    State { index: usize, nominal: f64 },
+    /// The time derivative of state number `index`.
+    Derivative { index: usize },
+}
+
+/// Something a state derivative may depend on directly (ModelStructure/Derivatives).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Known {
+    /// Continuous state number k.
+    State(usize),
+    /// An input variable, by name.
+    Input(&'static str),
+}
+
+/// The FMI 2.0 Model Exchange side of a model (a companion of [`Model`]; every method has
+/// a default meaning "no states, no event indicators", so a model without ME hooks still
+/// compiles and simply has zero states).
+///
+/// The hooks are the model's own right-hand side: [`ModelExchange::me_derivatives`] calls
+/// the same functions the Co-Simulation step integrates (plant `rhs`, controller
+/// `weight_rhs`), at the current time, states and inputs, with the command u following the
+/// states continuously (no zero-order hold). They are pure: nothing is cached, so Get and
+/// Set may come in any order.
+pub trait ModelExchange: Model {
+    /// Number of continuous states (fixed by the XML, whatever the parameters select).
+    const STATES: usize = 0;
+    /// Number of event indicators.
+    const EVENT_INDICATORS: usize = 0;
+
+    /// The ME variables: for each state its state row and its derivative row.
+    fn me_variables() -> &'static [MeVariable] {
+        &[]
+    }
+
+    /// The direct dependencies of the derivative of state `k` (`None`: on every state and
+    /// input, the attribute is then omitted).
+    fn me_derivative_dependencies(_k: usize) -> Option<Vec<Known>> {
+        None
+    }
+
+    /// What event indicator `k` is (for the documentation).
+    fn me_event_indicator_description(_k: usize) -> &'static str {
+        ""
+    }
+
+    /// Current continuous states (`x.len() == STATES`).
+    fn me_get_states(&self, _x: &mut [f64]) {}
+    /// Replaces the continuous states (values are finite: the FMI layer checks).
+    fn me_set_states(&mut self, _x: &[f64]) {}
+    /// Sets the model time.
+    fn me_set_time(&mut self, _t: f64) {}
+    /// State derivatives at the current time, states and inputs.
+    fn me_derivatives(&self, _dx: &mut [f64]) -> Result<(), ModelError> {
+        Ok(())
+    }
+    /// Event indicators at the current time, states and inputs (`z.len() == EVENT_INDICATORS`).
+    fn me_event_indicators(&self, _z: &mut [f64]) -> Result<(), ModelError> {
+        Ok(())
+    }
+    /// Recomputes the outputs from the current time, states and inputs.
+    fn me_update_outputs(&mut self) -> StepResult {
+        Ok(None)
+    }
+    /// Event mode (`fmi2NewDiscreteStates`): applies the discrete rules (e.g. clamps) and
+    /// says whether the continuous states changed; `Err` ends the simulation with its
+    /// message as the reason (`terminateSimulation = true`).
+    fn me_event_update(&mut self) -> Result<bool, ModelError> {
+        Ok(false)
+    }
+}

@@ -422,14 +422,9 @@ unsafe fn instantiate_checked(
     if name.is_empty() {
         return fail(format_args!("argument instanceName is NULL or empty"));
     }
-    if fmu_type != fmi2CoSimulation {
-        let kind = if fmu_type == fmi2ModelExchange {
-            "fmi2ModelExchange"
-        } else {
-            "unknown"
-        };
+    if fmu_type != fmi2CoSimulation && fmu_type != fmi2ModelExchange {
         return fail(format_args!(
-            "fmuType = {fmu_type} ({kind}) is not supported: this FMU implements Co-Simulation only (fmi2CoSimulation = 1)"
+            "fmuType = {fmu_type} is unknown: this FMU implements fmi2ModelExchange = 0 and fmi2CoSimulation = 1"
         ));
     }
     if guid.is_null() {
@@ -480,15 +475,21 @@ unsafe fn instantiate_checked(
         Status::Ok,
         super::logger::Category::Events,
         format_args!(
-            "{F}: {} instantiated (GUID {}), resources: {}",
+            "{F}: {} instantiated for {} (GUID {}), resources: {}",
             entry.model_identifier,
+            if fmu_type == fmi2ModelExchange { "Model Exchange" } else { "Co-Simulation" },
             entry.guid(),
             resource_path
                 .as_ref()
                 .map_or("none".into(), |p| String::from_utf8_lossy(p.as_bytes()))
         ),
     );
-    let instance = Instance::new(model, entry.guid().to_owned(), logger, resource_path);
+    let guid = entry.guid().to_owned();
+    let instance = if fmu_type == fmi2ModelExchange {
+        Instance::new_model_exchange(model, guid, logger, resource_path)
+    } else {
+        Instance::new(model, guid, logger, resource_path)
+    };
     Box::into_raw(Box::new(Component {
         cookie: COMPONENT_COOKIE,
         instance,
@@ -1081,8 +1082,13 @@ status_query!(
     fmi2GetStringStatus, GetStringStatus, fmi2String, |inst, kind, _out| inst.get_string_status(kind)
 );
 
-/// The 34 exported names (25 common + 9 Co-Simulation), for tests and the exporter.
-pub const EXPORTED_FUNCTIONS: [&str; 34] = [
+#[path = "me_exports.rs"]
+mod me_exports;
+pub use me_exports::*;
+
+/// The 44 exported names (25 common + 9 Co-Simulation + 10 Model Exchange), for tests and
+/// the exporter.
+pub const EXPORTED_FUNCTIONS: [&str; 44] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
     "fmi2SetDebugLogging",
@@ -1118,4 +1124,15 @@ pub const EXPORTED_FUNCTIONS: [&str; 34] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+    // Model Exchange
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 ];

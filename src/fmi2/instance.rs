@@ -9,7 +9,7 @@
 //! argument / value reference / value.
 
 use super::clock::{time_tolerance, Clock};
-use super::layer::LayerState;
+use super::layer::{Interface, LayerState};
 use super::logger::{Category, Logger};
 use super::outcome::{Done, Failure, Outcome, Status};
 use super::snapshot::{self, Snapshot};
@@ -23,13 +23,13 @@ use std::fmt;
 
 /// One FMU instance.
 pub struct Instance {
-    model: Box<dyn DynModel>,
-    guid: String,
-    logger: Logger,
-    resource: Option<ResourcePath>,
-    layer: LayerState,
+    pub(super) model: Box<dyn DynModel>,
+    pub(super) guid: String,
+    pub(super) logger: Logger,
+    pub(super) resource: Option<ResourcePath>,
+    pub(super) layer: LayerState,
     /// Value references of the Real outputs (checked for finiteness after every step).
-    outputs: Vec<u32>,
+    pub(super) outputs: Vec<u32>,
 }
 
 /// The most internal solver steps one `fmi2DoStep` may take (`h / Model::solver_step`):
@@ -159,13 +159,43 @@ impl Instance {
             .log(Status::Ok, Category::Events, format_args!("{f}: {args}"));
     }
 
-    /// The state-table check: `Err(Error)` (logged) if `f` is illegal now.
+    /// The state-table check of the instance's interface (Co-Simulation:
+    /// [`super::state::STATE_TABLE`], Model Exchange: [`super::me_state::ME_STATE_TABLE`]):
+    /// `Err(Error)` (logged) if `f` is illegal now.
     pub fn begin(&self, f: Function) -> Outcome<()> {
         let s = self.layer.machine;
-        if f.allowed_in(s) {
+        let (allowed, of_interface) = match self.layer.interface {
+            Interface::CoSimulation => (f.allowed_in(s), super::me_state::is_cs_function(f)),
+            Interface::ModelExchange => (
+                f.me_rule().allowed.contains(s),
+                super::me_state::is_me_function(f),
+            ),
+        };
+        if allowed {
             Ok(())
+        } else if !of_interface {
+            Err(self.error(
+                f,
+                format_args!(
+                    "illegal call in state {s}: not a function of the interface this instance was instantiated for ({})",
+                    self.layer.interface.name()
+                ),
+            ))
         } else {
             Err(self.error(f, format_args!("illegal call in state {s}")))
+        }
+    }
+
+    /// The interface this instance serves.
+    pub fn interface(&self) -> Interface {
+        self.layer.interface
+    }
+
+    /// The settability phase of the current state (rules 1-3 of the interface).
+    fn phase(&self) -> Option<super::state::Phase> {
+        match self.layer.interface {
+            Interface::CoSimulation => self.layer.machine.phase(),
+            Interface::ModelExchange => super::me_state::me_phase(self.layer.machine),
         }
     }
 
@@ -238,7 +268,25 @@ impl Instance {
 
     /// Lazy direct feedthrough: after a Set, the next Get (in InitializationMode or
     /// StepComplete) first recomputes the outputs, once per change.
-    fn refresh(&mut self, f: Function) -> Outcome {
+    pub(super) fn refresh(&mut self, f: Function) -> Outcome {
+        if self.layer.dirty
+            && matches!(
+                self.layer.machine,
+                MachineState::EventMode | MachineState::ContinuousTimeMode
+            )
+        {
+            // Model Exchange: the outputs follow time, states and inputs
+            return match self.model.me_update_outputs() {
+                Ok(w) => {
+                    self.layer.dirty = false;
+                    Ok(self.warning_status(f, w))
+                }
+                Err(e) => Err(self.error(
+                    f,
+                    format_args!("computing the outputs at t = {} s failed: {e}", self.time()),
+                )),
+            };
+        }
         if !self.layer.dirty
             || !matches!(
                 self.layer.machine,
@@ -259,7 +307,7 @@ impl Instance {
         }
     }
 
-    fn warning_status(&self, f: Function, w: Option<ModelWarning>) -> Done {
+    pub(super) fn warning_status(&self, f: Function, w: Option<ModelWarning>) -> Done {
         match w {
             None => Done::Ok,
             Some(w) => self.warning(f, format_args!("{w}")),
@@ -355,7 +403,10 @@ impl Instance {
             let t0 = this.layer.start_time;
             match this.model.exit_initialization(t0) {
                 Ok(w) => {
-                    this.layer.machine = MachineState::StepComplete;
+                    this.layer.machine = match this.layer.interface {
+                        Interface::CoSimulation => MachineState::StepComplete,
+                        Interface::ModelExchange => MachineState::EventMode,
+                    };
                     this.layer.clock = Clock::new(t0);
                     this.layer.last_successful_time = t0;
                     this.layer.terminated = false;
@@ -382,7 +433,10 @@ impl Instance {
         let f = Function::Reset;
         self.call(f, |this| {
             this.model.reset();
-            this.layer = LayerState::default();
+            this.layer = LayerState {
+                interface: this.layer.interface,
+                ..LayerState::default()
+            };
             this.info(f, format_args!("back to state Instantiated"));
             Ok(Done::Ok)
         })
@@ -646,7 +700,7 @@ impl Instance {
         if ty != wanted {
             return Err(self.access_error(f, i, vr, wanted, AccessError::WrongType { actual: ty }));
         }
-        let may = state.phase().is_some_and(|p| settable(meta, p));
+        let may = self.phase().is_some_and(|p| settable(meta, p));
         if !may {
             return Err(self.error(
                 f,
@@ -701,8 +755,10 @@ impl Instance {
     }
 
     fn record_old(&self, meta: &VarMeta, vr: u32, undo: &mut Vec<(u32, OldValue)>) {
-        if self.layer.machine == MachineState::StepComplete
-            && meta.causality == Causality::Parameter
+        if matches!(
+            self.layer.machine,
+            MachineState::StepComplete | MachineState::EventMode
+        ) && meta.causality == Causality::Parameter
         {
             let old = match self.model.variable(vr).map(|(_, t)| t) {
                 Some(VarType::Real) => self.model.get_real(vr).map(OldValue::Real),
@@ -784,6 +840,16 @@ impl Instance {
     fn check_snapshot(&self, f: Function, s: &Snapshot) -> Outcome<()> {
         if !s.cookie_ok() {
             return Err(self.error(f, format_args!("the FMU state is not a state of this FMU")));
+        }
+        if s.layer.interface != self.layer.interface {
+            return Err(self.error(
+                f,
+                format_args!(
+                    "the FMU state was taken from an instance of {}, this instance serves {}",
+                    s.layer.interface.name(),
+                    self.layer.interface.name()
+                ),
+            ));
         }
         if s.guid() != self.guid {
             let own = format!("{} with GUID {}", self.model_identifier(), self.guid);

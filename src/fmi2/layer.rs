@@ -6,10 +6,31 @@ use super::clock::Clock;
 use super::state::MachineState;
 use serde::{Deserialize, Serialize};
 
+/// Which FMI 2.0 interface an instance serves (the `fmuType` of `fmi2Instantiate`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum Interface {
+    #[default]
+    CoSimulation,
+    ModelExchange,
+}
+
+impl Interface {
+    /// The `fmi2Type` constant's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::CoSimulation => "fmi2CoSimulation",
+            Interface::ModelExchange => "fmi2ModelExchange",
+        }
+    }
+}
+
 /// The layer's part of an instance state (saved in snapshots next to the model).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LayerState {
     pub machine: MachineState,
+    /// Co-Simulation or Model Exchange (fixed at instantiation; a snapshot of one cannot be
+    /// restored into an instance of the other).
+    pub interface: Interface,
     pub clock: Clock,
     pub start_time: f64,
     pub stop_time: Option<f64>,
@@ -27,6 +48,7 @@ impl Default for LayerState {
     fn default() -> Self {
         LayerState {
             machine: MachineState::Instantiated,
+            interface: Interface::CoSimulation,
             clock: Clock::new(0.0),
             start_time: 0.0,
             stop_time: None,
@@ -43,6 +65,23 @@ impl LayerState {
     pub fn validate(&self) -> Result<(), String> {
         if !self.machine.restorable() {
             return Err(format!("state {} cannot be restored", self.machine));
+        }
+        let me_state = matches!(
+            self.machine,
+            MachineState::EventMode | MachineState::ContinuousTimeMode
+        );
+        let cs_state = matches!(
+            self.machine,
+            MachineState::StepComplete | MachineState::StepFailed
+        );
+        if (me_state && self.interface != Interface::ModelExchange)
+            || (cs_state && self.interface != Interface::CoSimulation)
+        {
+            return Err(format!(
+                "state {} is not a state of {}",
+                self.machine,
+                self.interface.name()
+            ));
         }
         if !self.clock.is_valid() {
             return Err(format!("invalid time {:?}", self.clock));

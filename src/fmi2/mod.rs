@@ -56,6 +56,8 @@ pub mod exports;
 pub mod instance;
 pub mod layer;
 pub mod logger;
+pub mod me;
+pub mod me_state;
 pub mod outcome;
 pub mod snapshot;
 pub mod state;

@@ -24,6 +24,10 @@ pub enum MachineState {
     Terminated,
     Error,
     Fatal,
+    /// Model Exchange only ([`super::me_state`]).
+    EventMode,
+    /// Model Exchange only ([`super::me_state`]).
+    ContinuousTimeMode,
 }
 
 impl MachineState {
@@ -123,6 +127,18 @@ pub enum Function {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    // Model Exchange only (their rows are in `super::me_state::ME_STATE_TABLE`; in
+    // Co-Simulation they are legal in no state)
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
 /// One row of the state table.
@@ -217,15 +233,21 @@ pub const STATE_TABLE: [Rule; 31] = [
 ];
 
 impl Function {
-    pub fn rule(self) -> &'static Rule {
-        &STATE_TABLE[self as usize]
+    /// The Co-Simulation row (`None` for the Model Exchange functions).
+    pub fn cs_rule(self) -> Option<&'static Rule> {
+        STATE_TABLE.get(self as usize)
+    }
+    /// The Model Exchange row.
+    pub fn me_rule(self) -> &'static Rule {
+        super::me_state::me_rule(self)
     }
     /// The exported C name, e.g. `"fmi2DoStep"`.
     pub fn name(self) -> &'static str {
-        self.rule().name
+        self.cs_rule().unwrap_or_else(|| self.me_rule()).name
     }
+    /// Legal in Co-Simulation state `s`.
     pub fn allowed_in(self, s: MachineState) -> bool {
-        self.rule().allowed.contains(s)
+        self.cs_rule().is_some_and(|r| r.allowed.contains(s))
     }
 }
 
@@ -240,7 +262,10 @@ impl fmt::Display for Function {
 pub enum Phase {
     Instantiated,
     InitializationMode,
+    /// Co-Simulation StepComplete, and Model Exchange EventMode (the same rule).
     StepComplete,
+    /// Model Exchange ContinuousTimeMode: only continuous inputs.
+    ContinuousTimeMode,
 }
 
 /// FMI 2.0 CS settability (checklist section 2, rules 1-3), derived from the variable's
@@ -260,6 +285,9 @@ pub fn settable(meta: &VarMeta, phase: Phase) -> bool {
             meta.causality == Causality::Input
                 || (meta.causality == Causality::Parameter
                     && meta.variability == Variability::Tunable)
+        }
+        Phase::ContinuousTimeMode => {
+            meta.causality == Causality::Input && meta.variability == Variability::Continuous
         }
     }
 }

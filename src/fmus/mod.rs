@@ -2,7 +2,7 @@
 //! table. Nothing here knows FMI's C ABI.
 
 use crate::dyn_model::DynModel;
-use crate::model::{Model, ModelInfo};
+use crate::model::{Known, MeKind, Model, ModelExchange, ModelInfo};
 use crate::variables::{interface_guid, Value, VarMeta, VarType};
 use std::fmt;
 use std::sync::OnceLock;
@@ -13,6 +13,28 @@ pub struct FmuDescriptor {
     pub info: ModelInfo,
     pub guid: String,
     pub variables: Vec<VarDescription>,
+    /// The Model Exchange interface: states, derivatives, event indicators.
+    pub me: MeDescription,
+}
+
+/// The Model Exchange part of a model's description.
+#[derive(Debug, Clone, Default)]
+pub struct MeDescription {
+    /// For state k (0-based): the value references of the state and of its derivative
+    /// variable, the nominal value, and the derivative's direct dependencies (`None`: on
+    /// every state and input).
+    pub states: Vec<MeStateDescription>,
+    /// What each event indicator is.
+    pub event_indicators: Vec<&'static str>,
+}
+
+/// One continuous state, as the XML sees it.
+#[derive(Debug, Clone)]
+pub struct MeStateDescription {
+    pub state_vr: u32,
+    pub derivative_vr: u32,
+    pub nominal: f64,
+    pub dependencies: Option<Vec<Known>>,
 }
 
 /// One variable as the XML sees it.
@@ -25,15 +47,36 @@ pub struct VarDescription {
     pub start: Option<Value>,
 }
 
-/// The GUID of model `M` (derived from its interface; see [`interface_guid`]).
-pub fn guid<M: Model>() -> String {
-    interface_guid(M::INFO.model_identifier, M::variables())
+/// The GUID of model `M` (derived from its interface; see [`interface_guid`]): the
+/// variable table, then the Model Exchange rows (names, value references, kinds).
+pub fn guid<M: Model + ModelExchange>() -> String {
+    let me = M::me_variables();
+    if me.is_empty() {
+        return interface_guid(M::INFO.model_identifier, M::variables());
+    }
+    let mut id = String::from(M::INFO.model_identifier);
+    let base = M::variables().len();
+    for (k, v) in me.iter().enumerate() {
+        use std::fmt::Write;
+        let kind = match v.kind {
+            MeKind::State { index, .. } => format!("s{index}"),
+            MeKind::Derivative { index } => format!("d{index}"),
+        };
+        let _ = write!(id, "|{}:{}:{kind}", v.meta.name, base + k);
+    }
+    let _ = write_counts(&mut id, M::STATES, M::EVENT_INDICATORS);
+    interface_guid(&id, M::variables())
 }
 
-/// Describes model `M` from its variable table and its default instance.
-pub fn describe<M: Model>() -> FmuDescriptor {
+fn write_counts(s: &mut String, states: usize, indicators: usize) -> std::fmt::Result {
+    use std::fmt::Write;
+    write!(s, "|states={states}|indicators={indicators}")
+}
+
+/// Describes model `M` from its variable table, its ME rows and its default instance.
+pub fn describe<M: Model + ModelExchange>() -> FmuDescriptor {
     let model = M::default();
-    let variables = M::variables()
+    let mut variables: Vec<VarDescription> = M::variables()
         .iter()
         .enumerate()
         .map(|(vr, v)| VarDescription {
@@ -43,10 +86,43 @@ pub fn describe<M: Model>() -> FmuDescriptor {
             start: v.has_start().then(|| v.value(&model)),
         })
         .collect();
+    let base = variables.len() as u32;
+    let mut states = Vec::with_capacity(M::STATES);
+    let me_rows = M::me_variables();
+    for (k, v) in me_rows.iter().enumerate() {
+        variables.push(VarDescription {
+            vr: base + k as u32,
+            meta: v.meta,
+            var_type: VarType::Real,
+            start: None,
+        });
+        if let MeKind::State { index, nominal } = v.kind {
+            let derivative_vr = me_rows
+                .iter()
+                .position(|d| d.kind == MeKind::Derivative { index })
+                .map_or(u32::MAX, |p| base + p as u32);
+            states.push((
+                index,
+                MeStateDescription {
+                    state_vr: base + k as u32,
+                    derivative_vr,
+                    nominal,
+                    dependencies: M::me_derivative_dependencies(index),
+                },
+            ));
+        }
+    }
+    states.sort_by_key(|(i, _)| *i);
     FmuDescriptor {
         info: M::INFO,
         guid: guid::<M>(),
         variables,
+        me: MeDescription {
+            states: states.into_iter().map(|(_, s)| s).collect(),
+            event_indicators: (0..M::EVENT_INDICATORS)
+                .map(M::me_event_indicator_description)
+                .collect(),
+        },
     }
 }
 
@@ -76,7 +152,7 @@ impl fmt::Debug for ModelEntry {
 }
 
 /// The registry entry of model `M`.
-pub const fn entry<M: Model>() -> ModelEntry {
+pub const fn entry<M: Model + ModelExchange>() -> ModelEntry {
     ModelEntry {
         model_identifier: M::INFO.model_identifier,
         guid: OnceLock::new(),
@@ -109,6 +185,7 @@ pub fn find_by_guid(guid: &str) -> Option<&'static ModelEntry> {
 
 pub mod docs;
 pub mod hydraulic_servo;
+pub mod me;
 pub mod loops;
 pub mod rows;
 pub mod tvblf_controller;

@@ -255,3 +255,5 @@ pub fn scratch(name: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).expect("create scratch dir");
     dir
 }
+
+impl servo_fmu::model::ModelExchange for Toy {}

@@ -387,3 +387,7 @@ impl Model for Lag {
         self.t_ok
     }
 }
+
+/// No Model Exchange states (the defaults): a Model Exchange instance of `Lag` has zero
+/// continuous states and event indicators.
+impl crate::model::ModelExchange for Lag {}

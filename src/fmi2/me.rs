@@ -1,0 +1,219 @@
+//! The Model Exchange face of the core: the 10 ME functions as methods of the one
+//! [`Instance`] (same lifecycle, logging, snapshots, argument checks and value tables as
+//! Co-Simulation; only the state table — [`super::me_state`] — and these methods differ).
+//!
+//! - Time is set by the importer (`fmi2SetTime`), states by `fmi2SetContinuousStates`;
+//!   both only mark the outputs stale (the next Get recomputes them once,
+//!   [`crate::model::ModelExchange::me_update_outputs`]).
+//! - `fmi2GetDerivatives` and `fmi2GetEventIndicators` evaluate the model's own right-hand
+//!   side and indicators at the current time, states and inputs; they allocate nothing.
+//! - `fmi2NewDiscreteStates` applies the model's event rules (the W3 floor) and, when the
+//!   model reports a reason to stop (a barrier margin k_ai -/+ z_i reached zero, a chamber
+//!   volume reached zero), sets `terminateSimulation = true` and logs the same reason that
+//!   Co-Simulation logs with its Discard.
+
+use super::instance::Instance;
+use super::layer::Interface;
+use super::logger::Logger;
+use super::outcome::{Done, Outcome};
+use super::state::{Function, MachineState};
+use super::uri::ResourcePath;
+use crate::dyn_model::DynModel;
+use crate::model::ModelError;
+
+/// What `fmi2NewDiscreteStates` reports (`fmi2EventInfo` without the C types).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: bool,
+    pub terminate_simulation: bool,
+    pub nominals_of_continuous_states_changed: bool,
+    pub values_of_continuous_states_changed: bool,
+    pub next_event_time: Option<f64>,
+}
+
+impl Instance {
+    /// A new Model Exchange instance in state Instantiated.
+    pub fn new_model_exchange(
+        model: Box<dyn DynModel>,
+        guid: String,
+        logger: Logger,
+        resource: Option<ResourcePath>,
+    ) -> Instance {
+        let mut i = Instance::new(model, guid, logger, resource);
+        i.layer.interface = Interface::ModelExchange;
+        i
+    }
+
+    /// Number of continuous states and of event indicators.
+    pub fn me_sizes(&self) -> (usize, usize) {
+        self.model.me_sizes()
+    }
+
+    fn sizes_match(&self, f: Function, what: &str, arg: &str, n: usize, expected: usize) -> Outcome<()> {
+        if n == expected {
+            Ok(())
+        } else {
+            Err(self.error(
+                f,
+                format_args!("{arg} = {n}, but this model has {expected} {what} (see modelDescription.xml)"),
+            ))
+        }
+    }
+
+    /// A model error during an ME evaluation: fmi2Error naming the function and time.
+    fn model_failure(&self, f: Function, e: ModelError) -> super::outcome::Failure {
+        self.error(f, format_args!("at t = {} s: {e}", self.time()))
+    }
+
+    pub fn enter_event_mode(&mut self) -> Outcome {
+        let f = Function::EnterEventMode;
+        self.call(f, |this| {
+            this.layer.machine = MachineState::EventMode;
+            Ok(Done::Ok)
+        })
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Outcome {
+        let f = Function::EnterContinuousTimeMode;
+        self.call(f, |this| {
+            this.layer.machine = MachineState::ContinuousTimeMode;
+            Ok(Done::Ok)
+        })
+    }
+
+    /// `fmi2NewDiscreteStates`: the model's event rules; a reason to stop ends the
+    /// simulation (`terminate_simulation`, reason logged as a warning, instance usable:
+    /// Terminate, Get and the FMU-state functions remain legal).
+    pub fn new_discrete_states(&mut self, info: &mut EventInfo) -> Outcome {
+        let f = Function::NewDiscreteStates;
+        self.call(f, |this| {
+            *info = EventInfo::default();
+            let status = this.refresh(f)?;
+            match this.model.me_event_update() {
+                Ok(changed) => {
+                    info.values_of_continuous_states_changed = changed;
+                    if changed {
+                        this.layer.dirty = true;
+                    }
+                    Ok(status)
+                }
+                Err(e) => {
+                    let t = this.time();
+                    info.terminate_simulation = true;
+                    this.layer.terminated = true;
+                    this.layer.last_successful_time = t;
+                    let w = this.warning(
+                        f,
+                        format_args!("simulation ends at t = {t} s: {e} (terminateSimulation = true)"),
+                    );
+                    Ok(status.worst(w))
+                }
+            }
+        })
+    }
+
+    /// `fmi2CompletedIntegratorStep`: nothing to do between steps (no step events); a
+    /// simulation already asked to end keeps `terminate_simulation`.
+    pub fn completed_integrator_step(
+        &mut self,
+        enter_event_mode: &mut bool,
+        terminate_simulation: &mut bool,
+    ) -> Outcome {
+        let f = Function::CompletedIntegratorStep;
+        self.call(f, |this| {
+            *enter_event_mode = false;
+            *terminate_simulation = this.layer.terminated;
+            Ok(Done::Ok)
+        })
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Outcome {
+        let f = Function::SetTime;
+        self.call(f, |this| {
+            if !t.is_finite() {
+                return Err(this.error(f, format_args!("time = {t} is not finite")));
+            }
+            this.layer.clock = super::clock::Clock::new(t);
+            this.model.me_set_time(t);
+            this.layer.dirty = true;
+            Ok(Done::Ok)
+        })
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Outcome {
+        let f = Function::SetContinuousStates;
+        self.call(f, |this| {
+            let (n, _) = this.model.me_sizes();
+            this.sizes_match(f, "continuous states", "nx", x.len(), n)?;
+            if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+                let name = this.state_name(i);
+                return Err(this.error(
+                    f,
+                    format_args!("x[{i}] ({name}) = {} is not a finite number; nothing was set", x[i]),
+                ));
+            }
+            this.model.me_set_states(x);
+            this.layer.dirty = true;
+            Ok(Done::Ok)
+        })
+    }
+
+    /// Name of continuous state `i` (for messages).
+    fn state_name(&self, i: usize) -> &'static str {
+        self.model
+            .me_variables()
+            .iter()
+            .find(|v| matches!(v.kind, crate::model::MeKind::State { index, .. } if index == i))
+            .map_or("?", |v| v.meta.name)
+    }
+
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Outcome {
+        let f = Function::GetDerivatives;
+        self.call(f, |this| {
+            let (n, _) = this.model.me_sizes();
+            this.sizes_match(f, "continuous states", "nx", dx.len(), n)?;
+            match this.model.me_derivatives(dx) {
+                Ok(()) => Ok(Done::Ok),
+                Err(e) => Err(this.model_failure(f, e)),
+            }
+        })
+    }
+
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Outcome {
+        let f = Function::GetEventIndicators;
+        self.call(f, |this| {
+            let (_, m) = this.model.me_sizes();
+            this.sizes_match(f, "event indicators", "ni", z.len(), m)?;
+            match this.model.me_event_indicators(z) {
+                Ok(()) => Ok(Done::Ok),
+                Err(e) => Err(this.model_failure(f, e)),
+            }
+        })
+    }
+
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Outcome {
+        let f = Function::GetContinuousStates;
+        self.call(f, |this| {
+            let (n, _) = this.model.me_sizes();
+            this.sizes_match(f, "continuous states", "nx", x.len(), n)?;
+            this.model.me_get_states(x);
+            Ok(Done::Ok)
+        })
+    }
+
+    pub fn get_nominals_of_continuous_states(&mut self, x: &mut [f64]) -> Outcome {
+        let f = Function::GetNominalsOfContinuousStates;
+        self.call(f, |this| {
+            let (n, _) = this.model.me_sizes();
+            this.sizes_match(f, "continuous states", "nx", x.len(), n)?;
+            for v in this.model.me_variables() {
+                if let crate::model::MeKind::State { index, nominal } = v.kind {
+                    if let Some(slot) = x.get_mut(index) {
+                        *slot = nominal;
+                    }
+                }
+            }
+            Ok(Done::Ok)
+        })
+    }
+}
