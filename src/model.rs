@@ -324,6 +324,13 @@ pub trait ModelExchange: Model {
         None
     }
 
+    /// The Model Exchange view of output `name`'s direct dependencies, beyond the inputs the
+    /// variable table declares: the states it depends on (`None`: all of them) and inputs
+    /// it follows in Model Exchange only (Co-Simulation holds them over a step).
+    fn me_output_dependencies(_name: &str) -> (Option<Vec<usize>>, &'static [&'static str]) {
+        (None, &[])
+    }
+
     /// What event indicator `k` is (for the documentation).
     fn me_event_indicator_description(_k: usize) -> &'static str {
         ""

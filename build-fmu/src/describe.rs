@@ -5,6 +5,7 @@ use crate::error::{Error, Result};
 use crate::schema::*;
 use crate::units;
 use servo_fmu::fmus::{FmuDescriptor, VarDescription};
+use servo_fmu::model::Known;
 use servo_fmu::variables::{
     effective_initial, Causality, Dependencies, Initial, Value, VarType, Variability,
 };
@@ -432,6 +433,20 @@ fn real_attr(who: &str, x: f64) -> Result<String> {
     fmt_real(x).map_err(|e| Error::Xml(format!("{who}: {e}")))
 }
 
+/// `<ModelExchange>`: the same binary and capabilities as Co-Simulation.
+fn model_exchange(model_identifier: &str) -> ModelExchange {
+    ModelExchange {
+        model_identifier: model_identifier.to_string(),
+        needs_execution_tool: false,
+        completed_integrator_step_not_needed: true,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    }
+}
+
 fn co_simulation(model_identifier: &str) -> CoSimulation {
     CoSimulation {
         model_identifier: model_identifier.to_string(),
@@ -499,7 +514,25 @@ fn unit_definitions(desc: &FmuDescriptor) -> Result<Option<UnitDefinitions>> {
     Ok((!out.is_empty()).then_some(UnitDefinitions { units: out }))
 }
 
-fn scalar_variable(v: &VarDescription) -> Result<ScalarVariable> {
+/// The ME attributes of the variable at 0-based position `pos`: its nominal (states) and
+/// the 1-based index of the state it is the derivative of (derivatives).
+fn me_attributes(desc: &FmuDescriptor, pos: usize) -> (Option<f64>, Option<u32>) {
+    let vr = desc.variables[pos].vr;
+    for s in &desc.me.states {
+        if s.state_vr == vr {
+            return (Some(s.nominal), None);
+        }
+        if s.derivative_vr == vr {
+            let state = desc.variables.iter().position(|v| v.vr == s.state_vr);
+            return (None, state.map(|i| i as u32 + 1));
+        }
+    }
+    (None, None)
+}
+
+fn scalar_variable(desc: &FmuDescriptor, pos: usize) -> Result<ScalarVariable> {
+    let v = &desc.variables[pos];
+    let (nominal, derivative) = me_attributes(desc, pos);
     let m = &v.meta;
     let initial = match m.causality {
         Causality::Input | Causality::Independent => None,
@@ -517,7 +550,9 @@ fn scalar_variable(v: &VarDescription) -> Result<ScalarVariable> {
                 display_unit: m.display_unit.map(str::to_string),
                 min: m.min.map(|x| real_attr(m.name, x)).transpose()?,
                 max: m.max.map(|x| real_attr(m.name, x)).transpose()?,
+                nominal: nominal.map(|x| real_attr(m.name, x)).transpose()?,
                 start,
+                derivative,
             });
         }
         VarType::Integer => {
@@ -559,27 +594,64 @@ fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
         .enumerate()
         .map(|(i, v)| (v.meta.name, i as u32 + 1))
         .collect();
+    let index_of_vr: HashMap<u32, u32> = desc
+        .variables
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v.vr, i as u32 + 1))
+        .collect();
+    // 1-based ModelVariables index of ME state k
+    let state_index = |k: usize| -> Result<u32> {
+        desc.me
+            .states
+            .get(k)
+            .and_then(|s| index_of_vr.get(&s.state_vr).copied())
+            .ok_or_else(|| Error::Xml(format!("no ModelVariables entry for state {k}")))
+    };
+    let input_index = |who: &str, n: &str| -> Result<u32> {
+        index_of
+            .get(n)
+            .copied()
+            .ok_or_else(|| Error::Xml(format!("{who}: unknown dependency {n:?}")))
+    };
+    let join = |mut idx: Vec<u32>| {
+        idx.sort_unstable();
+        idx.dedup();
+        idx.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
+    };
+    let me_states: HashSet<u32> = desc.me.states.iter().map(|s| s.state_vr).collect();
+    let me_derivatives: HashSet<u32> = desc.me.states.iter().map(|s| s.derivative_vr).collect();
     let mut outputs = Vec::new();
     let mut initial = Vec::new();
     for (i, v) in desc.variables.iter().enumerate() {
         let index = i as u32 + 1;
         let m = &v.meta;
         if m.causality == Causality::Output {
-            let deps = match m.dependencies {
-                Dependencies::On(names) => {
-                    let mut idx = Vec::new();
-                    for n in names {
-                        let k = index_of.get(n).copied().ok_or_else(|| {
-                            Error::Xml(format!("{}: unknown dependency {n:?}", m.name))
-                        })?;
-                        idx.push(k);
-                    }
-                    idx.sort_unstable();
-                    idx.dedup();
-                    idx.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
+            let mut idx = Vec::new();
+            if let Dependencies::On(names) = m.dependencies {
+                for n in names {
+                    idx.push(input_index(m.name, n)?);
                 }
-                Dependencies::None | Dependencies::NotApplicable => String::new(),
-            };
+            }
+            // Model Exchange: the states the output depends on, and the inputs it follows
+            if let Some((_, states, inputs)) = desc.me.outputs.iter().find(|o| o.0 == m.name) {
+                for n in inputs.iter() {
+                    idx.push(input_index(m.name, n)?);
+                }
+                match states {
+                    Some(list) => {
+                        for &k in list {
+                            idx.push(state_index(k)?);
+                        }
+                    }
+                    None => {
+                        for k in 0..desc.me.states.len() {
+                            idx.push(state_index(k)?);
+                        }
+                    }
+                }
+            }
+            let deps = join(idx);
             outputs.push(Unknown {
                 index,
                 dependencies: Some(deps),
@@ -591,7 +663,8 @@ fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
                 Some(Initial::Approx) | Some(Initial::Calculated)
             ),
             Causality::CalculatedParameter => true,
-            _ => false,
+            // Model Exchange: states and derivatives are calculated at initialization
+            _ => me_states.contains(&v.vr) || me_derivatives.contains(&v.vr),
         };
         if in_initial {
             // Dependencies in initialization mode include parameters, which the table does
@@ -602,8 +675,36 @@ fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
             });
         }
     }
+    let mut derivatives = Vec::new();
+    for (k, s) in desc.me.states.iter().enumerate() {
+        let index = index_of_vr
+            .get(&s.derivative_vr)
+            .copied()
+            .ok_or_else(|| Error::Xml(format!("no derivative variable for state {k}")))?;
+        let dependencies = match &s.dependencies {
+            None => None,
+            Some(list) => {
+                let mut idx = Vec::new();
+                for d in list {
+                    idx.push(match d {
+                        Known::State(j) => state_index(*j)?,
+                        Known::Input(n) => input_index("derivative", n)?,
+                    });
+                }
+                Some(join(idx))
+            }
+        };
+        derivatives.push(Unknown {
+            index,
+            dependencies,
+        });
+    }
+    derivatives.sort_by_key(|u| u.index);
     Ok(ModelStructure {
         outputs: (!outputs.is_empty()).then_some(Unknowns { unknowns: outputs }),
+        derivatives: (!derivatives.is_empty()).then_some(Unknowns {
+            unknowns: derivatives,
+        }),
         initial_unknowns: (!initial.is_empty()).then_some(Unknowns { unknowns: initial }),
     })
 }
@@ -631,6 +732,10 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
         generation_tool: Some(format!("servo-fmu build-fmu {}", env!("CARGO_PKG_VERSION"))),
         generation_date_and_time: opts.generation_date_and_time.clone(),
         variable_naming_convention: Some("structured".into()),
+        number_of_event_indicators: (!desc.me.states.is_empty())
+            .then_some(desc.me.event_indicators.len() as u32),
+        model_exchange: (!desc.me.states.is_empty())
+            .then(|| model_exchange(info.model_identifier)),
         co_simulation: co_simulation(info.model_identifier),
         unit_definitions: unit_definitions(desc)?,
         type_definitions: None,
@@ -650,10 +755,8 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
             step_size: Some(real_attr(who, de.step_size)?),
         }),
         model_variables: ModelVariables {
-            variables: desc
-                .variables
-                .iter()
-                .map(scalar_variable)
+            variables: (0..desc.variables.len())
+                .map(|i| scalar_variable(desc, i))
                 .collect::<Result<_>>()?,
         },
         model_structure: model_structure(desc)?,

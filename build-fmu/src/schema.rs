@@ -47,6 +47,14 @@ pub struct FmiModelDescription {
         default
     )]
     pub variable_naming_convention: Option<String>,
+    #[serde(
+        rename = "@numberOfEventIndicators",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub number_of_event_indicators: Option<u32>,
+    #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none", default)]
+    pub model_exchange: Option<ModelExchange>,
     #[serde(rename = "CoSimulation")]
     pub co_simulation: CoSimulation,
     #[serde(
@@ -82,6 +90,28 @@ pub struct FmiModelDescription {
 }
 
 /// `<CoSimulation>` capability flags.
+/// `<ModelExchange>` (FMI 2.0 section 3.3), for the same `modelIdentifier` as
+/// `<CoSimulation>`: one binary serves both interfaces.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelExchange {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+    #[serde(rename = "@needsExecutionTool")]
+    pub needs_execution_tool: bool,
+    #[serde(rename = "@completedIntegratorStepNotNeeded")]
+    pub completed_integrator_step_not_needed: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    pub can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    pub can_not_use_memory_management_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    pub can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    pub can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    pub provides_directional_derivative: bool,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CoSimulation {
     #[serde(rename = "@modelIdentifier")]
@@ -287,8 +317,17 @@ pub struct RealVar {
     pub min: Option<String>,
     #[serde(rename = "@max", skip_serializing_if = "Option::is_none", default)]
     pub max: Option<String>,
+    #[serde(rename = "@nominal", skip_serializing_if = "Option::is_none", default)]
+    pub nominal: Option<String>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
     pub start: Option<String>,
+    /// 1-based ModelVariables index of the state this variable is the derivative of.
+    #[serde(
+        rename = "@derivative",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub derivative: Option<u32>,
 }
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -313,6 +352,12 @@ pub struct BooleanVar {
 pub struct ModelStructure {
     #[serde(rename = "Outputs", skip_serializing_if = "Option::is_none", default)]
     pub outputs: Option<Unknowns>,
+    #[serde(
+        rename = "Derivatives",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub derivatives: Option<Unknowns>,
     #[serde(
         rename = "InitialUnknowns",
         skip_serializing_if = "Option::is_none",

@@ -521,6 +521,18 @@ impl ModelExchange for HydraulicServo {
     fn me_event_indicator_description(k: usize) -> &'static str {
         PLANT_INDICATORS.get(k).copied().unwrap_or("")
     }
+    fn me_output_dependencies(name: &str) -> (Option<Vec<usize>>, &'static [&'static str]) {
+        // [M1], [M2]-[M5]: x, v are states; a follows the load force; the flows follow the
+        // opening (u without spool lag) and the pressures
+        match name {
+            "x" => (Some(vec![0]), &[]),
+            "v" => (Some(vec![1]), &[]),
+            "a" => (Some(vec![1, 2, 3]), &["F_load"]),
+            "P1" | "P2" | "PL" => (Some(vec![2, 3]), &[]),
+            "Q1" | "Q2" => (Some(vec![2, 3, 4]), &["u"]),
+            _ => (None, &[]),
+        }
+    }
     fn me_get_states(&self, x: &mut [f64]) {
         x.copy_from_slice(self.state.as_slice());
     }
@@ -579,6 +591,12 @@ impl ModelExchange for TvblfController {
     }
     fn me_event_indicator_description(k: usize) -> &'static str {
         CONTROLLER_INDICATORS.get(k).copied().unwrap_or("")
+    }
+    fn me_output_dependencies(name: &str) -> (Option<Vec<usize>>, &'static [&'static str]) {
+        // the weights enter only through the network estimates (u, f_hat, the monitors of
+        // the weights); the errors, virtual controls and barriers depend on the inputs only
+        let through_weights = name == "u" || name.starts_with('f') || name == "constraints_ok";
+        (if through_weights { None } else { Some(Vec::new()) }, &[])
     }
     fn me_get_states(&self, x: &mut [f64]) {
         get_weights(&self.weights, x);

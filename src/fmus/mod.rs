@@ -26,6 +26,9 @@ pub struct MeDescription {
     pub states: Vec<MeStateDescription>,
     /// What each event indicator is.
     pub event_indicators: Vec<&'static str>,
+    /// For each output (by name): the states it depends on (`None`: all) and the inputs
+    /// it follows in Model Exchange beyond those its row declares.
+    pub outputs: Vec<(&'static str, Option<Vec<usize>>, &'static [&'static str])>,
 }
 
 /// One continuous state, as the XML sees it.
@@ -122,6 +125,18 @@ pub fn describe<M: Model + ModelExchange>() -> FmuDescriptor {
             event_indicators: (0..M::EVENT_INDICATORS)
                 .map(M::me_event_indicator_description)
                 .collect(),
+            outputs: if M::STATES == 0 {
+                Vec::new()
+            } else {
+                M::variables()
+                    .iter()
+                    .filter(|v| v.meta.causality == crate::variables::Causality::Output)
+                    .map(|v| {
+                        let (s, i) = M::me_output_dependencies(v.meta.name);
+                        (v.meta.name, s, i)
+                    })
+                    .collect()
+            },
         },
     }
 }
