@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HydraulicServo" guid="{60e09be8-0084-4569-e12c-56751daddcb7}" description="Valve-controlled double-rod hydraulic cylinder driving a load mass (two-chamber [M5] or lumped load-pressure [M4] model, model.md section 1)" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="HydraulicServo" guid="{2e0ad78a-1c8f-c414-731e-464b65a3e101}" description="Valve-controlled double-rod hydraulic cylinder driving a load mass (two-chamber [M5] or lumped load-pressure [M4] model, model.md section 1)" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="9">
+  <ModelExchange modelIdentifier="HydraulicServo" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="HydraulicServo" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -43,6 +44,11 @@
       <DisplayUnit name="bar" factor="1e-5"/>
       <DisplayUnit name="MPa" factor="1e-6"/>
     </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+      <DisplayUnit name="bar/s" factor="1e-5"/>
+      <DisplayUnit name="MPa/s" factor="1e-6"/>
+    </Unit>
     <Unit name="m3/s">
       <BaseUnit m="3" s="-1"/>
       <DisplayUnit name="L/min" factor="60000"/>
@@ -53,6 +59,9 @@
     <Unit name="m3/(s.V.Pa0.5)"/>
     <Unit name="V">
       <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="V/s">
+      <BaseUnit kg="1" m="2" s="-4" A="-1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -155,18 +164,55 @@
     <ScalarVariable name="solver.step" valueReference="29" description="Internal fixed RK4 step; communication steps are cut into steps of this size plus a shorter last one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="1e-4"/>
     </ScalarVariable>
+    <ScalarVariable name="state.x" valueReference="30" description="Continuous state: piston position x [M1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.v" valueReference="31" description="Continuous state: piston velocity v [M1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.P1" valueReference="32" description="Continuous state: chamber pressure P1 [M5] (two-chamber), load pressure PL [M4] (plant.lumped = true)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.P2" valueReference="33" description="Continuous state: chamber pressure P2 [M5] (two-chamber); inactive (derivative 0) with plant.lumped = true" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x_s" valueReference="34" description="Spool position x_s [V] (model.md 1.2): tau_v x_s&apos; = sat(u) - x_s; inactive (derivative 0) with valve.tau = 0" causality="local" variability="continuous" initial="calculated">
+      <Real unit="V" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x)" valueReference="35" description="Time derivative of state.x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="31"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.v)" valueReference="36" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="32"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.P1)" valueReference="37" description="Time derivative of state.P1" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="33"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.P2)" valueReference="38" description="Time derivative of state.P2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="34"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x_s)" valueReference="39" description="Time derivative of state.x_s" causality="local" variability="continuous" initial="calculated">
+      <Real unit="V/s" derivative="35"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
+      <Unknown index="4" dependencies="31"/>
+      <Unknown index="5" dependencies="32"/>
+      <Unknown index="6" dependencies="2 32 33 34"/>
+      <Unknown index="7" dependencies="33 34"/>
+      <Unknown index="8" dependencies="33 34"/>
+      <Unknown index="9" dependencies="33 34"/>
+      <Unknown index="10" dependencies="1 33 34 35"/>
+      <Unknown index="11" dependencies="1 33 34 35"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="36" dependencies="32"/>
+      <Unknown index="37" dependencies="2 32 33 34"/>
+      <Unknown index="38" dependencies="1 3 31 32 33 34 35"/>
+      <Unknown index="39" dependencies="1 3 31 32 33 34 35"/>
+      <Unknown index="40" dependencies="1 35"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>
       <Unknown index="5"/>
@@ -176,6 +222,16 @@
       <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

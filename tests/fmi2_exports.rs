@@ -153,7 +153,8 @@ fn a_wrong_guid_lists_the_models_of_the_registry_given() {
 
 #[test]
 fn wrong_fmu_type_returns_null() {
-    for t in [fmi2ModelExchange, 7, -1] {
+    // fmi2ModelExchange (0) and fmi2CoSimulation (1) are served (tests/me_model_exchange.rs)
+    for t in [7, -1, 2] {
         let rec = Recorder::default();
         let cb = callbacks(&rec);
         let name = CString::new("inst").unwrap();
@@ -176,7 +177,7 @@ fn wrong_fmu_type_returns_null() {
             m.starts_with(&format!("fmi2Instantiate: fmuType = {t} ")),
             "{m}"
         );
-        assert!(m.contains("Co-Simulation only"), "{m}");
+        assert!(m.contains("fmi2ModelExchange = 0 and fmi2CoSimulation = 1"), "{m}");
     }
 }
 

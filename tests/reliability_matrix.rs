@@ -162,6 +162,13 @@ fn pointer_args(f: &str) -> &'static [&'static str] {
         | "fmi2GetIntegerStatus"
         | "fmi2GetBooleanStatus"
         | "fmi2GetStringStatus" => &["value"],
+        // Model Exchange
+        "fmi2NewDiscreteStates" => &["eventInfo"],
+        "fmi2CompletedIntegratorStep" => &["enterEventMode", "terminateSimulation"],
+        "fmi2SetContinuousStates" | "fmi2GetContinuousStates" => &["x"],
+        "fmi2GetDerivatives" => &["derivatives"],
+        "fmi2GetEventIndicators" => &["eventIndicators"],
+        "fmi2GetNominalsOfContinuousStates" => &["x_nominal"],
         _ => &[],
     }
 }
@@ -181,6 +188,9 @@ struct Args {
     kind: fmi2StatusKind,
     h: f64,
     null: &'static str,
+    /// Model Exchange: room for the continuous states and the event indicators.
+    xs: Vec<f64>,
+    zs: Vec<f64>,
 }
 
 impl Args {
@@ -216,6 +226,8 @@ impl Args {
             kind: fmi2LastSuccessfulTime,
             h: fmu.h,
             null: "",
+            xs: vec![0.0; fmu.desc.me.states.len()],
+            zs: vec![0.0; fmu.desc.me.event_indicators.len()],
         }
     }
 }
@@ -322,6 +334,42 @@ fn call(c: fmi2Component, t: f64, f: &str, a: &mut Args) -> fmi2Status {
                 assert!(!fmi2GetTypesPlatform().is_null() && !fmi2GetVersion().is_null());
                 OK
             }
+            // Model Exchange
+            "fmi2EnterEventMode" => fmi2EnterEventMode(c),
+            "fmi2NewDiscreteStates" => {
+                let mut info = fmi2EventInfo::default();
+                fmi2NewDiscreteStates(c, pm(nul, "eventInfo", &mut info))
+            }
+            "fmi2EnterContinuousTimeMode" => fmi2EnterContinuousTimeMode(c),
+            "fmi2CompletedIntegratorStep" => {
+                let (mut e, mut s) = (0, 0);
+                fmi2CompletedIntegratorStep(
+                    c,
+                    1,
+                    pm(nul, "enterEventMode", &mut e),
+                    pm(nul, "terminateSimulation", &mut s),
+                )
+            }
+            "fmi2SetTime" => fmi2SetTime(c, t),
+            "fmi2SetContinuousStates" => {
+                fmi2SetContinuousStates(c, p(nul, "x", a.xs.as_ptr()), a.xs.len())
+            }
+            "fmi2GetContinuousStates" => {
+                fmi2GetContinuousStates(c, pm(nul, "x", a.xs.as_mut_ptr()), a.xs.len())
+            }
+            "fmi2GetDerivatives" => {
+                fmi2GetDerivatives(c, pm(nul, "derivatives", a.xs.as_mut_ptr()), a.xs.len())
+            }
+            "fmi2GetNominalsOfContinuousStates" => fmi2GetNominalsOfContinuousStates(
+                c,
+                pm(nul, "x_nominal", a.xs.as_mut_ptr()),
+                a.xs.len(),
+            ),
+            "fmi2GetEventIndicators" => fmi2GetEventIndicators(
+                c,
+                pm(nul, "eventIndicators", a.zs.as_mut_ptr()),
+                a.zs.len(),
+            ),
             other => panic!("no call for {other}"),
         }
     }
@@ -815,6 +863,18 @@ fn legal(f: &str) -> &'static str {
         | "fmi2GetBooleanStatus"
         | "fmi2GetStringStatus" => "--XXX-",
         "fmi2GetTypesPlatform" => "XXXXXX",
+        // Model Exchange functions: legal in no Co-Simulation state (the ME table is
+        // checked in tests/me_model_exchange.rs)
+        "fmi2EnterEventMode"
+        | "fmi2NewDiscreteStates"
+        | "fmi2EnterContinuousTimeMode"
+        | "fmi2CompletedIntegratorStep"
+        | "fmi2SetTime"
+        | "fmi2SetContinuousStates"
+        | "fmi2GetDerivatives"
+        | "fmi2GetEventIndicators"
+        | "fmi2GetContinuousStates"
+        | "fmi2GetNominalsOfContinuousStates" => "------",
         _ => panic!("{f}"),
     }
 }
@@ -1097,7 +1157,8 @@ fn instantiate_arguments() {
             );
         }
         // fmuType
-        for ty in [fmi2ModelExchange, 2, -1, i32::MAX, i32::MIN] {
+        // (fmi2ModelExchange = 0 is served: tests/me_model_exchange.rs)
+        for ty in [2, -1, i32::MAX, i32::MIN] {
             let rec = Recorder::default();
             let c = instantiate_raw(Some(b"inst"), ty, Some(g), None, Some(&callbacks(&rec)));
             m.case(

@@ -1,0 +1,806 @@
+//! FMI 2.0 Model Exchange through the C ABI, on every FMU: the state machine (every call in
+//! every state, against an independent copy of the standard's table), the life cycle,
+//! derivatives against the Co-Simulation right-hand side, FMU states and their images,
+//! reset, several instances on threads, and a barrier crossing ending the simulation.
+
+mod common;
+
+use common::*;
+use servo_fmu::fmi2::state::{Function, MachineState};
+use servo_fmu::fmi2::types::*;
+use servo_fmu::fmi2::*;
+use servo_fmu::fmus::{FmuDescriptor, ModelEntry, MODELS};
+use std::ffi::{c_char, CString};
+use std::ptr::{null, null_mut};
+
+const OK: fmi2Status = fmi2Status::fmi2OK;
+const WARNING: fmi2Status = fmi2Status::fmi2Warning;
+const ERROR: fmi2Status = fmi2Status::fmi2Error;
+
+/// One instance of `entry` instantiated with the given fmuType.
+struct Inst {
+    c: fmi2Component,
+    rec: Box<Recorder>,
+    desc: FmuDescriptor,
+    entry: &'static ModelEntry,
+}
+
+// SAFETY: one call at a time per instance (FMI 2.0); the recorder is a Mutex.
+unsafe impl Send for Inst {}
+
+impl Inst {
+    fn new(entry: &'static ModelEntry, ty: fmi2Type) -> Inst {
+        let rec = Box::<Recorder>::default();
+        let cb = callbacks(&rec);
+        let name = CString::new("me").unwrap();
+        let guid = guid_c(entry);
+        // SAFETY: valid strings and callbacks; the recorder outlives the instance.
+        let c = unsafe {
+            fmi2Instantiate(name.as_ptr(), ty, guid.as_ptr(), null(), &cb, 0, 0)
+        };
+        assert!(!c.is_null(), "{}: {:?}", entry.model_identifier, rec.all());
+        Inst {
+            c,
+            rec,
+            desc: (entry.describe)(),
+            entry,
+        }
+    }
+    fn me(entry: &'static ModelEntry) -> Inst {
+        Inst::new(entry, fmi2ModelExchange)
+    }
+    fn id(&self) -> &'static str {
+        self.entry.model_identifier
+    }
+    fn nx(&self) -> usize {
+        self.desc.me.states.len()
+    }
+    fn nz(&self) -> usize {
+        self.desc.me.event_indicators.len()
+    }
+    fn vr(&self, name: &str) -> u32 {
+        self.desc
+            .variables
+            .iter()
+            .find(|v| v.meta.name == name)
+            .unwrap_or_else(|| panic!("{}: no {name}", self.id()))
+            .vr
+    }
+    /// Inputs that make the model move (the plant at rest with u = 0 has derivative 0).
+    fn excite(&mut self) {
+        if self.id() == "HydraulicServo" {
+            let (u, f) = (self.vr("u"), self.vr("F_load"));
+            assert_eq!(self.set_real(&[u, f], &[0.05, 100.0]), OK);
+        }
+    }
+    /// Setup, init, exit: EventMode (ME) or StepComplete (CS).
+    fn init(&mut self) {
+        self.excite();
+        // SAFETY: live instance.
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(fmi2EnterInitializationMode(self.c), OK);
+            let s = fmi2ExitInitializationMode(self.c);
+            assert!(s == OK || s == WARNING, "{}: {:?}", self.id(), self.rec.all());
+        }
+    }
+    /// Event iteration after initialization, then continuous-time mode.
+    fn to_ctm(&mut self) {
+        let info = self.new_discrete_states();
+        assert_eq!(info.terminateSimulation, 0, "{}", self.id());
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(self.c) }, OK);
+    }
+    fn new_discrete_states(&mut self) -> fmi2EventInfo {
+        let mut info = fmi2EventInfo::default();
+        // SAFETY: live instance, writable struct.
+        let s = unsafe { fmi2NewDiscreteStates(self.c, &mut info) };
+        assert!(s == OK || s == WARNING, "{s:?} {:?}", self.rec.all());
+        info
+    }
+    fn states(&self) -> Vec<f64> {
+        let mut x = vec![0.0; self.nx()];
+        // SAFETY: room for nx values.
+        assert_eq!(
+            unsafe { fmi2GetContinuousStates(self.c, x.as_mut_ptr(), x.len()) },
+            OK
+        );
+        x
+    }
+    fn set_states(&mut self, x: &[f64]) -> fmi2Status {
+        // SAFETY: nx values.
+        unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), x.len()) }
+    }
+    fn derivatives(&self) -> Vec<f64> {
+        let mut d = vec![0.0; self.nx()];
+        // SAFETY: room for nx values.
+        let s = unsafe { fmi2GetDerivatives(self.c, d.as_mut_ptr(), d.len()) };
+        assert_eq!(s, OK, "{}: {:?}", self.id(), self.rec.all());
+        d
+    }
+    fn indicators(&self) -> Vec<f64> {
+        let mut z = vec![0.0; self.nz()];
+        // SAFETY: room for nz values.
+        let s = unsafe { fmi2GetEventIndicators(self.c, z.as_mut_ptr(), z.len()) };
+        assert_eq!(s, OK, "{}: {:?}", self.id(), self.rec.all());
+        z
+    }
+    fn set_time(&mut self, t: f64) {
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2SetTime(self.c, t) }, OK);
+    }
+    fn reals(&self, vr: &[u32]) -> Vec<f64> {
+        let mut v = vec![0.0; vr.len()];
+        // SAFETY: nvr values each.
+        let s = unsafe { fmi2GetReal(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) };
+        assert!(s == OK || s == WARNING, "{s:?} {:?}", self.rec.all());
+        v
+    }
+    fn set_real(&mut self, vr: &[u32], v: &[f64]) -> fmi2Status {
+        // SAFETY: nvr values each.
+        unsafe { fmi2SetReal(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+    /// Explicit Euler in continuous-time mode from the current time, `n` steps of `h`,
+    /// with event handling; returns the final time and whether the FMU asked to stop.
+    fn euler(&mut self, t0: f64, h: f64, n: usize) -> (f64, bool) {
+        let mut t = t0;
+        let mut z_old = self.indicators();
+        for _ in 0..n {
+            let x = self.states();
+            let d = self.derivatives();
+            t += h;
+            self.set_time(t);
+            let x1: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a + h * b).collect();
+            assert_eq!(self.set_states(&x1), OK);
+            let (mut ev, mut term) = (0, 0);
+            // SAFETY: live instance, writable flags.
+            let s = unsafe { fmi2CompletedIntegratorStep(self.c, 1, &mut ev, &mut term) };
+            assert_eq!(s, OK);
+            let z = self.indicators();
+            let crossed = z.iter().zip(&z_old).any(|(a, b)| (a > &0.0) != (b > &0.0));
+            z_old = z;
+            if crossed || ev != 0 {
+                // SAFETY: live instance.
+                assert_eq!(unsafe { fmi2EnterEventMode(self.c) }, OK);
+                let info = self.new_discrete_states();
+                if info.terminateSimulation != 0 {
+                    return (t, true);
+                }
+                // SAFETY: live instance.
+                assert_eq!(unsafe { fmi2EnterContinuousTimeMode(self.c) }, OK);
+                z_old = self.indicators();
+            }
+        }
+        (t, false)
+    }
+}
+
+impl Drop for Inst {
+    fn drop(&mut self) {
+        // SAFETY: live or NULL.
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+// ===== the state machine ==================================================================
+
+/// The ME states the tests reach, in this order.
+const STATES: [&str; 6] = [
+    "Instantiated",
+    "InitializationMode",
+    "EventMode",
+    "ContinuousTimeMode",
+    "Terminated",
+    "Error",
+];
+
+/// FMI 2.0 section 3.2.3, written out independently of `me_state.rs`: one character per
+/// state of [`STATES`], X legal.
+fn legal(f: &str) -> &'static str {
+    match f {
+        "fmi2SetDebugLogging" | "fmi2Reset" | "fmi2GetFMUstate" | "fmi2SetFMUstate"
+        | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize" | "fmi2SerializeFMUstate"
+        | "fmi2DeSerializeFMUstate" => "XXXXXX",
+        "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => "X-----",
+        "fmi2ExitInitializationMode" => "-X----",
+        "fmi2Terminate" => "--XX--",
+        "fmi2GetReal" | "fmi2GetInteger" | "fmi2GetBoolean" | "fmi2GetString" => "-XXXXX",
+        "fmi2SetReal" => "XXXX--",
+        "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetString" => "XXX---",
+        "fmi2GetDirectionalDerivative" => "-XXXXX",
+        "fmi2EnterEventMode" => "---X--",
+        "fmi2NewDiscreteStates" | "fmi2EnterContinuousTimeMode" => "--X---",
+        "fmi2CompletedIntegratorStep" | "fmi2SetContinuousStates" => "---X--",
+        "fmi2SetTime" => "--XX--",
+        "fmi2GetDerivatives" | "fmi2GetEventIndicators" | "fmi2GetContinuousStates" => "-XXXXX",
+        "fmi2GetNominalsOfContinuousStates" => "XXXXXX",
+        // Co-Simulation only
+        "fmi2SetRealInputDerivatives"
+        | "fmi2GetRealOutputDerivatives"
+        | "fmi2DoStep"
+        | "fmi2CancelStep"
+        | "fmi2GetStatus"
+        | "fmi2GetRealStatus"
+        | "fmi2GetIntegerStatus"
+        | "fmi2GetBooleanStatus"
+        | "fmi2GetStringStatus" => "------",
+        other => panic!("{other}"),
+    }
+}
+
+fn me_state(name: &str) -> MachineState {
+    match name {
+        "Instantiated" => MachineState::Instantiated,
+        "InitializationMode" => MachineState::InitializationMode,
+        "EventMode" => MachineState::EventMode,
+        "ContinuousTimeMode" => MachineState::ContinuousTimeMode,
+        "Terminated" => MachineState::Terminated,
+        _ => MachineState::Error,
+    }
+}
+
+/// The functions that take an instance (all exports but these three).
+fn instance_functions() -> impl Iterator<Item = &'static str> {
+    EXPORTED_FUNCTIONS.iter().copied().filter(|f| {
+        !matches!(
+            *f,
+            "fmi2Instantiate" | "fmi2GetVersion" | "fmi2GetTypesPlatform" | "fmi2FreeInstance"
+        )
+    })
+}
+
+#[test]
+fn the_layers_me_table_is_the_standards() {
+    for f in instance_functions() {
+        let func: Function = servo_fmu::fmi2::me_state::ME_STATE_TABLE
+            .iter()
+            .find(|r| r.name == f)
+            .unwrap_or_else(|| panic!("{f} has no ME row"))
+            .function;
+        for (i, s) in STATES.iter().enumerate() {
+            assert_eq!(
+                func.me_rule().allowed.contains(me_state(s)),
+                legal(f).as_bytes()[i] == b'X',
+                "{f} in {s}"
+            );
+        }
+    }
+}
+
+/// Drives a fresh ME instance into `state`.
+fn enter(inst: &mut Inst, state: &str) {
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(fmi2Reset(inst.c), OK);
+        match state {
+            "Instantiated" => {}
+            "InitializationMode" => {
+                assert_eq!(fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0), OK);
+                assert_eq!(fmi2EnterInitializationMode(inst.c), OK);
+            }
+            _ => {
+                inst.init();
+                match state {
+                    "EventMode" => {}
+                    "ContinuousTimeMode" => inst.to_ctm(),
+                    "Terminated" => assert_eq!(fmi2Terminate(inst.c), OK),
+                    _ => assert_eq!(fmi2SetTime(inst.c, f64::NAN), ERROR),
+                }
+            }
+        }
+    }
+}
+
+/// Calls `f` with harmless arguments (`nvr = 0`, state arrays of the right size).
+fn call(inst: &mut Inst, f: &str, state: fmi2FMUstate, image: &[u8]) -> fmi2Status {
+    let c = inst.c;
+    let mut x = vec![0.0; inst.nx()];
+    let x0 = vec![0.0; inst.nx()];
+    let mut z = vec![0.0; inst.nz()];
+    let (mut i, mut r, mut st) = (0i32, 0.0f64, OK);
+    let mut sp: fmi2String = null();
+    let mut slot: fmi2FMUstate = null_mut();
+    let mut size = 0usize;
+    let mut info = fmi2EventInfo::default();
+    let mut img = image.to_vec();
+    // SAFETY: every pointer points to live memory with room for the announced counts.
+    unsafe {
+        match f {
+            "fmi2SetDebugLogging" => fmi2SetDebugLogging(c, 1, 0, null()),
+            "fmi2SetupExperiment" => fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            "fmi2EnterInitializationMode" => fmi2EnterInitializationMode(c),
+            "fmi2ExitInitializationMode" => fmi2ExitInitializationMode(c),
+            "fmi2Terminate" => fmi2Terminate(c),
+            "fmi2Reset" => fmi2Reset(c),
+            "fmi2GetReal" => fmi2GetReal(c, null(), 0, null_mut()),
+            "fmi2GetInteger" => fmi2GetInteger(c, null(), 0, null_mut()),
+            "fmi2GetBoolean" => fmi2GetBoolean(c, null(), 0, null_mut()),
+            "fmi2GetString" => fmi2GetString(c, null(), 0, null_mut()),
+            "fmi2SetReal" => fmi2SetReal(c, null(), 0, null()),
+            "fmi2SetInteger" => fmi2SetInteger(c, null(), 0, null()),
+            "fmi2SetBoolean" => fmi2SetBoolean(c, null(), 0, null()),
+            "fmi2SetString" => fmi2SetString(c, null(), 0, null()),
+            "fmi2GetFMUstate" => {
+                let s = fmi2GetFMUstate(c, &mut slot);
+                if !slot.is_null() {
+                    fmi2FreeFMUstate(c, &mut slot);
+                }
+                s
+            }
+            "fmi2SetFMUstate" => fmi2SetFMUstate(c, state),
+            "fmi2FreeFMUstate" => fmi2FreeFMUstate(c, &mut slot), // NULL slot: no-op
+            "fmi2SerializedFMUstateSize" => fmi2SerializedFMUstateSize(c, state, &mut size),
+            "fmi2SerializeFMUstate" => fmi2SerializeFMUstate(
+                c,
+                state,
+                img.as_mut_ptr() as *mut c_char,
+                img.len(),
+            ),
+            "fmi2DeSerializeFMUstate" => {
+                let s = fmi2DeSerializeFMUstate(
+                    c,
+                    img.as_ptr() as *const c_char,
+                    img.len(),
+                    &mut slot,
+                );
+                if !slot.is_null() {
+                    fmi2FreeFMUstate(c, &mut slot);
+                }
+                s
+            }
+            "fmi2GetDirectionalDerivative" => {
+                fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut())
+            }
+            "fmi2SetRealInputDerivatives" => {
+                fmi2SetRealInputDerivatives(c, null(), 0, null(), null())
+            }
+            "fmi2GetRealOutputDerivatives" => {
+                fmi2GetRealOutputDerivatives(c, null(), 0, null(), null_mut())
+            }
+            "fmi2DoStep" => fmi2DoStep(c, 0.0, 1e-3, 0),
+            "fmi2CancelStep" => fmi2CancelStep(c),
+            "fmi2GetStatus" => fmi2GetStatus(c, fmi2DoStepStatus, &mut st),
+            "fmi2GetRealStatus" => fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut r),
+            "fmi2GetIntegerStatus" => fmi2GetIntegerStatus(c, fmi2DoStepStatus, &mut i),
+            "fmi2GetBooleanStatus" => fmi2GetBooleanStatus(c, fmi2Terminated, &mut i),
+            "fmi2GetStringStatus" => fmi2GetStringStatus(c, fmi2DoStepStatus, &mut sp),
+            "fmi2EnterEventMode" => fmi2EnterEventMode(c),
+            "fmi2NewDiscreteStates" => fmi2NewDiscreteStates(c, &mut info),
+            "fmi2EnterContinuousTimeMode" => fmi2EnterContinuousTimeMode(c),
+            "fmi2CompletedIntegratorStep" => {
+                let mut e = 0;
+                fmi2CompletedIntegratorStep(c, 1, &mut e, &mut i)
+            }
+            "fmi2SetTime" => fmi2SetTime(c, 0.0),
+            "fmi2SetContinuousStates" => fmi2SetContinuousStates(c, x0.as_ptr(), x0.len()),
+            "fmi2GetContinuousStates" => fmi2GetContinuousStates(c, x.as_mut_ptr(), x.len()),
+            "fmi2GetDerivatives" => fmi2GetDerivatives(c, x.as_mut_ptr(), x.len()),
+            "fmi2GetNominalsOfContinuousStates" => {
+                fmi2GetNominalsOfContinuousStates(c, x.as_mut_ptr(), x.len())
+            }
+            "fmi2GetEventIndicators" => fmi2GetEventIndicators(c, z.as_mut_ptr(), z.len()),
+            other => panic!("no call for {other}"),
+        }
+    }
+}
+
+#[test]
+fn every_call_in_every_me_state() {
+    let mut failures = Vec::new();
+    let mut cases = 0;
+    for e in MODELS {
+        let mut inst = Inst::me(e);
+        // a state and its image, taken in EventMode (valid in every state)
+        inst.init();
+        let mut state: fmi2FMUstate = null_mut();
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2GetFMUstate(inst.c, &mut state) }, OK);
+        let mut size = 0;
+        // SAFETY: live state.
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(inst.c, state, &mut size) },
+            OK
+        );
+        let mut image = vec![0u8; size];
+        // SAFETY: buffer of `size` bytes.
+        assert_eq!(
+            unsafe {
+                fmi2SerializeFMUstate(inst.c, state, image.as_mut_ptr() as *mut c_char, size)
+            },
+            OK
+        );
+        for f in instance_functions() {
+            for (k, s) in STATES.iter().enumerate() {
+                enter(&mut inst, s);
+                inst.rec.clear();
+                let status = call(&mut inst, f, state, &image);
+                cases += 1;
+                let is_legal = legal(f).as_bytes()[k] == b'X';
+                let illegal_logged = inst.rec.contains("illegal call in state");
+                let unsupported = matches!(
+                    f,
+                    "fmi2GetDirectionalDerivative"
+                        | "fmi2SetRealInputDerivatives"
+                        | "fmi2GetRealOutputDerivatives"
+                        | "fmi2CancelStep"
+                );
+                let ok = if unsupported {
+                    // capabilities not offered: fmi2Error in every state, as in CS
+                    status == ERROR && inst.rec.contains(&format!("{f}: not supported by this FMU"))
+                } else if is_legal {
+                    !illegal_logged
+                        && (status <= WARNING
+                            || f == "fmi2GetDirectionalDerivative"
+                            || (f == "fmi2ExitInitializationMode" && status == ERROR))
+                } else {
+                    let m = inst.rec.all().last().map(|r| r.message.clone()).unwrap_or_default();
+                    status == ERROR
+                        && m.starts_with(&format!("{f}: illegal call in state {s}"))
+                };
+                if !ok {
+                    failures.push(format!(
+                        "{} {f} in {s} (legal {is_legal}): {status:?} {:?}",
+                        e.model_identifier,
+                        inst.rec.all().last()
+                    ));
+                }
+            }
+        }
+        // SAFETY: live state of this instance.
+        unsafe { fmi2FreeFMUstate(inst.c, &mut state) };
+    }
+    assert!(failures.is_empty(), "{} of {cases}:\n{}", failures.len(), failures.join("\n"));
+    println!("{cases} ME state cases");
+}
+
+#[test]
+fn cs_instances_refuse_the_me_functions_and_me_instances_the_cs_ones() {
+    for e in MODELS {
+        let mut cs = Inst::new(e, fmi2CoSimulation);
+        cs.init();
+        cs.rec.clear();
+        let mut d = vec![0.0; cs.nx()];
+        // SAFETY: room for nx values.
+        let s = unsafe { fmi2GetDerivatives(cs.c, d.as_mut_ptr(), d.len()) };
+        assert_eq!(s, ERROR);
+        assert!(
+            cs.rec.contains("fmi2GetDerivatives: illegal call in state StepComplete: not a function of the interface this instance was instantiated for (fmi2CoSimulation)"),
+            "{:?}",
+            cs.rec.all()
+        );
+        let mut me = Inst::me(e);
+        me.init();
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2DoStep(me.c, 0.0, 1e-3, 0) }, ERROR);
+        assert!(me.rec.contains("fmi2DoStep: illegal call in state EventMode: not a function of the interface this instance was instantiated for (fmi2ModelExchange)"));
+    }
+}
+
+// ===== life cycle, sizes, nominals ========================================================
+
+#[test]
+fn life_cycle_on_every_fmu() {
+    for e in MODELS {
+        let mut inst = Inst::me(e);
+        assert!(inst.nx() > 0 && inst.nz() > 0, "{}", inst.id());
+        inst.init();
+        inst.to_ctm();
+        let x = inst.states();
+        assert!(x.iter().all(|v| v.is_finite()), "{}", inst.id());
+        let d = inst.derivatives();
+        assert!(d.iter().all(|v| v.is_finite()), "{}", inst.id());
+        let z = inst.indicators();
+        assert!(z.iter().all(|v| v.is_finite()), "{}: {z:?}", inst.id());
+        // nominals: positive, from the XML
+        let mut n = vec![0.0; inst.nx()];
+        // SAFETY: room for nx values.
+        assert_eq!(
+            unsafe { fmi2GetNominalsOfContinuousStates(inst.c, n.as_mut_ptr(), n.len()) },
+            OK
+        );
+        for (k, s) in inst.desc.me.states.iter().enumerate() {
+            assert_eq!(n[k], s.nominal);
+            assert!(s.nominal > 0.0);
+        }
+        // the state variables read the same values as GetContinuousStates, the
+        // derivative variables the same as GetDerivatives
+        let svr: Vec<u32> = inst.desc.me.states.iter().map(|s| s.state_vr).collect();
+        let dvr: Vec<u32> = inst.desc.me.states.iter().map(|s| s.derivative_vr).collect();
+        assert_eq!(inst.reals(&svr), x, "{}", inst.id());
+        assert_eq!(inst.reals(&dvr), d, "{}", inst.id());
+        // wrong sizes are refused with the count in the message
+        let mut short = vec![0.0; inst.nx() - 1];
+        // SAFETY: room for nx - 1 values.
+        let s = unsafe { fmi2GetDerivatives(inst.c, short.as_mut_ptr(), short.len()) };
+        assert_eq!(s, ERROR);
+        assert!(
+            inst.rec.contains(&format!(
+                "fmi2GetDerivatives: nx = {}, but this model has {} continuous states",
+                inst.nx() - 1,
+                inst.nx()
+            )),
+            "{:?}",
+            inst.rec.all()
+        );
+        // SAFETY: live instance (Error state: Reset is legal).
+        assert_eq!(unsafe { fmi2Reset(inst.c) }, OK);
+        inst.init();
+        inst.to_ctm();
+        // a NaN state is refused and names the state
+        let mut bad = inst.states();
+        bad[0] = f64::NAN;
+        assert_eq!(inst.set_states(&bad), ERROR);
+        let name = inst.desc.variables[inst.desc.me.states[0].state_vr as usize].meta.name;
+        assert!(inst.rec.contains(&format!("x[0] ({name}) = NaN")), "{:?}", inst.rec.all());
+        // SAFETY: live instance.
+        unsafe {
+            assert_eq!(fmi2Reset(inst.c), OK);
+        }
+        inst.init();
+        inst.to_ctm();
+        let (t, stopped) = inst.euler(0.0, 1e-5, 20);
+        assert!(!stopped, "{}: {:?}", inst.id(), inst.rec.all());
+        assert!((t - 2e-4).abs() < 1e-12);
+        // SAFETY: live instance.
+        unsafe {
+            assert_eq!(fmi2EnterEventMode(inst.c), OK);
+            assert_eq!(fmi2Terminate(inst.c), OK);
+        }
+        let out: Vec<u32> = inst
+            .desc
+            .variables
+            .iter()
+            .filter(|v| {
+                v.meta.causality == servo_fmu::variables::Causality::Output
+                    && v.var_type == servo_fmu::variables::VarType::Real
+            })
+            .map(|v| v.vr)
+            .collect();
+        assert!(inst.reals(&out).iter().all(|v| v.is_finite()), "{}", inst.id());
+    }
+}
+
+// ===== derivatives = the Co-Simulation right-hand side =====================================
+
+/// One CS step of h from the start (one internal RK4 step) moves the states by h times the
+/// ME derivative, up to O(h^2 |f'| ) and rounding.
+#[test]
+fn derivatives_are_the_cs_right_hand_side() {
+    for e in MODELS {
+        let mut me = Inst::me(e);
+        me.init();
+        me.to_ctm();
+        let x0 = me.states();
+        let d = me.derivatives();
+        let svr: Vec<u32> = me.desc.me.states.iter().map(|s| s.state_vr).collect();
+        let mut cs = Inst::new(e, fmi2CoSimulation);
+        cs.init();
+        assert_eq!(cs.reals(&svr), x0, "{}: same start state", me.id());
+        let h = 1e-8;
+        // SAFETY: live instance.
+        let s = unsafe { fmi2DoStep(cs.c, 0.0, h, 0) };
+        assert!(s <= WARNING, "{:?}", cs.rec.all());
+        let x1 = cs.reals(&svr);
+        // the derivative one Euler step later: RK4 differs from h f(x0) by about
+        // h (f(x0 + h f) - f(x0))/2
+        me.set_time(h);
+        let xe: Vec<f64> = x0.iter().zip(&d).map(|(a, b)| a + h * b).collect();
+        assert_eq!(me.set_states(&xe), OK);
+        let d1 = me.derivatives();
+        let mut checked = 0;
+        for k in 0..x0.len() {
+            let fd = (x1[k] - x0[k]) / h;
+            // second-order term, relative 1e-6, and rounding of x (eps |x| / h)
+            // (+ 1e-9 nominal per second for higher orders at a state at rest)
+            let nominal = me.desc.me.states[k].nominal;
+            let tol = (d1[k] - d[k]).abs()
+                + 1e-6 * d[k].abs()
+                + 4e-16 * x0[k].abs() / h
+                + 1e-9 * nominal;
+            assert!(
+                (fd - d[k]).abs() <= tol,
+                "{} state {k}: CS (x1 - x0)/h = {fd:e}, ME derivative {:e}",
+                me.id(),
+                d[k]
+            );
+            if d[k] != 0.0 {
+                checked += 1;
+            }
+        }
+        assert!(checked > 0, "{}: all derivatives zero", me.id());
+    }
+}
+
+// ===== FMU states, serialization, reset ====================================================
+
+#[test]
+fn fmu_states_and_images_in_model_exchange() {
+    for e in MODELS {
+        let mut inst = Inst::me(e);
+        inst.init();
+        inst.to_ctm();
+        inst.euler(0.0, 1e-5, 5);
+        let x = inst.states();
+        let d = inst.derivatives();
+        let mut s: fmi2FMUstate = null_mut();
+        // SAFETY: live instance; slot.
+        assert_eq!(unsafe { fmi2GetFMUstate(inst.c, &mut s) }, OK);
+        let mut size = 0;
+        // SAFETY: live state.
+        assert_eq!(unsafe { fmi2SerializedFMUstateSize(inst.c, s, &mut size) }, OK);
+        let mut image = vec![0u8; size];
+        // SAFETY: `size` bytes.
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(inst.c, s, image.as_mut_ptr() as *mut c_char, size) },
+            OK
+        );
+        inst.euler(5e-5, 1e-5, 5);
+        assert_ne!(inst.states(), x);
+        // SAFETY: live state.
+        assert_eq!(unsafe { fmi2SetFMUstate(inst.c, s) }, OK);
+        assert_eq!(inst.states(), x, "{}", inst.id());
+        assert_eq!(inst.derivatives(), d);
+        // still in continuous-time mode
+        inst.set_time(5e-5);
+        // a fresh ME instance restores the image
+        let mut other = Inst::me(e);
+        let mut s2: fmi2FMUstate = null_mut();
+        // SAFETY: `size` bytes; slot.
+        assert_eq!(
+            unsafe {
+                fmi2DeSerializeFMUstate(other.c, image.as_ptr() as *const c_char, size, &mut s2)
+            },
+            OK
+        );
+        // SAFETY: live state.
+        assert_eq!(unsafe { fmi2SetFMUstate(other.c, s2) }, OK);
+        assert_eq!(other.states(), x);
+        assert_eq!(other.derivatives(), d);
+        // a Co-Simulation instance refuses the ME state
+        let cs = Inst::new(e, fmi2CoSimulation);
+        let mut s3: fmi2FMUstate = null_mut();
+        // SAFETY: `size` bytes; slot.
+        unsafe {
+            fmi2DeSerializeFMUstate(cs.c, image.as_ptr() as *const c_char, size, &mut s3);
+        }
+        if !s3.is_null() {
+            // SAFETY: live state of `cs`.
+            assert_eq!(unsafe { fmi2SetFMUstate(cs.c, s3) }, ERROR);
+        }
+        assert!(
+            cs.rec.contains("fmi2ModelExchange") || cs.rec.contains("is not a state of"),
+            "{:?}",
+            cs.rec.all()
+        );
+        // SAFETY: live states.
+        unsafe {
+            fmi2FreeFMUstate(inst.c, &mut s);
+            fmi2FreeFMUstate(other.c, &mut s2);
+        }
+        let _ = &mut other;
+    }
+}
+
+#[test]
+fn reset_returns_to_a_fresh_model_exchange_instance() {
+    for e in MODELS {
+        let mut inst = Inst::me(e);
+        inst.init();
+        inst.to_ctm();
+        let x0 = inst.states();
+        let d0 = inst.derivatives();
+        inst.euler(0.0, 1e-5, 10);
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2Reset(inst.c) }, OK);
+        // Instantiated again, still a Model Exchange instance
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2SetTime(inst.c, 0.0) }, ERROR);
+        assert!(inst.rec.contains("fmi2SetTime: illegal call in state Instantiated"));
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2Reset(inst.c) }, OK);
+        inst.init();
+        inst.to_ctm();
+        assert_eq!(inst.states(), x0);
+        assert_eq!(inst.derivatives(), d0);
+    }
+}
+
+// ===== threads ============================================================================
+
+#[test]
+fn instances_on_threads_give_the_same_numbers() {
+    let run = |e: &'static ModelEntry| -> Vec<u64> {
+        let mut inst = Inst::me(e);
+        inst.init();
+        inst.to_ctm();
+        inst.euler(0.0, 1e-5, 200);
+        inst.states().iter().map(|v| v.to_bits()).collect()
+    };
+    let reference: Vec<Vec<u64>> = MODELS.iter().map(run).collect();
+    let handles: Vec<_> = (0..8)
+        .map(|k| {
+            let e = &MODELS[k % MODELS.len()];
+            std::thread::spawn(move || (k % MODELS.len(), run(e)))
+        })
+        .collect();
+    for h in handles {
+        let (k, bits) = h.join().unwrap();
+        assert_eq!(bits, reference[k], "{}", MODELS[k].model_identifier);
+    }
+}
+
+// ===== barrier crossings ==================================================================
+
+#[test]
+fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
+    // the controller alone: a measured position far outside the barrier k_a1
+    let e = MODELS.iter().find(|e| e.model_identifier == "TvblfController").unwrap();
+    let mut inst = Inst::me(e);
+    inst.init();
+    inst.to_ctm();
+    let z = inst.indicators();
+    assert!(z[1..7].iter().all(|&v| v > 0.0), "margins positive at the start: {z:?}");
+    let x = inst.vr("x_meas");
+    assert_eq!(inst.set_real(&[x], &[0.5]), OK);
+    let z = inst.indicators();
+    assert!(z[1] < 0.0 || z[2] < 0.0, "k_a1 -/+ z1 negative: {z:?}");
+    // derivatives beyond the barrier: the controller is frozen (W' = 0)
+    assert!(inst.derivatives().iter().all(|&v| v == 0.0));
+    // SAFETY: live instance.
+    assert_eq!(unsafe { fmi2EnterEventMode(inst.c) }, OK);
+    let mut info = fmi2EventInfo::default();
+    // SAFETY: live instance, writable struct.
+    let s = unsafe { fmi2NewDiscreteStates(inst.c, &mut info) };
+    assert_eq!(s, WARNING);
+    assert_eq!(info.terminateSimulation, 1);
+    assert!(
+        inst.rec.contains("fmi2NewDiscreteStates: simulation ends at t = 0 s: barrier crossed at t = 0 s: |z1| >= k_a1"),
+        "{:?}",
+        inst.rec.all()
+    );
+    let (mut ev, mut term) = (0, 0);
+    // SAFETY: live instance (EventMode: CompletedIntegratorStep is illegal; Terminate is legal)
+    assert_eq!(unsafe { fmi2Terminate(inst.c) }, OK);
+    let _ = (&mut ev, &mut term);
+
+    // the loop: states pushed beyond the barrier in continuous-time mode, then a step
+    for id in ["ServoLoop", "PaperExample"] {
+        let e = MODELS.iter().find(|e| e.model_identifier == id).unwrap();
+        let mut inst = Inst::me(e);
+        inst.init();
+        inst.to_ctm();
+        let mut x = inst.states();
+        let ka1 = inst.reals(&[inst.vr("ka1")])[0];
+        x[0] += 3.0 * ka1;
+        assert_eq!(inst.set_states(&x), OK);
+        assert!(inst.indicators().iter().any(|&v| v < 0.0));
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2EnterEventMode(inst.c) }, OK);
+        let info = inst.new_discrete_states();
+        assert_eq!(info.terminateSimulation, 1, "{id}: {:?}", inst.rec.all());
+        assert!(inst.rec.contains("barrier crossed"), "{id}: {:?}", inst.rec.all());
+    }
+}
+
+#[test]
+fn the_xml_declares_what_the_binary_does() {
+    for e in MODELS {
+        let inst = Inst::me(e);
+        let d = &inst.desc;
+        // every state has a derivative variable, listed once, in state order
+        let mut seen = std::collections::HashSet::new();
+        for s in &d.me.states {
+            assert!(seen.insert(s.derivative_vr));
+            assert!(d.variables[s.derivative_vr as usize].meta.name.starts_with("der("));
+        }
+        // inactive states say so
+        let inactive = d
+            .me
+            .states
+            .iter()
+            .filter(|s| d.variables[s.state_vr as usize].meta.description.contains("derivative 0"))
+            .count();
+        assert!(inactive > 0, "{}", e.model_identifier);
+        assert!(d.me.event_indicators.iter().all(|s| !s.is_empty()));
+    }
+}
