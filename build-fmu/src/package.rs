@@ -71,6 +71,15 @@ pub fn entries(c: &FmuContents<'_>) -> Result<Vec<(String, Vec<u8>)>> {
         "documentation/index.html".to_string(),
         c.documentation_html.as_bytes().to_vec(),
     ));
+    // the specification the pages cite ([Mn]), so that the archive is complete on its own
+    out.push((
+        "documentation/model.html".to_string(),
+        crate::docs::model_html().into_bytes(),
+    ));
+    out.push((
+        "documentation/model.md".to_string(),
+        crate::docs::MODEL_MD.as_bytes().to_vec(),
+    ));
     Ok(out)
 }
 

@@ -115,12 +115,18 @@ fn archive_has_exactly_the_expected_entries() {
         [
             "modelDescription.xml",
             "binaries/linux64/Toy.so",
-            "documentation/index.html"
+            "documentation/index.html",
+            "documentation/model.html",
+            "documentation/model.md"
         ]
     );
     assert_eq!(es[0].1, i.xml.as_bytes());
     assert_eq!(es[1].1, FAKE_SO);
     assert_eq!(es[2].1, i.html.as_bytes());
+    // the specification the pages cite travels with them
+    assert_eq!(es[4].1, build_fmu::docs::MODEL_MD.as_bytes());
+    let model_html = String::from_utf8(es[3].1.clone()).unwrap();
+    assert!(model_html.contains("[M13]") && model_html.contains("<h1>"));
     let stamp = time::zip_date_time(EPOCH);
     for (name, _, mode, method, mtime) in &es {
         check_entry_name(name).unwrap();
@@ -164,7 +170,9 @@ fn icon_is_included_as_model_png() {
             "modelDescription.xml",
             "model.png",
             "binaries/linux64/Toy.so",
-            "documentation/index.html"
+            "documentation/index.html",
+            "documentation/model.html",
+            "documentation/model.md"
         ]
     );
     assert_eq!(es[1].1, b"specific");
