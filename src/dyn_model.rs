@@ -168,7 +168,10 @@ impl<M: Model + ModelExchange> DynModel for M {
             match table.get(r as usize).map(|v| &v.access) {
                 Some(Access::Real { get, .. }) => *o = get(self),
                 None if me_row::<M>(r).is_some() => {
-                    *o = me.value(self, me_row::<M>(r).map_or(MeKind::Derivative { index: usize::MAX }, |v| v.kind))
+                    *o = me.value(
+                        self,
+                        me_row::<M>(r).map_or(MeKind::Derivative { index: usize::MAX }, |v| v.kind),
+                    )
                 }
                 Some(a) => {
                     return Err((

@@ -169,7 +169,10 @@ fn wrong_fmu_type_returns_null() {
             m.starts_with(&format!("fmi2Instantiate: fmuType = {t} ")),
             "{m}"
         );
-        assert!(m.contains("fmi2ModelExchange = 0 and fmi2CoSimulation = 1"), "{m}");
+        assert!(
+            m.contains("fmi2ModelExchange = 0 and fmi2CoSimulation = 1"),
+            "{m}"
+        );
     }
 }
 

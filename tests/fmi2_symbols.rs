@@ -48,7 +48,7 @@ fn tool(name: &str, args: &[&str], so: &PathBuf) -> String {
 }
 
 #[test]
-fn exports_exactly_the_34_fmi2_functions() {
+fn exports_exactly_the_44_fmi2_functions() {
     let so = shared_library();
     let nm = tool("nm", &["-D", "--defined-only"], &so);
     let mut fmi2 = BTreeSet::new();
@@ -66,7 +66,7 @@ fn exports_exactly_the_34_fmi2_functions() {
         }
     }
     let expected: BTreeSet<String> = EXPORTED_FUNCTIONS.iter().map(|s| s.to_string()).collect();
-    assert_eq!(expected.len(), 34);
+    assert_eq!(expected.len(), 44); // 25 common + 9 Co-Simulation + 10 Model Exchange
     let missing: Vec<_> = expected.difference(&fmi2).collect();
     let extra: Vec<_> = fmi2.difference(&expected).collect();
     assert!(

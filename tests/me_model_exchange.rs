@@ -35,9 +35,7 @@ impl Inst {
         let name = CString::new("me").unwrap();
         let guid = guid_c(entry);
         // SAFETY: valid strings and callbacks; the recorder outlives the instance.
-        let c = unsafe {
-            fmi2Instantiate(name.as_ptr(), ty, guid.as_ptr(), null(), &cb, 0, 0)
-        };
+        let c = unsafe { fmi2Instantiate(name.as_ptr(), ty, guid.as_ptr(), null(), &cb, 0, 0) };
         assert!(!c.is_null(), "{}: {:?}", entry.model_identifier, rec.all());
         Inst {
             c,
@@ -81,7 +79,12 @@ impl Inst {
             assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), OK);
             assert_eq!(fmi2EnterInitializationMode(self.c), OK);
             let s = fmi2ExitInitializationMode(self.c);
-            assert!(s == OK || s == WARNING, "{}: {:?}", self.id(), self.rec.all());
+            assert!(
+                s == OK || s == WARNING,
+                "{}: {:?}",
+                self.id(),
+                self.rec.all()
+            );
         }
     }
     /// Event iteration after initialization, then continuous-time mode.
@@ -198,8 +201,13 @@ const STATES: [&str; 6] = [
 /// state of [`STATES`], X legal.
 fn legal(f: &str) -> &'static str {
     match f {
-        "fmi2SetDebugLogging" | "fmi2Reset" | "fmi2GetFMUstate" | "fmi2SetFMUstate"
-        | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize" | "fmi2SerializeFMUstate"
+        "fmi2SetDebugLogging"
+        | "fmi2Reset"
+        | "fmi2GetFMUstate"
+        | "fmi2SetFMUstate"
+        | "fmi2FreeFMUstate"
+        | "fmi2SerializedFMUstateSize"
+        | "fmi2SerializeFMUstate"
         | "fmi2DeSerializeFMUstate" => "XXXXXX",
         "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => "X-----",
         "fmi2ExitInitializationMode" => "-X----",
@@ -330,19 +338,12 @@ fn call(inst: &mut Inst, f: &str, state: fmi2FMUstate, image: &[u8]) -> fmi2Stat
             "fmi2SetFMUstate" => fmi2SetFMUstate(c, state),
             "fmi2FreeFMUstate" => fmi2FreeFMUstate(c, &mut slot), // NULL slot: no-op
             "fmi2SerializedFMUstateSize" => fmi2SerializedFMUstateSize(c, state, &mut size),
-            "fmi2SerializeFMUstate" => fmi2SerializeFMUstate(
-                c,
-                state,
-                img.as_mut_ptr() as *mut c_char,
-                img.len(),
-            ),
+            "fmi2SerializeFMUstate" => {
+                fmi2SerializeFMUstate(c, state, img.as_mut_ptr() as *mut c_char, img.len())
+            }
             "fmi2DeSerializeFMUstate" => {
-                let s = fmi2DeSerializeFMUstate(
-                    c,
-                    img.as_ptr() as *const c_char,
-                    img.len(),
-                    &mut slot,
-                );
+                let s =
+                    fmi2DeSerializeFMUstate(c, img.as_ptr() as *const c_char, img.len(), &mut slot);
                 if !slot.is_null() {
                     fmi2FreeFMUstate(c, &mut slot);
                 }
@@ -426,16 +427,23 @@ fn every_call_in_every_me_state() {
                 );
                 let ok = if unsupported {
                     // capabilities not offered: fmi2Error in every state, as in CS
-                    status == ERROR && inst.rec.contains(&format!("{f}: not supported by this FMU"))
+                    status == ERROR
+                        && inst
+                            .rec
+                            .contains(&format!("{f}: not supported by this FMU"))
                 } else if is_legal {
                     !illegal_logged
                         && (status <= WARNING
                             || f == "fmi2GetDirectionalDerivative"
                             || (f == "fmi2ExitInitializationMode" && status == ERROR))
                 } else {
-                    let m = inst.rec.all().last().map(|r| r.message.clone()).unwrap_or_default();
-                    status == ERROR
-                        && m.starts_with(&format!("{f}: illegal call in state {s}"))
+                    let m = inst
+                        .rec
+                        .all()
+                        .last()
+                        .map(|r| r.message.clone())
+                        .unwrap_or_default();
+                    status == ERROR && m.starts_with(&format!("{f}: illegal call in state {s}"))
                 };
                 if !ok {
                     failures.push(format!(
@@ -449,7 +457,12 @@ fn every_call_in_every_me_state() {
         // SAFETY: live state of this instance.
         unsafe { fmi2FreeFMUstate(inst.c, &mut state) };
     }
-    assert!(failures.is_empty(), "{} of {cases}:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {cases}:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
     println!("{cases} ME state cases");
 }
 
@@ -505,7 +518,13 @@ fn life_cycle_on_every_fmu() {
         // the state variables read the same values as GetContinuousStates, the
         // derivative variables the same as GetDerivatives
         let svr: Vec<u32> = inst.desc.me.states.iter().map(|s| s.state_vr).collect();
-        let dvr: Vec<u32> = inst.desc.me.states.iter().map(|s| s.derivative_vr).collect();
+        let dvr: Vec<u32> = inst
+            .desc
+            .me
+            .states
+            .iter()
+            .map(|s| s.derivative_vr)
+            .collect();
         assert_eq!(inst.reals(&svr), x, "{}", inst.id());
         assert_eq!(inst.reals(&dvr), d, "{}", inst.id());
         // wrong sizes are refused with the count in the message
@@ -530,8 +549,14 @@ fn life_cycle_on_every_fmu() {
         let mut bad = inst.states();
         bad[0] = f64::NAN;
         assert_eq!(inst.set_states(&bad), ERROR);
-        let name = inst.desc.variables[inst.desc.me.states[0].state_vr as usize].meta.name;
-        assert!(inst.rec.contains(&format!("x[0] ({name}) = NaN")), "{:?}", inst.rec.all());
+        let name = inst.desc.variables[inst.desc.me.states[0].state_vr as usize]
+            .meta
+            .name;
+        assert!(
+            inst.rec.contains(&format!("x[0] ({name}) = NaN")),
+            "{:?}",
+            inst.rec.all()
+        );
         // SAFETY: live instance.
         unsafe {
             assert_eq!(fmi2Reset(inst.c), OK);
@@ -556,7 +581,11 @@ fn life_cycle_on_every_fmu() {
             })
             .map(|v| v.vr)
             .collect();
-        assert!(inst.reals(&out).iter().all(|v| v.is_finite()), "{}", inst.id());
+        assert!(
+            inst.reals(&out).iter().all(|v| v.is_finite()),
+            "{}",
+            inst.id()
+        );
     }
 }
 
@@ -593,10 +622,8 @@ fn derivatives_are_the_cs_right_hand_side() {
             // second-order term, relative 1e-6, and rounding of x (eps |x| / h)
             // (+ 1e-9 nominal per second for higher orders at a state at rest)
             let nominal = me.desc.me.states[k].nominal;
-            let tol = (d1[k] - d[k]).abs()
-                + 1e-6 * d[k].abs()
-                + 4e-16 * x0[k].abs() / h
-                + 1e-9 * nominal;
+            let tol =
+                (d1[k] - d[k]).abs() + 1e-6 * d[k].abs() + 4e-16 * x0[k].abs() / h + 1e-9 * nominal;
             assert!(
                 (fd - d[k]).abs() <= tol,
                 "{} state {k}: CS (x1 - x0)/h = {fd:e}, ME derivative {:e}",
@@ -627,7 +654,10 @@ fn fmu_states_and_images_in_model_exchange() {
         assert_eq!(unsafe { fmi2GetFMUstate(inst.c, &mut s) }, OK);
         let mut size = 0;
         // SAFETY: live state.
-        assert_eq!(unsafe { fmi2SerializedFMUstateSize(inst.c, s, &mut size) }, OK);
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(inst.c, s, &mut size) },
+            OK
+        );
         let mut image = vec![0u8; size];
         // SAFETY: `size` bytes.
         assert_eq!(
@@ -695,7 +725,9 @@ fn reset_returns_to_a_fresh_model_exchange_instance() {
         // Instantiated again, still a Model Exchange instance
         // SAFETY: live instance.
         assert_eq!(unsafe { fmi2SetTime(inst.c, 0.0) }, ERROR);
-        assert!(inst.rec.contains("fmi2SetTime: illegal call in state Instantiated"));
+        assert!(inst
+            .rec
+            .contains("fmi2SetTime: illegal call in state Instantiated"));
         // SAFETY: live instance.
         assert_eq!(unsafe { fmi2Reset(inst.c) }, OK);
         inst.init();
@@ -734,12 +766,18 @@ fn instances_on_threads_give_the_same_numbers() {
 #[test]
 fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
     // the controller alone: a measured position far outside the barrier k_a1
-    let e = MODELS.iter().find(|e| e.model_identifier == "TvblfController").unwrap();
+    let e = MODELS
+        .iter()
+        .find(|e| e.model_identifier == "TvblfController")
+        .unwrap();
     let mut inst = Inst::me(e);
     inst.init();
     inst.to_ctm();
     let z = inst.indicators();
-    assert!(z[1..7].iter().all(|&v| v > 0.0), "margins positive at the start: {z:?}");
+    assert!(
+        z[1..7].iter().all(|&v| v > 0.0),
+        "margins positive at the start: {z:?}"
+    );
     let x = inst.vr("x_meas");
     assert_eq!(inst.set_real(&[x], &[0.5]), OK);
     let z = inst.indicators();
@@ -778,7 +816,11 @@ fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
         assert_eq!(unsafe { fmi2EnterEventMode(inst.c) }, OK);
         let info = inst.new_discrete_states();
         assert_eq!(info.terminateSimulation, 1, "{id}: {:?}", inst.rec.all());
-        assert!(inst.rec.contains("barrier crossed"), "{id}: {:?}", inst.rec.all());
+        assert!(
+            inst.rec.contains("barrier crossed"),
+            "{id}: {:?}",
+            inst.rec.all()
+        );
     }
 }
 
@@ -791,15 +833,22 @@ fn the_xml_declares_what_the_binary_does() {
         let mut seen = std::collections::HashSet::new();
         for s in &d.me.states {
             assert!(seen.insert(s.derivative_vr));
-            assert!(d.variables[s.derivative_vr as usize].meta.name.starts_with("der("));
+            assert!(d.variables[s.derivative_vr as usize]
+                .meta
+                .name
+                .starts_with("der("));
         }
         // inactive states say so
-        let inactive = d
-            .me
-            .states
-            .iter()
-            .filter(|s| d.variables[s.state_vr as usize].meta.description.contains("derivative 0"))
-            .count();
+        let inactive =
+            d.me.states
+                .iter()
+                .filter(|s| {
+                    d.variables[s.state_vr as usize]
+                        .meta
+                        .description
+                        .contains("derivative 0")
+                })
+                .count();
         assert!(inactive > 0, "{}", e.model_identifier);
         assert!(d.me.event_indicators.iter().all(|s| !s.is_empty()));
     }

@@ -222,6 +222,7 @@ fn no_mutable_global_state() {
                 let ok = is_static
                     && !l.contains("static mut")
                     && (l.contains(": OnceLock<Vec<Variable<")
+                        || l.contains(": OnceLock<Vec<MeVariable>>")
                         || l.contains("ModelEntry")
                         || test_support);
                 statics.push((f.display().to_string(), n + 1, l.to_string(), ok));

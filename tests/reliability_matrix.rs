@@ -365,11 +365,9 @@ fn call(c: fmi2Component, t: f64, f: &str, a: &mut Args) -> fmi2Status {
                 pm(nul, "x_nominal", a.xs.as_mut_ptr()),
                 a.xs.len(),
             ),
-            "fmi2GetEventIndicators" => fmi2GetEventIndicators(
-                c,
-                pm(nul, "eventIndicators", a.zs.as_mut_ptr()),
-                a.zs.len(),
-            ),
+            "fmi2GetEventIndicators" => {
+                fmi2GetEventIndicators(c, pm(nul, "eventIndicators", a.zs.as_mut_ptr()), a.zs.len())
+            }
             other => panic!("no call for {other}"),
         }
     }

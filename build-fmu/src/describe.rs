@@ -734,8 +734,7 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
         variable_naming_convention: Some("structured".into()),
         number_of_event_indicators: (!desc.me.states.is_empty())
             .then_some(desc.me.event_indicators.len() as u32),
-        model_exchange: (!desc.me.states.is_empty())
-            .then(|| model_exchange(info.model_identifier)),
+        model_exchange: (!desc.me.states.is_empty()).then(|| model_exchange(info.model_identifier)),
         co_simulation: co_simulation(info.model_identifier),
         unit_definitions: unit_definitions(desc)?,
         type_definitions: None,

@@ -194,10 +194,17 @@ fn model_exchange_section(desc: &FmuDescriptor, h: &mut String) {
         );
         k = end;
     }
-    h.push_str("</tbody>\n</table>\n<h3>Event indicators</h3>\n<table>\n<thead><tr><th>#</th>\
-                <th>Indicator (a zero crossing is an event)</th></tr></thead>\n<tbody>\n");
+    h.push_str(
+        "</tbody>\n</table>\n<h3>Event indicators</h3>\n<table>\n<thead><tr><th>#</th>\
+                <th>Indicator (a zero crossing is an event)</th></tr></thead>\n<tbody>\n",
+    );
     for (i, d) in me.event_indicators.iter().enumerate() {
-        let _ = writeln!(h, "<tr><td class=\"num\">{}</td><td>{}</td></tr>", i + 1, e(d));
+        let _ = writeln!(
+            h,
+            "<tr><td class=\"num\">{}</td><td>{}</td></tr>",
+            i + 1,
+            e(d)
+        );
     }
     h.push_str(
         "</tbody>\n</table>\n<h3>Events</h3>\n<p>At an event (<code>fmi2NewDiscreteStates</code>) \
@@ -241,7 +248,11 @@ pub fn model_html() -> String {
         let level = line.chars().take_while(|&c| c == '#').count();
         if !in_code && (1..=6).contains(&level) && line[level..].starts_with(' ') {
             flush(&mut block, &mut h);
-            let _ = writeln!(h, "<h{level}>{}</h{level}>", escape_html(line[level..].trim()));
+            let _ = writeln!(
+                h,
+                "<h{level}>{}</h{level}>",
+                escape_html(line[level..].trim())
+            );
         } else {
             block.push_str(line);
             block.push('\n');

@@ -53,7 +53,11 @@ pub struct FmiModelDescription {
         default
     )]
     pub number_of_event_indicators: Option<u32>,
-    #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "ModelExchange",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub model_exchange: Option<ModelExchange>,
     #[serde(rename = "CoSimulation")]
     pub co_simulation: CoSimulation,

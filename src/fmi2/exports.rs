@@ -520,7 +520,11 @@ unsafe fn instantiate_checked(
         format_args!(
             "{F}: {} instantiated for {} (GUID {}), resources: {}",
             entry.model_identifier,
-            if fmu_type == fmi2ModelExchange { "Model Exchange" } else { "Co-Simulation" },
+            if fmu_type == fmi2ModelExchange {
+                "Model Exchange"
+            } else {
+                "Co-Simulation"
+            },
             entry.guid(),
             resource_path
                 .as_ref()

@@ -138,6 +138,17 @@ fn call(inst: &mut Instance, f: Function, snap: &Snapshot, image: &[u8]) -> Stat
         F::GetIntegerStatus => inst.get_integer_status(types::fmi2DoStepStatus),
         F::GetBooleanStatus => inst.get_boolean_status(types::fmi2Terminated, &mut false),
         F::GetStringStatus => inst.get_string_status(types::fmi2PendingStatus),
+        // Model Exchange (legal in no Co-Simulation state)
+        F::EnterEventMode => inst.enter_event_mode(),
+        F::NewDiscreteStates => inst.new_discrete_states(&mut Default::default()),
+        F::EnterContinuousTimeMode => inst.enter_continuous_time_mode(),
+        F::CompletedIntegratorStep => inst.completed_integrator_step(&mut false, &mut false),
+        F::SetTime => inst.set_time(0.0),
+        F::SetContinuousStates => inst.set_continuous_states(&[]),
+        F::GetDerivatives => inst.get_derivatives(&mut []),
+        F::GetEventIndicators => inst.get_event_indicators(&mut []),
+        F::GetContinuousStates => inst.get_continuous_states(&mut []),
+        F::GetNominalsOfContinuousStates => inst.get_nominals_of_continuous_states(&mut []),
     };
     outcome.into()
 }

@@ -49,13 +49,22 @@ impl Instance {
         self.model.me_sizes()
     }
 
-    fn sizes_match(&self, f: Function, what: &str, arg: &str, n: usize, expected: usize) -> Outcome<()> {
+    fn sizes_match(
+        &self,
+        f: Function,
+        what: &str,
+        arg: &str,
+        n: usize,
+        expected: usize,
+    ) -> Outcome<()> {
         if n == expected {
             Ok(())
         } else {
             Err(self.error(
                 f,
-                format_args!("{arg} = {n}, but this model has {expected} {what} (see modelDescription.xml)"),
+                format_args!(
+                    "{arg} = {n}, but this model has {expected} {what} (see modelDescription.xml)"
+                ),
             ))
         }
     }
@@ -104,7 +113,9 @@ impl Instance {
                     this.layer.last_successful_time = t;
                     let w = this.warning(
                         f,
-                        format_args!("simulation ends at t = {t} s: {e} (terminateSimulation = true)"),
+                        format_args!(
+                            "simulation ends at t = {t} s: {e} (terminateSimulation = true)"
+                        ),
                     );
                     Ok(status.worst(w))
                 }
@@ -149,7 +160,10 @@ impl Instance {
                 let name = this.state_name(i);
                 return Err(this.error(
                     f,
-                    format_args!("x[{i}] ({name}) = {} is not a finite number; nothing was set", x[i]),
+                    format_args!(
+                        "x[{i}] ({name}) = {} is not a finite number; nothing was set",
+                        x[i]
+                    ),
                 ));
             }
             this.model.me_set_states(x);

@@ -3,8 +3,8 @@
 //! checks and panic guard, [`guarded!`]).
 
 use super::{bad_array, bad_pointer, guard, out_ref, slice_in, slice_out, Component};
-use crate::fmi2::outcome::Outcome;
 use crate::fmi2::me::EventInfo;
+use crate::fmi2::outcome::Outcome;
 use crate::fmi2::state::Function;
 use crate::fmi2::types::*;
 

@@ -35,7 +35,10 @@ macro_rules! rule {
 /// THE Model Exchange state table. Row `i` describes `Function` number `i`.
 pub const ME_STATE_TABLE: [Rule; 41] = [
     rule!(SetDebugLogging, ALL_BUT_FATAL),
-    rule!(FreeInstance, States::of(&[Inst, Init, Ev, Ctm, Term, Err_, Fat])),
+    rule!(
+        FreeInstance,
+        States::of(&[Inst, Init, Ev, Ctm, Term, Err_, Fat])
+    ),
     rule!(SetupExperiment, States::of(&[Inst])),
     rule!(EnterInitializationMode, States::of(&[Inst])),
     rule!(ExitInitializationMode, States::of(&[Init])),
@@ -76,7 +79,10 @@ pub const ME_STATE_TABLE: [Rule; 41] = [
     rule!(GetDerivatives, GET),
     rule!(GetEventIndicators, GET),
     rule!(GetContinuousStates, GET),
-    rule!(GetNominalsOfContinuousStates, States::of(&[Inst, Init, Ev, Ctm, Term, Err_])),
+    rule!(
+        GetNominalsOfContinuousStates,
+        States::of(&[Inst, Init, Ev, Ctm, Term, Err_])
+    ),
 ];
 
 /// The Model Exchange row of `f`.

@@ -85,11 +85,7 @@ fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
 }
 
-fn local(
-    name: &'static str,
-    description: &'static str,
-    unit: Option<&'static str>,
-) -> VarMeta {
+fn local(name: &'static str, description: &'static str, unit: Option<&'static str>) -> VarMeta {
     VarMeta {
         causality: Causality::Local,
         variability: Variability::Continuous,
@@ -596,7 +592,14 @@ impl ModelExchange for TvblfController {
         // the weights enter only through the network estimates (u, f_hat, the monitors of
         // the weights); the errors, virtual controls and barriers depend on the inputs only
         let through_weights = name == "u" || name.starts_with('f') || name == "constraints_ok";
-        (if through_weights { None } else { Some(Vec::new()) }, &[])
+        (
+            if through_weights {
+                None
+            } else {
+                Some(Vec::new())
+            },
+            &[],
+        )
     }
     fn me_get_states(&self, x: &mut [f64]) {
         get_weights(&self.weights, x);
@@ -620,7 +623,10 @@ impl ModelExchange for TvblfController {
         let r = self.me_reference();
         let c = self.ctrl.constraints(self.t);
         self.reference = r;
-        match self.ctrl.evaluate(self.t, &r, &c, &self.meas, &self.weights) {
+        match self
+            .ctrl
+            .evaluate(self.t, &r, &c, &self.meas, &self.weights)
+        {
             Ok(o) => {
                 self.out = o;
                 self.ok = true;
@@ -732,7 +738,10 @@ fn loop_get_states<K: super::loops::LoopKind>(l: &LoopFmu<K>, x: &mut [f64]) {
 }
 
 fn loop_set_states<K: super::loops::LoopKind>(l: &mut LoopFmu<K>, x: &[f64]) {
-    l.cl.state.x.as_mut_slice().copy_from_slice(&x[..PLANT_STATES]);
+    l.cl.state
+        .x
+        .as_mut_slice()
+        .copy_from_slice(&x[..PLANT_STATES]);
     set_weights(&mut l.cl.state.w, &x[PLANT_STATES..]);
 }
 
@@ -759,7 +768,14 @@ fn loop_derivatives<K: super::loops::LoopKind>(
     let m = k.measure(&cl.state.x);
     let r = p.controller.reference(t);
     // the weights first: they also give u of [M13] at (t, states)
-    let u = weight_derivatives(&p.controller, t, &r, &m, &cl.state.w, &mut dx[PLANT_STATES..])?;
+    let u = weight_derivatives(
+        &p.controller,
+        t,
+        &r,
+        &m,
+        &cl.state.w,
+        &mut dx[PLANT_STATES..],
+    )?;
     let inp = loop_inputs(l, t, u);
     plant_rhs(&k, t, &cl.state.x, &inp, dx)
 }

@@ -200,8 +200,8 @@ pub fn find_by_guid(guid: &str) -> Option<&'static ModelEntry> {
 
 pub mod docs;
 pub mod hydraulic_servo;
-pub mod me;
 pub mod loops;
+pub mod me;
 pub mod rows;
 pub mod tvblf_controller;
 
