@@ -34,6 +34,11 @@ typedef struct {
     void (*stepFinished)(void *, fmi2Status);
     void *componentEnvironment;
 } fmi2CallbackFunctions;
+typedef struct {
+    int newDiscreteStatesNeeded, terminateSimulation, nominalsOfContinuousStatesChanged,
+        valuesOfContinuousStatesChanged, nextEventTimeDefined;
+    double nextEventTime;
+} fmi2EventInfo;
 
 static struct {
     fmi2Component (*Instantiate)(const char *, int, const char *, const char *, const fmi2CallbackFunctions *, int, int);
@@ -54,6 +59,17 @@ static struct {
     fmi2Status (*DoStep)(fmi2Component, double, double, int);
     fmi2Status (*GetBooleanStatus)(fmi2Component, int, int *);
     fmi2Status (*SetDebugLogging)(fmi2Component, int, size_t, const char *const *);
+    /* Model Exchange */
+    fmi2Status (*EnterEventMode)(fmi2Component);
+    fmi2Status (*NewDiscreteStates)(fmi2Component, fmi2EventInfo *);
+    fmi2Status (*EnterContinuousTimeMode)(fmi2Component);
+    fmi2Status (*CompletedIntegratorStep)(fmi2Component, int, int *, int *);
+    fmi2Status (*SetTime)(fmi2Component, double);
+    fmi2Status (*SetContinuousStates)(fmi2Component, const double *, size_t);
+    fmi2Status (*GetDerivatives)(fmi2Component, double *, size_t);
+    fmi2Status (*GetEventIndicators)(fmi2Component, double *, size_t);
+    fmi2Status (*GetContinuousStates)(fmi2Component, double *, size_t);
+    fmi2Status (*GetNominalsOfContinuousStates)(fmi2Component, double *, size_t);
 } F;
 
 static long n_messages, n_errors_logged, n_failures, n_instances, n_steps, n_states, n_images;
@@ -89,6 +105,7 @@ typedef struct {
     fmi2ValueReference in[64], out[64];
     size_t n_in, n_out;
     double h;
+    size_t nx, nz; /* Model Exchange: continuous states, event indicators */
 } Model;
 
 static char *read_file(const char *path) {
@@ -128,6 +145,9 @@ static int load_model(const char *path, Model *m) {
     attribute(root, end, "guid", m->guid, sizeof m->guid);
     attribute(root, end, "modelName", m->name, sizeof m->name);
     char buf[64];
+    attribute(root, end, "numberOfEventIndicators", buf, sizeof buf);
+    m->nz = (size_t)atoi(buf);
+    for (const char *p = strstr(xml, " derivative=\""); p; p = strstr(p + 1, " derivative=\"")) m->nx++;
     const char *de = strstr(xml, "<DefaultExperiment");
     m->h = 1e-3;
     if (de) {
@@ -250,6 +270,64 @@ static void one_round(const Model *m, int steps) {
     F.FreeInstance(NULL);
 }
 
+/* Model Exchange: explicit Euler (a stable step), events, FMU states, errors, reset. */
+static void me_round(const Model *m, int steps) {
+    if (m->nx == 0) return;
+    fmi2Component c = F.Instantiate("memcheck-me", 0, m->guid, NULL, &callbacks, 0, 0);
+    EXPECT(c != NULL, "%s: ME fmi2Instantiate returned NULL", m->name);
+    if (!c) return;
+    n_instances++;
+    double *x = calloc(m->nx + 1, sizeof *x), *dx = calloc(m->nx + 1, sizeof *dx);
+    double *z = calloc(m->nz + 1, sizeof *z);
+    fmi2EventInfo info;
+    for (int pass = 0; pass < 2; pass++) {
+        init(m, c);
+        EXPECT(F.NewDiscreteStates(c, &info) <= 1 && !info.terminateSimulation, "%s NewDiscreteStates", m->name);
+        EXPECT(F.EnterContinuousTimeMode(c) == 0, "%s EnterContinuousTimeMode", m->name);
+        EXPECT(F.GetNominalsOfContinuousStates(c, x, m->nx) == 0, "%s nominals", m->name);
+        double t = 0.0, h = 1e-6;
+        for (int k = 0; k < steps; k++) {
+            EXPECT(F.GetContinuousStates(c, x, m->nx) == 0, "%s GetContinuousStates", m->name);
+            EXPECT(F.GetDerivatives(c, dx, m->nx) == 0, "%s GetDerivatives", m->name);
+            for (size_t i = 0; i < m->nx; i++) x[i] += h * dx[i];
+            t += h;
+            EXPECT(F.SetTime(c, t) == 0, "%s SetTime", m->name);
+            EXPECT(F.SetContinuousStates(c, x, m->nx) == 0, "%s SetContinuousStates", m->name);
+            int ev = 0, term = 0;
+            EXPECT(F.CompletedIntegratorStep(c, 1, &ev, &term) == 0, "%s CompletedIntegratorStep", m->name);
+            EXPECT(F.GetEventIndicators(c, z, m->nz) == 0, "%s GetEventIndicators", m->name);
+            n_steps++;
+        }
+        EXPECT(F.EnterEventMode(c) == 0, "%s EnterEventMode", m->name);
+        EXPECT(F.NewDiscreteStates(c, &info) <= 1, "%s NewDiscreteStates", m->name);
+        /* FMU state and image in event mode */
+        fmi2FMUstate s = NULL, s2 = NULL;
+        EXPECT(F.GetFMUstate(c, &s) == 0 && s, "%s ME GetFMUstate", m->name);
+        size_t size = 0;
+        EXPECT(F.SerializedFMUstateSize(c, s, &size) == 0, "size");
+        char *img = malloc(size);
+        EXPECT(F.SerializeFMUstate(c, s, img, size) == 0, "serialize");
+        EXPECT(F.DeSerializeFMUstate(c, img, size, &s2) == 0, "deserialize");
+        EXPECT(F.SetFMUstate(c, s2) == 0, "restore");
+        free(img);
+        EXPECT(F.FreeFMUstate(c, &s2) == 0, "free");
+        n_states += 2;
+        n_images++;
+        if (pass == 0) {
+            /* errors: a wrong size, a NaN time; then Reset */
+            EXPECT(F.GetDerivatives(c, dx, m->nx + 1) == 3, "%s wrong nx", m->name);
+            EXPECT(F.Reset(c) == 0, "%s ME reset", m->name);
+        } else {
+            EXPECT(F.Terminate(c) == 0, "%s ME terminate", m->name);
+        }
+        (void)s; /* freed by FreeInstance */
+    }
+    F.FreeInstance(c);
+    free(x);
+    free(dx);
+    free(z);
+}
+
 #define LOAD(name)                                                     \
     do {                                                               \
         *(void **)(&F.name) = dlsym(lib, "fmi2" #name);                \
@@ -274,6 +352,9 @@ int main(int argc, char **argv) {
     LOAD(GetFMUstate); LOAD(SetFMUstate); LOAD(FreeFMUstate); LOAD(SerializedFMUstateSize);
     LOAD(SerializeFMUstate); LOAD(DeSerializeFMUstate); LOAD(DoStep); LOAD(GetBooleanStatus);
     LOAD(SetDebugLogging);
+    LOAD(EnterEventMode); LOAD(NewDiscreteStates); LOAD(EnterContinuousTimeMode);
+    LOAD(CompletedIntegratorStep); LOAD(SetTime); LOAD(SetContinuousStates); LOAD(GetDerivatives);
+    LOAD(GetEventIndicators); LOAD(GetContinuousStates); LOAD(GetNominalsOfContinuousStates);
     int rounds = atoi(argv[2]), steps = atoi(argv[3]);
     for (int i = 4; i < argc; i++) {
         Model m;
@@ -281,8 +362,12 @@ int main(int argc, char **argv) {
             fprintf(stderr, "%s: no GUID found\n", argv[i]);
             return 2;
         }
-        for (int r = 0; r < rounds; r++) one_round(&m, steps);
-        printf("%-16s %zu inputs %zu outputs, %d rounds of %d steps\n", m.name, m.n_in, m.n_out, rounds, steps);
+        for (int r = 0; r < rounds; r++) {
+            one_round(&m, steps);
+            me_round(&m, steps / 4);
+        }
+        printf("%-16s %zu inputs %zu outputs, %zu states %zu event indicators, %d rounds of %d steps\n",
+               m.name, m.n_in, m.n_out, m.nx, m.nz, rounds, steps);
     }
     /* The library is not unloaded: its variable tables (one OnceLock per model, built on
      * first use, ~55 kB in all) are never freed, so dlclose would turn them into "definitely

@@ -1,0 +1,168 @@
+"""FMI 2.0 Model Exchange of the four FMUs through fmpy (self-contained: fmpy and numpy only,
+plus the fixtures `fmu_dir` / `fmu_path` of conftest.py).
+
+- validate_fmu reports no problems (the ModelExchange element, states, derivatives,
+  ModelStructure/Derivatives and InitialUnknowns included);
+- CVode with a tight tolerance runs the default experiment of every FMU;
+- explicit Euler: the fmpy default (one Euler step per output interval) on every FMU, where
+  a step too long for the loop's stiff closed-loop dynamics ends cleanly at a barrier with
+  the Co-Simulation message, and Euler with a stable step on the loops;
+- the command line (`fmpy simulate --interface-type ModelExchange`, also `--solver Euler`);
+- ServoLoop and PaperExample in ME agree with their CS runs to a tolerance derived from the
+  CS zero-order hold (Richardson: the CS error is first order in the internal step h, so
+  |CS(h) - ME| ~ |CS(h) - CS(h/2)| * 2) plus the CVode tolerance;
+- a barrier crossing in ME stops cleanly, with terminateSimulation and the message.
+"""
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+MODELS = ["HydraulicServo", "TvblfController", "ServoLoop", "PaperExample"]
+LOOPS = ["ServoLoop", "PaperExample"]
+
+# CVode relative tolerance of the "tight" runs
+RTOL = 1e-8
+
+
+class Log:
+    """An fmpy logger callback that keeps the messages."""
+
+    def __init__(self):
+        self.messages = []
+
+    def __call__(self, component, instance_name, status, category, message):
+        self.messages.append(message.decode() if isinstance(message, bytes) else str(message))
+
+    def text(self):
+        return "\n".join(self.messages)
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_validate_reports_no_problems(fmu_path, model):
+    assert validate_fmu(fmu_path(model)) == []
+    md = read_model_description(fmu_path(model))
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier == model
+    assert md.numberOfContinuousStates == len(md.derivatives) > 0
+    assert md.numberOfEventIndicators > 0
+    for d in md.derivatives:
+        assert d.variable.derivative is not None
+        assert d.variable.name == f"der({d.variable.derivative.name})"
+    # a state a parameter may switch off says so
+    assert any("derivative 0" in (d.variable.derivative.description or "") for d in md.derivatives)
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_cvode_runs_the_default_experiment(fmu_path, model):
+    md = read_model_description(fmu_path(model))
+    log = Log()
+    r = simulate_fmu(
+        fmu_path(model),
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=RTOL,
+        output_interval=0.05,
+        logger=log,
+    )
+    stop = md.defaultExperiment.stopTime
+    assert r["time"][-1] == pytest.approx(float(stop)), log.text()
+    for name in r.dtype.names:
+        assert np.all(np.isfinite(r[name].astype(float))), name
+    if "constraints_ok" in r.dtype.names:
+        assert np.all(r["constraints_ok"]), "the constraints hold along the continuous-time loop"
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_euler_with_fmpys_default_step_ends_cleanly(fmu_path, model):
+    """fmpy's Euler takes one step per output interval (0.1 s for the 50 s experiments):
+    the plant and the controller alone complete; the closed loops are stiff (pressure and
+    backstepping modes of 1e3..1e5 1/s), so explicit Euler with 0.1 s leaves the barrier at
+    the first steps, and the FMU ends the run cleanly with the barrier message."""
+    md = read_model_description(fmu_path(model))
+    log = Log()
+    r = simulate_fmu(fmu_path(model), fmi_type="ModelExchange", solver="Euler", logger=log)
+    if model in LOOPS:
+        assert r["time"][-1] < float(md.defaultExperiment.stopTime)
+        assert "barrier crossed" in log.text() and "terminateSimulation = true" in log.text()
+    else:
+        assert r["time"][-1] == pytest.approx(float(md.defaultExperiment.stopTime)), log.text()
+        for name in r.dtype.names:
+            assert np.all(np.isfinite(r[name].astype(float))), name
+
+
+@pytest.mark.parametrize("model, h, stop", [("PaperExample", 1e-4, 0.5), ("ServoLoop", 1e-5, 0.02)])
+def test_euler_with_a_stable_step_follows_cvode(fmu_path, model, h, stop):
+    log = Log()
+    kw = dict(fmi_type="ModelExchange", stop_time=stop, output=["x1", "z1", "u"], logger=log)
+    eu = simulate_fmu(fmu_path(model), solver="Euler", step_size=h, output_interval=h * 100, **kw)
+    cv = simulate_fmu(fmu_path(model), solver="CVode", relative_tolerance=RTOL, output_interval=h * 100, **kw)
+    assert eu["time"][-1] == pytest.approx(stop), log.text()
+    n = min(len(eu), len(cv))
+    # Euler's global error is first order: O(h) relative to the range of each signal
+    for v in ["x1", "z1"]:
+        scale = np.max(np.abs(cv[v][:n]))
+        assert np.max(np.abs(eu[v][:n] - cv[v][:n])) <= 0.05 * scale, v
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_command_line(fmu_path, tmp_path, model):
+    fmpy = [sys.executable, "-m", "fmpy.command_line"]
+    for extra, stop in [([], "5"), (["--solver", "Euler"], None)]:
+        out = tmp_path / f"{model}-{len(extra)}.csv"
+        cmd = fmpy + ["simulate", "--interface-type", "ModelExchange", fmu_path(model),
+                      "--output-file", str(out)] + extra
+        if stop is not None:
+            cmd += ["--stop-time", stop]
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+        assert p.returncode == 0, p.stdout + p.stderr
+        data = np.genfromtxt(out, delimiter=",", names=True)
+        assert len(data) > 1
+
+
+def _run(fmu, fmi_type, stop, out, **kw):
+    return simulate_fmu(fmu, fmi_type=fmi_type, stop_time=stop, output_interval=0.01, output=out, **kw)
+
+
+@pytest.mark.parametrize("model, stop", [("ServoLoop", 2.0), ("PaperExample", 2.0)])
+def test_me_agrees_with_cs_within_the_zero_order_hold(fmu_path, model, stop):
+    """CS holds u over each internal step h (model.md 3.3); ME is the continuous-time loop.
+    The CS error is first order in h, so e(h) = |CS(h) - ME| ~ 2 |CS(h) - CS(h/2)|; the bound
+    allows a factor 1.5 on that and the CVode error (RTOL relative)."""
+    fmu = fmu_path(model)
+    md = read_model_description(fmu)
+    h = next(float(v.start) for v in md.modelVariables if v.name == "solver.step")
+    out = ["x1", "x2", "z1", "u"]
+    me = _run(fmu, "ModelExchange", stop, out, solver="CVode", relative_tolerance=1e-10)
+    cs = _run(fmu, "CoSimulation", stop, out)
+    cs2 = _run(fmu, "CoSimulation", stop, out, start_values={"solver.step": h / 2})
+    n = min(len(me), len(cs), len(cs2))
+    assert n > 100
+    for v in out:
+        hold = np.max(np.abs(cs[v][:n] - cs2[v][:n]))
+        bound = 3.0 * hold + 1e-6 * np.max(np.abs(me[v][:n]))
+        err = np.max(np.abs(cs[v][:n] - me[v][:n]))
+        assert err <= bound, f"{v}: |CS - ME| = {err:g} > {bound:g} (|CS(h) - CS(h/2)| = {hold:g})"
+        # and the comparison is not trivial: the zero-order hold is visible
+        assert hold > 0.0, v
+
+
+def test_a_barrier_crossing_in_me_stops_cleanly_with_the_message(fmu_path):
+    """A load step far beyond what the z3 barrier allows: the ME run ends at the crossing
+    with terminateSimulation and the Co-Simulation Discard's reason."""
+    fmu = fmu_path("ServoLoop")
+    signal = np.array([(0.0, 0.0), (0.2, 0.0), (0.2, 2e5), (1.0, 2e5)],
+                      dtype=[("time", np.float64), ("F_load", np.float64)])
+    log = Log()
+    r = simulate_fmu(fmu, fmi_type="ModelExchange", solver="CVode", relative_tolerance=RTOL,
+                     stop_time=1.0, input=signal, output_interval=1e-3, logger=log,
+                     output=["z1", "z2", "z3", "ka1", "ka2", "ka3"])
+    text = log.text()
+    assert "barrier crossed" in text and "terminateSimulation = true" in text, text
+    assert 0.2 < r["time"][-1] < 1.0
+    # up to the last recorded point every margin was still positive (within the event margin)
+    for i in "123":
+        assert np.all(np.abs(r["z" + i][:-1]) < r["ka" + i][:-1])
