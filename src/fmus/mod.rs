@@ -28,8 +28,12 @@ pub struct MeDescription {
     pub event_indicators: Vec<&'static str>,
     /// For each output (by name): the states it depends on (`None`: all) and the inputs
     /// it follows in Model Exchange beyond those its row declares.
-    pub outputs: Vec<(&'static str, Option<Vec<usize>>, &'static [&'static str])>,
+    pub outputs: Vec<MeOutputDependencies>,
 }
+
+/// An output's Model Exchange dependencies: its name, the states it reads (`None`: all),
+/// the inputs it follows in Model Exchange beyond those its row declares.
+pub type MeOutputDependencies = (&'static str, Option<Vec<usize>>, &'static [&'static str]);
 
 /// One continuous state, as the XML sees it.
 #[derive(Debug, Clone)]

@@ -136,14 +136,15 @@ def test_me_agrees_with_cs_within_the_zero_order_hold(fmu_path, model, stop):
     md = read_model_description(fmu)
     h = next(float(v.start) for v in md.modelVariables if v.name == "solver.step")
     out = ["x1", "x2", "z1", "u"]
-    me = _run(fmu, "ModelExchange", stop, out, solver="CVode", relative_tolerance=1e-10)
+    me = _run(fmu, "ModelExchange", stop, out, solver="CVode", relative_tolerance=RTOL,
+              record_events=False)
     cs = _run(fmu, "CoSimulation", stop, out)
     cs2 = _run(fmu, "CoSimulation", stop, out, start_values={"solver.step": h / 2})
     n = min(len(me), len(cs), len(cs2))
     assert n > 100
     for v in out:
         hold = np.max(np.abs(cs[v][:n] - cs2[v][:n]))
-        bound = 3.0 * hold + 1e-6 * np.max(np.abs(me[v][:n]))
+        bound = 3.0 * hold + 100 * RTOL * np.max(np.abs(me[v][:n]))
         err = np.max(np.abs(cs[v][:n] - me[v][:n]))
         assert err <= bound, f"{v}: |CS - ME| = {err:g} > {bound:g} (|CS(h) - CS(h/2)| = {hold:g})"
         # and the comparison is not trivial: the zero-order hold is visible
