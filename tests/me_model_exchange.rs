@@ -88,7 +88,7 @@ impl Inst {
         }
     }
     /// Event iteration after initialization, then continuous-time mode.
-    fn to_ctm(&mut self) {
+    fn enter_ctm(&mut self) {
         let info = self.new_discrete_states();
         assert_eq!(info.terminateSimulation, 0, "{}", self.id());
         // SAFETY: live instance.
@@ -290,7 +290,7 @@ fn enter(inst: &mut Inst, state: &str) {
                 inst.init();
                 match state {
                     "EventMode" => {}
-                    "ContinuousTimeMode" => inst.to_ctm(),
+                    "ContinuousTimeMode" => inst.enter_ctm(),
                     "Terminated" => assert_eq!(fmi2Terminate(inst.c), OK),
                     _ => assert_eq!(fmi2SetTime(inst.c, f64::NAN), ERROR),
                 }
@@ -497,7 +497,7 @@ fn life_cycle_on_every_fmu() {
         let mut inst = Inst::me(e);
         assert!(inst.nx() > 0 && inst.nz() > 0, "{}", inst.id());
         inst.init();
-        inst.to_ctm();
+        inst.enter_ctm();
         let x = inst.states();
         assert!(x.iter().all(|v| v.is_finite()), "{}", inst.id());
         let d = inst.derivatives();
@@ -544,7 +544,7 @@ fn life_cycle_on_every_fmu() {
         // SAFETY: live instance (Error state: Reset is legal).
         assert_eq!(unsafe { fmi2Reset(inst.c) }, OK);
         inst.init();
-        inst.to_ctm();
+        inst.enter_ctm();
         // a NaN state is refused and names the state
         let mut bad = inst.states();
         bad[0] = f64::NAN;
@@ -562,7 +562,7 @@ fn life_cycle_on_every_fmu() {
             assert_eq!(fmi2Reset(inst.c), OK);
         }
         inst.init();
-        inst.to_ctm();
+        inst.enter_ctm();
         let (t, stopped) = inst.euler(0.0, 1e-5, 20);
         assert!(!stopped, "{}: {:?}", inst.id(), inst.rec.all());
         assert!((t - 2e-4).abs() < 1e-12);
@@ -598,7 +598,7 @@ fn derivatives_are_the_cs_right_hand_side() {
     for e in MODELS {
         let mut me = Inst::me(e);
         me.init();
-        me.to_ctm();
+        me.enter_ctm();
         let x0 = me.states();
         let d = me.derivatives();
         let svr: Vec<u32> = me.desc.me.states.iter().map(|s| s.state_vr).collect();
@@ -645,7 +645,7 @@ fn fmu_states_and_images_in_model_exchange() {
     for e in MODELS {
         let mut inst = Inst::me(e);
         inst.init();
-        inst.to_ctm();
+        inst.enter_ctm();
         inst.euler(0.0, 1e-5, 5);
         let x = inst.states();
         let d = inst.derivatives();
@@ -716,7 +716,7 @@ fn reset_returns_to_a_fresh_model_exchange_instance() {
     for e in MODELS {
         let mut inst = Inst::me(e);
         inst.init();
-        inst.to_ctm();
+        inst.enter_ctm();
         let x0 = inst.states();
         let d0 = inst.derivatives();
         inst.euler(0.0, 1e-5, 10);
@@ -731,7 +731,7 @@ fn reset_returns_to_a_fresh_model_exchange_instance() {
         // SAFETY: live instance.
         assert_eq!(unsafe { fmi2Reset(inst.c) }, OK);
         inst.init();
-        inst.to_ctm();
+        inst.enter_ctm();
         assert_eq!(inst.states(), x0);
         assert_eq!(inst.derivatives(), d0);
     }
@@ -744,7 +744,7 @@ fn instances_on_threads_give_the_same_numbers() {
     let run = |e: &'static ModelEntry| -> Vec<u64> {
         let mut inst = Inst::me(e);
         inst.init();
-        inst.to_ctm();
+        inst.enter_ctm();
         inst.euler(0.0, 1e-5, 200);
         inst.states().iter().map(|v| v.to_bits()).collect()
     };
@@ -772,7 +772,7 @@ fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
         .unwrap();
     let mut inst = Inst::me(e);
     inst.init();
-    inst.to_ctm();
+    inst.enter_ctm();
     let z = inst.indicators();
     assert!(
         z[1..7].iter().all(|&v| v > 0.0),
@@ -806,7 +806,7 @@ fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
         let e = MODELS.iter().find(|e| e.model_identifier == id).unwrap();
         let mut inst = Inst::me(e);
         inst.init();
-        inst.to_ctm();
+        inst.enter_ctm();
         let mut x = inst.states();
         let ka1 = inst.reals(&[inst.vr("ka1")])[0];
         x[0] += 3.0 * ka1;

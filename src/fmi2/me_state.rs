@@ -142,7 +142,7 @@ mod tests {
             assert_eq!(a(F::SetTime), s == Ev || s == Ctm, "{s}");
             assert_eq!(a(F::Terminate), s == Ev || s == Ctm, "{s}");
             assert!(!a(F::DoStep), "{s}");
-            assert_eq!(a(F::FreeInstance), true);
+            assert!(a(F::FreeInstance));
             assert_eq!(a(F::Reset), s != Fat, "{s}");
             // Set is legal exactly where a settability phase exists
             assert_eq!(a(F::SetReal), me_phase(s).is_some(), "{s}");
