@@ -370,7 +370,7 @@ int main(int argc, char **argv) {
                m.name, m.n_in, m.n_out, m.nx, m.nz, rounds, steps);
     }
     /* The library is not unloaded: its variable tables (one OnceLock per model, built on
-     * first use, ~55 kB in all) are never freed, so dlclose would turn them into "definitely
+     * first use, ~1.2 MB in all with the Model Exchange rows) are never freed, so dlclose would turn them into "definitely
      * lost" memory (once per load/unload cycle; see HARNESS_DLCLOSE). */
     if (getenv("HARNESS_DLCLOSE")) dlclose(lib);
     printf("instances %ld, steps %ld, FMU states %ld, images %ld, messages %ld (errors %ld), failures %ld\n",
