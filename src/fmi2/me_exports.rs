@@ -2,7 +2,7 @@
 //! [`super`] (a child module of `exports`: the same component check, pointer and array
 //! checks and panic guard, [`guarded!`]).
 
-use super::{bad_array, bad_pointer, guard, out_ref, slice_in, slice_out, Component};
+use super::{array_in, array_out, guard, pointer_out, Component};
 use crate::fmi2::me::EventInfo;
 use crate::fmi2::outcome::Outcome;
 use crate::fmi2::state::Function;
@@ -52,10 +52,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
     let f = Function::NewDiscreteStates;
     guarded!(c, f, |comp| {
         // SAFETY: contract: NULL or a writable fmi2EventInfo.
-        let out = match unsafe { out_ref(eventInfo) } {
-            Ok(v) => v,
-            Err(w) => return Err(bad_pointer(&comp.instance, f, "eventInfo", w)),
-        };
+        let out = unsafe { pointer_out(&comp.instance, f, "eventInfo", eventInfo) }?;
         let mut info = EventInfo::default();
         let status = comp.instance.new_discrete_states(&mut info)?;
         *out = fmi2EventInfo {
@@ -95,15 +92,16 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     let f = Function::CompletedIntegratorStep;
     guarded!(c, f, |comp| {
         // SAFETY: contract: NULL or writable.
-        let ev = match unsafe { out_ref(enterEventMode) } {
-            Ok(v) => v,
-            Err(w) => return Err(bad_pointer(&comp.instance, f, "enterEventMode", w)),
-        };
+        let ev = unsafe { pointer_out(&comp.instance, f, "enterEventMode", enterEventMode) }?;
         // SAFETY: contract: NULL or writable.
-        let term = match unsafe { out_ref(terminateSimulation) } {
-            Ok(v) => v,
-            Err(w) => return Err(bad_pointer(&comp.instance, f, "terminateSimulation", w)),
-        };
+        let term = unsafe {
+            pointer_out(
+                &comp.instance,
+                f,
+                "terminateSimulation",
+                terminateSimulation,
+            )
+        }?;
         let (mut e, mut t) = (false, false);
         let status = comp.instance.completed_integrator_step(&mut e, &mut t)?;
         *ev = b(e);
@@ -134,10 +132,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
     let f = Function::SetContinuousStates;
     guarded!(c, f, |comp| {
         // SAFETY: contract: `x` holds `nx` values.
-        let x = match unsafe { slice_in(x, nx) } {
-            Ok(s) => s,
-            Err(w) => return Err(bad_array(&comp.instance, f, "x", w, "nx", nx)),
-        };
+        let x = unsafe { array_in(&comp.instance, f, "x", x, "nx", nx) }?;
         comp.instance.set_continuous_states(x)
     })
 }
@@ -153,10 +148,7 @@ macro_rules! get_vector {
             let f = Function::$f;
             guarded!(c, f, |comp| {
                 // SAFETY: contract: room for `n` values.
-                let out = match unsafe { slice_out(values, n) } {
-                    Ok(s) => s,
-                    Err(w) => return Err(bad_array(&comp.instance, f, $arg, w, $count, n)),
-                };
+                let out = unsafe { array_out(&comp.instance, f, $arg, values, $count, n) }?;
                 comp.instance.$method(out)
             })
         }

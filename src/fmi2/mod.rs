@@ -18,10 +18,21 @@
 //! - [`types`]: the C types with their spec names.
 //! - [`state`]: the CS state machine as one table ([`state::STATE_TABLE`]) and the CS
 //!   settability rules ([`state::settable`]).
-//! - [`instance`]: [`instance::Instance`], the safe core of one CS instance (time keeping,
-//!   settability, stepping, FMU states) over any `Box<dyn DynModel>`. Today it holds the CS
-//!   rules directly; a Model Exchange face adds its own state table and calls next to these.
-//! - [`exports`]: the 34 `#[no_mangle] extern "C"` functions: pointer and length checks
+//! - [`instance`]: [`instance::Instance`], the safe core of one instance (time keeping,
+//!   settability, stepping, FMU states) over any `Box<dyn DynModel>`; it serves the
+//!   interface chosen at instantiation ([`layer::Interface`]) and checks every call against
+//!   that interface's table.
+//!
+//! FMI 2.0 Model Exchange face (same core, same value tables, snapshots and checks):
+//! - [`me_state`]: the ME state machine as one table ([`me_state::ME_STATE_TABLE`]:
+//!   Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error,
+//!   Fatal) and the ME settability phases.
+//! - [`me`]: the 10 ME calls as methods of [`instance::Instance`] (time, continuous states,
+//!   derivatives, event indicators, nominals, event iteration), over the models'
+//!   [`crate::model::ModelExchange`] hooks.
+//! - `exports::me_exports`: the 10 ME `extern "C"` functions (same guard and checks).
+//!
+//! - [`exports`]: the 44 `#[no_mangle] extern "C"` functions: pointer and length checks
 //!   (`slice_in`, `slice_out`, `out_ref`, the component and snapshot cookies), then one
 //!   call of the core.
 //!
