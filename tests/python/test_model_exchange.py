@@ -69,6 +69,16 @@ def test_cvode_runs_the_default_experiment(fmu_path, model):
         logger=log,
     )
     stop = md.defaultExperiment.stopTime
+    if model == "TvblfController":
+        # the controller alone with its default (zero) measurements: the position error
+        # grows with the reference until z3 reaches its barrier, in CS (a Discard) as in ME
+        # (terminateSimulation), at the same time (CS: within its internal step 1e-4 s)
+        cs_log = Log()
+        cs = simulate_fmu(fmu_path(model), stop_time=1.0, logger=cs_log)
+        t_cs = cs["time"][-1]
+        assert "barrier crossed" in cs_log.text() and "barrier crossed" in log.text()
+        assert t_cs - 1e-4 <= r["time"][-1] <= t_cs + 2e-4, (t_cs, r["time"][-1])
+        return
     assert r["time"][-1] == pytest.approx(float(stop)), log.text()
     for name in r.dtype.names:
         assert np.all(np.isfinite(r[name].astype(float))), name
@@ -79,13 +89,15 @@ def test_cvode_runs_the_default_experiment(fmu_path, model):
 @pytest.mark.parametrize("model", MODELS)
 def test_euler_with_fmpys_default_step_ends_cleanly(fmu_path, model):
     """fmpy's Euler takes one step per output interval (0.1 s for the 50 s experiments):
-    the plant and the controller alone complete; the closed loops are stiff (pressure and
+    the plant completes; the closed loops are stiff (pressure and
     backstepping modes of 1e3..1e5 1/s), so explicit Euler with 0.1 s leaves the barrier at
     the first steps, and the FMU ends the run cleanly with the barrier message."""
     md = read_model_description(fmu_path(model))
     log = Log()
     r = simulate_fmu(fmu_path(model), fmi_type="ModelExchange", solver="Euler", logger=log)
-    if model in LOOPS:
+    if model != "HydraulicServo":
+        # the loops: Euler too long for their stiff modes; the controller alone: its zero
+        # default measurements cross the barrier (as in CS, see the CVode test)
         assert r["time"][-1] < float(md.defaultExperiment.stopTime)
         assert "barrier crossed" in log.text() and "terminateSimulation = true" in log.text()
     else:
@@ -167,3 +179,88 @@ def test_a_barrier_crossing_in_me_stops_cleanly_with_the_message(fmu_path):
     # up to the last recorded point every margin was still positive (within the event margin)
     for i in "123":
         assert np.all(np.abs(r["z" + i][:-1]) < r["ka" + i][:-1])
+
+
+def _ptr(a):
+    from ctypes import POINTER, c_double
+
+    return a.ctypes.data_as(POINTER(c_double))
+
+
+def _get(fn, n):
+    """Calls an fmpy ME getter (pointer, count) and returns the values."""
+    a = np.zeros(n)
+    fn(_ptr(a), n)
+    return a
+
+
+def _me_instance(fmu_path, model, tmp):
+    """An fmpy FMU2Model of `model` in continuous-time mode, and its value references."""
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Model
+
+    md = read_model_description(fmu_path(model))
+    unzip = extract(fmu_path(model), unzipdir=str(tmp / model))
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=unzip,
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName=model)
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.newDiscreteStates()
+    fmu.enterContinuousTimeMode()
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    starts = {v.name: v.start for v in md.modelVariables}
+    return fmu, vr, starts, md.numberOfContinuousStates
+
+
+def test_plant_and_controller_as_two_me_fmus_reproduce_servo_loop(fmu_path, tmp_path):
+    """HydraulicServo and TvblfController coupled by a master (x, v, a, PL -> controller;
+    u -> plant; the loop's w(t) -> Q_error) form the same ODE as ServoLoop in ME: the same
+    RK4 (step 1e-6 s) over both gives the same trajectory to rounding."""
+    plant, pv, _, npx = _me_instance(fmu_path, "HydraulicServo", tmp_path)
+    ctrl, cv, _, ncx = _me_instance(fmu_path, "TvblfController", tmp_path)
+    loop, lv, ls, nlx = _me_instance(fmu_path, "ServoLoop", tmp_path)
+    assert nlx == npx + ncx
+    w_amp = float(ls["disturbance.w_amp"])
+    meas = [cv[n] for n in ("x_meas", "v_meas", "a_meas", "PL_meas")]
+    outs = [pv[n] for n in ("x", "v", "a", "PL")]
+
+    def coupled(t, x):
+        plant.setTime(t)
+        ctrl.setTime(t)
+        xp, xc = np.ascontiguousarray(x[:npx]), np.ascontiguousarray(x[npx:])
+        plant.setContinuousStates(_ptr(xp), npx)
+        ctrl.setContinuousStates(_ptr(xc), ncx)
+        ctrl.setReal(meas, plant.getReal(outs))
+        u = ctrl.getReal([cv["u"]])[0]
+        plant.setReal([pv["u"], pv["Q_error"]], [u, w_amp * (np.sin(t) + 2.0)])
+        return np.concatenate([_get(plant.getDerivatives, npx), _get(ctrl.getDerivatives, ncx)])
+
+    def single(t, x):
+        loop.setTime(t)
+        xl = np.ascontiguousarray(x)
+        loop.setContinuousStates(_ptr(xl), nlx)
+        return _get(loop.getDerivatives, nlx)
+
+    def rk4(f, x, t, h, n):
+        for _ in range(n):
+            k1 = f(t, x)
+            k2 = f(t + h / 2, x + h / 2 * k1)
+            k3 = f(t + h / 2, x + h / 2 * k2)
+            k4 = f(t + h, x + h * k3)
+            x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+            t += h
+        return x
+
+    x0 = np.concatenate([_get(plant.getContinuousStates, npx), _get(ctrl.getContinuousStates, ncx)])
+    assert np.array_equal(x0, _get(loop.getContinuousStates, nlx))
+    assert np.array_equal(coupled(0.0, x0), single(0.0, x0))
+    xa = rk4(coupled, x0, 0.0, 1e-6, 500)
+    xb = rk4(single, x0, 0.0, 1e-6, 500)
+    nominal = _get(loop.getNominalsOfContinuousStates, nlx)
+    assert np.max(np.abs(xa - xb) / nominal) < 1e-9
+    assert np.max(np.abs(xa - x0) / nominal) > 1e-6, "the states moved"
+    for f in (plant, ctrl, loop):
+        f.terminate()
+        f.freeInstance()
