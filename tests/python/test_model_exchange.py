@@ -15,6 +15,7 @@ plus the fixtures `fmu_dir` / `fmu_path` of conftest.py).
 """
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -110,8 +111,10 @@ def test_euler_with_fmpys_default_step_ends_cleanly(fmu_path, model):
 def test_euler_with_a_stable_step_follows_cvode(fmu_path, model, h, stop):
     log = Log()
     kw = dict(fmi_type="ModelExchange", stop_time=stop, output=["x1", "z1", "u"], logger=log)
-    eu = simulate_fmu(fmu_path(model), solver="Euler", step_size=h, output_interval=h * 100, **kw)
-    cv = simulate_fmu(fmu_path(model), solver="CVode", relative_tolerance=RTOL, output_interval=h * 100, **kw)
+    # fmpy's Euler takes one step per output interval
+    eu = simulate_fmu(fmu_path(model), solver="Euler", step_size=h, output_interval=h, **kw)
+    cv = simulate_fmu(fmu_path(model), solver="CVode", relative_tolerance=RTOL, output_interval=h,
+                      record_events=False, **kw)
     assert eu["time"][-1] == pytest.approx(stop), log.text()
     n = min(len(eu), len(cv))
     # Euler's global error is first order: O(h) relative to the range of each signal
@@ -122,7 +125,7 @@ def test_euler_with_a_stable_step_follows_cvode(fmu_path, model, h, stop):
 
 @pytest.mark.parametrize("model", MODELS)
 def test_command_line(fmu_path, tmp_path, model):
-    fmpy = [sys.executable, "-m", "fmpy.command_line"]
+    fmpy = [str(Path(sys.executable).with_name("fmpy"))]
     for extra, stop in [([], "5"), (["--solver", "Euler"], None)]:
         out = tmp_path / f"{model}-{len(extra)}.csv"
         cmd = fmpy + ["simulate", "--interface-type", "ModelExchange", fmu_path(model),
