@@ -25,7 +25,16 @@ static double now(void) {
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-#define LOAD(T, var, sym) T var = (T)dlsym(lib, sym); if (!var) { fprintf(stderr, "missing %s\n", sym); return 2; }
+typedef fmi2Component (*InstantiateFn)(const char *, int, const char *, const char *, const fmi2CallbackFunctions *, int, int);
+typedef fmi2Status (*SetupFn)(fmi2Component, int, double, double, int, double);
+typedef fmi2Status (*CallFn)(fmi2Component);
+typedef fmi2Status (*EventFn)(fmi2Component, fmi2EventInfo *);
+typedef fmi2Status (*TimeFn)(fmi2Component, double);
+typedef fmi2Status (*SetVecFn)(fmi2Component, const double *, size_t);
+typedef fmi2Status (*GetVecFn)(fmi2Component, double *, size_t);
+typedef void (*FreeFn)(fmi2Component);
+
+#define LOAD(T, var, sym) T var; *(void **)(&var) = dlsym(lib, sym); if (!var) { fprintf(stderr, "missing %s\n", sym); return 2; }
 
 int main(int argc, char **argv) {
     if (argc < 6) { fprintf(stderr, "usage: %s LIB GUID NX NZ N\n", argv[0]); return 2; }
@@ -33,18 +42,18 @@ int main(int argc, char **argv) {
     if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
     size_t nx = (size_t)atol(argv[3]), nz = (size_t)atol(argv[4]);
     long n = atol(argv[5]);
-    LOAD(fmi2Component (*)(const char *, int, const char *, const char *, const fmi2CallbackFunctions *, int, int), inst, "fmi2Instantiate");
-    LOAD(fmi2Status (*)(fmi2Component, int, double, double, int, double), setup, "fmi2SetupExperiment");
-    LOAD(fmi2Status (*)(fmi2Component), enter, "fmi2EnterInitializationMode");
-    LOAD(fmi2Status (*)(fmi2Component), exitinit, "fmi2ExitInitializationMode");
-    LOAD(fmi2Status (*)(fmi2Component, fmi2EventInfo *), nds, "fmi2NewDiscreteStates");
-    LOAD(fmi2Status (*)(fmi2Component), ectm, "fmi2EnterContinuousTimeMode");
-    LOAD(fmi2Status (*)(fmi2Component, double), settime, "fmi2SetTime");
-    LOAD(fmi2Status (*)(fmi2Component, const double *, size_t), setx, "fmi2SetContinuousStates");
-    LOAD(fmi2Status (*)(fmi2Component, double *, size_t), getx, "fmi2GetContinuousStates");
-    LOAD(fmi2Status (*)(fmi2Component, double *, size_t), getdx, "fmi2GetDerivatives");
-    LOAD(fmi2Status (*)(fmi2Component, double *, size_t), getz, "fmi2GetEventIndicators");
-    LOAD(void (*)(fmi2Component), freeinst, "fmi2FreeInstance");
+    LOAD(InstantiateFn, inst, "fmi2Instantiate");
+    LOAD(SetupFn, setup, "fmi2SetupExperiment");
+    LOAD(CallFn, enter, "fmi2EnterInitializationMode");
+    LOAD(CallFn, exitinit, "fmi2ExitInitializationMode");
+    LOAD(EventFn, nds, "fmi2NewDiscreteStates");
+    LOAD(CallFn, ectm, "fmi2EnterContinuousTimeMode");
+    LOAD(TimeFn, settime, "fmi2SetTime");
+    LOAD(SetVecFn, setx, "fmi2SetContinuousStates");
+    LOAD(GetVecFn, getx, "fmi2GetContinuousStates");
+    LOAD(GetVecFn, getdx, "fmi2GetDerivatives");
+    LOAD(GetVecFn, getz, "fmi2GetEventIndicators");
+    LOAD(FreeFn, freeinst, "fmi2FreeInstance");
     fmi2CallbackFunctions cb = {0};
     fmi2Component c = inst("bench", 0, argv[2], NULL, &cb, 0, 0);
     if (!c) { fprintf(stderr, "instantiate failed\n"); return 3; }

@@ -473,7 +473,7 @@ fn unknown_and_mistyped_value_references() {
     for e in real_models() {
         let mut fmu = Fmu::new(e);
         let n = fmu.desc.variables.len() as u32;
-        let unknown = [n, n + 1, 1000, i32::MAX as u32, u32::MAX - 1, u32::MAX];
+        let unknown = [n, n + 1, n + 1000, i32::MAX as u32, u32::MAX - 1, u32::MAX];
         type Getter =
             unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut i32) -> fmi2Status;
         let funcs = [
