@@ -2,7 +2,8 @@
 //! [`super`] (a child module of `exports`: the same component check, pointer and array
 //! checks and panic guard, [`guarded!`]).
 
-use super::{array_in, array_out, guard, pointer_out, Component};
+use super::{guard, Component};
+use crate::fmi2::args::{array_in, array_out, pointer_out};
 use crate::fmi2::me::EventInfo;
 use crate::fmi2::outcome::Outcome;
 use crate::fmi2::state::Function;

@@ -10,6 +10,9 @@
 //! - [`snapshot`]: FMU states and their byte images; [`layer`]: the layer's part of an
 //!   instance state (saved in snapshots); [`clock`]: drift-free time; [`uri`]: the
 //!   resource-location parser.
+//! - [`args`]: the argument checks at the C boundary (`array_in`, `array_out`,
+//!   `pointer_out`: NULL, alignment and length checks, each failure a logged Error naming
+//!   the argument).
 //! - The value tables are the models' variable tables ([`crate::variables`]), reached
 //!   through [`crate::dyn_model::DynModel`]; ranges are checked by
 //!   [`crate::variables::check_range`] only.
@@ -22,6 +25,9 @@
 //!   settability, stepping, FMU states) over any `Box<dyn DynModel>`; it serves the
 //!   interface chosen at instantiation ([`layer::Interface`]) and checks every call against
 //!   that interface's table.
+//! - [`exports`]: the 44 `#[no_mangle] extern "C"` functions (34 CS + common, and the 10 of
+//!   Model Exchange in `exports::me_exports`): the component and snapshot cookies, the
+//!   argument checks of [`args`], then one call of the core.
 //!
 //! FMI 2.0 Model Exchange face (same core, same value tables, snapshots and checks):
 //! - [`me_state`]: the ME state machine as one table ([`me_state::ME_STATE_TABLE`]:
@@ -30,13 +36,9 @@
 //! - [`me`]: the 10 ME calls as methods of [`instance::Instance`] (time, continuous states,
 //!   derivatives, event indicators, nominals, event iteration), over the models'
 //!   [`crate::model::ModelExchange`] hooks.
-//! - `exports::me_exports`: the 10 ME `extern "C"` functions (same guard and checks).
 //!
-//! - [`exports`]: the 44 `#[no_mangle] extern "C"` functions: pointer and length checks
-//!   (`slice_in`, `slice_out`, `out_ref`, the component and snapshot cookies), then one
-//!   call of the core.
-//!
-//! Where the `unsafe` is: the exported functions and their pointer helpers ([`exports`]);
+//! Where the `unsafe` is: the exported functions ([`exports`]) and the argument checks
+//! ([`args`]);
 //! the call of the master's C-variadic logger and the `unsafe impl Send for Logger`
 //! ([`logger`]); one unit test of [`snapshot`] that reads the cookie of a dropped state; and
 //! the test support ([`test_support`], feature `test-support`, not in a shipped FMU).
@@ -46,7 +48,7 @@
 //! ```text
 //! fmi2SetReal(c, vr, nvr, value)                       exports.rs
 //!   guarded!/guard(c, f, body)  component cookie check, catch_unwind
-//!     body: slice_in(vr, nvr)?, slice_in(value, nvr)?  (Err(bad_array(..)): logged Error)
+//!     body: array_in(vr, nvr)?, array_in(value, nvr)?  args.rs (Err: logged Error)
 //!           Instance::set_real(vr, values)             instance.rs
 //!             Instance::call(f, |inst| ..)             state-table check (state.rs)
 //!               check_settable: type, settable(meta, phase), finite, check_range
@@ -113,6 +115,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(clippy::undocumented_unsafe_blocks)]
 
+pub mod args;
 pub mod clock;
 pub mod exports;
 pub mod instance;
