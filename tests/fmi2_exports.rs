@@ -140,7 +140,8 @@ fn wrong_guid_returns_null_and_logs() {
 
 #[test]
 fn wrong_fmu_type_returns_null() {
-    for t in [fmi2ModelExchange, 7, -1] {
+    // fmi2ModelExchange (0) and fmi2CoSimulation (1) are served (tests/me_model_exchange.rs)
+    for t in [7, -1, 2] {
         let rec = Recorder::default();
         let cb = callbacks(&rec);
         let name = CString::new("inst").unwrap();
@@ -160,7 +161,10 @@ fn wrong_fmu_type_returns_null() {
             m.starts_with(&format!("fmi2Instantiate: fmuType = {t} ")),
             "{m}"
         );
-        assert!(m.contains("Co-Simulation only"), "{m}");
+        assert!(
+            m.contains("fmi2ModelExchange = 0 and fmi2CoSimulation = 1"),
+            "{m}"
+        );
     }
 }
 

@@ -82,8 +82,9 @@ typedef struct {
 } fmi2CallbackFunctions;
 enum { OK = 0, WARNING = 1, DISCARD = 2, ERR = 3 };
 
-/* Every function of the FMI 2.0 Co-Simulation interface (FMI 2.0.x, section 2.1 and 4.2). */
-static const char *const FMI2_CS_FUNCTIONS[] = {
+/* Every function of the FMI 2.0 Co-Simulation and Model Exchange interfaces (FMI 2.0.x,
+ * sections 2.1, 3.2 and 4.2): one library serves both. */
+static const char *const FMI2_FUNCTIONS[] = {
     "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate",
     "fmi2FreeInstance", "fmi2SetupExperiment", "fmi2EnterInitializationMode",
     "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal", "fmi2GetInteger",
@@ -93,8 +94,12 @@ static const char *const FMI2_CS_FUNCTIONS[] = {
     "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives",
     "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus",
     "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    "fmi2EnterEventMode", "fmi2NewDiscreteStates", "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep", "fmi2SetTime", "fmi2SetContinuousStates",
+    "fmi2GetDerivatives", "fmi2GetEventIndicators", "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 };
-#define N_FUNCTIONS (sizeof FMI2_CS_FUNCTIONS / sizeof FMI2_CS_FUNCTIONS[0])
+#define N_FUNCTIONS (sizeof FMI2_FUNCTIONS / sizeof FMI2_FUNCTIONS[0])
 
 static struct {
     const char *(*GetTypesPlatform)(void);
@@ -261,10 +266,10 @@ static int do_check(const Model *m, Library lib) {
     /* every FMI 2.0 CS function is exported */
     size_t present = 0;
     for (size_t i = 0; i < N_FUNCTIONS; i++) {
-        if (lib_sym(lib, FMI2_CS_FUNCTIONS[i])) present++;
-        else printf("missing symbol %s\n", FMI2_CS_FUNCTIONS[i]);
+        if (lib_sym(lib, FMI2_FUNCTIONS[i])) present++;
+        else printf("missing symbol %s\n", FMI2_FUNCTIONS[i]);
     }
-    check(present == N_FUNCTIONS, "exports", "%zu of %zu FMI 2.0 CS functions", present, N_FUNCTIONS);
+    check(present == N_FUNCTIONS, "exports", "%zu of %zu FMI 2.0 functions", present, N_FUNCTIONS);
     check(!strcmp(F.GetTypesPlatform(), "default"), "types-platform", "%s", F.GetTypesPlatform());
     check(!strcmp(F.GetVersion(), "2.0"), "version", "%s", F.GetVersion());
 
