@@ -30,7 +30,7 @@ use servo_fmu::closed_loop::ClosedLoop;
 use servo_fmu::controller::Measurement;
 
 use servo_fmu::fmus::{HydraulicServo, TvblfController};
-use servo_fmu::model::{Model, ModelError};
+use servo_fmu::model::{Model, ModelError, ModelExchange};
 use servo_fmu::presets;
 use servo_fmu::variables::Causality;
 
@@ -67,7 +67,7 @@ struct Outcome {
     x_usage: [f64; 3],
 }
 
-fn set_by_name<M: Model>(m: &mut M, name: &str, value: f64) {
+fn set_by_name<M: Model + ModelExchange>(m: &mut M, name: &str, value: f64) {
     use servo_fmu::dyn_model::DynModel;
     let vr = M::variables()
         .iter()
