@@ -102,61 +102,61 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="load.m" valueReference="12" description="Moving mass m [M1]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="40"/>
+      <Real unit="kg" min="0.001" max="100000" start="40"/>
     </ScalarVariable>
     <ScalarVariable name="load.b" valueReference="13" description="Viscous friction coefficient b (the paper&apos;s rho) [M1]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="80"/>
+      <Real unit="N.s/m" min="0" max="1e7" start="80"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.A" valueReference="14" description="Piston area A [M1], [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" min="0" start="2e-4"/>
+      <Real unit="m2" min="1e-6" max="1" start="2e-4"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.V01" valueReference="15" description="Dead volume of chamber 1 at x = 0, V1 = V01 + A x [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" min="0" start="4e-5"/>
+      <Real unit="m3" min="1e-9" max="1" start="4e-5"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.V02" valueReference="16" description="Dead volume of chamber 2 at x = 0, V2 = V02 - A x [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" min="0" start="4e-5"/>
+      <Real unit="m3" min="1e-9" max="1" start="4e-5"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.Cm" valueReference="17" description="Internal leakage coefficient Cm [M4], [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m5/(N.s)" min="0" start="1e-12"/>
+      <Real unit="m5/(N.s)" min="0" max="1e-9" start="1e-12"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.stroke" valueReference="18" description="Half stroke: |x| must stay below it and keep V1, V2 &gt; 0 (model.md 1.3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.1"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="oil.Bv" valueReference="19" description="Effective bulk modulus Bv [M4], [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="MPa" min="0" start="2e8"/>
+      <Real unit="Pa" displayUnit="MPa" min="1e7" max="1e10" start="2e8"/>
     </ScalarVariable>
     <ScalarVariable name="supply.Ps" valueReference="20" description="Supply pressure Ps [M2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="7000000"/>
+      <Real unit="Pa" displayUnit="bar" min="100000" max="1e9" start="7000000"/>
     </ScalarVariable>
     <ScalarVariable name="supply.Pr" valueReference="21" description="Return (tank) pressure Pr [M2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="0"/>
+      <Real unit="Pa" displayUnit="bar" min="0" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="valve.Kf" valueReference="22" description="Valve flow gain Kf = kf ks [M2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.V.Pa0.5)" min="0" start="1.2e-8"/>
+      <Real unit="m3/(s.V.Pa0.5)" min="1e-13" max="1e-5" start="1.2e-8"/>
     </ScalarVariable>
     <ScalarVariable name="valve.u_max" valueReference="23" description="Command saturation |u| &lt;= u_max (model.md 1.2); 0 = no saturation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" min="0" start="10"/>
+      <Real unit="V" min="0" max="1000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="valve.tau" valueReference="24" description="Spool time constant tau_v of the first-order spool lag (model.md 1.2); 0 = static spool" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0"/>
+      <Real unit="s" min="0" max="10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="x_start" valueReference="25" description="Initial piston position x(0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v_start" valueReference="26" description="Initial piston velocity x&apos;(0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="mm/s" start="0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P1_start" valueReference="27" description="Initial chamber 1 pressure P1(0) (lumped: PL(0) = P1(0) - P2(0))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="3500000"/>
+      <Real unit="Pa" displayUnit="bar" min="0" max="1e9" start="3500000"/>
     </ScalarVariable>
     <ScalarVariable name="P2_start" valueReference="28" description="Initial chamber 2 pressure P2(0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="3500000"/>
+      <Real unit="Pa" displayUnit="bar" min="0" max="1e9" start="3500000"/>
     </ScalarVariable>
     <ScalarVariable name="solver.step" valueReference="29" description="Internal fixed RK4 step; communication steps are cut into steps of this size plus a shorter last one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="1e-4"/>
+      <Real unit="s" min="1e-7" max="0.1" start="1e-4"/>
     </ScalarVariable>
     <ScalarVariable name="disturbance.w_amp" valueReference="30" description="Amplitude of the built-in flow modelling error w(t) = w_amp (sin t + 2) [M4], [M5] (model.md 4.2, as in ServoLoop); Q_error adds to it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/s" start="2e-7"/>
+      <Real unit="m3/s" min="-0.01" max="0.01" start="2e-7"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

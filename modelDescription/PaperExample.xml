@@ -112,142 +112,142 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="reference.Ad" valueReference="21" description="Amplitude Ad of the built-in reference yd = Ad atan(sin(wd t))(1 - e^-t) [M7]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="40"/>
+      <Real unit="mm" min="-10000" max="10000" start="40"/>
     </ScalarVariable>
     <ScalarVariable name="reference.wd" valueReference="22" description="Frequency wd of the built-in reference [M7]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="1.2566370614359172"/>
+      <Real unit="rad/s" min="0" max="1000" start="1.2566370614359172"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.c1" valueReference="23" description="Centre c1 of the position constraint k_b1 = c1 + a1 sin(w_k t) [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="0" start="40"/>
+      <Real unit="mm" min="0.001" max="10000" start="40"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.c2" valueReference="24" description="Centre c2 of the velocity constraint k_b2 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm/s" min="0" start="60"/>
+      <Real unit="mm/s" min="0.001" max="100000" start="60"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.c3" valueReference="25" description="Centre c3 of the acceleration constraint k_b3 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm/s2" min="0" start="150"/>
+      <Real unit="mm/s2" min="0.001" max="1e8" start="150"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.a1" valueReference="26" description="Amplitude a1 of k_b1 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="2"/>
+      <Real unit="mm" min="-10000" max="10000" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.a2" valueReference="27" description="Amplitude a2 of k_b2 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm/s" start="2"/>
+      <Real unit="mm/s" min="-100000" max="100000" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.a3" valueReference="28" description="Amplitude a3 of k_b3 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm/s2" start="4"/>
+      <Real unit="mm/s2" min="-1e8" max="1e8" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.w" valueReference="29" description="Frequency w_k of the constraints [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="5"/>
+      <Real unit="rad/s" min="0" max="1000" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.D1" valueReference="30" description="Offset D1 of the error barrier k_a1 = k_b1 - D1 [M9]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="0" start="0"/>
+      <Real unit="mm" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.D2" valueReference="31" description="Offset D2 of the error barrier k_a2 = k_b2 - D2 [M9]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm/s" min="0" start="0"/>
+      <Real unit="mm/s" min="0" max="100000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.D3" valueReference="32" description="Offset D3 of the error barrier k_a3 = k_b3 - D3 [M9]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm/s2" min="0" start="0"/>
+      <Real unit="mm/s2" min="0" max="1e8" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma1" valueReference="33" description="Constant gain gamma1 of beta1 = gamma1 + gbar1 (20), [M10]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="10"/>
+      <Real unit="1/s" min="0.001" max="100000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma2" valueReference="34" description="Constant gain gamma2 (20), [M11]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="3"/>
+      <Real unit="1/s" min="0.001" max="100000" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma3" valueReference="35" description="Constant gain gamma3 (20), [M13]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="6"/>
+      <Real unit="1/s" min="0.001" max="100000" start="6"/>
     </ScalarVariable>
     <ScalarVariable name="gain.delta1" valueReference="36" description="delta1 of gbar1 = sqrt(r1^2 + delta1) (20)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0" start="0.8"/>
+      <Real unit="1/s2" min="1e-6" max="1000000" start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="gain.delta2" valueReference="37" description="delta2 of gbar2 (20)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0" start="0.7"/>
+      <Real unit="1/s2" min="1e-6" max="1000000" start="0.7"/>
     </ScalarVariable>
     <ScalarVariable name="gain.delta3" valueReference="38" description="delta3 of gbar3 (20)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0" start="0.6"/>
+      <Real unit="1/s2" min="1e-6" max="1000000" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.Theta1" valueReference="39" description="Adaptation gain Theta1 of W1 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="3"/>
+      <Real min="0" max="1000000" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.Theta2" valueReference="40" description="Adaptation gain Theta2 of W2 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="2"/>
+      <Real min="0" max="1000000" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.Theta3" valueReference="41" description="Adaptation gain Theta3 of W3 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="2"/>
+      <Real min="0" max="1000000" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.sigma1" valueReference="42" description="sigma-modification sigma1 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="2"/>
+      <Real unit="1/s" min="0" max="1000" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.sigma2" valueReference="43" description="sigma-modification sigma2 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.3"/>
+      <Real unit="1/s" min="0" max="1000" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.sigma3" valueReference="44" description="sigma-modification sigma3 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.5"/>
+      <Real unit="1/s" min="0" max="1000" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.M1" valueReference="45" description="Norm projection bound M of W1 (model.md 3.3); 0 = no projection" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+      <Real min="0" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.M2" valueReference="46" description="Norm projection bound M of W2 (model.md 3.3); 0 = no projection" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+      <Real min="0" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.mf3" valueReference="47" description="Floor m_f3 of every W3 component (model.md 3.3, Remark 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="3"/>
+      <Real min="0" max="1e9" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.W1_start" valueReference="48" description="Initial weight W1(0) of every node of network 1 (estimates f1 of [M6])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-100"/>
+      <Real min="-1e9" max="1e9" start="-100"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.W2_start" valueReference="49" description="Initial weight W2(0) of every node of network 2 (estimates f2 of [M6])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="20"/>
+      <Real min="-1e9" max="1e9" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.W3_start" valueReference="50" description="Initial weight W3(0) of every node of network 3 (estimates f3 of [M6])" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="10"/>
+      <Real min="0" max="1e9" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="net.gaussian" valueReference="51" description="false: one node with a constant basis value per network (the paper&apos;s); true: Gaussian RBF nodes on a grid (model.md 3.2)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="net.grid1" valueReference="52" description="Gaussian centres along X1 = x1/net.scale_x1 (nodes = grid1 grid2 grid3 &lt;= 256)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="256" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.grid2" valueReference="53" description="Gaussian centres along X2 = x2/net.scale_x2" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="256" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.grid3" valueReference="54" description="Gaussian centres along X3 = x3/net.scale_x3" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="256" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.scale_x1" valueReference="55" description="Normalisation of the network input X1 = x1/scale_x1; 0 removes x1 from X" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="0" start="0"/>
+      <Real unit="mm" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="net.scale_x2" valueReference="56" description="Normalisation of X2 = x2/scale_x2; 0 removes x2 from X" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm/s" min="0" start="0"/>
+      <Real unit="mm/s" min="0" max="100000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="net.scale_x3" valueReference="57" description="Normalisation of X3 = x3/scale_x3; 0 removes x3 from X" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm/s2" min="0" start="0"/>
+      <Real unit="mm/s2" min="0" max="1e8" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="net.span" valueReference="58" description="Centres spread over [-span, span] in each normalised input" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0.001" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.width" valueReference="59" description="Gaussian width eta (normalised units) (12)-(13)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0.001" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.normalized" valueReference="60" description="Normalise the Gaussians to a partition of unity" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="net.Phi1" valueReference="61" description="Basis amplitude of network 1: Phi1 = Phi1 phi(X) (paper: constant 0.2)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.2"/>
+      <Real min="1e-6" max="1000" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="net.Phi2" valueReference="62" description="Basis amplitude of network 2 (paper: 0.4)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.4"/>
+      <Real min="1e-6" max="1000" start="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="net.Phi3" valueReference="63" description="Basis amplitude of network 3 (paper: 0.06)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.06"/>
+      <Real min="1e-6" max="1000" start="0.06"/>
     </ScalarVariable>
     <ScalarVariable name="command.u_max" valueReference="64" description="Saturation of the controller&apos;s command |u| &lt;= u_max; 0 = none" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" min="0" start="0"/>
+      <Real unit="V" min="0" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="disturbance.w_amp" valueReference="65" description="Amplitude of the flow modelling error w(t) = w_amp (sin t + 2) [M4], [M5] (model.md 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/s" start="1"/>
+      <Real unit="m3/s" min="-1000" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="solver.step" valueReference="66" description="Internal fixed RK4 step of plant and weights (u held over each step, model.md 3.3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0.001"/>
+      <Real unit="s" min="1e-7" max="0.1" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

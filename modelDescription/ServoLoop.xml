@@ -148,202 +148,202 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="load.m" valueReference="24" description="Moving mass m [M1]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="40"/>
+      <Real unit="kg" min="0.001" max="100000" start="40"/>
     </ScalarVariable>
     <ScalarVariable name="load.b" valueReference="25" description="Viscous friction coefficient b (the paper&apos;s rho) [M1]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="80"/>
+      <Real unit="N.s/m" min="0" max="1e7" start="80"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.A" valueReference="26" description="Piston area A [M1], [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" min="0" start="2e-4"/>
+      <Real unit="m2" min="1e-6" max="1" start="2e-4"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.V01" valueReference="27" description="Dead volume of chamber 1 at x = 0, V1 = V01 + A x [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" min="0" start="4e-5"/>
+      <Real unit="m3" min="1e-9" max="1" start="4e-5"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.V02" valueReference="28" description="Dead volume of chamber 2 at x = 0, V2 = V02 - A x [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" min="0" start="4e-5"/>
+      <Real unit="m3" min="1e-9" max="1" start="4e-5"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.Cm" valueReference="29" description="Internal leakage coefficient Cm [M4], [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m5/(N.s)" min="0" start="1e-12"/>
+      <Real unit="m5/(N.s)" min="0" max="1e-9" start="1e-12"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.stroke" valueReference="30" description="Half stroke: |x| must stay below it and keep V1, V2 &gt; 0 (model.md 1.3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.1"/>
+      <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="oil.Bv" valueReference="31" description="Effective bulk modulus Bv [M4], [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="MPa" min="0" start="2e8"/>
+      <Real unit="Pa" displayUnit="MPa" min="1e7" max="1e10" start="2e8"/>
     </ScalarVariable>
     <ScalarVariable name="supply.Ps" valueReference="32" description="Supply pressure Ps [M2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="7000000"/>
+      <Real unit="Pa" displayUnit="bar" min="100000" max="1e9" start="7000000"/>
     </ScalarVariable>
     <ScalarVariable name="supply.Pr" valueReference="33" description="Return (tank) pressure Pr [M2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="0"/>
+      <Real unit="Pa" displayUnit="bar" min="0" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="valve.Kf" valueReference="34" description="Valve flow gain Kf = kf ks [M2]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.V.Pa0.5)" min="0" start="1.2e-8"/>
+      <Real unit="m3/(s.V.Pa0.5)" min="1e-13" max="1e-5" start="1.2e-8"/>
     </ScalarVariable>
     <ScalarVariable name="valve.u_max" valueReference="35" description="Command saturation |u| &lt;= u_max (model.md 1.2); 0 = no saturation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" min="0" start="10"/>
+      <Real unit="V" min="0" max="1000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="valve.tau" valueReference="36" description="Spool time constant tau_v of the first-order spool lag (model.md 1.2); 0 = static spool" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0"/>
+      <Real unit="s" min="0" max="10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="x_start" valueReference="37" description="Initial piston position x(0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-10" max="10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v_start" valueReference="38" description="Initial piston velocity x&apos;(0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="mm/s" start="0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="P1_start" valueReference="39" description="Initial chamber 1 pressure P1(0) (lumped: PL(0) = P1(0) - P2(0))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="3500000"/>
+      <Real unit="Pa" displayUnit="bar" min="0" max="1e9" start="3500000"/>
     </ScalarVariable>
     <ScalarVariable name="P2_start" valueReference="40" description="Initial chamber 2 pressure P2(0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="3500000"/>
+      <Real unit="Pa" displayUnit="bar" min="0" max="1e9" start="3500000"/>
     </ScalarVariable>
     <ScalarVariable name="reference.external" valueReference="41" description="false: built-in reference yd [M7]; true: yd and its derivatives from the inputs yd, yd_d, yd_dd, yd_ddd" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="reference.Ad" valueReference="42" description="Amplitude Ad of the built-in reference yd = Ad atan(sin(wd t))(1 - e^-t) [M7]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.02"/>
+      <Real unit="m" min="-10" max="10" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="reference.wd" valueReference="43" description="Frequency wd of the built-in reference [M7]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="1.2566370614359172"/>
+      <Real unit="rad/s" min="0" max="1000" start="1.2566370614359172"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.c1" valueReference="44" description="Centre c1 of the position constraint k_b1 = c1 + a1 sin(w_k t) [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.025"/>
+      <Real unit="m" min="1e-6" max="10" start="0.025"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.c2" valueReference="45" description="Centre c2 of the velocity constraint k_b2 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="0.06"/>
+      <Real unit="m/s" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.c3" valueReference="46" description="Centre c3 of the acceleration constraint k_b3 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="0.3"/>
+      <Real unit="m/s2" min="1e-6" max="100000" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.a1" valueReference="47" description="Amplitude a1 of k_b1 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.001"/>
+      <Real unit="m" min="-10" max="10" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.a2" valueReference="48" description="Amplitude a2 of k_b2 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.002"/>
+      <Real unit="m/s" min="-100" max="100" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.a3" valueReference="49" description="Amplitude a3 of k_b3 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="0.01"/>
+      <Real unit="m/s2" min="-100000" max="100000" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.w" valueReference="50" description="Frequency w_k of the constraints [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="5"/>
+      <Real unit="rad/s" min="0" max="1000" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.D1" valueReference="51" description="Offset D1 of the error barrier k_a1 = k_b1 - D1 [M9]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.016"/>
+      <Real unit="m" min="0" max="10" start="0.016"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.D2" valueReference="52" description="Offset D2 of the error barrier k_a2 = k_b2 - D2 [M9]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="0.026"/>
+      <Real unit="m/s" min="0" max="100" start="0.026"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.D3" valueReference="53" description="Offset D3 of the error barrier k_a3 = k_b3 - D3 [M9]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="0.1"/>
+      <Real unit="m/s2" min="0" max="100000" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma1" valueReference="54" description="Constant gain gamma1 of beta1 = gamma1 + gbar1 (20), [M10]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="20"/>
+      <Real unit="1/s" min="0.001" max="100000" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma2" valueReference="55" description="Constant gain gamma2 (20), [M11]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="20"/>
+      <Real unit="1/s" min="0.001" max="100000" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma3" valueReference="56" description="Constant gain gamma3 (20), [M13]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="20"/>
+      <Real unit="1/s" min="0.001" max="100000" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="gain.delta1" valueReference="57" description="delta1 of gbar1 = sqrt(r1^2 + delta1) (20)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0" start="0.8"/>
+      <Real unit="1/s2" min="1e-6" max="1000000" start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="gain.delta2" valueReference="58" description="delta2 of gbar2 (20)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0" start="0.7"/>
+      <Real unit="1/s2" min="1e-6" max="1000000" start="0.7"/>
     </ScalarVariable>
     <ScalarVariable name="gain.delta3" valueReference="59" description="delta3 of gbar3 (20)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0" start="0.6"/>
+      <Real unit="1/s2" min="1e-6" max="1000000" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.Theta1" valueReference="60" description="Adaptation gain Theta1 of W1 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0" max="1000000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.Theta2" valueReference="61" description="Adaptation gain Theta2 of W2 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0" max="1000000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.Theta3" valueReference="62" description="Adaptation gain Theta3 of W3 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1e-5"/>
+      <Real min="0" max="1000000" start="1e-5"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.sigma1" valueReference="63" description="sigma-modification sigma1 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.001"/>
+      <Real unit="1/s" min="0" max="1000" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.sigma2" valueReference="64" description="sigma-modification sigma2 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.001"/>
+      <Real unit="1/s" min="0" max="1000" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.sigma3" valueReference="65" description="sigma-modification sigma3 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.001"/>
+      <Real unit="1/s" min="0" max="1000" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.M1" valueReference="66" description="Norm projection bound M of W1 (model.md 3.3); 0 = no projection" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+      <Real min="0" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.M2" valueReference="67" description="Norm projection bound M of W2 (model.md 3.3); 0 = no projection" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+      <Real min="0" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.mf3" valueReference="68" description="Floor m_f3 of every W3 component (model.md 3.3, Remark 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.18"/>
+      <Real min="0" max="1e9" start="0.18"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.W1_start" valueReference="69" description="Initial weight W1(0) of every node of network 1 (estimates f1 of [M6])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="7996.8"/>
+      <Real min="-1e9" max="1e9" start="7996.8"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.W2_start" valueReference="70" description="Initial weight W2(0) of every node of network 2 (estimates f2 of [M6])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+      <Real min="-1e9" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.W3_start" valueReference="71" description="Initial weight W3(0) of every node of network 3 (estimates f3 of [M6])" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.75"/>
+      <Real min="0" max="1e9" start="0.75"/>
     </ScalarVariable>
     <ScalarVariable name="net.gaussian" valueReference="72" description="false: one node with a constant basis value per network (the paper&apos;s); true: Gaussian RBF nodes on a grid (model.md 3.2)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="net.grid1" valueReference="73" description="Gaussian centres along X1 = x1/net.scale_x1 (nodes = grid1 grid2 grid3 &lt;= 256)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="256" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.grid2" valueReference="74" description="Gaussian centres along X2 = x2/net.scale_x2" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="256" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.grid3" valueReference="75" description="Gaussian centres along X3 = x3/net.scale_x3" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="256" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.scale_x1" valueReference="76" description="Normalisation of the network input X1 = x1/scale_x1; 0 removes x1 from X" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0"/>
+      <Real unit="m" min="0" max="10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="net.scale_x2" valueReference="77" description="Normalisation of X2 = x2/scale_x2; 0 removes x2 from X" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="0"/>
+      <Real unit="m/s" min="0" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="net.scale_x3" valueReference="78" description="Normalisation of X3 = x3/scale_x3; 0 removes x3 from X" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="0"/>
+      <Real unit="m/s2" min="0" max="100000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="net.span" valueReference="79" description="Centres spread over [-span, span] in each normalised input" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0.001" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.width" valueReference="80" description="Gaussian width eta (normalised units) (12)-(13)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0.001" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.normalized" valueReference="81" description="Normalise the Gaussians to a partition of unity" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="net.Phi1" valueReference="82" description="Basis amplitude of network 1: Phi1 = Phi1 phi(X) (paper: constant 0.2)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="1e-6" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.Phi2" valueReference="83" description="Basis amplitude of network 2 (paper: 0.4)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="1e-6" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.Phi3" valueReference="84" description="Basis amplitude of network 3 (paper: 0.06)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="1e-6" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="command.u_max" valueReference="85" description="Saturation of the controller&apos;s command |u| &lt;= u_max; 0 = none" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" min="0" start="10"/>
+      <Real unit="V" min="0" max="1000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="g.Ps" valueReference="86" description="Supply pressure Ps the controller assumes in g = sqrt(max(Ps - sgn(u) PL, floor Ps)/2) [M6], [M13]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="7000000"/>
+      <Real unit="Pa" displayUnit="bar" min="100000" max="1e9" start="7000000"/>
     </ScalarVariable>
     <ScalarVariable name="g.floor" valueReference="87" description="Lower bound of the pressure drop in g as a fraction of Ps (keeps g &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.001"/>
+      <Real min="1e-6" max="1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="disturbance.w_amp" valueReference="88" description="Amplitude of the flow modelling error w(t) = w_amp (sin t + 2) [M4], [M5] (model.md 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/s" start="2e-7"/>
+      <Real unit="m3/s" min="-0.01" max="0.01" start="2e-7"/>
     </ScalarVariable>
     <ScalarVariable name="solver.step" valueReference="89" description="Internal fixed RK4 step of plant and weights (u held over each step, model.md 3.3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="1e-4"/>
+      <Real unit="s" min="1e-7" max="0.1" start="1e-4"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

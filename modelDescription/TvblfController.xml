@@ -130,145 +130,145 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="reference.Ad" valueReference="26" description="Amplitude Ad of the built-in reference yd = Ad atan(sin(wd t))(1 - e^-t) [M7]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.02"/>
+      <Real unit="m" min="-10" max="10" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="reference.wd" valueReference="27" description="Frequency wd of the built-in reference [M7]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="1.2566370614359172"/>
+      <Real unit="rad/s" min="0" max="1000" start="1.2566370614359172"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.c1" valueReference="28" description="Centre c1 of the position constraint k_b1 = c1 + a1 sin(w_k t) [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.025"/>
+      <Real unit="m" min="1e-6" max="10" start="0.025"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.c2" valueReference="29" description="Centre c2 of the velocity constraint k_b2 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="0.06"/>
+      <Real unit="m/s" min="1e-6" max="100" start="0.06"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.c3" valueReference="30" description="Centre c3 of the acceleration constraint k_b3 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="3"/>
+      <Real unit="m/s2" min="1e-6" max="100000" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.a1" valueReference="31" description="Amplitude a1 of k_b1 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.001"/>
+      <Real unit="m" min="-10" max="10" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.a2" valueReference="32" description="Amplitude a2 of k_b2 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.002"/>
+      <Real unit="m/s" min="-100" max="100" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.a3" valueReference="33" description="Amplitude a3 of k_b3 [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="0.01"/>
+      <Real unit="m/s2" min="-100000" max="100000" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.w" valueReference="34" description="Frequency w_k of the constraints [M8]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="5"/>
+      <Real unit="rad/s" min="0" max="1000" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.D1" valueReference="35" description="Offset D1 of the error barrier k_a1 = k_b1 - D1 [M9]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.016"/>
+      <Real unit="m" min="0" max="10" start="0.016"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.D2" valueReference="36" description="Offset D2 of the error barrier k_a2 = k_b2 - D2 [M9]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="0.026"/>
+      <Real unit="m/s" min="0" max="100" start="0.026"/>
     </ScalarVariable>
     <ScalarVariable name="constraint.D3" valueReference="37" description="Offset D3 of the error barrier k_a3 = k_b3 - D3 [M9]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="0.1"/>
+      <Real unit="m/s2" min="0" max="100000" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma1" valueReference="38" description="Constant gain gamma1 of beta1 = gamma1 + gbar1 (20), [M10]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="100"/>
+      <Real unit="1/s" min="0.001" max="100000" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma2" valueReference="39" description="Constant gain gamma2 (20), [M11]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="20"/>
+      <Real unit="1/s" min="0.001" max="100000" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="gain.gamma3" valueReference="40" description="Constant gain gamma3 (20), [M13]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="20"/>
+      <Real unit="1/s" min="0.001" max="100000" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="gain.delta1" valueReference="41" description="delta1 of gbar1 = sqrt(r1^2 + delta1) (20)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0" start="0.8"/>
+      <Real unit="1/s2" min="1e-6" max="1000000" start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="gain.delta2" valueReference="42" description="delta2 of gbar2 (20)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0" start="0.7"/>
+      <Real unit="1/s2" min="1e-6" max="1000000" start="0.7"/>
     </ScalarVariable>
     <ScalarVariable name="gain.delta3" valueReference="43" description="delta3 of gbar3 (20)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0" start="0.6"/>
+      <Real unit="1/s2" min="1e-6" max="1000000" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.Theta1" valueReference="44" description="Adaptation gain Theta1 of W1 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0" max="1000000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.Theta2" valueReference="45" description="Adaptation gain Theta2 of W2 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0" max="1000000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.Theta3" valueReference="46" description="Adaptation gain Theta3 of W3 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1e-5"/>
+      <Real min="0" max="1000000" start="1e-5"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.sigma1" valueReference="47" description="sigma-modification sigma1 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.001"/>
+      <Real unit="1/s" min="0" max="1000" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.sigma2" valueReference="48" description="sigma-modification sigma2 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.001"/>
+      <Real unit="1/s" min="0" max="1000" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.sigma3" valueReference="49" description="sigma-modification sigma3 [M14]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.001"/>
+      <Real unit="1/s" min="0" max="1000" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.M1" valueReference="50" description="Norm projection bound M of W1 (model.md 3.3); 0 = no projection" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+      <Real min="0" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.M2" valueReference="51" description="Norm projection bound M of W2 (model.md 3.3); 0 = no projection" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+      <Real min="0" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.mf3" valueReference="52" description="Floor m_f3 of every W3 component (model.md 3.3, Remark 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.18"/>
+      <Real min="0" max="1e9" start="0.18"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.W1_start" valueReference="53" description="Initial weight W1(0) of every node of network 1 (estimates f1 of [M6])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="7996.8"/>
+      <Real min="-1e9" max="1e9" start="7996.8"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.W2_start" valueReference="54" description="Initial weight W2(0) of every node of network 2 (estimates f2 of [M6])" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+      <Real min="-1e9" max="1e9" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="adapt.W3_start" valueReference="55" description="Initial weight W3(0) of every node of network 3 (estimates f3 of [M6])" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.75"/>
+      <Real min="0" max="1e9" start="0.75"/>
     </ScalarVariable>
     <ScalarVariable name="net.gaussian" valueReference="56" description="false: one node with a constant basis value per network (the paper&apos;s); true: Gaussian RBF nodes on a grid (model.md 3.2)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="net.grid1" valueReference="57" description="Gaussian centres along X1 = x1/net.scale_x1 (nodes = grid1 grid2 grid3 &lt;= 256)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="256" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.grid2" valueReference="58" description="Gaussian centres along X2 = x2/net.scale_x2" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="256" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.grid3" valueReference="59" description="Gaussian centres along X3 = x3/net.scale_x3" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="256" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.scale_x1" valueReference="60" description="Normalisation of the network input X1 = x1/scale_x1; 0 removes x1 from X" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0"/>
+      <Real unit="m" min="0" max="10" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="net.scale_x2" valueReference="61" description="Normalisation of X2 = x2/scale_x2; 0 removes x2 from X" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="0"/>
+      <Real unit="m/s" min="0" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="net.scale_x3" valueReference="62" description="Normalisation of X3 = x3/scale_x3; 0 removes x3 from X" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="0"/>
+      <Real unit="m/s2" min="0" max="100000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="net.span" valueReference="63" description="Centres spread over [-span, span] in each normalised input" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0.001" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.width" valueReference="64" description="Gaussian width eta (normalised units) (12)-(13)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0.001" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.normalized" valueReference="65" description="Normalise the Gaussians to a partition of unity" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="net.Phi1" valueReference="66" description="Basis amplitude of network 1: Phi1 = Phi1 phi(X) (paper: constant 0.2)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="1e-6" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.Phi2" valueReference="67" description="Basis amplitude of network 2 (paper: 0.4)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="1e-6" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="net.Phi3" valueReference="68" description="Basis amplitude of network 3 (paper: 0.06)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="1e-6" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="command.u_max" valueReference="69" description="Saturation of the controller&apos;s command |u| &lt;= u_max; 0 = none" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" min="0" start="10"/>
+      <Real unit="V" min="0" max="1000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="g.Ps" valueReference="70" description="Supply pressure Ps the controller assumes in g = sqrt(max(Ps - sgn(u) PL, floor Ps)/2) [M6], [M13]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="7000000"/>
+      <Real unit="Pa" displayUnit="bar" min="100000" max="1e9" start="7000000"/>
     </ScalarVariable>
     <ScalarVariable name="g.floor" valueReference="71" description="Lower bound of the pressure drop in g as a fraction of Ps (keeps g &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.001"/>
+      <Real min="1e-6" max="1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="solver.step" valueReference="72" description="Internal fixed RK4 step of the weight integration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="1e-4"/>
+      <Real unit="s" min="1e-7" max="0.1" start="1e-4"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

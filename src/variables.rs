@@ -96,18 +96,36 @@ impl VarMeta {
 }
 
 /// A value outside the range a variable declares (its `min` / `max`, which the XML
-/// declares too).
+/// declares too); it carries the whole range so that the message can name it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum OutOfRange {
-    BelowMin(f64),
-    AboveMax(f64),
+    BelowMin { min: f64, max: Option<f64> },
+    AboveMax { min: Option<f64>, max: f64 },
+}
+
+/// `[min, max]` with a missing bound shown as -inf / inf.
+fn show_range(min: Option<f64>, max: Option<f64>) -> String {
+    let b = |v: Option<f64>, inf: &str| v.map_or(inf.to_owned(), |v| v.to_string());
+    format!("[{}, {}]", b(min, "-inf"), b(max, "inf"))
 }
 
 impl fmt::Display for OutOfRange {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            OutOfRange::BelowMin(min) => write!(f, "is below its min = {min}"),
-            OutOfRange::AboveMax(max) => write!(f, "is above its max = {max}"),
+        match *self {
+            OutOfRange::BelowMin { min, max } => {
+                write!(
+                    f,
+                    "is below its min = {min} (range {})",
+                    show_range(Some(min), max)
+                )
+            }
+            OutOfRange::AboveMax { min, max } => {
+                write!(
+                    f,
+                    "is above its max = {max} (range {})",
+                    show_range(min, Some(max))
+                )
+            }
         }
     }
 }
@@ -117,11 +135,12 @@ impl fmt::Display for OutOfRange {
 /// added to a table row is enforced everywhere. (NaN is not refused here: finiteness is
 /// checked by `fmi2Set*` and by the models' validation.)
 pub fn check_range(meta: &VarMeta, value: f64) -> Result<(), OutOfRange> {
-    if let Some(min) = meta.min.filter(|m| value < *m) {
-        return Err(OutOfRange::BelowMin(min));
+    let (lo, hi) = (meta.min, meta.max);
+    if let Some(min) = lo.filter(|m| value < *m) {
+        return Err(OutOfRange::BelowMin { min, max: hi });
     }
-    if let Some(max) = meta.max.filter(|m| value > *m) {
-        return Err(OutOfRange::AboveMax(max));
+    if let Some(max) = hi.filter(|m| value > *m) {
+        return Err(OutOfRange::AboveMax { min: lo, max });
     }
     Ok(())
 }

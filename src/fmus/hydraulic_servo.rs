@@ -227,17 +227,22 @@ fn table() -> Vec<Variable<HydraulicServo>> {
         .display("L/min"),
     ];
     v.extend(rows::plant_rows::<M>());
-    v.push(
-        param("solver.step", "Internal fixed RK4 step; communication steps are cut into steps of this size plus a shorter last one", Some("s"), |s: &M| s.step, |s, v| s.step = v)
-            .min(0.0),
-    );
-    v.push(param(
-        "disturbance.w_amp",
-        "Amplitude of the built-in flow modelling error w(t) = w_amp (sin t + 2) [M4], [M5] (model.md 4.2, as in ServoLoop); Q_error adds to it",
-        Some("m3/s"),
-        |s: &M| s.w_amp,
-        |s, v| s.w_amp = v,
+    v.push(rows::solver_step(
+        "Internal fixed RK4 step; communication steps are cut into steps of this size plus a shorter last one",
+        |s: &M| s.step,
+        |s, v| s.step = v,
     ));
+    let w = rows::W_AMP_MAX_SI;
+    v.push(
+        param(
+            "disturbance.w_amp",
+            "Amplitude of the built-in flow modelling error w(t) = w_amp (sin t + 2) [M4], [M5] (model.md 4.2, as in ServoLoop); Q_error adds to it",
+            Some("m3/s"),
+            |s: &M| s.w_amp,
+            |s, v| s.w_amp = v,
+        )
+        .range(-w, w),
+    );
     v
 }
 

@@ -260,8 +260,8 @@ fn loop_outputs<K: LoopKind>(l: [&'static str; 3], pressures: bool) -> Vec<Varia
     v
 }
 
-/// Loop parameters common to both kinds: disturbance and solver step.
-fn loop_params<K: LoopKind>(flow_unit: &'static str) -> Vec<Variable<LoopFmu<K>>> {
+/// Loop parameters common to both kinds: disturbance (|w_amp| <= `w_max`) and solver step.
+fn loop_params<K: LoopKind>(flow_unit: &'static str, w_max: f64) -> Vec<Variable<LoopFmu<K>>> {
     use rows::param;
     vec![
         param(
@@ -270,15 +270,13 @@ fn loop_params<K: LoopKind>(flow_unit: &'static str) -> Vec<Variable<LoopFmu<K>>
             Some(flow_unit),
             |s: &LoopFmu<K>| s.preset.w_amp,
             |s, v| s.preset.w_amp = v,
-        ),
-        param(
-            "solver.step",
+        )
+        .range(-w_max, w_max),
+        rows::solver_step(
             "Internal fixed RK4 step of plant and weights (u held over each step, model.md 3.3)",
-            Some("s"),
             |s: &LoopFmu<K>| s.preset.step,
             |s, v| s.preset.step = v,
-        )
-        .min(0.0),
+        ),
     ]
 }
 
@@ -328,7 +326,7 @@ impl LoopKind for ServoLoopKind {
             v.extend(rows::plant_rows::<ServoLoop>());
             v.extend(rows::controller_rows::<ServoLoop>(["m", "m/s", "m/s2"]));
             v.extend(rows::g_pressure_rows::<ServoLoop>());
-            v.extend(loop_params::<ServoLoopKind>("m3/s"));
+            v.extend(loop_params::<ServoLoopKind>("m3/s", rows::W_AMP_MAX_SI));
             v
         })
     }
@@ -357,7 +355,7 @@ impl LoopKind for PaperKind {
             v.extend(rows::controller_rows::<PaperExample>([
                 "mm", "mm/s", "mm/s2",
             ]));
-            v.extend(loop_params::<PaperKind>("m3/s"));
+            v.extend(loop_params::<PaperKind>("m3/s", rows::W_AMP_MAX_PAPER));
             v
         })
     }

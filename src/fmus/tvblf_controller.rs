@@ -208,7 +208,7 @@ const DEP_NET: Dependencies = Dependencies::On(&[X, V, A]);
 const NO: Dependencies = Dependencies::None;
 
 fn table() -> Vec<Variable<TvblfController>> {
-    use rows::{bool_output, input, output, param};
+    use rows::{bool_output, input, output};
     type M = TvblfController;
     let mut v = vec![
         input(
@@ -395,16 +395,11 @@ fn table() -> Vec<Variable<TvblfController>> {
     ];
     v.extend(rows::controller_rows::<M>(["m", "m/s", "m/s2"]));
     v.extend(rows::g_pressure_rows::<M>());
-    v.push(
-        param(
-            "solver.step",
-            "Internal fixed RK4 step of the weight integration",
-            Some("s"),
-            |s: &M| s.step,
-            |s, v| s.step = v,
-        )
-        .min(0.0),
-    );
+    v.push(rows::solver_step(
+        "Internal fixed RK4 step of the weight integration",
+        |s: &M| s.step,
+        |s, v| s.step = v,
+    ));
     v
 }
 
