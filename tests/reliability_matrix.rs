@@ -746,10 +746,28 @@ fn values_of_every_input_and_parameter() {
                 VarType::Integer => {
                     for x in [0, -1, 1, 2, 256, 257, 1 << 20, i32::MAX, i32::MIN] {
                         fmu.reset();
+                        fmu.rec.clear();
                         let s = fmu.set_integer(&[v.vr], &[x]);
-                        let r = ensure(s == OK, || format!("Set gave {s:?}"))
-                            .and_then(|_| run_defined(&mut fmu, false, 3))
-                            .and_then(|_| fmu.usable(2));
+                        let xf = f64::from(x);
+                        let below = v.meta.min.is_some_and(|lo| xf < lo);
+                        let above = v.meta.max.is_some_and(|hi| xf > hi);
+                        let r = if below || above {
+                            let bound = if below {
+                                "below its min"
+                            } else {
+                                "above its max"
+                            };
+                            refused(
+                                &mut fmu,
+                                s,
+                                "fmi2SetInteger",
+                                &format!("{name} (vr {}) = {x} is {bound}", v.vr),
+                            )
+                        } else {
+                            ensure(s == OK, || format!("Set gave {s:?}"))
+                                .and_then(|_| run_defined(&mut fmu, false, 3))
+                        };
+                        let r = r.and_then(|_| fmu.usable(2));
                         m.case(
                             "fmi2SetInteger",
                             format!("{} {name} = {x}", e.model_identifier),
@@ -836,13 +854,16 @@ fn enter_step_failed(fmu: &mut Fmu) -> bool {
         fmu.set_real(&[vr], &[1e300]);
         return (0..50).any(|_| fmu.step(fmu.h) == DISCARD);
     }
-    // no input: a legal but absurd adaptation gain makes the weights overflow
-    for (n, x) in [
-        ("adapt.Theta1", 1e300),
-        ("gain.gamma1", 1e300),
-        ("adapt.sigma1", 1e300),
+    // no input: a legal but extreme parameter (at the max of its declared range: a flow
+    // error or a reference far beyond the constraints) drives an error across its barrier
+    for n in [
+        "disturbance.w_amp",
+        "reference.Ad",
+        "adapt.Theta1",
+        "gain.gamma1",
     ] {
         let Some(vr) = find(fmu, n) else { continue };
+        let x = fmu.desc.variables[vr as usize].meta.max.unwrap_or(1e300);
         fmu.reset();
         fmu.set_real(&[vr], &[x]);
         if [fmu.setup(), fmu.enter(), fmu.exit()]
@@ -1475,12 +1496,21 @@ fn scalar_arguments() {
                 refused(&mut fmu, s, "fmi2DoStep", "communicationStepSize"),
             );
         }
-        // a step so long (or a solver step so short) that it would not return for hours
+        // a step so long (or a solver step so short) that it would not return for hours:
+        // solver.step cannot go below its declared min any more (1e-300 is refused at
+        // fmi2SetReal), so the shortest legal solver step with a long communication step
+        let smallest = fmu
+            .desc
+            .variables
+            .iter()
+            .find(|v| v.meta.name == "solver.step")
+            .and_then(|v| v.meta.min)
+            .expect("solver.step has a min");
         for (h, step) in [
             (1e12, None),
             (f64::MAX, None),
-            (1.0, Some(1e-300)),
-            (1e-3, Some(5e-324)),
+            (1e3, Some(smallest)),
+            (1e12 * smallest, Some(smallest)),
         ] {
             fmu.reset();
             if let Some(st) = step {
