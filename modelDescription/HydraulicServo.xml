@@ -117,7 +117,7 @@
       <Real unit="m3" min="1e-9" max="1" start="4e-5"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.Cm" valueReference="17" description="Internal leakage coefficient Cm [M4], [M5]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m5/(N.s)" min="0" max="1e-9" start="1e-12"/>
+      <Real unit="m5/(N.s)" min="0" max="1e-10" start="1e-12"/>
     </ScalarVariable>
     <ScalarVariable name="cylinder.stroke" valueReference="18" description="Half stroke: |x| must stay below it and keep V1, V2 &gt; 0 (model.md 1.3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="1e-4" max="10" start="0.1"/>

@@ -220,7 +220,7 @@ pub fn plant_rows<M: HasPlant>() -> Vec<Variable<M>> {
         param("cylinder.A", "Piston area A [M1], [M5]", Some("m2"), |s: &M| s.plant().area, |s, v| s.plant_mut().area = v).range(1e-6, 1.0),
         param("cylinder.V01", "Dead volume of chamber 1 at x = 0, V1 = V01 + A x [M5]", Some("m3"), |s: &M| s.plant().v01, |s, v| s.plant_mut().v01 = v).range(1e-9, 1.0),
         param("cylinder.V02", "Dead volume of chamber 2 at x = 0, V2 = V02 - A x [M5]", Some("m3"), |s: &M| s.plant().v02, |s, v| s.plant_mut().v02 = v).range(1e-9, 1.0),
-        param("cylinder.Cm", "Internal leakage coefficient Cm [M4], [M5]", Some("m5/(N.s)"), |s: &M| s.plant().cm, |s, v| s.plant_mut().cm = v).range(0.0, 1e-9),
+        param("cylinder.Cm", "Internal leakage coefficient Cm [M4], [M5]", Some("m5/(N.s)"), |s: &M| s.plant().cm, |s, v| s.plant_mut().cm = v).range(0.0, 1e-10),
         param("cylinder.stroke", "Half stroke: |x| must stay below it and keep V1, V2 > 0 (model.md 1.3)", Some("m"), |s: &M| s.plant().stroke, |s, v| s.plant_mut().stroke = v).range(1e-4, 10.0).display("mm"),
         param("oil.Bv", "Effective bulk modulus Bv [M4], [M5]", pa, |s: &M| s.plant().bv, |s, v| s.plant_mut().bv = v).range(1e7, 1e10).display("MPa"),
         param("supply.Ps", "Supply pressure Ps [M2]", pa, |s: &M| s.plant().ps, |s, v| s.plant_mut().ps = v).range(1e5, 1e9).display("bar"),

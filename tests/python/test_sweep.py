@@ -205,7 +205,8 @@ def test_reused_instance_after_failures_reproduces_a_fresh_instance(loop_fmu):
     first, t_first = _run(loop_fmu, params)
     assert first["ok"], first["message"]
     assert not t_first["reused"]
-    bad_init, t_bad = _run(loop_fmu, {"load.m": 0.0})
+    # in range but against a cross-parameter check (A stroke < V01): refused at init
+    bad_init, t_bad = _run(loop_fmu, {"cylinder.stroke": 1.0})
     assert t_bad["reused"]
     assert bad_init["status"] == "error" and not bad_init["ok"]
     assert bad_init["failed_call"] == "fmi2ExitInitializationMode"
