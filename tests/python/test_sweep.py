@@ -323,8 +323,9 @@ def test_cli_failing_samples_are_reported_not_fatal(loop_fmu, tmp_path):
         assert "barrier crossed" in r["message"]
     assert "by status:" in stdout and "discard" in stdout
 
+    # in range (load.m = 0 is refused at fmi2SetReal now) but against A stroke < V01
     out0, _ = _sweep(tmp_path, "zero", "--fmu", loop_fmu[0], "--samples", "2", "--workers", "1",
-                     "--stop-time", "1", "--no-defaults", "--vary", "load.m=0:0")
+                     "--stop-time", "1", "--no-defaults", "--vary", "cylinder.stroke=1:1")
     for r in report.read_csv(out0):
         assert (r["ok"], r["status"], r["failed_call"]) == (False, "error", "fmi2ExitInitializationMode")
         assert "invalid parameter" in r["message"]
