@@ -40,7 +40,7 @@ fn edges(meta: &VarMeta, ty: VarType) -> [Edge; 4] {
     let (lo, hi) = (meta.min.unwrap(), meta.max.unwrap());
     let (below, above) = match ty {
         VarType::Integer => (lo - 1.0, hi + 1.0),
-        _ => (lo.next_down(), hi.next_up()),
+        _ => (next_down(lo), -next_down(-hi)),
     };
     [
         Edge {
@@ -60,6 +60,17 @@ fn edges(meta: &VarMeta, ty: VarType) -> [Edge; 4] {
             outside: Some("above its max"),
         },
     ]
+}
+
+/// The largest float below `x` (finite `x`; `f64::next_down` needs Rust 1.86, the MSRV is 1.80).
+fn next_down(x: f64) -> f64 {
+    if x == 0.0 {
+        -f64::from_bits(1)
+    } else if x > 0.0 {
+        f64::from_bits(x.to_bits() - 1)
+    } else {
+        f64::from_bits(x.to_bits() + 1)
+    }
 }
 
 fn range_text(meta: &VarMeta) -> String {
