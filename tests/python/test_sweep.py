@@ -205,7 +205,8 @@ def test_reused_instance_after_failures_reproduces_a_fresh_instance(loop_fmu):
     first, t_first = _run(loop_fmu, params)
     assert first["ok"], first["message"]
     assert not t_first["reused"]
-    bad_init, t_bad = _run(loop_fmu, {"load.m": 0.0})
+    # in range but against a cross-parameter check (A stroke < V01): refused at init
+    bad_init, t_bad = _run(loop_fmu, {"cylinder.stroke": 1.0})
     assert t_bad["reused"]
     assert bad_init["status"] == "error" and not bad_init["ok"]
     assert bad_init["failed_call"] == "fmi2ExitInitializationMode"
@@ -322,8 +323,9 @@ def test_cli_failing_samples_are_reported_not_fatal(loop_fmu, tmp_path):
         assert "barrier crossed" in r["message"]
     assert "by status:" in stdout and "discard" in stdout
 
+    # in range (load.m = 0 is refused at fmi2SetReal now) but against A stroke < V01
     out0, _ = _sweep(tmp_path, "zero", "--fmu", loop_fmu[0], "--samples", "2", "--workers", "1",
-                     "--stop-time", "1", "--no-defaults", "--vary", "load.m=0:0")
+                     "--stop-time", "1", "--no-defaults", "--vary", "cylinder.stroke=1:1")
     for r in report.read_csv(out0):
         assert (r["ok"], r["status"], r["failed_call"]) == (False, "error", "fmi2ExitInitializationMode")
         assert "invalid parameter" in r["message"]
