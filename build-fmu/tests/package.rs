@@ -295,7 +295,9 @@ fn win64_dll_sits_next_to_the_linux64_so_reproducibly() {
             "modelDescription.xml",
             "binaries/linux64/Toy.so",
             "binaries/win64/Toy.dll",
-            "documentation/index.html"
+            "documentation/index.html",
+            "documentation/model.html",
+            "documentation/model.md",
         ]
     );
     assert_eq!(es[1].1, fake_elf(62));
