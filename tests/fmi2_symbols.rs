@@ -37,23 +37,27 @@ fn manifest() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml")
 }
 
-/// The host library: target/<profile>/libservo_fmu.so, built with `cargo build --lib` if
-/// it is not there.
+/// The host library: target/<profile>/libservo_fmu.so, brought up to date with `cargo
+/// build --lib` (cargo decides what is stale: a library left by an older build must not
+/// be checked).
 fn host_library() -> PathBuf {
-    let so = profile_dir().join("libservo_fmu.so");
-    if !so.exists() {
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let mut cmd = Command::new(cargo);
-        cmd.args(["build", "--lib", "--manifest-path"])
-            .arg(manifest());
-        if is_release() {
-            cmd.arg("--release");
-        }
-        let status = cmd.status().expect("run cargo build --lib");
-        assert!(status.success(), "cargo build --lib failed");
-    }
-    assert!(so.exists(), "{} not found", so.display());
-    so
+    static BUILT: OnceLock<PathBuf> = OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let so = profile_dir().join("libservo_fmu.so");
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+            let mut cmd = Command::new(cargo);
+            cmd.args(["build", "--lib", "--manifest-path"])
+                .arg(manifest());
+            if is_release() {
+                cmd.arg("--release");
+            }
+            let status = cmd.status().expect("run cargo build --lib");
+            assert!(status.success(), "cargo build --lib failed");
+            assert!(so.exists(), "{} not found", so.display());
+            so
+        })
+        .clone()
 }
 
 /// A cross library (`win64`, `aarch64`), always a release build: `build-fmu --build-libs

@@ -114,6 +114,14 @@ impl HasPlant for HydraulicServo {
     }
 }
 
+/// The built-in flow error of model.md 4.2, w(t) = w_amp (sin t + 2) [m3/s] (the input
+/// `Q_error` adds to it). One definition for the Co-Simulation stages and the Model
+/// Exchange derivatives.
+#[inline]
+pub(crate) fn builtin_flow_error(w_amp: f64, t: f64) -> f64 {
+    w_amp * (crate::math::sin(t) + 2.0)
+}
+
 struct HeldInputs<'a> {
     p: &'a PlantParams,
     inp: PlantInputs,
@@ -130,7 +138,7 @@ impl OdeSystem<PlantState> for HeldInputs<'_> {
         // model.md 4.2: w(t) = w_amp (sin t + 2), plus the held input Q_error
         if self.w_amp != 0.0 {
             if self.memo.0 != t {
-                self.memo = (t, self.w_amp * (t.sin() + 2.0));
+                self.memo = (t, builtin_flow_error(self.w_amp, t));
             }
             inp.w += self.memo.1;
         }

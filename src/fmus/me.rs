@@ -539,7 +539,13 @@ impl ModelExchange for HydraulicServo {
         self.t = t;
     }
     fn me_derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
-        plant_rhs(&self.plant.coeffs(), self.t, &self.state, &self.inputs, dx)
+        // the Q_error input plus the built-in flow error w(t) of model.md 4.2, as the CS
+        // stages apply it
+        let mut inp = self.inputs;
+        if self.w_amp != 0.0 {
+            inp.w += super::hydraulic_servo::builtin_flow_error(self.w_amp, self.t);
+        }
+        plant_rhs(&self.plant.coeffs(), self.t, &self.state, &inp, dx)
     }
     fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
         plant_indicators(
