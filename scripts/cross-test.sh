@@ -5,8 +5,9 @@
 #     binary from the unzipped archive: exports, full lifecycle, bad-input subset, and the
 #     default experiment of ServoLoop and PaperExample (0..50 s) compared with linux64
 #     (aarch64 bit-identical, win64 to a stated tolerance)
-#  3. the FMI-layer Rust tests (lib unit tests + FMI integration tests) built for both
-#     targets and run under wine and qemu (the cargo runners of .cargo/config.toml)
+#  3. the FMI-layer Rust tests (lib unit tests + FMI integration tests) built for win64 and
+#     run under wine (and, with CROSS_RUST_TESTS_AARCH64=1, for aarch64 under qemu: the
+#     cargo runners of .cargo/config.toml)
 # Needs scripts/cross-toolchain.sh (run here; idempotent) and the Python venv.
 #   CROSS_RUST_TESTS=0 skips step 3 (it then says so).
 set -euo pipefail
@@ -49,7 +50,12 @@ cross_cargo() { # platform triple subcommand args... (args may end in "-- test f
         /usr/bin/cargo "$subcommand" --release --target "$triple" \
         --target-dir "$tdir/cross-$platform" "${extra[@]}" "$@"
 }
-for spec in win64:x86_64-pc-windows-gnu aarch64:aarch64-unknown-linux-gnu; do
+# win64 by default (the FMI layer on another OS, C runtime and loader); aarch64 with
+# CROSS_RUST_TESTS_AARCH64=1 (qemu translates every instruction: ~10 min on 2 cores; the
+# aarch64 library itself is checked bit-identical through the harness above).
+specs=(win64:x86_64-pc-windows-gnu)
+[ "${CROSS_RUST_TESTS_AARCH64:-0}" = 1 ] && specs+=(aarch64:aarch64-unknown-linux-gnu)
+for spec in "${specs[@]}"; do
     platform=${spec%%:*} triple=${spec#*:}
     sub "FMI-layer Rust tests on $platform ($triple, $( [ "$platform" = win64 ] && echo wine || echo qemu-aarch64))"
     log="$tdir/cross-$platform-tests.log"
