@@ -161,6 +161,12 @@ fuzz_target!(|data: &[u8]| {
             };
             if ty == fmi2CoSimulation {
                 assert!(!c.is_null());
+            } else if ty == fmi2ModelExchange {
+                // the same library serves Model Exchange (its call sequences: me_calls)
+                assert!(!c.is_null());
+                // SAFETY: a live instance, freed once.
+                unsafe { fmi2FreeInstance(c) };
+                continue;
             } else {
                 assert!(c.is_null());
                 continue;
