@@ -8,16 +8,7 @@
 #include <stdlib.h>
 #include <time.h>
 
-typedef void *fmi2Component;
-typedef int fmi2Status;
-typedef struct {
-    void *logger, *allocateMemory, *freeMemory, *stepFinished, *componentEnvironment;
-} fmi2CallbackFunctions;
-typedef struct {
-    int newDiscreteStatesNeeded, terminateSimulation, nominalsOfContinuousStatesChanged,
-        valuesOfContinuousStatesChanged, nextEventTimeDefined;
-    double nextEventTime;
-} fmi2EventInfo;
+#include "../tests/common/fmi2_host.h"
 
 static double now(void) {
     struct timespec ts;
@@ -25,16 +16,7 @@ static double now(void) {
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-typedef fmi2Component (*InstantiateFn)(const char *, int, const char *, const char *, const fmi2CallbackFunctions *, int, int);
-typedef fmi2Status (*SetupFn)(fmi2Component, int, double, double, int, double);
-typedef fmi2Status (*CallFn)(fmi2Component);
-typedef fmi2Status (*EventFn)(fmi2Component, fmi2EventInfo *);
-typedef fmi2Status (*TimeFn)(fmi2Component, double);
-typedef fmi2Status (*SetVecFn)(fmi2Component, const double *, size_t);
-typedef fmi2Status (*GetVecFn)(fmi2Component, double *, size_t);
-typedef void (*FreeFn)(fmi2Component);
-
-#define LOAD(T, var, sym) T var; *(void **)(&var) = dlsym(lib, sym); if (!var) { fprintf(stderr, "missing %s\n", sym); return 2; }
+static void *lookup(void *lib, const char *name) { return dlsym(lib, name); }
 
 int main(int argc, char **argv) {
     if (argc < 6) { fprintf(stderr, "usage: %s LIB GUID NX NZ N\n", argv[0]); return 2; }
@@ -42,38 +24,28 @@ int main(int argc, char **argv) {
     if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
     size_t nx = (size_t)atol(argv[3]), nz = (size_t)atol(argv[4]);
     long n = atol(argv[5]);
-    LOAD(InstantiateFn, inst, "fmi2Instantiate");
-    LOAD(SetupFn, setup, "fmi2SetupExperiment");
-    LOAD(CallFn, enter, "fmi2EnterInitializationMode");
-    LOAD(CallFn, exitinit, "fmi2ExitInitializationMode");
-    LOAD(EventFn, nds, "fmi2NewDiscreteStates");
-    LOAD(CallFn, ectm, "fmi2EnterContinuousTimeMode");
-    LOAD(TimeFn, settime, "fmi2SetTime");
-    LOAD(SetVecFn, setx, "fmi2SetContinuousStates");
-    LOAD(GetVecFn, getx, "fmi2GetContinuousStates");
-    LOAD(GetVecFn, getdx, "fmi2GetDerivatives");
-    LOAD(GetVecFn, getz, "fmi2GetEventIndicators");
-    LOAD(FreeFn, freeinst, "fmi2FreeInstance");
+    Fmi2Functions F;
+    if (fmi2_host_load(&F, lookup, lib, stderr)) return 2;
     fmi2CallbackFunctions cb = {0};
-    fmi2Component c = inst("bench", 0, argv[2], NULL, &cb, 0, 0);
+    fmi2Component c = F.Instantiate("bench", 0, argv[2], NULL, &cb, 0, 0);
     if (!c) { fprintf(stderr, "instantiate failed\n"); return 3; }
     fmi2EventInfo info;
-    if (setup(c, 0, 0, 0, 0, 0) || enter(c) || exitinit(c) > 1 || nds(c, &info) > 1 || ectm(c)) {
+    if (F.SetupExperiment(c, 0, 0, 0, 0, 0) || F.EnterInitializationMode(c) || F.ExitInitializationMode(c) > 1 || F.NewDiscreteStates(c, &info) > 1 || F.EnterContinuousTimeMode(c)) {
         fprintf(stderr, "init failed\n");
         return 4;
     }
     double *x = calloc(nx, sizeof *x), *x0 = calloc(nx, sizeof *x0), *dx = calloc(nx, sizeof *dx);
     double *z = calloc(nz, sizeof *z);
-    getx(c, x0, nx);
+    F.GetContinuousStates(c, x0, nx);
     double h = 1e-7, sink = 0;
     double best_d = 1e300, best_g = 1e300;
     for (int run = 0; run < 5; run++) {
         /* GetDerivatives alone (the states set once) */
         for (size_t i = 0; i < nx; i++) x[i] = x0[i];
-        setx(c, x, nx);
+        F.SetContinuousStates(c, x, nx);
         double t0 = now();
         for (long k = 0; k < n; k++) {
-            if (getdx(c, dx, nx)) { fprintf(stderr, "GetDerivatives failed\n"); return 5; }
+            if (F.GetDerivatives(c, dx, nx)) { fprintf(stderr, "GetDerivatives failed\n"); return 5; }
             sink += dx[k % nx];
         }
         double d = (now() - t0) / n * 1e9;
@@ -83,8 +55,8 @@ int main(int argc, char **argv) {
         for (long k = 0; k < n; k++) {
             for (size_t i = 0; i < nx; i++) x[i] += h * dx[i];
             t += h;
-            settime(c, t);
-            if (setx(c, x, nx) || getdx(c, dx, nx) || getz(c, z, nz)) { fprintf(stderr, "group failed at %ld\n", k); return 6; }
+            F.SetTime(c, t);
+            if (F.SetContinuousStates(c, x, nx) || F.GetDerivatives(c, dx, nx) || F.GetEventIndicators(c, z, nz)) { fprintf(stderr, "group failed at %ld\n", k); return 6; }
             sink += z[0];
         }
         double g = (now() - t0) / n * 1e9;
@@ -93,6 +65,6 @@ int main(int argc, char **argv) {
     }
     printf("%.1f %.1f\n", best_d, best_g);
     fprintf(stderr, "(checksum %g)\n", sink);
-    freeinst(c);
+    F.FreeInstance(c);
     return 0;
 }

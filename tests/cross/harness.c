@@ -67,64 +67,14 @@ static double cpu_seconds(void) {
 }
 #endif
 
-typedef void *fmi2Component;
-typedef void *fmi2FMUstate;
-typedef unsigned int fmi2ValueReference;
-typedef int fmi2Status; /* OK 0, Warning 1, Discard 2, Error 3, Fatal 4, Pending 5 */
-typedef int fmi2Boolean;
-typedef void (*fmi2CallbackLogger)(void *, const char *, fmi2Status, const char *, const char *, ...);
-typedef struct {
-    fmi2CallbackLogger logger;
-    void *(*allocateMemory)(size_t, size_t);
-    void (*freeMemory)(void *);
-    void (*stepFinished)(void *, fmi2Status);
-    void *componentEnvironment;
-} fmi2CallbackFunctions;
-enum { OK = 0, WARNING = 1, DISCARD = 2, ERR = 3 };
+#include "../common/fmi2_host.h"
 
-/* Every function of the FMI 2.0 Co-Simulation and Model Exchange interfaces (FMI 2.0.x,
- * sections 2.1, 3.2 and 4.2): one library serves both. */
-static const char *const FMI2_FUNCTIONS[] = {
-    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate",
-    "fmi2FreeInstance", "fmi2SetupExperiment", "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal", "fmi2GetInteger",
-    "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean",
-    "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus",
-    "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
-    "fmi2EnterEventMode", "fmi2NewDiscreteStates", "fmi2EnterContinuousTimeMode",
-    "fmi2CompletedIntegratorStep", "fmi2SetTime", "fmi2SetContinuousStates",
-    "fmi2GetDerivatives", "fmi2GetEventIndicators", "fmi2GetContinuousStates",
-    "fmi2GetNominalsOfContinuousStates",
-};
-#define N_FUNCTIONS (sizeof FMI2_FUNCTIONS / sizeof FMI2_FUNCTIONS[0])
+#define OK fmi2OK
+#define WARNING fmi2Warning
+#define DISCARD fmi2Discard
+#define ERR fmi2Error
 
-static struct {
-    const char *(*GetTypesPlatform)(void);
-    const char *(*GetVersion)(void);
-    fmi2Status (*SetDebugLogging)(fmi2Component, fmi2Boolean, size_t, const char *const *);
-    fmi2Component (*Instantiate)(const char *, int, const char *, const char *,
-                                 const fmi2CallbackFunctions *, fmi2Boolean, fmi2Boolean);
-    void (*FreeInstance)(fmi2Component);
-    fmi2Status (*SetupExperiment)(fmi2Component, fmi2Boolean, double, double, fmi2Boolean, double);
-    fmi2Status (*EnterInitializationMode)(fmi2Component);
-    fmi2Status (*ExitInitializationMode)(fmi2Component);
-    fmi2Status (*Terminate)(fmi2Component);
-    fmi2Status (*Reset)(fmi2Component);
-    fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t, double *);
-    fmi2Status (*SetReal)(fmi2Component, const fmi2ValueReference *, size_t, const double *);
-    fmi2Status (*GetFMUstate)(fmi2Component, fmi2FMUstate *);
-    fmi2Status (*SetFMUstate)(fmi2Component, fmi2FMUstate);
-    fmi2Status (*FreeFMUstate)(fmi2Component, fmi2FMUstate *);
-    fmi2Status (*SerializedFMUstateSize)(fmi2Component, fmi2FMUstate, size_t *);
-    fmi2Status (*SerializeFMUstate)(fmi2Component, fmi2FMUstate, char *, size_t);
-    fmi2Status (*DeSerializeFMUstate)(fmi2Component, const char *, size_t, fmi2FMUstate *);
-    fmi2Status (*DoStep)(fmi2Component, double, double, fmi2Boolean);
-    fmi2Status (*GetBooleanStatus)(fmi2Component, int, fmi2Boolean *);
-    fmi2Status (*GetRealStatus)(fmi2Component, int, double *);
-} F;
+static Fmi2Functions F;
 
 /* ---- logger: keeps the last message and counts errors ---------------------------------- */
 static char last_message[1024];
@@ -154,19 +104,6 @@ typedef struct {
     double start, stop, step;
 } Model;
 
-static char *read_text(const char *path) {
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    if (!buf || fread(buf, 1, (size_t)n, f) != (size_t)n) n = 0;
-    if (buf) buf[n] = 0;
-    fclose(f);
-    return buf;
-}
-
 /* Attribute `attr` of the element starting at `from` (up to its '>'), into out. */
 static int attribute(const char *from, const char *attr, char *out, size_t cap) {
     char key[64];
@@ -185,7 +122,7 @@ static int attribute(const char *from, const char *attr, char *out, size_t cap) 
 }
 
 static int load_model(const char *path, Model *m) {
-    char *xml = read_text(path);
+    char *xml = fmi2_host_read_text(path);
     if (!xml) return 0;
     memset(m, 0, sizeof *m);
     char buf[64];
@@ -265,11 +202,11 @@ static int same_outputs(const Model *m, fmi2Component a, fmi2Component b) {
 static int do_check(const Model *m, Library lib) {
     /* every FMI 2.0 CS function is exported */
     size_t present = 0;
-    for (size_t i = 0; i < N_FUNCTIONS; i++) {
-        if (lib_sym(lib, FMI2_FUNCTIONS[i])) present++;
-        else printf("missing symbol %s\n", FMI2_FUNCTIONS[i]);
+    for (size_t i = 0; i < FMI2_N_FUNCTIONS; i++) {
+        if (lib_sym(lib, FMI2_FUNCTION_NAMES[i])) present++;
+        else printf("missing symbol %s\n", FMI2_FUNCTION_NAMES[i]);
     }
-    check(present == N_FUNCTIONS, "exports", "%zu of %zu FMI 2.0 functions", present, N_FUNCTIONS);
+    check(present == FMI2_N_FUNCTIONS, "exports", "%zu of %zu FMI 2.0 functions", present, FMI2_N_FUNCTIONS);
     check(!strcmp(F.GetTypesPlatform(), "default"), "types-platform", "%s", F.GetTypesPlatform());
     check(!strcmp(F.GetVersion(), "2.0"), "version", "%s", F.GetVersion());
 
@@ -437,14 +374,7 @@ static int do_bench(const Model *m, double h, long n) {
     return 0;
 }
 
-#define LOAD(name)                                                  \
-    do {                                                            \
-        *(void **)(&F.name) = lib_sym(lib, "fmi2" #name);           \
-        if (!F.name) {                                              \
-            fprintf(stderr, "missing symbol fmi2" #name "\n");      \
-            return 2;                                               \
-        }                                                           \
-    } while (0)
+static void *lookup(void *lib, const char *name) { return lib_sym((Library)lib, name); }
 
 int main(int argc, char **argv) {
     if (argc < 4 || (!strcmp(argv[1], "bench") && argc < 6)) {
@@ -457,12 +387,7 @@ int main(int argc, char **argv) {
         fprintf(stderr, "cannot load %s: %s\n", argv[2], lib_error());
         return 2;
     }
-    LOAD(GetTypesPlatform); LOAD(GetVersion); LOAD(SetDebugLogging); LOAD(Instantiate);
-    LOAD(FreeInstance); LOAD(SetupExperiment); LOAD(EnterInitializationMode);
-    LOAD(ExitInitializationMode); LOAD(Terminate); LOAD(Reset); LOAD(GetReal); LOAD(SetReal);
-    LOAD(GetFMUstate); LOAD(SetFMUstate); LOAD(FreeFMUstate); LOAD(SerializedFMUstateSize);
-    LOAD(SerializeFMUstate); LOAD(DeSerializeFMUstate); LOAD(DoStep); LOAD(GetBooleanStatus);
-    LOAD(GetRealStatus);
+    if (fmi2_host_load(&F, lookup, (void *)lib, stderr)) return 2;
     Model m;
     if (!load_model(argv[3], &m)) {
         fprintf(stderr, "%s: no GUID / modelIdentifier found\n", argv[3]);

@@ -22,55 +22,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef void *fmi2Component;
-typedef void *fmi2FMUstate;
-typedef unsigned int fmi2ValueReference;
-typedef int fmi2Status; /* OK 0, Warning 1, Discard 2, Error 3, Fatal 4 */
-typedef void (*fmi2CallbackLogger)(void *, const char *, fmi2Status, const char *, const char *, ...);
-typedef struct {
-    fmi2CallbackLogger logger;
-    void *(*allocateMemory)(size_t, size_t);
-    void (*freeMemory)(void *);
-    void (*stepFinished)(void *, fmi2Status);
-    void *componentEnvironment;
-} fmi2CallbackFunctions;
-typedef struct {
-    int newDiscreteStatesNeeded, terminateSimulation, nominalsOfContinuousStatesChanged,
-        valuesOfContinuousStatesChanged, nextEventTimeDefined;
-    double nextEventTime;
-} fmi2EventInfo;
+#include "../../tests/common/fmi2_host.h"
 
-static struct {
-    fmi2Component (*Instantiate)(const char *, int, const char *, const char *, const fmi2CallbackFunctions *, int, int);
-    void (*FreeInstance)(fmi2Component);
-    fmi2Status (*SetupExperiment)(fmi2Component, int, double, double, int, double);
-    fmi2Status (*EnterInitializationMode)(fmi2Component);
-    fmi2Status (*ExitInitializationMode)(fmi2Component);
-    fmi2Status (*Terminate)(fmi2Component);
-    fmi2Status (*Reset)(fmi2Component);
-    fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t, double *);
-    fmi2Status (*SetReal)(fmi2Component, const fmi2ValueReference *, size_t, const double *);
-    fmi2Status (*GetFMUstate)(fmi2Component, fmi2FMUstate *);
-    fmi2Status (*SetFMUstate)(fmi2Component, fmi2FMUstate);
-    fmi2Status (*FreeFMUstate)(fmi2Component, fmi2FMUstate *);
-    fmi2Status (*SerializedFMUstateSize)(fmi2Component, fmi2FMUstate, size_t *);
-    fmi2Status (*SerializeFMUstate)(fmi2Component, fmi2FMUstate, char *, size_t);
-    fmi2Status (*DeSerializeFMUstate)(fmi2Component, const char *, size_t, fmi2FMUstate *);
-    fmi2Status (*DoStep)(fmi2Component, double, double, int);
-    fmi2Status (*GetBooleanStatus)(fmi2Component, int, int *);
-    fmi2Status (*SetDebugLogging)(fmi2Component, int, size_t, const char *const *);
-    /* Model Exchange */
-    fmi2Status (*EnterEventMode)(fmi2Component);
-    fmi2Status (*NewDiscreteStates)(fmi2Component, fmi2EventInfo *);
-    fmi2Status (*EnterContinuousTimeMode)(fmi2Component);
-    fmi2Status (*CompletedIntegratorStep)(fmi2Component, int, int *, int *);
-    fmi2Status (*SetTime)(fmi2Component, double);
-    fmi2Status (*SetContinuousStates)(fmi2Component, const double *, size_t);
-    fmi2Status (*GetDerivatives)(fmi2Component, double *, size_t);
-    fmi2Status (*GetEventIndicators)(fmi2Component, double *, size_t);
-    fmi2Status (*GetContinuousStates)(fmi2Component, double *, size_t);
-    fmi2Status (*GetNominalsOfContinuousStates)(fmi2Component, double *, size_t);
-} F;
+static Fmi2Functions F;
 
 static long n_messages, n_errors_logged, n_failures, n_instances, n_steps, n_states, n_images;
 
@@ -108,19 +62,6 @@ typedef struct {
     size_t nx, nz; /* Model Exchange: continuous states, event indicators */
 } Model;
 
-static char *read_file(const char *path) {
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    if (fread(buf, 1, (size_t)n, f) != (size_t)n) n = 0;
-    buf[n] = 0;
-    fclose(f);
-    return buf;
-}
-
 /* The value of attribute `attr` inside [from, to), copied into out (empty if absent). */
 static void attribute(const char *from, const char *to, const char *attr, char *out, size_t cap) {
     char key[64];
@@ -136,7 +77,7 @@ static void attribute(const char *from, const char *to, const char *attr, char *
 }
 
 static int load_model(const char *path, Model *m) {
-    char *xml = read_file(path);
+    char *xml = fmi2_host_read_text(path);
     if (!xml) return 0;
     memset(m, 0, sizeof *m);
     const char *root = strstr(xml, "<fmiModelDescription");
@@ -328,14 +269,7 @@ static void me_round(const Model *m, int steps) {
     free(z);
 }
 
-#define LOAD(name)                                                     \
-    do {                                                               \
-        *(void **)(&F.name) = dlsym(lib, "fmi2" #name);                \
-        if (!F.name) {                                                 \
-            fprintf(stderr, "missing symbol fmi2" #name "\n");         \
-            return 2;                                                  \
-        }                                                              \
-    } while (0)
+static void *lookup(void *lib, const char *name) { return dlsym(lib, name); }
 
 int main(int argc, char **argv) {
     if (argc < 5) {
@@ -347,14 +281,7 @@ int main(int argc, char **argv) {
         fprintf(stderr, "dlopen: %s\n", dlerror());
         return 2;
     }
-    LOAD(Instantiate); LOAD(FreeInstance); LOAD(SetupExperiment); LOAD(EnterInitializationMode);
-    LOAD(ExitInitializationMode); LOAD(Terminate); LOAD(Reset); LOAD(GetReal); LOAD(SetReal);
-    LOAD(GetFMUstate); LOAD(SetFMUstate); LOAD(FreeFMUstate); LOAD(SerializedFMUstateSize);
-    LOAD(SerializeFMUstate); LOAD(DeSerializeFMUstate); LOAD(DoStep); LOAD(GetBooleanStatus);
-    LOAD(SetDebugLogging);
-    LOAD(EnterEventMode); LOAD(NewDiscreteStates); LOAD(EnterContinuousTimeMode);
-    LOAD(CompletedIntegratorStep); LOAD(SetTime); LOAD(SetContinuousStates); LOAD(GetDerivatives);
-    LOAD(GetEventIndicators); LOAD(GetContinuousStates); LOAD(GetNominalsOfContinuousStates);
+    if (fmi2_host_load(&F, lookup, lib, stderr)) return 2;
     int rounds = atoi(argv[2]), steps = atoi(argv[3]);
     for (int i = 4; i < argc; i++) {
         Model m;
