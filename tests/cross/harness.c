@@ -286,7 +286,8 @@ static int do_check(const Model *m, Library lib) {
           last_message);
     check(F.Instantiate("x", 1, "{wrong}", "", &callbacks, 0, 0) == NULL && logged("GUID"),
           "bad-guid", "%s", last_message);
-    check(F.Instantiate("x", 0 /* ModelExchange */, m->guid, "", &callbacks, 0, 0) == NULL,
+    /* an fmuType that is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1) */
+    check(F.Instantiate("x", 7, m->guid, "", &callbacks, 0, 0) == NULL && logged("fmuType"),
           "bad-fmu-type", "%s", last_message);
     check(F.DoStep(NULL, 0.0, h, 1) >= ERR, "null-instance", "");
     F.FreeInstance(NULL);
