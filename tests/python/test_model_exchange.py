@@ -90,7 +90,8 @@ def test_cvode_runs_the_default_experiment(fmu_path, model):
 @pytest.mark.parametrize("model", MODELS)
 def test_euler_with_fmpys_default_step_ends_cleanly(fmu_path, model):
     """fmpy's Euler takes one step per output interval (0.1 s for the 50 s experiments):
-    the plant completes; the closed loops are stiff (pressure and
+    the plant completes without its flow error (with it, Euler is thrown to a stroke end and
+    the run ends cleanly); the closed loops are stiff (pressure and
     backstepping modes of 1e3..1e5 1/s), so explicit Euler with 0.1 s leaves the barrier at
     the first steps, and the FMU ends the run cleanly with the barrier message."""
     md = read_model_description(fmu_path(model))
@@ -102,6 +103,17 @@ def test_euler_with_fmpys_default_step_ends_cleanly(fmu_path, model):
         assert r["time"][-1] < float(md.defaultExperiment.stopTime)
         assert "barrier crossed" in log.text() and "terminateSimulation = true" in log.text()
     else:
+        # the plant alone: its built-in flow error (disturbance.w_amp, on by default) excites
+        # the stiff pressure modes, which explicit Euler at 0.1 s cannot follow: the piston is
+        # thrown to a stroke end and the FMU ends the run cleanly with that reason
+        assert r["time"][-1] < float(md.defaultExperiment.stopTime)
+        assert "stroke limit" in log.text() and "terminateSimulation = true" in log.text()
+        for name in r.dtype.names:
+            assert np.all(np.isfinite(r[name].astype(float))), name
+        # without the flow error the plant stays at its equilibrium and Euler completes
+        log = Log()
+        r = simulate_fmu(fmu_path(model), fmi_type="ModelExchange", solver="Euler", logger=log,
+                         start_values={"disturbance.w_amp": 0.0})
         assert r["time"][-1] == pytest.approx(float(md.defaultExperiment.stopTime)), log.text()
         for name in r.dtype.names:
             assert np.all(np.isfinite(r[name].astype(float))), name
