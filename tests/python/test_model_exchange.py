@@ -22,7 +22,10 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
-MODELS = ["HydraulicServo", "TvblfController", "ServoLoop", "PaperExample"]
+from servo_tools.models import MODELS
+
+from _system import LOOP_START
+
 LOOPS = ["ServoLoop", "PaperExample"]
 
 # CVode relative tolerance of the "tight" runs
@@ -209,8 +212,9 @@ def _get(fn, n):
     return a
 
 
-def _me_instance(fmu_path, model, tmp):
-    """An fmpy FMU2Model of `model` in continuous-time mode, and its value references."""
+def _me_instance(fmu_path, model, tmp, start_values=None):
+    """An fmpy FMU2Model of `model` in continuous-time mode (parameters from `start_values`
+    set before initialization), and its value references."""
     from fmpy import extract
     from fmpy.fmi2 import FMU2Model
 
@@ -219,6 +223,9 @@ def _me_instance(fmu_path, model, tmp):
     fmu = FMU2Model(guid=md.guid, unzipDirectory=unzip,
                     modelIdentifier=md.modelExchange.modelIdentifier, instanceName=model)
     fmu.instantiate()
+    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    for name, value in (start_values or {}).items():
+        fmu.setReal([vrs[name]], [value])
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
@@ -231,13 +238,15 @@ def _me_instance(fmu_path, model, tmp):
 
 def test_plant_and_controller_as_two_me_fmus_reproduce_servo_loop(fmu_path, tmp_path):
     """HydraulicServo and TvblfController coupled by a master (x, v, a, PL -> controller;
-    u -> plant; the loop's w(t) -> Q_error) form the same ODE as ServoLoop in ME: the same
-    RK4 (step 1e-6 s) over both gives the same trajectory to rounding."""
-    plant, pv, _, npx = _me_instance(fmu_path, "HydraulicServo", tmp_path)
+    u -> plant; the plant's built-in flow error w(t), Q_error = 0) form the same ODE as
+    ServoLoop in ME with the split pair's controller defaults (LOOP_START): the same RK4
+    (step 1e-6 s) over both gives the same trajectory to rounding."""
+    plant, pv, ps, npx = _me_instance(fmu_path, "HydraulicServo", tmp_path)
     ctrl, cv, _, ncx = _me_instance(fmu_path, "TvblfController", tmp_path)
-    loop, lv, ls, nlx = _me_instance(fmu_path, "ServoLoop", tmp_path)
+    loop, lv, ls, nlx = _me_instance(fmu_path, "ServoLoop", tmp_path, LOOP_START)
     assert nlx == npx + ncx
-    w_amp = float(ls["disturbance.w_amp"])
+    # the plant's default flow error is the loop's
+    assert float(ps["disturbance.w_amp"]) == float(ls["disturbance.w_amp"])
     meas = [cv[n] for n in ("x_meas", "v_meas", "a_meas", "PL_meas")]
     outs = [pv[n] for n in ("x", "v", "a", "PL")]
 
@@ -249,7 +258,7 @@ def test_plant_and_controller_as_two_me_fmus_reproduce_servo_loop(fmu_path, tmp_
         ctrl.setContinuousStates(_ptr(xc), ncx)
         ctrl.setReal(meas, plant.getReal(outs))
         u = ctrl.getReal([cv["u"]])[0]
-        plant.setReal([pv["u"], pv["Q_error"]], [u, w_amp * (np.sin(t) + 2.0)])
+        plant.setReal([pv["u"], pv["Q_error"]], [u, 0.0])
         return np.concatenate([_get(plant.getDerivatives, npx), _get(ctrl.getDerivatives, ncx)])
 
     def single(t, x):
