@@ -22,15 +22,7 @@ const GET: States = States::of(&[Init, Ev, Ctm, Term, Err_]);
 /// Discrete (Integer, Boolean, String) values change only at events.
 const SET_DISCRETE: States = States::of(&[Inst, Init, Ev]);
 
-macro_rules! rule {
-    ($f:ident, $allowed:expr) => {
-        Rule {
-            function: Function::$f,
-            name: concat!("fmi2", stringify!($f)),
-            allowed: $allowed,
-        }
-    };
-}
+use super::state::rule;
 
 /// THE Model Exchange state table. Row `i` describes `Function` number `i`.
 pub const ME_STATE_TABLE: [Rule; 41] = [

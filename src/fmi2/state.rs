@@ -174,6 +174,8 @@ macro_rules! rule {
         }
     };
 }
+/// One row of a state table (the CS table here, the ME table in `me_state`).
+pub(super) use rule;
 
 /// THE state table (checklist section 2). Row `i` describes `Function` number `i`.
 pub const STATE_TABLE: [Rule; 31] = [
