@@ -17,6 +17,10 @@ sub() { printf -- '-- %s\n' "$*"; }
 tdir=${CARGO_TARGET_DIR:-$root/target}
 
 bash scripts/cross-toolchain.sh
+# one persistent wineserver for every wine program of this run (see scripts/cross-wine.sh)
+export WINEPREFIX=${WINEPREFIX:-$tdir/wine}
+bash scripts/cross-wine.sh --server-start
+trap 'bash scripts/cross-wine.sh --server-stop' EXIT
 sub "FMUs for linux64, win64 and aarch64"
 cargo run --release -q -p build-fmu -- --platforms linux64,win64,aarch64 --out "$tdir/fmu"
 

@@ -4,6 +4,9 @@
 # stand-in (tests/cross/bcryptprimitives.c; wine 8 lacks that DLL, real Windows 10+ has it).
 # The cargo runner of x86_64-pc-windows-gnu (.cargo/config.toml) and the wine side of
 # tests/cross/test_cross.py.   usage: scripts/cross-wine.sh PROGRAM.exe [ARGS...]
+#   scripts/cross-wine.sh --server-start   prepares the prefix and starts a persistent
+#                                          wineserver (no exit race between test programs)
+#   scripts/cross-wine.sh --server-stop    stops it (wineserver -k)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 wine=${SERVO_WINE:-$(command -v wine64 || echo /usr/lib/wine/wine64)}
@@ -27,4 +30,18 @@ if [ ! -f "$dll" ] || [ "$src" -nt "$dll" ]; then
         fi
     ) 9>"$WINEPREFIX.lock"
 fi
+wineserver=$(dirname "$wine")/wineserver
+case "${1:-}" in
+    # A wineserver exits a moment after its last client; a test program starting in that
+    # moment can lose its server ("wine client error:0: recvmsg: Connection reset by
+    # peer"). A persistent server (-p) for the whole test run closes that window.
+    # The session's services (winedevice.exe, ...) start with the first program and live
+    # as long as the server: started here with /dev/null as stdio, they cannot hold the
+    # output pipe of a later test program open (cargo would wait on it forever).
+    --server-start)
+        "$wineserver" -p </dev/null >/dev/null 2>&1 || true
+        "$wine" wineboot </dev/null >/dev/null 2>&1
+        exit 0 ;;
+    --server-stop) "$wineserver" -k 2>/dev/null || true; exit 0 ;;
+esac
 exec "$wine" "$@"

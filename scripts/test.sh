@@ -5,7 +5,15 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-step() { printf '\n== %s ==\n' "$*"; }
+# each step prints how long the previous one took, and the end the total (CI budget: 30 min)
+t0=$SECONDS t_step=
+step() {
+    [ -z "$t_step" ] || printf '(%d s)\n' $((SECONDS - t_step))
+    t_step=$SECONDS
+    printf '\n== %s ==\n' "$*"
+}
+trap 'rc=$?; printf "(%d s)\n\ntest.sh: %s after %d s\n" $((SECONDS - t_step)) \
+    "$([ $rc = 0 ] && echo passed || echo "FAILED (exit $rc)")" $((SECONDS - t0))' EXIT
 
 step "system packages"
 bash scripts/system-deps.sh

@@ -286,6 +286,14 @@ fn build_library(p: &Platform) -> Result<PathBuf> {
     ])
     .arg(root.join("Cargo.toml"))
     .current_dir(&root);
+    // The shipped libraries always get the workspace's release profile: a caller's
+    // CARGO_PROFILE_* overrides (test.sh's quick test builds, for one) would change the
+    // code in the archive and its bytes.
+    for (key, _) in std::env::vars_os() {
+        if key.to_string_lossy().starts_with("CARGO_PROFILE_") {
+            cmd.env_remove(key);
+        }
+    }
     if let Some(triple) = p.target {
         let dir = target_dir().join(format!("cross-{}", p.name));
         cmd.args(["--target", triple, "--target-dir"])
