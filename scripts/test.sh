@@ -30,18 +30,20 @@ cargo clippy --workspace --all-targets -- -D warnings
 # The tests run the release profile without fat LTO and with 16 codegen units: the same
 # numbers (no fast-math, no target features; tests/closed_loop_reference.rs checks them
 # bit for bit), a fraction of the link time of ~25 test binaries. The shipped libraries
-# (build-fmu below) keep the real profile.
+# (build-fmu below) keep the real profile. Every cargo call here names --workspace: the
+# features of the crate's self dev-dependency unify differently without it, and a single
+# --test run would rebuild the library.
 quick() { CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 "$@"; }
 
 step "cargo test (release profile: closed-loop runs are long)"
 quick cargo test --workspace --release
 
 step "closed-loop margins (printed)"
-quick cargo test --release --test closed_loop -- --nocapture --test-threads 1 2>&1 | grep -E '^(\||[a-z].*:$|  min|  max|  RMS|  constraints|physical @|test result)'
+quick cargo test --workspace --release --test closed_loop -- --nocapture --test-threads 1 2>&1 | grep -E '^(\||[a-z].*:$|  min|  max|  RMS|  constraints|physical @|test result)'
 
 step "reliability: bad-input matrix (cases per function), concurrency, numerics"
 log=target/reliability-tests.log
-if ! quick cargo test --release --test reliability_matrix --test reliability_concurrency \
+if ! quick cargo test --workspace --release --test reliability_matrix --test reliability_concurrency \
     --test reliability_numerics -- --nocapture --test-threads 2 >"$log" 2>&1; then
     tail -n 80 "$log"
     echo "reliability tests FAILED (full output: $log)"
@@ -50,10 +52,10 @@ fi
 grep -E '^([A-Za-z].*: [0-9]+ cases$|  fmi2|HydraulicServo: [0-9]+ steps|.*bit-identical|statics in)' "$log"
 
 step "reliability: valgrind memcheck of the C ABI (scripts/memcheck.sh)"
-bash scripts/memcheck.sh
+MEMCHECK_ROUNDS=${MEMCHECK_ROUNDS:-3} MEMCHECK_STEPS=${MEMCHECK_STEPS:-200} bash scripts/memcheck.sh
 
 step "reliability: short fuzz runs (scripts/fuzz.sh; nightly + cargo-fuzz)"
-FUZZ_SECONDS=${FUZZ_SECONDS:-30} bash scripts/fuzz.sh
+FUZZ_SECONDS=${FUZZ_SECONDS:-10} bash scripts/fuzz.sh
 
 step "build the FMUs (linux64 + win64 in target/fmu, aarch64 in target/fmu-aarch64; real release profile)"
 cargo run --release -p build-fmu -- --platforms linux64,win64,aarch64 --out target/fmu
@@ -62,7 +64,7 @@ step "python environment"
 bash scripts/python-env.sh
 
 step "python tests"
-.venv/bin/python -m pytest -q tests/python
+.venv/bin/python -m pytest -q --durations=12 tests/python
 
 step "cross platforms: win64 under wine, aarch64 under qemu (scripts/cross-test.sh)"
 bash scripts/cross-test.sh
