@@ -10,7 +10,6 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 from fmpy.util import fmu_info
-from fmpy.validation import validate_fmu
 from fmpy import extract
 
 from servo_tools.models import MODELS
@@ -20,15 +19,16 @@ FMPY = str(Path(sys.executable).with_name("fmpy"))
 
 @pytest.mark.parametrize("model", MODELS)
 def test_validate_fmu_finds_no_problems(fmu_path, model):
-    problems = validate_fmu(fmu_path(model))
-    assert problems == [], problems
-
-
-@pytest.mark.parametrize("model", MODELS)
-def test_cli_validate_and_info(fmu_path, model):
+    """`fmpy validate` (the command line, which runs fmpy.validation.validate_fmu: schema,
+    both the ModelExchange and the CoSimulation interface, the variables) finds nothing.
+    The one validation of each archive: it takes seconds on the ~1 MB descriptions."""
     r = subprocess.run([FMPY, "validate", fmu_path(model)], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "No problems found" in r.stdout
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_cli_info(fmu_path, model):
     info = fmu_info(fmu_path(model))
     assert "2.0" in info and model in info
 

@@ -1,8 +1,9 @@
 """FMI 2.0 Model Exchange of the four FMUs through fmpy (self-contained: fmpy and numpy only,
 plus the fixtures `fmu_dir` / `fmu_path` of conftest.py).
 
-- validate_fmu reports no problems (the ModelExchange element, states, derivatives,
-  ModelStructure/Derivatives and InitialUnknowns included);
+- both interfaces described for the same modelIdentifier, states with their derivatives
+  (fmpy's validation of the whole archive, ModelStructure/Derivatives and InitialUnknowns
+  included, is test_fmus.py::test_validate_fmu_finds_no_problems);
 - CVode with a tight tolerance runs the default experiment of every FMU;
 - explicit Euler: the fmpy default (one Euler step per output interval) on every FMU, where
   a step too long for the loop's stiff closed-loop dynamics ends cleanly at a barrier with
@@ -20,7 +21,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
-from fmpy.validation import validate_fmu
 
 from servo_tools.models import MODELS
 
@@ -46,8 +46,9 @@ class Log:
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_validate_reports_no_problems(fmu_path, model):
-    assert validate_fmu(fmu_path(model)) == []
+def test_both_interfaces_are_described(fmu_path, model):
+    # fmpy's validation of the whole archive, ModelExchange included, is
+    # test_fmus.py::test_validate_fmu_finds_no_problems
     md = read_model_description(fmu_path(model))
     assert md.modelExchange is not None and md.coSimulation is not None
     assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier == model
