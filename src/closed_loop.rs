@@ -21,11 +21,12 @@
 //! at t by angle addition, so new sin/cos/exp calls are needed only at t + h.
 
 use crate::controller::{
-    BasisKind, Constraints, ControlOutput, ControllerParams, Measurement, NodeVec, PhaseStep,
-    Phases, Reference, RkStage, TauCoeffs, TauConsts, Weights,
+    BasisKind, ChainTime, Constraints, ControlOutput, ControllerParams, HeldG, Measurement,
+    NodeVec, PhaseStep, Phases, Reference, RkStage, TauCoeffs, TauConsts, Weights,
 };
 use crate::model::{finite, ModelError, StepResult};
 use crate::ode::{OdeState, OdeSystem, Rk4, SubSteps};
+use crate::plant::dynamics::Valve;
 use crate::plant::{PlantCoeffs, PlantInputs, PlantOutputs, PlantParams, PlantState, WarningLatch};
 use crate::presets::Preset;
 use serde::{Deserialize, Serialize};
@@ -141,57 +142,68 @@ impl TimeCache {
         }
         let ph = match self.find(t0) {
             Some(k) => {
-                let st = match self.half {
-                    Some(st) if st.dt == half => st,
-                    _ => {
-                        let st = p.controller.phase_step(half);
-                        self.half = Some(st);
-                        st
-                    }
-                };
+                let st = self.half_step(half, p);
                 self.slots[k].ph.advanced(&st)
             }
             None => p.controller.phases(t),
         };
         self.insert(t, ph, p)
     }
+
+    /// The phases of the half step `half` (kept while `half` stays the same).
+    #[inline(always)]
+    fn half_step(&mut self, half: f64, p: &Preset) -> PhaseStep {
+        match self.half {
+            Some(st) if st.dt == half => st,
+            _ => {
+                let st = p.controller.phase_step(half);
+                self.half = Some(st);
+                st
+            }
+        }
+    }
 }
 
 /// What the stages of a fused step share: the plant and controller constants and the held
-/// command.
+/// command with what depends on it alone (the valve quantities, the constants of g).
 struct Held<'a> {
     k: &'a PlantCoeffs,
-    ctl: &'a ControllerParams,
     tc: &'a TauConsts,
     u: f64,
     d: f64,
+    valve: Option<Valve>,
+    g: HeldG,
 }
 
 impl Held<'_> {
     /// The stage quantities at a stage point (plant derivative into `dx`, the tau
-    /// coefficients of [M14], phi unless `UNIT`), or None where the checked path must take
-    /// over.
+    /// coefficients of [M14], phi unless `UNIT`) from the stage's time-only chain inputs
+    /// `ct` and flow error `w`, or None where the checked path must take over.
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn stage<const UNIT: bool>(
         &self,
+        ctl: &ControllerParams,
         ts: f64,
-        smp: &TimeSample,
+        ct: &ChainTime,
+        w: f64,
         x: &PlantState,
         dx: &mut PlantState,
         phi: &mut NodeVec,
     ) -> Option<TauCoeffs> {
-        let (k, ctl, u) = (self.k, self.ctl, self.u);
+        let (k, u) = (self.k, self.u);
         let inp = PlantInputs {
             u,
             d: self.d,
             d_dot: 0.0,
-            w: smp.w,
+            w,
         };
         // the new state's finiteness test covers the derivative's (see fused_step)
-        k.rhs_unchecked_finite(ts, x, &inp, dx).ok()?;
+        k.rhs_held_unchecked_finite(ts, x, self.valve, &inp, dx)
+            .ok()?;
         let m = k.measure(x);
-        let s3 = ctl.stage_s3(ts, &smp.r, &smp.c, &m)?;
-        let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
+        let s3 = ControllerParams::stage_s3(ct, &m)?;
+        let g = self.g.at(m.pl); // [M6] g with sgn(u) of the held command
         if !UNIT {
             let phi_w = phi.as_mut_slice();
             ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
@@ -611,14 +623,15 @@ impl ClosedLoop {
         let u = out.u;
         let half = 0.5 * h;
         let (h6, h3) = (h / 6.0, h / 3.0);
-        let inputs = |w: f64| PlantInputs {
+        let tc = ctl.tau_consts();
+        let held = Held {
+            k,
+            tc: &tc,
             u,
             d: p.d,
-            d_dot: 0.0,
-            w,
+            valve: k.held_valve(u),
+            g: ctl.held_g(u >= 0.0),
         };
-        let tc = ctl.tau_consts();
-        let positive = u >= 0.0;
         let mut dx = PlantState::zeros();
         // the plant parts of base, acc and tmp in locals (registers, no aliasing with the
         // weights in memory)
@@ -627,16 +640,23 @@ impl ClosedLoop {
         let mut tx = PlantState::zeros();
 
         // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
-        let w = cache.get(t0, p).w;
+        let s0 = cache.get(t0, p);
+        let (w0, ph0) = (s0.w, s0.ph);
+        let inp = PlantInputs {
+            u,
+            d: p.d,
+            d_dot: 0.0,
+            w: w0,
+        };
         // no finiteness test of the stage derivatives: a non-finite one makes the new state
         // non-finite (acc accumulates h/6, h/3 of each), which is tested below
-        if k.rhs_unchecked_finite(t0, &bx, &inputs(w), &mut dx)
+        if k.rhs_held_unchecked_finite(t0, &bx, held.valve, &inp, &mut dx)
             .is_err()
         {
             return false;
         }
         let m = k.measure(&bx);
-        let g = ctl.g_value(positive, m.pl); // [M6] g with sgn(u) of the held command
+        let g = held.g.at(m.pl); // [M6] g with sgn(u) of the held command
         let s3 = FirstStage::from_output(out).s3;
         let c = ControllerParams::tau_coeffs_with(&tc, m.x2, s3, g, u);
         for i in 0..5 {
@@ -658,18 +678,19 @@ impl ClosedLoop {
             return false;
         }
 
-        let held = Held {
-            k,
-            ctl,
-            tc: &tc,
-            u,
-            d: p.d,
-        };
-
-        // k2 and k3 at t + h/2 (one time sample for both)
+        // k2 and k3 at t + h/2: the chain's time-only inputs from the phases at t advanced
+        // by h/2, as `TimeCache::get_mid` computes them (not stored: the rest of the sample
+        // is for [M13] only)
         let tm = t0 + half;
-        let smp = cache.get_mid(t0, half, p);
-        let Some(c) = held.stage::<UNIT>(tm, smp, &tx, &mut dx, phi) else {
+        let (ct, wm) = if let Some(j) = cache.find(tm) {
+            let smp = &cache.slots[j];
+            (ChainTime::of(&smp.r, &smp.c), smp.w)
+        } else {
+            let ph = ph0.advanced(&cache.half_step(half, p));
+            // model.md 4.1/4.2: w(t) = w_amp (sin t + 2), as in TimeSample::fill
+            (ctl.chain_time_from(&ph), p.w_amp * (ph.s1 + 2.0))
+        };
+        let Some(c) = held.stage::<UNIT>(ctl, tm, &ct, wm, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
@@ -690,7 +711,7 @@ impl ClosedLoop {
         ) {
             return false;
         }
-        let Some(c) = held.stage::<UNIT>(tm, smp, &tx, &mut dx, phi) else {
+        let Some(c) = held.stage::<UNIT>(ctl, tm, &ct, wm, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
@@ -715,7 +736,8 @@ impl ClosedLoop {
         // k4 at t + h
         let tl = t0 + h;
         let smp = cache.get(tl, p);
-        let Some(c) = held.stage::<UNIT>(tl, smp, &tx, &mut dx, phi) else {
+        let (ct, wl) = (ChainTime::of(&smp.r, &smp.c), smp.w);
+        let Some(c) = held.stage::<UNIT>(ctl, tl, &ct, wl, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {

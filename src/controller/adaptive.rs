@@ -1,8 +1,8 @@
 //! The adaptive laws [M14] (model.md 3.3): sigma-modification, optional norm projection of
 //! W1, W2 and the componentwise floor of W3. Loops touch only the first n nodes.
 
-use super::backstep::Chain;
-use super::{Constraints, ControllerParams, Measurement, Reference, Weights, MAX_NODES};
+use super::backstep::{Chain, ChainTime};
+use super::{ControllerParams, Measurement, Weights, MAX_NODES};
 use crate::model::ModelError;
 
 /// The stage quantities the adaptive law [M14] needs.
@@ -219,19 +219,14 @@ impl ControllerParams {
         Ok(())
     }
 
-    /// s3 = z3/(k_a3^2 - z3^2) (3.3) of the chain at a stage, or `None` where
+    /// s3 = z3/(k_a3^2 - z3^2) (3.3) of the chain at a stage from its time-only inputs
+    /// (`ChainTime::of` the stage's reference and constraints, or
+    /// [`ControllerParams::chain_time_from`] its phases), or `None` where
     /// [`ControllerParams::weight_rhs`] would fail in the chain (the caller then takes the
     /// checked path, which reports the error).
     #[inline(always)]
-    pub(crate) fn stage_s3(
-        &self,
-        t: f64,
-        r: &Reference,
-        c: &Constraints,
-        m: &Measurement,
-    ) -> Option<f64> {
-        let ch = Chain::new(t, r, c, m).ok()?;
-        Some(ch.z[2] / ch.d3) // 3.3: s3 = z3/(k_a3^2 - z3^2)
+    pub(crate) fn stage_s3(ct: &ChainTime, m: &Measurement) -> Option<f64> {
+        Chain::stage_s3(ct, m)
     }
 
     /// The coefficients a_i, b_i of tau_ij = a_i phi_j + b_i W_ij ([M14]) at a stage.

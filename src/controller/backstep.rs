@@ -77,6 +77,45 @@ pub(crate) struct Chain {
     pub d3: f64,
 }
 
+/// The time-only inputs of [`Chain`] at one instant: yd, yd', yd'' ([M7] or external),
+/// k_a1..k_a3 ([M9]), beta1, beta2 ((20), 3) and gbar1' (3.1), with `valid`: the chain's
+/// t-only tests of model.md 5 (yd''' finite, beta1 > 0, k_ai < inf).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ChainTime {
+    pub yd: [f64; 3],
+    pub ka: [f64; 3],
+    pub beta: [f64; 2],
+    pub gbar1_dot: f64,
+    pub valid: bool,
+}
+
+impl ChainTime {
+    /// From a reference and constraints (with their gains).
+    #[inline(always)]
+    pub fn of(r: &Reference, c: &Constraints) -> ChainTime {
+        let ka = [c.ka[0][0], c.ka[1][0], c.ka[2][0]];
+        let gn = &c.gains;
+        ChainTime {
+            yd: [r.yd[0], r.yd[1], r.yd[2]],
+            ka,
+            beta: [gn.beta[0], gn.beta[1]],
+            gbar1_dot: gn.gbar_dot[0],
+            valid: Self::t_only_valid(r.yd[3], gn.beta[0], &ka),
+        }
+    }
+
+    /// model.md 5, the tests of the chain that depend on t only: yd''' finite, beta1 > 0
+    /// (gains built by `constraints`), k_ai < inf.
+    #[inline(always)]
+    pub fn t_only_valid(yd3: f64, beta1: f64, ka: &[f64; 3]) -> bool {
+        (yd3 * 0.0 == 0.0)
+            & (beta1 > 0.0)
+            & (ka[0] < f64::INFINITY)
+            & (ka[1] < f64::INFINITY)
+            & (ka[2] < f64::INFINITY)
+    }
+}
+
 /// What the control law [M13] needs beyond [`Chain`].
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Tail {
@@ -113,31 +152,18 @@ impl Chain {
     /// to `checked` for the error.
     #[inline(always)]
     pub(crate) fn unchecked(r: &Reference, c: &Constraints, m: &Measurement) -> Option<Chain> {
-        let gn = &c.gains;
-        let yd = &r.yd;
-        let ka1 = c.ka[0][0];
-        let ka2 = c.ka[1][0];
-        let ka3 = c.ka[2][0];
-        let z1 = m.x1 - yd[0]; // [M10] z1 = x1 - yd
-        let alpha1 = -gn.beta[0] * z1 + yd[1]; // [M10] (18) alpha1 = -beta1 z1 + yd'
-        let z1d = m.x2 - yd[1]; // 3.1: z1' = x2 - yd'
-                                // 3.1: alpha1' = -gbar1' z1 - beta1 z1' + yd''
-        let alpha1d = -gn.gbar_dot[0] * z1 - gn.beta[0] * z1d + yd[2];
-        let z2 = m.x2 - alpha1; // [M11] z2 = x2 - alpha1
-        let inv_d1 = 1.0 / ((ka1 - z1) * (ka1 + z1)); // 1/(k_a1^2 - z1^2)
-        let d2 = (ka2 - z2) * (ka2 + z2); // k_a2^2 - z2^2
-        let rho12 = d2 * inv_d1; // [M11] rho12 = (k_a2^2 - z2^2)/(k_a1^2 - z1^2)
-        let alpha2 = -gn.beta[1] * z2 + alpha1d - rho12 * z1; // [M11] (19)
-        let z3 = m.x3 - alpha2; // [M12] z3 = x3 - alpha2
-        let d3 = (ka3 - z3) * (ka3 + z3); // k_a3^2 - z3^2
-                                          // model.md 5: inputs finite, the gains valid, |z_i| < k_ai < inf (false for a NaN or
-                                          // infinite z_i or k_ai). A non-finite x1, x2, x3, yd, yd' or yd'' makes z1, z2 or
-                                          // z3 non-finite (each enters one of them additively: x - y is non-finite whenever x
-                                          // or y is), so only PL and yd''' need a test of their own (v 0 is 0 exactly for
-                                          // finite v, NaN otherwise).
+        let ct = ChainTime::of(r, c);
+        let ch = Self::core(&ct, m);
+        // model.md 5: inputs finite, the gains valid, |z_i| < k_ai < inf (false for a NaN or
+        // infinite z_i or k_ai). A non-finite x1, x2, x3, yd, yd' or yd'' makes z1, z2 or
+        // z3 non-finite (each enters one of them additively: x - y is non-finite whenever x
+        // or y is), so only PL and yd''' need a test of their own (v 0 is 0 exactly for
+        // finite v, NaN otherwise).
         let zero = |v: f64| v * 0.0;
-        let ok = (zero(m.pl) + zero(yd[3]) == 0.0)
-            & (gn.beta[0] > 0.0)
+        let [z1, z2, z3] = ch.z;
+        let [ka1, ka2, ka3] = ct.ka;
+        let ok = (zero(m.pl) + zero(r.yd[3]) == 0.0)
+            & (ct.beta[0] > 0.0)
             & (z1.abs() < ka1)
             & (z2.abs() < ka2)
             & (z3.abs() < ka3)
@@ -147,7 +173,45 @@ impl Chain {
         if !ok {
             return None;
         }
-        Some(Chain {
+        Some(ch)
+    }
+
+    /// s3 = z3/(k_a3^2 - z3^2) (3.3) of the chain at a stage from its time-only inputs, or
+    /// `None` exactly where [`Chain::unchecked`] with the same values gives `None` (its
+    /// t-only tests are `ct.valid`).
+    #[inline(always)]
+    pub(crate) fn stage_s3(ct: &ChainTime, m: &Measurement) -> Option<f64> {
+        let ch = Self::core(ct, m);
+        let [z1, z2, z3] = ch.z;
+        let [ka1, ka2, ka3] = ct.ka;
+        // model.md 5, as in `unchecked`: PL finite, |z_i| < k_ai
+        let ok =
+            ct.valid & (m.pl * 0.0 == 0.0) & (z1.abs() < ka1) & (z2.abs() < ka2) & (z3.abs() < ka3);
+        if !ok {
+            return None;
+        }
+        Some(z3 / ch.d3) // 3.3: s3 = z3/(k_a3^2 - z3^2)
+    }
+
+    /// The chain's arithmetic, without any test.
+    #[inline(always)]
+    fn core(ct: &ChainTime, m: &Measurement) -> Chain {
+        let yd = &ct.yd;
+        let [ka1, ka2, ka3] = ct.ka;
+        let [beta1, beta2] = ct.beta;
+        let z1 = m.x1 - yd[0]; // [M10] z1 = x1 - yd
+        let alpha1 = -beta1 * z1 + yd[1]; // [M10] (18) alpha1 = -beta1 z1 + yd'
+        let z1d = m.x2 - yd[1]; // 3.1: z1' = x2 - yd'
+                                // 3.1: alpha1' = -gbar1' z1 - beta1 z1' + yd''
+        let alpha1d = -ct.gbar1_dot * z1 - beta1 * z1d + yd[2];
+        let z2 = m.x2 - alpha1; // [M11] z2 = x2 - alpha1
+        let inv_d1 = 1.0 / ((ka1 - z1) * (ka1 + z1)); // 1/(k_a1^2 - z1^2)
+        let d2 = (ka2 - z2) * (ka2 + z2); // k_a2^2 - z2^2
+        let rho12 = d2 * inv_d1; // [M11] rho12 = (k_a2^2 - z2^2)/(k_a1^2 - z1^2)
+        let alpha2 = -beta2 * z2 + alpha1d - rho12 * z1; // [M11] (19)
+        let z3 = m.x3 - alpha2; // [M12] z3 = x3 - alpha2
+        let d3 = (ka3 - z3) * (ka3 + z3); // k_a3^2 - z3^2
+        Chain {
             z: [z1, z2, z3],
             z1d,
             alpha1,
@@ -157,7 +221,7 @@ impl Chain {
             inv_d1,
             d2,
             d3,
-        })
+        }
     }
 
     /// The chain with each check where the original order puts it (the first failure is

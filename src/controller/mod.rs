@@ -31,6 +31,7 @@ use crate::model::{finite, require, ModelError};
 use adaptive::Stage;
 pub(crate) use adaptive::{RkStage, TauCoeffs, TauConsts};
 use backstep::Chain;
+pub(crate) use backstep::ChainTime;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
@@ -212,6 +213,27 @@ pub struct VirtualControls {
     pub rho12: f64,
     pub rho12_dot: f64,
     pub rho23: f64,
+}
+
+/// g of [M13] for a held command ([`ControllerParams::held_g`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum HeldG {
+    Constant(f64),
+    Pressure { ps: f64, sgn: f64, floor_ps: f64 },
+}
+
+impl HeldG {
+    /// g at the load pressure `pl`: the value of [`ControllerParams::g_value`].
+    #[inline(always)]
+    pub(crate) fn at(&self, pl: f64) -> f64 {
+        match *self {
+            HeldG::Constant(g) => g,
+            HeldG::Pressure { ps, sgn, floor_ps } => {
+                let dp = ps + sgn * pl; // [M6] Ps - sgn(u) PL
+                (dp.max(floor_ps) * 0.5).sqrt() // [M6] g, floored (model.md 4.2)
+            }
+        }
+    }
 }
 
 impl Weights {
@@ -471,6 +493,21 @@ impl ControllerParams {
                 let dp = if positive { ps - pl } else { ps + pl }; // [M6] Ps - sgn(u) PL
                 (dp.max(floor * ps) * 0.5).sqrt() // [M6] g, floored (model.md 4.2)
             }
+        }
+    }
+
+    /// The constants of [`ControllerParams::g_value`] for a command of sign `positive` held
+    /// over a step, formed once ([`HeldG::at`] gives the same values).
+    #[inline(always)]
+    pub(crate) fn held_g(&self, positive: bool) -> HeldG {
+        match self.g {
+            GMode::Constant(g) => HeldG::Constant(g),
+            GMode::Pressure { ps, floor } => HeldG::Pressure {
+                ps,
+                // -PL = -1 PL and Ps + (-PL) = Ps - PL exactly: the same dp as g_value
+                sgn: if positive { -1.0 } else { 1.0 },
+                floor_ps: floor * ps,
+            },
         }
     }
 
@@ -764,6 +801,30 @@ mod tests {
                     assert!(g0.gbar[i] + g0.r[i] >= 0.0);
                     assert_eq!(g0.beta[i], p.gamma[i] + g0.gbar[i]);
                 }
+            }
+        }
+    }
+
+    /// g from the held command's constants is g_value's, bit for bit (both signs, the
+    /// floor, NaN).
+    #[test]
+    fn held_g_matches_g_value() {
+        for p in cases() {
+            for positive in [true, false] {
+                let hg = p.held_g(positive);
+                for k in 0..400 {
+                    let pl = -1.2e7 + 6.1e4 * k as f64;
+                    let pl = if let GMode::Constant(_) = p.g {
+                        pl * 1e-6
+                    } else {
+                        pl
+                    };
+                    assert_eq!(hg.at(pl).to_bits(), p.g_value(positive, pl).to_bits());
+                }
+                assert_eq!(
+                    hg.at(f64::NAN).to_bits(),
+                    p.g_value(positive, f64::NAN).to_bits()
+                );
             }
         }
     }

@@ -1,6 +1,7 @@
 //! The built-in reference [M7] and the time-varying constraints [M8]-[M9], each with its
 //! exact derivatives up to the third (model.md 2).
 
+use super::backstep::ChainTime;
 use super::{Constraints, ControllerParams, Reference};
 use crate::math;
 use serde::{Deserialize, Serialize};
@@ -17,22 +18,65 @@ pub fn builtin_reference(ad: f64, wd: f64, t: f64) -> Reference {
 /// [M7] from s = sin(wd t), c = cos(wd t) and e = e^{-t}.
 #[inline]
 pub fn builtin_reference_from(ad: f64, wd: f64, s: f64, c: f64, e: f64) -> Reference {
-    let s2 = s * s;
-    let q = 1.0 + s2; // [M7] q = 1 + s^2
-    let iq = 1.0 / q;
-    let a0 = ad * math::atan(s); // [M7] a = Ad atan(s)
-    let a1 = ad * wd * c * iq; // [M7] a' = Ad wd c/q
-    let a2 = -ad * wd * wd * s * (3.0 - s2) * iq * iq; // [M7] a'' = -Ad wd^2 s (3 - s^2)/q^2
-    let a3 = -ad * wd * wd * wd * c * (3.0 - 12.0 * s2 + s2 * s2) * iq * iq * iq; // [M7] a'''
-    let b0 = 1.0 - e; // [M7] b = 1 - e^{-t}
-    let (b1, b2, b3) = (e, -e, e); // [M7] b' = e^{-t}, b'' = -e^{-t}, b''' = e^{-t}
+    let h = RefHead::new(ad, wd, s, c, e);
+    let yd = h.yd();
     Reference {
-        yd: [
-            a0 * b0,                                           // [M7] yd = a b
-            a1 * b0 + a0 * b1,                                 // [M7] Leibniz, n = 1
-            a2 * b0 + 2.0 * a1 * b1 + a0 * b2,                 // [M7] Leibniz, n = 2
-            a3 * b0 + 3.0 * a2 * b1 + 3.0 * a1 * b2 + a0 * b3, // [M7] Leibniz, n = 3
-        ],
+        yd: [yd[0], yd[1], yd[2], h.yd3(ad, wd, c)],
+    }
+}
+
+/// The part of [M7] the backstepping chain needs at a stage (a, a', a'', b = 1 - e^{-t}
+/// and yd..yd''), shared by [`builtin_reference_from`] and the closed loop's stage samples.
+#[derive(Clone, Copy)]
+pub(crate) struct RefHead {
+    s2: f64,
+    iq: f64,
+    a: [f64; 3],
+    b0: f64,
+    e: f64,
+}
+
+impl RefHead {
+    #[inline(always)]
+    pub(crate) fn new(ad: f64, wd: f64, s: f64, c: f64, e: f64) -> RefHead {
+        let s2 = s * s;
+        let q = 1.0 + s2; // [M7] q = 1 + s^2
+        let iq = 1.0 / q;
+        let a0 = ad * math::atan(s); // [M7] a = Ad atan(s)
+        let a1 = ad * wd * c * iq; // [M7] a' = Ad wd c/q
+        let a2 = -ad * wd * wd * s * (3.0 - s2) * iq * iq; // [M7] a'' = -Ad wd^2 s (3 - s^2)/q^2
+        let b0 = 1.0 - e; // [M7] b = 1 - e^{-t}
+        RefHead {
+            s2,
+            iq,
+            a: [a0, a1, a2],
+            b0,
+            e,
+        }
+    }
+
+    /// yd, yd', yd'' ([M7], Leibniz).
+    #[inline(always)]
+    pub(crate) fn yd(&self) -> [f64; 3] {
+        let [a0, a1, a2] = self.a;
+        let (b0, e) = (self.b0, self.e);
+        let (b1, b2) = (e, -e); // [M7] b' = e^{-t}, b'' = -e^{-t}
+        [
+            a0 * b0,                           // [M7] yd = a b
+            a1 * b0 + a0 * b1,                 // [M7] Leibniz, n = 1
+            a2 * b0 + 2.0 * a1 * b1 + a0 * b2, // [M7] Leibniz, n = 2
+        ]
+    }
+
+    /// yd''' ([M7], Leibniz) with the parameters and c = cos(wd t) of [`RefHead::new`].
+    #[inline(always)]
+    pub(crate) fn yd3(&self, ad: f64, wd: f64, c: f64) -> f64 {
+        let (s2, iq) = (self.s2, self.iq);
+        let a3 = -ad * wd * wd * wd * c * (3.0 - 12.0 * s2 + s2 * s2) * iq * iq * iq; // [M7] a'''
+        let [a0, a1, a2] = self.a;
+        let (b0, e) = (self.b0, self.e);
+        let (b1, b2, b3) = (e, -e, e); // [M7] b' = e^{-t}, b'' = -e^{-t}, b''' = e^{-t}
+        a3 * b0 + 3.0 * a2 * b1 + 3.0 * a1 * b2 + a0 * b3 // [M7] Leibniz, n = 3
     }
 }
 
@@ -163,6 +207,48 @@ impl ControllerParams {
         builtin_reference_from(self.ad, self.wd, ph.sd, ph.cd, ph.e)
     }
 
+    /// The time-only inputs of the backstepping chain ([`ChainTime`]: yd..yd'' of [M7],
+    /// k_ai of [M9], beta1, beta2 and gbar1' of (20), 3.1) from the phases at t, computed
+    /// with the operations of [`ControllerParams::reference_from`] and
+    /// [`ControllerParams::constraints_into`] (so the same values), without the rest of
+    /// [`Constraints`] (what only the control law [M13] needs). `valid` also needs yd'''.
+    #[inline(always)]
+    pub(crate) fn chain_time_from(&self, ph: &Phases) -> ChainTime {
+        let h = RefHead::new(self.ad, self.wd, ph.sd, ph.cd, ph.e);
+        let yd = h.yd();
+        let yd3 = h.yd3(self.ad, self.wd, ph.cd);
+        let (c, a, d, wk) = (&self.kb_c, &self.kb_a, &self.d, self.kb_w);
+        let (s, co) = (ph.sk, ph.ck);
+        let ka = [
+            (c[0] + a[0] * s) - d[0], // [M8] k_b1, [M9] k_a1 = k_b1 - D1
+            (c[1] + a[1] * s) - d[1], // [M8]-[M9] k_a2
+            (c[2] + a[2] * s) - d[2], // [M8]-[M9] k_a3
+        ];
+        let ka1d = a[0] * wk * co; // [M8] k_a1' = k_b1'
+        let ka2d = a[1] * wk * co; // [M8] k_a2'
+        let ka1dd = -a[0] * wk * wk * s; // [M8] k_a1''
+        let ik = [1.0 / ka[0], 1.0 / ka[1]];
+        let r = [ka1d * ik[0], ka2d * ik[1]]; // 3: r_i = k_ai'/k_ai
+        let r1_dot = ka1dd * ik[0] - r[0] * r[0]; // 3.1: r_1' = k_a1''/k_a1 - r_1^2
+        let gbar = [
+            (r[0] * r[0] + self.delta[0]).sqrt(), // (20) gbar_i = sqrt(r_i^2 + delta_i)
+            (r[1] * r[1] + self.delta[1]).sqrt(), // (20)
+        ];
+        let ig1 = 1.0 / gbar[0];
+        let rr1 = r[0] * r1_dot;
+        let beta = [
+            self.gamma[0] + gbar[0], // 3: beta_i = gamma_i + gbar_i
+            self.gamma[1] + gbar[1], // 3: beta_i
+        ];
+        ChainTime {
+            yd,
+            ka,
+            beta,
+            gbar1_dot: rr1 * ig1, // 3.1: gbar_1' = r_1 r_1'/gbar_1
+            valid: ChainTime::t_only_valid(yd3, beta[0], &ka),
+        }
+    }
+
     /// [`ControllerParams::constraints`] from the phases at t.
     #[inline]
     pub fn constraints_from(&self, ph: &Phases) -> Constraints {
@@ -176,5 +262,45 @@ impl ControllerParams {
     pub fn constraints_into(&self, ph: &Phases, c: &mut Constraints) {
         sinusoidal_constraints_into(&self.kb_c, &self.kb_a, self.kb_w, &self.d, ph.sk, ph.ck, c);
         c.gains = self.time_gains(&c.ka);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    /// The stage samples' chain inputs are those of the full reference and constraints, bit
+    /// for bit (with the same t-only validity).
+    #[test]
+    fn chain_time_from_phases_matches_the_full_sample() {
+        for p in [presets::paper().controller, presets::physical().controller] {
+            for k in 0..2000 {
+                let t = 0.0137 * k as f64;
+                let ph = p.phases(t);
+                let full = ChainTime::of(&p.reference_from(&ph), &p.constraints_from(&ph));
+                let light = p.chain_time_from(&ph);
+                let bits = |c: &ChainTime| {
+                    let mut v = vec![c.gbar1_dot.to_bits(), c.valid as u64];
+                    v.extend(c.yd.iter().chain(&c.ka).chain(&c.beta).map(|x| x.to_bits()));
+                    v
+                };
+                assert_eq!(bits(&full), bits(&light), "t = {t}");
+                assert!(light.valid);
+            }
+        }
+    }
+
+    /// A non-finite yd''' (an absurd reference frequency, [M7]) makes a stage sample
+    /// invalid, as the chain's own test of yd''' does.
+    #[test]
+    fn chain_time_validity_needs_a_finite_third_derivative() {
+        let mut p = presets::paper().controller;
+        p.wd = 1e120; // wd^3 overflows, wd^2 does not
+        let ph = p.phases(0.3);
+        let r = p.reference_from(&ph);
+        assert!(!r.yd[3].is_finite() && r.yd[2].is_finite(), "{:?}", r.yd);
+        assert!(!p.chain_time_from(&ph).valid);
+        assert!(!ChainTime::of(&r, &p.constraints_from(&ph)).valid);
     }
 }

@@ -54,7 +54,7 @@
 //! spool state, tau_v x_s' = u_sat - x_s; with `tau_v = 0` the opening is u_sat itself and
 //! x_s' = 0 (the paper's static spool).
 
-use super::valve::{chamber_flows, load_flow, root_drop, saturate};
+use super::valve::{chamber_flows, chamber_flows_k, load_flow, root_drop, saturate};
 use super::{PlantInputs, PlantOutputs, PlantParams, PlantState, PlantVariant};
 use crate::model::ModelError;
 use crate::signals::Measurement;
@@ -112,6 +112,17 @@ pub struct PlantCoeffs {
     m_over_a: f64,
     b_over_a: f64,
     lam_over_a: f64,
+}
+
+/// The valve quantities of one right-hand-side evaluation (model.md 1.2): the opening,
+/// the spool derivative, and the opening times the variant's flow constant (TwoChamber
+/// Kf of [M2], Lumped (4 Bv/Ve) Kf/sqrt 2 of [M3]/[M4], StateSpace F3 g of [M6]). With a
+/// static spool they depend on the command only ([`PlantCoeffs::held_valve`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Valve {
+    opening: f64,
+    dxs: f64,
+    k: f64,
 }
 
 /// Names of the derivatives, for [`ModelError::NonFinite`].
@@ -192,6 +203,51 @@ impl PlantCoeffs {
         }
     }
 
+    /// The [`Valve`] quantities at state `x` with command `u`.
+    #[inline(always)]
+    fn valve(&self, x: &PlantState, u: f64) -> Valve {
+        let (opening, dxs) = self.opening(x, u);
+        let k = match self.variant {
+            PlantVariant::TwoChamber => self.kf * opening, // [M2] Kf u
+            PlantVariant::Lumped => self.c_q * opening, // [M4] with [M3]: (4 Bv/Ve) (Kf/sqrt 2) u
+            PlantVariant::StateSpace => self.c_u * opening, // [M6] scaled: F3 g u
+        };
+        Valve { opening, dxs, k }
+    }
+
+    /// The valve quantities of a command held over a step (model.md 3.3), or None with a
+    /// spool lag (the opening is then a state and changes within the step).
+    #[inline(always)]
+    pub(crate) fn held_valve(&self, u: f64) -> Option<Valve> {
+        if self.spool_lag {
+            None
+        } else {
+            Some(self.valve(&PlantState::zeros(), u))
+        }
+    }
+
+    /// [`PlantCoeffs::rhs`] without the finiteness test of the derivative (the stroke limit
+    /// is still checked), with the valve quantities given (`held`: from
+    /// [`PlantCoeffs::held_valve`] for `inp.u`; None: from the state and `inp.u`). For a
+    /// caller that tests what the derivatives flow into (the closed loop's fused RK4 step
+    /// tests the new state, which is non-finite whenever a stage derivative is, and
+    /// otherwise redoes the step with [`PlantCoeffs::rhs`]).
+    #[inline(always)]
+    pub(crate) fn rhs_held_unchecked_finite(
+        &self,
+        t: f64,
+        x: &PlantState,
+        held: Option<Valve>,
+        inp: &PlantInputs,
+        dx: &mut PlantState,
+    ) -> Result<(), ModelError> {
+        let v = match held {
+            Some(v) => v,
+            None => self.valve(x, inp.u),
+        };
+        self.rhs_core::<false>(t, x, &v, inp, dx)
+    }
+
     /// λ PL of the state-space form: PLs = (m X3 + b X2 + λ d)/A ([M1] solved for PL).
     #[inline]
     fn pl_scaled(&self, x2: f64, x3: f64, d: f64) -> f64 {
@@ -212,21 +268,6 @@ impl PlantCoeffs {
         self.rhs_with::<true>(t, x, inp, dx)
     }
 
-    /// [`PlantCoeffs::rhs`] without the finiteness test of the derivative (the stroke limit
-    /// is still checked): for a caller that tests what the derivatives flow into (the
-    /// closed loop's fused RK4 step tests the new state, which is non-finite whenever a
-    /// stage derivative is, and otherwise redoes the step with [`PlantCoeffs::rhs`]).
-    #[inline(always)]
-    pub(crate) fn rhs_unchecked_finite(
-        &self,
-        t: f64,
-        x: &PlantState,
-        inp: &PlantInputs,
-        dx: &mut PlantState,
-    ) -> Result<(), ModelError> {
-        self.rhs_with::<false>(t, x, inp, dx)
-    }
-
     #[inline(always)]
     fn rhs_with<const FINITE: bool>(
         &self,
@@ -235,7 +276,20 @@ impl PlantCoeffs {
         inp: &PlantInputs,
         dx: &mut PlantState,
     ) -> Result<(), ModelError> {
-        let (opening, dxs) = self.opening(x, inp.u);
+        let v = self.valve(x, inp.u);
+        self.rhs_core::<FINITE>(t, x, &v, inp, dx)
+    }
+
+    #[inline(always)]
+    fn rhs_core<const FINITE: bool>(
+        &self,
+        t: f64,
+        x: &PlantState,
+        v: &Valve,
+        inp: &PlantInputs,
+        dx: &mut PlantState,
+    ) -> Result<(), ModelError> {
+        let Valve { opening, dxs, k } = *v;
         let names = match self.variant {
             PlantVariant::TwoChamber => {
                 let (pos, vel, p1, p2) = (x[0], x[1], x[2], x[3]);
@@ -258,7 +312,7 @@ impl PlantCoeffs {
                 }
                 let pl = p1 - p2;
                 // [M2]
-                let (q1, q2) = chamber_flows(self.kf, opening, p1, p2, self.ps, self.pr);
+                let (q1, q2) = chamber_flows_k(k, opening, p1, p2, self.ps, self.pr);
                 // [M5]. Two independent divisions have a shorter dependency chain than
                 // one division by V1 V2 followed by two products.
                 let shared = self.area * vel + self.cm * pl + 0.5 * inp.w;
@@ -275,7 +329,7 @@ impl PlantCoeffs {
                 // (the same value as valve::load_flow, arranged so that the square root is
                 // the only long operation on the state's path).
                 let s_pl = if opening >= 0.0 { pl } else { -pl };
-                let flow = self.c_q * opening * root_drop(self.dp_supply - s_pl);
+                let flow = k * root_drop(self.dp_supply - s_pl); // k = c_q opening
                 let losses = self.c_av * vel + self.c_bv_ve * (self.cm * pl + inp.w);
                 dx[0] = vel;
                 // [M1]
@@ -290,7 +344,7 @@ impl PlantCoeffs {
                 // X3' = -(f1 + c_PL b/A) X2 - (c_PL m/A) X3
                 //       - λ (4 Bv Cm/(m Ve)) d - c_w w - λ d'/m + F3 g u,
                 // where λ 4 Bv Cm/(m Ve) = c_PL λ/A - λ b/m² collects the d terms of F2.
-                let inputs = self.c_u * opening
+                let inputs = k // k = c_u opening (F3 g u)
                     - (self.c_dl * inp.d + self.c_w * inp.w + self.c_dd * inp.d_dot);
                 dx[0] = x2;
                 dx[1] = x3;
@@ -425,6 +479,53 @@ impl PlantCoeffs {
                 x3: x[2],
                 pl: self.pl_scaled(x[1], x[2], 0.0) * self.inv_lam,
             },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    /// The right-hand side with the held command's valve quantities is `rhs`, bit for bit:
+    /// every variant, both command signs, saturation, with and without a spool lag.
+    #[test]
+    fn held_valve_rhs_matches_rhs() {
+        let mut lag = presets::physical().plant;
+        lag.tau_v = 3e-3;
+        let lumped = PlantParams {
+            variant: PlantVariant::Lumped,
+            ..presets::physical().plant
+        };
+        for p in [
+            presets::physical().plant,
+            presets::paper().plant,
+            lumped,
+            lag,
+        ] {
+            let k = p.coeffs();
+            assert_eq!(k.held_valve(1.0).is_none(), p.tau_v > 0.0);
+            let x = p.initial_state(0.004, -0.02, 4.1e6, 2.6e6)
+                + PlantState::new(0.0, 0.0, 0.0, 0.0, 0.3);
+            for u in [1.7, -0.4, 0.0, 25.0, -25.0] {
+                let inp = PlantInputs {
+                    u,
+                    d: 12.0,
+                    d_dot: 0.5,
+                    w: 2.5e-7,
+                };
+                let (mut a, mut b) = (PlantState::zeros(), PlantState::zeros());
+                k.rhs(0.1, &x, &inp, &mut a).unwrap();
+                k.rhs_held_unchecked_finite(0.1, &x, k.held_valve(u), &inp, &mut b)
+                    .unwrap();
+                assert_eq!(
+                    a.map(f64::to_bits),
+                    b.map(f64::to_bits),
+                    "{:?} u {u}",
+                    p.variant
+                );
+            }
         }
     }
 }

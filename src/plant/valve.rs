@@ -41,7 +41,13 @@ pub fn root_drop(dp: f64) -> f64 {
 /// sgn(0) = +1 (irrelevant: u = 0 gives no flow); the root of a negative drop is 0.
 #[inline]
 pub fn chamber_flows(kf: f64, u: f64, p1: f64, p2: f64, ps: f64, pr: f64) -> (f64, f64) {
-    let k = kf * u;
+    chamber_flows_k(kf * u, u, p1, p2, ps, pr)
+}
+
+/// [`chamber_flows`] with `k = Kf u` given (a caller holding u over a step forms it once).
+#[inline(always)]
+pub(crate) fn chamber_flows_k(k: f64, u: f64, p1: f64, p2: f64, ps: f64, pr: f64) -> (f64, f64) {
+    // [M2]
     if u >= 0.0 {
         (k * root_drop(ps - p1), k * root_drop(p2 - pr))
     } else {
