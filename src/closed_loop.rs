@@ -584,15 +584,18 @@ impl ClosedLoop {
     #[inline]
     fn fused_step(&mut self, h: f64, t_end: f64) -> bool {
         if self.preset.controller.net.kind == BasisKind::Constant {
-            self.fused_step_with::<true>(h, t_end)
+            self.fused_step_with::<true, true>(h, t_end)
+        } else if self.state.w.n == 1 {
+            self.fused_step_with::<false, true>(h, t_end)
         } else {
-            self.fused_step_with::<false>(h, t_end)
+            self.fused_step_with::<false, false>(h, t_end)
         }
     }
 
-    /// [`Self::fused_step`]; `UNIT`: the constant basis (phi = 1, one node).
+    /// [`Self::fused_step`]; `UNIT`: the constant basis (phi = 1, one node); `ONE`: one
+    /// node (the weights of a step in locals instead of the scratch states).
     #[inline(always)]
-    fn fused_step_with<const UNIT: bool>(&mut self, h: f64, t_end: f64) -> bool {
+    fn fused_step_with<const UNIT: bool, const ONE: bool>(&mut self, h: f64, t_end: f64) -> bool {
         let ClosedLoop {
             preset: p,
             state: base,
@@ -615,6 +618,7 @@ impl ClosedLoop {
             || ctl.w_norm_max.iter().any(|m| m.is_finite())
             || ctl.net.nodes() != n
             || n == 0
+            || (ONE && n != 1)
         {
             return false;
         }
@@ -638,6 +642,26 @@ impl ClosedLoop {
         let bx = base.x;
         let mut ax = PlantState::zeros();
         let mut tx = PlantState::zeros();
+
+        // ONE: the weights of base, tmp and acc (one node per network) in locals
+        let bw = [base.w.w[0][0], base.w.w[1][0], base.w.w[2][0]];
+        let mut tw = [0.0_f64; 3];
+        let mut aw = [0.0_f64; 3];
+        // one RK4 stage of the weights (adaptive law fused in)
+        macro_rules! weight_stage {
+            ($stage:expr, $c:expr, $bk:expr, $ck:expr) => {
+                if ONE {
+                    // the constant basis: phi = 1 (3.2), whatever the buffer holds
+                    let p1 = if UNIT { 1.0 } else { phi.as_slice()[0] };
+                    ctl.fused_weight_stage_one($stage, &$c, p1, &bw, &mut tw, &mut aw, $bk, $ck)
+                } else {
+                    let phi_s = &phi.as_slice()[..n];
+                    ctl.fused_weight_stage(
+                        $stage, &$c, UNIT, phi_s, &base.w, &mut tmp.w, &mut acc.w, $bk, $ck,
+                    )
+                }
+            };
+        }
 
         // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
         let s0 = cache.get(t0, p);
@@ -663,18 +687,7 @@ impl ClosedLoop {
             ax[i] = bx[i] + h6 * dx[i]; // RK4: x + h/6 k1
             tx[i] = bx[i] + half * dx[i]; // RK4: x + h/2 k1
         }
-        let phi_s = &phi.as_slice()[..n];
-        if !ctl.fused_weight_stage(
-            RkStage::First,
-            &c,
-            UNIT,
-            phi_s,
-            &base.w,
-            &mut tmp.w,
-            &mut acc.w,
-            h6,
-            half,
-        ) {
+        if !weight_stage!(RkStage::First, c, h6, half) {
             return false;
         }
 
@@ -697,18 +710,7 @@ impl ClosedLoop {
             ax[i] += h3 * dx[i]; // RK4: + h/3 k2
             tx[i] = bx[i] + half * dx[i]; // RK4: x + h/2 k2
         }
-        let phi_s = &phi.as_slice()[..n];
-        if !ctl.fused_weight_stage(
-            RkStage::Mid,
-            &c,
-            UNIT,
-            phi_s,
-            &base.w,
-            &mut tmp.w,
-            &mut acc.w,
-            h3,
-            half,
-        ) {
+        if !weight_stage!(RkStage::Mid, c, h3, half) {
             return false;
         }
         let Some(c) = held.stage::<UNIT>(ctl, tm, &ct, wm, &tx, &mut dx, phi) else {
@@ -718,18 +720,7 @@ impl ClosedLoop {
             ax[i] += h3 * dx[i]; // RK4: + h/3 k3
             tx[i] = bx[i] + h * dx[i]; // RK4: x + h k3
         }
-        let phi_s = &phi.as_slice()[..n];
-        if !ctl.fused_weight_stage(
-            RkStage::Mid,
-            &c,
-            UNIT,
-            phi_s,
-            &base.w,
-            &mut tmp.w,
-            &mut acc.w,
-            h3,
-            h,
-        ) {
+        if !weight_stage!(RkStage::Mid, c, h3, h) {
             return false;
         }
 
@@ -743,18 +734,7 @@ impl ClosedLoop {
         for i in 0..5 {
             ax[i] += h6 * dx[i]; // RK4: + h/6 k4
         }
-        let phi_s = &phi.as_slice()[..n];
-        if !ctl.fused_weight_stage(
-            RkStage::Last,
-            &c,
-            UNIT,
-            phi_s,
-            &base.w,
-            &mut tmp.w,
-            &mut acc.w,
-            h6,
-            0.0,
-        ) {
+        if !weight_stage!(RkStage::Last, c, h6, 0.0) {
             return false;
         }
         if !ax.iter().all(|v| v.is_finite()) {
@@ -774,12 +754,21 @@ impl ClosedLoop {
         } else {
             &phi.as_slice()[..n]
         };
-        let f = ctl.f_hat_from_phi(phi_s, &acc.w);
-        if !ctl.evaluate_fast(&smp.r, &smp.c, &m, acc.w.n, f, out) {
+        let (f, n_w) = if ONE {
+            (ctl.f_hat_one(phi_s[0], &aw), 1)
+        } else {
+            (ctl.f_hat_from_phi(phi_s, &acc.w), acc.w.n)
+        };
+        if !ctl.evaluate_fast(&smp.r, &smp.c, &m, n_w, f, out) {
             return false;
         }
         base.x = ax;
-        if n == 1 {
+        if ONE {
+            base.w.n = 1;
+            for i in 0..3 {
+                base.w.w[i][0] = aw[i];
+            }
+        } else if n == 1 {
             base.w.n = 1;
             for i in 0..3 {
                 base.w.w[i][0] = acc.w.w[i][0];

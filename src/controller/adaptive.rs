@@ -326,16 +326,15 @@ impl ControllerParams {
         if n == 1 {
             // one node: no loops; the constant basis with phi = 1 (a 1.0 = a exactly)
             let p = if unit_phi { 1.0 } else { phi[0] };
-            let [b1, b2, b3] = [base.w[0][0], base.w[1][0], base.w[2][0]];
-            let [t1, t2, t3] = &mut tmp.w;
-            let [a1, a2, a3] = &mut acc.w;
-            let k = (mf3, bk, ck, p);
-            let (s1, w1, v1) = fused_one(stage, 0, c, k, b1, &mut t1[0], &mut a1[0]);
-            let (s2, w2, v2) = fused_one(stage, 1, c, k, b2, &mut t2[0], &mut a2[0]);
-            let (s3, w3, v3) = fused_one(stage, 2, c, k, b3, &mut t3[0], &mut a3[0]);
-            // one test for the three networks: the sums bound every term (and are NaN or
-            // infinite if one is)
-            return ((s1 + s2) + s3 <= TAU_LIMIT) & ((w1 + w2) + w3 <= W_LIMIT) & v1 & v2 & v3;
+            let b = [base.w[0][0], base.w[1][0], base.w[2][0]];
+            let mut t = [tmp.w[0][0], tmp.w[1][0], tmp.w[2][0]];
+            let mut a = [acc.w[0][0], acc.w[1][0], acc.w[2][0]];
+            let ok = self.fused_weight_stage_one(stage, c, p, &b, &mut t, &mut a, bk, ck);
+            for i in 0..3 {
+                tmp.w[i][0] = t[i];
+                acc.w[i][0] = a[i];
+            }
+            return ok;
         }
         let phi = &phi[..n];
         for i in 0..3 {
@@ -356,6 +355,46 @@ impl ControllerParams {
             };
         }
         ok
+    }
+
+    /// [`ControllerParams::fused_weight_stage`] for one node with the weights of the three
+    /// networks in arrays (so that a caller can keep them in registers): `p` = phi_1 (1 for
+    /// the constant basis), `base`, `tmp`, `acc` the networks' single weights. The same
+    /// operations in the same order.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub(crate) fn fused_weight_stage_one(
+        &self,
+        stage: RkStage,
+        c: &TauCoeffs,
+        p: f64,
+        base: &[f64; 3],
+        tmp: &mut [f64; 3],
+        acc: &mut [f64; 3],
+        bk: f64,
+        ck: f64,
+    ) -> bool {
+        let k = (self.m_f3, bk, ck, p);
+        let [t1, t2, t3] = tmp;
+        let [a1, a2, a3] = acc;
+        let (s1, w1, v1) = fused_one(stage, 0, c, k, base[0], t1, a1);
+        let (s2, w2, v2) = fused_one(stage, 1, c, k, base[1], t2, a2);
+        let (s3, w3, v3) = fused_one(stage, 2, c, k, base[2], t3, a3);
+        // one test for the three networks: the sums bound every term (and are NaN or
+        // infinite if one is)
+        ((s1 + s2) + s3 <= TAU_LIMIT) & ((w1 + w2) + w3 <= W_LIMIT) & v1 & v2 & v3
+    }
+
+    /// The network estimates of one node with weights `w` (phi_1 = `p`): the values of
+    /// [`ControllerParams::f_hat_from_phi`] (the same sums from 0).
+    #[inline(always)]
+    pub(crate) fn f_hat_one(&self, p: f64, w: &[f64; 3]) -> [f64; 3] {
+        let sc = &self.net.scale;
+        [
+            (0.0 + w[0] * p) * sc[0], // (12) W_i^T phi, 3.2: Phi_i = scale_i phi
+            (0.0 + w[1] * p) * sc[1],
+            (0.0 + w[2] * p) * sc[2],
+        ]
     }
 
     /// [`ControllerParams::weight_rhs`] at a point where [`ControllerParams::evaluate`] has
