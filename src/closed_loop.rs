@@ -132,14 +132,13 @@ impl TimeCache {
         }
     }
 
-    /// The sample at the midpoint `t0 + half` of a step from `t0`: from the phases at t0
-    /// (which the step's first stage has just looked up) advanced by `half`.
+    /// Inserts the sample at the midpoint `t0 + half` of a step from `t0` and returns its
+    /// slot: from the phases at t0 (which the step's first stage has just looked up)
+    /// advanced by `half`, whatever the cache holds near t0 + half (the fused step computes
+    /// the midpoint so, without a lookup).
     #[inline(always)]
-    fn get_mid(&mut self, t0: f64, half: f64, p: &Preset) -> &TimeSample {
+    fn insert_mid(&mut self, t0: f64, half: f64, p: &Preset) -> usize {
         let t = t0 + half;
-        if let Some(k) = self.find(t) {
-            return &self.slots[k];
-        }
         let ph = match self.find(t0) {
             Some(k) => {
                 let st = self.half_step(half, p);
@@ -147,7 +146,9 @@ impl TimeCache {
             }
             None => p.controller.phases(t),
         };
-        self.insert(t, ph, p)
+        let k = self.next & 1;
+        self.insert(t, ph, p);
+        k
     }
 
     /// The phases of the half step `half` (kept while `half` stays the same).
@@ -225,6 +226,8 @@ struct Coupled<'a> {
     /// Set when the controller has been evaluated at the step's start (t, x, W) (the first
     /// RK4 stage's point): that stage reuses the evaluation's chain instead of rebuilding it.
     first: Option<FirstStage>,
+    /// The cache slot of the midpoint sample, once the first midpoint stage has made it.
+    mid: Option<usize>,
 }
 
 /// What the adaptive law [M14] needs from the chain at the step's start, taken from the
@@ -252,7 +255,15 @@ impl OdeSystem<LoopState> for Coupled<'_> {
     fn rhs(&mut self, t: f64, s: &LoopState, ds: &mut LoopState) -> Result<(), ModelError> {
         let p = self.p;
         let ts = if t == self.t0 + self.half {
-            self.cache.get_mid(self.t0, self.half, p)
+            let j = match self.mid {
+                Some(j) => j,
+                None => {
+                    let j = self.cache.insert_mid(self.t0, self.half, p);
+                    self.mid = Some(j);
+                    j
+                }
+            };
+            &self.cache.slots[j & 1]
         } else {
             self.cache.get(t, p)
         };
@@ -555,6 +566,7 @@ impl ClosedLoop {
             t0: t,
             half: 0.5 * h,
             first: self.evaluated.then(|| FirstStage::from_output(&self.out)),
+            mid: None,
         };
         // RK4 changes the state only after all four stages succeeded
         self.rk.step(&mut sys, t, &mut self.state, h)?;
@@ -692,17 +704,12 @@ impl ClosedLoop {
         }
 
         // k2 and k3 at t + h/2: the chain's time-only inputs from the phases at t advanced
-        // by h/2, as `TimeCache::get_mid` computes them (not stored: the rest of the sample
-        // is for [M13] only)
+        // by h/2, as `TimeCache::insert_mid` computes them (not stored: the rest of the
+        // sample is for [M13] only)
         let tm = t0 + half;
-        let (ct, wm) = if let Some(j) = cache.find(tm) {
-            let smp = &cache.slots[j];
-            (ChainTime::of(&smp.r, &smp.c), smp.w)
-        } else {
-            let ph = ph0.advanced(&cache.half_step(half, p));
-            // model.md 4.1/4.2: w(t) = w_amp (sin t + 2), as in TimeSample::fill
-            (ctl.chain_time_from(&ph), p.w_amp * (ph.s1 + 2.0))
-        };
+        let ph = ph0.advanced(&cache.half_step(half, p));
+        let ct = ctl.chain_time_from(&ph);
+        let wm = p.w_amp * (ph.s1 + 2.0); // model.md 4.1/4.2: w(t) = w_amp (sin t + 2), as in TimeSample::fill
         let Some(c) = held.stage::<UNIT>(ctl, tm, &ct, wm, &tx, &mut dx, phi) else {
             return false;
         };
