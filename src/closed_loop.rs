@@ -772,8 +772,8 @@ impl ClosedLoop {
         base.x = ax;
         if ONE {
             base.w.n = 1;
-            for i in 0..3 {
-                base.w.w[i][0] = aw[i];
+            for (wi, &a) in base.w.w.iter_mut().zip(&aw) {
+                wi[0] = a;
             }
         } else if n == 1 {
             base.w.n = 1;
