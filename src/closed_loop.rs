@@ -21,11 +21,12 @@
 //! at t by angle addition, so new sin/cos/exp calls are needed only at t + h.
 
 use crate::controller::{
-    BasisKind, Constraints, ControlOutput, ControllerParams, Measurement, NodeVec, PhaseStep,
-    Phases, Reference, RkStage, TauCoeffs, TauConsts, Weights,
+    BasisKind, ChainTime, Constraints, ControlOutput, ControllerParams, HeldG, Measurement,
+    NodeVec, PhaseStep, Phases, Reference, RkStage, TauCoeffs, TauConsts, Weights,
 };
 use crate::model::{finite, ModelError, StepResult};
 use crate::ode::{OdeState, OdeSystem, Rk4, SubSteps};
+use crate::plant::dynamics::Valve;
 use crate::plant::{PlantCoeffs, PlantInputs, PlantOutputs, PlantParams, PlantState, WarningLatch};
 use crate::presets::Preset;
 use serde::{Deserialize, Serialize};
@@ -131,67 +132,79 @@ impl TimeCache {
         }
     }
 
-    /// The sample at the midpoint `t0 + half` of a step from `t0`: from the phases at t0
-    /// (which the step's first stage has just looked up) advanced by `half`.
+    /// Inserts the sample at the midpoint `t0 + half` of a step from `t0` and returns its
+    /// slot: from the phases at t0 (which the step's first stage has just looked up)
+    /// advanced by `half`, whatever the cache holds near t0 + half (the fused step computes
+    /// the midpoint so, without a lookup).
     #[inline(always)]
-    fn get_mid(&mut self, t0: f64, half: f64, p: &Preset) -> &TimeSample {
+    fn insert_mid(&mut self, t0: f64, half: f64, p: &Preset) -> usize {
         let t = t0 + half;
-        if let Some(k) = self.find(t) {
-            return &self.slots[k];
-        }
         let ph = match self.find(t0) {
             Some(k) => {
-                let st = match self.half {
-                    Some(st) if st.dt == half => st,
-                    _ => {
-                        let st = p.controller.phase_step(half);
-                        self.half = Some(st);
-                        st
-                    }
-                };
+                let st = self.half_step(half, p);
                 self.slots[k].ph.advanced(&st)
             }
             None => p.controller.phases(t),
         };
-        self.insert(t, ph, p)
+        let k = self.next & 1;
+        self.insert(t, ph, p);
+        k
+    }
+
+    /// The phases of the half step `half` (kept while `half` stays the same).
+    #[inline(always)]
+    fn half_step(&mut self, half: f64, p: &Preset) -> PhaseStep {
+        match self.half {
+            Some(st) if st.dt == half => st,
+            _ => {
+                let st = p.controller.phase_step(half);
+                self.half = Some(st);
+                st
+            }
+        }
     }
 }
 
 /// What the stages of a fused step share: the plant and controller constants and the held
-/// command.
+/// command with what depends on it alone (the valve quantities, the constants of g).
 struct Held<'a> {
     k: &'a PlantCoeffs,
-    ctl: &'a ControllerParams,
     tc: &'a TauConsts,
     u: f64,
     d: f64,
+    valve: Option<Valve>,
+    g: HeldG,
 }
 
 impl Held<'_> {
     /// The stage quantities at a stage point (plant derivative into `dx`, the tau
-    /// coefficients of [M14], phi unless `UNIT`), or None where the checked path must take
-    /// over.
+    /// coefficients of [M14], phi unless `UNIT`) from the stage's time-only chain inputs
+    /// `ct` and flow error `w`, or None where the checked path must take over.
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn stage<const UNIT: bool>(
         &self,
+        ctl: &ControllerParams,
         ts: f64,
-        smp: &TimeSample,
+        ct: &ChainTime,
+        w: f64,
         x: &PlantState,
         dx: &mut PlantState,
         phi: &mut NodeVec,
     ) -> Option<TauCoeffs> {
-        let (k, ctl, u) = (self.k, self.ctl, self.u);
+        let (k, u) = (self.k, self.u);
         let inp = PlantInputs {
             u,
             d: self.d,
             d_dot: 0.0,
-            w: smp.w,
+            w,
         };
         // the new state's finiteness test covers the derivative's (see fused_step)
-        k.rhs_unchecked_finite(ts, x, &inp, dx).ok()?;
+        k.rhs_held_unchecked_finite(ts, x, self.valve, &inp, dx)
+            .ok()?;
         let m = k.measure(x);
-        let s3 = ctl.stage_s3(ts, &smp.r, &smp.c, &m)?;
-        let g = ctl.g_value(u >= 0.0, m.pl); // [M6] g with sgn(u) of the held command
+        let s3 = ControllerParams::stage_s3(ct, &m)?;
+        let g = self.g.at(m.pl); // [M6] g with sgn(u) of the held command
         if !UNIT {
             let phi_w = phi.as_mut_slice();
             ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
@@ -213,6 +226,8 @@ struct Coupled<'a> {
     /// Set when the controller has been evaluated at the step's start (t, x, W) (the first
     /// RK4 stage's point): that stage reuses the evaluation's chain instead of rebuilding it.
     first: Option<FirstStage>,
+    /// The cache slot of the midpoint sample, once the first midpoint stage has made it.
+    mid: Option<usize>,
 }
 
 /// What the adaptive law [M14] needs from the chain at the step's start, taken from the
@@ -240,7 +255,15 @@ impl OdeSystem<LoopState> for Coupled<'_> {
     fn rhs(&mut self, t: f64, s: &LoopState, ds: &mut LoopState) -> Result<(), ModelError> {
         let p = self.p;
         let ts = if t == self.t0 + self.half {
-            self.cache.get_mid(self.t0, self.half, p)
+            let j = match self.mid {
+                Some(j) => j,
+                None => {
+                    let j = self.cache.insert_mid(self.t0, self.half, p);
+                    self.mid = Some(j);
+                    j
+                }
+            };
+            &self.cache.slots[j & 1]
         } else {
             self.cache.get(t, p)
         };
@@ -543,6 +566,7 @@ impl ClosedLoop {
             t0: t,
             half: 0.5 * h,
             first: self.evaluated.then(|| FirstStage::from_output(&self.out)),
+            mid: None,
         };
         // RK4 changes the state only after all four stages succeeded
         self.rk.step(&mut sys, t, &mut self.state, h)?;
@@ -572,15 +596,18 @@ impl ClosedLoop {
     #[inline]
     fn fused_step(&mut self, h: f64, t_end: f64) -> bool {
         if self.preset.controller.net.kind == BasisKind::Constant {
-            self.fused_step_with::<true>(h, t_end)
+            self.fused_step_with::<true, true>(h, t_end)
+        } else if self.state.w.n == 1 {
+            self.fused_step_with::<false, true>(h, t_end)
         } else {
-            self.fused_step_with::<false>(h, t_end)
+            self.fused_step_with::<false, false>(h, t_end)
         }
     }
 
-    /// [`Self::fused_step`]; `UNIT`: the constant basis (phi = 1, one node).
+    /// [`Self::fused_step`]; `UNIT`: the constant basis (phi = 1, one node); `ONE`: one
+    /// node (the weights of a step in locals instead of the scratch states).
     #[inline(always)]
-    fn fused_step_with<const UNIT: bool>(&mut self, h: f64, t_end: f64) -> bool {
+    fn fused_step_with<const UNIT: bool, const ONE: bool>(&mut self, h: f64, t_end: f64) -> bool {
         let ClosedLoop {
             preset: p,
             state: base,
@@ -603,6 +630,7 @@ impl ClosedLoop {
             || ctl.w_norm_max.iter().any(|m| m.is_finite())
             || ctl.net.nodes() != n
             || n == 0
+            || (ONE && n != 1)
         {
             return false;
         }
@@ -611,14 +639,15 @@ impl ClosedLoop {
         let u = out.u;
         let half = 0.5 * h;
         let (h6, h3) = (h / 6.0, h / 3.0);
-        let inputs = |w: f64| PlantInputs {
+        let tc = ctl.tau_consts();
+        let held = Held {
+            k,
+            tc: &tc,
             u,
             d: p.d,
-            d_dot: 0.0,
-            w,
+            valve: k.held_valve(u),
+            g: ctl.held_g(u >= 0.0),
         };
-        let tc = ctl.tau_consts();
-        let positive = u >= 0.0;
         let mut dx = PlantState::zeros();
         // the plant parts of base, acc and tmp in locals (registers, no aliasing with the
         // weights in memory)
@@ -626,113 +655,93 @@ impl ClosedLoop {
         let mut ax = PlantState::zeros();
         let mut tx = PlantState::zeros();
 
+        // ONE: the weights of base, tmp and acc (one node per network) in locals
+        let bw = [base.w.w[0][0], base.w.w[1][0], base.w.w[2][0]];
+        let mut tw = [0.0_f64; 3];
+        let mut aw = [0.0_f64; 3];
+        // one RK4 stage of the weights (adaptive law fused in)
+        macro_rules! weight_stage {
+            ($stage:expr, $c:expr, $bk:expr, $ck:expr) => {
+                if ONE {
+                    // the constant basis: phi = 1 (3.2), whatever the buffer holds
+                    let p1 = if UNIT { 1.0 } else { phi.as_slice()[0] };
+                    ctl.fused_weight_stage_one($stage, &$c, p1, &bw, &mut tw, &mut aw, $bk, $ck)
+                } else {
+                    let phi_s = &phi.as_slice()[..n];
+                    ctl.fused_weight_stage(
+                        $stage, &$c, UNIT, phi_s, &base.w, &mut tmp.w, &mut acc.w, $bk, $ck,
+                    )
+                }
+            };
+        }
+
         // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
-        let w = cache.get(t0, p).w;
+        let s0 = cache.get(t0, p);
+        let (w0, ph0) = (s0.w, s0.ph);
+        let inp = PlantInputs {
+            u,
+            d: p.d,
+            d_dot: 0.0,
+            w: w0,
+        };
         // no finiteness test of the stage derivatives: a non-finite one makes the new state
         // non-finite (acc accumulates h/6, h/3 of each), which is tested below
-        if k.rhs_unchecked_finite(t0, &bx, &inputs(w), &mut dx)
+        if k.rhs_held_unchecked_finite(t0, &bx, held.valve, &inp, &mut dx)
             .is_err()
         {
             return false;
         }
         let m = k.measure(&bx);
-        let g = ctl.g_value(positive, m.pl); // [M6] g with sgn(u) of the held command
+        let g = held.g.at(m.pl); // [M6] g with sgn(u) of the held command
         let s3 = FirstStage::from_output(out).s3;
         let c = ControllerParams::tau_coeffs_with(&tc, m.x2, s3, g, u);
         for i in 0..5 {
             ax[i] = bx[i] + h6 * dx[i]; // RK4: x + h/6 k1
             tx[i] = bx[i] + half * dx[i]; // RK4: x + h/2 k1
         }
-        let phi_s = &phi.as_slice()[..n];
-        if !ctl.fused_weight_stage(
-            RkStage::First,
-            &c,
-            UNIT,
-            phi_s,
-            &base.w,
-            &mut tmp.w,
-            &mut acc.w,
-            h6,
-            half,
-        ) {
+        if !weight_stage!(RkStage::First, c, h6, half) {
             return false;
         }
 
-        let held = Held {
-            k,
-            ctl,
-            tc: &tc,
-            u,
-            d: p.d,
-        };
-
-        // k2 and k3 at t + h/2 (one time sample for both)
+        // k2 and k3 at t + h/2: the chain's time-only inputs from the phases at t advanced
+        // by h/2, as `TimeCache::insert_mid` computes them (not stored: the rest of the
+        // sample is for [M13] only)
         let tm = t0 + half;
-        let smp = cache.get_mid(t0, half, p);
-        let Some(c) = held.stage::<UNIT>(tm, smp, &tx, &mut dx, phi) else {
+        let ph = ph0.advanced(&cache.half_step(half, p));
+        let ct = ctl.chain_time_from(&ph);
+        let wm = p.w_amp * (ph.s1 + 2.0); // model.md 4.1/4.2: w(t) = w_amp (sin t + 2), as in TimeSample::fill
+        let Some(c) = held.stage::<UNIT>(ctl, tm, &ct, wm, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
             ax[i] += h3 * dx[i]; // RK4: + h/3 k2
             tx[i] = bx[i] + half * dx[i]; // RK4: x + h/2 k2
         }
-        let phi_s = &phi.as_slice()[..n];
-        if !ctl.fused_weight_stage(
-            RkStage::Mid,
-            &c,
-            UNIT,
-            phi_s,
-            &base.w,
-            &mut tmp.w,
-            &mut acc.w,
-            h3,
-            half,
-        ) {
+        if !weight_stage!(RkStage::Mid, c, h3, half) {
             return false;
         }
-        let Some(c) = held.stage::<UNIT>(tm, smp, &tx, &mut dx, phi) else {
+        let Some(c) = held.stage::<UNIT>(ctl, tm, &ct, wm, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
             ax[i] += h3 * dx[i]; // RK4: + h/3 k3
             tx[i] = bx[i] + h * dx[i]; // RK4: x + h k3
         }
-        let phi_s = &phi.as_slice()[..n];
-        if !ctl.fused_weight_stage(
-            RkStage::Mid,
-            &c,
-            UNIT,
-            phi_s,
-            &base.w,
-            &mut tmp.w,
-            &mut acc.w,
-            h3,
-            h,
-        ) {
+        if !weight_stage!(RkStage::Mid, c, h3, h) {
             return false;
         }
 
         // k4 at t + h
         let tl = t0 + h;
         let smp = cache.get(tl, p);
-        let Some(c) = held.stage::<UNIT>(tl, smp, &tx, &mut dx, phi) else {
+        let (ct, wl) = (ChainTime::of(&smp.r, &smp.c), smp.w);
+        let Some(c) = held.stage::<UNIT>(ctl, tl, &ct, wl, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
             ax[i] += h6 * dx[i]; // RK4: + h/6 k4
         }
-        let phi_s = &phi.as_slice()[..n];
-        if !ctl.fused_weight_stage(
-            RkStage::Last,
-            &c,
-            UNIT,
-            phi_s,
-            &base.w,
-            &mut tmp.w,
-            &mut acc.w,
-            h6,
-            0.0,
-        ) {
+        if !weight_stage!(RkStage::Last, c, h6, 0.0) {
             return false;
         }
         if !ax.iter().all(|v| v.is_finite()) {
@@ -752,12 +761,21 @@ impl ClosedLoop {
         } else {
             &phi.as_slice()[..n]
         };
-        let f = ctl.f_hat_from_phi(phi_s, &acc.w);
-        if !ctl.evaluate_fast(&smp.r, &smp.c, &m, acc.w.n, f, out) {
+        let (f, n_w) = if ONE {
+            (ctl.f_hat_one(phi_s[0], &aw), 1)
+        } else {
+            (ctl.f_hat_from_phi(phi_s, &acc.w), acc.w.n)
+        };
+        if !ctl.evaluate_fast(&smp.r, &smp.c, &m, n_w, f, out) {
             return false;
         }
         base.x = ax;
-        if n == 1 {
+        if ONE {
+            base.w.n = 1;
+            for (wi, &a) in base.w.w.iter_mut().zip(&aw) {
+                wi[0] = a;
+            }
+        } else if n == 1 {
             base.w.n = 1;
             for i in 0..3 {
                 base.w.w[i][0] = acc.w.w[i][0];
