@@ -1,7 +1,9 @@
 //! Type erasure of [`Model`]: an object-safe trait so that one FMI layer can host any of
 //! the FMU models behind a `Box<dyn DynModel>`. Safe code; no FMI types.
 
-use crate::model::{MeKind, MeVariable, Model, ModelError, ModelExchange, ModelInfo, StepResult};
+use crate::model::{
+    DerivativeError, MeKind, MeVariable, Model, ModelError, ModelExchange, ModelInfo, StepResult,
+};
 use crate::variables::{check_parameter_ranges, Access, VarMeta, VarType};
 
 /// Why a Get or Set by value reference was refused.
@@ -49,6 +51,18 @@ pub trait DynModel: Send {
     fn last_consistent_time(&self) -> f64;
     /// See [`Model::solver_step`].
     fn solver_step(&self) -> Option<f64>;
+
+    /// [`Model::INPUT_DERIVATIVE_ORDER`] and [`Model::OUTPUT_DERIVATIVE_ORDER`].
+    fn derivative_orders(&self) -> (u32, u32);
+    /// [`Model::set_input_derivative`] of the variable with value reference `vr`.
+    fn set_input_derivative(
+        &mut self,
+        vr: u32,
+        order: u32,
+        value: f64,
+    ) -> Result<(), DerivativeError>;
+    /// [`Model::output_derivative`] of the variable with value reference `vr`.
+    fn output_derivative(&self, vr: u32, order: u32) -> Result<f64, DerivativeError>;
 
     /// Back to the state right after instantiation (all start values).
     fn reset(&mut self);
@@ -291,6 +305,21 @@ impl<M: Model + ModelExchange> DynModel for M {
     }
     fn solver_step(&self) -> Option<f64> {
         Model::solver_step(self)
+    }
+
+    fn derivative_orders(&self) -> (u32, u32) {
+        (M::INPUT_DERIVATIVE_ORDER, M::OUTPUT_DERIVATIVE_ORDER)
+    }
+    fn set_input_derivative(
+        &mut self,
+        vr: u32,
+        order: u32,
+        value: f64,
+    ) -> Result<(), DerivativeError> {
+        Model::set_input_derivative(self, vr as usize, order, value)
+    }
+    fn output_derivative(&self, vr: u32, order: u32) -> Result<f64, DerivativeError> {
+        Model::output_derivative(self, vr as usize, order)
     }
 
     fn reset(&mut self) {

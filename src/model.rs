@@ -108,6 +108,121 @@ pub trait Model: Clone + Default + Send + Serialize + DeserializeOwned + 'static
     /// Time of the last consistent state (after a failed `do_step`: the last successful
     /// internal step).
     fn last_consistent_time(&self) -> f64;
+
+    /// The highest order of input time derivatives the model applies over a step (0: it
+    /// holds its inputs). The exporter declares `canInterpolateInputs` from it.
+    const INPUT_DERIVATIVE_ORDER: u32 = 0;
+    /// The highest order of output time derivatives [`Model::output_derivative`] gives
+    /// (the exporter's `maxOutputDerivativeOrder`).
+    const OUTPUT_DERIVATIVE_ORDER: u32 = 0;
+
+    /// Sets the `order`-th time derivative (1 ..= [`Model::INPUT_DERIVATIVE_ORDER`]) of the
+    /// input in variable-table row `row` at the model's current time: the next
+    /// [`Model::do_step`] from t_k applies the input as the polynomial
+    /// u(t) = u + u' (t - t_k) + u'' (t - t_k)^2 / 2, and at its end the value and the
+    /// derivatives move on along the polynomial (so that they describe time t_k + h).
+    /// Setting 0 for every order holds the input again. The caller has checked that `row`
+    /// is an input, `order` is in range and `value` is finite.
+    fn set_input_derivative(
+        &mut self,
+        _row: usize,
+        _order: u32,
+        _value: f64,
+    ) -> Result<(), DerivativeError> {
+        Err(DerivativeError::NotSupported)
+    }
+
+    /// The `order`-th time derivative (1 ..= [`Model::OUTPUT_DERIVATIVE_ORDER`]) of the
+    /// output in variable-table row `row` at the current time, from the model's own
+    /// equations, with the inputs as they apply over the next step (their values and
+    /// derivatives as currently set): the right-hand derivative at the communication point.
+    fn output_derivative(&self, _row: usize, _order: u32) -> Result<f64, DerivativeError> {
+        Err(DerivativeError::NotSupported)
+    }
+}
+
+/// Why a model could not set an input derivative or give an output derivative.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DerivativeError {
+    /// The model has no derivatives of this kind at all.
+    NotSupported,
+    /// This variable has no derivative of this order (with the reason).
+    NotAvailable(&'static str),
+    /// The derivative cannot be evaluated at the current state.
+    Model(ModelError),
+}
+
+impl fmt::Display for DerivativeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DerivativeError::NotSupported => f.write_str("not supported by this model"),
+            DerivativeError::NotAvailable(why) => f.write_str(why),
+            DerivativeError::Model(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl From<ModelError> for DerivativeError {
+    fn from(e: ModelError) -> Self {
+        DerivativeError::Model(e)
+    }
+}
+
+/// The time derivatives of up to [`InputPolynomials::MAX_INPUTS`] inputs (orders 1 and 2)
+/// that a model applies over a step: input i follows
+/// u_i(t) = u_i + d1_i (t - t_k) + d2_i (t - t_k)^2 / 2 from the step's start t_k.
+/// All zero (the default): every input is held. Serialized with the model, so an FMU
+/// state carries them.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, serde::Deserialize)]
+pub struct InputPolynomials {
+    /// [order 1, order 2] for input i (its index among the model's inputs).
+    pub d: [[f64; 2]; InputPolynomials::MAX_INPUTS],
+}
+
+impl InputPolynomials {
+    /// The most inputs a model may have polynomials for.
+    pub const MAX_INPUTS: usize = 8;
+    /// The highest derivative order stored.
+    pub const MAX_ORDER: u32 = 2;
+
+    /// Whether every derivative is 0 (the inputs are held).
+    #[inline]
+    pub fn is_zero(&self) -> bool {
+        self.d.iter().all(|d| d[0] == 0.0 && d[1] == 0.0)
+    }
+
+    /// Sets derivative `order` (1 or 2) of input `i`; false if out of range (nothing set).
+    pub fn set(&mut self, i: usize, order: u32, value: f64) -> bool {
+        match (self.d.get_mut(i), order) {
+            (Some(d), 1 | 2) => {
+                d[order as usize - 1] = value;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// Input i's value at `s = t - t_k` from its value `u` at t_k.
+    #[inline]
+    pub fn value(&self, i: usize, u: f64, s: f64) -> f64 {
+        let [d1, d2] = self.d[i];
+        u + s * (d1 + 0.5 * s * d2)
+    }
+
+    /// Input i's first derivative at `s = t - t_k`.
+    #[inline]
+    pub fn slope(&self, i: usize, s: f64) -> f64 {
+        let [d1, d2] = self.d[i];
+        d1 + s * d2
+    }
+
+    /// Moves input i along its polynomial by `h`: its new value, with d1 <- d1 + d2 h (d2
+    /// stays), so that the polynomial now starts at t_k + h.
+    pub fn advance(&mut self, i: usize, u: f64, h: f64) -> f64 {
+        let v = self.value(i, u, h);
+        self.d[i][0] = self.slope(i, h);
+        v
+    }
 }
 
 /// Why a model refused to initialise or to take a step. Every variant carries the numbers

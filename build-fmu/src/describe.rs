@@ -447,13 +447,15 @@ fn model_exchange(model_identifier: &str) -> ModelExchange {
     }
 }
 
-fn co_simulation(model_identifier: &str) -> CoSimulation {
+/// `<CoSimulation>`; the derivative capabilities from the model's metadata
+/// (`Model::INPUT_DERIVATIVE_ORDER`, `Model::OUTPUT_DERIVATIVE_ORDER`).
+fn co_simulation(desc: &FmuDescriptor) -> CoSimulation {
     CoSimulation {
-        model_identifier: model_identifier.to_string(),
+        model_identifier: desc.info.model_identifier.to_string(),
         needs_execution_tool: false,
         can_handle_variable_communication_step_size: true,
-        can_interpolate_inputs: false,
-        max_output_derivative_order: 0,
+        can_interpolate_inputs: desc.input_derivative_order > 0,
+        max_output_derivative_order: desc.output_derivative_order,
         can_run_asynchronuously: false,
         can_be_instantiated_only_once_per_process: false,
         can_not_use_memory_management_functions: true,
@@ -735,7 +737,7 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
         number_of_event_indicators: (!desc.me.states.is_empty())
             .then_some(desc.me.event_indicators.len() as u32),
         model_exchange: (!desc.me.states.is_empty()).then(|| model_exchange(info.model_identifier)),
-        co_simulation: co_simulation(info.model_identifier),
+        co_simulation: co_simulation(desc),
         unit_definitions: unit_definitions(desc)?,
         type_definitions: None,
         log_categories: Some(LogCategories {

@@ -817,7 +817,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
-// ===== capabilities not offered ===========================================================
+// ===== derivatives and capabilities not offered =======================================================
 
 /// `fmi2GetDirectionalDerivative`: not supported (fmi2Error).
 ///
@@ -840,40 +840,55 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     })
 }
 
-/// `fmi2SetRealInputDerivatives`: not supported (fmi2Error).
+/// `fmi2SetRealInputDerivatives`: the input derivatives (orders 1..2) applied over the next
+/// step (fmi2Error for a model that holds its inputs, canInterpolateInputs="false").
 ///
 /// # Safety
-/// `c` is NULL or a live instance; the arrays are not accessed.
+/// `c` is NULL or a live instance; `vr`, `order` and `value` hold `nvr` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
 ) -> fmi2Status {
     let f = Function::SetRealInputDerivatives;
-    guarded!(c, f, |comp| comp
-        .instance
-        .unsupported(f, "canInterpolateInputs=\"false\""))
+    guarded!(c, f, |comp| {
+        // SAFETY: contract: `vr` holds `nvr` value references.
+        let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
+        // SAFETY: contract: `order` holds `nvr` orders.
+        let order = unsafe { array_in(&comp.instance, f, "order", order, "nvr", nvr) }?;
+        // SAFETY: contract: `value` holds `nvr` values.
+        let values = unsafe { array_in(&comp.instance, f, "value", value, "nvr", nvr) }?;
+        comp.instance.set_real_input_derivatives(vr, order, values)
+    })
 }
 
-/// `fmi2GetRealOutputDerivatives`: not supported (fmi2Error).
+/// `fmi2GetRealOutputDerivatives`: exact output derivatives from the model's equations
+/// (orders 1..maxOutputDerivativeOrder; fmi2Error where that is 0).
 ///
 /// # Safety
-/// `c` is NULL or a live instance; the arrays are not accessed.
+/// `c` is NULL or a live instance; `vr` and `order` hold `nvr` elements, `value` has room
+/// for `nvr` values.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
     let f = Function::GetRealOutputDerivatives;
-    guarded!(c, f, |comp| comp
-        .instance
-        .unsupported(f, "maxOutputDerivativeOrder=\"0\""))
+    guarded!(c, f, |comp| {
+        // SAFETY: contract: `vr` holds `nvr` value references.
+        let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
+        // SAFETY: contract: `order` holds `nvr` orders.
+        let order = unsafe { array_in(&comp.instance, f, "order", order, "nvr", nvr) }?;
+        // SAFETY: contract: `value` has room for `nvr` values.
+        let out = unsafe { array_out(&comp.instance, f, "value", value, "nvr", nvr) }?;
+        comp.instance.get_real_output_derivatives(vr, order, out)
+    })
 }
 
 /// `fmi2CancelStep`: not supported (no asynchronous steps; fmi2Error).

@@ -778,8 +778,159 @@ impl Instance {
             vr,
             values,
             Some,
-            |m, r, v| m.set_real(r, v),
+            |m, r, v| {
+                m.set_real(r, v)?;
+                // a new value of an input ends its derivatives (FMI 2.0 CS 4.2.1: they
+                // apply until the next fmi2SetReal of that input)
+                let (order, _) = m.derivative_orders();
+                if order > 0
+                    && m.variable(r)
+                        .is_some_and(|(v, _)| v.causality == Causality::Input)
+                {
+                    for k in 1..=order {
+                        let _ = m.set_input_derivative(r, k, 0.0);
+                    }
+                }
+                Ok(())
+            },
         )
+    }
+
+    // ----- input and output derivatives --------------------------------------------------
+
+    /// Checks element `i` of a derivative call: `vr[i]` is a Real variable of causality
+    /// `causality`, and `order[i]` lies in 1..=`max`.
+    fn check_derivative(
+        &self,
+        f: Function,
+        i: usize,
+        vr: u32,
+        order: i32,
+        causality: Causality,
+        max: u32,
+    ) -> Outcome<&'static VarMeta> {
+        let Some((meta, ty)) = self.model.variable(vr) else {
+            return Err(self.access_error(f, i, vr, VarType::Real, AccessError::UnknownReference));
+        };
+        if ty != VarType::Real {
+            return Err(self.access_error(
+                f,
+                i,
+                vr,
+                VarType::Real,
+                AccessError::WrongType { actual: ty },
+            ));
+        }
+        if meta.causality != causality {
+            let what = if causality == Causality::Input {
+                "input"
+            } else {
+                "output"
+            };
+            return Err(self.error(
+                f,
+                format_args!(
+                    "vr[{i}] = {vr} ({}) has causality {:?}, not {what}: only {what}s have {what} derivatives",
+                    meta.name, meta.causality
+                ),
+            ));
+        }
+        if order < 1 || order as u32 > max {
+            return Err(self.error(
+                f,
+                format_args!(
+                    "order[{i}] = {order} for vr[{i}] = {vr} ({}) is not available: this FMU supports orders 1..{max}",
+                    meta.name
+                ),
+            ));
+        }
+        Ok(meta)
+    }
+
+    /// `fmi2SetRealInputDerivatives`: checks the whole array (lengths, every element:
+    /// input, order, finite value), then hands the derivatives to the model; they apply
+    /// from the current time over the next `fmi2DoStep` ([`crate::model::Model::set_input_derivative`]).
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vr: &[u32],
+        order: &[i32],
+        values: &[f64],
+    ) -> Outcome {
+        let f = Function::SetRealInputDerivatives;
+        self.call(f, |this| {
+            let (max, _) = this.model.derivative_orders();
+            if max == 0 {
+                return Err(this.error(
+                    f,
+                    format_args!("not supported by this FMU (canInterpolateInputs is false in modelDescription.xml)"),
+                ));
+            }
+            this.lengths(f, vr.len(), values.len())?;
+            this.lengths(f, vr.len(), order.len())?;
+            for (i, ((&r, &k), &v)) in vr.iter().zip(order).zip(values).enumerate() {
+                let meta = this.check_derivative(f, i, r, k, Causality::Input, max)?;
+                if !v.is_finite() {
+                    return Err(this.error(
+                        f,
+                        format_args!(
+                            "value[{i}] = {v} (order {k} derivative of {}, vr {r}) is not a finite number; nothing was set",
+                            meta.name
+                        ),
+                    ));
+                }
+            }
+            for (i, ((&r, &k), &v)) in vr.iter().zip(order).zip(values).enumerate() {
+                if let Err(e) = this.model.set_input_derivative(r, k as u32, v) {
+                    let name = this.model.variable(r).map_or("?", |(m, _)| m.name);
+                    return Err(this.error(
+                        f,
+                        format_args!("vr[{i}] = {r} ({name}), order {k}: {e}"),
+                    ));
+                }
+            }
+            Ok(Done::Ok)
+        })
+    }
+
+    /// `fmi2GetRealOutputDerivatives`: the exact derivatives from the model's equations at
+    /// the current time ([`crate::model::Model::output_derivative`]).
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vr: &[u32],
+        order: &[i32],
+        out: &mut [f64],
+    ) -> Outcome {
+        let f = Function::GetRealOutputDerivatives;
+        self.call(f, |this| {
+            let (_, max) = this.model.derivative_orders();
+            if max == 0 {
+                return Err(this.error(
+                    f,
+                    format_args!("not supported by this FMU (maxOutputDerivativeOrder is 0 in modelDescription.xml)"),
+                ));
+            }
+            this.lengths(f, vr.len(), out.len())?;
+            this.lengths(f, vr.len(), order.len())?;
+            for (i, (&r, &k)) in vr.iter().zip(order).enumerate() {
+                this.check_derivative(f, i, r, k, Causality::Output, max)?;
+            }
+            for (i, ((&r, &k), o)) in vr.iter().zip(order).zip(out.iter_mut()).enumerate() {
+                match this.model.output_derivative(r, k as u32) {
+                    Ok(v) => *o = v,
+                    Err(e) => {
+                        let name = this.model.variable(r).map_or("?", |(m, _)| m.name);
+                        return Err(this.error(
+                            f,
+                            format_args!(
+                                "vr[{i}] = {r} ({name}), order {k}, at t = {} s: {e}",
+                                this.time()
+                            ),
+                        ));
+                    }
+                }
+            }
+            Ok(Done::Ok)
+        })
     }
 
     pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Outcome {

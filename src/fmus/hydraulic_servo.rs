@@ -10,7 +10,8 @@
 
 use super::rows::{self, HasPlant};
 use crate::model::{
-    finite, require, DefaultExperiment, Model, ModelError, ModelInfo, ModelWarning, StepResult,
+    finite, require, DefaultExperiment, DerivativeError, InputPolynomials, Model, ModelError,
+    ModelInfo, ModelWarning, StepResult,
 };
 use crate::ode::{OdeSystem, Rk4, SubSteps};
 use crate::plant::{PlantInputs, PlantOutputs, PlantParams, PlantState, WarningLatch};
@@ -27,6 +28,9 @@ pub struct HydraulicServo {
     /// Internal solver step [s].
     pub step: f64,
     pub inputs: PlantInputs,
+    /// Time derivatives of the inputs u, F_load, Q_error (indices 0, 1, 2) applied over the
+    /// next step (all 0: the inputs are held).
+    pub input_rates: InputPolynomials,
     /// Amplitude of the built-in flow error w(t) = w_amp (sin t + 2) [m3/s] (model.md 4.2).
     pub w_amp: f64,
     pub state: PlantState,
@@ -50,6 +54,7 @@ impl Default for HydraulicServo {
             start: [p.x0, p.v0, p.p1_0, p.p2_0],
             step: p.step,
             inputs: PlantInputs::default(),
+            input_rates: InputPolynomials::default(),
             w_amp: p.w_amp,
             state: PlantState::zeros(),
             t: 0.0,
@@ -80,6 +85,7 @@ impl HydraulicServo {
             inp: self.inputs,
             w_amp: self.w_amp,
             memo: (f64::NAN, 0.0),
+            rates: (!self.input_rates.is_zero()).then_some((self.input_rates, t)),
         };
         for k in 0..n {
             let (tk, dt) = plan.step(t, k);
@@ -122,9 +128,25 @@ pub(crate) fn builtin_flow_error(w_amp: f64, t: f64) -> f64 {
     w_amp * (crate::math::sin(t) + 2.0)
 }
 
+/// The plant's inputs at `s = t - t_k` after a step's start t_k: the values `inp` set at
+/// t_k moved along their polynomials (u, F_load, Q_error = indices 0, 1, 2 of `rates`),
+/// d' the slope of F_load.
+#[inline]
+fn inputs_along(inp: &PlantInputs, rates: &InputPolynomials, s: f64) -> PlantInputs {
+    PlantInputs {
+        u: rates.value(0, inp.u, s),
+        d: rates.value(1, inp.d, s),
+        d_dot: rates.slope(1, s),
+        w: rates.value(2, inp.w, s),
+    }
+}
+
 struct HeldInputs<'a> {
     p: &'a PlantParams,
+    /// The inputs at the step's start.
     inp: PlantInputs,
+    /// The input derivatives and the step's start time, if any is nonzero (else held).
+    rates: Option<(InputPolynomials, f64)>,
     w_amp: f64,
     /// (t, w_amp (sin t + 2)) of the last stage: RK4's two midpoint stages, and a step's
     /// end and the next step's start, share their time.
@@ -134,7 +156,10 @@ struct HeldInputs<'a> {
 impl OdeSystem<PlantState> for HeldInputs<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, x: &PlantState, dx: &mut PlantState) -> Result<(), ModelError> {
-        let mut inp = self.inp;
+        let mut inp = match &self.rates {
+            None => self.inp,
+            Some((rates, t0)) => inputs_along(&self.inp, rates, t - t0),
+        };
         // model.md 4.2: w(t) = w_amp (sin t + 2), plus the held input Q_error
         if self.w_amp != 0.0 {
             if self.memo.0 != t {
@@ -327,6 +352,14 @@ impl Model for HydraulicServo {
 
     fn do_step(&mut self, t: f64, h: f64) -> StepResult {
         let result = self.integrate(t, h);
+        if !self.input_rates.is_zero() {
+            // the inputs move on along their polynomials to where the model stopped
+            let done = self.t - t;
+            let r = &mut self.input_rates;
+            self.inputs.u = r.advance(0, self.inputs.u, done);
+            self.inputs.d = r.advance(1, self.inputs.d, done);
+            self.inputs.w = r.advance(2, self.inputs.w, done);
+        }
         // outputs always describe the last consistent state, also after a failure
         self.out = self.plant.outputs(&self.state, &self.inputs);
         result
@@ -338,6 +371,49 @@ impl Model for HydraulicServo {
 
     fn last_consistent_time(&self) -> f64 {
         self.t
+    }
+
+    const INPUT_DERIVATIVE_ORDER: u32 = 2;
+    const OUTPUT_DERIVATIVE_ORDER: u32 = 1;
+
+    fn set_input_derivative(
+        &mut self,
+        row: usize,
+        order: u32,
+        value: f64,
+    ) -> Result<(), DerivativeError> {
+        // rows 0, 1, 2 of the table are u, F_load, Q_error
+        if row < 3 && self.input_rates.set(row, order, value) {
+            Ok(())
+        } else {
+            Err(DerivativeError::NotAvailable("no such input derivative"))
+        }
+    }
+
+    fn output_derivative(&self, row: usize, order: u32) -> Result<f64, DerivativeError> {
+        let name = Self::variables().get(row).map_or("", |v| v.meta.name);
+        if order != 1 {
+            return Err(DerivativeError::NotAvailable(
+                "only first derivatives are available",
+            ));
+        }
+        let mut inp = inputs_along(&self.inputs, &self.input_rates, 0.0);
+        // the flow error w of [M4]/[M5] at the current time
+        inp.w += builtin_flow_error(self.w_amp, self.t);
+        let r = self.plant.output_rates(self.t, &self.state, &inp)?;
+        match name {
+            "x" => Ok(r.x),
+            "v" => Ok(r.v),
+            "a" => Ok(r.a),
+            "P1" => Ok(r.p1),
+            "P2" => Ok(r.p2),
+            "PL" => Ok(r.pl),
+            "Q1" | "Q2" => Err(DerivativeError::NotAvailable(
+                "the valve flows have no derivative here (the orifice law [M2] is not \
+                 differentiable at a zero pressure drop); x, v, a, P1, P2 and PL have",
+            )),
+            _ => Err(DerivativeError::NotAvailable("not an output of this model")),
+        }
     }
 }
 

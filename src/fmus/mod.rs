@@ -15,6 +15,10 @@ pub struct FmuDescriptor {
     pub variables: Vec<VarDescription>,
     /// The Model Exchange interface: states, derivatives, event indicators.
     pub me: MeDescription,
+    /// [`Model::INPUT_DERIVATIVE_ORDER`] (`canInterpolateInputs` when > 0) and
+    /// [`Model::OUTPUT_DERIVATIVE_ORDER`] (`maxOutputDerivativeOrder`).
+    pub input_derivative_order: u32,
+    pub output_derivative_order: u32,
 }
 
 /// The Model Exchange part of a model's description.
@@ -124,6 +128,8 @@ pub fn describe<M: Model + ModelExchange>() -> FmuDescriptor {
         info: M::INFO,
         guid: guid::<M>(),
         variables,
+        input_derivative_order: M::INPUT_DERIVATIVE_ORDER,
+        output_derivative_order: M::OUTPUT_DERIVATIVE_ORDER,
         me: MeDescription {
             states: states.into_iter().map(|(_, s)| s).collect(),
             event_indicators: (0..M::EVENT_INDICATORS)

@@ -11,8 +11,8 @@ use crate::controller::{
     Constraints, ControlOutput, ControllerParams, Measurement, Reference, ReferenceMode, Weights,
 };
 use crate::model::{
-    require, DefaultExperiment, MeasuredInputs, Model, ModelError, ModelInfo, ModelWarning,
-    StepResult,
+    require, DefaultExperiment, DerivativeError, InputPolynomials, MeasuredInputs, Model,
+    ModelError, ModelInfo, ModelWarning, StepResult,
 };
 use crate::ode::{OdeSystem, Rk4, SubSteps};
 use crate::variables::{Dependencies, Variable};
@@ -29,6 +29,10 @@ pub struct TvblfController {
     pub meas: Measurement,
     /// Inputs: external reference yd..yd''' (used when `reference.external`).
     pub ext_ref: Reference,
+    /// Time derivatives of the inputs (table rows 0..8: x_meas, v_meas, a_meas, PL_meas,
+    /// yd .. yd_ddd) with which the weight integration [M14] extrapolates them over the
+    /// next step (all 0: held).
+    pub input_rates: InputPolynomials,
     pub weights: Weights,
     pub t: f64,
     pub out: ControlOutput,
@@ -61,6 +65,7 @@ impl Default for TvblfController {
             step: p.step,
             meas: Measurement::default(),
             ext_ref: Reference::default(),
+            input_rates: InputPolynomials::default(),
             weights: p.controller.initial_weights(),
             t: 0.0,
             out: ControlOutput::default(),
@@ -142,6 +147,21 @@ impl TvblfController {
         }
     }
 
+    /// Moves the inputs along their polynomials from the step's start `t` to the model's
+    /// time (nothing when they are held).
+    fn advance_inputs(&mut self, t: f64) {
+        if self.input_rates.is_zero() {
+            return;
+        }
+        let done = self.t - t;
+        let (m, r) = inputs_along(&self.meas, &self.ext_ref, &self.input_rates, done);
+        for i in 0..InputPolynomials::MAX_INPUTS {
+            self.input_rates.advance(i, 0.0, done);
+        }
+        self.meas = m;
+        self.ext_ref = r;
+    }
+
     /// Notes whether the measurement inputs changed at communication point t.
     fn note_inputs(&mut self, t: f64) {
         if self.meas != self.prev_meas {
@@ -158,6 +178,7 @@ impl TvblfController {
             meas: self.meas,
             ext_ref: self.ext_ref,
             u: self.out.u,
+            rates: (!self.input_rates.is_zero()).then_some((self.input_rates, t)),
         };
         for k in 0..n {
             let (tk, dt) = plan.step(t, k);
@@ -175,18 +196,46 @@ struct HeldMeasurement<'a> {
     meas: Measurement,
     ext_ref: Reference,
     u: f64,
+    /// The input derivatives and the step's start time, if any is nonzero (else held).
+    rates: Option<(InputPolynomials, f64)>,
+}
+
+/// The inputs (measurement, external reference) at `s = t - t_k` after a step's start,
+/// moved along their polynomials from their values at t_k.
+#[inline]
+fn inputs_along(
+    meas: &Measurement,
+    ext_ref: &Reference,
+    rates: &InputPolynomials,
+    s: f64,
+) -> (Measurement, Reference) {
+    let m = Measurement {
+        x1: rates.value(0, meas.x1, s),
+        x2: rates.value(1, meas.x2, s),
+        x3: rates.value(2, meas.x3, s),
+        pl: rates.value(3, meas.pl, s),
+    };
+    let mut r = *ext_ref;
+    for (k, y) in r.yd.iter_mut().enumerate() {
+        *y = rates.value(4 + k, *y, s);
+    }
+    (m, r)
 }
 
 impl OdeSystem<Weights> for HeldMeasurement<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, w: &Weights, dw: &mut Weights) -> Result<(), ModelError> {
+        let (meas, ext_ref) = match &self.rates {
+            None => (self.meas, self.ext_ref),
+            Some((rates, t0)) => inputs_along(&self.meas, &self.ext_ref, rates, t - t0),
+        };
         let r: Reference = match self.ctrl.reference {
             ReferenceMode::Builtin => self.ctrl.reference(t),
-            ReferenceMode::External => self.ext_ref,
+            ReferenceMode::External => ext_ref,
         };
         let c: Constraints = self.ctrl.constraints(t);
         dw.n = w.n;
-        self.ctrl.weight_rhs(t, &r, &c, &self.meas, self.u, w, dw)
+        self.ctrl.weight_rhs(t, &r, &c, &meas, self.u, w, dw)
     }
 }
 
@@ -471,7 +520,10 @@ impl Model for TvblfController {
         let r = self
             .evaluate()
             .and_then(|()| self.integrate(t, h))
-            .and_then(|()| self.evaluate());
+            .and_then(|()| {
+                self.advance_inputs(t);
+                self.evaluate()
+            });
         match r {
             Ok(()) => Ok(None),
             Err(e) => Err(self.in_context(t, false, e)),
@@ -484,6 +536,25 @@ impl Model for TvblfController {
 
     fn last_consistent_time(&self) -> f64 {
         self.t
+    }
+
+    // Output derivatives: none (maxOutputDerivativeOrder = 0). An exact u' needs the
+    // derivative of the whole law [M13] (alpha2'' and the networks' and weights' rates);
+    // it is not implemented, and a finite difference would not be exact.
+    const INPUT_DERIVATIVE_ORDER: u32 = 2;
+
+    fn set_input_derivative(
+        &mut self,
+        row: usize,
+        order: u32,
+        value: f64,
+    ) -> Result<(), DerivativeError> {
+        // rows 0..8 of the table are the inputs, in the order of `input_rates`
+        if row < 8 && self.input_rates.set(row, order, value) {
+            Ok(())
+        } else {
+            Err(DerivativeError::NotAvailable("no such input derivative"))
+        }
     }
 }
 

@@ -10,10 +10,14 @@
 //!   |u| > 100 when computing e -> a ModelWarning from calculate_values
 //!   h == PANIC_STEP            -> panics
 //! ```
+//! Input derivatives (orders 1, 2) make u a polynomial over the step, u_held then being its
+//! value at each sub-step's start; the output derivative is y' = (K u_eff - y)/T.
 //! `integrator.dt` is the toy's fixed internal step, announced through the typed hook
 //! `Model::solver_step` under a name other than `solver.step`.
 
-use crate::model::{DefaultExperiment, Model, ModelError, ModelInfo, ModelWarning, StepResult};
+use crate::model::{
+    DefaultExperiment, DerivativeError, Model, ModelError, ModelInfo, ModelWarning, StepResult,
+};
 use crate::variables::{Access, Causality, Dependencies, Initial, VarMeta, Variability, Variable};
 use serde::{Deserialize, Serialize};
 
@@ -35,6 +39,8 @@ pub struct Lag {
     pub dt: f64,
     pub t: f64,
     pub t_ok: f64,
+    /// u' and u'' set by `fmi2SetRealInputDerivatives` (0: u held).
+    pub u_rates: [f64; 2],
 }
 
 impl Default for Lag {
@@ -55,6 +61,7 @@ impl Default for Lag {
             dt: 0.0,
             t: 0.0,
             t_ok: 0.0,
+            u_rates: [0.0; 2],
         }
     }
 }
@@ -326,8 +333,15 @@ impl Model for Lag {
         let mut warning = None;
         // the input at the step's start, held over the step (like a controller's held u);
         // it does not depend on whether a Get refreshed e before
-        let u_held = self.u_eff();
+        let [r1, r2] = self.u_rates;
         for i in 0..n {
+            let s = i as f64 * dt;
+            let u_held = self.u_eff()
+                + if self.enabled {
+                    s * (r1 + 0.5 * s * r2)
+                } else {
+                    0.0
+                };
             let y_next = self.y + dt * (self.k * u_held - self.y) / self.t_const;
             let t_next = t + (i + 1) as f64 * dt;
             if !y_next.is_finite() {
@@ -360,6 +374,8 @@ impl Model for Lag {
         }
         self.t = t + h;
         self.t_ok = self.t;
+        self.u += h * (r1 + 0.5 * h * r2);
+        self.u_rates[0] = r1 + h * r2;
         self.e = self.u_eff() - self.y;
         Ok(warning)
     }
@@ -385,6 +401,31 @@ impl Model for Lag {
 
     fn last_consistent_time(&self) -> f64 {
         self.t_ok
+    }
+
+    const INPUT_DERIVATIVE_ORDER: u32 = 2;
+    const OUTPUT_DERIVATIVE_ORDER: u32 = 1;
+
+    fn set_input_derivative(
+        &mut self,
+        row: usize,
+        order: u32,
+        value: f64,
+    ) -> Result<(), DerivativeError> {
+        match (row as u32, order) {
+            (vr::U, 1 | 2) => {
+                self.u_rates[order as usize - 1] = value;
+                Ok(())
+            }
+            _ => Err(DerivativeError::NotAvailable("no such input derivative")),
+        }
+    }
+
+    fn output_derivative(&self, row: usize, order: u32) -> Result<f64, DerivativeError> {
+        match (row as u32, order) {
+            (vr::Y, 1) => Ok((self.k * self.u_eff() - self.y) / self.t_const),
+            _ => Err(DerivativeError::NotAvailable("only y has a derivative")),
+        }
     }
 }
 
