@@ -502,3 +502,200 @@ mod tests {
         assert!((d - sum).norm() < 1e-3 * d.norm(), "{d} vs {sum}");
     }
 }
+
+#[cfg(test)]
+mod derivative_tests {
+    use super::*;
+    use crate::plant::PlantVariant;
+
+    /// Input polynomials used below: u, F_load, Q_error with their first two derivatives at 0.
+    const U: [f64; 3] = [0.05, 0.4, -1.5];
+    const D: [f64; 3] = [5.0, 40.0, -60.0];
+    const W: [f64; 3] = [1e-7, 2e-7, -3e-7];
+
+    fn poly(c: [f64; 3], t: f64) -> f64 {
+        c[0] + t * (c[1] + 0.5 * t * c[2])
+    }
+
+    fn started(variant: PlantVariant) -> HydraulicServo {
+        let mut p = HydraulicServo::default();
+        p.plant.variant = variant;
+        p.inputs.u = U[0];
+        p.inputs.d = D[0];
+        p.inputs.w = W[0];
+        p.exit_initialization(0.0).unwrap();
+        p
+    }
+
+    fn set_rates(p: &mut HydraulicServo) {
+        for (i, c) in [U, D, W].iter().enumerate() {
+            for k in 1..=2 {
+                p.set_input_derivative(i, k, c[k as usize]).unwrap();
+            }
+        }
+    }
+
+    /// Row of output `name`.
+    fn row(name: &str) -> usize {
+        HydraulicServo::variables()
+            .iter()
+            .position(|v| v.meta.name == name)
+            .unwrap()
+    }
+
+    /// Max over the trajectory of |central difference - exact| / max |exact|, per output
+    /// (x, v, a, P1, P2, PL), stepping 0..0.3 s at `h` (also the solver step) with
+    /// polynomial inputs (u, F_load, Q_error all moving).
+    fn fd_errors(variant: PlantVariant, h: f64) -> [f64; 6] {
+        let names = ["x", "v", "a", "P1", "P2", "PL"];
+        let mut p = started(variant);
+        p.step = h;
+        set_rates(&mut p);
+        let n = (0.3 / h).round() as usize;
+        let mut outs = Vec::with_capacity(n + 1);
+        let mut ders = Vec::with_capacity(n + 1);
+        for k in 0..=n {
+            if k > 0 {
+                p.do_step((k - 1) as f64 * h, h).unwrap();
+            }
+            let o = p.out;
+            outs.push([o.x, o.v, o.a, o.p1, o.p2, o.pl]);
+            let mut d = [0.0; 6];
+            for (j, name) in names.iter().enumerate() {
+                d[j] = p.output_derivative(row(name), 1).unwrap();
+            }
+            ders.push(d);
+        }
+        let mut rel = [0.0; 6];
+        for (j, name) in names.iter().enumerate() {
+            let scale = ders.iter().map(|d| d[j].abs()).fold(0.0, f64::max);
+            assert!(scale > 0.0, "{variant:?} {name}' is identically 0");
+            let mut worst: f64 = 0.0;
+            for k in 1..n {
+                let fd = (outs[k + 1][j] - outs[k - 1][j]) / (2.0 * h);
+                worst = worst.max((fd - ders[k][j]).abs());
+            }
+            rel[j] = worst / scale;
+        }
+        rel
+    }
+
+    /// The exact output derivatives against central differences of the outputs along a
+    /// trajectory with polynomial inputs, both plant variants: at h = 1e-4 s within 1e-4
+    /// of each derivative's largest value (measured: <= 1.7e-5), and the difference
+    /// shrinks like h^2 (the quotient's own error), not to a floor that a wrong term
+    /// would leave: halving h divides it by more than 3.
+    #[test]
+    fn output_derivatives_match_central_differences_along_a_trajectory() {
+        for variant in [PlantVariant::TwoChamber, PlantVariant::Lumped] {
+            let coarse = fd_errors(variant, 1e-4);
+            let fine = fd_errors(variant, 5e-5);
+            for j in 0..6 {
+                assert!(coarse[j] <= 1e-4, "{variant:?} output {j}: {:e}", coarse[j]);
+                assert!(
+                    fine[j] < coarse[j] / 3.0,
+                    "{variant:?} output {j}: {:e} at h/2 vs {:e} at h",
+                    fine[j],
+                    coarse[j]
+                );
+            }
+        }
+    }
+
+    /// The valve flows have no derivative (documented), and orders beyond 1 are refused.
+    #[test]
+    fn output_derivatives_that_do_not_exist_are_refused() {
+        let p = started(PlantVariant::TwoChamber);
+        for name in ["Q1", "Q2", "u", "load.m"] {
+            assert!(
+                matches!(
+                    p.output_derivative(row(name), 1),
+                    Err(DerivativeError::NotAvailable(_))
+                ),
+                "{name}"
+            );
+        }
+        assert!(p.output_derivative(row("x"), 2).is_err());
+        let mut q = p.clone();
+        assert!(q.set_input_derivative(row("x"), 1, 1.0).is_err());
+        assert!(q.set_input_derivative(0, 3, 1.0).is_err());
+    }
+
+    /// Interpolated inputs: steps of 0.05 s with the inputs' derivatives set once at t = 0
+    /// reproduce the same polynomial inputs applied finely (held at the midpoint of
+    /// steps of 1e-5 s, second-order accurate) to 1e-6 of each state's change over
+    /// 0..0.5 s (measured: <= 9e-9), while holding the inputs over the same large steps
+    /// misses by 1e-2 .. 0.4 of it.
+    #[test]
+    fn interpolated_inputs_at_large_steps_reproduce_fine_steps() {
+        let t_end: f64 = 0.5;
+        let fine = {
+            let mut p = started(PlantVariant::TwoChamber);
+            let h = 1e-5;
+            for k in 0..(t_end / h).round() as usize {
+                let t = k as f64 * h;
+                let tm = t + 0.5 * h;
+                p.inputs.u = poly(U, tm);
+                p.inputs.d = poly(D, tm);
+                p.inputs.w = poly(W, tm);
+                p.do_step(t, h).unwrap();
+            }
+            p.state
+        };
+        let large = |interpolate: bool| {
+            let mut p = started(PlantVariant::TwoChamber);
+            if interpolate {
+                set_rates(&mut p);
+            }
+            let h = 0.05;
+            for k in 0..(t_end / h).round() as usize {
+                let t = k as f64 * h;
+                if !interpolate {
+                    p.inputs.u = poly(U, t);
+                    p.inputs.d = poly(D, t);
+                    p.inputs.w = poly(W, t);
+                }
+                p.do_step(t, h).unwrap();
+            }
+            // the inputs moved along: at t_end they are the polynomials' values
+            if interpolate {
+                assert!((p.inputs.u - poly(U, t_end)).abs() < 1e-12);
+                assert!((p.inputs.d - poly(D, t_end)).abs() < 1e-9);
+            }
+            p.state
+        };
+        let start = started(PlantVariant::TwoChamber).state;
+        for i in 0..4 {
+            let change = (fine[i] - start[i]).abs();
+            let e_interp = (large(true)[i] - fine[i]).abs();
+            let e_held = (large(false)[i] - fine[i]).abs();
+            assert!(change > 0.0);
+            assert!(
+                e_interp <= 1e-6 * change,
+                "state {i}: interpolated {e_interp:e}, change {change:e}"
+            );
+            assert!(
+                e_held > 1e-3 * change,
+                "state {i}: held {e_held:e} vs interpolated {e_interp:e}"
+            );
+        }
+    }
+
+    /// A serialized image with input derivatives set continues exactly as the original.
+    #[test]
+    fn serialized_state_keeps_the_input_derivatives() {
+        let mut p = started(PlantVariant::TwoChamber);
+        set_rates(&mut p);
+        p.do_step(0.0, 0.01).unwrap();
+        let mut image = Vec::new();
+        crate::dyn_model::DynModel::serialize_into(&p, &mut image).unwrap();
+        let mut q = HydraulicServo::default();
+        crate::dyn_model::DynModel::deserialize_from(&mut q, &image).unwrap();
+        assert_eq!(q.input_rates, p.input_rates);
+        assert!(!q.input_rates.is_zero());
+        p.do_step(0.01, 0.02).unwrap();
+        q.do_step(0.01, 0.02).unwrap();
+        assert_eq!(p.state, q.state);
+        assert_eq!(p.inputs, q.inputs);
+    }
+}
