@@ -495,22 +495,44 @@ fn illegal_call_sequences() {
         let t = Toy::initialized();
         assert_eq!(fmi2CancelStep(t.c), ERROR);
         assert!(t.last().starts_with("fmi2CancelStep: not supported"));
+        // the derivative functions (the toy has both): nvr = 0 with NULL arrays is fine,
+        // values go through, a bad order is an error naming it
         let t = Toy::initialized();
         assert_eq!(
             fmi2SetRealInputDerivatives(t.c, null(), 0, null(), null()),
-            ERROR
+            OK
         );
-        assert!(t
-            .last()
-            .starts_with("fmi2SetRealInputDerivatives: not supported"));
-        let t = Toy::initialized();
         assert_eq!(
             fmi2GetRealOutputDerivatives(t.c, null(), 0, null(), null_mut()),
+            OK
+        );
+        assert_eq!(fmi2SetReal(t.c, [vr::U].as_ptr(), 1, [0.25].as_ptr()), OK);
+        let mut d = [f64::NAN];
+        assert_eq!(
+            fmi2GetRealOutputDerivatives(t.c, [vr::Y].as_ptr(), 1, [1].as_ptr(), d.as_mut_ptr()),
+            OK
+        );
+        // y' = (K u - y)/T with K = 2, T = 0.5, y = 0
+        assert_eq!(d[0], 1.0);
+        assert_eq!(
+            fmi2SetRealInputDerivatives(t.c, [vr::U].as_ptr(), 1, [1].as_ptr(), [2.0].as_ptr()),
+            OK
+        );
+        assert_eq!(fmi2DoStep(t.c, 0.0, 0.1, 0), OK);
+        let mut u = [f64::NAN];
+        assert_eq!(fmi2GetReal(t.c, [vr::U].as_ptr(), 1, u.as_mut_ptr()), OK);
+        assert_eq!(u[0], 0.25 + 0.1 * 2.0);
+        assert_eq!(
+            fmi2GetRealOutputDerivatives(t.c, [vr::Y].as_ptr(), 1, [2].as_ptr(), d.as_mut_ptr()),
             ERROR
         );
-        assert!(t
-            .last()
-            .starts_with("fmi2GetRealOutputDerivatives: not supported"));
+        assert!(
+            t.last().starts_with(
+                "fmi2GetRealOutputDerivatives: order[0] = 2 for vr[0] = 1 (y) is not available"
+            ),
+            "{}",
+            t.last()
+        );
     }
 }
 

@@ -157,6 +157,7 @@ fn pointer_args(f: &str) -> &'static [&'static str] {
         "fmi2SerializedFMUstateSize" => &["FMUstate", "size"],
         "fmi2SerializeFMUstate" => &["FMUstate", "serializedState"],
         "fmi2DeSerializeFMUstate" => &["serializedState", "FMUstate"],
+        "fmi2SetRealInputDerivatives" | "fmi2GetRealOutputDerivatives" => &["vr", "order", "value"],
         "fmi2GetStatus"
         | "fmi2GetRealStatus"
         | "fmi2GetIntegerStatus"
@@ -317,12 +318,20 @@ fn call(c: fmi2Component, t: f64, f: &str, a: &mut Args) -> fmi2Status {
                 a.reals.as_ptr(),
                 a.reals.as_mut_ptr(),
             ),
-            "fmi2SetRealInputDerivatives" => {
-                fmi2SetRealInputDerivatives(c, vr, n, a.ints.as_ptr(), a.reals.as_ptr())
-            }
-            "fmi2GetRealOutputDerivatives" => {
-                fmi2GetRealOutputDerivatives(c, vr, n, a.ints.as_ptr(), a.reals.as_mut_ptr())
-            }
+            "fmi2SetRealInputDerivatives" => fmi2SetRealInputDerivatives(
+                c,
+                vr,
+                n,
+                p(nul, "order", a.ints.as_ptr()),
+                p(nul, "value", a.reals.as_ptr()),
+            ),
+            "fmi2GetRealOutputDerivatives" => fmi2GetRealOutputDerivatives(
+                c,
+                vr,
+                n,
+                p(nul, "order", a.ints.as_ptr()),
+                pm(nul, "value", a.reals.as_mut_ptr()),
+            ),
             "fmi2DoStep" => fmi2DoStep(c, t, a.h, 0),
             "fmi2CancelStep" => fmi2CancelStep(c),
             "fmi2GetStatus" => fmi2GetStatus(c, a.kind, pm(nul, "value", &mut st)),
@@ -1054,13 +1063,13 @@ fn run_state_case(
         return;
     }
     let illegal_logged = fmu.rec.contains("illegal call in state");
-    let unsupported = matches!(
-        f,
-        "fmi2GetDirectionalDerivative"
-            | "fmi2SetRealInputDerivatives"
-            | "fmi2GetRealOutputDerivatives"
-            | "fmi2CancelStep"
-    );
+    // the derivative functions: capabilities of some models only (their metadata)
+    let unsupported = match f {
+        "fmi2GetDirectionalDerivative" | "fmi2CancelStep" => true,
+        "fmi2SetRealInputDerivatives" => fmu.desc.input_derivative_order == 0,
+        "fmi2GetRealOutputDerivatives" => fmu.desc.output_derivative_order == 0,
+        _ => false,
+    };
     let r = if unsupported {
         // capabilities this FMU does not offer: fmi2Error in every state (the state check
         // would not make the answer more useful)
@@ -1069,9 +1078,6 @@ fn run_state_case(
             .and_then(|_| in_error_state(fmu))
     } else if is_legal {
         let expected: &[fmi2Status] = match f {
-            "fmi2GetDirectionalDerivative"
-            | "fmi2SetRealInputDerivatives"
-            | "fmi2GetRealOutputDerivatives" => &[ERROR],
             "fmi2GetStatus" | "fmi2GetIntegerStatus" | "fmi2GetStringStatus" => &[DISCARD],
             "fmi2ExitInitializationMode" | "fmi2DoStep" => &[OK, WARNING],
             _ => &[OK],
@@ -1789,4 +1795,143 @@ fn scalar_arguments() {
         }
     }
     m.finish("scalar arguments (step sizes, times, status kinds, log categories)");
+}
+
+// ===== class 8: input and output derivatives ==============================================
+
+fn set_input_derivatives(fmu: &Fmu, vr: &[u32], order: &[i32], value: &[f64]) -> fmi2Status {
+    // SAFETY: live instance; arrays of vr.len() elements.
+    unsafe {
+        fmi2SetRealInputDerivatives(fmu.c, vr.as_ptr(), vr.len(), order.as_ptr(), value.as_ptr())
+    }
+}
+
+fn get_output_derivatives(fmu: &Fmu, vr: &[u32], order: &[i32], out: &mut [f64]) -> fmi2Status {
+    // SAFETY: live instance; arrays of vr.len() elements.
+    unsafe {
+        fmi2GetRealOutputDerivatives(
+            fmu.c,
+            vr.as_ptr(),
+            vr.len(),
+            order.as_ptr(),
+            out.as_mut_ptr(),
+        )
+    }
+}
+
+/// Every variable of every model through both derivative functions: where the model
+/// declares the capability, inputs (set) and outputs (get) at orders 1..max are accepted
+/// (output derivatives finite, or an error naming why that output has none); every other
+/// variable, order 0 and max + 1, unknown value references and non-finite values are
+/// fmi2Error naming the function, the argument and the value, and the instance is in
+/// state Error and usable after Reset. Where the capability is not declared, every call is
+/// an error saying so.
+#[test]
+fn derivative_arguments() {
+    let mut m = Matrix::default();
+    let mut models: Vec<&'static ModelEntry> = real_models().iter().collect();
+    models.push(&TOY);
+    for e in models {
+        let mut fmu = Fmu::new(e);
+        let (max_in, max_out) = (
+            fmu.desc.input_derivative_order as i32,
+            fmu.desc.output_derivative_order as i32,
+        );
+        let vars: Vec<(u32, Causality, VarType, &'static str)> = fmu
+            .desc
+            .variables
+            .iter()
+            .map(|v| (v.vr, v.meta.causality, v.var_type, v.meta.name))
+            .collect();
+        let unknown = vars.len() as u32 + 7;
+        for (f, max, wanted) in [
+            ("fmi2SetRealInputDerivatives", max_in, Causality::Input),
+            ("fmi2GetRealOutputDerivatives", max_out, Causality::Output),
+        ] {
+            let call = |fmu: &Fmu, vr: u32, order: i32, value: f64| {
+                if wanted == Causality::Input {
+                    set_input_derivatives(fmu, &[vr], &[order], &[value])
+                } else {
+                    get_output_derivatives(fmu, &[vr], &[order], &mut [0.0])
+                }
+            };
+            let label = |what: &dyn std::fmt::Display| format!("{} {what}", e.model_identifier);
+            if max == 0 {
+                fmu.init();
+                fmu.rec.clear();
+                let s = call(&fmu, vars[0].0, 1, 1.0);
+                let r = refused(&mut fmu, s, f, "not supported by this FMU");
+                m.case(f, label(&"not declared"), r);
+                continue;
+            }
+            for &(vr, causality, ty, name) in &vars {
+                for order in 0..=max + 1 {
+                    fmu.init();
+                    fmu.step(fmu.h);
+                    fmu.rec.clear();
+                    let s = call(&fmu, vr, order, 0.5);
+                    let what = format!("{name} (vr {vr}) order {order}");
+                    let r = if ty != VarType::Real {
+                        refused(&mut fmu, s, f, &format!("vr[0] = {vr} ({name}) is a"))
+                    } else if causality != wanted {
+                        refused(
+                            &mut fmu,
+                            s,
+                            f,
+                            &format!("vr[0] = {vr} ({name}) has causality"),
+                        )
+                    } else if order < 1 || order > max {
+                        refused(
+                            &mut fmu,
+                            s,
+                            f,
+                            &format!(
+                                "order[0] = {order} for vr[0] = {vr} ({name}) is not available"
+                            ),
+                        )
+                    } else if s == OK {
+                        Ok(())
+                    } else {
+                        // an output without a derivative: the reason, by name
+                        refused(
+                            &mut fmu,
+                            s,
+                            f,
+                            &format!("vr[0] = {vr} ({name}), order {order}"),
+                        )
+                    };
+                    m.case(f, label(&what), r);
+                }
+            }
+            fmu.init();
+            fmu.rec.clear();
+            let s = call(&fmu, unknown, 1, 1.0);
+            let r = refused(
+                &mut fmu,
+                s,
+                f,
+                &format!("unknown value reference vr[0] = {unknown}"),
+            );
+            m.case(f, label(&"unknown vr"), r);
+            if wanted == Causality::Input {
+                let input = vars
+                    .iter()
+                    .find(|v| v.1 == Causality::Input && v.2 == VarType::Real);
+                let (vr, name) = input.map(|v| (v.0, v.3)).expect("an input");
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    fmu.init();
+                    fmu.rec.clear();
+                    let s = call(&fmu, vr, 1, bad);
+                    let r = refused(
+                        &mut fmu,
+                        s,
+                        f,
+                        &format!("value[0] = {bad} (order 1 derivative of {name}, vr {vr}) is not a finite number"),
+                    );
+                    m.case(f, label(&format!("{name} = {bad}")), r);
+                }
+            }
+        }
+    }
+    m.finish("input and output derivatives");
 }

@@ -857,14 +857,12 @@ impl Instance {
         values: &[f64],
     ) -> Outcome {
         let f = Function::SetRealInputDerivatives;
+        let (max, _) = self.model.derivative_orders();
+        if max == 0 {
+            // a capability not offered: fmi2Error in every state, as `unsupported`
+            return self.unsupported(f, "canInterpolateInputs");
+        }
         self.call(f, |this| {
-            let (max, _) = this.model.derivative_orders();
-            if max == 0 {
-                return Err(this.error(
-                    f,
-                    format_args!("not supported by this FMU (canInterpolateInputs is false in modelDescription.xml)"),
-                ));
-            }
             this.lengths(f, vr.len(), values.len())?;
             this.lengths(f, vr.len(), order.len())?;
             for (i, ((&r, &k), &v)) in vr.iter().zip(order).zip(values).enumerate() {
@@ -901,14 +899,16 @@ impl Instance {
         out: &mut [f64],
     ) -> Outcome {
         let f = Function::GetRealOutputDerivatives;
+        let (_, max) = self.model.derivative_orders();
+        if max == 0 {
+            let r = Err(self.error(
+                f,
+                format_args!("not supported by this FMU (maxOutputDerivativeOrder is 0 in modelDescription.xml)"),
+            ));
+            self.settle(&r);
+            return r;
+        }
         self.call(f, |this| {
-            let (_, max) = this.model.derivative_orders();
-            if max == 0 {
-                return Err(this.error(
-                    f,
-                    format_args!("not supported by this FMU (maxOutputDerivativeOrder is 0 in modelDescription.xml)"),
-                ));
-            }
             this.lengths(f, vr.len(), out.len())?;
             this.lengths(f, vr.len(), order.len())?;
             for (i, (&r, &k)) in vr.iter().zip(order).enumerate() {
