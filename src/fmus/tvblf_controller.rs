@@ -625,4 +625,79 @@ mod tests {
         assert!(msg.contains("communication step of 0.007 s"), "{msg}");
         assert!(msg.contains("smaller communication step"), "{msg}");
     }
+
+    /// The weight integration extrapolates the measurements with their derivatives: the
+    /// networks W1, W2 (whose laws [M14] do not read u) after one step of 0.05 s with the
+    /// measurements' derivatives set at its start match measurements that follow the same
+    /// polynomials applied finely (held at the midpoints of steps of 1e-5 s) a thousand
+    /// times better than holding the measurements over the step (W1 measured: 2e-11
+    /// against 1.6e-6; most of W1's change 0.4 is the sigma term, which does not read the
+    /// measurements). (W3's law reads the held u, which a fine stepping re-evaluates: not
+    /// comparable this way.) The measurements are second-order Taylor polynomials of the
+    /// reference at t = 0, plus 0.1 mm.
+    #[test]
+    fn weight_integration_extrapolates_the_measurements() {
+        let r0 = TvblfController::default().ctrl.reference(0.0).yd;
+        // x1, x2, x3 as [value, first, second derivative] at t = 0
+        let c = [
+            [r0[0] + 1e-4, r0[1], r0[2]],
+            [r0[1], r0[2], r0[3]],
+            [r0[2], r0[3], 0.0],
+        ];
+        let at = |k: usize, t: f64| c[k][0] + t * (c[k][1] + 0.5 * t * c[k][2]);
+        let start = |rates: bool| {
+            let mut m = TvblfController::default();
+            m.meas = Measurement {
+                x1: c[0][0],
+                x2: c[1][0],
+                x3: c[2][0],
+                pl: 0.0,
+            };
+            m.exit_initialization(0.0).unwrap();
+            if rates {
+                for (k, ck) in c.iter().enumerate() {
+                    m.set_input_derivative(k, 1, ck[1]).unwrap();
+                    m.set_input_derivative(k, 2, ck[2]).unwrap();
+                }
+            }
+            m
+        };
+        let h_large: f64 = 0.05;
+        let w0 = start(false).weights;
+        let fine = {
+            let mut m = start(false);
+            let h = 1e-5;
+            for k in 0..(h_large / h).round() as usize {
+                let t = k as f64 * h;
+                let tm = t + 0.5 * h;
+                m.meas.x1 = at(0, tm);
+                m.meas.x2 = at(1, tm);
+                m.meas.x3 = at(2, tm);
+                m.integrate(t, h).unwrap();
+            }
+            m.weights
+        };
+        let large = |rates: bool| {
+            let mut m = start(rates);
+            m.integrate(0.0, h_large).unwrap();
+            m.weights
+        };
+        let (interp, held) = (large(true), large(false));
+        for i in 0..2 {
+            let change = (fine.w[i] - w0.w[i]).norm();
+            assert!(change > 0.0, "W{} did not move", i + 1);
+            let e_interp = (interp.w[i] - fine.w[i]).norm();
+            let e_held = (held.w[i] - fine.w[i]).norm();
+            assert!(
+                e_held > 1e-9 * change && e_interp <= 1e-3 * e_held,
+                "W{}: extrapolated {e_interp:e}, held {e_held:e}, change {change:e}",
+                i + 1
+            );
+        }
+        // after a step the inputs have moved along their polynomials
+        let mut m = start(true);
+        m.do_step(0.0, h_large).unwrap();
+        assert!((m.meas.x1 - at(0, h_large)).abs() < 1e-15);
+        assert!((m.meas.x2 - at(1, h_large)).abs() < 1e-15);
+    }
 }
