@@ -6,7 +6,10 @@ description for all of them:
 * a small Python master over ``fmpy.fmi2.FMU2Slave`` (``run_python``), which either
   reproduces the fixed-step Jacobi scheme both third-party masters use (``scheme="jacobi"``)
   or couples without lag (``scheme="gauss-seidel"``: outputs read, fed through and applied at
-  the start of each step, in the order the components are listed).
+  the start of each step, in the order the components are listed); optionally it also hands
+  the inputs' time derivatives to the FMUs that can interpolate them (``derivatives=``:
+  ``"backward"``, fmpy's way from known samples, or ``"output"``, the source's
+  ``fmi2GetRealOutputDerivatives`` as OMSimulator's input extrapolation does).
 
 A *system* is a dict ``{instance: fmu_path}``, a list of connections
 ``(src_instance, src_variable, dst_instance, dst_variable)``, and per-instance start values
@@ -266,6 +269,14 @@ class _Slave:
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self.dir,
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=inst)
         self.vars = variables(path)
+        self.can_interpolate = bool(md.coSimulation.canInterpolateInputs)
+        self.max_output_order = int(md.coSimulation.maxOutputDerivativeOrder or 0)
+
+    def output_derivative(self, name):
+        return self.fmu.getRealOutputDerivatives([self.vars[name].vr], [1])[0]
+
+    def set_derivative(self, name, value):
+        self.fmu.setRealInputDerivatives([self.vars[name].vr], [1], [value])
 
     def get(self, name):
         var = self.vars[name]
@@ -279,7 +290,7 @@ class _Slave:
 
 
 def run_python(fmus, connections, h, n, record, start_values=None, scheme="jacobi",
-               order=None):
+               order=None, derivatives=None):
     """The same system under a master written here over FMU2Slave.
 
     ``scheme="jacobi"`` repeats the call sequence of libcosim's fixed-step algorithm:
@@ -292,7 +303,20 @@ def run_python(fmus, connections, h, n, record, start_values=None, scheme="jacob
     listed), its connected inputs are set from the current outputs, then all components
     step. With the direct-feedthrough components first (the controller, the load) and the
     plant last, the plant applies u(t_k) computed from x(t_k): no lag.
+
+    ``derivatives`` (Real connections into an FMU with ``canInterpolateInputs="true"``;
+    after every transfer, first order):
+
+    * ``None``: none (the inputs are held over the step);
+    * ``"backward"``: (value now - value at the previous transfer)/h, the slope of the
+      samples the master has - what ``fmpy.simulate_fmu(set_input_derivatives=True)`` sets
+      from an input table, here from the loop's own past (0 at the first transfer);
+    * ``"output"``: the source output's exact derivative (``fmi2GetRealOutputDerivatives``,
+      where the source declares ``maxOutputDerivativeOrder`` >= 1), the way OMSimulator
+      extrapolates inputs; connections whose source has none stay held.
     """
+    if derivatives not in (None, "backward", "output"):
+        raise ValueError(f"derivatives = {derivatives!r}: None, 'backward' or 'output'")
     _check_names(fmus, connections, record, start_values)
     slaves = {inst: _Slave(inst, p) for inst, p in fmus.items()}
     try:
@@ -303,17 +327,43 @@ def run_python(fmus, connections, h, n, record, start_values=None, scheme="jacob
             s.fmu.setupExperiment(startTime=0.0)
             s.fmu.enterInitializationMode()
 
+        previous = {}
+        initializing = [True]
+
+        def rate(src, sv, dst, dv, value):
+            """The derivative to hand to dst's input dv, or None (held)."""
+            if derivatives is None or not slaves[dst].can_interpolate \
+                    or slaves[dst].vars[dv].type != "Real":
+                return None
+            if derivatives == "output":
+                # fmi2GetRealOutputDerivatives is not a call of initialization mode
+                if slaves[src].max_output_order < 1 or initializing[0]:
+                    return None
+                return slaves[src].output_derivative(sv)
+            key = (dst, dv)
+            last = previous.get(key)
+            previous[key] = value
+            return 0.0 if last is None else (value - last) / h
+
+        def deliver(conns, got):
+            rates = [rate(*c, v) for c, v in zip(conns, got)]
+            for (_, _, dst, dv), value in zip(conns, got):
+                slaves[dst].set(dv, value)
+            # after every fmi2SetReal: it ends the derivatives of its input
+            for (_, _, dst, dv), d in zip(conns, rates):
+                if d is not None:
+                    slaves[dst].set_derivative(dv, d)
+
         def transfer_all():
             got = [slaves[src].get(sv) for src, sv, _, _ in connections]
-            for (_, _, dst, dv), value in zip(connections, got):
-                slaves[dst].set(dv, value)
+            deliver(connections, got)
 
         def feed(dst_inst):
-            for src, sv, dst, dv in connections:
-                if dst == dst_inst:
-                    slaves[dst].set(dv, slaves[src].get(sv))
+            conns = [c for c in connections if c[2] == dst_inst]
+            deliver(conns, [slaves[src].get(sv) for src, sv, _, _ in conns])
 
         transfer_all()
+        initializing[0] = False
         for s in slaves.values():
             s.fmu.exitInitializationMode()
         t = np.empty(n)
@@ -354,6 +404,41 @@ def constraint_report(res: Result, post=False):
     return margins, ok
 
 
+def split_pair_run(fmu_dir, h, derivatives=None, scheme="jacobi", t_end=50.0):
+    """HydraulicServo + TvblfController with their defaults (the plant's flow error on)
+    under ``run_python`` at communication step h over 0..t_end: ``(kept, t_stop,
+    rms_z1, why)`` - whether every constraint held at every communication point (constraints_ok
+    and no fmi2Discard), where the run stopped (t_end if it completed), and the RMS of the
+    true tracking error x(t) - yd(t) = z1 + (x - x_meas) over 40..50 s [m] (NaN unless it
+    completed), and the master's exception if one ended the run."""
+    fmus, conns = servo_system(fmu_dir)
+    n = int(round(t_end / h))
+    rec = [("plant", "x"), ("controller", "z1"), ("controller", "x_meas"),
+           ("controller", "constraints_ok")]
+    try:
+        r = run_python(fmus, conns, h, n, rec, scheme=scheme, derivatives=derivatives,
+                       order=["controller", "plant"] if scheme == "gauss-seidel" else None)
+    except Exception as e:  # noqa: BLE001 - fmpy raises on the fmi2Discard of a crossing
+        return False, float("nan"), float("nan"), str(e)
+    ok = r[("controller", "constraints_ok")] != 0
+    if not np.all(ok):
+        return False, float(r.time[np.argmin(ok)]), float("nan"), ""
+    e = r[("controller", "z1")] + r[("plant", "x")] - r[("controller", "x_meas")]
+    tail = r.time > 40.0 + 1e-9
+    return True, float(r.time[-1]), float(np.sqrt(np.mean(e[tail] ** 2))), ""
+
+
+def split_pair_table(fmu_dir, derivatives, steps=(1e-3, 2e-3, 5e-3, 6e-3, 6.5e-3, 7e-3, 8e-3,
+                                                   1e-2), scheme="jacobi"):
+    """The README table's row for one way of handing derivatives over: per step
+    (ascending) whether the pair kept its constraints, where it stopped, RMS z1 [mm]."""
+    rows = []
+    for h in steps:
+        kept, t_stop, rms, why = split_pair_run(fmu_dir, h, derivatives, scheme)
+        rows.append((h, kept, t_stop, rms * 1e3, why))
+    return rows
+
+
 def main(argv=None) -> int:
     """servo-cosim: a quick look, plant + controller under libcosim and ecos."""
     from .cli import default_fmu_dir
@@ -361,7 +446,17 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description="plant + controller co-simulated by libcosim and ecos "
                                              "(1 s at h = 1e-4 s): the constraint margins")
     ap.add_argument("fmu_dir", nargs="?", default=str(default_fmu_dir()))
+    ap.add_argument("--derivatives", choices=["none", "backward", "output"],
+                    help="instead: the split pair over 0..50 s under the Python Jacobi "
+                         "master at 1 ... 10 ms with these input derivatives (README table)")
+    ap.add_argument("--scheme", choices=["jacobi", "gauss-seidel"], default="jacobi")
     a = ap.parse_args(argv)
+    if a.derivatives:
+        d = None if a.derivatives == "none" else a.derivatives
+        for h, kept, t_stop, rms, why in split_pair_table(a.fmu_dir, d, scheme=a.scheme):
+            print(f"h = {h:g} s: {'kept' if kept else 'crossed'} t = {t_stop:g} s, "
+                  f"RMS z1 40..50 s = {rms:.4f} mm {why[:120]}", flush=True)
+        return 0
     f, c = servo_system(a.fmu_dir)
     for run in (run_libcosim, run_ecos):
         r = run(f, c, 1e-4, 10000, MONITORS)
