@@ -2,8 +2,8 @@
 Python: HydraulicServo declares canInterpolateInputs="true" and maxOutputDerivativeOrder="1",
 TvblfController canInterpolateInputs="true" and maxOutputDerivativeOrder="0".
 
-* fmpy.simulate_fmu(..., set_input_derivatives=True) on HydraulicServo with a ramp on u: it
-  runs, and at a coarse communication step the interpolated input lands much closer to a
+* fmpy.simulate_fmu(..., set_input_derivatives=True) on HydraulicServo with a ramp on u
+  (with fmpy 0.3.32's derivative buffer sized to the inputs, see the fixture): it runs, and at a coarse communication step the interpolated input lands much closer to a
   fine run than the held one.
 * The split pair under the Python master (servo_tools.cosim.run_python) with the inputs'
   derivatives handed over - from the plant's exact output derivatives (OMSimulator's way) or
@@ -24,15 +24,36 @@ def test_the_xml_declares_the_derivative_capabilities(fmu_dir):
     assert c.canInterpolateInputs and c.maxOutputDerivativeOrder == 0
 
 
+@pytest.fixture
+def fmpy_input_derivatives_fixed(monkeypatch):
+    """fmpy 0.3.32's Input allocates room for 9 input derivatives per variable type
+    (``derivatives=(value_type * 9)()``) and fails (ValueError: Can only assign sequence of
+    same size) for any other number of continuous Real inputs - HydraulicServo has 3. The
+    fix sizes that buffer to the inputs; nothing else of fmpy changes."""
+    import fmpy.simulation as sim
+
+    init = sim.Input.__init__
+
+    def fixed(self, *args, **kwargs):
+        init(self, *args, **kwargs)
+        self.continuous = [c._replace(derivatives=(c.derivatives._type_ * len(c.vrs))())
+                           for c in self.continuous]
+
+    monkeypatch.setattr(sim.Input, "__init__", fixed)
+
+
 def _plant_with_ramp(fmu_dir, h, derivatives):
     # u ramps from 0 to 0.2 V over 0.5 s (a constant slope: fmpy's derivative is exact)
-    signal = np.array([(0.0, 0.0), (0.5, 0.2)], dtype=[("time", np.float64), ("u", np.float64)])
+    # (every input in the table: fmpy 0.3.32 fails to set derivatives of a partial one)
+    signal = np.array([(0.0, 0.0, 0.0, 0.0), (0.5, 0.2, 0.0, 0.0)],
+                      dtype=[("time", np.float64), ("u", np.float64), ("F_load", np.float64),
+                             ("Q_error", np.float64)])
     r = simulate_fmu(str(fmu_dir / "HydraulicServo.fmu"), stop_time=0.5, output_interval=h,
                      input=signal, output=["x", "v", "u"], set_input_derivatives=derivatives)
     return r
 
 
-def test_fmpy_set_input_derivatives_on_the_plant(fmu_dir):
+def test_fmpy_set_input_derivatives_on_the_plant(fmu_dir, fmpy_input_derivatives_fixed):
     fine = _plant_with_ramp(fmu_dir, 1e-4, False)
     held = _plant_with_ramp(fmu_dir, 0.02, False)
     interp = _plant_with_ramp(fmu_dir, 0.02, True)
@@ -42,6 +63,7 @@ def test_fmpy_set_input_derivatives_on_the_plant(fmu_dir):
     e_interp = abs(interp["x"][-1] - x_ref)
     # held over 0.02 s the command lags by 0.01 s on average; interpolated it does not
     # (what remains is the fine run's own hold of 1e-4 s)
+    print(f"x(0.5) = {x_ref:.6e} m; error at 0.02 s held {e_held:.3e}, interpolated {e_interp:.3e}")
     assert e_interp < 0.05 * e_held, (e_interp, e_held, x_ref)
 
 
