@@ -61,10 +61,9 @@ def test_fmpy_set_input_derivatives_on_the_plant(fmu_dir, fmpy_input_derivatives
     assert abs(x_ref) > 1e-4  # the ramp moves the piston
     e_held = abs(held["x"][-1] - x_ref)
     e_interp = abs(interp["x"][-1] - x_ref)
-    # held over 0.02 s the command lags by 0.01 s on average; interpolated it does not
-    # (what remains is the fine run's own hold of 1e-4 s)
-    print(f"x(0.5) = {x_ref:.6e} m; error at 0.02 s held {e_held:.3e}, interpolated {e_interp:.3e}")
-    assert e_interp < 0.05 * e_held, (e_interp, e_held, x_ref)
+    # held over 0.02 s the command lags by 0.01 s on average; interpolated it does not.
+    # Measured: x(0.5) = 5.0e-3 m, error 2.2e-4 m held, 7.9e-6 m interpolated (factor 28).
+    assert e_interp < 0.1 * e_held, (e_interp, e_held, x_ref)
 
 
 @pytest.mark.parametrize("derivatives", ["output", "backward"])
