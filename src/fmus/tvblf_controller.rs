@@ -646,12 +646,14 @@ mod tests {
         ];
         let at = |k: usize, t: f64| c[k][0] + t * (c[k][1] + 0.5 * t * c[k][2]);
         let start = |rates: bool| {
-            let mut m = TvblfController::default();
-            m.meas = Measurement {
-                x1: c[0][0],
-                x2: c[1][0],
-                x3: c[2][0],
-                pl: 0.0,
+            let mut m = TvblfController {
+                meas: Measurement {
+                    x1: c[0][0],
+                    x2: c[1][0],
+                    x3: c[2][0],
+                    pl: 0.0,
+                },
+                ..Default::default()
             };
             m.exit_initialization(0.0).unwrap();
             if rates {
