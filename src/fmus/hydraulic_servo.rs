@@ -1,8 +1,11 @@
 //! `HydraulicServo`: the plant alone (model.md section 1; fmus.md).
 //!
-//! Inputs u, F_load, Q_error are held over each communication step; the outputs are
-//! computed at the end of the step from the state and the held inputs, so no output
-//! depends directly on an input (ModelStructure: `dependencies=""` everywhere).
+//! Inputs u, F_load, Q_error are held over each communication step, or follow the
+//! polynomials their derivatives set (`fmi2SetRealInputDerivatives`, [`InputPolynomials`]);
+//! the outputs are computed at the end of the step from the state and the inputs there, so
+//! no output depends directly on an input (ModelStructure: `dependencies=""` everywhere).
+//! The output derivatives of x, v, a, P1, P2, PL are exact, from the right-hand side
+//! ([`PlantParams::output_rates`]).
 //!
 //! The flow modelling error of [M4]/[M5] is w = w_amp (sin t + 2) + Q_error: the built-in
 //! part (`disturbance.w_amp`, default the physical preset's, as in `ServoLoop`) follows the

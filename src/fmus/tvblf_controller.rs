@@ -4,7 +4,10 @@
 //! from them on the next Get (lazily, once per change). `fmi2DoStep` evaluates u at the
 //! step's start from the inputs, then integrates the weights [M14] over the step with the
 //! inputs and u held (the zero-order hold of model.md 3.3); the reference [M7] and the
-//! constraints [M8]-[M9] follow the time within the step.
+//! constraints [M8]-[M9] follow the time within the step. Inputs whose derivatives were set
+//! (`fmi2SetRealInputDerivatives`) follow their polynomials in the weight integration
+//! instead of being held, and u at the step's end is evaluated from their moved values.
+//! No output derivatives (an exact u' would need the derivative of the whole law [M13]).
 
 use super::rows::{self, HasController};
 use crate::controller::{
