@@ -410,6 +410,8 @@ fn every_call_in_every_me_state() {
             },
             OK
         );
+        let d = (e.describe)();
+        let orders = (d.input_derivative_order, d.output_derivative_order);
         for f in instance_functions() {
             for (k, s) in STATES.iter().enumerate() {
                 enter(&mut inst, s);
@@ -418,13 +420,14 @@ fn every_call_in_every_me_state() {
                 cases += 1;
                 let is_legal = legal(f).as_bytes()[k] == b'X';
                 let illegal_logged = inst.rec.contains("illegal call in state");
-                let unsupported = matches!(
-                    f,
-                    "fmi2GetDirectionalDerivative"
-                        | "fmi2SetRealInputDerivatives"
-                        | "fmi2GetRealOutputDerivatives"
-                        | "fmi2CancelStep"
-                );
+                // the derivative functions: not offered by some models (their metadata);
+                // where offered they are Co-Simulation functions, illegal in every ME state
+                let unsupported = match f {
+                    "fmi2GetDirectionalDerivative" | "fmi2CancelStep" => true,
+                    "fmi2SetRealInputDerivatives" => orders.0 == 0,
+                    "fmi2GetRealOutputDerivatives" => orders.1 == 0,
+                    _ => false,
+                };
                 let ok = if unsupported {
                     // capabilities not offered: fmi2Error in every state, as in CS
                     status == ERROR
