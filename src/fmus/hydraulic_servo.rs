@@ -1,8 +1,11 @@
 //! `HydraulicServo`: the plant alone (model.md section 1; fmus.md).
 //!
-//! Inputs u, F_load, Q_error are held over each communication step; the outputs are
-//! computed at the end of the step from the state and the held inputs, so no output
-//! depends directly on an input (ModelStructure: `dependencies=""` everywhere).
+//! Inputs u, F_load, Q_error are held over each communication step, or follow the
+//! polynomials their derivatives set (`fmi2SetRealInputDerivatives`, [`InputPolynomials`]);
+//! the outputs are computed at the end of the step from the state and the inputs there, so
+//! no output depends directly on an input (ModelStructure: `dependencies=""` everywhere).
+//! The output derivatives of x, v, a, P1, P2, PL are exact, from the right-hand side
+//! ([`PlantParams::output_rates`]).
 //!
 //! The flow modelling error of [M4]/[M5] is w = w_amp (sin t + 2) + Q_error: the built-in
 //! part (`disturbance.w_amp`, default the physical preset's, as in `ServoLoop`) follows the
@@ -10,7 +13,8 @@
 
 use super::rows::{self, HasPlant};
 use crate::model::{
-    finite, require, DefaultExperiment, Model, ModelError, ModelInfo, ModelWarning, StepResult,
+    finite, require, DefaultExperiment, DerivativeError, InputPolynomials, Model, ModelError,
+    ModelInfo, ModelWarning, StepResult,
 };
 use crate::ode::{OdeSystem, Rk4, SubSteps};
 use crate::plant::{PlantInputs, PlantOutputs, PlantParams, PlantState, WarningLatch};
@@ -27,6 +31,9 @@ pub struct HydraulicServo {
     /// Internal solver step [s].
     pub step: f64,
     pub inputs: PlantInputs,
+    /// Time derivatives of the inputs u, F_load, Q_error (indices 0, 1, 2) applied over the
+    /// next step (all 0: the inputs are held).
+    pub input_rates: InputPolynomials,
     /// Amplitude of the built-in flow error w(t) = w_amp (sin t + 2) [m3/s] (model.md 4.2).
     pub w_amp: f64,
     pub state: PlantState,
@@ -50,6 +57,7 @@ impl Default for HydraulicServo {
             start: [p.x0, p.v0, p.p1_0, p.p2_0],
             step: p.step,
             inputs: PlantInputs::default(),
+            input_rates: InputPolynomials::default(),
             w_amp: p.w_amp,
             state: PlantState::zeros(),
             t: 0.0,
@@ -80,6 +88,7 @@ impl HydraulicServo {
             inp: self.inputs,
             w_amp: self.w_amp,
             memo: (f64::NAN, 0.0),
+            rates: (!self.input_rates.is_zero()).then_some((self.input_rates, t)),
         };
         for k in 0..n {
             let (tk, dt) = plan.step(t, k);
@@ -122,9 +131,25 @@ pub(crate) fn builtin_flow_error(w_amp: f64, t: f64) -> f64 {
     w_amp * (crate::math::sin(t) + 2.0)
 }
 
+/// The plant's inputs at `s = t - t_k` after a step's start t_k: the values `inp` set at
+/// t_k moved along their polynomials (u, F_load, Q_error = indices 0, 1, 2 of `rates`),
+/// d' the slope of F_load.
+#[inline]
+fn inputs_along(inp: &PlantInputs, rates: &InputPolynomials, s: f64) -> PlantInputs {
+    PlantInputs {
+        u: rates.value(0, inp.u, s),
+        d: rates.value(1, inp.d, s),
+        d_dot: rates.slope(1, s),
+        w: rates.value(2, inp.w, s),
+    }
+}
+
 struct HeldInputs<'a> {
     p: &'a PlantParams,
+    /// The inputs at the step's start.
     inp: PlantInputs,
+    /// The input derivatives and the step's start time, if any is nonzero (else held).
+    rates: Option<(InputPolynomials, f64)>,
     w_amp: f64,
     /// (t, w_amp (sin t + 2)) of the last stage: RK4's two midpoint stages, and a step's
     /// end and the next step's start, share their time.
@@ -134,7 +159,10 @@ struct HeldInputs<'a> {
 impl OdeSystem<PlantState> for HeldInputs<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, x: &PlantState, dx: &mut PlantState) -> Result<(), ModelError> {
-        let mut inp = self.inp;
+        let mut inp = match &self.rates {
+            None => self.inp,
+            Some((rates, t0)) => inputs_along(&self.inp, rates, t - t0),
+        };
         // model.md 4.2: w(t) = w_amp (sin t + 2), plus the held input Q_error
         if self.w_amp != 0.0 {
             if self.memo.0 != t {
@@ -327,6 +355,14 @@ impl Model for HydraulicServo {
 
     fn do_step(&mut self, t: f64, h: f64) -> StepResult {
         let result = self.integrate(t, h);
+        if !self.input_rates.is_zero() {
+            // the inputs move on along their polynomials to where the model stopped
+            let done = self.t - t;
+            let r = &mut self.input_rates;
+            self.inputs.u = r.advance(0, self.inputs.u, done);
+            self.inputs.d = r.advance(1, self.inputs.d, done);
+            self.inputs.w = r.advance(2, self.inputs.w, done);
+        }
         // outputs always describe the last consistent state, also after a failure
         self.out = self.plant.outputs(&self.state, &self.inputs);
         result
@@ -338,6 +374,49 @@ impl Model for HydraulicServo {
 
     fn last_consistent_time(&self) -> f64 {
         self.t
+    }
+
+    const INPUT_DERIVATIVE_ORDER: u32 = 2;
+    const OUTPUT_DERIVATIVE_ORDER: u32 = 1;
+
+    fn set_input_derivative(
+        &mut self,
+        row: usize,
+        order: u32,
+        value: f64,
+    ) -> Result<(), DerivativeError> {
+        // rows 0, 1, 2 of the table are u, F_load, Q_error
+        if row < 3 && self.input_rates.set(row, order, value) {
+            Ok(())
+        } else {
+            Err(DerivativeError::NotAvailable("no such input derivative"))
+        }
+    }
+
+    fn output_derivative(&self, row: usize, order: u32) -> Result<f64, DerivativeError> {
+        let name = Self::variables().get(row).map_or("", |v| v.meta.name);
+        if order != 1 {
+            return Err(DerivativeError::NotAvailable(
+                "only first derivatives are available",
+            ));
+        }
+        let mut inp = inputs_along(&self.inputs, &self.input_rates, 0.0);
+        // the flow error w of [M4]/[M5] at the current time
+        inp.w += builtin_flow_error(self.w_amp, self.t);
+        let r = self.plant.output_rates(self.t, &self.state, &inp)?;
+        match name {
+            "x" => Ok(r.x),
+            "v" => Ok(r.v),
+            "a" => Ok(r.a),
+            "P1" => Ok(r.p1),
+            "P2" => Ok(r.p2),
+            "PL" => Ok(r.pl),
+            "Q1" | "Q2" => Err(DerivativeError::NotAvailable(
+                "the valve flows have no derivative here (the orifice law [M2] is not \
+                 differentiable at a zero pressure drop); x, v, a, P1, P2 and PL have",
+            )),
+            _ => Err(DerivativeError::NotAvailable("not an output of this model")),
+        }
     }
 }
 
@@ -424,5 +503,202 @@ mod tests {
         let sum = (builtin - none) + (input - none);
         let d = both - none;
         assert!((d - sum).norm() < 1e-3 * d.norm(), "{d} vs {sum}");
+    }
+}
+
+#[cfg(test)]
+mod derivative_tests {
+    use super::*;
+    use crate::plant::PlantVariant;
+
+    /// Input polynomials used below: u, F_load, Q_error with their first two derivatives at 0.
+    const U: [f64; 3] = [0.05, 0.4, -1.5];
+    const D: [f64; 3] = [5.0, 40.0, -60.0];
+    const W: [f64; 3] = [1e-7, 2e-7, -3e-7];
+
+    fn poly(c: [f64; 3], t: f64) -> f64 {
+        c[0] + t * (c[1] + 0.5 * t * c[2])
+    }
+
+    fn started(variant: PlantVariant) -> HydraulicServo {
+        let mut p = HydraulicServo::default();
+        p.plant.variant = variant;
+        p.inputs.u = U[0];
+        p.inputs.d = D[0];
+        p.inputs.w = W[0];
+        p.exit_initialization(0.0).unwrap();
+        p
+    }
+
+    fn set_rates(p: &mut HydraulicServo) {
+        for (i, c) in [U, D, W].iter().enumerate() {
+            for k in 1..=2 {
+                p.set_input_derivative(i, k, c[k as usize]).unwrap();
+            }
+        }
+    }
+
+    /// Row of output `name`.
+    fn row(name: &str) -> usize {
+        HydraulicServo::variables()
+            .iter()
+            .position(|v| v.meta.name == name)
+            .unwrap()
+    }
+
+    /// Max over the trajectory of |central difference - exact| / max |exact|, per output
+    /// (x, v, a, P1, P2, PL), stepping 0..0.3 s at `h` (also the solver step) with
+    /// polynomial inputs (u, F_load, Q_error all moving).
+    fn fd_errors(variant: PlantVariant, h: f64) -> [f64; 6] {
+        let names = ["x", "v", "a", "P1", "P2", "PL"];
+        let mut p = started(variant);
+        p.step = h;
+        set_rates(&mut p);
+        let n = (0.3 / h).round() as usize;
+        let mut outs = Vec::with_capacity(n + 1);
+        let mut ders = Vec::with_capacity(n + 1);
+        for k in 0..=n {
+            if k > 0 {
+                p.do_step((k - 1) as f64 * h, h).unwrap();
+            }
+            let o = p.out;
+            outs.push([o.x, o.v, o.a, o.p1, o.p2, o.pl]);
+            let mut d = [0.0; 6];
+            for (j, name) in names.iter().enumerate() {
+                d[j] = p.output_derivative(row(name), 1).unwrap();
+            }
+            ders.push(d);
+        }
+        let mut rel = [0.0; 6];
+        for (j, name) in names.iter().enumerate() {
+            let scale = ders.iter().map(|d| d[j].abs()).fold(0.0, f64::max);
+            assert!(scale > 0.0, "{variant:?} {name}' is identically 0");
+            let mut worst: f64 = 0.0;
+            for k in 1..n {
+                let fd = (outs[k + 1][j] - outs[k - 1][j]) / (2.0 * h);
+                worst = worst.max((fd - ders[k][j]).abs());
+            }
+            rel[j] = worst / scale;
+        }
+        rel
+    }
+
+    /// The exact output derivatives against central differences of the outputs along a
+    /// trajectory with polynomial inputs, both plant variants: at h = 1e-4 s within 1e-4
+    /// of each derivative's largest value (measured: <= 1.7e-5), and the difference
+    /// shrinks like h^2 (the quotient's own error), not to a floor that a wrong term
+    /// would leave: halving h divides it by more than 3.
+    #[test]
+    fn output_derivatives_match_central_differences_along_a_trajectory() {
+        for variant in [PlantVariant::TwoChamber, PlantVariant::Lumped] {
+            let coarse = fd_errors(variant, 1e-4);
+            let fine = fd_errors(variant, 5e-5);
+            for j in 0..6 {
+                assert!(coarse[j] <= 1e-4, "{variant:?} output {j}: {:e}", coarse[j]);
+                assert!(
+                    fine[j] < coarse[j] / 3.0,
+                    "{variant:?} output {j}: {:e} at h/2 vs {:e} at h",
+                    fine[j],
+                    coarse[j]
+                );
+            }
+        }
+    }
+
+    /// The valve flows have no derivative (documented), and orders beyond 1 are refused.
+    #[test]
+    fn output_derivatives_that_do_not_exist_are_refused() {
+        let p = started(PlantVariant::TwoChamber);
+        for name in ["Q1", "Q2", "u", "load.m"] {
+            assert!(
+                matches!(
+                    p.output_derivative(row(name), 1),
+                    Err(DerivativeError::NotAvailable(_))
+                ),
+                "{name}"
+            );
+        }
+        assert!(p.output_derivative(row("x"), 2).is_err());
+        let mut q = p.clone();
+        assert!(q.set_input_derivative(row("x"), 1, 1.0).is_err());
+        assert!(q.set_input_derivative(0, 3, 1.0).is_err());
+    }
+
+    /// Interpolated inputs: steps of 0.05 s with the inputs' derivatives set once at t = 0
+    /// reproduce the same polynomial inputs applied finely (held at the midpoint of
+    /// steps of 1e-5 s, second-order accurate) to 1e-6 of each state's change over
+    /// 0..0.5 s (measured: <= 9e-9), while holding the inputs over the same large steps
+    /// misses by 1e-2 .. 0.4 of it.
+    #[test]
+    fn interpolated_inputs_at_large_steps_reproduce_fine_steps() {
+        let t_end: f64 = 0.5;
+        let fine = {
+            let mut p = started(PlantVariant::TwoChamber);
+            let h = 1e-5;
+            for k in 0..(t_end / h).round() as usize {
+                let t = k as f64 * h;
+                let tm = t + 0.5 * h;
+                p.inputs.u = poly(U, tm);
+                p.inputs.d = poly(D, tm);
+                p.inputs.w = poly(W, tm);
+                p.do_step(t, h).unwrap();
+            }
+            p.state
+        };
+        let large = |interpolate: bool| {
+            let mut p = started(PlantVariant::TwoChamber);
+            if interpolate {
+                set_rates(&mut p);
+            }
+            let h = 0.05;
+            for k in 0..(t_end / h).round() as usize {
+                let t = k as f64 * h;
+                if !interpolate {
+                    p.inputs.u = poly(U, t);
+                    p.inputs.d = poly(D, t);
+                    p.inputs.w = poly(W, t);
+                }
+                p.do_step(t, h).unwrap();
+            }
+            // the inputs moved along: at t_end they are the polynomials' values
+            if interpolate {
+                assert!((p.inputs.u - poly(U, t_end)).abs() < 1e-12);
+                assert!((p.inputs.d - poly(D, t_end)).abs() < 1e-9);
+            }
+            p.state
+        };
+        let start = started(PlantVariant::TwoChamber).state;
+        for i in 0..4 {
+            let change = (fine[i] - start[i]).abs();
+            let e_interp = (large(true)[i] - fine[i]).abs();
+            let e_held = (large(false)[i] - fine[i]).abs();
+            assert!(change > 0.0);
+            assert!(
+                e_interp <= 1e-6 * change,
+                "state {i}: interpolated {e_interp:e}, change {change:e}"
+            );
+            assert!(
+                e_held > 1e-3 * change,
+                "state {i}: held {e_held:e} vs interpolated {e_interp:e}"
+            );
+        }
+    }
+
+    /// A serialized image with input derivatives set continues exactly as the original.
+    #[test]
+    fn serialized_state_keeps_the_input_derivatives() {
+        let mut p = started(PlantVariant::TwoChamber);
+        set_rates(&mut p);
+        p.do_step(0.0, 0.01).unwrap();
+        let mut image = Vec::new();
+        crate::dyn_model::DynModel::serialize_into(&p, &mut image).unwrap();
+        let mut q = HydraulicServo::default();
+        crate::dyn_model::DynModel::deserialize_from(&mut q, &image).unwrap();
+        assert_eq!(q.input_rates, p.input_rates);
+        assert!(!q.input_rates.is_zero());
+        p.do_step(0.01, 0.02).unwrap();
+        q.do_step(0.01, 0.02).unwrap();
+        assert_eq!(p.state, q.state);
+        assert_eq!(p.inputs, q.inputs);
     }
 }

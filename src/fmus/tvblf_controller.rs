@@ -4,15 +4,18 @@
 //! from them on the next Get (lazily, once per change). `fmi2DoStep` evaluates u at the
 //! step's start from the inputs, then integrates the weights [M14] over the step with the
 //! inputs and u held (the zero-order hold of model.md 3.3); the reference [M7] and the
-//! constraints [M8]-[M9] follow the time within the step.
+//! constraints [M8]-[M9] follow the time within the step. Inputs whose derivatives were set
+//! (`fmi2SetRealInputDerivatives`) follow their polynomials in the weight integration
+//! instead of being held, and u at the step's end is evaluated from their moved values.
+//! No output derivatives (an exact u' would need the derivative of the whole law [M13]).
 
 use super::rows::{self, HasController};
 use crate::controller::{
     Constraints, ControlOutput, ControllerParams, Measurement, Reference, ReferenceMode, Weights,
 };
 use crate::model::{
-    require, DefaultExperiment, MeasuredInputs, Model, ModelError, ModelInfo, ModelWarning,
-    StepResult,
+    require, DefaultExperiment, DerivativeError, InputPolynomials, MeasuredInputs, Model,
+    ModelError, ModelInfo, ModelWarning, StepResult,
 };
 use crate::ode::{OdeSystem, Rk4, SubSteps};
 use crate::variables::{Dependencies, Variable};
@@ -29,6 +32,10 @@ pub struct TvblfController {
     pub meas: Measurement,
     /// Inputs: external reference yd..yd''' (used when `reference.external`).
     pub ext_ref: Reference,
+    /// Time derivatives of the inputs (table rows 0..8: x_meas, v_meas, a_meas, PL_meas,
+    /// yd .. yd_ddd) with which the weight integration [M14] extrapolates them over the
+    /// next step (all 0: held).
+    pub input_rates: InputPolynomials,
     pub weights: Weights,
     pub t: f64,
     pub out: ControlOutput,
@@ -61,6 +68,7 @@ impl Default for TvblfController {
             step: p.step,
             meas: Measurement::default(),
             ext_ref: Reference::default(),
+            input_rates: InputPolynomials::default(),
             weights: p.controller.initial_weights(),
             t: 0.0,
             out: ControlOutput::default(),
@@ -142,6 +150,21 @@ impl TvblfController {
         }
     }
 
+    /// Moves the inputs along their polynomials from the step's start `t` to the model's
+    /// time (nothing when they are held).
+    fn advance_inputs(&mut self, t: f64) {
+        if self.input_rates.is_zero() {
+            return;
+        }
+        let done = self.t - t;
+        let (m, r) = inputs_along(&self.meas, &self.ext_ref, &self.input_rates, done);
+        for i in 0..InputPolynomials::MAX_INPUTS {
+            self.input_rates.advance(i, 0.0, done);
+        }
+        self.meas = m;
+        self.ext_ref = r;
+    }
+
     /// Notes whether the measurement inputs changed at communication point t.
     fn note_inputs(&mut self, t: f64) {
         if self.meas != self.prev_meas {
@@ -158,6 +181,7 @@ impl TvblfController {
             meas: self.meas,
             ext_ref: self.ext_ref,
             u: self.out.u,
+            rates: (!self.input_rates.is_zero()).then_some((self.input_rates, t)),
         };
         for k in 0..n {
             let (tk, dt) = plan.step(t, k);
@@ -175,18 +199,46 @@ struct HeldMeasurement<'a> {
     meas: Measurement,
     ext_ref: Reference,
     u: f64,
+    /// The input derivatives and the step's start time, if any is nonzero (else held).
+    rates: Option<(InputPolynomials, f64)>,
+}
+
+/// The inputs (measurement, external reference) at `s = t - t_k` after a step's start,
+/// moved along their polynomials from their values at t_k.
+#[inline]
+fn inputs_along(
+    meas: &Measurement,
+    ext_ref: &Reference,
+    rates: &InputPolynomials,
+    s: f64,
+) -> (Measurement, Reference) {
+    let m = Measurement {
+        x1: rates.value(0, meas.x1, s),
+        x2: rates.value(1, meas.x2, s),
+        x3: rates.value(2, meas.x3, s),
+        pl: rates.value(3, meas.pl, s),
+    };
+    let mut r = *ext_ref;
+    for (k, y) in r.yd.iter_mut().enumerate() {
+        *y = rates.value(4 + k, *y, s);
+    }
+    (m, r)
 }
 
 impl OdeSystem<Weights> for HeldMeasurement<'_> {
     #[inline]
     fn rhs(&mut self, t: f64, w: &Weights, dw: &mut Weights) -> Result<(), ModelError> {
+        let (meas, ext_ref) = match &self.rates {
+            None => (self.meas, self.ext_ref),
+            Some((rates, t0)) => inputs_along(&self.meas, &self.ext_ref, rates, t - t0),
+        };
         let r: Reference = match self.ctrl.reference {
             ReferenceMode::Builtin => self.ctrl.reference(t),
-            ReferenceMode::External => self.ext_ref,
+            ReferenceMode::External => ext_ref,
         };
         let c: Constraints = self.ctrl.constraints(t);
         dw.n = w.n;
-        self.ctrl.weight_rhs(t, &r, &c, &self.meas, self.u, w, dw)
+        self.ctrl.weight_rhs(t, &r, &c, &meas, self.u, w, dw)
     }
 }
 
@@ -471,7 +523,10 @@ impl Model for TvblfController {
         let r = self
             .evaluate()
             .and_then(|()| self.integrate(t, h))
-            .and_then(|()| self.evaluate());
+            .and_then(|()| {
+                self.advance_inputs(t);
+                self.evaluate()
+            });
         match r {
             Ok(()) => Ok(None),
             Err(e) => Err(self.in_context(t, false, e)),
@@ -484,6 +539,25 @@ impl Model for TvblfController {
 
     fn last_consistent_time(&self) -> f64 {
         self.t
+    }
+
+    // Output derivatives: none (maxOutputDerivativeOrder = 0). An exact u' needs the
+    // derivative of the whole law [M13] (alpha2'' and the networks' and weights' rates);
+    // it is not implemented, and a finite difference would not be exact.
+    const INPUT_DERIVATIVE_ORDER: u32 = 2;
+
+    fn set_input_derivative(
+        &mut self,
+        row: usize,
+        order: u32,
+        value: f64,
+    ) -> Result<(), DerivativeError> {
+        // rows 0..8 of the table are the inputs, in the order of `input_rates`
+        if row < 8 && self.input_rates.set(row, order, value) {
+            Ok(())
+        } else {
+            Err(DerivativeError::NotAvailable("no such input derivative"))
+        }
     }
 }
 
@@ -553,5 +627,82 @@ mod tests {
         let msg = err.to_string();
         assert!(msg.contains("communication step of 0.007 s"), "{msg}");
         assert!(msg.contains("smaller communication step"), "{msg}");
+    }
+
+    /// The weight integration extrapolates the measurements with their derivatives: the
+    /// networks W1, W2 (whose laws [M14] do not read u) after one step of 0.05 s with the
+    /// measurements' derivatives set at its start match measurements that follow the same
+    /// polynomials applied finely (held at the midpoints of steps of 1e-5 s) a thousand
+    /// times better than holding the measurements over the step (W1 measured: 2e-11
+    /// against 1.6e-6; most of W1's change 0.4 is the sigma term, which does not read the
+    /// measurements). (W3's law reads the held u, which a fine stepping re-evaluates: not
+    /// comparable this way.) The measurements are second-order Taylor polynomials of the
+    /// reference at t = 0, plus 0.1 mm.
+    #[test]
+    fn weight_integration_extrapolates_the_measurements() {
+        let r0 = TvblfController::default().ctrl.reference(0.0).yd;
+        // x1, x2, x3 as [value, first, second derivative] at t = 0
+        let c = [
+            [r0[0] + 1e-4, r0[1], r0[2]],
+            [r0[1], r0[2], r0[3]],
+            [r0[2], r0[3], 0.0],
+        ];
+        let at = |k: usize, t: f64| c[k][0] + t * (c[k][1] + 0.5 * t * c[k][2]);
+        let start = |rates: bool| {
+            let mut m = TvblfController {
+                meas: Measurement {
+                    x1: c[0][0],
+                    x2: c[1][0],
+                    x3: c[2][0],
+                    pl: 0.0,
+                },
+                ..Default::default()
+            };
+            m.exit_initialization(0.0).unwrap();
+            if rates {
+                for (k, ck) in c.iter().enumerate() {
+                    m.set_input_derivative(k, 1, ck[1]).unwrap();
+                    m.set_input_derivative(k, 2, ck[2]).unwrap();
+                }
+            }
+            m
+        };
+        let h_large: f64 = 0.05;
+        let w0 = start(false).weights;
+        let fine = {
+            let mut m = start(false);
+            let h = 1e-5;
+            for k in 0..(h_large / h).round() as usize {
+                let t = k as f64 * h;
+                let tm = t + 0.5 * h;
+                m.meas.x1 = at(0, tm);
+                m.meas.x2 = at(1, tm);
+                m.meas.x3 = at(2, tm);
+                m.integrate(t, h).unwrap();
+            }
+            m.weights
+        };
+        let large = |rates: bool| {
+            let mut m = start(rates);
+            m.integrate(0.0, h_large).unwrap();
+            m.weights
+        };
+        let (interp, held) = (large(true), large(false));
+        for i in 0..2 {
+            let change = (fine.w[i] - w0.w[i]).norm();
+            assert!(change > 0.0, "W{} did not move", i + 1);
+            let e_interp = (interp.w[i] - fine.w[i]).norm();
+            let e_held = (held.w[i] - fine.w[i]).norm();
+            assert!(
+                e_held > 1e-9 * change && e_interp <= 1e-3 * e_held,
+                "W{}: extrapolated {e_interp:e}, held {e_held:e}, change {change:e}",
+                i + 1
+            );
+        }
+        // after a step the inputs have moved along their polynomials
+        let mut m = start(true);
+        m.do_step(0.0, h_large).unwrap();
+        assert!((m.meas.x1 - at(0, h_large)).abs() < 1e-15);
+        assert!((m.meas.x2 - at(1, h_large)).abs() < 1e-15);
     }
 }
