@@ -759,7 +759,7 @@ fn loop_inputs<K: super::loops::LoopKind>(l: &LoopFmu<K>, t: f64, u: f64) -> Pla
         u,
         d: l.preset.d + l.f_load,
         d_dot: 0.0,
-        w: p.w_amp * (t.sin() + 2.0),
+        w: super::hydraulic_servo::builtin_flow_error(p.w_amp, t),
     }
 }
 

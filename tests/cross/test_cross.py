@@ -6,12 +6,11 @@ archive (target/fmu: linux64 + win64; target/fmu-aarch64: aarch64 in binaries/li
 checks the exports, the full lifecycle and a bad-input subset, and runs the default
 experiment of ServoLoop and PaperExample (0..50 s). The results are compared with linux64:
 
-- aarch64: bit-identical (same glibc libm; IEEE arithmetic without contraction in Rust).
-- win64: every Real output within WIN64_RTOL of the variable's range over the run. The only
-  difference is the C maths library: Rust's f64::sin, cos, exp, atan call the platform's libm;
-  the win64 DLL takes sin, exp, atan from msvcrt.dll and sin+cos pairs from mingw-w64's static
-  sincos (x87 fsincos), which round differently from glibc in the last bits (checked against
-  the DLL's import and symbol tables in test_win64_maths_sources).
+- aarch64 and win64: bit-identical. Rust's arithmetic is IEEE 754 without contraction on
+  every target, and every transcendental function of the models is the libm crate's
+  (src/math.rs), compiled into the library: no platform libm is called (the DLL imports no
+  maths from msvcrt.dll, the .so none from glibc's libm: test_no_platform_maths). With the
+  platform libm, win64 differed from linux64 by up to 8e-14 of a variable's range.
 
 A crash, a missing symbol, a failed check or a differing number fails. Run by
 scripts/cross-test.sh (after build-fmu); needs scripts/cross-toolchain.sh.
@@ -30,10 +29,6 @@ FMU_DIR = Path(os.environ.get("SERVO_FMU_DIR", ROOT / "target" / "fmu"))
 AARCH64_DIR = Path(os.environ.get("SERVO_FMU_AARCH64_DIR", f"{FMU_DIR}-aarch64"))
 MODELS = ["HydraulicServo", "TvblfController", "ServoLoop", "PaperExample"]
 EXPERIMENTS = ["ServoLoop", "PaperExample"]
-WIN64_RTOL = 1e-11  # measured: at most 8.2e-14 of the range (ServoLoop x3), 2.6e-14 (PaperExample z2)
-# the transcendental functions the win64 DLL imports from msvcrt.dll; sin+cos pairs (sincos)
-# come from mingw-w64's static runtime (x87 fsincos). test_win64_maths_sources checks both.
-MATH_FROM_MSVCRT = {"atan", "exp", "sin"}
 TRANSCENDENTAL = {"sin", "cos", "tan", "exp", "log", "pow", "atan", "atan2", "tanh", "sinh",
                   "cosh", "log10", "exp2", "log2", "asin", "acos", "cbrt", "hypot", "expm1",
                   "log1p", "sincos"}
@@ -178,55 +173,45 @@ def compare(native, other):
     return out
 
 
+@pytest.mark.parametrize("platform", ["aarch64", "win64"])
 @pytest.mark.parametrize("model", EXPERIMENTS)
-def test_aarch64_reproduces_linux64_bit_for_bit(harness, unzipped, model):
+def test_platform_reproduces_linux64_bit_for_bit(harness, unzipped, model, platform):
     native = experiment(harness, unzipped, "linux64", model)
-    arm = experiment(harness, unzipped, "aarch64", model)
-    stats = compare(native, arm)
+    other = experiment(harness, unzipped, platform, model)
+    stats = compare(native, other)
     differing = [s for s in stats if s[1] != 0.0]
-    print(f"aarch64 {model}: {len(native[1])} points x {len(stats)} values, bit-identical")
-    assert native[1] == arm[1], f"differs from linux64: {differing}"
+    print(f"{platform} {model}: {len(native[1])} points x {len(stats)} values, "
+          f"{'bit-identical' if not differing else 'DIFFERENT'}")
+    assert len(native[1]) == len(other[1]) > 1000, "the whole experiment on both"
+    assert native[1] == other[1], f"differs from linux64: {differing}"
 
 
-@pytest.mark.parametrize("model", EXPERIMENTS)
-def test_win64_reproduces_linux64_to_the_tolerance(harness, unzipped, model):
-    native = experiment(harness, unzipped, "linux64", model)
-    win = experiment(harness, unzipped, "win64", model)
-    stats = compare(native, win)
-    worst = max(stats, key=lambda s: s[1] / s[2] if s[2] else 0.0)
-    identical = sum(1 for r0, r1 in zip(native[1], win[1]) if r0 == r1)
-    print(f"win64 {model}: {len(native[1])} points, {identical} bit-identical rows; "
-          f"largest difference {worst[0]}: {worst[1]:.3g} "
-          f"({worst[1] / worst[2] if worst[2] else 0:.3g} of its range)")
-    assert stats[0][1] == 0.0, "communication times are identical"
-    too_far = [s for s in stats if s[1] > WIN64_RTOL * s[2]]
-    assert not too_far, f"beyond {WIN64_RTOL} of the range: {too_far}"
-    # the first row (after initialization) comes before any libm call differs
-    assert native[1][0] == win[1][0], "initial outputs bit-identical"
-
-
-def test_win64_maths_sources(unzipped):
-    """The sources of the win64 differences: the transcendental functions the DLL imports
-    from msvcrt.dll, and mingw-w64's static sincos (x87 fsincos), where glibc serves all of
-    them on Linux."""
+def test_no_platform_maths(unzipped):
+    """No transcendental function comes from the platform: the win64 DLL imports none from
+    msvcrt.dll (or any DLL), the linux64 and aarch64 libraries none from libm.so (the
+    models' maths is the libm crate's, compiled in)."""
     lib, _ = unzipped["win64", "ServoLoop"]
     dump = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", str(lib)], capture_output=True,
                           text=True, check=True).stdout
-    msvcrt, dll = set(), None
+    imported, dll = set(), None
     for line in dump.splitlines():
         s = line.strip()
         if s.startswith("DLL Name:"):
             dll = s.split(":", 1)[1].strip().lower()
         elif s.startswith("The Export Tables"):
             dll = None
-        elif dll == "msvcrt.dll" and len(s.split()) == 3 and s.split()[1].isdigit():
-            msvcrt.add(s.split()[2])
-    assert "calloc" in msvcrt, f"msvcrt import table not parsed: {sorted(msvcrt)}"
-    maths = msvcrt & TRANSCENDENTAL
-    assert maths == MATH_FROM_MSVCRT, f"msvcrt maths imports: {sorted(maths)}"
-    syms = subprocess.run(["x86_64-w64-mingw32-nm", str(lib)], capture_output=True, text=True,
-                          check=True).stdout.split()
-    assert "sincos" in syms, "sin+cos pairs come from mingw-w64's static sincos"
+        elif dll is not None and len(s.split()) == 3 and s.split()[1].isdigit():
+            imported.add(s.split()[2])
+    assert "calloc" in imported, f"import table not parsed: {sorted(imported)}"
+    assert not imported & TRANSCENDENTAL, f"win64 maths imports: {sorted(imported & TRANSCENDENTAL)}"
+    for platform in ("linux64", "aarch64"):
+        lib, _ = unzipped[platform, "ServoLoop"]
+        dyn = subprocess.run(["objdump", "-T", str(lib)], capture_output=True, text=True,
+                             check=True).stdout
+        undefined = {l.split()[-1].split("@")[0] for l in dyn.splitlines() if "*UND*" in l}
+        assert "calloc" in undefined or "malloc" in undefined, f"{platform}: {sorted(undefined)}"
+        maths = undefined & TRANSCENDENTAL
+        assert not maths, f"{platform} maths from the platform libm: {sorted(maths)}"
 
 
 def test_tools_present():
