@@ -10,11 +10,14 @@
 #     cargo runners of .cargo/config.toml)
 # Needs scripts/cross-toolchain.sh (run here; idempotent) and the Python venv.
 #   CROSS_RUST_TESTS=0 skips step 3 (it then says so).
+#   CROSS_FMU_DIR=DIR puts the archives of step 1 in DIR and DIR-aarch64 (default
+#   <target>/fmu): test.sh runs this script beside the Python tests, which read <target>/fmu.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 sub() { printf -- '-- %s\n' "$*"; }
 tdir=${CARGO_TARGET_DIR:-$root/target}
+fmu_dir=${CROSS_FMU_DIR:-$tdir/fmu}
 
 bash scripts/cross-toolchain.sh
 # one persistent wineserver for every wine program of this run (see scripts/cross-wine.sh)
@@ -22,12 +25,12 @@ export WINEPREFIX=${WINEPREFIX:-$tdir/wine}
 bash scripts/cross-wine.sh --server-start
 trap 'bash scripts/cross-wine.sh --server-stop' EXIT
 sub "FMUs for linux64, win64 and aarch64"
-cargo run --release -q -p build-fmu -- --platforms linux64,win64,aarch64 --out "$tdir/fmu"
+cargo run --release -q -p build-fmu -- --platforms linux64,win64,aarch64 --out "$fmu_dir"
 
 sub "harness under wine and qemu vs linux64 (tests/cross/test_cross.py)"
 [ -x .venv/bin/python ] || bash scripts/python-env.sh
 log="$tdir/cross-harness-tests.log"
-if ! SERVO_FMU_DIR="$tdir/fmu" .venv/bin/python -m pytest -q -rA -p no:cacheprovider \
+if ! SERVO_FMU_DIR="$fmu_dir" .venv/bin/python -m pytest -q -rA -p no:cacheprovider \
         tests/cross >"$log" 2>&1; then
     tail -n 60 "$log"
     echo "cross harness tests FAILED (full output: $log)"
