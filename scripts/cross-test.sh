@@ -45,7 +45,9 @@ fi
 # The FMI layer's unit tests and the integration tests that drive the C ABI. Release profile
 # without fat LTO and with 16 codegen units: the test binaries get their own std and
 # dependency builds anyway (cargo does not reuse the cdylib's), and this halves their build
-# time; the numbers are the same.
+# time; the numbers are the same. Their own target dir (<target>/cross-<platform>-tests): the
+# archives' builds in <target>/cross-<platform> (build-fmu, also run by the Python tests beside
+# this script) never wait on this build's lock.
 rust_tests=(--lib --test fmi2_exports --test fmi2_alloc --test reliability_matrix)
 cross_cargo() { # platform triple subcommand args... (args may end in "-- test filters")
     local platform=$1 triple=$2 subcommand=$3; shift 3
@@ -55,7 +57,7 @@ cross_cargo() { # platform triple subcommand args... (args may end in "-- test f
     env -u RUSTUP_TOOLCHAIN -u CARGO_TARGET_DIR RUSTC=/usr/bin/rustc "${boot[@]}" \
         CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
         /usr/bin/cargo "$subcommand" --release --target "$triple" \
-        --target-dir "$tdir/cross-$platform" "${extra[@]}" "$@"
+        --target-dir "$tdir/cross-$platform-tests" "${extra[@]}" "$@"
 }
 # win64 by default (the FMI layer on another OS, C runtime and loader); aarch64 with
 # CROSS_RUST_TESTS_AARCH64=1 (qemu translates every instruction: ~10 min on 2 cores; the
