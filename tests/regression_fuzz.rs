@@ -196,3 +196,99 @@ fn a_step_beyond_the_internal_step_budget_is_refused() {
         fmi2FreeInstance(c);
     }
 }
+
+/// The three `deserialize_payload` timeouts of the 1 h campaign (committed as
+/// fuzz/corpus/deserialize_payload/timeout-running-copy-{1,2,3}): each is a ServoLoop FMU
+/// state whose running loop holds a solver step of about 7e-310 s while the instance's
+/// `solver.step` (what the layer's step budget reads) is 1e-4 s, so that the first
+/// `fmi2DoStep` of 1e-4 s would have taken ~1e305 internal steps. Loading such a state is
+/// now refused with an error naming the running loop's solver step; the instance stays
+/// usable.
+#[test]
+fn fuzz_timeouts_deserialize_payload_running_loop_copy() {
+    use servo_fmu::fmi2::snapshot::encode_image;
+    use std::ffi::c_char;
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus/deserialize_payload");
+    for k in 1..=3 {
+        let path = dir.join(format!("timeout-running-copy-{k}"));
+        let data = std::fs::read(&path).unwrap();
+        // as fuzz_targets/deserialize_payload.rs decodes its input
+        let (&m, payload) = data.split_first().unwrap();
+        let models = servo_fmu::fmus::MODELS;
+        let e = &models[m as usize % models.len()];
+        assert_eq!(e.model_identifier, "ServoLoop", "{}", path.display());
+        let image = encode_image(e.guid(), payload);
+        let log = Recorder::default();
+        let c = instantiate("ServoLoop", false, &log);
+        let from = log.all().len();
+        let mut slot: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: live instance; `image` holds image.len() bytes; valid out-pointer.
+        let st = unsafe {
+            fmi2DeSerializeFMUstate(c, image.as_ptr() as *const c_char, image.len(), &mut slot)
+        };
+        assert_eq!(st, ERROR, "{}", path.display());
+        assert!(slot.is_null());
+        let errors = errors_since(&log, from);
+        assert!(
+            errors.len() == 1
+                && errors[0].contains("fmi2DeSerializeFMUstate")
+                && errors[0].contains("solver.step")
+                && errors[0].contains("running loop"),
+            "{}: {errors:?}",
+            path.display()
+        );
+        // the instance is unharmed: after the fmi2Error, fmi2Reset makes it usable (FMI 2.0)
+        // SAFETY: live instance, freed once.
+        unsafe {
+            assert_eq!(fmi2Reset(c), OK);
+            assert_eq!(fmi2EnterInitializationMode(c), OK);
+            assert_eq!(fmi2ExitInitializationMode(c), OK);
+            assert_eq!(fmi2DoStep(c, 0.0, 1e-3, fmi2True), OK);
+            assert_outputs_finite(c, "ServoLoop");
+            fmi2FreeInstance(c);
+        }
+    }
+}
+
+/// A consistent ServoLoop state (taken after steps, with the load input changed after the
+/// last step) still serializes, loads and continues bit for bit like the original: the
+/// running-copy check refuses only states whose copy differs.
+#[test]
+fn servo_loop_state_with_a_changed_load_input_still_loads() {
+    let log = Recorder::default();
+    let c = instantiate("ServoLoop", false, &log);
+    let f_load = vr_of("ServoLoop", "F_load");
+    let y = vr_of("ServoLoop", "x1");
+    // SAFETY: live instance; the arrays and out-pointers are valid; freed once.
+    unsafe {
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.01, fmi2True), OK);
+        assert_eq!(fmi2SetReal(c, [f_load].as_ptr(), 1, [25.0].as_ptr()), OK);
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut s), OK);
+        let mut size = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut size), OK);
+        let mut buf = vec![0 as std::ffi::c_char; size];
+        assert_eq!(fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size), OK);
+        assert_eq!(fmi2DoStep(c, 0.01, 0.01, fmi2True), OK);
+        let mut a = 0.0;
+        assert_eq!(fmi2GetReal(c, &y, 1, &mut a), OK);
+        let mut s2: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut s2),
+            OK,
+            "{:?}",
+            log.all()
+        );
+        assert_eq!(fmi2SetFMUstate(c, s2), OK);
+        assert_eq!(fmi2DoStep(c, 0.01, 0.01, fmi2True), OK);
+        let mut b = 0.0;
+        assert_eq!(fmi2GetReal(c, &y, 1, &mut b), OK);
+        assert_eq!(a.to_bits(), b.to_bits());
+        assert_eq!(fmi2FreeFMUstate(c, &mut s), OK);
+        assert_eq!(fmi2FreeFMUstate(c, &mut s2), OK);
+        fmi2FreeInstance(c);
+    }
+}

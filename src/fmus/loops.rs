@@ -93,6 +93,42 @@ impl<K: LoopKind> LoopFmu<K> {
         p
     }
 
+    /// The running loop's parameters are a copy of the instance's (`cl.preset`, with the
+    /// load input of the last step in `d`); an FMU state whose copy differs is corrupted or
+    /// foreign and is refused: it would run with parameters nobody checked, for example a
+    /// solver step of 1e-310 that the layer's step budget (which reads `solver.step`) does
+    /// not see (issue 14, fuzz finding of `deserialize_payload`: one `fmi2DoStep` of 1e-4 s
+    /// would have taken 1e305 internal steps). Before initialization the copy may lag the
+    /// parameters (it is rebuilt from them at `fmi2ExitInitializationMode`) and no step
+    /// runs on it ([`Model::do_step`] refuses).
+    fn validate_running_copy(&self) -> Result<(), ModelError> {
+        if !self.initialized {
+            return Ok(());
+        }
+        let running = &self.cl.preset;
+        require(
+            running.d.is_finite(),
+            "F_load",
+            running.d - self.preset.d,
+            "a finite value (in the FMU state's running loop)",
+        )?;
+        let mut expected = self.preset;
+        expected.d = running.d;
+        if *running == expected {
+            return Ok(());
+        }
+        let (name, value) = if running.step != expected.step {
+            ("solver.step", running.step)
+        } else {
+            ("the running loop's parameters", f64::NAN)
+        };
+        Err(ModelError::InvalidParameter {
+            name,
+            value,
+            requirement: "equal to the instance's parameters (the FMU state's running loop has other ones: a corrupted or foreign state)",
+        })
+    }
+
     /// Whether every state constraint and error barrier holds at the current sample.
     fn constraints_ok(&self) -> bool {
         let s = &self.sample;
@@ -134,7 +170,7 @@ impl<K: LoopKind> Model for LoopFmu<K> {
             let v = self.plant_start(i);
             require(v.is_finite(), n, v, "a finite value")?;
         }
-        Ok(())
+        self.validate_running_copy()
     }
 
     fn exit_initialization(&mut self, t0: f64) -> StepResult {
@@ -157,6 +193,14 @@ impl<K: LoopKind> Model for LoopFmu<K> {
     }
 
     fn do_step(&mut self, _t: f64, h: f64) -> StepResult {
+        // the FMI layer steps only after initialization; an FMU state that says otherwise
+        // is inconsistent, and its running loop was never checked against the parameters
+        require(
+            self.initialized,
+            "the FMU state",
+            0.0,
+            "initialized before fmi2DoStep (the state's model was never initialized: a corrupted or foreign state)",
+        )?;
         self.cl.preset.d = self.preset.d + self.f_load;
         let r = self.cl.advance(h);
         self.sample = self.cl.sample();
