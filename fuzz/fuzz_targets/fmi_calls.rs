@@ -454,12 +454,71 @@ fuzz_target!(|data: &[u8]| {
                     let n = (b.u8() % 5) as usize;
                     fmi2SetDebugLogging(c, b.u8() as i32 % 3, n, cats.as_ptr())
                 }
-                _ => match b.u8() % 4 {
-                    0 => fmi2CancelStep(c),
-                    1 => fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut()),
-                    2 => fmi2SetRealInputDerivatives(c, null(), 0, null(), null()),
-                    _ => fmi2GetRealOutputDerivatives(c, null(), 0, null(), null_mut()),
-                },
+                _ => {
+                    // the derivative functions: mostly the model's own references and
+                    // orders 0..3, sometimes empty calls
+                    let n = (b.u8() % 4) as usize;
+                    let vrs: Vec<u32> = (0..n).map(|_| b.vr(inst.n)).collect();
+                    let orders: Vec<i32> = (0..n)
+                        .map(|_| match b.u8() % 8 {
+                            0 => b.u32() as i32,
+                            k => i32::from(k % 4),
+                        })
+                        .collect();
+                    match b.u8() % 4 {
+                        0 => fmi2CancelStep(c),
+                        1 => {
+                            let m = (b.u8() % 4) as usize;
+                            let known: Vec<u32> = (0..m).map(|_| b.vr(inst.n)).collect();
+                            let dv: Vec<f64> = (0..m).map(|_| b.f64()).collect();
+                            let mut out = vec![0.0; n];
+                            let s = fmi2GetDirectionalDerivative(
+                                c,
+                                vrs.as_ptr(),
+                                n,
+                                known.as_ptr(),
+                                m,
+                                dv.as_ptr(),
+                                out.as_mut_ptr(),
+                            );
+                            if s == fmi2Status::fmi2OK {
+                                let finite_seed = dv.iter().all(|x| x.is_finite());
+                                assert!(
+                                    !finite_seed || out.iter().all(|x| x.is_finite()),
+                                    "directional derivative not finite with fmi2OK: {out:?}"
+                                );
+                            }
+                            s
+                        }
+                        2 => {
+                            let v: Vec<f64> = (0..n).map(|_| b.f64()).collect();
+                            fmi2SetRealInputDerivatives(
+                                c,
+                                vrs.as_ptr(),
+                                n,
+                                orders.as_ptr(),
+                                v.as_ptr(),
+                            )
+                        }
+                        _ => {
+                            let mut v = vec![0.0; n];
+                            let s = fmi2GetRealOutputDerivatives(
+                                c,
+                                vrs.as_ptr(),
+                                n,
+                                orders.as_ptr(),
+                                v.as_mut_ptr(),
+                            );
+                            if s == fmi2Status::fmi2OK {
+                                assert!(
+                                    v.iter().all(|x| x.is_finite()),
+                                    "non-finite output derivative with fmi2OK: {vrs:?} {v:?}"
+                                );
+                            }
+                            s
+                        }
+                    }
+                }
             }
         };
         assert!(valid_status(status), "op {op}: status {}", status as i32);

@@ -914,11 +914,23 @@ impl Instance {
             for (i, (&r, &k)) in vr.iter().zip(order).enumerate() {
                 this.check_derivative(f, i, r, k, Causality::Output, max)?;
             }
+            let mut status = Done::Ok;
             for (i, ((&r, &k), o)) in vr.iter().zip(order).zip(out.iter_mut()).enumerate() {
+                let name = this.model.variable(r).map_or("?", |(m, _)| m.name);
                 match this.model.output_derivative(r, k as u32) {
+                    // as fmi2GetReal: a non-finite value (extreme inputs) comes with a Warning
+                    Ok(v) if !v.is_finite() && status == Done::Ok => {
+                        *o = v;
+                        status = this.warning(
+                            f,
+                            format_args!(
+                                "vr[{i}] = {r} ({name}), order {k} = {v} is not a finite number (t = {} s)",
+                                this.time()
+                            ),
+                        );
+                    }
                     Ok(v) => *o = v,
                     Err(e) => {
-                        let name = this.model.variable(r).map_or("?", |(m, _)| m.name);
                         return Err(this.error(
                             f,
                             format_args!(
@@ -929,7 +941,7 @@ impl Instance {
                     }
                 }
             }
-            Ok(Done::Ok)
+            Ok(status)
         })
     }
 
