@@ -24,11 +24,13 @@ use crate::controller::{
     BasisKind, ChainTime, Constraints, ControlOutput, ControllerParams, HeldG, Measurement,
     NodeVec, PhaseStep, Phases, Reference, RkStage, TauCoeffs, TauConsts, Weights,
 };
+use crate::dual::Real;
 use crate::model::{finite, ModelError, StepResult};
 use crate::ode::{OdeState, OdeSystem, Rk4, SubSteps};
 use crate::plant::dynamics::Valve;
 use crate::plant::{PlantCoeffs, PlantInputs, PlantOutputs, PlantParams, PlantState, WarningLatch};
 use crate::presets::Preset;
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 /// The closed loop's integrated state: plant states and network weights.
@@ -406,19 +408,56 @@ fn scratch() -> Rk4<LoopState> {
 }
 
 /// What `servo-sim` and the FMU outputs report at one instant.
+/// (`T`: [`Real`], f64 or dual numbers for the tangents of the outputs.)
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct Sample {
+pub struct Sample<T = f64> {
     pub t: f64,
-    pub yd: f64,
+    pub yd: T,
     /// x1, x2, x3 as the controller measures them.
-    pub x: [f64; 3],
-    pub z: [f64; 3],
-    pub ka: [f64; 3],
-    pub kb: [f64; 3],
-    pub u: f64,
+    pub x: [T; 3],
+    pub z: [T; 3],
+    pub ka: [T; 3],
+    pub kb: [T; 3],
+    pub u: T,
     /// W_i (the weight, or its Euclidean norm for multi-node networks).
-    pub w: [f64; 3],
-    pub plant: PlantOutputs,
+    pub w: [T; 3],
+    pub plant: PlantOutputs<T>,
+}
+
+impl<T: Real> Sample<T> {
+    /// The sample at plant state `x` with the weights (or norms) `w`, the control output
+    /// `out` at them, the reference value `yd` and the load `d` (generic over [`Real`]; the
+    /// outputs read u and d only: the flow error w, a sine of t, is left at 0).
+    pub fn of(
+        k: &PlantCoeffs,
+        t: f64,
+        yd: f64,
+        x: &SVector<T, 5>,
+        w: [T; 3],
+        out: &ControlOutput<T>,
+        d: T,
+    ) -> Sample<T> {
+        let m = k.measure(x);
+        Sample {
+            t,
+            yd: T::c(yd),
+            x: [m.x1, m.x2, m.x3],
+            z: out.z,
+            ka: out.ka,
+            kb: out.kb,
+            u: out.u,
+            w,
+            plant: k.outputs(
+                x,
+                &PlantInputs {
+                    u: out.u,
+                    d,
+                    d_dot: T::c(0.0),
+                    w: T::c(0.0),
+                },
+            ),
+        }
+    }
 }
 
 impl ClosedLoop {
@@ -831,7 +870,6 @@ impl ClosedLoop {
     /// [`Self::sample`] with the plant's derived constants at hand.
     #[inline]
     fn sample_with(&self, k: &PlantCoeffs) -> Sample {
-        let m = k.measure(&self.state.x);
         let n = self.state.w.active();
         let w = |i: usize| -> f64 {
             if n == 1 {
@@ -840,26 +878,15 @@ impl ClosedLoop {
                 self.state.w.w[i].rows(0, n).norm()
             }
         };
-        Sample {
-            t: self.t,
-            yd: self.reference.yd[0],
-            x: [m.x1, m.x2, m.x3],
-            z: self.out.z,
-            ka: self.out.ka,
-            kb: self.out.kb,
-            u: self.out.u,
-            w: [w(0), w(1), w(2)],
-            // the outputs read u and d only: the flow error w (a sine of t) is left at 0
-            plant: k.outputs(
-                &self.state.x,
-                &PlantInputs {
-                    u: self.out.u,
-                    d: self.preset.d,
-                    d_dot: 0.0,
-                    w: 0.0,
-                },
-            ),
-        }
+        Sample::of(
+            k,
+            self.t,
+            self.reference.yd[0],
+            &self.state.x,
+            [w(0), w(1), w(2)],
+            &self.out,
+            self.preset.d,
+        )
     }
 
     /// The plant parameters.

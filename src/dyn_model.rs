@@ -84,6 +84,21 @@ pub trait DynModel: Send {
     fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError>;
     fn me_update_outputs(&mut self) -> StepResult;
     fn me_event_update(&mut self) -> Result<bool, ModelError>;
+
+    /// [`ModelExchange::DIRECTIONAL_DERIVATIVES`].
+    fn provides_directional_derivative(&self) -> bool;
+    /// [`ModelExchange::directional`] for the unknowns `unknown` (value references of Real
+    /// outputs or of ME derivative rows; the caller has classified them) into `out`;
+    /// `d_der` is scratch for the `STATES` derivative tangents.
+    fn directional(
+        &self,
+        cs: bool,
+        ds: &[f64],
+        du: &[f64],
+        d_der: &mut [f64],
+        unknown: &[u32],
+        out: &mut [f64],
+    ) -> Result<(), ModelError>;
 }
 
 /// Upper bound on the number of continuous states of any model (stack buffers of the
@@ -366,5 +381,36 @@ impl<M: Model + ModelExchange> DynModel for M {
     }
     fn me_event_update(&mut self) -> Result<bool, ModelError> {
         ModelExchange::me_event_update(self)
+    }
+
+    fn provides_directional_derivative(&self) -> bool {
+        M::DIRECTIONAL_DERIVATIVES
+    }
+    fn directional(
+        &self,
+        cs: bool,
+        ds: &[f64],
+        du: &[f64],
+        d_der: &mut [f64],
+        unknown: &[u32],
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let tangent = ModelExchange::directional(self, cs, ds, du, d_der)?;
+        let table = M::variables();
+        for (o, &vr) in out.iter_mut().zip(unknown) {
+            let r = vr as usize;
+            *o = if r < table.len() {
+                match table[r].access {
+                    Access::Real { get, .. } => get(&tangent),
+                    _ => 0.0,
+                }
+            } else {
+                match M::me_variables().get(r - table.len()).map(|v| v.kind) {
+                    Some(MeKind::Derivative { index }) => d_der.get(index).copied().unwrap_or(0.0),
+                    _ => 0.0,
+                }
+            };
+        }
+        Ok(())
     }
 }

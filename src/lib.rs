@@ -12,6 +12,7 @@
 
 pub mod closed_loop;
 pub mod controller;
+pub mod dual;
 pub mod dyn_model;
 #[allow(unsafe_code)]
 pub mod fmi2;

@@ -538,4 +538,30 @@ pub trait ModelExchange: Model {
     fn me_event_update(&mut self) -> Result<bool, ModelError> {
         Ok(false)
     }
+
+    /// Whether [`ModelExchange::directional`] is implemented (`providesDirectionalDerivative`).
+    const DIRECTIONAL_DERIVATIVES: bool = false;
+
+    /// The exact directional derivative (`fmi2GetDirectionalDerivative`) at the current
+    /// point (time, states, inputs) along the seeds `ds` (one per continuous state; all 0
+    /// in Co-Simulation, whose states are not knowns) and `du` (one per variable-table row;
+    /// only the entries of Real inputs are read), from the model's own equations by
+    /// forward-mode dual numbers ([`crate::dual`]). Writes the tangents of the state
+    /// derivatives into `d_der` (`STATES` values) and returns a copy of the model whose
+    /// output fields hold the tangents of the outputs, so that the variable table's getters
+    /// read them. `cs`: the Co-Simulation view, in which an output the table declares
+    /// without direct feedthrough does not follow the inputs (tangent 0 for the input seeds).
+    fn directional(
+        &self,
+        _cs: bool,
+        _ds: &[f64],
+        _du: &[f64],
+        _d_der: &mut [f64],
+    ) -> Result<Box<Self>, ModelError> {
+        Err(ModelError::InvalidParameter {
+            name: "providesDirectionalDerivative",
+            value: 0.0,
+            requirement: "true (this model has no directional derivatives)",
+        })
+    }
 }

@@ -5,10 +5,11 @@ use serde::{Deserialize, Serialize};
 
 /// What the controller measures of the plant (model.md 3: x1, x2, x3 and PL).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct Measurement {
-    pub x1: f64,
-    pub x2: f64,
-    pub x3: f64,
+/// (`T`: [`crate::dual::Real`], f64 or dual numbers for derivatives.)
+pub struct Measurement<T = f64> {
+    pub x1: T,
+    pub x2: T,
+    pub x3: T,
     /// Load pressure PL [Pa] (used by g of [M6]/[M13] in the physical preset).
-    pub pl: f64,
+    pub pl: T,
 }

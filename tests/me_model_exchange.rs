@@ -423,7 +423,8 @@ fn every_call_in_every_me_state() {
                 // the derivative functions: not offered by some models (their metadata);
                 // where offered they are Co-Simulation functions, illegal in every ME state
                 let unsupported = match f {
-                    "fmi2GetDirectionalDerivative" | "fmi2CancelStep" => true,
+                    "fmi2GetDirectionalDerivative" => !d.directional_derivatives,
+                    "fmi2CancelStep" => true,
                     "fmi2SetRealInputDerivatives" => orders.0 == 0,
                     "fmi2GetRealOutputDerivatives" => orders.1 == 0,
                     _ => false,
@@ -437,7 +438,12 @@ fn every_call_in_every_me_state() {
                 } else if is_legal {
                     !illegal_logged
                         && (status <= WARNING
-                            || f == "fmi2GetDirectionalDerivative"
+                            || (f == "fmi2GetDirectionalDerivative"
+                                && *s == "InitializationMode"
+                                && status == ERROR
+                                && inst
+                                    .rec
+                                    .contains("not available in state InitializationMode"))
                             || (f == "fmi2ExitInitializationMode" && status == ERROR))
                 } else {
                     let m = inst
@@ -854,5 +860,300 @@ fn the_xml_declares_what_the_binary_does() {
                 .count();
         assert!(inactive > 0, "{}", e.model_identifier);
         assert!(d.me.event_indicators.iter().all(|s| !s.is_empty()));
+    }
+}
+
+// ===== directional derivatives ===========================================================
+
+impl Inst {
+    /// fmi2GetDirectionalDerivative: J seed for the unknowns `unknown`.
+    fn directional(&self, unknown: &[u32], known: &[u32], seed: &[f64]) -> (fmi2Status, Vec<f64>) {
+        let mut out = vec![f64::NAN; unknown.len()];
+        // SAFETY: the arrays hold the announced counts.
+        let s = unsafe {
+            fmi2GetDirectionalDerivative(
+                self.c,
+                unknown.as_ptr(),
+                unknown.len(),
+                known.as_ptr(),
+                known.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        (s, out)
+    }
+    fn real_vrs(&self, causality: servo_fmu::variables::Causality) -> Vec<u32> {
+        self.desc
+            .variables
+            .iter()
+            .filter(|v| {
+                v.var_type == servo_fmu::variables::VarType::Real && v.meta.causality == causality
+            })
+            .map(|v| v.vr)
+            .collect()
+    }
+    /// The unknowns of the ME Jacobian: every state derivative, then every Real output.
+    fn me_unknowns(&self) -> Vec<u32> {
+        let mut u: Vec<u32> = self
+            .desc
+            .me
+            .states
+            .iter()
+            .map(|s| s.derivative_vr)
+            .collect();
+        u.extend(self.real_vrs(servo_fmu::variables::Causality::Output));
+        u
+    }
+    /// TvblfController alone: moves x_meas, v_meas, a_meas halfway towards z1 = z2 = z3 = 0
+    /// (x1 - z1, then alpha1, then alpha2 at the new values).
+    fn track_reference(&mut self) {
+        for (input, target) in [("x_meas", "z1"), ("v_meas", "alpha1"), ("a_meas", "alpha2")] {
+            let (i, o) = (self.vr(input), self.vr(target));
+            let now = self.reals(&[i, o]);
+            let goal = if target == "z1" {
+                now[0] - now[1]
+            } else {
+                now[1]
+            };
+            assert_eq!(self.set_real(&[i], &[0.5 * (now[0] + goal)]), OK);
+        }
+    }
+    /// The unknowns' values: derivatives, then the outputs (read after the change).
+    fn unknown_values(&self) -> Vec<f64> {
+        let mut v = self.derivatives();
+        v.extend(self.reals(&self.real_vrs(servo_fmu::variables::Causality::Output)));
+        v
+    }
+}
+
+/// Compares a Jacobian column with the central difference (f(+h) - f(-h))/2h, whose error
+/// is O(h^2) from the third derivative (a relative 1e-5 here, plus 1e-7 of the column's
+/// size) and the rounding of f, about eps |f|/h (allowed 8 times).
+fn assert_column_matches(
+    id: &str,
+    what: &str,
+    ad: &[f64],
+    (fp, fm, h): (&[f64], &[f64], f64),
+    names: &[String],
+) {
+    let fd: Vec<f64> = fp
+        .iter()
+        .zip(fm)
+        .map(|(p, m)| (p - m) / (2.0 * h))
+        .collect();
+    let scale = fd.iter().chain(ad).fold(0.0_f64, |m, v| m.max(v.abs()));
+    for k in 0..ad.len() {
+        let (a, f) = (ad[k], fd[k]);
+        let rounding = 8.0 * f64::EPSILON * fp[k].abs().max(fm[k].abs()) / h;
+        let tol = 1e-5 * f.abs().max(a.abs()) + 1e-7 * scale + rounding;
+        assert!(
+            (a - f).abs() <= tol,
+            "{id}, {what}: d {} = {a:e} (dual numbers) vs {f:e} (central difference), tolerance {tol:e}",
+            names[k]
+        );
+    }
+}
+
+/// The perturbation of an input for a central difference: 1e-6 of its size (of its
+/// magnitude, or the typical size of its unit where it is near 0).
+fn input_step(unit: Option<&str>, v0: f64) -> f64 {
+    let typical = match unit {
+        Some("Pa") => 1e6,
+        Some("m3/s") => 1e-4,
+        Some("m") => 1e-2,
+        _ => 1.0,
+    };
+    1e-6 * v0.abs().max(typical)
+}
+
+/// The exact Jacobian (fmi2GetDirectionalDerivative, dual numbers) against central
+/// differences of fmi2GetDerivatives and fmi2GetReal, at three points along an explicit
+/// Euler trajectory of each FMU in Model Exchange: every state derivative and every Real
+/// output with respect to each active state and each Real input (one column per call, as
+/// a solver asks for them); a combined seed gives the combination of the columns.
+#[test]
+fn directional_derivatives_match_central_differences_along_a_trajectory() {
+    use servo_fmu::variables::Causality;
+    for e in MODELS {
+        let mut inst = Inst::me(e);
+        inst.init();
+        inst.enter_ctm();
+        let unknown = inst.me_unknowns();
+        let names: Vec<String> = unknown
+            .iter()
+            .map(|&vr| inst.desc.variables[vr as usize].meta.name.to_string())
+            .collect();
+        let inputs = inst.real_vrs(Causality::Input);
+        let mut t = 0.0;
+        for _point in 0..3 {
+            // 0.04 s of explicit Euler; the controller alone has no plant: its measurement
+            // inputs are moved halfway to where its errors vanish every 1e-3 s, so that it
+            // stays inside its barriers
+            for _ in 0..40 {
+                let (t1, stop) = inst.euler(t, 1e-4, 10);
+                assert!(!stop, "{}: {:?}", inst.id(), inst.rec.all().last());
+                t = t1;
+                if inst.id() == "TvblfController" {
+                    inst.track_reference();
+                }
+            }
+            let x = inst.states();
+            // the active states: nonzero, or with a nonzero derivative (the inactive slots
+            // of the fixed state vector are 0 with derivative 0)
+            let d0 = inst.derivatives();
+            let active: Vec<usize> = (0..x.len())
+                .filter(|&k| x[k] != 0.0 || d0[k] != 0.0)
+                .collect();
+            assert!(active.len() >= 3, "{}: {active:?}", inst.id());
+            for &k in &active {
+                let s = &inst.desc.me.states[k];
+                let h = 1e-6 * x[k].abs().max(s.nominal);
+                let (st, ad) = inst.directional(&unknown, &[s.state_vr], &[1.0]);
+                assert_eq!(st, OK, "{}: {:?}", inst.id(), inst.rec.all().last());
+                let mut xp = x.clone();
+                xp[k] = x[k] + h;
+                assert_eq!(inst.set_states(&xp), OK);
+                let fp = inst.unknown_values();
+                xp[k] = x[k] - h;
+                assert_eq!(inst.set_states(&xp), OK);
+                let fm = inst.unknown_values();
+                assert_eq!(inst.set_states(&x), OK);
+                let what = format!("t = {t:.2} s, column state {k}");
+                assert_column_matches(inst.id(), &what, &ad, (&fp, &fm, h), &names);
+            }
+            for &u in &inputs {
+                let v0 = inst.reals(&[u])[0];
+                let h = input_step(inst.desc.variables[u as usize].meta.unit, v0);
+                let (st, ad) = inst.directional(&unknown, &[u], &[1.0]);
+                assert_eq!(st, OK, "{}: {:?}", inst.id(), inst.rec.all().last());
+                assert_eq!(inst.set_real(&[u], &[v0 + h]), OK);
+                let fp = inst.unknown_values();
+                assert_eq!(inst.set_real(&[u], &[v0 - h]), OK);
+                let fm = inst.unknown_values();
+                assert_eq!(inst.set_real(&[u], &[v0]), OK);
+                let name = inst.desc.variables[u as usize].meta.name;
+                let what = format!("t = {t:.2} s, column {name}");
+                assert_column_matches(inst.id(), &what, &ad, (&fp, &fm, h), &names);
+            }
+            // linearity: a combined seed gives the combination of the columns
+            let ks: Vec<u32> = active
+                .iter()
+                .take(2)
+                .map(|&k| inst.desc.me.states[k].state_vr)
+                .collect();
+            let (_, a) = inst.directional(&unknown, &ks[..1], &[2.0]);
+            let (_, b) = inst.directional(&unknown, &ks[1..2], &[-0.5]);
+            let (_, ab) = inst.directional(&unknown, &ks, &[2.0, -0.5]);
+            for ((x, y), z) in a.iter().zip(&b).zip(&ab) {
+                let tol = 1e-12 * (x.abs() + y.abs());
+                assert!((x + y - z).abs() <= tol, "{}: {x} + {y} vs {z}", inst.id());
+            }
+        }
+    }
+}
+
+/// Co-Simulation: the Jacobian of the outputs with respect to the inputs at a communication
+/// point against central differences of fmi2SetReal/fmi2GetReal (TvblfController feeds
+/// its measurements through to u, z, alpha; the plant and the loops have no direct
+/// feedthrough: 0, and their outputs do not move with an input either).
+#[test]
+fn co_simulation_directional_derivatives_are_the_output_jacobian() {
+    use servo_fmu::variables::Causality;
+    for e in MODELS {
+        let mut inst = Inst::new(e, fmi2CoSimulation);
+        inst.init();
+        // SAFETY: live instance.
+        assert_eq!(
+            unsafe { fmi2DoStep(inst.c, 0.0, 0.01, 1) },
+            OK,
+            "{}",
+            inst.id()
+        );
+        let outputs = inst.real_vrs(Causality::Output);
+        let names: Vec<String> = outputs
+            .iter()
+            .map(|&vr| inst.desc.variables[vr as usize].meta.name.to_string())
+            .collect();
+        let mut nonzero = 0;
+        for &u in &inst.real_vrs(Causality::Input) {
+            let v0 = inst.reals(&[u])[0];
+            let h = input_step(inst.desc.variables[u as usize].meta.unit, v0);
+            let (st, ad) = inst.directional(&outputs, &[u], &[1.0]);
+            assert_eq!(st, OK, "{}: {:?}", inst.id(), inst.rec.all().last());
+            assert_eq!(inst.set_real(&[u], &[v0 + h]), OK);
+            let fp = inst.reals(&outputs);
+            assert_eq!(inst.set_real(&[u], &[v0 - h]), OK);
+            let fm = inst.reals(&outputs);
+            assert_eq!(inst.set_real(&[u], &[v0]), OK);
+            let name = inst.desc.variables[u as usize].meta.name;
+            let what = format!("CS, column {name}");
+            assert_column_matches(inst.id(), &what, &ad, (&fp, &fm, h), &names);
+            nonzero += ad.iter().filter(|v| **v != 0.0).count();
+        }
+        let feedthrough = inst.id() == "TvblfController";
+        assert_eq!(nonzero > 0, feedthrough, "{}", inst.id());
+    }
+}
+
+/// Bad operands of fmi2GetDirectionalDerivative: errors naming the argument, the value
+/// reference and the variable; after fmi2Reset the instance works again.
+#[test]
+fn directional_derivative_operands_are_checked() {
+    use servo_fmu::variables::{Causality, VarType};
+    for e in MODELS {
+        let mut inst = Inst::me(e);
+        inst.init();
+        inst.enter_ctm();
+        let out = inst.real_vrs(Causality::Output)[0];
+        let par = inst
+            .desc
+            .variables
+            .iter()
+            .find(|v| v.meta.causality == Causality::Parameter && v.var_type == VarType::Real)
+            .unwrap()
+            .vr;
+        let state = inst.desc.me.states[0].state_vr;
+        let der = inst.desc.me.states[0].derivative_vr;
+        let cases: [(&[u32], &[u32], &[f64], &str); 5] = [
+            (&[out], &[par], &[1.0], "vKnown_ref[0]"),
+            (&[par], &[state], &[1.0], "vUnknown_ref[0]"),
+            (
+                &[der],
+                &[999_999],
+                &[1.0],
+                "vKnown_ref[0] = 999999 is not a value reference",
+            ),
+            (&[der], &[state], &[f64::NAN], "dvKnown[0] = NaN"),
+            (&[state], &[state], &[1.0], "vUnknown_ref[0]"),
+        ];
+        for (unknown, known, seed, msg) in cases {
+            inst.rec.clear();
+            let (st, _) = inst.directional(unknown, known, seed);
+            assert_eq!(st, ERROR, "{}: {msg}", inst.id());
+            assert!(
+                inst.rec.contains("fmi2GetDirectionalDerivative") && inst.rec.contains(msg),
+                "{}: {msg}: {:?}",
+                inst.id(),
+                inst.rec.all()
+            );
+        }
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2Reset(inst.c) }, OK);
+        inst.init();
+        inst.enter_ctm();
+        let (st, v) = inst.directional(&[der], &[state], &[1.0]);
+        assert_eq!(st, OK, "{}", inst.id());
+        assert!(v[0].is_finite());
+        // Co-Simulation: a state is not a known
+        let mut cs = Inst::new(e, fmi2CoSimulation);
+        cs.init();
+        let (st, _) = cs.directional(&[out], &[state], &[1.0]);
+        assert_eq!(st, ERROR);
+        assert!(
+            cs.rec.contains("the states are not knowns"),
+            "{:?}",
+            cs.rec.all()
+        );
     }
 }

@@ -434,7 +434,8 @@ fn real_attr(who: &str, x: f64) -> Result<String> {
 }
 
 /// `<ModelExchange>`: the same binary and capabilities as Co-Simulation.
-fn model_exchange(model_identifier: &str) -> ModelExchange {
+fn model_exchange(desc: &FmuDescriptor) -> ModelExchange {
+    let model_identifier = desc.info.model_identifier;
     ModelExchange {
         model_identifier: model_identifier.to_string(),
         needs_execution_tool: false,
@@ -443,7 +444,7 @@ fn model_exchange(model_identifier: &str) -> ModelExchange {
         can_not_use_memory_management_functions: true,
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
-        provides_directional_derivative: false,
+        provides_directional_derivative: desc.directional_derivatives,
     }
 }
 
@@ -461,7 +462,7 @@ fn co_simulation(desc: &FmuDescriptor) -> CoSimulation {
         can_not_use_memory_management_functions: true,
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
-        provides_directional_derivative: false,
+        provides_directional_derivative: desc.directional_derivatives,
     }
 }
 
@@ -736,7 +737,7 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
         variable_naming_convention: Some("structured".into()),
         number_of_event_indicators: (!desc.me.states.is_empty())
             .then_some(desc.me.event_indicators.len() as u32),
-        model_exchange: (!desc.me.states.is_empty()).then(|| model_exchange(info.model_identifier)),
+        model_exchange: (!desc.me.states.is_empty()).then(|| model_exchange(desc)),
         co_simulation: co_simulation(desc),
         unit_definitions: unit_definitions(desc)?,
         type_definitions: None,

@@ -148,8 +148,11 @@ fn model_exchange_section(desc: &FmuDescriptor, h: &mut String) {
          follows the states continuously (no zero-order hold). The state variables and the \
          derivative variables <code>der(...)</code> (value references below) can be read with \
          <code>fmi2GetReal</code>; the states are set with <code>fmi2SetContinuousStates</code>. \
-         <code>fmi2GetDirectionalDerivative</code> is not provided \
-         (<code>providesDirectionalDerivative=\"false\"</code>).</p>\n\
+         <code>fmi2GetDirectionalDerivative</code> gives the exact Jacobian of the state \
+         derivatives and the outputs with respect to the states and the Real inputs (Model \
+         Exchange) and of the outputs with respect to the inputs (Co-Simulation, 0 where an output \
+         has no direct feedthrough), from the same equations by forward-mode dual numbers \
+         (no finite differences); it is available after <code>fmi2ExitInitializationMode</code>.</p>\n\
          <h3>States</h3>\n<table>\n<thead><tr><th>#</th><th>State</th><th>Value references \
          (state, derivative)</th><th>Unit</th><th>Nominal</th><th>Description</th></tr></thead>\n<tbody>\n",
         n = me.states.len(),

@@ -3,6 +3,7 @@
 
 use super::backstep::{Chain, ChainTime};
 use super::{ControllerParams, Measurement, Weights, MAX_NODES};
+use crate::dual::Real;
 use crate::model::ModelError;
 
 /// The stage quantities the adaptive law [M14] needs.
@@ -22,9 +23,10 @@ pub(crate) struct Stage {
 const DW_NAMES: [&str; 3] = ["dW1", "dW2", "dW3"];
 
 /// [M14] as tau_ij = a_i phi_j + b_i W_ij (Phi_i = scale_i phi, 3.2), before the W3 floor.
+/// (`a` over [`Real`]; the b_i are parameter products.)
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct TauCoeffs {
-    pub a: [f64; 3],
+pub(crate) struct TauCoeffs<T = f64> {
+    pub a: [T; 3],
     pub b: [f64; 3],
 }
 
@@ -167,46 +169,28 @@ impl ControllerParams {
         let Stage { t, n, s3, g, u } = *stage;
         let n = n.min(MAX_NODES);
         dw.n = n;
-        let TauCoeffs { a, b } = self.tau_coeffs(m.x2, s3, g, u);
+        let k = self.tau_coeffs(m.x2, s3, g, u);
 
-        // phi(X) once (3.2), parked in dw.w[0].
-        let phi = &mut dw.w[0];
+        // phi(X) once (3.2)
+        let mut phi = [0.0_f64; MAX_NODES];
         self.net.for_each_phi(m, |j, v| phi[j] = v);
 
         let [dw1, dw2, dw3] = &mut dw.w;
         let [w1, w2, w3] = &w.w;
-        let mut norm2 = [0.0_f64; 2]; // ||W1||^2, ||W2||^2
-        let mut wtau = [0.0_f64; 2]; // W1^T tau1, W2^T tau2
-        let mut abs_sum = [0.0_f64; 3];
-        for j in 0..n {
-            let phi = dw1[j];
-            let t1 = a[0] * phi + b[0] * w1[j]; // [M14] tau1_j
-            let t2 = a[1] * phi + b[1] * w2[j]; // [M14] tau2_j
-            let mut t3 = a[2] * phi + b[2] * w3[j]; // [M14] tau3_j
-            if w3[j] <= self.m_f3 && t3 < 0.0 {
-                t3 = 0.0; // 3.3: W3j' = 0 if W3j <= m_f3 and tau3j < 0
-            }
-            norm2[0] += w1[j] * w1[j];
-            norm2[1] += w2[j] * w2[j];
-            wtau[0] += w1[j] * t1;
-            wtau[1] += w2[j] * t2;
-            abs_sum[0] += t1.abs();
-            abs_sum[1] += t2.abs();
-            abs_sum[2] += t3.abs();
-            dw1[j] = t1;
-            dw2[j] = t2;
-            dw3[j] = t3;
-        }
-        // 3.3 norm projection: if ||W|| >= M and W^T tau > 0, W' = tau - W W^T tau/||W||^2.
-        let mm = &self.w_norm_max;
-        for (k, (dwk, wk)) in [(dw1, w1), (dw2, w2)].into_iter().enumerate() {
-            if norm2[k] >= mm[k] * mm[k] && wtau[k] > 0.0 && norm2[k] > 0.0 {
-                let f = wtau[k] / norm2[k];
-                for j in 0..n {
-                    dwk[j] -= f * wk[j]; // 3.3: tau - W (W^T tau)/||W||^2
-                }
-            }
-        }
+        let abs_sum = self.law_nodes(
+            &k,
+            &phi[..n],
+            [
+                &w1.as_slice()[..n],
+                &w2.as_slice()[..n],
+                &w3.as_slice()[..n],
+            ],
+            [
+                &mut dw1.as_mut_slice()[..n],
+                &mut dw2.as_mut_slice()[..n],
+                &mut dw3.as_mut_slice()[..n],
+            ],
+        );
         for (k, s) in abs_sum.iter().enumerate() {
             if !s.is_finite() {
                 return Err(ModelError::NonFinite {
@@ -229,17 +213,75 @@ impl ControllerParams {
         Chain::stage_s3(ct, m)
     }
 
-    /// The coefficients a_i, b_i of tau_ij = a_i phi_j + b_i W_ij ([M14]) at a stage.
+    /// [M14] for the n nodes: dw_i[j] = tau_ij = a_i phi_j + b_i W_ij with the W3 rule and
+    /// the norm projection of 3.3, from `phi` and the weights `w` (all of length n).
+    /// Returns sum_j |tau_ij| per network (before the projection), for the finiteness
+    /// check. Generic over [`Real`]: the rules branch on values.
     #[inline]
-    pub(crate) fn tau_coeffs(&self, x2: f64, s3: f64, g: f64, u: f64) -> TauCoeffs {
+    pub(crate) fn law_nodes<T: Real>(
+        &self,
+        k: &TauCoeffs<T>,
+        phi: &[T],
+        w: [&[T]; 3],
+        dw: [&mut [T]; 3],
+    ) -> [f64; 3] {
+        let TauCoeffs { a, b } = *k;
+        let b = b.map(T::c);
+        let [w1, w2, w3] = w;
+        let [dw1, dw2, dw3] = dw;
+        let n = phi.len();
+        let (w1, w2, w3) = (&w1[..n], &w2[..n], &w3[..n]);
+        let (dw1, dw2, dw3) = (&mut dw1[..n], &mut dw2[..n], &mut dw3[..n]);
+        let zero = T::c(0.0);
+        let mut norm2 = [zero; 2]; // ||W1||^2, ||W2||^2
+        let mut wtau = [zero; 2]; // W1^T tau1, W2^T tau2
+        let mut abs_sum = [0.0_f64; 3];
+        for j in 0..n {
+            let phi = phi[j];
+            let t1 = a[0] * phi + b[0] * w1[j]; // [M14] tau1_j
+            let t2 = a[1] * phi + b[1] * w2[j]; // [M14] tau2_j
+            let mut t3 = a[2] * phi + b[2] * w3[j]; // [M14] tau3_j
+            if w3[j].v() <= self.m_f3 && t3.v() < 0.0 {
+                t3 = zero; // 3.3: W3j' = 0 if W3j <= m_f3 and tau3j < 0
+            }
+            norm2[0] += w1[j] * w1[j];
+            norm2[1] += w2[j] * w2[j];
+            wtau[0] += w1[j] * t1;
+            wtau[1] += w2[j] * t2;
+            abs_sum[0] += t1.v().abs();
+            abs_sum[1] += t2.v().abs();
+            abs_sum[2] += t3.v().abs();
+            dw1[j] = t1;
+            dw2[j] = t2;
+            dw3[j] = t3;
+        }
+        // 3.3 norm projection: if ||W|| >= M and W^T tau > 0, W' = tau - W W^T tau/||W||^2.
+        let mm = &self.w_norm_max;
+        for (k, (dwk, wk)) in [(dw1, w1), (dw2, w2)].into_iter().enumerate() {
+            let (nk, wt) = (norm2[k].v(), wtau[k].v());
+            if nk >= mm[k] * mm[k] && wt > 0.0 && nk > 0.0 {
+                let f = wtau[k] / norm2[k];
+                for j in 0..n {
+                    dwk[j] -= f * wk[j]; // 3.3: tau - W (W^T tau)/||W||^2
+                }
+            }
+        }
+        abs_sum
+    }
+
+    /// The coefficients a_i, b_i of tau_ij = a_i phi_j + b_i W_ij ([M14]) at a stage
+    /// (generic over [`Real`]).
+    #[inline]
+    pub(crate) fn tau_coeffs<T: Real>(&self, x2: T, s3: T, g: T, u: T) -> TauCoeffs<T> {
         let sc = &self.net.scale;
         let th = &self.theta;
         let sg = &self.sigma;
+        let c = T::c;
         TauCoeffs {
             a: [
-                -th[0] * sc[0] * x2 * s3,   // [M14] tau1 = -Theta1 (Phi1 x2 s3 + sigma1 W1)
-                -th[1] * sc[1] * s3,        // [M14] tau2 = -Theta2 (Phi2 s3 + sigma2 W2)
-                th[2] * sc[2] * s3 * g * u, // [M14] tau3 = Theta3 (Phi3 s3 g u - sigma3 W3)
+                c(-th[0] * sc[0]) * x2 * s3, // [M14] tau1 = -Theta1 (Phi1 x2 s3 + sigma1 W1)
+                c(-th[1] * sc[1]) * s3,      // [M14] tau2 = -Theta2 (Phi2 s3 + sigma2 W2)
+                c(th[2] * sc[2]) * s3 * g * u, // [M14] tau3 = Theta3 (Phi3 s3 g u - sigma3 W3)
             ],
             b: [-th[0] * sg[0], -th[1] * sg[1], -th[2] * sg[2]],
         }
@@ -278,18 +320,30 @@ impl ControllerParams {
     pub(crate) fn f_hat_from_phi(&self, phi: &[f64], w: &Weights) -> [f64; 3] {
         let n = w.active().min(phi.len());
         let [w1, w2, w3] = &w.w;
-        let (w1, w2, w3) = (
-            &w1.as_slice()[..n],
-            &w2.as_slice()[..n],
-            &w3.as_slice()[..n],
-        );
-        let mut acc = [0.0_f64; 3];
-        for (j, &p) in phi[..n].iter().enumerate() {
+        self.f_hat_of(
+            &phi[..n],
+            [
+                &w1.as_slice()[..n],
+                &w2.as_slice()[..n],
+                &w3.as_slice()[..n],
+            ],
+        )
+    }
+
+    /// W_i^T Phi_i from n basis values and the n weights of each network ((12), 3.2),
+    /// generic over [`Real`].
+    #[inline(always)]
+    pub(crate) fn f_hat_of<T: Real>(&self, phi: &[T], w: [&[T]; 3]) -> [T; 3] {
+        let n = phi.len();
+        let [w1, w2, w3] = w;
+        let (w1, w2, w3) = (&w1[..n], &w2[..n], &w3[..n]);
+        let mut acc = [T::c(0.0); 3];
+        for (j, &p) in phi.iter().enumerate() {
             acc[0] += w1[j] * p; // (12) W_i^T phi
             acc[1] += w2[j] * p;
             acc[2] += w3[j] * p;
         }
-        let sc = &self.net.scale;
+        let sc = self.net.scale.map(T::c);
         [acc[0] * sc[0], acc[1] * sc[1], acc[2] * sc[2]] // 3.2: Phi_i = scale_i phi
     }
 

@@ -6,6 +6,7 @@
 //! [`Tail`] adds what only the control law [M13] needs (alpha2', rho23, beta3).
 
 use super::{Constraints, Measurement, Reference};
+use crate::dual::Real;
 use crate::model::ModelError;
 
 const Z_NAMES: [&str; 3] = ["z1", "z2", "z3"];
@@ -59,40 +60,41 @@ fn check_inputs(t: f64, r: &Reference, m: &Measurement) -> Result<(), ModelError
 }
 
 /// z1 -> alpha1 -> alpha1' -> z2 -> alpha2 -> z3, shared by `evaluate` and `weight_rhs`.
+/// (`T`: [`Real`]: f64, or dual numbers for the exact derivatives of the FMUs' Jacobians.)
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Chain {
+pub(crate) struct Chain<T = f64> {
     /// z1, z2, z3 ([M10]-[M12]).
-    pub z: [f64; 3],
+    pub z: [T; 3],
     /// z1' = x2 - yd' (3.1).
-    pub z1d: f64,
-    pub alpha1: f64,
+    pub z1d: T,
+    pub alpha1: T,
     /// alpha1' (3.1).
-    pub alpha1d: f64,
-    pub alpha2: f64,
+    pub alpha1d: T,
+    pub alpha2: T,
     /// rho12 = (k_a2^2 - z2^2)/(k_a1^2 - z1^2) ([M11]).
-    pub rho12: f64,
+    pub rho12: T,
     /// 1/(k_a1^2 - z1^2), k_a2^2 - z2^2, k_a3^2 - z3^2 (all > 0 after the barrier checks).
-    pub inv_d1: f64,
-    pub d2: f64,
-    pub d3: f64,
+    pub inv_d1: T,
+    pub d2: T,
+    pub d3: T,
 }
 
 /// The time-only inputs of [`Chain`] at one instant: yd, yd', yd'' ([M7] or external),
 /// k_a1..k_a3 ([M9]), beta1, beta2 ((20), 3) and gbar1' (3.1), with `valid`: the chain's
 /// t-only tests of model.md 5 (yd''' finite, beta1 > 0, k_ai < inf).
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct ChainTime {
-    pub yd: [f64; 3],
+pub(crate) struct ChainTime<T = f64> {
+    pub yd: [T; 3],
     pub ka: [f64; 3],
     pub beta: [f64; 2],
     pub gbar1_dot: f64,
     pub valid: bool,
 }
 
-impl ChainTime {
+impl<T: Real> ChainTime<T> {
     /// From a reference and constraints (with their gains).
     #[inline(always)]
-    pub fn of(r: &Reference, c: &Constraints) -> ChainTime {
+    pub fn of(r: &Reference<T>, c: &Constraints) -> ChainTime<T> {
         let ka = [c.ka[0][0], c.ka[1][0], c.ka[2][0]];
         let gn = &c.gains;
         ChainTime {
@@ -100,10 +102,12 @@ impl ChainTime {
             ka,
             beta: [gn.beta[0], gn.beta[1]],
             gbar1_dot: gn.gbar_dot[0],
-            valid: Self::t_only_valid(r.yd[3], gn.beta[0], &ka),
+            valid: ChainTime::t_only_valid(r.yd[3].v(), gn.beta[0], &ka),
         }
     }
+}
 
+impl ChainTime {
     /// model.md 5, the tests of the chain that depend on t only: yd''' finite, beta1 > 0
     /// (gains built by `constraints`), k_ai < inf.
     #[inline(always)]
@@ -118,15 +122,15 @@ impl ChainTime {
 
 /// What the control law [M13] needs beyond [`Chain`].
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Tail {
+pub(crate) struct Tail<T = f64> {
     /// alpha1'' (3.1), needed by alpha2'.
-    pub alpha1dd: f64,
+    pub alpha1dd: T,
     /// alpha2' (3.1).
-    pub alpha2d: f64,
+    pub alpha2d: T,
     /// rho12' (3.1).
-    pub rho12d: f64,
+    pub rho12d: T,
     /// rho23 = (k_a3^2 - z3^2)/(k_a2^2 - z2^2) ([M13]).
-    pub rho23: f64,
+    pub rho23: T,
 }
 
 impl Chain {
@@ -193,37 +197,6 @@ impl Chain {
         Some(z3 / ch.d3) // 3.3: s3 = z3/(k_a3^2 - z3^2)
     }
 
-    /// The chain's arithmetic, without any test.
-    #[inline(always)]
-    fn core(ct: &ChainTime, m: &Measurement) -> Chain {
-        let yd = &ct.yd;
-        let [ka1, ka2, ka3] = ct.ka;
-        let [beta1, beta2] = ct.beta;
-        let z1 = m.x1 - yd[0]; // [M10] z1 = x1 - yd
-        let alpha1 = -beta1 * z1 + yd[1]; // [M10] (18) alpha1 = -beta1 z1 + yd'
-        let z1d = m.x2 - yd[1]; // 3.1: z1' = x2 - yd'
-                                // 3.1: alpha1' = -gbar1' z1 - beta1 z1' + yd''
-        let alpha1d = -ct.gbar1_dot * z1 - beta1 * z1d + yd[2];
-        let z2 = m.x2 - alpha1; // [M11] z2 = x2 - alpha1
-        let inv_d1 = 1.0 / ((ka1 - z1) * (ka1 + z1)); // 1/(k_a1^2 - z1^2)
-        let d2 = (ka2 - z2) * (ka2 + z2); // k_a2^2 - z2^2
-        let rho12 = d2 * inv_d1; // [M11] rho12 = (k_a2^2 - z2^2)/(k_a1^2 - z1^2)
-        let alpha2 = -beta2 * z2 + alpha1d - rho12 * z1; // [M11] (19)
-        let z3 = m.x3 - alpha2; // [M12] z3 = x3 - alpha2
-        let d3 = (ka3 - z3) * (ka3 + z3); // k_a3^2 - z3^2
-        Chain {
-            z: [z1, z2, z3],
-            z1d,
-            alpha1,
-            alpha1d,
-            alpha2,
-            rho12,
-            inv_d1,
-            d2,
-            d3,
-        }
-    }
-
     /// The chain with each check where the original order puts it (the first failure is
     /// the one reported).
     #[cold]
@@ -278,30 +251,68 @@ impl Chain {
             d3,
         })
     }
+}
 
-    /// alpha1'', alpha2', rho12', rho23 (3.1, [M13]).
+impl<T: Real> Chain<T> {
+    /// The chain's arithmetic, without any test (generic: f64, or dual numbers along
+    /// the tangents of the measurement; the time-only inputs `ct` are constants).
     #[inline(always)]
-    pub fn tail(&self, r: &Reference, c: &Constraints, m: &Measurement) -> Tail {
+    pub(crate) fn core(ct: &ChainTime<T>, m: &Measurement<T>) -> Chain<T> {
+        let c = T::c;
+        let yd = &ct.yd;
+        let [ka1, ka2, ka3] = ct.ka.map(c);
+        let [beta1, beta2] = ct.beta.map(c);
+        let z1 = m.x1 - yd[0]; // [M10] z1 = x1 - yd
+        let alpha1 = -beta1 * z1 + yd[1]; // [M10] (18) alpha1 = -beta1 z1 + yd'
+        let z1d = m.x2 - yd[1]; // 3.1: z1' = x2 - yd'
+                                // 3.1: alpha1' = -gbar1' z1 - beta1 z1' + yd''
+        let alpha1d = c(-ct.gbar1_dot) * z1 - beta1 * z1d + yd[2];
+        let z2 = m.x2 - alpha1; // [M11] z2 = x2 - alpha1
+        let inv_d1 = c(1.0) / ((ka1 - z1) * (ka1 + z1)); // 1/(k_a1^2 - z1^2)
+        let d2 = (ka2 - z2) * (ka2 + z2); // k_a2^2 - z2^2
+        let rho12 = d2 * inv_d1; // [M11] rho12 = (k_a2^2 - z2^2)/(k_a1^2 - z1^2)
+        let alpha2 = -beta2 * z2 + alpha1d - rho12 * z1; // [M11] (19)
+        let z3 = m.x3 - alpha2; // [M12] z3 = x3 - alpha2
+        let d3 = (ka3 - z3) * (ka3 + z3); // k_a3^2 - z3^2
+        Chain {
+            z: [z1, z2, z3],
+            z1d,
+            alpha1,
+            alpha1d,
+            alpha2,
+            rho12,
+            inv_d1,
+            d2,
+            d3,
+        }
+    }
+
+    /// alpha1'', alpha2', rho12', rho23 (3.1, [M13]); generic as [`Chain::core`].
+    #[inline(always)]
+    pub fn tail(&self, r: &Reference<T>, c: &Constraints, m: &Measurement<T>) -> Tail<T> {
+        let ch = self;
+        let k = T::c;
         let yd = &r.yd;
         let ka1 = &c.ka[0];
         let ka2 = &c.ka[1];
         let gn = &c.gains;
-        let [z1, z2, _] = self.z;
+        let [z1, z2, _] = ch.z;
 
         let z1dd = m.x3 - yd[2]; // 3.1: z1'' = x3 - yd''
                                  // 3.1: alpha1'' = -gbar1'' z1 - 2 gbar1' z1' - beta1 z1'' + yd'''
         let alpha1dd =
-            -gn.gbar1_ddot * z1 - 2.0 * gn.gbar_dot[0] * self.z1d - gn.beta[0] * z1dd + yd[3];
+            k(-gn.gbar1_ddot) * z1 - k(2.0 * gn.gbar_dot[0]) * ch.z1d - k(gn.beta[0]) * z1dd
+                + yd[3];
 
-        let z2d = m.x3 - self.alpha1d; // 3.1: z2' = x3 - alpha1'
-        let n12d = 2.0 * ka2[0] * ka2[1] - 2.0 * z2 * z2d; // 3.1: N12' = 2 k_a2 k_a2' - 2 z2 z2'
-        let d12d = 2.0 * ka1[0] * ka1[1] - 2.0 * z1 * self.z1d; // 3.1: D12' = 2 k_a1 k_a1' - 2 z1 z1'
-                                                                // 3.1: rho12' = (N12' D12 - N12 D12')/D12^2 = (N12' - rho12 D12')/D12 (N12/D12 = rho12)
-        let rho12d = (n12d - self.rho12 * d12d) * self.inv_d1;
+        let z2d = m.x3 - ch.alpha1d; // 3.1: z2' = x3 - alpha1'
+        let n12d = k(2.0 * ka2[0] * ka2[1]) - k(2.0) * z2 * z2d; // 3.1: N12' = 2 k_a2 k_a2' - 2 z2 z2'
+        let d12d = k(2.0 * ka1[0] * ka1[1]) - k(2.0) * z1 * ch.z1d; // 3.1: D12' = 2 k_a1 k_a1' - 2 z1 z1'
+                                                                    // 3.1: rho12' = (N12' D12 - N12 D12')/D12^2 = (N12' - rho12 D12')/D12 (N12/D12 = rho12)
+        let rho12d = (n12d - ch.rho12 * d12d) * ch.inv_d1;
         // 3.1: alpha2' = -gbar2' z2 - beta2 z2' + alpha1'' - rho12' z1 - rho12 z1'
-        let alpha2d = -gn.gbar_dot[1] * z2 - gn.beta[1] * z2d + alpha1dd
+        let alpha2d = k(-gn.gbar_dot[1]) * z2 - k(gn.beta[1]) * z2d + alpha1dd
             - rho12d * z1
-            - self.rho12 * self.z1d;
+            - ch.rho12 * ch.z1d;
 
         let rho23 = self.d3 / self.d2; // [M13] rho23 = (k_a3^2 - z3^2)/(k_a2^2 - z2^2)
         Tail {

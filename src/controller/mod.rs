@@ -27,11 +27,12 @@ mod reference;
 
 pub use reference::{PhaseStep, Phases};
 
+use crate::dual::{saturate, Real};
 use crate::model::{finite, require, ModelError};
 use adaptive::Stage;
 pub(crate) use adaptive::{RkStage, TauCoeffs, TauConsts};
-use backstep::Chain;
 pub(crate) use backstep::ChainTime;
+use backstep::{Chain, Tail};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
@@ -45,8 +46,9 @@ pub use crate::signals::Measurement;
 
 /// The reference and its first three derivatives: yd[k] = yd^(k) ([M7], or external).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct Reference {
-    pub yd: [f64; 4],
+/// (`T`: [`Real`]; dual numbers carry the tangents of an external reference input.)
+pub struct Reference<T = f64> {
+    pub yd: [T; 4],
 }
 
 /// The time-varying constraints at one instant: kb[i][k] = k_b(i+1)^(k) ([M8]) and
@@ -170,30 +172,31 @@ pub struct ControllerParams {
     pub g: GMode,
 }
 
-/// Everything one evaluation of the control law produces (for outputs and monitors).
+/// Everything one evaluation of the control law produces (for outputs and monitors;
+/// `T`: [`Real`], f64 or dual numbers for the Jacobians).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct ControlOutput {
+pub struct ControlOutput<T = f64> {
     /// Command after saturation [V].
-    pub u: f64,
+    pub u: T,
     /// Errors z1..z3 ([M10]-[M12]).
-    pub z: [f64; 3],
+    pub z: [T; 3],
     /// Virtual controls alpha1, alpha2.
-    pub alpha: [f64; 2],
+    pub alpha: [T; 2],
     /// k_ai and k_bi at t.
-    pub ka: [f64; 3],
-    pub kb: [f64; 3],
+    pub ka: [T; 3],
+    pub kb: [T; 3],
     /// g used in [M13].
-    pub g: f64,
+    pub g: T,
     /// Network estimates W_i^T Phi_i (f1_hat, f2_hat, f3_hat).
-    pub f_hat: [f64; 3],
+    pub f_hat: [T; 3],
     /// max_i |z_i|/k_ai.
-    pub barrier_usage: f64,
+    pub barrier_usage: T,
     /// Numerator N of [M13].
-    pub numerator: f64,
+    pub numerator: T,
     /// N/(W3^T Phi3 g) before saturation.
-    pub u_unsat: f64,
+    pub u_unsat: T,
     /// alpha1', alpha2' (3.1).
-    pub alpha_dot: [f64; 2],
+    pub alpha_dot: [T; 2],
 }
 
 /// The virtual controls of model.md 3 and their exact derivatives (3.1) at one instant.
@@ -485,13 +488,15 @@ impl ControllerParams {
 
     /// g of [M13] for a command of sign `positive` (sgn(0) = +1): constant, or
     /// sqrt(max(Ps - sgn(u) PL, floor Ps)/2) from the measured PL.
+    /// Generic over [`Real`].
     #[inline(always)]
-    pub fn g_value(&self, positive: bool, pl: f64) -> f64 {
+    pub fn g_value<T: Real>(&self, positive: bool, pl: T) -> T {
+        let c = T::c;
         match self.g {
-            GMode::Constant(g) => g,
+            GMode::Constant(g) => c(g),
             GMode::Pressure { ps, floor } => {
-                let dp = if positive { ps - pl } else { ps + pl }; // [M6] Ps - sgn(u) PL
-                (dp.max(floor * ps) * 0.5).sqrt() // [M6] g, floored (model.md 4.2)
+                let dp = if positive { c(ps) - pl } else { c(ps) + pl }; // [M6] Ps - sgn(u) PL
+                (dp.max_c(floor * ps) * c(0.5)).sqrt() // [M6] g, floored (model.md 4.2)
             }
         }
     }
@@ -576,47 +581,100 @@ impl ControllerParams {
         for (k, v) in f.iter().enumerate() {
             finite(t, F_HAT[k], *v)?;
         }
-        let [z1, z2, z3] = ch.z;
-        // [M13] N = -beta3 z3 + W1^T Phi1 x2 + W2^T Phi2 + alpha2' - rho23 z2 - z3/(2 (k_a3^2 - z3^2))
-        let numerator = -c.gains.beta[2] * z3 + f[0] * m.x2 + f[1] + tl.alpha2d
-            - tl.rho23 * z2
-            - z3 / (2.0 * ch.d3);
-        finite(t, "N", numerator)?;
-        // [M13] evaluation order: sgn(u) = sgn(N) (denominator > 0), sgn(0) = +1.
-        let g = self.g_value(numerator >= 0.0, m.pl);
-        let den = f[2] * g; // [M13] W3^T Phi3 g
+        // the law's arithmetic has no side effects: its checks follow in the law's order
+        let out = self.law(c, m, &ch, &tl, f);
+        finite(t, "N", out.numerator)?;
+        let den = f[2] * out.g; // [M13] W3^T Phi3 g
         if den.is_nan() || den <= 0.0 {
             return Err(ModelError::SingularControl {
                 t,
                 denominator: den,
             });
         }
-        let u_unsat = finite(t, "u", numerator / den)?; // [M13] u = N/(W3^T Phi3 g)
-        let um = self.u_max;
-        let u = if u_unsat > um {
-            um
-        } else if u_unsat < -um {
-            -um
-        } else {
-            u_unsat
-        }; // 1.2 command saturation |u| <= u_max
-        let ka = [c.ka[0][0], c.ka[1][0], c.ka[2][0]];
+        finite(t, "u", out.u_unsat)?;
+        Ok(out)
+    }
+
+    /// N of [M13] from the chain, its tail and the network estimates (generic over
+    /// [`Real`]; every evaluation of the law forms N here).
+    #[inline(always)]
+    pub(crate) fn numerator<T: Real>(
+        beta3: f64,
+        ch: &Chain<T>,
+        tl: &Tail<T>,
+        f: &[T; 3],
+        x2: T,
+    ) -> T {
+        let [_, z2, z3] = ch.z;
+        // [M13] N = -beta3 z3 + W1^T Phi1 x2 + W2^T Phi2 + alpha2' - rho23 z2 - z3/(2 (k_a3^2 - z3^2))
+        T::c(-beta3) * z3 + f[0] * x2 + f[1] + tl.alpha2d - tl.rho23 * z2 - z3 / (T::c(2.0) * ch.d3)
+    }
+
+    /// The control law [M13] (N -> g -> u) and its monitors at a chain (no checks; generic
+    /// over [`Real`]: with dual numbers, the exact tangents of every output).
+    #[inline(always)]
+    pub(crate) fn law<T: Real>(
+        &self,
+        c: &Constraints,
+        m: &Measurement<T>,
+        ch: &Chain<T>,
+        tl: &Tail<T>,
+        f: [T; 3],
+    ) -> ControlOutput<T> {
+        let k = T::c;
+        let [z1, z2, z3] = ch.z;
+        let numerator = Self::numerator(c.gains.beta[2], ch, tl, &f, m.x2);
+        // [M13] evaluation order: sgn(u) = sgn(N) (denominator > 0), sgn(0) = +1.
+        let g = self.g_value(numerator.v() >= 0.0, m.pl);
+        let den = f[2] * g; // [M13] W3^T Phi3 g
+        let u_unsat = numerator / den; // [M13] u = N/(W3^T Phi3 g)
+        let u = saturate(u_unsat, self.u_max); // 1.2 command saturation |u| <= u_max
+        let ka = [k(c.ka[0][0]), k(c.ka[1][0]), k(c.ka[2][0])];
         let usage = (z1.abs() / ka[0])
             .max(z2.abs() / ka[1])
             .max(z3.abs() / ka[2]);
-        Ok(ControlOutput {
+        ControlOutput {
             u,
             z: ch.z,
             alpha: [ch.alpha1, ch.alpha2],
             ka,
-            kb: [c.kb[0][0], c.kb[1][0], c.kb[2][0]],
+            kb: [k(c.kb[0][0]), k(c.kb[1][0]), k(c.kb[2][0])],
             g,
             f_hat: f,
             barrier_usage: usage,
             numerator,
             u_unsat,
             alpha_dot: [ch.alpha1d, tl.alpha2d],
-        })
+        }
+    }
+
+    /// The controller's continuous-time right-hand side over [`Real`] (Model Exchange,
+    /// model.md 3.3): the law [M13] at (t, m, W) (`r`, `c` at t) and the weight rates [M14]
+    /// with that u, for the n weights `w` of each network into `dw`. No checks: the caller
+    /// has evaluated the same point with f64 ([`ControllerParams::evaluate`],
+    /// [`ControllerParams::weight_rhs`]) and it succeeded, so with f64 this gives those
+    /// values bit for bit, and with dual numbers their exact directional derivatives.
+    pub fn law_and_rates<T: Real>(
+        &self,
+        r: &Reference<T>,
+        c: &Constraints,
+        m: &Measurement<T>,
+        w: [&[T]; 3],
+        dw: [&mut [T]; 3],
+    ) -> ControlOutput<T> {
+        let n = w[0].len().min(MAX_NODES);
+        let ch = Chain::core(&ChainTime::of(r, c), m);
+        let tl = ch.tail(r, c, m);
+        let mut phi = [T::c(0.0); MAX_NODES];
+        self.net.for_each_phi(m, |j, v| phi[j] = v);
+        let phi = &phi[..n];
+        let out = self.law(c, m, &ch, &tl, self.f_hat_of(phi, w));
+        // [M14] with u of [M13] (3.3: u follows the states), g with its sign
+        let g = self.g_value(out.u.v() >= 0.0, m.pl);
+        let s3 = ch.z[2] / ch.d3; // 3.3: s3 = z3/(k_a3^2 - z3^2)
+        let k = self.tau_coeffs(m.x2, s3, g, out.u);
+        self.law_nodes(&k, phi, w, dw);
+        out
     }
 
     /// [`ControllerParams::evaluate_with_f_hat`] for the closed loop's fused step: the same
@@ -642,10 +700,7 @@ impl ControllerParams {
         let tl = ch.tail(r, c, m);
         let n = self.net.nodes();
         let [z1, z2, z3] = ch.z;
-        // [M13] N = -beta3 z3 + W1^T Phi1 x2 + W2^T Phi2 + alpha2' - rho23 z2 - z3/(2 (k_a3^2 - z3^2))
-        let numerator = -c.gains.beta[2] * z3 + f[0] * m.x2 + f[1] + tl.alpha2d
-            - tl.rho23 * z2
-            - z3 / (2.0 * ch.d3);
+        let numerator = Self::numerator(c.gains.beta[2], &ch, &tl, &f, m.x2);
         // [M13] evaluation order: sgn(u) = sgn(N) (denominator > 0), sgn(0) = +1.
         let g = self.g_value(numerator >= 0.0, m.pl);
         let den = f[2] * g; // [M13] W3^T Phi3 g

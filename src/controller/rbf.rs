@@ -12,6 +12,7 @@
 //! never gives 0/0.
 
 use super::{BasisKind, Measurement, NetworkConfig, MAX_NODES};
+use crate::dual::Real;
 
 /// Storage for the per-dimension factors: grid[0] + grid[1] + grid[2] <= MAX_NODES + 2 when
 /// the product is <= MAX_NODES.
@@ -33,11 +34,12 @@ impl NetworkConfig {
 
     /// Normalised network input X_j = x_j/input_scale[j] (3.2; +inf gives X_j = 0).
     #[inline]
-    pub fn input(&self, m: &Measurement) -> [f64; 3] {
+    pub fn input<T: Real>(&self, m: &Measurement<T>) -> [T; 3] {
+        let c = T::c;
         [
-            m.x1 / self.input_scale[0],
-            m.x2 / self.input_scale[1],
-            m.x3 / self.input_scale[2],
+            m.x1 / c(self.input_scale[0]),
+            m.x2 / c(self.input_scale[1]),
+            m.x3 / c(self.input_scale[2]),
         ]
     }
 
@@ -55,10 +57,15 @@ impl NetworkConfig {
     /// Calls `visit(j, phi_j)` for the n nodes in index order, phi from (13) (normalised if
     /// configured). An invalid grid (n = 0 or n > MAX_NODES, refused by `validate`) visits
     /// nothing, so that j < MAX_NODES always holds.
+    /// Generic over [`Real`] (the Gaussian factors are exact functions of the measurement).
     #[inline]
-    pub(crate) fn for_each_phi<F: FnMut(usize, f64)>(&self, m: &Measurement, mut visit: F) {
+    pub(crate) fn for_each_phi<T: Real, F: FnMut(usize, T)>(
+        &self,
+        m: &Measurement<T>,
+        mut visit: F,
+    ) {
         if self.kind == BasisKind::Constant {
-            visit(0, 1.0); // 3.2: constant basis, phi = 1
+            visit(0, T::c(1.0)); // 3.2: constant basis, phi = 1
             return;
         }
         let n = self.nodes();
@@ -69,20 +76,27 @@ impl NetworkConfig {
         // was a quarter of a Gaussian closed-loop step); grid[d] >= 1 here, so the sum
         // is <= n + 2
         if self.grid.iter().sum::<usize>() <= SMALL_FACTOR_LEN {
-            self.phi_with::<SMALL_FACTOR_LEN, F>(m, visit)
+            self.phi_with::<SMALL_FACTOR_LEN, T, F>(m, visit)
         } else {
-            self.phi_with::<FACTOR_LEN, F>(m, visit)
+            self.phi_with::<FACTOR_LEN, T, F>(m, visit)
         }
     }
 
     /// [`Self::for_each_phi`] for a valid grid with grid[0] + grid[1] + grid[2] <= L.
+    /// (The shift by the smallest exponent of the normalised basis is a constant of the
+    /// tangent: the normalised phi does not depend on it.)
     #[inline]
-    fn phi_with<const L: usize, F: FnMut(usize, f64)>(&self, m: &Measurement, mut visit: F) {
+    fn phi_with<const L: usize, T: Real, F: FnMut(usize, T)>(
+        &self,
+        m: &Measurement<T>,
+        mut visit: F,
+    ) {
+        let c = T::c;
         let x = self.input(m);
-        let inv_eta2 = 1.0 / (self.width * self.width);
-        let mut f = [0.0_f64; L];
+        let inv_eta2 = c(1.0 / (self.width * self.width));
+        let mut f = [c(0.0); L];
         let off = [0, self.grid[0], self.grid[0] + self.grid[1]];
-        let mut norm = 1.0;
+        let mut norm = c(1.0);
         for d in 0..3 {
             let g = self.grid[d];
             let fd = &mut f[off[d]..off[d] + g];
@@ -93,19 +107,23 @@ impl NetworkConfig {
             };
             let mut e_min = f64::INFINITY;
             for (k, fk) in fd.iter_mut().enumerate() {
-                let dx = x[d] - (mu0 + step * k as f64); // same value as `centre(d, k)`
+                let dx = x[d] - c(mu0 + step * k as f64); // same value as `centre(d, k)`
                 *fk = dx * dx * inv_eta2; // (13) exponent, dimension d
-                e_min = e_min.min(*fk);
+                e_min = e_min.min(fk.v());
             }
-            let shift = if self.normalized { e_min } else { 0.0 };
-            let mut sum = 0.0;
+            let shift = c(if self.normalized { e_min } else { 0.0 });
+            let mut sum = c(0.0);
             for fk in fd.iter_mut() {
-                *fk = crate::math::exp(shift - *fk); // (13) factor exp(-(X_d - mu_d)^2/eta^2), shifted
+                *fk = (shift - *fk).exp(); // (13) factor exp(-(X_d - mu_d)^2/eta^2), shifted
                 sum += *fk;
             }
             norm *= sum;
         }
-        let s0 = if self.normalized { 1.0 / norm } else { 1.0 }; // 3.2 partition of unity
+        let s0 = if self.normalized {
+            c(1.0) / norm
+        } else {
+            c(1.0)
+        }; // 3.2 partition of unity
         let (f0, rest) = f.split_at(off[1]);
         let (f1, f2) = rest.split_at(self.grid[1]);
         let f2 = &f2[..self.grid[2]];

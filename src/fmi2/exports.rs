@@ -819,24 +819,63 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 
 // ===== derivatives and capabilities not offered =======================================================
 
-/// `fmi2GetDirectionalDerivative`: not supported (fmi2Error).
+/// `fmi2GetDirectionalDerivative`: the exact directional derivative of the outputs (and,
+/// in Model Exchange, the state derivatives) along a seed of the inputs (and states).
 ///
 /// # Safety
-/// `c` is NULL or a live instance; the arrays are not accessed.
+/// `c` is NULL or a live instance; `vUnknown_ref` and `dvUnknown` hold `nUnknown`
+/// elements, `vKnown_ref` and `dvKnown` hold `nKnown`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     let f = Function::GetDirectionalDerivative;
     guarded!(c, f, |comp| {
+        // SAFETY: contract: `vUnknown_ref` holds `nUnknown` value references.
+        let unknown = unsafe {
+            array_in(
+                &comp.instance,
+                f,
+                "vUnknown_ref",
+                vUnknown_ref,
+                "nUnknown",
+                nUnknown,
+            )
+        }?;
+        // SAFETY: contract: `vKnown_ref` holds `nKnown` value references.
+        let known = unsafe {
+            array_in(
+                &comp.instance,
+                f,
+                "vKnown_ref",
+                vKnown_ref,
+                "nKnown",
+                nKnown,
+            )
+        }?;
+        // SAFETY: contract: `dvKnown` holds `nKnown` seeds.
+        let dv_known =
+            unsafe { array_in(&comp.instance, f, "dvKnown", dvKnown, "nKnown", nKnown) }?;
+        // SAFETY: contract: `dvUnknown` has room for `nUnknown` values; it does not overlap
+        // the input arrays (they are const, it is written).
+        let dv_unknown = unsafe {
+            array_out(
+                &comp.instance,
+                f,
+                "dvUnknown",
+                dvUnknown,
+                "nUnknown",
+                nUnknown,
+            )
+        }?;
         comp.instance
-            .unsupported(f, "providesDirectionalDerivative=\"false\"")
+            .get_directional_derivative(unknown, known, dv_known, dv_unknown)
     })
 }
 

@@ -17,7 +17,7 @@ use super::state::{settable, Function, MachineState};
 use super::types;
 use super::uri::ResourcePath;
 use crate::dyn_model::{AccessError, DynModel};
-use crate::model::{ModelError, ModelWarning, StepResult};
+use crate::model::{MeKind, ModelError, ModelWarning, StepResult};
 use crate::variables::{check_range, Causality, VarMeta, VarType};
 use std::fmt;
 
@@ -36,6 +36,15 @@ pub struct Instance {
 /// beyond it the call would not return for minutes or hours (a tiny `solver.step` such as
 /// 1e-300, or a huge `h`), so the step is refused with fmi2Error instead of hanging the host.
 pub const MAX_INTERNAL_STEPS: f64 = 1e7;
+
+/// What a value reference of fmi2GetDirectionalDerivative designates.
+#[derive(Debug, Clone, Copy)]
+enum Operand {
+    /// A variable-table row (input or output).
+    Row(usize),
+    /// Continuous state number k (a known), or its derivative (an unknown).
+    State(usize),
+}
 
 fn type_name(t: VarType) -> &'static str {
     match t {
@@ -887,6 +896,135 @@ impl Instance {
                 }
             }
             Ok(Done::Ok)
+        })
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `dv_unknown = J dv_known` at the current point, J the
+    /// exact Jacobian of the unknowns (Real outputs; in Model Exchange also state
+    /// derivatives) with respect to the knowns (Real inputs; in Model Exchange also
+    /// continuous states), from the model's own equations by dual numbers
+    /// ([`crate::model::ModelExchange::directional`]). Co-Simulation: the Jacobian of the
+    /// outputs with respect to the inputs at the current communication point (0 where an
+    /// output has no direct feedthrough). Not in Initialization Mode (the Jacobian of the
+    /// initial unknowns is not provided). Allocates its scratch (not a step's hot path).
+    pub fn get_directional_derivative(
+        &mut self,
+        unknown: &[u32],
+        known: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Outcome {
+        let f = Function::GetDirectionalDerivative;
+        if !self.model.provides_directional_derivative() {
+            return self.unsupported(f, "providesDirectionalDerivative");
+        }
+        self.call(f, |this| {
+            this.lengths(f, known.len(), dv_known.len())?;
+            this.lengths(f, unknown.len(), dv_unknown.len())?;
+            if this.layer.machine == MachineState::InitializationMode {
+                return Err(this.error(
+                    f,
+                    format_args!(
+                        "not available in state {}: the directional derivatives are those of the equations after fmi2ExitInitializationMode (the Jacobian of the initial unknowns is not provided)",
+                        this.layer.machine
+                    ),
+                ));
+            }
+            let me = this.layer.interface == Interface::ModelExchange;
+            let (n_states, _) = this.model.me_sizes();
+            let n_table = this.model.variable_count();
+            let mut ds = vec![0.0; n_states];
+            let mut du = vec![0.0; n_table];
+            for (i, (&vr, &dv)) in known.iter().zip(dv_known).enumerate() {
+                let slot = this.directional_operand(f, "vKnown_ref", i, vr, me, true)?;
+                if !dv.is_finite() {
+                    return Err(this.error(
+                        f,
+                        format_args!(
+                            "dvKnown[{i}] = {dv} (seed of vKnown_ref[{i}] = {vr}) is not a finite number"
+                        ),
+                    ));
+                }
+                match slot {
+                    Operand::Row(r) => du[r] += dv,
+                    Operand::State(k) => ds[k] += dv,
+                }
+            }
+            for (i, &vr) in unknown.iter().enumerate() {
+                this.directional_operand(f, "vUnknown_ref", i, vr, me, false)?;
+            }
+            let mut d_der = vec![0.0; n_states];
+            if let Err(e) = this
+                .model
+                .directional(!me, &ds, &du, &mut d_der, unknown, dv_unknown)
+            {
+                return Err(this.error(f, format_args!("at t = {} s: {e}", this.time())));
+            }
+            // as fmi2GetReal: a non-finite value (extreme seeds or states) comes with a Warning
+            if let Some((i, v)) = dv_unknown.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Ok(this.warning(
+                    f,
+                    format_args!(
+                        "dvUnknown[{i}] = {v} (vUnknown_ref[{i}] = {}) is not a finite number (t = {} s)",
+                        unknown[i],
+                        this.time()
+                    ),
+                ));
+            }
+            Ok(Done::Ok)
+        })
+    }
+
+    /// Classifies operand `i` of fmi2GetDirectionalDerivative: a known (`known`) must be a
+    /// Real input or, in Model Exchange, a continuous state; an unknown a Real output or,
+    /// in Model Exchange, a state derivative. `Err` (logged) names the argument, the value
+    /// reference, the variable and what it is.
+    fn directional_operand(
+        &self,
+        f: Function,
+        arg: &str,
+        i: usize,
+        vr: u32,
+        me: bool,
+        known: bool,
+    ) -> Outcome<Operand> {
+        let Some((meta, ty)) = self.model.variable(vr) else {
+            return Err(self.error(
+                f,
+                format_args!("{arg}[{i}] = {vr} is not a value reference of this FMU"),
+            ));
+        };
+        let row = vr as usize;
+        // the ME rows follow the variable table (value reference = table length + k)
+        let me_rows = self.model.me_variables();
+        let n_table = self.model.variable_count() - me_rows.len();
+        let me_kind = row
+            .checked_sub(n_table)
+            .and_then(|k| me_rows.get(k))
+            .map(|v| v.kind);
+        let ok = match (known, me_kind) {
+            (true, None) => (ty == VarType::Real && meta.causality == Causality::Input)
+                .then_some(Operand::Row(row)),
+            (true, Some(MeKind::State { index, .. })) => me.then_some(Operand::State(index)),
+            (false, None) => (ty == VarType::Real && meta.causality == Causality::Output)
+                .then_some(Operand::Row(row)),
+            (false, Some(MeKind::Derivative { index })) => me.then_some(Operand::State(index)),
+            _ => None,
+        };
+        ok.ok_or_else(|| {
+            let allowed = match (known, me) {
+                (true, true) => "a Real input or a continuous state",
+                (true, false) => "a Real input (Co-Simulation: the states are not knowns)",
+                (false, true) => "a Real output or a state derivative",
+                (false, false) => "a Real output (Co-Simulation)",
+            };
+            self.error(
+                f,
+                format_args!(
+                    "{arg}[{i}] = {vr} ({}, causality {:?}) is not {allowed}",
+                    meta.name, meta.causality
+                ),
+            )
         })
     }
 

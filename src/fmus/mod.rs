@@ -19,6 +19,9 @@ pub struct FmuDescriptor {
     /// [`Model::OUTPUT_DERIVATIVE_ORDER`] (`maxOutputDerivativeOrder`).
     pub input_derivative_order: u32,
     pub output_derivative_order: u32,
+    /// [`crate::model::ModelExchange::DIRECTIONAL_DERIVATIVES`]
+    /// (`providesDirectionalDerivative` of both interfaces).
+    pub directional_derivatives: bool,
 }
 
 /// The Model Exchange part of a model's description.
@@ -130,6 +133,7 @@ pub fn describe<M: Model + ModelExchange>() -> FmuDescriptor {
         variables,
         input_derivative_order: M::INPUT_DERIVATIVE_ORDER,
         output_derivative_order: M::OUTPUT_DERIVATIVE_ORDER,
+        directional_derivatives: M::DIRECTIONAL_DERIVATIVES,
         me: MeDescription {
             states: states.into_iter().map(|(_, s)| s).collect(),
             event_indicators: (0..M::EVENT_INDICATORS)

@@ -54,10 +54,12 @@
 //! spool state, tau_v x_s' = u_sat - x_s; with `tau_v = 0` the opening is u_sat itself and
 //! x_s' = 0 (the paper's static spool).
 
-use super::valve::{chamber_flows, chamber_flows_k, load_flow, root_drop, saturate};
+use super::valve::{chamber_flows_k, root_drop, saturate};
 use super::{PlantInputs, PlantOutputs, PlantParams, PlantState, PlantVariant};
+use crate::dual::Real;
 use crate::model::ModelError;
 use crate::signals::Measurement;
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 /// Constants derived from [`PlantParams`] once, so that the right-hand side needs no
@@ -119,10 +121,10 @@ pub struct PlantCoeffs {
 /// Kf of [M2], Lumped (4 Bv/Ve) Kf/sqrt 2 of [M3]/[M4], StateSpace F3 g of [M6]). With a
 /// static spool they depend on the command only ([`PlantCoeffs::held_valve`]).
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Valve {
-    opening: f64,
-    dxs: f64,
-    k: f64,
+pub(crate) struct Valve<T = f64> {
+    opening: T,
+    dxs: T,
+    k: T,
 }
 
 /// Names of the derivatives, for [`ModelError::NonFinite`].
@@ -194,23 +196,23 @@ impl PlantCoeffs {
     /// opening is the state x_s and tau_v x_s' = u_sat - x_s; without, the opening is u_sat
     /// and x_s' = 0.
     #[inline]
-    fn opening(&self, x: &PlantState, u: f64) -> (f64, f64) {
+    fn opening<T: Real>(&self, x: &SVector<T, 5>, u: T) -> (T, T) {
         let u_sat = saturate(u, self.u_max);
         if self.spool_lag {
-            (x[4], (u_sat - x[4]) * self.inv_tau)
+            (x[4], (u_sat - x[4]) * T::c(self.inv_tau))
         } else {
-            (u_sat, 0.0)
+            (u_sat, T::c(0.0))
         }
     }
 
     /// The [`Valve`] quantities at state `x` with command `u`.
     #[inline(always)]
-    fn valve(&self, x: &PlantState, u: f64) -> Valve {
+    fn valve<T: Real>(&self, x: &SVector<T, 5>, u: T) -> Valve<T> {
         let (opening, dxs) = self.opening(x, u);
         let k = match self.variant {
-            PlantVariant::TwoChamber => self.kf * opening, // [M2] Kf u
-            PlantVariant::Lumped => self.c_q * opening, // [M4] with [M3]: (4 Bv/Ve) (Kf/sqrt 2) u
-            PlantVariant::StateSpace => self.c_u * opening, // [M6] scaled: F3 g u
+            PlantVariant::TwoChamber => T::c(self.kf) * opening, // [M2] Kf u
+            PlantVariant::Lumped => T::c(self.c_q) * opening, // [M4] with [M3]: (4 Bv/Ve) (Kf/sqrt 2) u
+            PlantVariant::StateSpace => T::c(self.c_u) * opening, // [M6] scaled: F3 g u
         };
         Valve { opening, dxs, k }
     }
@@ -245,69 +247,61 @@ impl PlantCoeffs {
             Some(v) => v,
             None => self.valve(x, inp.u),
         };
-        self.rhs_core::<false>(t, x, &v, inp, dx)
+        self.rhs_core::<f64, false>(t, x, &v, inp, dx)
     }
 
     /// λ PL of the state-space form: PLs = (m X3 + b X2 + λ d)/A ([M1] solved for PL).
     #[inline]
-    fn pl_scaled(&self, x2: f64, x3: f64, d: f64) -> f64 {
-        self.m_over_a * x3 + self.b_over_a * x2 + self.lam_over_a * d
+    fn pl_scaled<T: Real>(&self, x2: T, x3: T, d: T) -> T {
+        T::c(self.m_over_a) * x3 + T::c(self.b_over_a) * x2 + T::c(self.lam_over_a) * d
     }
 
     /// Right-hand side dx = f(t, x, inputs) of the module documentation's equations.
     /// Errors: V1 or V2 <= 0 (TwoChamber, [`ModelError::StrokeLimit`]); a non-finite
     /// derivative ([`ModelError::NonFinite`], named). No allocation, no panic.
+    /// Generic over [`Real`]: with dual numbers it gives the exact directional derivative
+    /// of dx along the tangents of `x` and `inp` (the same equations, the same branches).
     #[inline(always)]
-    pub fn rhs(
+    pub fn rhs<T: Real>(
         &self,
         t: f64,
-        x: &PlantState,
-        inp: &PlantInputs,
-        dx: &mut PlantState,
-    ) -> Result<(), ModelError> {
-        self.rhs_with::<true>(t, x, inp, dx)
-    }
-
-    #[inline(always)]
-    fn rhs_with<const FINITE: bool>(
-        &self,
-        t: f64,
-        x: &PlantState,
-        inp: &PlantInputs,
-        dx: &mut PlantState,
+        x: &SVector<T, 5>,
+        inp: &PlantInputs<T>,
+        dx: &mut SVector<T, 5>,
     ) -> Result<(), ModelError> {
         let v = self.valve(x, inp.u);
-        self.rhs_core::<FINITE>(t, x, &v, inp, dx)
+        self.rhs_core::<T, true>(t, x, &v, inp, dx)
     }
 
     #[inline(always)]
-    fn rhs_core<const FINITE: bool>(
+    fn rhs_core<T: Real, const FINITE: bool>(
         &self,
         t: f64,
-        x: &PlantState,
-        v: &Valve,
-        inp: &PlantInputs,
-        dx: &mut PlantState,
+        x: &SVector<T, 5>,
+        v: &Valve<T>,
+        inp: &PlantInputs<T>,
+        dx: &mut SVector<T, 5>,
     ) -> Result<(), ModelError> {
         let Valve { opening, dxs, k } = *v;
+        let c = T::c;
         let names = match self.variant {
             PlantVariant::TwoChamber => {
                 let (pos, vel, p1, p2) = (x[0], x[1], x[2], x[3]);
                 // [M5]: chamber volumes; both must stay positive (stroke limit).
-                let v1 = self.v01 + self.area * pos;
-                let v2 = self.v02 - self.area * pos;
-                if v1 <= 0.0 {
+                let v1 = c(self.v01) + c(self.area) * pos;
+                let v2 = c(self.v02) - c(self.area) * pos;
+                if v1.v() <= 0.0 {
                     return Err(ModelError::StrokeLimit {
                         t,
                         chamber: 1,
-                        volume: v1,
+                        volume: v1.v(),
                     });
                 }
-                if v2 <= 0.0 {
+                if v2.v() <= 0.0 {
                     return Err(ModelError::StrokeLimit {
                         t,
                         chamber: 2,
-                        volume: v2,
+                        volume: v2.v(),
                     });
                 }
                 let pl = p1 - p2;
@@ -315,12 +309,12 @@ impl PlantCoeffs {
                 let (q1, q2) = chamber_flows_k(k, opening, p1, p2, self.ps, self.pr);
                 // [M5]. Two independent divisions have a shorter dependency chain than
                 // one division by V1 V2 followed by two products.
-                let shared = self.area * vel + self.cm * pl + 0.5 * inp.w;
+                let shared = c(self.area) * vel + c(self.cm) * pl + c(0.5) * inp.w;
                 dx[0] = vel;
                 // [M1]
-                dx[1] = self.a_over_m * pl - (self.b_over_m * vel + self.inv_m * inp.d);
-                dx[2] = self.bv / v1 * (q1 - shared);
-                dx[3] = self.bv / v2 * (shared - q2);
+                dx[1] = c(self.a_over_m) * pl - (c(self.b_over_m) * vel + c(self.inv_m) * inp.d);
+                dx[2] = c(self.bv) / v1 * (q1 - shared);
+                dx[3] = c(self.bv) / v2 * (shared - q2);
                 &NAMES_TWO_CHAMBER
             }
             PlantVariant::Lumped => {
@@ -328,14 +322,14 @@ impl PlantCoeffs {
                 // [M4] with [M3]: (4 Bv/Ve) Q = (4 Bv/Ve) (Kf/sqrt 2) u sqrt(Ps - Pr - sgn(u) PL)
                 // (the same value as valve::load_flow, arranged so that the square root is
                 // the only long operation on the state's path).
-                let s_pl = if opening >= 0.0 { pl } else { -pl };
-                let flow = k * root_drop(self.dp_supply - s_pl); // k = c_q opening
-                let losses = self.c_av * vel + self.c_bv_ve * (self.cm * pl + inp.w);
+                let s_pl = if opening.v() >= 0.0 { pl } else { -pl };
+                let flow = k * root_drop(c(self.dp_supply) - s_pl); // k = c_q opening
+                let losses = c(self.c_av) * vel + c(self.c_bv_ve) * (c(self.cm) * pl + inp.w);
                 dx[0] = vel;
                 // [M1]
-                dx[1] = self.a_over_m * pl - (self.b_over_m * vel + self.inv_m * inp.d);
+                dx[1] = c(self.a_over_m) * pl - (c(self.b_over_m) * vel + c(self.inv_m) * inp.d);
                 dx[2] = flow - losses;
-                dx[3] = 0.0;
+                dx[3] = c(0.0);
                 &NAMES_LUMPED
             }
             PlantVariant::StateSpace => {
@@ -345,24 +339,24 @@ impl PlantCoeffs {
                 //       - λ (4 Bv Cm/(m Ve)) d - c_w w - λ d'/m + F3 g u,
                 // where λ 4 Bv Cm/(m Ve) = c_PL λ/A - λ b/m² collects the d terms of F2.
                 let inputs = k // k = c_u opening (F3 g u)
-                    - (self.c_dl * inp.d + self.c_w * inp.w + self.c_dd * inp.d_dot);
+                    - (c(self.c_dl) * inp.d + c(self.c_w) * inp.w + c(self.c_dd) * inp.d_dot);
                 dx[0] = x2;
                 dx[1] = x3;
-                dx[2] = inputs - (self.k_x2 * x2 + self.k_x3 * x3);
-                dx[3] = 0.0;
+                dx[2] = inputs - (c(self.k_x2) * x2 + c(self.k_x3) * x3);
+                dx[3] = c(0.0);
                 &NAMES_STATE_SPACE
             }
         };
         dx[4] = dxs;
         // One test on the sum in the common case; find the culprit only if it fails (the
         // sum of finite values can overflow, hence the fall-through).
-        if FINITE && !(dx[0] + dx[1] + dx[2] + dx[3] + dx[4]).is_finite() {
+        if FINITE && !(dx[0] + dx[1] + dx[2] + dx[3] + dx[4]).v().is_finite() {
             for (i, name) in names.iter().enumerate() {
-                if !dx[i].is_finite() {
+                if !dx[i].v().is_finite() {
                     return Err(ModelError::NonFinite {
                         t,
                         name,
-                        value: dx[i],
+                        value: dx[i].v(),
                     });
                 }
             }
@@ -402,7 +396,7 @@ impl PlantCoeffs {
 
     /// PL [Pa] of an SI state (TwoChamber: P1 - P2; Lumped: the state).
     #[inline]
-    fn load_pressure_si(&self, x: &PlantState) -> f64 {
+    fn load_pressure_si<T: Real>(&self, x: &SVector<T, 5>) -> T {
         match self.variant {
             PlantVariant::TwoChamber => x[2] - x[3],
             PlantVariant::Lumped | PlantVariant::StateSpace => x[2],
@@ -410,18 +404,21 @@ impl PlantCoeffs {
     }
 
     /// Outputs at a state; see [`PlantParams::outputs`].
-    pub fn outputs(&self, x: &PlantState, inp: &PlantInputs) -> PlantOutputs {
+    /// Generic over [`Real`] (exact directional derivatives with dual numbers).
+    pub fn outputs<T: Real>(&self, x: &SVector<T, 5>, inp: &PlantInputs<T>) -> PlantOutputs<T> {
+        let c = T::c;
         let (opening, _) = self.opening(x, inp.u);
-        let mean = 0.5 * (self.ps + self.pr);
+        let mean = c(0.5 * (self.ps + self.pr));
         match self.variant {
             PlantVariant::TwoChamber => {
                 let (p1, p2) = (x[2], x[3]);
                 let pl = p1 - p2;
-                let (q1, q2) = chamber_flows(self.kf, opening, p1, p2, self.ps, self.pr);
+                let (q1, q2) =
+                    chamber_flows_k(c(self.kf) * opening, opening, p1, p2, self.ps, self.pr);
                 PlantOutputs {
                     x: x[0],
                     v: x[1],
-                    a: self.a_over_m * pl - self.b_over_m * x[1] - self.inv_m * inp.d,
+                    a: c(self.a_over_m) * pl - c(self.b_over_m) * x[1] - c(self.inv_m) * inp.d,
                     p1,
                     p2,
                     pl,
@@ -431,27 +428,29 @@ impl PlantCoeffs {
             }
             PlantVariant::Lumped => {
                 let pl = x[2];
-                let q = load_flow(self.kf, opening, pl, self.dp_supply);
+                // valve::load_flow [M3]
+                let s_pl = if opening.v() >= 0.0 { pl } else { -pl };
+                let q = c(self.kf) * opening * root_drop(c(0.5) * (c(self.dp_supply) - s_pl));
                 PlantOutputs {
                     x: x[0],
                     v: x[1],
-                    a: self.a_over_m * pl - self.b_over_m * x[1] - self.inv_m * inp.d,
-                    p1: mean + 0.5 * pl,
-                    p2: mean - 0.5 * pl,
+                    a: c(self.a_over_m) * pl - c(self.b_over_m) * x[1] - c(self.inv_m) * inp.d,
+                    p1: mean + c(0.5) * pl,
+                    p2: mean - c(0.5) * pl,
                     pl,
                     q1: q,
                     q2: q,
                 }
             }
             PlantVariant::StateSpace => {
-                let pl = self.pl_scaled(x[1], x[2], inp.d) * self.inv_lam;
-                let q = self.kf * opening * self.g_ss;
+                let pl = self.pl_scaled(x[1], x[2], inp.d) * c(self.inv_lam);
+                let q = c(self.kf) * opening * c(self.g_ss);
                 PlantOutputs {
                     x: x[0],
                     v: x[1],
                     a: x[2],
-                    p1: mean + 0.5 * pl,
-                    p2: mean - 0.5 * pl,
+                    p1: mean + c(0.5) * pl,
+                    p2: mean - c(0.5) * pl,
                     pl,
                     q1: q,
                     q2: q,
@@ -462,14 +461,15 @@ impl PlantCoeffs {
 
     /// Measurement; see [`PlantParams::measure`].
     #[inline(always)]
-    pub fn measure(&self, x: &PlantState) -> Measurement {
+    pub fn measure<T: Real>(&self, x: &SVector<T, 5>) -> Measurement<T> {
+        let c = T::c;
         match self.variant {
             PlantVariant::TwoChamber | PlantVariant::Lumped => {
                 let pl = self.load_pressure_si(x);
                 Measurement {
                     x1: x[0],
                     x2: x[1],
-                    x3: self.a_over_m * pl - self.b_over_m * x[1],
+                    x3: c(self.a_over_m) * pl - c(self.b_over_m) * x[1],
                     pl,
                 }
             }
@@ -477,7 +477,7 @@ impl PlantCoeffs {
                 x1: x[0],
                 x2: x[1],
                 x3: x[2],
-                pl: self.pl_scaled(x[1], x[2], 0.0) * self.inv_lam,
+                pl: self.pl_scaled(x[1], x[2], c(0.0)) * c(self.inv_lam),
             },
         }
     }

@@ -79,37 +79,38 @@ pub struct PlantParams {
 }
 
 /// Inputs of the plant, held over a solver step.
+/// (`T`: [`crate::dual::Real`], f64 or dual numbers for derivatives.)
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct PlantInputs {
+pub struct PlantInputs<T = f64> {
     /// Valve command u [V] (before saturation).
-    pub u: f64,
+    pub u: T,
     /// External load force d [N] ([M1]).
-    pub d: f64,
+    pub d: T,
     /// Time derivative of the load force d' [N/s] (StateSpace f2 only; 0 otherwise).
-    pub d_dot: f64,
+    pub d_dot: T,
     /// Flow modelling error w [m3/s] ([M4], [M5]).
-    pub w: f64,
+    pub w: T,
 }
 
 /// Algebraic outputs computed from a state and the inputs.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct PlantOutputs {
+pub struct PlantOutputs<T = f64> {
     /// Position x [m] (StateSpace: state units).
-    pub x: f64,
+    pub x: T,
     /// Velocity v [m/s] (StateSpace: state units).
-    pub v: f64,
+    pub v: T,
     /// Acceleration a = (A PL - b v - d)/m [m/s2] ([M1]; StateSpace: x3, state units).
-    pub a: f64,
+    pub a: T,
     /// Chamber pressures [Pa]. Lumped/StateSpace: P1 = (Ps + Pr + PL)/2, P2 = (Ps + Pr - PL)/2,
     /// the symmetry assumption behind [M3] (see [`valve::load_flow`]).
-    pub p1: f64,
-    pub p2: f64,
+    pub p1: T,
+    pub p2: T,
     /// Load pressure PL = P1 - P2 [Pa] (StateSpace: PL = (m x3 + b x2 + λ d)/(λ A), [M1]).
-    pub pl: f64,
+    pub pl: T,
     /// Valve flows Q1 into chamber 1, Q2 out of chamber 2 [m3/s] ([M2]; Lumped: both the
     /// load flow Q of [M3]; StateSpace: Q = Kf u g with the constant g).
-    pub q1: f64,
-    pub q2: f64,
+    pub q1: T,
+    pub q2: T,
 }
 
 /// Time derivatives of the outputs x, v, a, P1, P2, PL ([`PlantParams::output_rates`]).

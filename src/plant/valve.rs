@@ -4,27 +4,21 @@
 //! All functions are branch-light, allocation-free and never panic. A NaN input propagates
 //! to a NaN flow (so that the caller's finiteness check reports it) instead of being hidden.
 
+use crate::dual::Real;
+
 /// Command saturation |u| <= u_max (model.md 1.2, beyond the paper). `u_max = +inf` means
 /// none. NaN passes through unchanged (`f64::clamp` would panic on a NaN bound and
 /// `f64::max` would silently replace a NaN command by a bound).
-#[inline]
-pub fn saturate(u: f64, u_max: f64) -> f64 {
-    if u > u_max {
-        u_max
-    } else if u < -u_max {
-        -u_max
-    } else {
-        u
-    }
-}
+pub use crate::dual::saturate;
 
 /// sqrt of a metering-edge pressure drop with the zero-drop rule of [M2]: the root of a
 /// negative drop is 0 (flow cannot reverse through an edge that has no pressure drop).
-/// NaN stays NaN.
+/// NaN stays NaN. (Generic over [`Real`] as every function of the right-hand side: with
+/// dual numbers the same code gives exact directional derivatives.)
 #[inline]
-pub fn root_drop(dp: f64) -> f64 {
-    if dp < 0.0 {
-        0.0
+pub fn root_drop<T: Real>(dp: T) -> T {
+    if dp.v() < 0.0 {
+        T::c(0.0)
     } else {
         dp.sqrt()
     }
@@ -46,9 +40,10 @@ pub fn chamber_flows(kf: f64, u: f64, p1: f64, p2: f64, ps: f64, pr: f64) -> (f6
 
 /// [`chamber_flows`] with `k = Kf u` given (a caller holding u over a step forms it once).
 #[inline(always)]
-pub(crate) fn chamber_flows_k(k: f64, u: f64, p1: f64, p2: f64, ps: f64, pr: f64) -> (f64, f64) {
+pub(crate) fn chamber_flows_k<T: Real>(k: T, u: T, p1: T, p2: T, ps: f64, pr: f64) -> (T, T) {
+    let (ps, pr) = (T::c(ps), T::c(pr));
     // [M2]
-    if u >= 0.0 {
+    if u.v() >= 0.0 {
         (k * root_drop(ps - p1), k * root_drop(p2 - pr))
     } else {
         (k * root_drop(p1 - pr), k * root_drop(ps - p2))
