@@ -1115,7 +1115,9 @@ fn directional_derivative_operands_are_checked() {
             .vr;
         let state = inst.desc.me.states[0].state_vr;
         let der = inst.desc.me.states[0].derivative_vr;
-        let cases: [(&[u32], &[u32], &[f64], &str); 5] = [
+        // (unknowns, knowns, seeds, what the message must contain)
+        type Case<'a> = (&'a [u32], &'a [u32], &'a [f64], &'a str);
+        let cases: [Case; 5] = [
             (&[out], &[par], &[1.0], "vKnown_ref[0]"),
             (&[par], &[state], &[1.0], "vUnknown_ref[0]"),
             (

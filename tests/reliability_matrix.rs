@@ -1065,7 +1065,8 @@ fn run_state_case(
     let illegal_logged = fmu.rec.contains("illegal call in state");
     // the derivative functions: capabilities of some models only (their metadata)
     let unsupported = match f {
-        "fmi2GetDirectionalDerivative" | "fmi2CancelStep" => true,
+        "fmi2GetDirectionalDerivative" => !fmu.desc.directional_derivatives,
+        "fmi2CancelStep" => true,
         "fmi2SetRealInputDerivatives" => fmu.desc.input_derivative_order == 0,
         "fmi2GetRealOutputDerivatives" => fmu.desc.output_derivative_order == 0,
         _ => false,
@@ -1076,6 +1077,10 @@ fn run_state_case(
         logged_error(fmu, f, "not supported by this FMU")
             .and_then(|_| ensure(s == ERROR, || format!("{s:?}")))
             .and_then(|_| in_error_state(fmu))
+    } else if is_legal && f == "fmi2GetDirectionalDerivative" && state == "InitializationMode" {
+        // legal, but the Jacobian of the initial unknowns is not provided: a clear error
+        ensure(!illegal_logged && s == ERROR, || format!("{s:?}"))
+            .and_then(|_| logged_error(fmu, f, "not available in state InitializationMode"))
     } else if is_legal {
         let expected: &[fmi2Status] = match f {
             "fmi2GetStatus" | "fmi2GetIntegerStatus" | "fmi2GetStringStatus" => &[DISCARD],

@@ -930,21 +930,21 @@ fn control_tangent(o: &ControlOutput<Dual>) -> ControlOutput {
 
 /// The law [M13] and the weight rates [M14] of a controller at (r, c, m) with weights `w`
 /// along the seeds (`ds`: the weight seeds, `MAX_NODES` per network), their tangents into
-/// `d_der` (zeroed first); `frozen`: beyond a barrier (u = 0, W' = 0).
+/// `d_der` (zeroed first); `None`: the controller is frozen beyond a barrier (u = 0, W' = 0:
+/// tangents 0).
 fn controller_tangent(
     p: &ControllerParams,
     r: &Reference<Dual>,
     c: &crate::controller::Constraints,
     m: &Measurement<Dual>,
-    w: &Weights,
+    w: Option<&Weights>,
     ds: &[f64],
     d_der: &mut [f64],
-    frozen: bool,
 ) -> ControlOutput<Dual> {
     d_der.iter_mut().for_each(|v| *v = 0.0);
-    if frozen {
+    let Some(w) = w else {
         return ControlOutput::default();
-    }
+    };
     let n = w.active();
     let wd = dual_weights(w, ds);
     let mut dw = Box::new([[Dual::c(0.0); MAX_NODES]; 3]);
@@ -1059,7 +1059,8 @@ fn controller_directional(
             Dual::new(r.yd[k], sd)
         }),
     };
-    let out = controller_tangent(&s.ctrl, &rd, &c, &m, &s.weights, ds, d_der, is_frozen);
+    let w = (!is_frozen).then_some(&s.weights);
+    let out = controller_tangent(&s.ctrl, &rd, &c, &m, w, ds, d_der);
     let mut tangent = Box::new(s.clone());
     tangent.out = control_tangent(&out);
     Ok(tangent)
@@ -1090,7 +1091,8 @@ fn loop_directional<K: super::loops::LoopKind>(
     };
     let (dp, dw) = d_der.split_at_mut(PLANT_STATES);
     let ds_w = ds.get(PLANT_STATES..).unwrap_or(&[]);
-    let out = controller_tangent(&p.controller, &rd, &c, &m, &cl.state.w, ds_w, dw, is_frozen);
+    let w = (!is_frozen).then_some(&cl.state.w);
+    let out = controller_tangent(&p.controller, &rd, &c, &m, w, ds_w, dw);
     let f_load = seed_of::<LoopFmu<K>>(du, "F_load");
     let d = Dual::new(l.preset.d + l.f_load, f_load);
     let inp = PlantInputs {
