@@ -111,7 +111,7 @@ fuzz_target!(|data: &[u8]| {
     servo_fmu_fuzz::allow_known_contained_panics();
     let mut b = Bytes::new(data);
     let models = servo_fmu::fmus::MODELS;
-    let descs: Vec<_> = models.iter().map(|e| (e.describe)()).collect();
+    let descs = servo_fmu_fuzz::descriptors();
     let step_vars: Vec<_> = descs.iter().map(solver_step).collect();
     let start_step = |m: usize| Steps::of(step_vars[m].and_then(|(_, s)| s));
     let mut spent = 0.0;

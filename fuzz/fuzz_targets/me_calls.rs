@@ -33,7 +33,7 @@ fuzz_target!(|data: &[u8]| {
         if b.is_empty() {
             break;
         }
-        let op = b.u8() % 20;
+        let op = b.u8() % 21;
         let k = (b.u8() % 2) as usize;
         if op == 0 || slots[k].is_none() {
             if let Some(old) = slots[k].take() {
@@ -47,7 +47,7 @@ fuzz_target!(|data: &[u8]| {
                 fmi2Instantiate(name.as_ptr(), fmi2ModelExchange, guid.as_ptr(), null(), &cb, 0, 0)
             };
             assert!(!c.is_null());
-            let d = (models[m].describe)();
+            let d = &servo_fmu_fuzz::descriptors()[m];
             let (nx, nz) = (d.me.states.len(), d.me.event_indicators.len());
             slots[k] = Some(Inst { c, nx, nz, x: vec![0.0; nx] });
             continue;
@@ -95,9 +95,12 @@ fuzz_target!(|data: &[u8]| {
                 }
                 11 => {
                     let s = fmi2GetDerivatives(c, dx.as_mut_ptr(), inst.nx + n_off);
-                    if s == fmi2Status::fmi2OK && inst.x.iter().all(|v| v.is_finite()) {
-                        // finite states in: finite derivatives out (or an error)
-                        let _ = dx.iter().take(inst.nx).all(|v| !v.is_nan() || true);
+                    if s == fmi2Status::fmi2OK {
+                        // derivatives that are not finite are an error, never fmi2OK
+                        assert!(
+                            dx.iter().take(inst.nx).all(|v| v.is_finite()),
+                            "non-finite derivative with fmi2OK"
+                        );
                     }
                     s
                 }
@@ -122,6 +125,32 @@ fuzz_target!(|data: &[u8]| {
                         let s2 = fmi2SetFMUstate(c, st);
                         assert!(valid_status(s2));
                         fmi2FreeFMUstate(c, &mut st);
+                    }
+                    s
+                }
+                19 => {
+                    // directional derivatives: unknowns and knowns among the first value
+                    // references (inputs, outputs, parameters) and the ME rows
+                    let nu = (b.u8() % 4) as usize;
+                    let nk = (b.u8() % 4) as usize;
+                    let unknown: Vec<u32> = (0..nu).map(|_| b.u32() % 2000).collect();
+                    let known: Vec<u32> = (0..nk).map(|_| b.u32() % 2000).collect();
+                    let seed: Vec<f64> = (0..nk).map(|_| b.f64()).collect();
+                    let mut out = vec![0.0; nu];
+                    let s = fmi2GetDirectionalDerivative(
+                        c,
+                        unknown.as_ptr(),
+                        nu,
+                        known.as_ptr(),
+                        nk,
+                        seed.as_ptr(),
+                        out.as_mut_ptr(),
+                    );
+                    if s == fmi2Status::fmi2OK {
+                        assert!(
+                            out.iter().all(|v| v.is_finite()),
+                            "non-finite directional derivative with fmi2OK"
+                        );
                     }
                     s
                 }

@@ -114,6 +114,15 @@ pub fn callbacks() -> fmi2CallbackFunctions {
     test_support::callbacks(&RECORDER)
 }
 
+/// The descriptions of the four models (`MODELS` order), built once: a description holds
+/// the Model Exchange dependency lists (768 weights each), which cost about 0.1 s per input
+/// in the instrumented build when rebuilt for every input.
+pub fn descriptors() -> &'static [servo_fmu::fmus::FmuDescriptor] {
+    static D: LazyLock<Vec<servo_fmu::fmus::FmuDescriptor>> =
+        LazyLock::new(|| servo_fmu::fmus::MODELS.iter().map(|e| (e.describe)()).collect());
+    &D
+}
+
 /// Messages with status >= fmi2Error logged so far.
 pub fn errors_logged() -> u64 {
     RECORDER.errors()
