@@ -12,7 +12,8 @@
 //! Rules (x = a + b ε with ε² = 0):
 //! (a + b ε)(c + d ε) = ac + (ad + bc) ε; (a + b ε)/(c + d ε) = a/c + (b - (a/c) d)/c ε;
 //! sqrt(a + b ε) = sqrt a + b/(2 sqrt a) ε; exp(a + b ε) = e^a + b e^a ε;
-//! |a + b ε| = |a| + sgn(a) b ε.
+//! |a + b ε| = |a| + sgn(a) b ε; sin(a + b ε) = sin a + b cos a ε, cos(a + b ε) =
+//! cos a - b sin a ε; atan(a + b ε) = atan a + b/(1 + a²) ε.
 
 use std::fmt::Debug;
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
@@ -40,6 +41,9 @@ pub trait Real:
     fn sqrt(self) -> Self;
     fn exp(self) -> Self;
     fn abs(self) -> Self;
+    /// (sin, cos) ([`crate::math::sin_cos`] for f64).
+    fn sin_cos(self) -> (Self, Self);
+    fn atan(self) -> Self;
     /// max(self, c) with `f64::max`'s value (NaN loses); the tangent of the branch taken.
     fn max_c(self, c: f64) -> Self;
     /// max(self, o) with `f64::max`'s value; the tangent of the branch taken.
@@ -79,6 +83,14 @@ impl Real for f64 {
     #[inline(always)]
     fn abs(self) -> f64 {
         f64::abs(self)
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (f64, f64) {
+        crate::math::sin_cos(self)
+    }
+    #[inline(always)]
+    fn atan(self) -> f64 {
+        crate::math::atan(self)
     }
     #[inline(always)]
     fn max_c(self, c: f64) -> f64 {
@@ -138,6 +150,18 @@ impl Real for Dual {
             -self
         } else {
             self
+        }
+    }
+    #[inline]
+    fn sin_cos(self) -> (Dual, Dual) {
+        let (s, c) = crate::math::sin_cos(self.v);
+        (Dual { v: s, d: self.d * c }, Dual { v: c, d: -self.d * s })
+    }
+    #[inline]
+    fn atan(self) -> Dual {
+        Dual {
+            v: crate::math::atan(self.v),
+            d: self.d / (1.0 + self.v * self.v),
         }
     }
     #[inline]
@@ -247,7 +271,8 @@ mod tests {
         fn f<T: Real>(x: T) -> T {
             let a = x * x - T::c(3.0) * x + T::c(0.5);
             let b = (x * x + T::c(1.0)).sqrt() / (T::c(2.0) - x);
-            (-a).abs() + b * (T::c(-0.2) * x).exp()
+            let (sn, cs) = (T::c(1.3) * x).sin_cos();
+            (-a).abs() + b * (T::c(-0.2) * x).exp() + sn * cs.atan()
         }
         for x in [-1.7, -0.3, 0.4, 1.1, 1.9] {
             let d = f(Dual::new(x, 1.0));

@@ -85,16 +85,16 @@ pub(crate) struct Chain<T = f64> {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct ChainTime<T = f64> {
     pub yd: [T; 3],
-    pub ka: [f64; 3],
-    pub beta: [f64; 2],
-    pub gbar1_dot: f64,
+    pub ka: [T; 3],
+    pub beta: [T; 2],
+    pub gbar1_dot: T,
     pub valid: bool,
 }
 
 impl<T: Real> ChainTime<T> {
     /// From a reference and constraints (with their gains).
     #[inline(always)]
-    pub fn of(r: &Reference<T>, c: &Constraints) -> ChainTime<T> {
+    pub fn of(r: &Reference<T>, c: &Constraints<T>) -> ChainTime<T> {
         let ka = [c.ka[0][0], c.ka[1][0], c.ka[2][0]];
         let gn = &c.gains;
         ChainTime {
@@ -102,7 +102,7 @@ impl<T: Real> ChainTime<T> {
             ka,
             beta: [gn.beta[0], gn.beta[1]],
             gbar1_dot: gn.gbar_dot[0],
-            valid: ChainTime::t_only_valid(r.yd[3].v(), gn.beta[0], &ka),
+            valid: ChainTime::t_only_valid(r.yd[3].v(), gn.beta[0].v(), &ka.map(T::v)),
         }
     }
 }
@@ -260,13 +260,13 @@ impl<T: Real> Chain<T> {
     pub(crate) fn core(ct: &ChainTime<T>, m: &Measurement<T>) -> Chain<T> {
         let c = T::c;
         let yd = &ct.yd;
-        let [ka1, ka2, ka3] = ct.ka.map(c);
-        let [beta1, beta2] = ct.beta.map(c);
+        let [ka1, ka2, ka3] = ct.ka;
+        let [beta1, beta2] = ct.beta;
         let z1 = m.x1 - yd[0]; // [M10] z1 = x1 - yd
         let alpha1 = -beta1 * z1 + yd[1]; // [M10] (18) alpha1 = -beta1 z1 + yd'
         let z1d = m.x2 - yd[1]; // 3.1: z1' = x2 - yd'
                                 // 3.1: alpha1' = -gbar1' z1 - beta1 z1' + yd''
-        let alpha1d = c(-ct.gbar1_dot) * z1 - beta1 * z1d + yd[2];
+        let alpha1d = -ct.gbar1_dot * z1 - beta1 * z1d + yd[2];
         let z2 = m.x2 - alpha1; // [M11] z2 = x2 - alpha1
         let inv_d1 = c(1.0) / ((ka1 - z1) * (ka1 + z1)); // 1/(k_a1^2 - z1^2)
         let d2 = (ka2 - z2) * (ka2 + z2); // k_a2^2 - z2^2
@@ -289,7 +289,7 @@ impl<T: Real> Chain<T> {
 
     /// alpha1'', alpha2', rho12', rho23 (3.1, [M13]); generic as [`Chain::core`].
     #[inline(always)]
-    pub fn tail(&self, r: &Reference<T>, c: &Constraints, m: &Measurement<T>) -> Tail<T> {
+    pub fn tail(&self, r: &Reference<T>, c: &Constraints<T>, m: &Measurement<T>) -> Tail<T> {
         let ch = self;
         let k = T::c;
         let yd = &r.yd;
@@ -301,16 +301,15 @@ impl<T: Real> Chain<T> {
         let z1dd = m.x3 - yd[2]; // 3.1: z1'' = x3 - yd''
                                  // 3.1: alpha1'' = -gbar1'' z1 - 2 gbar1' z1' - beta1 z1'' + yd'''
         let alpha1dd =
-            k(-gn.gbar1_ddot) * z1 - k(2.0 * gn.gbar_dot[0]) * ch.z1d - k(gn.beta[0]) * z1dd
-                + yd[3];
+            -gn.gbar1_ddot * z1 - k(2.0) * gn.gbar_dot[0] * ch.z1d - gn.beta[0] * z1dd + yd[3];
 
         let z2d = m.x3 - ch.alpha1d; // 3.1: z2' = x3 - alpha1'
-        let n12d = k(2.0 * ka2[0] * ka2[1]) - k(2.0) * z2 * z2d; // 3.1: N12' = 2 k_a2 k_a2' - 2 z2 z2'
-        let d12d = k(2.0 * ka1[0] * ka1[1]) - k(2.0) * z1 * ch.z1d; // 3.1: D12' = 2 k_a1 k_a1' - 2 z1 z1'
+        let n12d = k(2.0) * ka2[0] * ka2[1] - k(2.0) * z2 * z2d; // 3.1: N12' = 2 k_a2 k_a2' - 2 z2 z2'
+        let d12d = k(2.0) * ka1[0] * ka1[1] - k(2.0) * z1 * ch.z1d; // 3.1: D12' = 2 k_a1 k_a1' - 2 z1 z1'
                                                                     // 3.1: rho12' = (N12' D12 - N12 D12')/D12^2 = (N12' - rho12 D12')/D12 (N12/D12 = rho12)
         let rho12d = (n12d - ch.rho12 * d12d) * ch.inv_d1;
         // 3.1: alpha2' = -gbar2' z2 - beta2 z2' + alpha1'' - rho12' z1 - rho12 z1'
-        let alpha2d = k(-gn.gbar_dot[1]) * z2 - k(gn.beta[1]) * z2d + alpha1dd
+        let alpha2d = -gn.gbar_dot[1] * z2 - gn.beta[1] * z2d + alpha1dd
             - rho12d * z1
             - ch.rho12 * ch.z1d;
 

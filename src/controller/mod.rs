@@ -58,30 +58,30 @@ pub struct Reference<T = f64> {
 /// [`ControllerParams::time_gains`]): `gains` must belong to these `ka` and to the same
 /// `gamma`, `delta`. A `Default` value (zero gains) is refused by the control law.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct Constraints {
-    pub kb: [[f64; 4]; 3],
-    pub ka: [[f64; 4]; 3],
-    pub gains: TimeGains,
+pub struct Constraints<T = f64> {
+    pub kb: [[T; 4]; 3],
+    pub ka: [[T; 4]; 3],
+    pub gains: TimeGains<T>,
 }
 
 /// The quantities of (20) and 3.1 that depend on t only (through k_ai), computed once per
 /// distinct time instead of at each of the five evaluations of an RK4 step.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct TimeGains {
+pub struct TimeGains<T = f64> {
     /// r_i = k_ai'/k_ai (3).
-    pub r: [f64; 3],
+    pub r: [T; 3],
     /// r_1', r_2' (3.1).
-    pub r_dot: [f64; 2],
+    pub r_dot: [T; 2],
     /// r_1'' (3.1).
-    pub r1_ddot: f64,
+    pub r1_ddot: T,
     /// gbar_i = sqrt(r_i^2 + delta_i) (20).
-    pub gbar: [f64; 3],
+    pub gbar: [T; 3],
     /// gbar_1', gbar_2' (3.1).
-    pub gbar_dot: [f64; 2],
+    pub gbar_dot: [T; 2],
     /// gbar_1'' (3.1).
-    pub gbar1_ddot: f64,
+    pub gbar1_ddot: T,
     /// beta_i = gamma_i + gbar_i (3); > 0 when valid.
-    pub beta: [f64; 3],
+    pub beta: [T; 3],
 }
 
 /// Basis function family (model.md 3.2).
@@ -390,24 +390,27 @@ impl ControllerParams {
     /// supplied yd..yd''' as a [`Reference`] to `evaluate`/`weight_rhs`/`check_feasible`
     /// (this function still returns [M7] with `ad`, `wd`).
     #[inline]
-    pub fn reference(&self, t: f64) -> Reference {
+    pub fn reference<T: Real>(&self, t: T) -> Reference<T> {
         reference::builtin_reference(self.ad, self.wd, t)
     }
 
     /// The constraints [M8]-[M9] and their exact derivatives at t, with their time-only
     /// gains ([`TimeGains`]).
+    /// (Generic over [`Real`]: with a dual t, their time derivatives.)
     #[inline]
-    pub fn constraints(&self, t: f64) -> Constraints {
+    pub fn constraints<T: Real>(&self, t: T) -> Constraints<T> {
         let mut c =
             reference::sinusoidal_constraints(&self.kb_c, &self.kb_a, self.kb_w, &self.d, t);
         c.gains = self.time_gains(&c.ka);
         c
     }
 
-    /// The time-only quantities of (20) and 3.1 for given k_ai..k_ai'''.
+    /// The time-only quantities of (20) and 3.1 for given k_ai..k_ai''' (generic over
+    /// [`Real`]: with a dual time, their time derivatives).
     #[inline(always)]
-    pub fn time_gains(&self, ka: &[[f64; 4]; 3]) -> TimeGains {
-        let ik = [1.0 / ka[0][0], 1.0 / ka[1][0], 1.0 / ka[2][0]];
+    pub fn time_gains<T: Real>(&self, ka: &[[T; 4]; 3]) -> TimeGains<T> {
+        let k = T::c;
+        let ik = [k(1.0) / ka[0][0], k(1.0) / ka[1][0], k(1.0) / ka[2][0]];
         let r = [ka[0][1] * ik[0], ka[1][1] * ik[1], ka[2][1] * ik[2]]; // 3: r_i = k_ai'/k_ai
         let r_dot = [
             ka[0][2] * ik[0] - r[0] * r[0], // 3.1: r_i' = k_ai''/k_ai - r_i^2
@@ -415,13 +418,13 @@ impl ControllerParams {
         ];
         // 3.1: r_1'' = k_a1'''/k_a1 - k_a1'' k_a1'/k_a1^2 - 2 r_1 r_1'
         //      (k_a1'' k_a1'/k_a1^2 written as (k_a1''/k_a1) r_1)
-        let r1_ddot = ka[0][3] * ik[0] - ka[0][2] * ik[0] * r[0] - 2.0 * r[0] * r_dot[0];
+        let r1_ddot = ka[0][3] * ik[0] - ka[0][2] * ik[0] * r[0] - k(2.0) * r[0] * r_dot[0];
         let gbar = [
-            (r[0] * r[0] + self.delta[0]).sqrt(), // (20) gbar_i = sqrt(r_i^2 + delta_i)
-            (r[1] * r[1] + self.delta[1]).sqrt(), // (20)
-            (r[2] * r[2] + self.delta[2]).sqrt(), // (20)
+            (r[0] * r[0] + k(self.delta[0])).sqrt(), // (20) gbar_i = sqrt(r_i^2 + delta_i)
+            (r[1] * r[1] + k(self.delta[1])).sqrt(), // (20)
+            (r[2] * r[2] + k(self.delta[2])).sqrt(), // (20)
         ];
-        let ig1 = 1.0 / gbar[0];
+        let ig1 = k(1.0) / gbar[0];
         let rr1 = r[0] * r_dot[0];
         let gbar_dot = [
             rr1 * ig1,                 // 3.1: gbar_i' = r_i r_i'/gbar_i
@@ -430,9 +433,9 @@ impl ControllerParams {
         // 3.1: gbar_1'' = (r_1'^2 + r_1 r_1'')/gbar_1 - (r_1 r_1')^2/gbar_1^3
         let gbar1_ddot = (r_dot[0] * r_dot[0] + r[0] * r1_ddot) * ig1 - rr1 * rr1 * ig1 * ig1 * ig1;
         let beta = [
-            self.gamma[0] + gbar[0], // 3: beta_i = gamma_i + gbar_i
-            self.gamma[1] + gbar[1], // 3: beta_i
-            self.gamma[2] + gbar[2], // 3: beta_i
+            k(self.gamma[0]) + gbar[0], // 3: beta_i = gamma_i + gbar_i
+            k(self.gamma[1]) + gbar[1], // 3: beta_i
+            k(self.gamma[2]) + gbar[2], // 3: beta_i
         ];
         TimeGains {
             r,
@@ -599,7 +602,7 @@ impl ControllerParams {
     /// [`Real`]; every evaluation of the law forms N here).
     #[inline(always)]
     pub(crate) fn numerator<T: Real>(
-        beta3: f64,
+        beta3: T,
         ch: &Chain<T>,
         tl: &Tail<T>,
         f: &[T; 3],
@@ -607,7 +610,7 @@ impl ControllerParams {
     ) -> T {
         let [_, z2, z3] = ch.z;
         // [M13] N = -beta3 z3 + W1^T Phi1 x2 + W2^T Phi2 + alpha2' - rho23 z2 - z3/(2 (k_a3^2 - z3^2))
-        T::c(-beta3) * z3 + f[0] * x2 + f[1] + tl.alpha2d - tl.rho23 * z2 - z3 / (T::c(2.0) * ch.d3)
+        -beta3 * z3 + f[0] * x2 + f[1] + tl.alpha2d - tl.rho23 * z2 - z3 / (T::c(2.0) * ch.d3)
     }
 
     /// The control law [M13] (N -> g -> u) and its monitors at a chain (no checks; generic
@@ -615,13 +618,12 @@ impl ControllerParams {
     #[inline(always)]
     pub(crate) fn law<T: Real>(
         &self,
-        c: &Constraints,
+        c: &Constraints<T>,
         m: &Measurement<T>,
         ch: &Chain<T>,
         tl: &Tail<T>,
         f: [T; 3],
     ) -> ControlOutput<T> {
-        let k = T::c;
         let [z1, z2, z3] = ch.z;
         let numerator = Self::numerator(c.gains.beta[2], ch, tl, &f, m.x2);
         // [M13] evaluation order: sgn(u) = sgn(N) (denominator > 0), sgn(0) = +1.
@@ -629,7 +631,7 @@ impl ControllerParams {
         let den = f[2] * g; // [M13] W3^T Phi3 g
         let u_unsat = numerator / den; // [M13] u = N/(W3^T Phi3 g)
         let u = saturate(u_unsat, self.u_max); // 1.2 command saturation |u| <= u_max
-        let ka = [k(c.ka[0][0]), k(c.ka[1][0]), k(c.ka[2][0])];
+        let ka = [c.ka[0][0], c.ka[1][0], c.ka[2][0]];
         let usage = (z1.abs() / ka[0])
             .max(z2.abs() / ka[1])
             .max(z3.abs() / ka[2]);
@@ -638,7 +640,7 @@ impl ControllerParams {
             z: ch.z,
             alpha: [ch.alpha1, ch.alpha2],
             ka,
-            kb: [k(c.kb[0][0]), k(c.kb[1][0]), k(c.kb[2][0])],
+            kb: [c.kb[0][0], c.kb[1][0], c.kb[2][0]],
             g,
             f_hat: f,
             barrier_usage: usage,
@@ -657,7 +659,7 @@ impl ControllerParams {
     pub fn law_and_rates<T: Real>(
         &self,
         r: &Reference<T>,
-        c: &Constraints,
+        c: &Constraints<T>,
         m: &Measurement<T>,
         w: [&[T]; 3],
         dw: [&mut [T]; 3],

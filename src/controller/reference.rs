@@ -3,21 +3,23 @@
 
 use super::backstep::ChainTime;
 use super::{Constraints, ControllerParams, Reference};
+use crate::dual::Real;
 use crate::math;
 use serde::{Deserialize, Serialize};
 
-/// [M7] yd = Ad atan(sin(wd t)) (1 - e^{-t}) and yd', yd'', yd''' at t.
+/// [M7] yd = Ad atan(sin(wd t)) (1 - e^{-t}) and yd', yd'', yd''' at t (generic over
+/// [`Real`]: with a dual t, the tangents are the next derivatives, yd'''' included).
 ///
 /// Cost: one sin/cos pair, one atan, one exp.
 #[inline]
-pub fn builtin_reference(ad: f64, wd: f64, t: f64) -> Reference {
-    let (s, c) = math::sin_cos(wd * t);
-    builtin_reference_from(ad, wd, s, c, math::exp(-t))
+pub fn builtin_reference<T: Real>(ad: f64, wd: f64, t: T) -> Reference<T> {
+    let (s, c) = (T::c(wd) * t).sin_cos();
+    builtin_reference_from(ad, wd, s, c, (-t).exp())
 }
 
 /// [M7] from s = sin(wd t), c = cos(wd t) and e = e^{-t}.
 #[inline]
-pub fn builtin_reference_from(ad: f64, wd: f64, s: f64, c: f64, e: f64) -> Reference {
+pub fn builtin_reference_from<T: Real>(ad: f64, wd: f64, s: T, c: T, e: T) -> Reference<T> {
     let h = RefHead::new(ad, wd, s, c, e);
     let yd = h.yd();
     Reference {
@@ -28,24 +30,25 @@ pub fn builtin_reference_from(ad: f64, wd: f64, s: f64, c: f64, e: f64) -> Refer
 /// The part of [M7] the backstepping chain needs at a stage (a, a', a'', b = 1 - e^{-t}
 /// and yd..yd''), shared by [`builtin_reference_from`] and the closed loop's stage samples.
 #[derive(Clone, Copy)]
-pub(crate) struct RefHead {
-    s2: f64,
-    iq: f64,
-    a: [f64; 3],
-    b0: f64,
-    e: f64,
+pub(crate) struct RefHead<T = f64> {
+    s2: T,
+    iq: T,
+    a: [T; 3],
+    b0: T,
+    e: T,
 }
 
-impl RefHead {
+impl<T: Real> RefHead<T> {
     #[inline(always)]
-    pub(crate) fn new(ad: f64, wd: f64, s: f64, c: f64, e: f64) -> RefHead {
+    pub(crate) fn new(ad: f64, wd: f64, s: T, c: T, e: T) -> RefHead<T> {
+        let k = T::c;
         let s2 = s * s;
-        let q = 1.0 + s2; // [M7] q = 1 + s^2
-        let iq = 1.0 / q;
-        let a0 = ad * math::atan(s); // [M7] a = Ad atan(s)
-        let a1 = ad * wd * c * iq; // [M7] a' = Ad wd c/q
-        let a2 = -ad * wd * wd * s * (3.0 - s2) * iq * iq; // [M7] a'' = -Ad wd^2 s (3 - s^2)/q^2
-        let b0 = 1.0 - e; // [M7] b = 1 - e^{-t}
+        let q = k(1.0) + s2; // [M7] q = 1 + s^2
+        let iq = k(1.0) / q;
+        let a0 = k(ad) * s.atan(); // [M7] a = Ad atan(s)
+        let a1 = k(ad * wd) * c * iq; // [M7] a' = Ad wd c/q
+        let a2 = k(-ad * wd * wd) * s * (k(3.0) - s2) * iq * iq; // [M7] a'' = -Ad wd^2 s (3 - s^2)/q^2
+        let b0 = k(1.0) - e; // [M7] b = 1 - e^{-t}
         RefHead {
             s2,
             iq,
@@ -57,54 +60,57 @@ impl RefHead {
 
     /// yd, yd', yd'' ([M7], Leibniz).
     #[inline(always)]
-    pub(crate) fn yd(&self) -> [f64; 3] {
+    pub(crate) fn yd(&self) -> [T; 3] {
         let [a0, a1, a2] = self.a;
         let (b0, e) = (self.b0, self.e);
         let (b1, b2) = (e, -e); // [M7] b' = e^{-t}, b'' = -e^{-t}
         [
-            a0 * b0,                           // [M7] yd = a b
-            a1 * b0 + a0 * b1,                 // [M7] Leibniz, n = 1
-            a2 * b0 + 2.0 * a1 * b1 + a0 * b2, // [M7] Leibniz, n = 2
+            a0 * b0,                                 // [M7] yd = a b
+            a1 * b0 + a0 * b1,                       // [M7] Leibniz, n = 1
+            a2 * b0 + T::c(2.0) * a1 * b1 + a0 * b2, // [M7] Leibniz, n = 2
         ]
     }
 
     /// yd''' ([M7], Leibniz) with the parameters and c = cos(wd t) of [`RefHead::new`].
     #[inline(always)]
-    pub(crate) fn yd3(&self, ad: f64, wd: f64, c: f64) -> f64 {
+    pub(crate) fn yd3(&self, ad: f64, wd: f64, c: T) -> T {
+        let k = T::c;
         let (s2, iq) = (self.s2, self.iq);
-        let a3 = -ad * wd * wd * wd * c * (3.0 - 12.0 * s2 + s2 * s2) * iq * iq * iq; // [M7] a'''
+        // [M7] a'''
+        let a3 = k(-ad * wd * wd * wd) * c * (k(3.0) - k(12.0) * s2 + s2 * s2) * iq * iq * iq;
         let [a0, a1, a2] = self.a;
         let (b0, e) = (self.b0, self.e);
         let (b1, b2, b3) = (e, -e, e); // [M7] b' = e^{-t}, b'' = -e^{-t}, b''' = e^{-t}
-        a3 * b0 + 3.0 * a2 * b1 + 3.0 * a1 * b2 + a0 * b3 // [M7] Leibniz, n = 3
+        a3 * b0 + k(3.0) * a2 * b1 + k(3.0) * a1 * b2 + a0 * b3 // [M7] Leibniz, n = 3
     }
 }
 
-/// [M8] k_bi = c_i + a_i sin(w_k t) and [M9] k_ai = k_bi - D_i, with derivatives to the third.
+/// [M8] k_bi = c_i + a_i sin(w_k t) and [M9] k_ai = k_bi - D_i, with derivatives to the third
+/// (generic over [`Real`] as [`builtin_reference`]).
 ///
 /// Cost: one sin/cos pair shared by the three constraints.
 #[inline]
-pub fn sinusoidal_constraints(
+pub fn sinusoidal_constraints<T: Real>(
     c: &[f64; 3],
     a: &[f64; 3],
     wk: f64,
     d: &[f64; 3],
-    t: f64,
-) -> Constraints {
-    let (s, co) = math::sin_cos(wk * t);
+    t: T,
+) -> Constraints<T> {
+    let (s, co) = (T::c(wk) * t).sin_cos();
     sinusoidal_constraints_from(c, a, wk, d, s, co)
 }
 
 /// [M8]-[M9] from s = sin(w_k t), co = cos(w_k t) (time gains left at their default).
 #[inline]
-pub fn sinusoidal_constraints_from(
+pub fn sinusoidal_constraints_from<T: Real>(
     c: &[f64; 3],
     a: &[f64; 3],
     wk: f64,
     d: &[f64; 3],
-    s: f64,
-    co: f64,
-) -> Constraints {
+    s: T,
+    co: T,
+) -> Constraints<T> {
     let mut out = Constraints::default();
     sinusoidal_constraints_into(c, a, wk, d, s, co, &mut out);
     out
@@ -112,25 +118,26 @@ pub fn sinusoidal_constraints_from(
 
 /// [`sinusoidal_constraints_from`] written into `out.kb`, `out.ka` (gains untouched).
 #[inline(always)]
-pub fn sinusoidal_constraints_into(
+pub fn sinusoidal_constraints_into<T: Real>(
     c: &[f64; 3],
     a: &[f64; 3],
     wk: f64,
     d: &[f64; 3],
-    s: f64,
-    co: f64,
-    out: &mut Constraints,
+    s: T,
+    co: T,
+    out: &mut Constraints<T>,
 ) {
+    let k = T::c;
     for i in 0..3 {
         let kb = [
-            c[i] + a[i] * s,           // [M8] k_bi
-            a[i] * wk * co,            // [M8] k_bi'
-            -a[i] * wk * wk * s,       // [M8] k_bi''
-            -a[i] * wk * wk * wk * co, // [M8] k_bi'''
+            k(c[i]) + k(a[i]) * s,        // [M8] k_bi
+            k(a[i] * wk) * co,            // [M8] k_bi'
+            k(-a[i] * wk * wk) * s,       // [M8] k_bi''
+            k(-a[i] * wk * wk * wk) * co, // [M8] k_bi'''
         ];
         out.kb[i] = kb;
         // [M9] k_ai = k_bi - D_i (D_i constant)
-        out.ka[i] = [kb[0] - d[i], kb[1], kb[2], kb[3]];
+        out.ka[i] = [kb[0] - k(d[i]), kb[1], kb[2], kb[3]];
     }
 }
 

@@ -935,7 +935,7 @@ fn control_tangent(o: &ControlOutput<Dual>) -> ControlOutput {
 fn controller_tangent(
     p: &ControllerParams,
     r: &Reference<Dual>,
-    c: &crate::controller::Constraints,
+    c: &crate::controller::Constraints<Dual>,
     m: &Measurement<Dual>,
     w: Option<&Weights>,
     ds: &[f64],
@@ -1039,7 +1039,8 @@ fn controller_directional(
     let mut f = vec![0.0; WEIGHT_STATES];
     s.me_derivatives(&mut f)?;
     let r = s.me_reference();
-    let c = s.ctrl.constraints(s.t);
+    // the constraints at a constant (dual) time: tangent 0
+    let c = s.ctrl.constraints(Dual::c(s.t));
     let is_frozen = frozen(&s.ctrl, s.t, &r, &s.meas, &s.weights)?;
     let m = Measurement {
         x1: Dual::new(s.meas.x1, seed_of::<M>(du, "x_meas")),
@@ -1082,7 +1083,8 @@ fn loop_directional<K: super::loops::LoopKind>(
     let t = cl.t;
     let k = p.plant.coeffs();
     let r = p.controller.reference(t);
-    let c = p.controller.constraints(t);
+    // the reference and the constraints at a constant (dual) time: tangent 0
+    let c = p.controller.constraints(Dual::c(t));
     let is_frozen = frozen(&p.controller, t, &r, &k.measure(&cl.state.x), &cl.state.w)?;
     let x = dual_plant_state(&cl.state.x, ds);
     let m = k.measure(&x);
