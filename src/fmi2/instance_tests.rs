@@ -1101,14 +1101,14 @@ fn snapshot_clone(s: &Snapshot) -> Snapshot {
     )
 }
 
-/// A model without derivatives (the controller declares maxOutputDerivativeOrder 0):
+/// A model without derivatives (ServoLoop declares maxOutputDerivativeOrder 0):
 /// fmi2GetRealOutputDerivatives is an error saying so.
 #[test]
 fn output_derivatives_of_a_model_without_them_are_errors() {
     let logger = Logger::rust(Box::new(|_, _, _| {}), b"c", false);
     let mut inst = Instance::new(
-        Box::new(fmus::TvblfController::default()),
-        fmus::guid::<fmus::TvblfController>(),
+        Box::new(fmus::ServoLoop::default()),
+        fmus::guid::<fmus::ServoLoop>(),
         logger,
         None,
     );

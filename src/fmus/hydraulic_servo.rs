@@ -4,8 +4,9 @@
 //! polynomials their derivatives set (`fmi2SetRealInputDerivatives`, [`InputPolynomials`]);
 //! the outputs are computed at the end of the step from the state and the inputs there, so
 //! no output depends directly on an input (ModelStructure: `dependencies=""` everywhere).
-//! The output derivatives of x, v, a, P1, P2, PL are exact, from the right-hand side
-//! ([`PlantParams::output_rates`]).
+//! The output derivatives of x, v, a, P1, P2, PL are exact: the outputs differentiated along
+//! the right-hand side and the inputs' set derivatives by dual numbers (`me::servo_output_rates`,
+//! the pass `fmi2GetDirectionalDerivative` makes).
 //!
 //! The flow modelling error of [M4]/[M5] is w = w_amp (sin t + 2) + Q_error: the built-in
 //! part (`disturbance.w_amp`, default the physical preset's, as in `ServoLoop`) follows the
@@ -135,7 +136,7 @@ pub(crate) fn builtin_flow_error(w_amp: f64, t: f64) -> f64 {
 /// t_k moved along their polynomials (u, F_load, Q_error = indices 0, 1, 2 of `rates`),
 /// d' the slope of F_load.
 #[inline]
-fn inputs_along(inp: &PlantInputs, rates: &InputPolynomials, s: f64) -> PlantInputs {
+pub(super) fn inputs_along(inp: &PlantInputs, rates: &InputPolynomials, s: f64) -> PlantInputs {
     PlantInputs {
         u: rates.value(0, inp.u, s),
         d: rates.value(1, inp.d, s),
@@ -400,17 +401,20 @@ impl Model for HydraulicServo {
                 "only first derivatives are available",
             ));
         }
-        let mut inp = inputs_along(&self.inputs, &self.input_rates, 0.0);
-        // the flow error w of [M4]/[M5] at the current time
-        inp.w += builtin_flow_error(self.w_amp, self.t);
-        let r = self.plant.output_rates(self.t, &self.state, &inp)?;
+        // the outputs [M1]-[M5] differentiated along dx/dt and the inputs' set derivatives
+        // (one dual pass, super::me::servo_output_rates)
+        let rate = || -> Result<PlantOutputs, DerivativeError> {
+            Ok(super::me::servo_output_rates(self)
+                .map_err(DerivativeError::Model)?
+                .out)
+        };
         match name {
-            "x" => Ok(r.x),
-            "v" => Ok(r.v),
-            "a" => Ok(r.a),
-            "P1" => Ok(r.p1),
-            "P2" => Ok(r.p2),
-            "PL" => Ok(r.pl),
+            "x" => Ok(rate()?.x),
+            "v" => Ok(rate()?.v),
+            "a" => Ok(rate()?.a),
+            "P1" => Ok(rate()?.p1),
+            "P2" => Ok(rate()?.p2),
+            "PL" => Ok(rate()?.pl),
             "Q1" | "Q2" => Err(DerivativeError::NotAvailable(
                 "the valve flows have no derivative here (the orifice law [M2] is not \
                  differentiable at a zero pressure drop); x, v, a, P1, P2 and PL have",

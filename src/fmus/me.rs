@@ -576,7 +576,7 @@ impl ModelExchange for HydraulicServo {
         du: &[f64],
         d_der: &mut [f64],
     ) -> Result<Box<Self>, ModelError> {
-        servo_directional(self, cs, ds, du, d_der)
+        servo_directional(self, cs, (ds, du, 0.0), d_der)
     }
 }
 
@@ -982,8 +982,8 @@ fn frozen(
 
 impl HydraulicServo {
     /// The plant's inputs as dual numbers (the built-in flow error of model.md 4.2 added to
-    /// Q_error, as in [`ModelExchange::me_derivatives`]).
-    fn dual_inputs(&self, du: &[f64]) -> PlantInputs<Dual> {
+    /// Q_error, as in [`ModelExchange::me_derivatives`]); `dd_dot`: the tangent of d'.
+    fn dual_inputs(&self, du: &[f64], dd_dot: f64) -> PlantInputs<Dual> {
         type M = HydraulicServo;
         let mut w = self.inputs.w;
         if self.w_amp != 0.0 {
@@ -992,7 +992,7 @@ impl HydraulicServo {
         PlantInputs {
             u: Dual::new(self.inputs.u, seed_of::<M>(du, "u")),
             d: Dual::new(self.inputs.d, seed_of::<M>(du, "F_load")),
-            d_dot: Dual::c(self.inputs.d_dot),
+            d_dot: Dual::new(self.inputs.d_dot, dd_dot),
             w: Dual::new(w, seed_of::<M>(du, "Q_error")),
         }
     }
@@ -1002,15 +1002,14 @@ impl HydraulicServo {
 fn servo_directional(
     s: &HydraulicServo,
     cs: bool,
-    ds: &[f64],
-    du: &[f64],
+    (ds, du, dd_dot): (&[f64], &[f64], f64),
     d_der: &mut [f64],
 ) -> Result<Box<HydraulicServo>, ModelError> {
     let mut f = [0.0; PLANT_STATES];
     s.me_derivatives(&mut f)?;
     let k = s.plant.coeffs();
     let x = dual_plant_state(&s.state, ds);
-    let inp = s.dual_inputs(du);
+    let inp = s.dual_inputs(du, dd_dot);
     let mut dx = SVector::<Dual, PLANT_STATES>::from_element(Dual::c(0.0));
     k.rhs(s.t, &x, &inp, &mut dx)?;
     for (o, v) in d_der.iter_mut().zip(dx.iter()) {
@@ -1141,5 +1140,82 @@ fn loop_directional<K: super::loops::LoopKind>(
         plant: plant_outputs_tangent(&sample.plant),
     };
     tangent.cl.out = tc;
+    Ok(tangent)
+}
+
+// ----- output derivatives along the trajectory (fmi2GetRealOutputDerivatives) ------------------
+//
+// The time derivative of an output at the communication point is its directional derivative
+// along the trajectory: the states move with their right-hand side, the inputs with the
+// derivatives the master set (fmi2SetRealInputDerivatives, else held: 0), the time-only
+// signals (built-in reference, constraints) with time itself. One dual pass.
+
+/// HydraulicServo: the copy of the model whose outputs are d/dt of the outputs ([M1]-[M5]
+/// along dx/dt, the inputs along their set derivatives).
+pub(super) fn servo_output_rates(s: &HydraulicServo) -> Result<Box<HydraulicServo>, ModelError> {
+    // the inputs as the next step applies them from here: values, and d' = F_load' (the
+    // right-hand side of a Co-Simulation stage, super::hydraulic_servo::inputs_along)
+    let mut at = s.clone();
+    at.inputs = super::hydraulic_servo::inputs_along(&s.inputs, &s.input_rates, 0.0);
+    let mut f = [0.0; PLANT_STATES];
+    at.me_derivatives(&mut f)?;
+    let mut du = vec![0.0; HydraulicServo::variables().len()];
+    // table rows 0..3 are the inputs u, F_load, Q_error, in the order of `input_rates`
+    for (i, d) in du.iter_mut().enumerate().take(3) {
+        *d = s.input_rates.slope(i, 0.0);
+    }
+    // d'' (the slope of the polynomial d' is linear in time)
+    let dd_dot = s.input_rates.slope(1, 1.0) - s.input_rates.slope(1, 0.0);
+    let mut d_der = [0.0; PLANT_STATES];
+    servo_directional(&at, false, (&f, &du, dd_dot), &mut d_der)
+}
+
+/// TvblfController: the copy of the model whose outputs are d/dt of u, z, alpha, k_a, k_b,
+/// f_hat, ... ([M7]-[M14] along time, the measurement (and external reference) inputs'
+/// set derivatives and the weights' rates [M14]).
+pub(super) fn controller_output_rates(
+    s: &TvblfController,
+) -> Result<Box<TvblfController>, ModelError> {
+    let r = s.me_reference();
+    let c = s.ctrl.constraints(s.t);
+    // the outputs exist where the law does (else the FMU outputs its fail-safe u = 0)
+    s.ctrl.evaluate(s.t, &r, &c, &s.meas, &s.weights)?;
+    // the weights' rates at this point (the law with f64: the values of weight_rhs)
+    let n = s.weights.active();
+    let mut wd = Box::new([[0.0_f64; MAX_NODES]; 3]);
+    {
+        let [w1, w2, w3] = &s.weights.w;
+        let [d1, d2, d3] = &mut *wd;
+        s.ctrl.law_and_rates(
+            &r,
+            &c,
+            &s.meas,
+            [&w1.as_slice()[..n], &w2.as_slice()[..n], &w3.as_slice()[..n]],
+            [&mut d1[..n], &mut d2[..n], &mut d3[..n]],
+        );
+    }
+    let slope = |i: usize| s.input_rates.slope(i, 0.0);
+    let m = Measurement {
+        x1: Dual::new(s.meas.x1, slope(0)),
+        x2: Dual::new(s.meas.x2, slope(1)),
+        x3: Dual::new(s.meas.x3, slope(2)),
+        pl: Dual::new(s.meas.pl, slope(3)),
+    };
+    let t = Dual::new(s.t, 1.0);
+    let rd = match s.ctrl.reference {
+        ReferenceMode::Builtin => s.ctrl.reference(t),
+        ReferenceMode::External => Reference {
+            yd: std::array::from_fn(|k| Dual::new(s.ext_ref.yd[k], slope(4 + k))),
+        },
+    };
+    let cd = s.ctrl.constraints(t);
+    let mut seeds = vec![0.0; WEIGHT_STATES];
+    for (i, wi) in wd.iter().enumerate() {
+        seeds[i * MAX_NODES..i * MAX_NODES + n].copy_from_slice(&wi[..n]);
+    }
+    let mut d_der = vec![0.0; WEIGHT_STATES];
+    let out = controller_tangent(&s.ctrl, &rd, &cd, &m, Some(&s.weights), &seeds, &mut d_der);
+    let mut tangent = Box::new(s.clone());
+    tangent.out = control_tangent(&out);
     Ok(tangent)
 }

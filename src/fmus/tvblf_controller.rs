@@ -541,10 +541,27 @@ impl Model for TvblfController {
         self.t
     }
 
-    // Output derivatives: none (maxOutputDerivativeOrder = 0). An exact u' needs the
-    // derivative of the whole law [M13] (alpha2'' and the networks' and weights' rates);
-    // it is not implemented, and a finite difference would not be exact.
     const INPUT_DERIVATIVE_ORDER: u32 = 2;
+    /// u' (and the first derivative of every Real output), exact: the law [M13] and its
+    /// chain differentiated along time, the inputs' set derivatives and the weights' rates
+    /// [M14], by dual numbers (`super::me::controller_output_rates`).
+    const OUTPUT_DERIVATIVE_ORDER: u32 = 1;
+
+    fn output_derivative(&self, row: usize, order: u32) -> Result<f64, DerivativeError> {
+        if order != 1 {
+            return Err(DerivativeError::NotAvailable(
+                "only first derivatives are available",
+            ));
+        }
+        let v = Self::variables().get(row).ok_or(DerivativeError::NotAvailable(
+            "not an output of this model",
+        ))?;
+        let crate::variables::Access::Real { get, .. } = v.access else {
+            return Err(DerivativeError::NotAvailable("not a Real output"));
+        };
+        let rates = super::me::controller_output_rates(self).map_err(DerivativeError::Model)?;
+        Ok(get(&rates))
+    }
 
     fn set_input_derivative(
         &mut self,
@@ -565,6 +582,71 @@ impl Model for TvblfController {
 mod tests {
     use super::*;
     use crate::fmus::HydraulicServo;
+
+    fn row(name: &str) -> usize {
+        TvblfController::variables()
+            .iter()
+            .position(|v| v.meta.name == name)
+            .unwrap()
+    }
+
+    fn get(c: &TvblfController, name: &str) -> f64 {
+        match TvblfController::variables()[row(name)].access {
+            crate::variables::Access::Real { get, .. } => get(c),
+            _ => unreachable!(),
+        }
+    }
+
+    /// u' and the other output derivatives against forward differences of a step from the
+    /// communication point, with the measurement inputs moving along set derivatives (the
+    /// controller extrapolates them over the step): the difference of a forward quotient
+    /// is first order in h, so it is small (1e-3 of the derivative's size at h = 1e-6 s) and
+    /// halves with h; a wrong term would leave a floor.
+    #[test]
+    fn output_derivatives_match_forward_differences() {
+        let mut c = TvblfController::default();
+        c.exit_initialization(0.0).unwrap();
+        for k in 0..20 {
+            c.do_step(k as f64 * 1e-4, 1e-4).unwrap();
+        }
+        // x_meas, v_meas, a_meas, PL_meas moving (rows 0..3, first and second derivatives)
+        for (r, d1, d2) in [(0, 2e-3, 0.1), (1, 0.05, -1.0), (2, -0.4, 3.0), (3, 2e4, -1e5)] {
+            c.set_input_derivative(r, 1, d1).unwrap();
+            c.set_input_derivative(r, 2, d2).unwrap();
+        }
+        let t0 = c.t;
+        let names = ["u", "z1", "z2", "z3", "alpha1", "alpha2", "ka1", "kb3", "f1_hat"];
+        let exact: Vec<f64> = names
+            .iter()
+            .map(|n| c.output_derivative(row(n), 1).unwrap())
+            .collect();
+        // (error of the quotient, its rounding floor 4 eps |value|/h)
+        let err = |h: f64| -> Vec<(f64, f64)> {
+            let mut d = c.clone();
+            d.do_step(t0, h).unwrap();
+            names
+                .iter()
+                .zip(&exact)
+                .map(|(n, e)| {
+                    let (a, b) = (get(&d, n), get(&c, n));
+                    let floor = 4.0 * f64::EPSILON * a.abs().max(b.abs()) / h;
+                    (((a - b) / h - e).abs(), floor)
+                })
+                .collect()
+        };
+        let (e1, e2) = (err(1e-6), err(5e-7));
+        for (k, n) in names.iter().enumerate() {
+            let scale = exact[k].abs();
+            let ((e1, _), (e2, floor2)) = (e1[k], e2[k]);
+            assert!(scale > 0.0, "{n}' = 0");
+            assert!(e1 <= 1e-3 * scale, "{n}': exact {:e}, error {e1:e}", exact[k]);
+            assert!(
+                e2 < 0.7 * e1 || e2 <= floor2,
+                "{n}': error {e1:e} at h, {e2:e} at h/2 (rounding {floor2:e})"
+            );
+        }
+        assert!(c.output_derivative(row("u"), 2).is_err());
+    }
 
     /// The controller alone, its measurement inputs left at their start values while the
     /// built-in reference moves: the barrier message says the inputs are frozen.

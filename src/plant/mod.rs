@@ -113,17 +113,6 @@ pub struct PlantOutputs<T = f64> {
     pub q2: T,
 }
 
-/// Time derivatives of the outputs x, v, a, P1, P2, PL ([`PlantParams::output_rates`]).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct PlantOutputRates {
-    pub x: f64,
-    pub v: f64,
-    pub a: f64,
-    pub p1: f64,
-    pub p2: f64,
-    pub pl: f64,
-}
-
 /// Edge-trigger memory for warnings, so a condition is reported once when it starts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct WarningLatch {
@@ -251,55 +240,6 @@ impl PlantParams {
     /// variant; StateSpace: PL = (m x3 + b x2 + λ d)/(λ A) ([M1] with the input d).
     pub fn outputs(&self, x: &PlantState, inp: &PlantInputs) -> PlantOutputs {
         self.coeffs().outputs(x, inp)
-    }
-
-    /// The exact time derivatives of the outputs at state `x` with inputs `inp` (`inp.d_dot`
-    /// the load force's derivative d'; `inp.w` the whole flow error), from the right-hand
-    /// side (model.md 1):
-    /// - x' = v and v' = a: the state equations ([M1]; StateSpace X1' = X2, X2' = X3, [M6]);
-    /// - TwoChamber: P1', P2' from [M5], PL' = P1' - P2'; Lumped: PL' from [M4] and
-    ///   P1' = PL'/2, P2' = -PL'/2 (P1,2 = (Ps + Pr +- PL)/2);
-    /// - a' = (A PL' - b a - d')/m, [M1] differentiated (StateSpace: a' = X3' of [M6], and
-    ///   PL' = (m X3' + b X3 + λ d')/(λ A) from PL = (m X3 + b X2 + λ d)/(λ A)).
-    ///
-    /// Errors as [`PlantParams::rhs`] (stroke limit, non-finite).
-    pub fn output_rates(
-        &self,
-        t: f64,
-        x: &PlantState,
-        inp: &PlantInputs,
-    ) -> Result<PlantOutputRates, ModelError> {
-        let mut dx = PlantState::zeros();
-        self.rhs(t, x, inp, &mut dx)?;
-        let (v, a) = (dx[0], dx[1]);
-        Ok(match self.variant {
-            PlantVariant::TwoChamber | PlantVariant::Lumped => {
-                let (p1, p2, pl) = match self.variant {
-                    PlantVariant::TwoChamber => (dx[2], dx[3], dx[2] - dx[3]),
-                    _ => (0.5 * dx[2], -0.5 * dx[2], dx[2]),
-                };
-                PlantOutputRates {
-                    x: v,
-                    v: a,
-                    a: (self.area * pl - self.b * a - inp.d_dot) / self.m,
-                    p1,
-                    p2,
-                    pl,
-                }
-            }
-            PlantVariant::StateSpace => {
-                let lam = self.length_scale;
-                let pl = (self.m * dx[2] + self.b * dx[1] + lam * inp.d_dot) / (lam * self.area);
-                PlantOutputRates {
-                    x: v,
-                    v: a,
-                    a: dx[2],
-                    p1: 0.5 * pl,
-                    p2: -0.5 * pl,
-                    pl,
-                }
-            }
-        })
     }
 
     /// What the controller measures: x1 = x, x2 = v, x3 = (A PL - b v)/m (pressure sensors,

@@ -1,6 +1,6 @@
 """The derivative interfaces of the FMI 2.0 Co-Simulation FMUs (issue 11, item 3), from
 Python: HydraulicServo declares canInterpolateInputs="true" and maxOutputDerivativeOrder="1",
-TvblfController canInterpolateInputs="true" and maxOutputDerivativeOrder="0".
+TvblfController canInterpolateInputs="true" and maxOutputDerivativeOrder="1" (u' exact).
 
 * fmpy.simulate_fmu(..., set_input_derivatives=True) on HydraulicServo with a ramp on u
   (with fmpy 0.3.32's derivative buffer sized to the inputs, see the fixture): it runs, and at a coarse communication step the interpolated input lands much closer to a
@@ -21,7 +21,7 @@ def test_the_xml_declares_the_derivative_capabilities(fmu_dir):
     p = read_model_description(str(fmu_dir / "HydraulicServo.fmu")).coSimulation
     c = read_model_description(str(fmu_dir / "TvblfController.fmu")).coSimulation
     assert p.canInterpolateInputs and p.maxOutputDerivativeOrder == 1
-    assert c.canInterpolateInputs and c.maxOutputDerivativeOrder == 0
+    assert c.canInterpolateInputs and c.maxOutputDerivativeOrder == 1
 
 
 @pytest.fixture
