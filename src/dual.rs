@@ -155,7 +155,16 @@ impl Real for Dual {
     #[inline]
     fn sin_cos(self) -> (Dual, Dual) {
         let (s, c) = crate::math::sin_cos(self.v);
-        (Dual { v: s, d: self.d * c }, Dual { v: c, d: -self.d * s })
+        (
+            Dual {
+                v: s,
+                d: self.d * c,
+            },
+            Dual {
+                v: c,
+                d: -self.d * s,
+            },
+        )
     }
     #[inline]
     fn atan(self) -> Dual {

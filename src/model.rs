@@ -123,13 +123,33 @@ pub trait Model: Clone + Default + Send + Serialize + DeserializeOwned + 'static
     /// derivatives move on along the polynomial (so that they describe time t_k + h).
     /// Setting 0 for every order holds the input again. The caller has checked that `row`
     /// is an input, `order` is in range and `value` is finite.
+    ///
+    /// The default keeps them in [`Model::input_polynomials`] for the first
+    /// [`Model::INTERPOLATED_INPUTS`] rows of the table (the inputs, in table order).
     fn set_input_derivative(
         &mut self,
-        _row: usize,
-        _order: u32,
-        _value: f64,
+        row: usize,
+        order: u32,
+        value: f64,
     ) -> Result<(), DerivativeError> {
-        Err(DerivativeError::NotSupported)
+        let n = Self::INTERPOLATED_INPUTS;
+        let Some(p) = self.input_polynomials() else {
+            return Err(DerivativeError::NotSupported);
+        };
+        if row < n && p.set(row, order, value) {
+            Ok(())
+        } else {
+            Err(DerivativeError::NotAvailable("no such input derivative"))
+        }
+    }
+
+    /// How many leading rows of the variable table are inputs that
+    /// [`Model::input_polynomials`] interpolates (row i is polynomial i).
+    const INTERPOLATED_INPUTS: usize = 0;
+
+    /// The polynomials of the interpolated inputs (None: the model holds its inputs).
+    fn input_polynomials(&mut self) -> Option<&mut InputPolynomials> {
+        None
     }
 
     /// The `order`-th time derivative (1 ..= [`Model::OUTPUT_DERIVATIVE_ORDER`]) of the

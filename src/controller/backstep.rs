@@ -309,9 +309,8 @@ impl<T: Real> Chain<T> {
                                                                     // 3.1: rho12' = (N12' D12 - N12 D12')/D12^2 = (N12' - rho12 D12')/D12 (N12/D12 = rho12)
         let rho12d = (n12d - ch.rho12 * d12d) * ch.inv_d1;
         // 3.1: alpha2' = -gbar2' z2 - beta2 z2' + alpha1'' - rho12' z1 - rho12 z1'
-        let alpha2d = -gn.gbar_dot[1] * z2 - gn.beta[1] * z2d + alpha1dd
-            - rho12d * z1
-            - ch.rho12 * ch.z1d;
+        let alpha2d =
+            -gn.gbar_dot[1] * z2 - gn.beta[1] * z2d + alpha1dd - rho12d * z1 - ch.rho12 * ch.z1d;
 
         let rho23 = self.d3 / self.d2; // [M13] rho23 = (k_a3^2 - z3^2)/(k_a2^2 - z2^2)
         Tail {

@@ -380,18 +380,10 @@ impl Model for HydraulicServo {
     const INPUT_DERIVATIVE_ORDER: u32 = 2;
     const OUTPUT_DERIVATIVE_ORDER: u32 = 1;
 
-    fn set_input_derivative(
-        &mut self,
-        row: usize,
-        order: u32,
-        value: f64,
-    ) -> Result<(), DerivativeError> {
-        // rows 0, 1, 2 of the table are u, F_load, Q_error
-        if row < 3 && self.input_rates.set(row, order, value) {
-            Ok(())
-        } else {
-            Err(DerivativeError::NotAvailable("no such input derivative"))
-        }
+    // rows 0..3 of the table are the inputs u, F_load, Q_error, in the order of `input_rates`
+    const INTERPOLATED_INPUTS: usize = 3;
+    fn input_polynomials(&mut self) -> Option<&mut InputPolynomials> {
+        Some(&mut self.input_rates)
     }
 
     fn output_derivative(&self, row: usize, order: u32) -> Result<f64, DerivativeError> {

@@ -1190,7 +1190,11 @@ pub(super) fn controller_output_rates(
             &r,
             &c,
             &s.meas,
-            [&w1.as_slice()[..n], &w2.as_slice()[..n], &w3.as_slice()[..n]],
+            [
+                &w1.as_slice()[..n],
+                &w2.as_slice()[..n],
+                &w3.as_slice()[..n],
+            ],
             [&mut d1[..n], &mut d2[..n], &mut d3[..n]],
         );
     }

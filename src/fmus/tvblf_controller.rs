@@ -553,9 +553,9 @@ impl Model for TvblfController {
                 "only first derivatives are available",
             ));
         }
-        let v = Self::variables().get(row).ok_or(DerivativeError::NotAvailable(
-            "not an output of this model",
-        ))?;
+        let v = Self::variables()
+            .get(row)
+            .ok_or(DerivativeError::NotAvailable("not an output of this model"))?;
         let crate::variables::Access::Real { get, .. } = v.access else {
             return Err(DerivativeError::NotAvailable("not a Real output"));
         };
@@ -563,18 +563,10 @@ impl Model for TvblfController {
         Ok(get(&rates))
     }
 
-    fn set_input_derivative(
-        &mut self,
-        row: usize,
-        order: u32,
-        value: f64,
-    ) -> Result<(), DerivativeError> {
-        // rows 0..8 of the table are the inputs, in the order of `input_rates`
-        if row < 8 && self.input_rates.set(row, order, value) {
-            Ok(())
-        } else {
-            Err(DerivativeError::NotAvailable("no such input derivative"))
-        }
+    // rows 0..8 of the table are the inputs x_meas, v_meas, a_meas, PL_meas, yd .. yd_ddd, in the order of `input_rates`
+    const INTERPOLATED_INPUTS: usize = 8;
+    fn input_polynomials(&mut self) -> Option<&mut InputPolynomials> {
+        Some(&mut self.input_rates)
     }
 }
 
@@ -610,12 +602,19 @@ mod tests {
             c.do_step(k as f64 * 1e-4, 1e-4).unwrap();
         }
         // x_meas, v_meas, a_meas, PL_meas moving (rows 0..3, first and second derivatives)
-        for (r, d1, d2) in [(0, 2e-3, 0.1), (1, 0.05, -1.0), (2, -0.4, 3.0), (3, 2e4, -1e5)] {
+        for (r, d1, d2) in [
+            (0, 2e-3, 0.1),
+            (1, 0.05, -1.0),
+            (2, -0.4, 3.0),
+            (3, 2e4, -1e5),
+        ] {
             c.set_input_derivative(r, 1, d1).unwrap();
             c.set_input_derivative(r, 2, d2).unwrap();
         }
         let t0 = c.t;
-        let names = ["u", "z1", "z2", "z3", "alpha1", "alpha2", "ka1", "kb3", "f1_hat"];
+        let names = [
+            "u", "z1", "z2", "z3", "alpha1", "alpha2", "ka1", "kb3", "f1_hat",
+        ];
         let exact: Vec<f64> = names
             .iter()
             .map(|n| c.output_derivative(row(n), 1).unwrap())
@@ -639,7 +638,11 @@ mod tests {
             let scale = exact[k].abs();
             let ((e1, _), (e2, floor2)) = (e1[k], e2[k]);
             assert!(scale > 0.0, "{n}' = 0");
-            assert!(e1 <= 1e-3 * scale, "{n}': exact {:e}, error {e1:e}", exact[k]);
+            assert!(
+                e1 <= 1e-3 * scale,
+                "{n}': exact {:e}, error {e1:e}",
+                exact[k]
+            );
             assert!(
                 e2 < 0.7 * e1 || e2 <= floor2,
                 "{n}': error {e1:e} at h, {e2:e} at h/2 (rounding {floor2:e})"
