@@ -60,6 +60,8 @@ typedef struct {
     size_t n_in, n_out;
     double h;
     size_t nx, nz; /* Model Exchange: continuous states, event indicators */
+    int out_order;  /* maxOutputDerivativeOrder of <CoSimulation> */
+    int directional; /* providesDirectionalDerivative of <CoSimulation> */
 } Model;
 
 /* The value of attribute `attr` inside [from, to), copied into out (empty if absent). */
@@ -89,6 +91,13 @@ static int load_model(const char *path, Model *m) {
     attribute(root, end, "numberOfEventIndicators", buf, sizeof buf);
     m->nz = (size_t)atoi(buf);
     for (const char *p = strstr(xml, " derivative=\""); p; p = strstr(p + 1, " derivative=\"")) m->nx++;
+    const char *cs = strstr(xml, "<CoSimulation");
+    if (cs) {
+        attribute(cs, strchr(cs, '>'), "maxOutputDerivativeOrder", buf, sizeof buf);
+        m->out_order = atoi(buf);
+        attribute(cs, strchr(cs, '>'), "providesDirectionalDerivative", buf, sizeof buf);
+        m->directional = !strcmp(buf, "true");
+    }
     const char *de = strstr(xml, "<DefaultExperiment");
     m->h = 1e-3;
     if (de) {
@@ -135,6 +144,23 @@ static double run(const Model *m, fmi2Component c, double t, int n) {
         t += m->h;
         EXPECT(F.GetReal(c, m->out, m->n_out, out) <= 1, "%s GetReal", m->name);
         for (size_t i = 0; i < m->n_out; i++) EXPECT(isfinite(out[i]), "%s output %zu", m->name, i);
+        /* the derivative functions: the Jacobian of the outputs along the first input, the
+         * first output's time derivative, an input derivative */
+        if (m->directional && m->n_in) {
+            double seed = 1.0;
+            EXPECT(F.GetDirectionalDerivative(c, m->out, m->n_out, m->in, 1, &seed, out) == 0,
+                   "%s GetDirectionalDerivative", m->name);
+        }
+        if (m->out_order >= 1 && m->n_out) {
+            fmi2Integer order = 1;
+            EXPECT(F.GetRealOutputDerivatives(c, m->out, 1, &order, out) == 0,
+                   "%s GetRealOutputDerivatives", m->name);
+            if (m->n_in) {
+                double rate = 1e-3;
+                EXPECT(F.SetRealInputDerivatives(c, m->in, 1, &order, &rate) == 0,
+                       "%s SetRealInputDerivatives", m->name);
+            }
+        }
     }
     return t;
 }
@@ -237,6 +263,11 @@ static void me_round(const Model *m, int steps) {
             int ev = 0, term = 0;
             EXPECT(F.CompletedIntegratorStep(c, 1, &ev, &term) == 0, "%s CompletedIntegratorStep", m->name);
             EXPECT(F.GetEventIndicators(c, z, m->nz) == 0, "%s GetEventIndicators", m->name);
+            if (m->directional && m->n_in && k % 8 == 0) {
+                double seed = 1.0, col[64];
+                EXPECT(F.GetDirectionalDerivative(c, m->out, m->n_out, m->in, 1, &seed, col) == 0,
+                       "%s ME GetDirectionalDerivative", m->name);
+            }
             n_steps++;
         }
         EXPECT(F.EnterEventMode(c) == 0, "%s EnterEventMode", m->name);
