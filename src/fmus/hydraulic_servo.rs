@@ -5,7 +5,7 @@
 //! the outputs are computed at the end of the step from the state and the inputs there, so
 //! no output depends directly on an input (ModelStructure: `dependencies=""` everywhere).
 //! The output derivatives of x, v, a, P1, P2, PL are exact: the outputs differentiated along
-//! the right-hand side and the inputs' set derivatives by dual numbers (`me::servo_output_rates`,
+//! the right-hand side and the inputs' set derivatives by dual numbers (`tangents::servo_output_rates`,
 //! the pass `fmi2GetDirectionalDerivative` makes).
 //!
 //! The flow modelling error of [M4]/[M5] is w = w_amp (sin t + 2) + Q_error: the built-in
@@ -394,9 +394,9 @@ impl Model for HydraulicServo {
             ));
         }
         // the outputs [M1]-[M5] differentiated along dx/dt and the inputs' set derivatives
-        // (one dual pass, super::me::servo_output_rates)
+        // (one dual pass, super::tangents::servo_output_rates)
         let rate = || -> Result<PlantOutputs, DerivativeError> {
-            Ok(super::me::servo_output_rates(self)
+            Ok(super::tangents::servo_output_rates(self)
                 .map_err(DerivativeError::Model)?
                 .out)
         };

@@ -544,7 +544,7 @@ impl Model for TvblfController {
     const INPUT_DERIVATIVE_ORDER: u32 = 2;
     /// u' (and the first derivative of every Real output), exact: the law [M13] and its
     /// chain differentiated along time, the inputs' set derivatives and the weights' rates
-    /// [M14], by dual numbers (`super::me::controller_output_rates`).
+    /// [M14], by dual numbers (`super::tangents::controller_output_rates`).
     const OUTPUT_DERIVATIVE_ORDER: u32 = 1;
 
     fn output_derivative(&self, row: usize, order: u32) -> Result<f64, DerivativeError> {
@@ -559,7 +559,8 @@ impl Model for TvblfController {
         let crate::variables::Access::Real { get, .. } = v.access else {
             return Err(DerivativeError::NotAvailable("not a Real output"));
         };
-        let rates = super::me::controller_output_rates(self).map_err(DerivativeError::Model)?;
+        let rates =
+            super::tangents::controller_output_rates(self).map_err(DerivativeError::Model)?;
         Ok(get(&rates))
     }
 
