@@ -10,7 +10,7 @@
 //! | offset   | size | field                                             |
 //! |----------|------|---------------------------------------------------|
 //! | 0        | 8    | magic `b"SRVOFMU\0"`                              |
-//! | 8        | 4    | format version (u32, currently 1)                 |
+//! | 8        | 4    | format version (u32, currently 2)                 |
 //! | 12       | 4    | GUID length n (u32)                               |
 //! | 16       | n    | GUID of the model (UTF-8 bytes)                   |
 //! | 16+n     | 8    | payload length m (u64)                            |
@@ -26,7 +26,9 @@ use crate::variables::fnv1a128;
 use std::fmt;
 
 pub const MAGIC: [u8; 8] = *b"SRVOFMU\0";
-pub const FORMAT_VERSION: u32 = 1;
+/// 2 since the input derivatives (their polynomials are part of HydraulicServo's and
+/// TvblfController's state): an image of version 1 is refused with the version message.
+pub const FORMAT_VERSION: u32 = 2;
 /// Bytes before the GUID.
 const FIXED_HEAD: usize = 16;
 /// Bytes between the GUID and the payload.
@@ -286,10 +288,15 @@ mod tests {
         let mut m = img.clone();
         m[0] = b'X';
         assert_eq!(decode_image(&m, G), Err(ImageError::BadMagic));
-        // version
-        let mut v = img.clone();
-        v[8..12].copy_from_slice(&2u32.to_le_bytes());
-        assert_eq!(decode_image(&v, G), Err(ImageError::UnsupportedVersion(2)));
+        // versions: the older one (before the input derivatives) and a newer one
+        for other in [FORMAT_VERSION - 1, FORMAT_VERSION + 1] {
+            let mut v = img.clone();
+            v[8..12].copy_from_slice(&other.to_le_bytes());
+            assert_eq!(
+                decode_image(&v, G),
+                Err(ImageError::UnsupportedVersion(other))
+            );
+        }
         // foreign GUID
         let other = encode_image("{ffffffff-89ab-cdef-0123-456789abcdef}", b"payload");
         assert!(matches!(
