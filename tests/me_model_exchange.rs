@@ -1140,6 +1140,72 @@ fn directional_derivative_operands_are_checked() {
                 inst.rec.all()
             );
         }
+        // NULL arrays with counts > 0: refused, naming the argument (nothing is read or
+        // written through them)
+        let mut v = [0.0];
+        let one = [1.0];
+        // SAFETY: the NULL arrays are announced with counts > 0 on purpose; the others are
+        // live and hold one element.
+        let nulls = unsafe {
+            [
+                (
+                    fmi2GetDirectionalDerivative(
+                        inst.c,
+                        null(),
+                        1,
+                        &state,
+                        1,
+                        one.as_ptr(),
+                        v.as_mut_ptr(),
+                    ),
+                    "vUnknown_ref",
+                ),
+                (
+                    fmi2GetDirectionalDerivative(
+                        inst.c,
+                        &der,
+                        1,
+                        null(),
+                        1,
+                        one.as_ptr(),
+                        v.as_mut_ptr(),
+                    ),
+                    "vKnown_ref",
+                ),
+                (
+                    fmi2GetDirectionalDerivative(
+                        inst.c,
+                        &der,
+                        1,
+                        &state,
+                        1,
+                        null(),
+                        v.as_mut_ptr(),
+                    ),
+                    "dvKnown",
+                ),
+                (
+                    fmi2GetDirectionalDerivative(
+                        inst.c,
+                        &der,
+                        1,
+                        &state,
+                        1,
+                        one.as_ptr(),
+                        null_mut(),
+                    ),
+                    "dvUnknown",
+                ),
+            ]
+        };
+        for (st, arg) in nulls {
+            assert_eq!(st, ERROR, "{}: NULL {arg}", inst.id());
+            assert!(
+                inst.rec.contains(&format!("argument {arg} is")),
+                "{arg}: {:?}",
+                inst.rec.all()
+            );
+        }
         // SAFETY: live instance.
         assert_eq!(unsafe { fmi2Reset(inst.c) }, OK);
         inst.init();
