@@ -292,3 +292,102 @@ fn servo_loop_state_with_a_changed_load_input_still_loads() {
         fmi2FreeInstance(c);
     }
 }
+
+/// The `deserialize_payload` crash of the CI smoke run at stop 17 (committed as
+/// fuzz/corpus/deserialize_payload/crash-serialize-after-load): a HydraulicServo image whose
+/// layer state says Model Exchange, loaded into a Co-Simulation instance. It decoded, but the
+/// state it gave could not be serialized, set or freed again (each of those checks the
+/// interface), so the host held a state it could not use. Deserialization now refuses it with
+/// the same reason.
+#[test]
+fn fuzz_crash_deserialize_payload_state_of_the_other_interface() {
+    use servo_fmu::fmi2::snapshot::encode_image;
+    use std::ffi::c_char;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fuzz/corpus/deserialize_payload/crash-serialize-after-load");
+    let data = std::fs::read(&path).unwrap();
+    let (&m, payload) = data.split_first().unwrap();
+    let models = servo_fmu::fmus::MODELS;
+    let e = &models[m as usize % models.len()];
+    assert_eq!(e.model_identifier, "HydraulicServo");
+    let image = encode_image(e.guid(), payload);
+    let log = Recorder::default();
+    let c = instantiate("HydraulicServo", false, &log);
+    let from = log.all().len();
+    let mut slot: fmi2FMUstate = std::ptr::null_mut();
+    // SAFETY: live instance; `image` holds image.len() bytes; valid out-pointer.
+    let st = unsafe {
+        fmi2DeSerializeFMUstate(c, image.as_ptr() as *const c_char, image.len(), &mut slot)
+    };
+    assert_eq!(st, ERROR);
+    assert!(slot.is_null());
+    let errors = errors_since(&log, from);
+    assert!(
+        errors.len() == 1
+            && errors[0].contains("fmi2DeSerializeFMUstate")
+            && errors[0].contains("fmi2ModelExchange")
+            && errors[0].contains("fmi2CoSimulation"),
+        "{errors:?}"
+    );
+    // SAFETY: live instance, freed once.
+    unsafe {
+        assert_eq!(fmi2Reset(c), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        assert_eq!(fmi2DoStep(c, 0.0, 1e-3, fmi2True), OK);
+        assert_outputs_finite(c, "HydraulicServo");
+        fmi2FreeInstance(c);
+    }
+}
+
+/// The same refusal for a genuine image: a Model Exchange instance's serialized state loads
+/// into another Model Exchange instance and is refused by a Co-Simulation one.
+#[test]
+fn a_serialized_model_exchange_state_loads_only_into_model_exchange() {
+    let e = entry("HydraulicServo");
+    let guid = guid_c(e);
+    let log = Recorder::default();
+    let cb = callbacks(&log);
+    let me = Instantiate {
+        fmu_type: fmi2ModelExchange,
+        ..Instantiate::of(e, c"me", &guid, &cb)
+    };
+    // SAFETY: valid strings and callbacks; the instances are freed once.
+    unsafe {
+        let a = me.call();
+        let b = me.call();
+        assert!(!a.is_null() && !b.is_null());
+        assert_eq!(fmi2EnterInitializationMode(a), OK);
+        assert_eq!(fmi2ExitInitializationMode(a), OK);
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(a, &mut s), OK);
+        let mut size = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(a, s, &mut size), OK);
+        let mut buf = vec![0 as std::ffi::c_char; size];
+        assert_eq!(fmi2SerializeFMUstate(a, s, buf.as_mut_ptr(), size), OK);
+        let mut into_me: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(b, buf.as_ptr(), size, &mut into_me),
+            OK
+        );
+        assert_eq!(fmi2SetFMUstate(b, into_me), OK);
+        let cs = instantiate("HydraulicServo", false, &log);
+        let from = log.all().len();
+        let mut into_cs: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(cs, buf.as_ptr(), size, &mut into_cs),
+            ERROR
+        );
+        assert!(into_cs.is_null());
+        let errors = errors_since(&log, from);
+        assert!(
+            errors.len() == 1 && errors[0].contains("fmi2ModelExchange"),
+            "{errors:?}"
+        );
+        assert_eq!(fmi2FreeFMUstate(a, &mut s), OK);
+        assert_eq!(fmi2FreeFMUstate(b, &mut into_me), OK);
+        fmi2FreeInstance(a);
+        fmi2FreeInstance(b);
+        fmi2FreeInstance(cs);
+    }
+}

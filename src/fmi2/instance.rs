@@ -1239,6 +1239,20 @@ impl Instance {
                 ))
             }
         };
+        // the interface check of every other state function, here already: a state that
+        // could not be serialized, set or freed again must not be handed out
+        if layer.interface != self.layer.interface {
+            return Err(self.error(
+                f,
+                format_args!(
+                    "refused a serialized state of {} bytes: it was taken from an instance of {}, \
+                     this instance serves {}",
+                    bytes.len(),
+                    layer.interface.name(),
+                    self.layer.interface.name()
+                ),
+            ));
+        }
         let mut model = self.model.clone_box();
         if let Err(e) = model.deserialize_from(model_bytes) {
             return Err(self.error(
