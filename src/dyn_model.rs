@@ -101,6 +101,40 @@ pub trait DynModel: Send {
     ) -> Result<(), ModelError>;
 }
 
+/// The value references after a model's [`DynModel::variable_count`] variables (table rows
+/// and Model Exchange rows), for interfaces that list the independent variable and the
+/// event indicators as variables (FMI 3.0 does; FMI 2.0 lists neither): `time` first, then
+/// event indicator i (0-based) at `first_event_indicator + i`. The FMI 3.0 face and the
+/// exporter both take them from here.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TrailingVrs {
+    pub time: u32,
+    pub first_event_indicator: u32,
+    pub event_indicators: u32,
+}
+
+impl TrailingVrs {
+    pub const fn of(variable_count: usize, event_indicators: usize) -> TrailingVrs {
+        TrailingVrs {
+            time: variable_count as u32,
+            first_event_indicator: variable_count as u32 + 1,
+            event_indicators: event_indicators as u32,
+        }
+    }
+    /// The event indicator (0-based) that `vr` designates, if it is one.
+    pub fn event_indicator(&self, vr: u32) -> Option<usize> {
+        vr.checked_sub(self.first_event_indicator)
+            .filter(|&i| i < self.event_indicators)
+            .map(|i| i as usize)
+    }
+    /// The variable name of event indicator i (0-based): `eventIndicator.<i + 1>`.
+    pub fn event_indicator_name(i: usize) -> String {
+        format!("eventIndicator.{}", i + 1)
+    }
+    /// The variable name of the independent variable.
+    pub const TIME_NAME: &'static str = "time";
+}
+
 /// Upper bound on the number of continuous states of any model (stack buffers of the
 /// Get of state and derivative variables).
 pub const MAX_ME_STATES: usize = 1024;

@@ -24,6 +24,14 @@ pub struct FmuDescriptor {
     pub directional_derivatives: bool,
 }
 
+impl FmuDescriptor {
+    /// The value references of the independent variable and the event indicators, after
+    /// every variable (FMI 3.0 lists them as variables).
+    pub fn trailing_vrs(&self) -> crate::dyn_model::TrailingVrs {
+        crate::dyn_model::TrailingVrs::of(self.variables.len(), self.me.event_indicators.len())
+    }
+}
+
 /// The Model Exchange part of a model's description.
 #[derive(Debug, Clone, Default)]
 pub struct MeDescription {
