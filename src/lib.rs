@@ -3,9 +3,10 @@
 //!
 //! Layout: the physics and control core (`plant`, `controller`, `closed_loop`, `presets`,
 //! `ode`) is plain safe Rust that knows nothing of FMI. `fmus` wraps the core into the four
-//! FMU models, each with one variable table (`variables`). `fmi2` is the only module with
-//! `unsafe` code: the C ABI, the state machine, logging and snapshots (and the test support
-//! behind the feature `test-support`). `signals` holds what plant and controller exchange.
+//! FMU models, each with one variable table (`variables`). The FMI layer, `fmi2` (the
+//! generic core and the FMI 2.0 face) and `fmi3` (the FMI 3.0 face over that core), is the
+//! only code with `unsafe`: the C ABI, the state machines, logging and snapshots (and the
+//! test support behind the feature `test-support`). `signals` holds what plant and controller exchange.
 #![deny(unsafe_code)]
 // model.md equation numbers such as [M7] are citations, not links
 #![allow(rustdoc::broken_intra_doc_links)]
@@ -16,6 +17,8 @@ pub mod dual;
 pub mod dyn_model;
 #[allow(unsafe_code)]
 pub mod fmi2;
+#[allow(unsafe_code)]
+pub mod fmi3;
 pub mod fmus;
 pub mod math;
 pub mod model;

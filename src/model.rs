@@ -288,6 +288,21 @@ pub enum ModelError {
     SingularControl { t: f64, denominator: f64 },
 }
 
+impl ModelError {
+    /// Whether the error stops a running model at its last consistent point (a barrier
+    /// crossing, a stroke end, a non-finite value, a singular control law: Discard in
+    /// FMI 2.0, an event in FMI 3.0), rather than refusing a configuration (an invalid or
+    /// out-of-range parameter, an infeasible start: Error).
+    pub fn stops_the_model(&self) -> bool {
+        !matches!(
+            self,
+            ModelError::InvalidParameter { .. }
+                | ModelError::OutOfRange { .. }
+                | ModelError::InfeasibleStart { .. }
+        )
+    }
+}
+
 /// What the controller FMU's measurement inputs (x_meas, v_meas, a_meas, PL_meas) had done
 /// when a barrier was crossed.
 #[derive(Debug, Clone, Copy, PartialEq)]

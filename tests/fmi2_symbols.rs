@@ -1,4 +1,4 @@
-//! The shipped libraries export exactly the 44 FMI 2.0 functions (CS and ME) and depend on nothing
+//! The shipped libraries export exactly the 44 FMI 2.0 functions (CS and ME) and the 75 FMI 3.0 ones and depend on nothing
 //! beyond the platform's C runtime (checklist sections 0-1; importers.md section 4):
 //!
 //! - linux64 and aarch64 `.so`: dynamic symbols and NEEDED entries (`readelf`), every
@@ -108,7 +108,8 @@ fn tool(name: &str, args: &[&str], file: &Path) -> String {
     String::from_utf8(out.stdout).expect("utf-8 output")
 }
 
-/// The exported names are exactly the 44 FMI 2.0 functions (CS and ME).
+/// The exported names are exactly the 44 FMI 2.0 functions (CS and ME) and the 75 of the
+/// FMI 3.0 headers.
 fn assert_exactly_fmi2(platform: &str, exported: &[String]) {
     let mut fmi2 = BTreeSet::new();
     for name in exported {
@@ -117,8 +118,13 @@ fn assert_exactly_fmi2(platform: &str, exported: &[String]) {
             "{platform}: {name} exported twice"
         );
     }
-    let expected: BTreeSet<String> = EXPORTED_FUNCTIONS.iter().map(|s| s.to_string()).collect();
-    assert_eq!(expected.len(), 44); // 25 common + 9 Co-Simulation + 10 Model Exchange
+    let expected: BTreeSet<String> = EXPORTED_FUNCTIONS
+        .iter()
+        .chain(servo_fmu::fmi3::EXPORTED_FUNCTIONS.iter())
+        .map(|s| s.to_string())
+        .collect();
+    // FMI 2.0: 25 common + 9 Co-Simulation + 10 Model Exchange; FMI 3.0: the headers' 75
+    assert_eq!(expected.len(), 44 + 75);
     let missing: Vec<_> = expected.difference(&fmi2).collect();
     // anything else (Rust cdylibs export only #[no_mangle] items) a host could trip over
     let extra: Vec<_> = fmi2.difference(&expected).collect();
@@ -252,7 +258,7 @@ fn check_glibc_floor(platform: &str, floor: (u32, u32)) {
 }
 
 #[test]
-fn linux64_exports_exactly_the_44_fmi2_functions() {
+fn linux64_exports_exactly_the_fmi2_and_fmi3_functions() {
     check_elf_exports("linux64", &host_library());
 }
 
@@ -263,7 +269,7 @@ fn linux64_depends_only_on_the_c_runtime() {
 }
 
 #[test]
-fn aarch64_exports_exactly_the_44_fmi2_functions() {
+fn aarch64_exports_exactly_the_fmi2_and_fmi3_functions() {
     let so = cross_library("aarch64");
     let header = tool("readelf", &["-h"], &so);
     assert!(header.contains("AArch64"), "not an AArch64 ELF:\n{header}");
@@ -324,7 +330,7 @@ fn pe_tables(dll: &Path) -> (BTreeMap<String, BTreeSet<String>>, Vec<String>) {
 }
 
 #[test]
-fn win64_exports_exactly_the_44_fmi2_functions() {
+fn win64_exports_exactly_the_fmi2_and_fmi3_functions() {
     let (_, exports) = pe_tables(&cross_library("win64"));
     assert_exactly_fmi2("win64", &exports);
 }

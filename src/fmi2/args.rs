@@ -9,7 +9,7 @@ use super::state::Function;
 use std::any::Any;
 
 /// The text of a caught panic.
-pub(super) fn panic_message(payload: &(dyn Any + Send)) -> &str {
+pub(crate) fn panic_message(payload: &(dyn Any + Send)) -> &str {
     payload
         .downcast_ref::<&str>()
         .copied()
@@ -93,7 +93,7 @@ fn bad_array(
 ///
 /// # Safety
 /// As for [`slice_in`].
-pub(super) unsafe fn array_in<'a, T>(
+pub(crate) unsafe fn array_in<'a, T>(
     inst: &Instance,
     f: Function,
     name: &str,
@@ -109,7 +109,7 @@ pub(super) unsafe fn array_in<'a, T>(
 ///
 /// # Safety
 /// As for [`slice_out`].
-pub(super) unsafe fn array_out<'a, T>(
+pub(crate) unsafe fn array_out<'a, T>(
     inst: &Instance,
     f: Function,
     name: &str,
@@ -125,7 +125,7 @@ pub(super) unsafe fn array_out<'a, T>(
 ///
 /// # Safety
 /// As for [`out_ref`].
-pub(super) unsafe fn pointer_out<'a, T>(
+pub(crate) unsafe fn pointer_out<'a, T>(
     inst: &Instance,
     f: Function,
     name: &str,
@@ -135,6 +135,6 @@ pub(super) unsafe fn pointer_out<'a, T>(
     unsafe { out_ref(p) }.map_err(|why| bad_pointer(inst, f, name, why))
 }
 
-pub(super) fn bad_pointer(inst: &Instance, f: Function, name: &str, why: &str) -> Failure {
+pub(crate) fn bad_pointer(inst: &Instance, f: Function, name: &str, why: &str) -> Failure {
     inst.error(f, format_args!("argument {name} is {why}"))
 }

@@ -22,6 +22,7 @@
 #![allow(non_snake_case)]
 
 use super::args::{array_in, array_out, bad_pointer, panic_message, pointer_out};
+use super::face::Version;
 use super::instance::Instance;
 use super::logger::Logger;
 use super::outcome::{Done, Outcome, Status};
@@ -34,20 +35,29 @@ use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
-const COMPONENT_COOKIE: u64 = u64::from_le_bytes(*b"SRVOINST");
+pub(crate) const COMPONENT_COOKIE: u64 = u64::from_le_bytes(*b"SRVOINST");
 
 /// What an `fmi2Component` points to. `#[repr(C)]`: the cookie is the first word.
 #[repr(C)]
-struct Component {
-    cookie: u64,
-    instance: Instance,
+pub(crate) struct Component {
+    pub(crate) cookie: u64,
+    pub(crate) instance: Instance,
     /// FMU states created by this instance (freed at the latest with the instance).
-    owned_states: Vec<*mut Snapshot>,
+    pub(crate) owned_states: Vec<*mut Snapshot>,
 }
 
 impl Component {
+    /// A new component around `instance`; the pointer the master receives.
+    pub(crate) fn boxed(instance: Instance) -> *mut std::ffi::c_void {
+        Box::into_raw(Box::new(Component {
+            cookie: COMPONENT_COOKIE,
+            instance,
+            owned_states: Vec::new(),
+        })) as *mut std::ffi::c_void
+    }
+
     /// Takes ownership of a new FMU state; the pointer the master receives.
-    fn own(&mut self, s: Snapshot) -> fmi2FMUstate {
+    pub(crate) fn own(&mut self, s: Snapshot) -> fmi2FMUstate {
         let p = Box::into_raw(Box::new(s));
         self.owned_states.push(p);
         p as fmi2FMUstate
@@ -84,7 +94,7 @@ pub type Registry = &'static [ModelEntry];
 ///
 /// # Safety
 /// `c` is NULL or points to at least 8 readable bytes (FMI contract: a live instance).
-unsafe fn component_ptr(c: fmi2Component) -> Option<*mut Component> {
+pub(crate) unsafe fn component_ptr(c: fmi2Component) -> Option<*mut Component> {
     let p = c as *mut Component;
     if p.is_null() || !p.is_aligned() {
         return None;
@@ -107,26 +117,52 @@ unsafe fn guard(
     body: impl FnOnce(&mut Component) -> Outcome,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
+    unsafe { guard_version(c, f, Version::Fmi2, body) }.into()
+}
+
+/// [`guard`] for the functions of one FMI version (also the FMI 3.0 face's): an instance
+/// of the other version (an `fmi2Component` passed to an fmi3 function, or the reverse) is
+/// refused with a logged Error.
+///
+/// # Safety
+/// `c` is NULL or a live instance of this library, not used concurrently.
+pub(crate) unsafe fn guard_version(
+    c: *mut std::ffi::c_void,
+    f: Function,
+    version: Version,
+    body: impl FnOnce(&mut Component) -> Outcome,
+) -> Status {
+    // SAFETY: forwarded contract.
     let Some(p) = (unsafe { component_ptr(c) }) else {
-        return fmi2Status::fmi2Error;
+        return Status::Error;
     };
     let result = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `p` is a live component, and FMI forbids concurrent calls on one
         // instance, so this is the only reference to it.
         let comp = unsafe { &mut *p };
+        if comp.instance.face().version != version {
+            let r: Outcome = Err(comp.instance.error(
+                f,
+                format_args!(
+                    "called with an instance of FMI {:?} (from the other version's Instantiate function); nothing was done",
+                    comp.instance.face().version
+                ),
+            ));
+            return r;
+        }
         let outcome = body(comp);
         comp.instance.settle(&outcome);
         outcome
     }));
     match result {
-        Ok(outcome) => Status::from(outcome).into(),
+        Ok(outcome) => Status::from(outcome),
         Err(payload) => {
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 // SAFETY: the closure's reference ended with the unwind; `p` is still live.
                 let comp = unsafe { &mut *p };
                 comp.instance.after_panic(f, panic_message(&*payload));
             }));
-            fmi2Status::fmi2Error
+            Status::Error
         }
     }
 }
@@ -136,7 +172,7 @@ unsafe fn guard(
 ///
 /// # Safety
 /// `s` is non-NULL and, if not one of `comp`'s own states, a live state of this library.
-unsafe fn resolve<'a>(
+pub(crate) unsafe fn resolve<'a>(
     comp: &mut Component,
     f: Function,
     s: fmi2FMUstate,
@@ -407,11 +443,7 @@ unsafe fn instantiate_checked(
     } else {
         Instance::new(model, guid, logger, resource_path)
     };
-    Box::into_raw(Box::new(Component {
-        cookie: COMPONENT_COOKIE,
-        instance,
-        owned_states: Vec::new(),
-    })) as fmi2Component
+    Component::boxed(instance) as fmi2Component
 }
 
 /// `fmi2FreeInstance`: frees the instance and the FMU states it created. NULL: no-op.
@@ -420,6 +452,16 @@ unsafe fn instantiate_checked(
 /// `c` is NULL or a live instance, not used afterwards.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    // SAFETY: forwarded contract.
+    unsafe { free_component(c) }
+}
+
+/// Frees the component behind `c` if its state table allows it (FreeInstance is legal in
+/// every state but one that is mid-call); NULL or a foreign pointer: nothing.
+///
+/// # Safety
+/// `c` is NULL or a live instance of this library, not used afterwards.
+pub(crate) unsafe fn free_component(c: *mut std::ffi::c_void) {
     // SAFETY: forwarded contract.
     let Some(p) = (unsafe { component_ptr(c) }) else {
         return;
@@ -634,19 +676,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     let f = Function::GetFMUstate;
-    guarded!(c, f, |comp| {
-        // SAFETY: contract.
-        let slot = unsafe { pointer_out(&comp.instance, f, "FMUstate", FMUstate) }?;
-        if slot.is_null() {
-            let s = comp.instance.get_fmu_state()?;
-            *slot = comp.own(s);
-            Ok(Done::Ok)
-        } else {
-            // SAFETY: contract: a non-NULL state is a live state of this FMU.
-            let s = unsafe { resolve(comp, f, *slot) }?;
-            comp.instance.get_fmu_state_into(s)
-        }
-    })
+    // SAFETY: forwarded contract (as documented above).
+    guarded!(c, f, |comp| unsafe { fmu_state::get(comp, f, FMUstate) })
 }
 
 /// `fmi2SetFMUstate`: restores a state (also from StepFailed and Error).
@@ -656,14 +687,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     let f = Function::SetFMUstate;
-    guarded!(c, f, |comp| {
-        if FMUstate.is_null() {
-            return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
-        }
-        // SAFETY: contract.
-        let s = unsafe { resolve(comp, f, FMUstate) }?;
-        comp.instance.set_fmu_state(s)
-    })
+    // SAFETY: forwarded contract (as documented above).
+    guarded!(c, f, |comp| unsafe { fmu_state::set(comp, f, FMUstate) })
 }
 
 /// `fmi2FreeFMUstate`: frees a state this instance created and sets `*FMUstate = NULL`
@@ -678,9 +703,120 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     let f = Function::FreeFMUstate;
-    guarded!(c, f, |comp| {
+    // SAFETY: forwarded contract (as documented above).
+    guarded!(c, f, |comp| unsafe { fmu_state::free(comp, f, FMUstate) })
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// `c` is NULL or a live instance; `FMUstate` a live state of this FMU; `size` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    let f = Function::SerializedFMUstateSize;
+    // SAFETY: forwarded contract (as documented above).
+    guarded!(c, f, |comp| unsafe {
+        fmu_state::size(comp, f, FMUstate, size)
+    })
+}
+
+/// `fmi2SerializeFMUstate`: `size` must equal `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// `c` is NULL or a live instance; `FMUstate` a live state of this FMU; `serializedState`
+/// has room for `size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    let f = Function::SerializeFMUstate;
+    // SAFETY: forwarded contract (as documented above).
+    guarded!(c, f, |comp| unsafe {
+        fmu_state::serialize(comp, f, FMUstate, serializedState, size)
+    })
+}
+
+/// `fmi2DeSerializeFMUstate`: `*FMUstate == NULL` allocates a new state, else it is
+/// overwritten. Refuses (fmi2Error) anything that is not an intact image of this model.
+///
+/// # Safety
+/// `c` is NULL or a live instance; `serializedState` holds `size` bytes; `FMUstate` is NULL
+/// or points to an `fmi2FMUstate` that is NULL or a live state of this FMU.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let f = Function::DeSerializeFMUstate;
+    // SAFETY: forwarded contract (as documented above).
+    guarded!(c, f, |comp| unsafe {
+        fmu_state::deserialize(comp, f, serializedState, size, FMUstate)
+    })
+}
+
+/// The bodies of the FMU-state functions, shared by the FMI 2.0 and FMI 3.0 exports (the
+/// argument names of messages through the instance's face).
+pub(crate) mod fmu_state {
+    use super::*;
+
+    /// The body of `fmi2GetFMUstate` (and of its FMI 3.0 twin).
+    ///
+    /// # Safety
+    /// As for `fmi2GetFMUstate`.
+    pub(crate) unsafe fn get(
+        comp: &mut Component,
+        f: Function,
+        FMUstate: *mut fmi2FMUstate,
+    ) -> Outcome {
+        let state_arg = (comp.instance.face().arg)("FMUstate");
         // SAFETY: contract.
-        let slot = unsafe { pointer_out(&comp.instance, f, "FMUstate", FMUstate) }?;
+        let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
+        if slot.is_null() {
+            let s = comp.instance.get_fmu_state()?;
+            *slot = comp.own(s);
+            Ok(Done::Ok)
+        } else {
+            // SAFETY: contract: a non-NULL state is a live state of this FMU.
+            let s = unsafe { resolve(comp, f, *slot) }?;
+            comp.instance.get_fmu_state_into(s)
+        }
+    }
+
+    /// The body of `fmi2SetFMUstate` (and of its FMI 3.0 twin).
+    ///
+    /// # Safety
+    /// As for `fmi2SetFMUstate`.
+    pub(crate) unsafe fn set(comp: &mut Component, f: Function, FMUstate: fmi2FMUstate) -> Outcome {
+        let state_arg = (comp.instance.face().arg)("FMUstate");
+        if FMUstate.is_null() {
+            return Err(bad_pointer(&comp.instance, f, state_arg, "NULL"));
+        }
+        // SAFETY: contract.
+        let s = unsafe { resolve(comp, f, FMUstate) }?;
+        comp.instance.set_fmu_state(s)
+    }
+
+    /// The body of `fmi2FreeFMUstate` (and of its FMI 3.0 twin).
+    ///
+    /// # Safety
+    /// As for `fmi2FreeFMUstate`.
+    pub(crate) unsafe fn free(
+        comp: &mut Component,
+        f: Function,
+        FMUstate: *mut fmi2FMUstate,
+    ) -> Outcome {
+        let state_arg = (comp.instance.face().arg)("FMUstate");
+        // SAFETY: contract.
+        let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
         if slot.is_null() {
             comp.instance.begin(f)?;
             return Ok(Done::Ok);
@@ -705,23 +841,21 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
             *slot = ptr::null_mut();
         }
         status
-    })
-}
+    }
 
-/// `fmi2SerializedFMUstateSize`.
-///
-/// # Safety
-/// `c` is NULL or a live instance; `FMUstate` a live state of this FMU; `size` NULL or writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    c: fmi2Component,
-    FMUstate: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    let f = Function::SerializedFMUstateSize;
-    guarded!(c, f, |comp| {
+    /// The body of `fmi2SerializedFMUstateSize` (and of its FMI 3.0 twin).
+    ///
+    /// # Safety
+    /// As for `fmi2SerializedFMUstateSize`.
+    pub(crate) unsafe fn size(
+        comp: &mut Component,
+        f: Function,
+        FMUstate: fmi2FMUstate,
+        size: *mut usize,
+    ) -> Outcome {
+        let state_arg = (comp.instance.face().arg)("FMUstate");
         if FMUstate.is_null() {
-            return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
+            return Err(bad_pointer(&comp.instance, f, state_arg, "NULL"));
         }
         // SAFETY: contract.
         let size = unsafe { pointer_out(&comp.instance, f, "size", size) }?;
@@ -729,25 +863,22 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         let s = unsafe { resolve(comp, f, FMUstate) }?;
         *size = comp.instance.serialize_fmu_state(f, s)?.len();
         Ok(Done::Ok)
-    })
-}
+    }
 
-/// `fmi2SerializeFMUstate`: `size` must equal `fmi2SerializedFMUstateSize`.
-///
-/// # Safety
-/// `c` is NULL or a live instance; `FMUstate` a live state of this FMU; `serializedState`
-/// has room for `size` bytes.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
-    c: fmi2Component,
-    FMUstate: fmi2FMUstate,
-    serializedState: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    let f = Function::SerializeFMUstate;
-    guarded!(c, f, |comp| {
+    /// The body of `fmi2SerializeFMUstate` (and of its FMI 3.0 twin).
+    ///
+    /// # Safety
+    /// As for `fmi2SerializeFMUstate`.
+    pub(crate) unsafe fn serialize(
+        comp: &mut Component,
+        f: Function,
+        FMUstate: fmi2FMUstate,
+        serializedState: *mut fmi2Byte,
+        size: usize,
+    ) -> Outcome {
+        let state_arg = (comp.instance.face().arg)("FMUstate");
         if FMUstate.is_null() {
-            return Err(bad_pointer(&comp.instance, f, "FMUstate", "NULL"));
+            return Err(bad_pointer(&comp.instance, f, state_arg, "NULL"));
         }
         // SAFETY: contract: room for `size` bytes.
         let out = unsafe {
@@ -767,31 +898,28 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
             return Err(comp.instance.error(
                 f,
                 format_args!(
-                    "size = {size} but the serialized state has {} bytes (see fmi2SerializedFMUstateSize)",
-                    bytes.len()
+                    "size = {size} but the serialized state has {} bytes (see {})",
+                    bytes.len(),
+                    comp.instance.fname(Function::SerializedFMUstateSize)
                 ),
             ));
         }
         out.copy_from_slice(&bytes);
         Ok(Done::Ok)
-    })
-}
+    }
 
-/// `fmi2DeSerializeFMUstate`: `*FMUstate == NULL` allocates a new state, else it is
-/// overwritten. Refuses (fmi2Error) anything that is not an intact image of this model.
-///
-/// # Safety
-/// `c` is NULL or a live instance; `serializedState` holds `size` bytes; `FMUstate` is NULL
-/// or points to an `fmi2FMUstate` that is NULL or a live state of this FMU.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-    c: fmi2Component,
-    serializedState: *const fmi2Byte,
-    size: usize,
-    FMUstate: *mut fmi2FMUstate,
-) -> fmi2Status {
-    let f = Function::DeSerializeFMUstate;
-    guarded!(c, f, |comp| {
+    /// The body of `fmi2DeSerializeFMUstate` (and of its FMI 3.0 twin).
+    ///
+    /// # Safety
+    /// As for `fmi2DeSerializeFMUstate`.
+    pub(crate) unsafe fn deserialize(
+        comp: &mut Component,
+        f: Function,
+        serializedState: *const fmi2Byte,
+        size: usize,
+        FMUstate: *mut fmi2FMUstate,
+    ) -> Outcome {
+        let state_arg = (comp.instance.face().arg)("FMUstate");
         // SAFETY: contract: `size` readable bytes.
         let bytes = unsafe {
             array_in(
@@ -804,7 +932,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             )
         }?;
         // SAFETY: contract.
-        let slot = unsafe { pointer_out(&comp.instance, f, "FMUstate", FMUstate) }?;
+        let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
         if slot.is_null() {
             let s = comp.instance.deserialize_fmu_state(bytes)?;
             *slot = comp.own(s);
@@ -814,7 +942,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             let s = unsafe { resolve(comp, f, *slot) }?;
             comp.instance.deserialize_fmu_state_into(bytes, s)
         }
-    })
+    }
 }
 
 // ===== derivatives and capabilities not offered =======================================================

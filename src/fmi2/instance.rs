@@ -9,6 +9,7 @@
 //! argument / value reference / value.
 
 use super::clock::{time_tolerance, Clock};
+use super::face::{Face, Version, FMI2};
 use super::layer::{Interface, LayerState};
 use super::logger::{Category, Logger};
 use super::outcome::{Done, Failure, Outcome, Status};
@@ -16,7 +17,7 @@ use super::snapshot::{self, Snapshot};
 use super::state::{settable, Function, MachineState};
 use super::types;
 use super::uri::ResourcePath;
-use crate::dyn_model::{AccessError, DynModel};
+use crate::dyn_model::{AccessError, DynModel, TrailingVrs};
 use crate::model::{MeKind, ModelError, ModelWarning, StepResult};
 use crate::variables::{check_range, Causality, VarMeta, VarType};
 use std::fmt;
@@ -30,6 +31,24 @@ pub struct Instance {
     pub(super) layer: LayerState,
     /// Value references of the Real outputs (checked for finiteness after every step).
     pub(super) outputs: Vec<u32>,
+    /// The FMI version's names and state tables ([`super::face`]).
+    pub(super) face: &'static Face,
+    /// FMI 3.0 Co-Simulation: the importer uses Event Mode (`eventModeUsed`), and lets
+    /// `fmi3DoStep` return early at an event (`earlyReturnAllowed`). False in FMI 2.0.
+    pub(crate) event_mode_used: bool,
+    pub(crate) early_return_allowed: bool,
+    /// FMI 3.0 Co-Simulation: why the model stopped in a step that returned early (the
+    /// next `fmi3UpdateDiscreteStates` asks to terminate).
+    pub(crate) pending_stop: Option<String>,
+}
+
+/// The out-arguments of `fmi3DoStep`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepReport {
+    pub event_handling_needed: bool,
+    pub terminate_simulation: bool,
+    pub early_return: bool,
+    pub last_successful_time: f64,
 }
 
 /// The most internal solver steps one `fmi2DoStep` may take (`h / Model::solver_step`):
@@ -46,11 +65,13 @@ enum Operand {
     State(usize),
 }
 
-fn type_name(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Boolean => "Boolean",
+fn type_name(version: Version, t: VarType) -> &'static str {
+    match (version, t) {
+        (Version::Fmi2, VarType::Real) => "Real",
+        (Version::Fmi2, VarType::Integer) => "Integer",
+        (Version::Fmi3, VarType::Real) => "Float64",
+        (Version::Fmi3, VarType::Integer) => "Int32",
+        (_, VarType::Boolean) => "Boolean",
     }
 }
 
@@ -84,7 +105,46 @@ impl Instance {
             resource,
             layer: LayerState::default(),
             outputs,
+            face: &FMI2,
+            event_mode_used: false,
+            early_return_allowed: false,
+            pending_stop: None,
         }
+    }
+
+    /// A new instance of `interface` under another face (FMI 3.0), in state Instantiated.
+    pub fn new_with_face(
+        face: &'static Face,
+        interface: Interface,
+        model: Box<dyn DynModel>,
+        guid: String,
+        logger: Logger,
+        resource: Option<ResourcePath>,
+    ) -> Instance {
+        let mut i = Instance::new(model, guid, logger, resource);
+        i.face = face;
+        i.layer.interface = interface;
+        i
+    }
+
+    /// The face (FMI version) this instance serves.
+    pub fn face(&self) -> &'static Face {
+        self.face
+    }
+
+    /// The exported C name of `f` under this instance's face.
+    pub fn fname(&self, f: Function) -> &'static str {
+        (self.face.name)(f)
+    }
+
+    /// The name of the current state under this instance's face.
+    pub(crate) fn machine_name(&self) -> &'static str {
+        (self.face.state_name)(self.layer.machine)
+    }
+
+    /// The name of this instance's interface under its face.
+    pub(crate) fn interface_name(&self) -> &'static str {
+        (self.face.interface_name)(self.layer.interface)
     }
 
     // ----- accessors -------------------------------------------------------------------
@@ -145,27 +205,30 @@ impl Instance {
     /// Logs an error `"<function>: <message>"`; the [`Failure`] to return with it.
     pub fn error(&self, f: Function, args: fmt::Arguments<'_>) -> Failure {
         self.logger
-            .status(Status::Error, format_args!("{f}: {args}"));
+            .status(Status::Error, format_args!("{}: {args}", self.fname(f)));
         Failure::Error
     }
 
     /// Logs why a request could not be completed; the [`Failure`] to return with it.
     pub fn discard(&self, f: Function, args: fmt::Arguments<'_>) -> Failure {
         self.logger
-            .status(Status::Discard, format_args!("{f}: {args}"));
+            .status(Status::Discard, format_args!("{}: {args}", self.fname(f)));
         Failure::Discard
     }
 
     /// Logs a warning; the [`Done`] to return with it.
     pub fn warning(&self, f: Function, args: fmt::Arguments<'_>) -> Done {
         self.logger
-            .status(Status::Warning, format_args!("{f}: {args}"));
+            .status(Status::Warning, format_args!("{}: {args}", self.fname(f)));
         Done::Warning
     }
 
     fn info(&self, f: Function, args: fmt::Arguments<'_>) {
-        self.logger
-            .log(Status::Ok, Category::Events, format_args!("{f}: {args}"));
+        self.logger.log(
+            Status::Ok,
+            Category::Events,
+            format_args!("{}: {args}", self.fname(f)),
+        );
     }
 
     /// The state-table check of the instance's interface (Co-Simulation:
@@ -173,25 +236,23 @@ impl Instance {
     /// `Err(Error)` (logged) if `f` is illegal now.
     pub fn begin(&self, f: Function) -> Outcome<()> {
         let s = self.layer.machine;
-        let (allowed, of_interface) = match self.layer.interface {
-            Interface::CoSimulation => (f.allowed_in(s), super::me_state::is_cs_function(f)),
-            Interface::ModelExchange => (
-                f.me_rule().allowed.contains(s),
-                super::me_state::is_me_function(f),
-            ),
-        };
-        if allowed {
+        let i = self.layer.interface;
+        if (self.face.allowed)(i, f, s) {
             Ok(())
-        } else if !of_interface {
+        } else if !(self.face.of_interface)(i, f) {
             Err(self.error(
                 f,
                 format_args!(
-                    "illegal call in state {s}: not a function of the interface this instance was instantiated for ({})",
-                    self.layer.interface.name()
+                    "illegal call in state {}: not a function of the interface this instance was instantiated for ({})",
+                    self.machine_name(),
+                    self.interface_name()
                 ),
             ))
         } else {
-            Err(self.error(f, format_args!("illegal call in state {s}")))
+            Err(self.error(
+                f,
+                format_args!("illegal call in state {}", self.machine_name()),
+            ))
         }
     }
 
@@ -202,10 +263,7 @@ impl Instance {
 
     /// The settability phase of the current state (rules 1-3 of the interface).
     fn phase(&self) -> Option<super::state::Phase> {
-        match self.layer.interface {
-            Interface::CoSimulation => self.layer.machine.phase(),
-            Interface::ModelExchange => super::me_state::me_phase(self.layer.machine),
-        }
+        (self.face.phase)(self.layer.interface, self.layer.machine)
     }
 
     /// Called by the export layer after catching a panic inside `f`.
@@ -229,7 +287,15 @@ impl Instance {
         r
     }
 
-    fn lengths(&self, f: Function, nvr: usize, nvalues: usize) -> Outcome<()> {
+    /// A function this FMU refuses in every state, with the reason (FMI 3.0: configuration
+    /// mode without structural parameters, clocks, ...): Error.
+    pub fn refuse(&mut self, f: Function, why: &str) -> Outcome {
+        let r = Err(self.error(f, format_args!("{why}")));
+        self.settle(&r);
+        r
+    }
+
+    pub(crate) fn lengths(&self, f: Function, nvr: usize, nvalues: usize) -> Outcome<()> {
         if nvr == nvalues {
             Ok(())
         } else {
@@ -248,20 +314,36 @@ impl Instance {
         wanted: VarType,
         e: AccessError,
     ) -> Failure {
-        let n = self.model.variable_count();
+        let version = self.face.version;
+        let n = match version {
+            Version::Fmi2 => self.model.variable_count(),
+            Version::Fmi3 => {
+                let t = self.trailing_vrs();
+                (t.first_event_indicator + t.event_indicators) as usize
+            }
+        };
         match e {
-            AccessError::UnknownReference => self.error(
-                f,
-                format_args!("unknown value reference vr[{i}] = {vr} (this model has value references 0..{})", n.saturating_sub(1)),
-            ),
+            AccessError::UnknownReference => match self.trailing_name(vr) {
+                Some(name) => self.error(
+                    f,
+                    format_args!(
+                        "value reference vr[{i}] = {vr} ({name}) is a Float64 variable, not {}",
+                        type_name(version, wanted)
+                    ),
+                ),
+                None => self.error(
+                    f,
+                    format_args!("unknown value reference vr[{i}] = {vr} (this model has value references 0..{})", n.saturating_sub(1)),
+                ),
+            },
             AccessError::WrongType { actual } => {
                 let name = self.model.variable(vr).map_or("?", |(m, _)| m.name);
                 self.error(
                     f,
                     format_args!(
                         "value reference vr[{i}] = {vr} ({name}) is a {} variable, not {}",
-                        type_name(actual),
-                        type_name(wanted)
+                        type_name(version, actual),
+                        type_name(version, wanted)
                     ),
                 )
             }
@@ -413,6 +495,8 @@ impl Instance {
             match this.model.exit_initialization(t0) {
                 Ok(w) => {
                     this.layer.machine = match this.layer.interface {
+                        // FMI 3.0 with eventModeUsed: Event Mode first, then fmi3EnterStepMode
+                        Interface::CoSimulation if this.event_mode_used => MachineState::EventMode,
                         Interface::CoSimulation => MachineState::StepComplete,
                         Interface::ModelExchange => MachineState::EventMode,
                     };
@@ -442,6 +526,7 @@ impl Instance {
         let f = Function::Reset;
         self.call(f, |this| {
             this.model.reset();
+            this.pending_stop = None;
             this.layer = LayerState {
                 interface: this.layer.interface,
                 ..LayerState::default()
@@ -457,61 +542,140 @@ impl Instance {
     pub fn do_step(&mut self, tc: f64, h: f64, _no_set_prior: bool) -> Outcome {
         let f = Function::DoStep;
         self.call(f, |this| {
-            if !(h.is_finite() && h > 0.0) {
-                return Err(this.error(
-                    f,
-                    format_args!("communicationStepSize = {h} must be finite and > 0"),
-                ));
+            let now = this.check_step(f, tc, h)?;
+            let r = this.run_step(now, h);
+            let status = this.step_outcome(f, now, h, r)?;
+            this.complete_step(h);
+            Ok(status)
+        })
+    }
+
+    /// `fmi3DoStep`: as [`Self::do_step`], and with Event Mode used and early return
+    /// allowed a model stop (barrier crossing, stroke end, non-finite value) ends the step
+    /// early at the last consistent point instead of a Discard: `Ok` with `early_return`
+    /// and `event_handling_needed`; the reason is logged, and the next
+    /// `fmi3UpdateDiscreteStates` in Event Mode asks to terminate
+    /// ([`Self::update_discrete_states`]). Without either, the FMI 2.0 behaviour: Discard,
+    /// `terminate_simulation`, `last_successful_time` at the last consistent point.
+    pub fn do_step_fmi3(&mut self, tc: f64, h: f64, report: &mut StepReport) -> Outcome {
+        let f = Function::DoStep;
+        *report = StepReport {
+            last_successful_time: self.time(),
+            ..StepReport::default()
+        };
+        let r = self.call(f, |this| {
+            let now = this.check_step(f, tc, h)?;
+            let r = this.run_step(now, h);
+            match r {
+                Err(e) if e.stops_the_model() && this.event_mode_used && this.early_return_allowed => {
+                    let t_ok = this.consistent_time(now);
+                    this.layer.clock = Clock::new(t_ok);
+                    this.layer.last_successful_time = t_ok;
+                    this.layer.dirty = false;
+                    report.early_return = true;
+                    report.event_handling_needed = true;
+                    report.last_successful_time = t_ok;
+                    let w = this.warning(
+                        f,
+                        format_args!(
+                            "step [{now}, {}] s returned early at t = {t_ok} s: {e}. Event handling needed: \
+                             fmi3UpdateDiscreteStates will ask to terminate the simulation",
+                            now + h
+                        ),
+                    );
+                    this.pending_stop = Some(e.to_string());
+                    Ok(w)
+                }
+                r => {
+                    let status = this.step_outcome(f, now, h, r)?;
+                    this.complete_step(h);
+                    report.last_successful_time = this.layer.last_successful_time;
+                    Ok(status)
+                }
             }
-            let now = this.layer.clock.now();
-            let tol = time_tolerance(now, h);
-            if !tc.is_finite() || (tc - now).abs() > tol {
-                return Err(this.error(
+        });
+        if self.layer.machine == MachineState::StepFailed {
+            report.terminate_simulation = true;
+            report.last_successful_time = self.layer.last_successful_time;
+        }
+        r
+    }
+
+    /// The checks of a step request (h, the communication point, the stop time, the
+    /// internal step budget); the current time.
+    fn check_step(&self, f: Function, tc: f64, h: f64) -> Outcome<f64> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(self.error(
+                f,
+                format_args!("communicationStepSize = {h} must be finite and > 0"),
+            ));
+        }
+        let now = self.layer.clock.now();
+        let tol = time_tolerance(now, h);
+        if !tc.is_finite() || (tc - now).abs() > tol {
+            return Err(self.error(
+                f,
+                format_args!(
+                    "currentCommunicationPoint = {tc} does not match the FMU's time {now} (difference {:e} s, tolerance {tol:e} s)",
+                    tc - now
+                ),
+            ));
+        }
+        if let Some(stop) = self.layer.stop_time {
+            if now + h > stop + time_tolerance(stop, h) {
+                return Err(self.error(
                     f,
                     format_args!(
-                        "currentCommunicationPoint = {tc} does not match the FMU's time {now} (difference {:e} s, tolerance {tol:e} s)",
-                        tc - now
+                        "currentCommunicationPoint + communicationStepSize = {} exceeds the stop time {stop}",
+                        now + h
                     ),
                 ));
             }
-            if let Some(stop) = this.layer.stop_time {
-                if now + h > stop + time_tolerance(stop, h) {
-                    return Err(this.error(
-                        f,
-                        format_args!(
-                            "currentCommunicationPoint + communicationStepSize = {} exceeds the stop time {stop}",
-                            now + h
-                        ),
-                    ));
-                }
+        }
+        if let Some(step) = self.model.solver_step() {
+            if step > 0.0 && h / step > MAX_INTERNAL_STEPS {
+                return Err(self.error(
+                    f,
+                    format_args!(
+                        "communicationStepSize = {h} would take {:.3e} internal steps of the model's fixed step {step} s \
+                         (at most {MAX_INTERNAL_STEPS:e} per call); use a shorter communication step or a larger internal step",
+                        h / step
+                    ),
+                ));
             }
-            if let Some(step) = this.model.solver_step() {
-                if step > 0.0 && h / step > MAX_INTERNAL_STEPS {
-                    return Err(this.error(
-                        f,
-                        format_args!(
-                            "communicationStepSize = {h} would take {:.3e} internal steps of the model's fixed step {step} s \
-                             (at most {MAX_INTERNAL_STEPS:e} per call); use a shorter communication step or a larger internal step",
-                            h / step
-                        ),
-                    ));
-                }
+        }
+        Ok(now)
+    }
+
+    /// The model's step from `now` by `h`, with the output scan.
+    fn run_step(&mut self, now: f64, h: f64) -> StepResult {
+        // No `calculate_values` first: `Model::do_step` starts from the current inputs
+        // itself (a model with direct feedthrough evaluates it at the step's start), so
+        // the results do not depend on the master's Gets and nothing is evaluated twice.
+        let mut r = self.model.do_step(now, h);
+        if r.is_ok() {
+            if let Some(e) = self.non_finite_output(now + h) {
+                r = Err(e);
             }
-            // No `calculate_values` first: `Model::do_step` starts from the current inputs
-            // itself (a model with direct feedthrough evaluates it at the step's start), so
-            // the results do not depend on the master's Gets and nothing is evaluated twice.
-            let mut r = this.model.do_step(now, h);
-            if r.is_ok() {
-                if let Some(e) = this.non_finite_output(now + h) {
-                    r = Err(e);
-                }
-            }
-            let status = this.step_outcome(f, now, h, r)?;
-            this.layer.clock.advance(h);
-            this.layer.last_successful_time = this.layer.clock.now();
-            this.layer.dirty = false;
-            Ok(status)
-        })
+        }
+        r
+    }
+
+    /// After a successful step of `h`.
+    fn complete_step(&mut self, h: f64) {
+        self.layer.clock.advance(h);
+        self.layer.last_successful_time = self.layer.clock.now();
+        self.layer.dirty = false;
+    }
+
+    /// Where the model stands after a failed step from `now`.
+    fn consistent_time(&self, now: f64) -> f64 {
+        let t_ok = self.model.last_consistent_time();
+        if t_ok.is_finite() {
+            t_ok
+        } else {
+            now
+        }
     }
 
     /// The first Real output that is NaN or infinite (a safety net: a step the model
@@ -528,25 +692,25 @@ impl Instance {
     fn step_outcome(&mut self, f: Function, now: f64, h: f64, r: StepResult) -> Outcome {
         match r {
             Ok(w) => Ok(self.warning_status(f, w)),
-            Err(
-                e @ (ModelError::InvalidParameter { .. }
-                | ModelError::OutOfRange { .. }
-                | ModelError::InfeasibleStart { .. }),
-            ) => Err(self.error(f, format_args!("step [{now}, {}] s: {e}", now + h))),
+            Err(e) if !e.stops_the_model() => {
+                Err(self.error(f, format_args!("step [{now}, {}] s: {e}", now + h)))
+            }
             Err(e) => {
-                let mut t_ok = self.model.last_consistent_time();
-                if !t_ok.is_finite() {
-                    t_ok = now;
-                }
+                let t_ok = self.consistent_time(now);
                 self.layer.machine = MachineState::StepFailed;
                 self.layer.terminated = true;
                 self.layer.last_successful_time = t_ok;
                 Err(self.discard(
                     f,
                     format_args!(
-                        "step [{now}, {}] s stopped: {e}. The model stays at t = {t_ok} s \
-                         (fmi2Terminated = true, fmi2LastSuccessfulTime = {t_ok})",
-                        now + h
+                        "step [{now}, {}] s stopped: {e}. The model stays at t = {t_ok} s ({})",
+                        now + h,
+                        match self.face.version {
+                            Version::Fmi2 =>
+                                format!("fmi2Terminated = true, fmi2LastSuccessfulTime = {t_ok}"),
+                            Version::Fmi3 =>
+                                format!("terminateSimulation = true, lastSuccessfulTime = {t_ok}"),
+                        }
                     ),
                 ))
             }
@@ -612,7 +776,10 @@ impl Instance {
         self.call(f, |this| {
             this.lengths(f, vr.len(), out.len())?;
             let status = this.refresh(f)?;
-            if let Err((i, e)) = this.model.get_reals(vr, out) {
+            let n = this.model.variable_count();
+            if this.face.version == Version::Fmi3 && vr.iter().any(|&r| r as usize >= n) {
+                this.get_with_trailing(f, vr, out)?;
+            } else if let Err((i, e)) = this.model.get_reals(vr, out) {
                 return Err(this.access_error(f, i, vr[i], VarType::Real, e));
             }
             // a non-finite value (e.g. outputs after a failed step) comes with a Warning
@@ -631,6 +798,53 @@ impl Instance {
             }
             Ok(status)
         })
+    }
+
+    /// The value references after the variables (FMI 3.0): time and the event indicators.
+    pub fn trailing_vrs(&self) -> TrailingVrs {
+        TrailingVrs::of(self.model.variable_count(), self.model.me_sizes().1)
+    }
+
+    /// The name of a trailing value reference (FMI 3.0), if `vr` is one.
+    pub(crate) fn trailing_name(&self, vr: u32) -> Option<String> {
+        if self.face.version != Version::Fmi3 {
+            return None;
+        }
+        let t = self.trailing_vrs();
+        if vr == t.time {
+            Some(TrailingVrs::TIME_NAME.to_owned())
+        } else {
+            t.event_indicator(vr).map(TrailingVrs::event_indicator_name)
+        }
+    }
+
+    /// Get of Float64 values with time and event indicators among them (FMI 3.0).
+    fn get_with_trailing(&self, f: Function, vr: &[u32], out: &mut [f64]) -> Outcome<()> {
+        let t = self.trailing_vrs();
+        let mut z: Option<Vec<f64>> = None;
+        for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
+            if r == t.time {
+                *o = self.time();
+            } else if let Some(k) = t.event_indicator(r) {
+                if z.is_none() {
+                    let mut v = vec![0.0; t.event_indicators as usize];
+                    if let Err(e) = self.model.me_event_indicators(&mut v) {
+                        return Err(self.error(
+                            f,
+                            format_args!("event indicators at t = {} s: {e}", self.time()),
+                        ));
+                    }
+                    z = Some(v);
+                }
+                *o = z.as_ref().map_or(f64::NAN, |z| z[k]);
+            } else {
+                *o = self
+                    .model
+                    .get_real(r)
+                    .map_err(|e| self.access_error(f, i, r, VarType::Real, e))?;
+            }
+        }
+        Ok(())
     }
 
     pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome {
@@ -666,23 +880,30 @@ impl Instance {
 
     /// The models have no String variables: any value reference is unknown.
     pub fn get_string(&mut self, vr: &[u32]) -> Outcome {
-        self.no_strings(Function::GetString, vr)
+        self.absent_type(Function::GetString, "String", vr)
     }
 
     pub fn set_string(&mut self, vr: &[u32]) -> Outcome {
-        self.no_strings(Function::SetString, vr)
+        self.absent_type(Function::SetString, "String", vr)
     }
 
-    fn no_strings(&mut self, f: Function, vr: &[u32]) -> Outcome {
+    /// Get or Set `f` of a type no variable of this model has (String; FMI 3.0 also
+    /// Float32, the other integer types, Binary, Clock): `nvr = 0` is OK, any value
+    /// reference is an error naming it and what it really is.
+    pub fn absent_type(&mut self, f: Function, type_label: &str, vr: &[u32]) -> Outcome {
         self.call(f, |this| {
             if let Some(&r) = vr.first() {
-                let what = match this.model.variable(r) {
-                    Some((m, t)) => format!(" ({} is a {} variable)", m.name, type_name(t)),
-                    None => String::new(),
+                let version = this.face.version;
+                let what = match (this.model.variable(r), this.trailing_name(r)) {
+                    (Some((m, t)), _) => {
+                        format!(" ({} is a {} variable)", m.name, type_name(version, t))
+                    }
+                    (None, Some(name)) => format!(" ({name} is a Float64 variable)"),
+                    (None, None) => String::new(),
                 };
                 return Err(this.error(
                     f,
-                    format_args!("unknown value reference vr[0] = {r}: this model has no String variables{what}"),
+                    format_args!("unknown value reference vr[0] = {r}: this model has no {type_label} variables{what}"),
                 ));
             }
             Ok(Done::Ok)
@@ -704,6 +925,14 @@ impl Instance {
     ) -> Outcome<&'static VarMeta> {
         let state = self.layer.machine;
         let Some((meta, ty)) = self.model.variable(vr) else {
+            if let Some(name) = self.trailing_name(vr) {
+                return Err(self.error(
+                    f,
+                    format_args!(
+                        "valueReferences[{i}] = {vr} is {name}, which cannot be set (time is the independent variable, event indicators are computed); nothing was set"
+                    ),
+                ));
+            }
             return Err(self.access_error(f, i, vr, wanted, AccessError::UnknownReference));
         };
         if ty != wanted {
@@ -714,8 +943,8 @@ impl Instance {
             return Err(self.error(
                 f,
                 format_args!(
-                    "variable {} (vr {vr}, causality {:?}, variability {:?}) cannot be set in state {state}; nothing was set",
-                    meta.name, meta.causality, meta.variability
+                    "variable {} (vr {vr}, causality {:?}, variability {:?}) cannot be set in state {}; nothing was set",
+                    meta.name, meta.causality, meta.variability, (self.face.state_name)(state)
                 ),
             ));
         }
@@ -919,60 +1148,128 @@ impl Instance {
             return self.unsupported(f, "providesDirectionalDerivative");
         }
         self.call(f, |this| {
-            this.lengths(f, known.len(), dv_known.len())?;
-            this.lengths(f, unknown.len(), dv_unknown.len())?;
-            if this.layer.machine == MachineState::InitializationMode {
+            this.directional_state(f)?;
+            this.directional_product(f, unknown, known, dv_known, dv_unknown)
+        })
+    }
+
+    /// `fmi3GetAdjointDerivative`: `sensitivity = seed^T J`, J as for
+    /// [`Self::get_directional_derivative`] (rows: the unknowns, columns: the knowns), one
+    /// column per known from the same dual-number pass.
+    pub fn get_adjoint_derivative(
+        &mut self,
+        unknown: &[u32],
+        known: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Outcome {
+        let f = Function::GetAdjointDerivative;
+        if !self.model.provides_directional_derivative() {
+            return self.unsupported(f, "providesAdjointDerivatives");
+        }
+        self.call(f, |this| {
+            this.directional_state(f)?;
+            this.lengths(f, unknown.len(), seed.len())?;
+            this.lengths(f, known.len(), sensitivity.len())?;
+            if let Some((i, v)) = seed.iter().enumerate().find(|(_, v)| !v.is_finite()) {
                 return Err(this.error(
                     f,
                     format_args!(
-                        "not available in state {}: the directional derivatives are those of the equations after fmi2ExitInitializationMode (the Jacobian of the initial unknowns is not provided)",
-                        this.layer.machine
+                        "seed[{i}] = {v} (seed of unknowns[{i}] = {}) is not a finite number",
+                        unknown[i]
                     ),
                 ));
             }
-            let me = this.layer.interface == Interface::ModelExchange;
-            let (n_states, _) = this.model.me_sizes();
-            let n_table = this.model.variable_count();
-            let mut ds = vec![0.0; n_states];
-            let mut du = vec![0.0; n_table];
-            for (i, (&vr, &dv)) in known.iter().zip(dv_known).enumerate() {
-                let slot = this.directional_operand(f, "vKnown_ref", i, vr, me, true)?;
-                if !dv.is_finite() {
-                    return Err(this.error(
-                        f,
-                        format_args!(
-                            "dvKnown[{i}] = {dv} (seed of vKnown_ref[{i}] = {vr}) is not a finite number"
-                        ),
-                    ));
-                }
-                match slot {
-                    Operand::Row(r) => du[r] += dv,
-                    Operand::State(k) => ds[k] += dv,
-                }
+            let mut column = vec![0.0; unknown.len()];
+            let mut status = Done::Ok;
+            for (&k, out) in known.iter().zip(sensitivity.iter_mut()) {
+                status = status.worst(this.directional_product(
+                    f,
+                    unknown,
+                    std::slice::from_ref(&k),
+                    &[1.0],
+                    &mut column,
+                )?);
+                *out = column.iter().zip(seed).map(|(c, s)| c * s).sum();
             }
-            for (i, &vr) in unknown.iter().enumerate() {
-                this.directional_operand(f, "vUnknown_ref", i, vr, me, false)?;
-            }
-            let mut d_der = vec![0.0; n_states];
-            if let Err(e) = this
-                .model
-                .directional(!me, &ds, &du, &mut d_der, unknown, dv_unknown)
-            {
-                return Err(this.error(f, format_args!("at t = {} s: {e}", this.time())));
-            }
-            // as fmi2GetReal: a non-finite value (extreme seeds or states) comes with a Warning
-            if let Some((i, v)) = dv_unknown.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-                return Ok(this.warning(
+            Ok(status)
+        })
+    }
+
+    /// Directional and adjoint derivatives are not offered in Initialization Mode.
+    fn directional_state(&self, f: Function) -> Outcome<()> {
+        if self.layer.machine == MachineState::InitializationMode {
+            return Err(self.error(
+                f,
+                format_args!(
+                    "not available in state {}: the directional derivatives are those of the equations after {} (the Jacobian of the initial unknowns is not provided)",
+                    self.machine_name(),
+                    self.fname(Function::ExitInitializationMode)
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// `dv_unknown = J dv_known` (the body of the directional derivative; the state check
+    /// is the caller's).
+    fn directional_product(
+        &self,
+        f: Function,
+        unknown: &[u32],
+        known: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Outcome {
+        let arg = self.face.arg;
+        self.lengths(f, known.len(), dv_known.len())?;
+        self.lengths(f, unknown.len(), dv_unknown.len())?;
+        let me = self.layer.interface == Interface::ModelExchange;
+        let (n_states, _) = self.model.me_sizes();
+        let n_table = self.model.variable_count();
+        let mut ds = vec![0.0; n_states];
+        let mut du = vec![0.0; n_table];
+        for (i, (&vr, &dv)) in known.iter().zip(dv_known).enumerate() {
+            let slot = self.directional_operand(f, arg("vKnown_ref"), i, vr, me, true)?;
+            if !dv.is_finite() {
+                return Err(self.error(
                     f,
                     format_args!(
-                        "dvUnknown[{i}] = {v} (vUnknown_ref[{i}] = {}) is not a finite number (t = {} s)",
-                        unknown[i],
-                        this.time()
+                        "{}[{i}] = {dv} (seed of {}[{i}] = {vr}) is not a finite number",
+                        arg("dvKnown"),
+                        arg("vKnown_ref")
                     ),
                 ));
             }
-            Ok(Done::Ok)
-        })
+            match slot {
+                Operand::Row(r) => du[r] += dv,
+                Operand::State(k) => ds[k] += dv,
+            }
+        }
+        for (i, &vr) in unknown.iter().enumerate() {
+            self.directional_operand(f, arg("vUnknown_ref"), i, vr, me, false)?;
+        }
+        let mut d_der = vec![0.0; n_states];
+        if let Err(e) = self
+            .model
+            .directional(!me, &ds, &du, &mut d_der, unknown, dv_unknown)
+        {
+            return Err(self.error(f, format_args!("at t = {} s: {e}", self.time())));
+        }
+        // as fmi2GetReal: a non-finite value (extreme seeds or states) comes with a Warning
+        if let Some((i, v)) = dv_unknown.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Ok(self.warning(
+                f,
+                format_args!(
+                    "{}[{i}] = {v} ({}[{i}] = {}) is not a finite number (t = {} s)",
+                    arg("dvUnknown"),
+                    arg("vUnknown_ref"),
+                    unknown[i],
+                    self.time()
+                ),
+            ));
+        }
+        Ok(Done::Ok)
     }
 
     /// Classifies operand `i` of fmi2GetDirectionalDerivative: a known (`known`) must be a
@@ -1149,8 +1446,8 @@ impl Instance {
                 f,
                 format_args!(
                     "the FMU state was taken from an instance of {}, this instance serves {}",
-                    s.layer.interface.name(),
-                    self.layer.interface.name()
+                    (self.face.interface_name)(s.layer.interface),
+                    self.interface_name()
                 ),
             ));
         }
@@ -1195,8 +1492,19 @@ impl Instance {
         let f = Function::SetFMUstate;
         self.call(f, |this| {
             this.check_snapshot(f, s)?;
+            if !(this.face.states)(s.layer.interface).contains(&s.layer.machine) {
+                return Err(this.error(
+                    f,
+                    format_args!(
+                        "the FMU state is in state {}, which is not a state of {}",
+                        (this.face.state_name)(s.layer.machine),
+                        this.interface_name()
+                    ),
+                ));
+            }
             this.model = s.model.clone_box();
             this.layer = s.layer.clone();
+            this.pending_stop = None;
             Ok(Done::Ok)
         })
     }
@@ -1248,8 +1556,19 @@ impl Instance {
                     "refused a serialized state of {} bytes: it was taken from an instance of {}, \
                      this instance serves {}",
                     bytes.len(),
-                    layer.interface.name(),
-                    self.layer.interface.name()
+                    (self.face.interface_name)(layer.interface),
+                    self.interface_name()
+                ),
+            ));
+        }
+        if !(self.face.states)(layer.interface).contains(&layer.machine) {
+            return Err(self.error(
+                f,
+                format_args!(
+                    "refused a serialized state of {} bytes: state {} is not a state of {}",
+                    bytes.len(),
+                    (self.face.state_name)(layer.machine),
+                    self.interface_name()
                 ),
             ));
         }

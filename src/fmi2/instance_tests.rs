@@ -148,6 +148,8 @@ fn call(inst: &mut Instance, f: Function, snap: &Snapshot, image: &[u8]) -> Stat
         F::GetEventIndicators => inst.get_event_indicators(&mut []),
         F::GetContinuousStates => inst.get_continuous_states(&mut []),
         F::GetNominalsOfContinuousStates => inst.get_nominals_of_continuous_states(&mut []),
+        // FMI 3.0 only (tested by the FMI 3.0 face's table tests)
+        _ => inst.unsupported(f, "an FMI 3.0 function"),
     };
     outcome.into()
 }

@@ -96,6 +96,16 @@ enum Sink {
         ),
         env: fmi2ComponentEnvironment,
     },
+    /// FMI 3.0's `fmi3LogMessageCallback` (not variadic: the message is passed as it is).
+    C3 {
+        logger: unsafe extern "C" fn(
+            *mut std::ffi::c_void,
+            std::ffi::c_int,
+            *const std::ffi::c_char,
+            *const std::ffi::c_char,
+        ),
+        env: *mut std::ffi::c_void,
+    },
     Rust(RustSink),
 }
 
@@ -156,6 +166,27 @@ impl Logger {
         Logger::with_sink(sink, instance_name, logging_on)
     }
 
+    /// From FMI 3.0's `logMessage` callback and `instanceEnvironment` (`None`: no logging).
+    pub fn from_fmi3(
+        logger: Option<
+            unsafe extern "C" fn(
+                *mut std::ffi::c_void,
+                std::ffi::c_int,
+                *const std::ffi::c_char,
+                *const std::ffi::c_char,
+            ),
+        >,
+        env: *mut std::ffi::c_void,
+        instance_name: &[u8],
+        logging_on: bool,
+    ) -> Logger {
+        let sink = match logger {
+            Some(logger) => Sink::C3 { logger, env },
+            None => Sink::None,
+        };
+        Logger::with_sink(sink, instance_name, logging_on)
+    }
+
     /// Logging into a Rust closure.
     pub fn rust(sink: RustSink, instance_name: &[u8], logging_on: bool) -> Logger {
         Logger::with_sink(Sink::Rust(sink), instance_name, logging_on)
@@ -208,9 +239,26 @@ impl Logger {
             return;
         }
         let text = fmt::format(args);
+        if let Sink::C3 { logger, env } = &self.sink {
+            // FMI 3.0: a plain message (no printf format, no `#` references); NUL bytes,
+            // which would cut it, become `?`
+            let message = c_string_lossy(text.as_bytes());
+            // SAFETY: `logger` is the master's fmi3LogMessageCallback copied at
+            // instantiation; both strings are valid NUL-terminated C strings that outlive
+            // the call; the status is one of fmi3Status's values (0..=4).
+            unsafe {
+                logger(
+                    *env,
+                    status as std::ffi::c_int,
+                    category.c_name().as_ptr(),
+                    message.as_ptr(),
+                )
+            };
+            return;
+        }
         let message = escape_message(&text);
         match &self.sink {
-            Sink::None => {}
+            Sink::None | Sink::C3 { .. } => {}
             Sink::C { logger, env } => {
                 // SAFETY: `logger` is the master's fmi2CallbackLogger copied at instantiation;
                 // every string argument is a valid NUL-terminated C string that outlives the

@@ -53,7 +53,7 @@ impl Instance {
         &self,
         f: Function,
         what: &str,
-        arg: &str,
+        arg: &'static str,
         n: usize,
         expected: usize,
     ) -> Outcome<()> {
@@ -63,7 +63,8 @@ impl Instance {
             Err(self.error(
                 f,
                 format_args!(
-                    "{arg} = {n}, but this model has {expected} {what} (see modelDescription.xml)"
+                    "{} = {n}, but this model has {expected} {what} (see modelDescription.xml)",
+                    (self.face.arg)(arg)
                 ),
             ))
         }
@@ -77,7 +78,47 @@ impl Instance {
     pub fn enter_event_mode(&mut self) -> Outcome {
         let f = Function::EnterEventMode;
         self.call(f, |this| {
+            if this.layer.interface == Interface::CoSimulation && !this.event_mode_used {
+                return Err(this.error(
+                    f,
+                    format_args!(
+                        "this instance was instantiated with eventModeUsed = false: Event Mode is not available"
+                    ),
+                ));
+            }
             this.layer.machine = MachineState::EventMode;
+            Ok(Done::Ok)
+        })
+    }
+
+    /// `fmi3EnterStepMode` (Co-Simulation with Event Mode): from Event Mode back to
+    /// stepping; refused after a request to terminate.
+    pub fn enter_step_mode(&mut self) -> Outcome {
+        let f = Function::EnterStepMode;
+        self.call(f, |this| {
+            if this.layer.terminated || this.pending_stop.is_some() {
+                return Err(this.error(
+                    f,
+                    format_args!(
+                        "the simulation was asked to terminate at t = {} s (see the previous messages); call fmi3Terminate, or restore an earlier FMU state",
+                        this.layer.last_successful_time
+                    ),
+                ));
+            }
+            this.layer.machine = MachineState::StepComplete;
+            Ok(Done::Ok)
+        })
+    }
+
+    /// `fmi3GetNumberOfContinuousStates` / `fmi3GetNumberOfEventIndicators`.
+    pub fn get_number_of(&mut self, f: Function, n: &mut usize) -> Outcome {
+        self.call(f, |this| {
+            let (states, indicators) = this.model.me_sizes();
+            *n = if f == Function::GetNumberOfEventIndicators {
+                indicators
+            } else {
+                states
+            };
             Ok(Done::Ok)
         })
     }
@@ -97,6 +138,24 @@ impl Instance {
         let f = Function::NewDiscreteStates;
         self.call(f, |this| {
             *info = EventInfo::default();
+            if this.layer.interface == Interface::CoSimulation {
+                // FMI 3.0 Co-Simulation Event Mode: no discrete states; after a step that
+                // returned early at a model stop, the request to terminate
+                if let Some(reason) = this.pending_stop.take() {
+                    let t = this.time();
+                    info.terminate_simulation = true;
+                    this.layer.terminated = true;
+                    this.layer.last_successful_time = t;
+                    return Ok(this.warning(
+                        f,
+                        format_args!(
+                            "simulation ends at t = {t} s: {reason} (terminateSimulation = true)"
+                        ),
+                    ));
+                }
+                info.terminate_simulation = this.layer.terminated;
+                return Ok(Done::Ok);
+            }
             let status = this.refresh(f)?;
             match this.model.me_event_update() {
                 Ok(changed) => {

@@ -78,8 +78,15 @@ pub const ME_STATE_TABLE: [Rule; 41] = [
 ];
 
 /// The Model Exchange row of `f`.
+/// The row of an FMI 3.0-only operation: legal in no FMI 2.0 state.
+static NOT_FMI2: Rule = Rule {
+    function: Function::EnterStepMode,
+    name: "(not an FMI 2.0 function)",
+    allowed: NONE,
+};
+
 pub fn me_rule(f: Function) -> &'static Rule {
-    &ME_STATE_TABLE[f as usize]
+    ME_STATE_TABLE.get(f as usize).unwrap_or(&NOT_FMI2)
 }
 
 /// Whether `f` is a function of the Model Exchange interface at all.

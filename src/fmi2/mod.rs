@@ -118,6 +118,7 @@
 pub mod args;
 pub mod clock;
 pub mod exports;
+pub mod face;
 pub mod instance;
 pub mod layer;
 pub mod logger;

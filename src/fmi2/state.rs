@@ -67,9 +67,28 @@ impl MachineState {
     }
 }
 
+impl MachineState {
+    /// The FMI 2.0 name of the state.
+    pub fn name(self) -> &'static str {
+        match self {
+            MachineState::Instantiated => "Instantiated",
+            MachineState::InitializationMode => "InitializationMode",
+            MachineState::StepComplete => "StepComplete",
+            MachineState::StepInProgress => "StepInProgress",
+            MachineState::StepFailed => "StepFailed",
+            MachineState::StepCanceled => "StepCanceled",
+            MachineState::Terminated => "Terminated",
+            MachineState::Error => "Error",
+            MachineState::Fatal => "Fatal",
+            MachineState::EventMode => "EventMode",
+            MachineState::ContinuousTimeMode => "ContinuousTimeMode",
+        }
+    }
+}
+
 impl fmt::Display for MachineState {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        fmt::Debug::fmt(self, f)
+        f.write_str(self.name())
     }
 }
 
@@ -139,6 +158,45 @@ pub enum Function {
     GetEventIndicators,
     GetContinuousStates,
     GetNominalsOfContinuousStates,
+    // FMI 3.0 only (rows in `crate::fmi3::state`; in FMI 2.0 legal in no state)
+    EnterConfigurationMode,
+    ExitConfigurationMode,
+    EnterStepMode,
+    GetAdjointDerivative,
+    GetNumberOfContinuousStates,
+    GetNumberOfEventIndicators,
+    GetNumberOfVariableDependencies,
+    GetVariableDependencies,
+    EvaluateDiscreteStates,
+    ActivateModelPartition,
+    GetFloat32,
+    GetInt8,
+    GetUInt8,
+    GetInt16,
+    GetUInt16,
+    GetUInt32,
+    GetInt64,
+    GetUInt64,
+    GetBinary,
+    GetClock,
+    SetFloat32,
+    SetInt8,
+    SetUInt8,
+    SetInt16,
+    SetUInt16,
+    SetUInt32,
+    SetInt64,
+    SetUInt64,
+    SetBinary,
+    SetClock,
+    GetIntervalDecimal,
+    GetIntervalFraction,
+    GetShiftDecimal,
+    GetShiftFraction,
+    SetIntervalDecimal,
+    SetIntervalFraction,
+    SetShiftDecimal,
+    SetShiftFraction,
 }
 
 /// One row of the state table.
