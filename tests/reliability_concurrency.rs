@@ -217,13 +217,16 @@ fn no_mutable_global_state() {
             if is_static || l.contains("static mut") || l.contains("thread_local!") {
                 // allowed: the variable tables (built once) and the model registries
                 // (constant rows; each GUID computed once into a OnceLock); the test
-                // support is not part of a shipped FMU
+                // support is not part of a shipped FMU; the faces and state-table rows
+                // (plain immutable data: no interior mutability, so constants)
                 let test_support = f.components().any(|c| c.as_os_str() == "test_support");
                 let ok = is_static
                     && !l.contains("static mut")
                     && (l.contains(": OnceLock<Vec<Variable<")
                         || l.contains(": OnceLock<Vec<MeVariable>>")
                         || l.contains("ModelEntry")
+                        || l.contains(": Face = Face {")
+                        || l.contains(": Rule = Rule {")
                         || test_support);
                 statics.push((f.display().to_string(), n + 1, l.to_string(), ok));
             }

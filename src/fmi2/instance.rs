@@ -575,7 +575,9 @@ impl Instance {
                     report.early_return = true;
                     report.event_handling_needed = true;
                     report.last_successful_time = t_ok;
-                    let w = this.warning(
+                    // an event, not a warning: logged as one (logEvents); the request to
+                    // terminate, with the reason, comes as fmi3UpdateDiscreteStates' Warning
+                    this.info(
                         f,
                         format_args!(
                             "step [{now}, {}] s returned early at t = {t_ok} s: {e}. Event handling needed: \
@@ -584,7 +586,7 @@ impl Instance {
                         ),
                     );
                     this.pending_stop = Some(e.to_string());
-                    Ok(w)
+                    Ok(Done::Ok)
                 }
                 r => {
                     let status = this.step_outcome(f, now, h, r)?;

@@ -7,9 +7,12 @@
 //!   message with `vsnprintf` and records it; it checks the layer's logging rules on every
 //!   message (category declared, `%` escaped, no NULL strings).
 //! - [`instantiate`], [`fmu::Fmu`]: instances through the exported C functions.
+//! - [`fmi3`]: FMI 3.0's recording logger (not variadic) and instantiation helpers.
 
 pub mod toy;
 
+#[cfg(feature = "test-support")]
+pub mod fmi3;
 #[cfg(feature = "test-support")]
 pub mod fmu;
 #[cfg(feature = "test-support")]

@@ -1,0 +1,132 @@
+//! FMI 3.0 test support: a recording `fmi3LogMessageCallback` (FMI 3.0's logger is not
+//! variadic, so it is plain Rust) and instantiation helpers.
+
+use crate::fmi3::types::*;
+use crate::fmi3::{fmi3InstantiateCoSimulation, fmi3InstantiateModelExchange};
+use crate::fmus::ModelEntry;
+use crate::model::LOG_CATEGORIES;
+use std::ffi::{c_int, c_void, CStr, CString};
+use std::sync::Mutex;
+
+/// One message as the FMI 3.0 logger received it.
+#[derive(Debug, Clone)]
+pub struct Record3 {
+    pub status: c_int,
+    pub category: String,
+    pub message: String,
+}
+
+/// Collects the messages of the instances it is the environment of.
+#[derive(Debug, Default)]
+pub struct Log3 {
+    records: Mutex<Vec<Record3>>,
+}
+
+impl Log3 {
+    pub fn all(&self) -> Vec<Record3> {
+        self.records.lock().map(|r| r.clone()).unwrap_or_default()
+    }
+    /// The messages with status >= fmi3Error from record `from` on.
+    pub fn errors_since(&self, from: usize) -> Vec<String> {
+        self.all()[from.min(self.len())..]
+            .iter()
+            .filter(|r| r.status >= fmi3Status::fmi3Error as c_int)
+            .map(|r| r.message.clone())
+            .collect()
+    }
+    pub fn len(&self) -> usize {
+        self.records.lock().map(|r| r.len()).unwrap_or(0)
+    }
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// The environment pointer to pass at instantiation.
+    pub fn env(&self) -> fmi3InstanceEnvironment {
+        self as *const Log3 as *mut c_void
+    }
+}
+
+/// The logger: `env` is a [`Log3`]. Checks the logging rules (a declared category, non-NULL
+/// strings, a status in 0..=4) and panics on a broken one (the test fails).
+///
+/// # Safety
+/// `env` is a live [`Log3`]; the strings are NUL-terminated.
+pub unsafe extern "C" fn log3(
+    env: fmi3InstanceEnvironment,
+    status: c_int,
+    category: fmi3String,
+    message: fmi3String,
+) {
+    assert!(!env.is_null() && !category.is_null() && !message.is_null());
+    assert!((0..=4).contains(&status), "status {status}");
+    // SAFETY: contract: NUL-terminated strings; `env` is a live Log3.
+    let (category, message, log) = unsafe {
+        (
+            CStr::from_ptr(category).to_string_lossy().into_owned(),
+            CStr::from_ptr(message).to_string_lossy().into_owned(),
+            &*(env as *const Log3),
+        )
+    };
+    assert!(
+        LOG_CATEGORIES.iter().any(|c| c.0 == category),
+        "undeclared category {category}"
+    );
+    assert!(!message.is_empty());
+    if let Ok(mut r) = log.records.lock() {
+        r.push(Record3 {
+            status,
+            category,
+            message,
+        });
+    }
+}
+
+/// The instantiation token of a model (its GUID) as a C string.
+pub fn token(entry: &ModelEntry) -> CString {
+    CString::new(entry.guid()).expect("no NUL in a GUID")
+}
+
+/// `fmi3InstantiateCoSimulation` of `entry`, logging into `log` (which must outlive it).
+pub fn instantiate_cs(
+    entry: &ModelEntry,
+    log: &Log3,
+    event_mode_used: bool,
+    early_return_allowed: bool,
+) -> fmi3Instance {
+    let t = token(entry);
+    // SAFETY: valid NUL-terminated strings, a logger of the callback's type and its
+    // environment (the Log3 outlives the instance by the caller's contract).
+    unsafe {
+        fmi3InstantiateCoSimulation(
+            c"test3".as_ptr(),
+            t.as_ptr(),
+            std::ptr::null(),
+            fmi3False,
+            fmi3True,
+            u8::from(event_mode_used),
+            u8::from(early_return_allowed),
+            std::ptr::null(),
+            0,
+            log.env(),
+            Some(log3),
+            None,
+        )
+    }
+}
+
+/// `fmi3InstantiateModelExchange` of `entry`, logging into `log`.
+pub fn instantiate_me(entry: &ModelEntry, log: &Log3) -> fmi3Instance {
+    let t = token(entry);
+    // SAFETY: as for `instantiate_cs`.
+    unsafe {
+        fmi3InstantiateModelExchange(
+            c"test3".as_ptr(),
+            t.as_ptr(),
+            std::ptr::null(),
+            fmi3False,
+            fmi3True,
+            log.env(),
+            Some(log3),
+        )
+    }
+}
