@@ -41,7 +41,7 @@ pub fn fmt_real(x: f64) -> std::result::Result<String, String> {
     }
 }
 
-fn causality_str(c: Causality) -> &'static str {
+pub(crate) fn causality_str(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -52,7 +52,7 @@ fn causality_str(c: Causality) -> &'static str {
     }
 }
 
-fn variability_str(v: Variability) -> &'static str {
+pub(crate) fn variability_str(v: Variability) -> &'static str {
     match v {
         Variability::Constant => "constant",
         Variability::Fixed => "fixed",
@@ -62,7 +62,7 @@ fn variability_str(v: Variability) -> &'static str {
     }
 }
 
-fn initial_str(i: Initial) -> &'static str {
+pub(crate) fn initial_str(i: Initial) -> &'static str {
     match i {
         Initial::Exact => "exact",
         Initial::Approx => "approx",
@@ -429,7 +429,7 @@ pub fn validate(desc: &FmuDescriptor) -> Vec<String> {
     p
 }
 
-fn real_attr(who: &str, x: f64) -> Result<String> {
+pub(crate) fn real_attr(who: &str, x: f64) -> Result<String> {
     fmt_real(x).map_err(|e| Error::Xml(format!("{who}: {e}")))
 }
 
@@ -466,8 +466,14 @@ fn co_simulation(desc: &FmuDescriptor) -> CoSimulation {
     }
 }
 
-fn unit_definitions(desc: &FmuDescriptor) -> Result<Option<UnitDefinitions>> {
-    let used: HashSet<&str> = desc.variables.iter().filter_map(|v| v.meta.unit).collect();
+/// The unit names the variable table uses.
+pub(crate) fn used_units(desc: &FmuDescriptor) -> HashSet<&'static str> {
+    desc.variables.iter().filter_map(|v| v.meta.unit).collect()
+}
+
+/// `<UnitDefinitions>` for the units in `used`, in unit-table order (the same element in
+/// FMI 2.0 and 3.0).
+pub(crate) fn unit_definitions(used: &HashSet<&str>) -> Result<Option<UnitDefinitions>> {
     let mut out = Vec::new();
     for def in units::UNITS.iter().filter(|u| used.contains(u.name)) {
         let base_unit = match def.base {
@@ -518,8 +524,10 @@ fn unit_definitions(desc: &FmuDescriptor) -> Result<Option<UnitDefinitions>> {
 }
 
 /// The ME attributes of the variable at 0-based position `pos`: its nominal (states) and
-/// the 1-based index of the state it is the derivative of (derivatives).
-fn me_attributes(desc: &FmuDescriptor, pos: usize) -> (Option<f64>, Option<u32>) {
+/// the 0-based ModelVariables position of the state it is the derivative of (derivatives).
+/// Each FMI version refers to that state its own way (2.0: 1-based index, 3.0: value
+/// reference).
+pub(crate) fn me_attributes(desc: &FmuDescriptor, pos: usize) -> (Option<f64>, Option<usize>) {
     let vr = desc.variables[pos].vr;
     for s in &desc.me.states {
         if s.state_vr == vr {
@@ -527,15 +535,18 @@ fn me_attributes(desc: &FmuDescriptor, pos: usize) -> (Option<f64>, Option<u32>)
         }
         if s.derivative_vr == vr {
             let state = desc.variables.iter().position(|v| v.vr == s.state_vr);
-            return (None, state.map(|i| i as u32 + 1));
+            return (None, state);
         }
     }
     (None, None)
 }
 
-fn scalar_variable(desc: &FmuDescriptor, pos: usize) -> Result<ScalarVariable> {
+/// The FMI 2.0 `<ScalarVariable>` of the table row at `pos`; the FMI 3.0 writer maps it
+/// to a typed variable (the attributes are the same, formatted the same way).
+pub(crate) fn scalar_variable(desc: &FmuDescriptor, pos: usize) -> Result<ScalarVariable> {
     let v = &desc.variables[pos];
     let (nominal, derivative) = me_attributes(desc, pos);
+    let derivative = derivative.map(|i| i as u32 + 1);
     let m = &v.meta;
     let initial = match m.causality {
         Causality::Input | Causality::Independent => None,
@@ -590,119 +601,167 @@ fn scalar_variable(desc: &FmuDescriptor, pos: usize) -> Result<ScalarVariable> {
     })
 }
 
-fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
-    let index_of: HashMap<&str, u32> = desc
+/// A model's structure by 0-based ModelVariables position (of `desc.variables`): which
+/// outputs, state derivatives and initial unknowns there are and what each depends on.
+/// Each FMI version maps positions to its own references (2.0: 1-based index, 3.0: value
+/// reference); the dependency information is the same.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct Structure {
+    /// Every output in table order, with the positions of the inputs and states it depends
+    /// on (unsorted, may repeat).
+    pub outputs: Vec<(usize, Vec<usize>)>,
+    /// For state k (in state order, the order of the state vector): the position of its
+    /// derivative variable and the positions of the states and inputs the derivative
+    /// depends on (`None`: all knowns).
+    pub derivatives: Vec<(usize, Option<Vec<usize>>)>,
+    /// The unknowns of initialization mode, in table order: outputs and states or state
+    /// derivatives with initial approx or calculated, calculated parameters. Their
+    /// dependencies (which include parameters, which the table does not state) are not
+    /// given: "depends on all knowns".
+    pub initial_unknowns: Vec<usize>,
+}
+
+pub(crate) fn structure(desc: &FmuDescriptor) -> Result<Structure> {
+    let pos_of: HashMap<&str, usize> = desc
         .variables
         .iter()
         .enumerate()
-        .map(|(i, v)| (v.meta.name, i as u32 + 1))
+        .map(|(i, v)| (v.meta.name, i))
         .collect();
-    let index_of_vr: HashMap<u32, u32> = desc
+    let pos_of_vr: HashMap<u32, usize> = desc
         .variables
         .iter()
         .enumerate()
-        .map(|(i, v)| (v.vr, i as u32 + 1))
+        .map(|(i, v)| (v.vr, i))
         .collect();
-    // 1-based ModelVariables index of ME state k
-    let state_index = |k: usize| -> Result<u32> {
+    // ModelVariables position of ME state k
+    let state_pos = |k: usize| -> Result<usize> {
         desc.me
             .states
             .get(k)
-            .and_then(|s| index_of_vr.get(&s.state_vr).copied())
+            .and_then(|s| pos_of_vr.get(&s.state_vr).copied())
             .ok_or_else(|| Error::Xml(format!("no ModelVariables entry for state {k}")))
     };
-    let input_index = |who: &str, n: &str| -> Result<u32> {
-        index_of
+    let input_pos = |who: &str, n: &str| -> Result<usize> {
+        pos_of
             .get(n)
             .copied()
             .ok_or_else(|| Error::Xml(format!("{who}: unknown dependency {n:?}")))
     };
-    let join = |mut idx: Vec<u32>| {
-        idx.sort_unstable();
-        idx.dedup();
-        idx.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
-    };
     let me_states: HashSet<u32> = desc.me.states.iter().map(|s| s.state_vr).collect();
     let me_derivatives: HashSet<u32> = desc.me.states.iter().map(|s| s.derivative_vr).collect();
     let mut outputs = Vec::new();
-    let mut initial = Vec::new();
-    for (i, v) in desc.variables.iter().enumerate() {
-        let index = i as u32 + 1;
+    let mut initial_unknowns = Vec::new();
+    for (pos, v) in desc.variables.iter().enumerate() {
         let m = &v.meta;
         if m.causality == Causality::Output {
-            let mut idx = Vec::new();
+            let mut deps = Vec::new();
             if let Dependencies::On(names) = m.dependencies {
                 for n in names {
-                    idx.push(input_index(m.name, n)?);
+                    deps.push(input_pos(m.name, n)?);
                 }
             }
             // Model Exchange: the states the output depends on, and the inputs it follows
             if let Some((_, states, inputs)) = desc.me.outputs.iter().find(|o| o.0 == m.name) {
                 for n in inputs.iter() {
-                    idx.push(input_index(m.name, n)?);
+                    deps.push(input_pos(m.name, n)?);
                 }
                 match states {
                     Some(list) => {
                         for &k in list {
-                            idx.push(state_index(k)?);
+                            deps.push(state_pos(k)?);
                         }
                     }
                     None => {
                         for k in 0..desc.me.states.len() {
-                            idx.push(state_index(k)?);
+                            deps.push(state_pos(k)?);
                         }
                     }
                 }
             }
-            let deps = join(idx);
-            outputs.push(Unknown {
-                index,
-                dependencies: Some(deps),
-            });
+            outputs.push((pos, deps));
         }
+        let calculated = matches!(
+            effective_initial(m),
+            Some(Initial::Approx) | Some(Initial::Calculated)
+        );
         let in_initial = match m.causality {
-            Causality::Output => matches!(
-                effective_initial(m),
-                Some(Initial::Approx) | Some(Initial::Calculated)
-            ),
+            Causality::Output => calculated,
             Causality::CalculatedParameter => true,
-            // Model Exchange: states and derivatives are calculated at initialization
-            _ => me_states.contains(&v.vr) || me_derivatives.contains(&v.vr),
+            // Model Exchange: states and derivatives calculated at initialization
+            _ => calculated && (me_states.contains(&v.vr) || me_derivatives.contains(&v.vr)),
         };
         if in_initial {
-            // Dependencies in initialization mode include parameters, which the table does
-            // not state: omit the attribute ("depends on all knowns").
-            initial.push(Unknown {
-                index,
-                dependencies: None,
-            });
+            initial_unknowns.push(pos);
         }
     }
     let mut derivatives = Vec::new();
     for (k, s) in desc.me.states.iter().enumerate() {
-        let index = index_of_vr
+        let pos = pos_of_vr
             .get(&s.derivative_vr)
             .copied()
             .ok_or_else(|| Error::Xml(format!("no derivative variable for state {k}")))?;
-        let dependencies = match &s.dependencies {
+        let deps = match &s.dependencies {
             None => None,
-            Some(list) => {
-                let mut idx = Vec::new();
-                for d in list {
-                    idx.push(match d {
-                        Known::State(j) => state_index(*j)?,
-                        Known::Input(n) => input_index("derivative", n)?,
-                    });
-                }
-                Some(join(idx))
-            }
+            Some(list) => Some(
+                list.iter()
+                    .map(|d| match d {
+                        Known::State(j) => state_pos(*j),
+                        Known::Input(n) => input_pos("derivative", n),
+                    })
+                    .collect::<Result<Vec<_>>>()?,
+            ),
         };
-        derivatives.push(Unknown {
-            index,
-            dependencies,
-        });
+        derivatives.push((pos, deps));
     }
+    Ok(Structure {
+        outputs,
+        derivatives,
+        initial_unknowns,
+    })
+}
+
+/// A dependency list as the XML writes it: the references sorted, without repeats,
+/// space-separated.
+pub(crate) fn join_refs(mut refs: Vec<u32>) -> String {
+    refs.sort_unstable();
+    refs.dedup();
+    refs.iter()
+        .map(u32::to_string)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// FMI 2.0 `<ModelStructure>`: [`structure`] by 1-based ModelVariables index.
+fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
+    let st = structure(desc)?;
+    let index = |pos: usize| pos as u32 + 1;
+    let indices = |list: &[usize]| join_refs(list.iter().map(|&p| index(p)).collect());
+    let outputs: Vec<Unknown> = st
+        .outputs
+        .iter()
+        .map(|(pos, deps)| Unknown {
+            index: index(*pos),
+            dependencies: Some(indices(deps)),
+        })
+        .collect();
+    let mut derivatives: Vec<Unknown> = st
+        .derivatives
+        .iter()
+        .map(|(pos, deps)| Unknown {
+            index: index(*pos),
+            dependencies: deps.as_deref().map(indices),
+        })
+        .collect();
     derivatives.sort_by_key(|u| u.index);
+    let initial: Vec<Unknown> = st
+        .initial_unknowns
+        .iter()
+        .map(|&pos| Unknown {
+            index: index(pos),
+            dependencies: None,
+        })
+        .collect();
     Ok(ModelStructure {
         outputs: (!outputs.is_empty()).then_some(Unknowns { unknowns: outputs }),
         derivatives: (!derivatives.is_empty()).then_some(Unknowns {
@@ -710,6 +769,36 @@ fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
         }),
         initial_unknowns: (!initial.is_empty()).then_some(Unknowns { unknowns: initial }),
     })
+}
+
+/// `<LogCategories>`: [`LOG_CATEGORIES`] (the same element in FMI 2.0 and 3.0).
+pub(crate) fn log_categories() -> LogCategories {
+    LogCategories {
+        categories: LOG_CATEGORIES
+            .iter()
+            .map(|(n, d)| Category {
+                name: (*n).into(),
+                description: Some((*d).into()),
+            })
+            .collect(),
+    }
+}
+
+/// `<DefaultExperiment>` (the same element in FMI 2.0 and 3.0).
+pub(crate) fn default_experiment(desc: &FmuDescriptor) -> Result<DefaultExperiment> {
+    let de = &desc.info.default_experiment;
+    let who = "DefaultExperiment";
+    Ok(DefaultExperiment {
+        start_time: Some(real_attr(who, de.start_time)?),
+        stop_time: Some(real_attr(who, de.stop_time)?),
+        tolerance: de.tolerance.map(|t| real_attr(who, t)).transpose()?,
+        step_size: Some(real_attr(who, de.step_size)?),
+    })
+}
+
+/// `generationTool` of every FMU.
+pub(crate) fn generation_tool() -> String {
+    format!("servo-fmu build-fmu {}", env!("CARGO_PKG_VERSION"))
 }
 
 /// Validates `desc` and builds its model description (no XML text yet).
@@ -722,8 +811,6 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
         });
     }
     let info = &desc.info;
-    let de = &info.default_experiment;
-    let who = "DefaultExperiment";
     Ok(FmiModelDescription {
         fmi_version: "2.0".into(),
         model_name: info.model_name.into(),
@@ -732,30 +819,17 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
         author: Some(AUTHOR.into()),
         version: Some(servo_fmu::VERSION.into()),
         license: Some(servo_fmu::LICENSE.into()),
-        generation_tool: Some(format!("servo-fmu build-fmu {}", env!("CARGO_PKG_VERSION"))),
+        generation_tool: Some(generation_tool()),
         generation_date_and_time: opts.generation_date_and_time.clone(),
         variable_naming_convention: Some("structured".into()),
         number_of_event_indicators: (!desc.me.states.is_empty())
             .then_some(desc.me.event_indicators.len() as u32),
         model_exchange: (!desc.me.states.is_empty()).then(|| model_exchange(desc)),
         co_simulation: co_simulation(desc),
-        unit_definitions: unit_definitions(desc)?,
+        unit_definitions: unit_definitions(&used_units(desc))?,
         type_definitions: None,
-        log_categories: Some(LogCategories {
-            categories: LOG_CATEGORIES
-                .iter()
-                .map(|(n, d)| Category {
-                    name: (*n).into(),
-                    description: Some((*d).into()),
-                })
-                .collect(),
-        }),
-        default_experiment: Some(DefaultExperiment {
-            start_time: Some(real_attr(who, de.start_time)?),
-            stop_time: Some(real_attr(who, de.stop_time)?),
-            tolerance: de.tolerance.map(|t| real_attr(who, t)).transpose()?,
-            step_size: Some(real_attr(who, de.step_size)?),
-        }),
+        log_categories: Some(log_categories()),
+        default_experiment: Some(default_experiment(desc)?),
         model_variables: ModelVariables {
             variables: (0..desc.variables.len())
                 .map(|i| scalar_variable(desc, i))
@@ -767,7 +841,7 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
 
 /// Serializes a model description: XML declaration, two-space indentation, all five XML
 /// special characters escaped, trailing newline.
-pub fn to_xml(md: &FmiModelDescription) -> Result<String> {
+pub fn to_xml<T: serde::Serialize>(md: &T) -> Result<String> {
     let mut body = String::new();
     let mut ser = quick_xml::se::Serializer::with_root(&mut body, Some("fmiModelDescription"))
         .map_err(|e| Error::Xml(e.to_string()))?;
@@ -781,6 +855,11 @@ pub fn to_xml(md: &FmiModelDescription) -> Result<String> {
 
 /// Parses a `modelDescription.xml` written by [`to_xml`] (used by the tests and `--check`).
 pub fn parse_xml(xml: &str) -> Result<FmiModelDescription> {
+    parse(xml)
+}
+
+/// Parses XML into any of the schema structs (2.0 or 3.0).
+pub(crate) fn parse<T: serde::de::DeserializeOwned>(xml: &str) -> Result<T> {
     quick_xml::de::from_str(xml).map_err(|e| Error::Xml(format!("parsing back: {e}")))
 }
 
