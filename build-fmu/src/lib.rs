@@ -1,17 +1,20 @@
-//! build-fmu: packages the models of `servo_fmu::fmus::MODELS` as FMI 2.0 Co-Simulation
-//! FMUs.
+//! build-fmu: packages the models of `servo_fmu::fmus::MODELS` as FMI 2.0 and FMI 3.0
+//! FMUs (Co-Simulation and Model Exchange in one archive).
 //!
-//! - [`describe`] turns a variable table into a validated `modelDescription.xml` (via
-//!   [`schema`] and [`units`]),
+//! - [`describe`] turns a variable table into a validated FMI 2.0 `modelDescription.xml`
+//!   (via [`schema`] and [`units`]), [`describe3`] into the FMI 3.0 one (via [`schema3`],
+//!   sharing the 2.0 writer's units, attributes and dependency structure),
 //! - [`docs`] writes `documentation/index.html`,
 //! - [`package`] writes the reproducible zip,
 //! - [`time`] gives the build epoch (`SOURCE_DATE_EPOCH`, git, fixed) and `xs:dateTime`.
 
 pub mod describe;
+pub mod describe3;
 pub mod docs;
 pub mod error;
 pub mod package;
 pub mod schema;
+pub mod schema3;
 pub mod time;
 pub mod units;
 
@@ -32,6 +35,15 @@ pub fn committed_xml_dir() -> PathBuf {
     workspace_root().join("modelDescription")
 }
 
+/// The subdirectory of [`committed_xml_dir`] (and of `--write-xml DIR`) for the FMI 3.0
+/// model descriptions.
+pub const FMI3_XML_DIR: &str = "fmi3";
+
+/// Where the committed FMI 3.0 golden model descriptions live.
+pub fn committed_xml3_dir() -> PathBuf {
+    committed_xml_dir().join(FMI3_XML_DIR)
+}
+
 /// Where optional icons live (`<modelIdentifier>.png` or `model.png`).
 pub fn assets_dir() -> PathBuf {
     workspace_root().join("build-fmu").join("assets")
@@ -46,6 +58,22 @@ pub fn golden_xml(desc: &FmuDescriptor) -> Result<String> {
 pub fn packaged_xml(desc: &FmuDescriptor, epoch: i64) -> Result<String> {
     let stamp = time::xs_date_time(epoch).map_err(Error::Xml)?;
     describe::generate_xml(
+        desc,
+        &XmlOptions {
+            generation_date_and_time: Some(stamp),
+        },
+    )
+}
+
+/// The golden (committed) form of a model's FMI 3.0 XML: no `generationDateAndTime`.
+pub fn golden_xml3(desc: &FmuDescriptor) -> Result<String> {
+    describe3::generate_xml(desc, &XmlOptions::default())
+}
+
+/// The FMI 3.0 XML as shipped inside the FMU: the golden form plus `generationDateAndTime`.
+pub fn packaged_xml3(desc: &FmuDescriptor, epoch: i64) -> Result<String> {
+    let stamp = time::xs_date_time(epoch).map_err(Error::Xml)?;
+    describe3::generate_xml(
         desc,
         &XmlOptions {
             generation_date_and_time: Some(stamp),

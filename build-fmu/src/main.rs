@@ -13,8 +13,8 @@ use build_fmu::package::{
 };
 use build_fmu::time::{build_epoch, xs_date_time, EpochSource};
 use build_fmu::{
-    assets_dir, check_registry, committed_xml_dir, describe_entry, docs, golden_xml, packaged_xml,
-    workspace_root, Error, Result,
+    assets_dir, check_registry, committed_xml_dir, describe_entry, docs, golden_xml, golden_xml3,
+    packaged_xml, workspace_root, Error, Result, FMI3_XML_DIR,
 };
 use servo_fmu::fmus::{ModelEntry, MODELS};
 use std::path::{Path, PathBuf};
@@ -39,8 +39,10 @@ usage: build-fmu [--out DIR] [--only ID ...] [--platforms LIST] [--lib [PLATFORM
                    building it (repeatable)
   --build-libs     only build the libraries and print <platform> <path> for each
   --check          validate every model and compare its XML with the committed
-                   modelDescription/<modelIdentifier>.xml; builds nothing
-  --write-xml DIR  write DIR/<modelIdentifier>.xml (the committed golden form)
+                   modelDescription/<modelIdentifier>.xml (FMI 2.0) and
+                   modelDescription/fmi3/<modelIdentifier>.xml (FMI 3.0); builds nothing
+  --write-xml DIR  write DIR/<modelIdentifier>.xml and DIR/fmi3/<modelIdentifier>.xml
+                   (the committed golden forms)
 ";
 
 #[derive(Debug, Default)]
@@ -359,16 +361,27 @@ fn libraries(args: &Args) -> Result<Vec<(&'static Platform, PathBuf)>> {
     Ok(libs)
 }
 
+/// The golden XML files of one model: (path under `dir`, text), FMI 2.0 at
+/// `dir/<id>.xml`, FMI 3.0 at `dir/fmi3/<id>.xml`.
+fn golden_files(m: &ModelEntry, dir: &Path) -> Result<Vec<(PathBuf, String)>> {
+    let desc = describe_entry(m)?;
+    let file = format!("{}.xml", m.model_identifier);
+    Ok(vec![
+        (dir.join(&file), golden_xml(&desc)?),
+        (dir.join(FMI3_XML_DIR).join(&file), golden_xml3(&desc)?),
+    ])
+}
+
 fn check(models: &[&ModelEntry]) -> Result<()> {
     let dir = committed_xml_dir();
     let mut stale = Vec::new();
     for m in models {
-        let xml = golden_xml(&describe_entry(m)?)?;
-        let path = dir.join(format!("{}.xml", m.model_identifier));
-        match std::fs::read_to_string(&path) {
-            Ok(old) if old == xml => println!("ok       {}", path.display()),
-            Ok(_) => stale.push(format!("{} differs", path.display())),
-            Err(e) => stale.push(format!("{}: {e}", path.display())),
+        for (path, xml) in golden_files(m, &dir)? {
+            match std::fs::read_to_string(&path) {
+                Ok(old) if old == xml => println!("ok       {}", path.display()),
+                Ok(_) => stale.push(format!("{} differs", path.display())),
+                Err(e) => stale.push(format!("{}: {e}", path.display())),
+            }
         }
     }
     if stale.is_empty() {
@@ -379,12 +392,13 @@ fn check(models: &[&ModelEntry]) -> Result<()> {
 }
 
 fn write_xml(models: &[&ModelEntry], dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::io("create", dir, e))?;
     for m in models {
-        let xml = golden_xml(&describe_entry(m)?)?;
-        let path = dir.join(format!("{}.xml", m.model_identifier));
-        std::fs::write(&path, xml).map_err(|e| Error::io("write", &path, e))?;
-        println!("wrote    {}", path.display());
+        for (path, xml) in golden_files(m, dir)? {
+            let parent = path.parent().unwrap_or(dir);
+            std::fs::create_dir_all(parent).map_err(|e| Error::io("create", parent, e))?;
+            std::fs::write(&path, xml).map_err(|e| Error::io("write", &path, e))?;
+            println!("wrote    {}", path.display());
+        }
     }
     Ok(())
 }
