@@ -8,13 +8,13 @@
 //! ```
 
 use build_fmu::package::{
-    archive_sets, find_icon, package_fmu, parse_platforms, FmuContents, Platform, PLATFORMS,
-    TOOLCHAIN_SCRIPT,
+    archive_sets, find_icon, package_fmu, parse_platforms, sibling_dir, FmiVersion, FmuContents,
+    Platform, FMI3_SET, PLATFORMS, TOOLCHAIN_SCRIPT,
 };
 use build_fmu::time::{build_epoch, xs_date_time, EpochSource};
 use build_fmu::{
     assets_dir, check_registry, committed_xml_dir, describe_entry, docs, golden_xml, golden_xml3,
-    packaged_xml, workspace_root, Error, Result, FMI3_XML_DIR,
+    packaged_xml, packaged_xml3, workspace_root, Error, Result, FMI3_XML_DIR,
 };
 use servo_fmu::fmus::{ModelEntry, MODELS};
 use std::path::{Path, PathBuf};
@@ -30,6 +30,8 @@ usage: build-fmu [--out DIR] [--only ID ...] [--platforms LIST] [--lib [PLATFORM
                    -p servo_fmu [--target T]) and write DIR/<modelIdentifier>.fmu for every
                    model (DIR: <target>/fmu) with binaries/linux64 and binaries/win64, and
                    DIR-aarch64/<modelIdentifier>.fmu with the aarch64 .so in binaries/linux64
+                   (FMI 2.0); and DIR3/<modelIdentifier>.fmu (FMI 3.0) with every platform
+                   under its tuple: binaries/x86_64-linux, x86_64-windows, aarch64-linux
   --out DIR        output directory for the .fmu files
   --only ID ...    only these modelIdentifiers (repeatable)
   --platforms LIST linux64,win64,aarch64 (comma-separated); default: every platform whose
@@ -412,12 +414,21 @@ fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
     };
     let stamp = xs_date_time(epoch).map_err(Error::Usage)?;
     // Validate everything before the (slow) library build.
+    // per model: (descriptor, [(version, XML, page)] for FMI 2.0 and 3.0)
     let mut prepared = Vec::new();
     for m in models {
         let desc = describe_entry(m)?;
-        let xml = packaged_xml(&desc, epoch)?;
-        let html = docs::index_html(&desc);
-        prepared.push((desc, xml, html));
+        let v2 = (
+            FmiVersion::V2,
+            packaged_xml(&desc, epoch)?,
+            docs::index_html_for(&desc, FmiVersion::V2),
+        );
+        let v3 = (
+            FmiVersion::V3,
+            packaged_xml3(&desc, epoch)?,
+            docs::index_html_for(&desc, FmiVersion::V3),
+        );
+        prepared.push((desc, [v2, v3]));
     }
     let libs = libraries(args)?;
     let out = args.out.clone().unwrap_or_else(|| target_dir().join("fmu"));
@@ -427,18 +438,28 @@ fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
     }
     let assets = assets_dir();
     let chosen: Vec<_> = libs.iter().map(|(p, _)| *p).collect();
-    for (_, set) in archive_sets(&chosen) {
-        let dir = set[0].set_dir(&out);
+    // FMI 2.0: one archive set per binaries/linux64 (x86_64 with win64, aarch64 apart);
+    // FMI 3.0: every platform under its tuple in one archive, in <out>3
+    let mut sets: Vec<(FmiVersion, PathBuf, Vec<&Platform>)> = archive_sets(&chosen)
+        .into_iter()
+        .map(|(_, set)| (FmiVersion::V2, set[0].set_dir(&out), set))
+        .collect();
+    sets.push((FmiVersion::V3, sibling_dir(&out, FMI3_SET), chosen.clone()));
+    for (fmi, dir, set) in &sets {
         let set_libs: Vec<(&Platform, &Path)> = libs
             .iter()
             .filter(|(p, _)| set.contains(p))
             .map(|(p, l)| (*p, l.as_path()))
             .collect();
-        for (desc, xml, html) in &prepared {
+        for (desc, versions) in &prepared {
+            let Some((_, xml, html)) = versions.iter().find(|(v, _, _)| v == fmi) else {
+                continue;
+            };
             let id = desc.info.model_identifier;
             let icon = find_icon(&assets, id);
             let (path, size) = package_fmu(
                 &FmuContents {
+                    fmi: *fmi,
                     model_identifier: id,
                     model_description_xml: xml,
                     documentation_html: html,
@@ -446,9 +467,15 @@ fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
                     icon: icon.as_deref(),
                     epoch,
                 },
-                &dir,
+                dir,
             )?;
-            let names: Vec<_> = set_libs.iter().map(|(p, _)| p.name).collect();
+            let names: Vec<_> = set_libs
+                .iter()
+                .map(|(p, _)| match fmi {
+                    FmiVersion::V2 => p.name,
+                    FmiVersion::V3 => p.tuple,
+                })
+                .collect();
             println!(
                 "built    {} ({size} bytes, {}, GUID {})",
                 path.display(),

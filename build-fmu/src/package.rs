@@ -60,16 +60,18 @@ pub struct Platform {
     pub name: &'static str,
     /// FMI 2.0 folder: `binaries/<folder>/<modelIdentifier>.<extension>`.
     pub folder: &'static str,
+    /// FMI 3.0 platform tuple (`<arch>-<sys>`): `binaries/<tuple>/<modelIdentifier>.<ext>`.
+    pub tuple: &'static str,
     pub extension: &'static str,
     /// Rust target triple; `None` for the host build (the `cargo` that runs build-fmu).
     pub target: Option<&'static str>,
     /// The file cargo writes into `<target dir>/[<triple>/]release/`.
     pub cargo_file: &'static str,
     pub format: BinaryFormat,
-    /// Archive set: `""` for the main set (`--out`, default `target/fmu`), else the suffix
-    /// of its own directory (`<out>-aarch64`). FMI 2.0 has one folder for Linux
+    /// FMI 2.0 archive set: `""` for the main set (`--out`, default `target/fmu`), else the
+    /// suffix of its own directory (`<out>-aarch64`). FMI 2.0 has one folder for Linux
     /// (`linux64`) and fmpy loads it on aarch64 too, so the aarch64 `.so` gets archives of
-    /// its own.
+    /// its own. (FMI 3.0 archives carry every platform: [`FMI3_SET`].)
     pub set: &'static str,
     /// The linker (from `.cargo/config.toml`) that must be on PATH.
     pub linker: Option<&'static str>,
@@ -81,6 +83,7 @@ pub struct Platform {
 pub const LINUX64: Platform = Platform {
     name: "linux64",
     folder: "linux64",
+    tuple: "x86_64-linux",
     extension: "so",
     target: None,
     cargo_file: "libservo_fmu.so",
@@ -93,6 +96,7 @@ pub const LINUX64: Platform = Platform {
 pub const WIN64: Platform = Platform {
     name: "win64",
     folder: "win64",
+    tuple: "x86_64-windows",
     extension: "dll",
     target: Some("x86_64-pc-windows-gnu"),
     cargo_file: "servo_fmu.dll",
@@ -105,6 +109,7 @@ pub const WIN64: Platform = Platform {
 pub const AARCH64: Platform = Platform {
     name: "aarch64",
     folder: "linux64",
+    tuple: "aarch64-linux",
     extension: "so",
     target: Some("aarch64-unknown-linux-gnu"),
     cargo_file: "libservo_fmu.so",
@@ -117,6 +122,46 @@ pub const AARCH64: Platform = Platform {
 /// Every platform, in archive order.
 pub const PLATFORMS: &[Platform] = &[LINUX64, WIN64, AARCH64];
 
+/// The suffix of the FMI 3.0 archives' directory (`<out>3`, default `target/fmu3`): one
+/// archive per model with every platform's library under its platform tuple.
+pub const FMI3_SET: &str = "3";
+
+/// The FMI version an archive is laid out for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmiVersion {
+    /// `binaries/<folder>/` (`linux64`, `win64`), icon `model.png`.
+    V2,
+    /// `binaries/<platform tuple>/` (`x86_64-linux`, `x86_64-windows`, `aarch64-linux`),
+    /// icon `terminalsAndIcons/icon.png` (FMI 3.0 section 2.5.1).
+    V3,
+}
+
+impl FmiVersion {
+    /// The archive entry of the icon.
+    pub fn icon_entry(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "model.png",
+            FmiVersion::V3 => "terminalsAndIcons/icon.png",
+        }
+    }
+}
+
+/// The directory beside `out` with `suffix` appended to its name (`target/fmu` ->
+/// `target/fmu-aarch64`, `target/fmu3`); `out` itself for an empty suffix.
+pub fn sibling_dir(out: &Path, suffix: &str) -> PathBuf {
+    if suffix.is_empty() {
+        return out.to_path_buf();
+    }
+    match out.file_name() {
+        Some(name) => {
+            let mut name = name.to_os_string();
+            name.push(suffix);
+            out.with_file_name(name)
+        }
+        None => out.join(format!("fmu{suffix}")),
+    }
+}
+
 /// The script that installs the cross toolchains.
 pub const TOOLCHAIN_SCRIPT: &str = "scripts/cross-toolchain.sh";
 
@@ -125,27 +170,26 @@ impl Platform {
         PLATFORMS.iter().find(|p| p.name == name)
     }
 
-    /// `binaries/<folder>/<modelIdentifier>.<extension>`
-    pub fn entry_name(&self, model_identifier: &str) -> String {
+    /// The binaries folder of this platform in an archive of version `fmi`.
+    pub fn binaries_folder(&self, fmi: FmiVersion) -> &'static str {
+        match fmi {
+            FmiVersion::V2 => self.folder,
+            FmiVersion::V3 => self.tuple,
+        }
+    }
+
+    /// `binaries/<folder or tuple>/<modelIdentifier>.<extension>`
+    pub fn entry_name(&self, model_identifier: &str, fmi: FmiVersion) -> String {
         format!(
             "binaries/{}/{model_identifier}.{}",
-            self.folder, self.extension
+            self.binaries_folder(fmi),
+            self.extension
         )
     }
 
-    /// The directory of this platform's archive set.
+    /// The directory of this platform's FMI 2.0 archive set.
     pub fn set_dir(&self, out: &Path) -> PathBuf {
-        if self.set.is_empty() {
-            return out.to_path_buf();
-        }
-        match out.file_name() {
-            Some(name) => {
-                let mut name = name.to_os_string();
-                name.push(self.set);
-                out.with_file_name(name)
-            }
-            None => out.join(format!("fmu{}", self.set)),
-        }
+        sibling_dir(out, self.set)
     }
 }
 
@@ -190,15 +234,18 @@ pub fn archive_sets<'p>(platforms: &[&'p Platform]) -> Vec<(&'static str, Vec<&'
 /// What goes into one FMU.
 #[derive(Debug, Clone)]
 pub struct FmuContents<'a> {
+    /// The layout: binaries folders and icon entry.
+    pub fmi: FmiVersion,
     pub model_identifier: &'a str,
     /// Text of `modelDescription.xml`.
     pub model_description_xml: &'a str,
     /// Text of `documentation/index.html`.
     pub documentation_html: &'a str,
     /// The compiled libraries, each copied to `binaries/<folder>/<modelIdentifier>.<ext>`
-    /// of its platform; packed in table order, one per folder.
+    /// of its platform ([`Platform::binaries_folder`]); packed in table order, one per
+    /// folder.
     pub libraries: &'a [(&'a Platform, &'a Path)],
-    /// Optional icon, copied to `model.png`.
+    /// Optional icon, copied to [`FmiVersion::icon_entry`].
     pub icon: Option<&'a Path>,
     /// Build epoch (seconds since 1970) for the entries' timestamps.
     pub epoch: i64,
@@ -230,32 +277,28 @@ pub fn entries(c: &FmuContents<'_>) -> Result<Vec<(String, Vec<u8>)>> {
         c.model_description_xml.as_bytes().to_vec(),
     )];
     if let Some(icon) = c.icon {
-        out.push(("model.png".to_string(), read(icon, "read the icon")?));
+        out.push((c.fmi.icon_entry().to_string(), read(icon, "read the icon")?));
     }
     if c.libraries.is_empty() {
         return Err(Error::Build("no library to pack".into()));
     }
     let mut libs: Vec<_> = c.libraries.to_vec();
     libs.sort_by_key(|(p, _)| PLATFORMS.iter().position(|q| q == *p));
+    let folder = |p: &Platform| p.binaries_folder(c.fmi);
     for (i, (p, path)) in libs.iter().enumerate() {
-        if libs[..i].iter().any(|(q, _)| q.folder == p.folder) {
+        if let Some((q, _)) = libs[..i].iter().find(|(q, _)| folder(q) == folder(p)) {
             return Err(Error::Build(format!(
                 "platforms {} and {} both need binaries/{}: they belong in separate archives",
-                libs[..i]
-                    .iter()
-                    .find(|(q, _)| q.folder == p.folder)
-                    .unwrap()
-                    .0
-                    .name,
+                q.name,
                 p.name,
-                p.folder
+                folder(p)
             )));
         }
         let lib = read(path, "read the library")?;
         p.format.check(&lib).map_err(|why| {
             Error::Build(format!("library {} for {}: {why}", path.display(), p.name))
         })?;
-        out.push((p.entry_name(c.model_identifier), lib));
+        out.push((p.entry_name(c.model_identifier, c.fmi), lib));
     }
     out.push((
         "documentation/index.html".to_string(),

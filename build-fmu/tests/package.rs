@@ -4,13 +4,14 @@
 
 mod common;
 
-use build_fmu::docs::index_html;
+use build_fmu::docs::{index_html, index_html_for};
 use build_fmu::package::{
-    archive, archive_sets, check_entry_name, find_icon, package_fmu, parse_platforms, BinaryFormat,
-    FmuContents, Platform, AARCH64, LINUX64, PLATFORMS, TOOLCHAIN_SCRIPT, WIN64,
+    archive, archive_sets, check_entry_name, find_icon, package_fmu, parse_platforms, sibling_dir,
+    BinaryFormat, FmiVersion, FmuContents, Platform, AARCH64, FMI3_SET, LINUX64, PLATFORMS,
+    TOOLCHAIN_SCRIPT, WIN64,
 };
-use build_fmu::{packaged_xml, time};
-use common::{scratch, toy};
+use build_fmu::{packaged_xml, packaged_xml3, time};
+use common::{scratch, toy, toy3};
 use std::io::{Cursor, Read};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -48,8 +49,27 @@ fn inputs(epoch: i64) -> Inputs {
     }
 }
 
+fn inputs3(epoch: i64) -> Inputs {
+    let desc = toy3();
+    Inputs {
+        xml: packaged_xml3(&desc, epoch).unwrap(),
+        html: index_html_for(&desc, FmiVersion::V3),
+    }
+}
+
 /// The archive contents with these libraries (a leaked slice: tests only).
 fn contents_with<'a>(
+    i: &'a Inputs,
+    libs: &[(&'static Platform, PathBuf)],
+    icon: Option<&'a Path>,
+    epoch: i64,
+) -> FmuContents<'a> {
+    contents_for(FmiVersion::V2, i, libs, icon, epoch)
+}
+
+/// The archive contents of FMI version `fmi` with these libraries.
+fn contents_for<'a>(
+    fmi: FmiVersion,
     i: &'a Inputs,
     libs: &[(&'static Platform, PathBuf)],
     icon: Option<&'a Path>,
@@ -60,6 +80,7 @@ fn contents_with<'a>(
         .map(|(p, l)| (*p, &*Box::leak(l.clone().into_boxed_path())))
         .collect();
     FmuContents {
+        fmi,
         model_identifier: "Toy",
         model_description_xml: &i.xml,
         documentation_html: &i.html,
@@ -362,17 +383,32 @@ fn a_library_of_the_wrong_machine_or_format_is_refused() {
 fn platform_table_and_archive_sets() {
     let names: Vec<_> = PLATFORMS.iter().map(|p| p.name).collect();
     assert_eq!(names, ["linux64", "win64", "aarch64"]);
+    let v2 = FmiVersion::V2;
+    let v3 = FmiVersion::V3;
     assert_eq!(
-        WIN64.entry_name("ServoLoop"),
+        WIN64.entry_name("ServoLoop", v2),
         "binaries/win64/ServoLoop.dll"
     );
     assert_eq!(
-        AARCH64.entry_name("ServoLoop"),
+        AARCH64.entry_name("ServoLoop", v2),
         "binaries/linux64/ServoLoop.so"
     );
+    // FMI 3.0 platform tuples (FMI 3.0 section 2.5.1.4)
+    let tuples: Vec<_> = PLATFORMS.iter().map(|p| p.entry_name("S", v3)).collect();
+    assert_eq!(
+        tuples,
+        [
+            "binaries/x86_64-linux/S.so",
+            "binaries/x86_64-windows/S.dll",
+            "binaries/aarch64-linux/S.so"
+        ]
+    );
     for p in PLATFORMS {
-        check_entry_name(&p.entry_name("A_b-1")).unwrap();
+        check_entry_name(&p.entry_name("A_b-1", v2)).unwrap();
+        check_entry_name(&p.entry_name("A_b-1", v3)).unwrap();
     }
+    assert_eq!(v2.icon_entry(), "model.png");
+    assert_eq!(v3.icon_entry(), "terminalsAndIcons/icon.png");
     let out = Path::new("target").join("fmu");
     assert_eq!(LINUX64.set_dir(&out), out);
     assert_eq!(WIN64.set_dir(&out), out);
@@ -381,6 +417,11 @@ fn platform_table_and_archive_sets() {
         Path::new("target").join("fmu-aarch64")
     );
     assert_eq!(AARCH64.set_dir(Path::new("/")), Path::new("/fmu-aarch64"));
+    assert_eq!(
+        sibling_dir(&out, FMI3_SET),
+        Path::new("target").join("fmu3")
+    );
+    assert_eq!(sibling_dir(&out, ""), out);
 
     let all = parse_platforms("aarch64 , win64,linux64").unwrap();
     let sets = archive_sets(&all);
@@ -484,6 +525,94 @@ fn missing_toolchains_are_skipped_by_default_and_fail_when_asked_for() {
         .expect("aarch64 .so in binaries/linux64");
     assert_eq!(so_entry.1, fake_elf(183));
     assert!(!arm.iter().any(|e| e.0.contains("win64")));
+    // FMI 3.0: one archive beside them with all three under their platform tuples
+    let v3 = entries(std::fs::read(root.join("all3").join("ServoLoop.fmu")).unwrap());
+    let bin = |name: &str| v3.iter().find(|e| e.0 == name).map(|e| e.1.clone());
+    assert_eq!(
+        bin("binaries/x86_64-linux/ServoLoop.so"),
+        Some(fake_elf(62))
+    );
+    assert_eq!(
+        bin("binaries/x86_64-windows/ServoLoop.dll"),
+        Some(fake_pe(0x8664))
+    );
+    assert_eq!(
+        bin("binaries/aarch64-linux/ServoLoop.so"),
+        Some(fake_elf(183))
+    );
+    assert!(!v3.iter().any(|e| e.0.contains("linux64")));
+    let md = String::from_utf8(bin("modelDescription.xml").unwrap()).unwrap();
+    assert!(md.contains("fmiVersion=\"3.0\""), "{md:.300}");
+    assert!(bin("terminalsAndIcons/icon.png").is_some() && bin("model.png").is_none());
+    let page = String::from_utf8(bin("documentation/index.html").unwrap()).unwrap();
+    // (the models' own documentation fragments may still name fmi2 functions)
+    for needle in [
+        "FMI 3.0 FMU",
+        "instantiationToken",
+        "fmi3GetFloat64",
+        "eventIndicator[1]",
+    ] {
+        assert!(page.contains(needle), "{needle} not in the 3.0 page");
+    }
+    // the default run above: x86_64-linux only, in <out>3
+    let one = entries(std::fs::read(root.join("fmu3").join("ServoLoop.fmu")).unwrap());
+    let bins: Vec<_> = one
+        .iter()
+        .map(|e| e.0.as_str())
+        .filter(|n| n.starts_with("binaries/"))
+        .collect();
+    assert_eq!(bins, ["binaries/x86_64-linux/ServoLoop.so"]);
+    let stdout = String::from_utf8_lossy(&r.stdout);
+    assert!(
+        stdout.contains("x86_64-linux+x86_64-windows+aarch64-linux"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn fmi3_archive_carries_every_platform_under_its_tuple_reproducibly() {
+    let root = scratch("fmi3");
+    let (so, dll, arm) = (fake_lib(&root), fake_dll(&root), fake_aarch64(&root));
+    let icon = root.join("icon.png");
+    std::fs::write(&icon, b"png").unwrap();
+    let i = inputs3(EPOCH);
+    // given in any order, packed in table order
+    let libs = [(&AARCH64, arm), (&WIN64, dll), (&LINUX64, so)];
+    let c = contents_for(FmiVersion::V3, &i, &libs, Some(&icon), EPOCH);
+    let bytes = archive(&c).unwrap();
+    let es = entries(bytes.clone());
+    let names: Vec<_> = es.iter().map(|e| e.0.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "modelDescription.xml",
+            "terminalsAndIcons/icon.png",
+            "binaries/x86_64-linux/Toy.so",
+            "binaries/x86_64-windows/Toy.dll",
+            "binaries/aarch64-linux/Toy.so",
+            "documentation/index.html",
+            "documentation/model.html",
+            "documentation/model.md",
+        ]
+    );
+    assert_eq!(es[0].1, i.xml.as_bytes());
+    assert_eq!(es[4].1, fake_elf(183));
+    assert!(i
+        .xml
+        .contains("generationDateAndTime=\"2024-02-29T23:59:59Z\""));
+    let again = archive(&contents_for(
+        FmiVersion::V3,
+        &inputs3(EPOCH),
+        &libs,
+        Some(&icon),
+        EPOCH,
+    ))
+    .unwrap();
+    assert!(bytes == again, "two builds differ");
+    // the same two Linux libraries cannot share an FMI 2.0 archive
+    let c2 = contents_for(FmiVersion::V2, &i, &libs, None, EPOCH);
+    let msg = archive(&c2).unwrap_err().to_string();
+    assert!(msg.contains("binaries/linux64"), "{msg}");
 }
 
 #[test]

@@ -238,6 +238,19 @@ pub fn toy() -> FmuDescriptor {
     describe::<Toy>()
 }
 
+/// The toy for FMI 3.0: without its own independent variable (the last row), since the
+/// 3.0 writer adds `time` itself (at the value reference that row had).
+pub fn toy3() -> FmuDescriptor {
+    let mut d = toy();
+    let t = d.variables.pop().expect("the toy has rows");
+    assert_eq!(
+        t.meta.causality,
+        C::Independent,
+        "the toy's last row is its time"
+    );
+    d
+}
+
 /// The index (0-based) of a toy variable by name.
 pub fn idx(desc: &FmuDescriptor, name: &str) -> usize {
     desc.variables
