@@ -801,15 +801,20 @@ pub(crate) fn generation_tool() -> String {
     format!("servo-fmu build-fmu {}", env!("CARGO_PKG_VERSION"))
 }
 
+/// `problems` (of a validation of `desc`) as the error that names them all, if any.
+pub(crate) fn ensure_valid(desc: &FmuDescriptor, problems: Vec<String>) -> Result<()> {
+    if problems.is_empty() {
+        return Ok(());
+    }
+    Err(Error::Invalid {
+        model: desc.info.model_identifier.to_string(),
+        problems,
+    })
+}
+
 /// Validates `desc` and builds its model description (no XML text yet).
 pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiModelDescription> {
-    let problems = validate(desc);
-    if !problems.is_empty() {
-        return Err(Error::Invalid {
-            model: desc.info.model_identifier.to_string(),
-            problems,
-        });
-    }
+    ensure_valid(desc, validate(desc))?;
     let info = &desc.info;
     Ok(FmiModelDescription {
         fmi_version: "2.0".into(),

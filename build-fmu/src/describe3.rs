@@ -18,9 +18,10 @@
 //! added (see [`crate::schema3`]).
 
 use crate::describe::{
-    causality_str, default_experiment, generation_tool, initial_str, is_structured_name, join_refs,
-    log_categories, me_attributes, scalar_variable, structure, to_xml, unit_definitions,
-    used_units, validate as validate2, variability_str, XmlOptions, AUTHOR,
+    causality_str, default_experiment, ensure_valid, generation_tool, initial_str,
+    is_structured_name, join_refs, log_categories, me_attributes, scalar_variable, structure,
+    to_xml, unit_definitions, used_units, validate as validate2, variability_str, XmlOptions,
+    AUTHOR,
 };
 use crate::error::{Error, Result};
 use crate::schema::ScalarVariable;
@@ -270,13 +271,7 @@ fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
 
 /// Validates `desc` and builds its FMI 3.0 model description (no XML text yet).
 pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiModelDescription> {
-    let problems = validate(desc);
-    if !problems.is_empty() {
-        return Err(Error::Invalid {
-            model: desc.info.model_identifier.to_string(),
-            problems,
-        });
-    }
+    ensure_valid(desc, validate(desc))?;
     let info = &desc.info;
     let mut units = used_units(desc);
     units.insert(TIME_UNIT);

@@ -54,15 +54,16 @@ pub fn golden_xml(desc: &FmuDescriptor) -> Result<String> {
     describe::generate_xml(desc, &XmlOptions::default())
 }
 
+/// The options of a shipped XML: `generationDateAndTime` from the build epoch.
+fn stamped(epoch: i64) -> Result<XmlOptions> {
+    Ok(XmlOptions {
+        generation_date_and_time: Some(time::xs_date_time(epoch).map_err(Error::Xml)?),
+    })
+}
+
 /// The XML as shipped inside the FMU: the golden form plus `generationDateAndTime`.
 pub fn packaged_xml(desc: &FmuDescriptor, epoch: i64) -> Result<String> {
-    let stamp = time::xs_date_time(epoch).map_err(Error::Xml)?;
-    describe::generate_xml(
-        desc,
-        &XmlOptions {
-            generation_date_and_time: Some(stamp),
-        },
-    )
+    describe::generate_xml(desc, &stamped(epoch)?)
 }
 
 /// The golden (committed) form of a model's FMI 3.0 XML: no `generationDateAndTime`.
@@ -72,13 +73,7 @@ pub fn golden_xml3(desc: &FmuDescriptor) -> Result<String> {
 
 /// The FMI 3.0 XML as shipped inside the FMU: the golden form plus `generationDateAndTime`.
 pub fn packaged_xml3(desc: &FmuDescriptor, epoch: i64) -> Result<String> {
-    let stamp = time::xs_date_time(epoch).map_err(Error::Xml)?;
-    describe3::generate_xml(
-        desc,
-        &XmlOptions {
-            generation_date_and_time: Some(stamp),
-        },
-    )
+    describe3::generate_xml(desc, &stamped(epoch)?)
 }
 
 /// Describes a registry entry and checks that the registry and the descriptor agree.

@@ -397,19 +397,7 @@ fn toy_header_flags_and_element_order() {
     ] {
         assert!(!x.contains(gone), "{gone} is FMI 2.0");
     }
-    let order = [
-        "<CoSimulation ",
-        "<UnitDefinitions>",
-        "<LogCategories>",
-        "<DefaultExperiment ",
-        "<ModelVariables>",
-        "<ModelStructure>",
-    ];
-    let pos: Vec<usize> = order
-        .iter()
-        .map(|t| x.find(t).unwrap_or_else(|| panic!("missing {t}")))
-        .collect();
-    assert!(pos.windows(2).all(|w| w[0] < w[1]), "element order {pos:?}");
+    common::assert_element_order(&x);
     // the toy's types: Int32 and Boolean outputs, escaping as in 2.0
     assert!(x.contains("<Int32 name=\"n\""));
     assert!(x.contains("<Boolean name=\"ok\""));

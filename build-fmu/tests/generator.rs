@@ -61,19 +61,7 @@ fn header_flags_and_element_order() {
         assert!(x.contains(attr), "missing {attr}");
     }
     assert!(!x.contains("generationDateAndTime"));
-    let order = [
-        "<CoSimulation ",
-        "<UnitDefinitions>",
-        "<LogCategories>",
-        "<DefaultExperiment ",
-        "<ModelVariables>",
-        "<ModelStructure>",
-    ];
-    let pos: Vec<usize> = order
-        .iter()
-        .map(|t| x.find(t).unwrap_or_else(|| panic!("missing {t}")))
-        .collect();
-    assert!(pos.windows(2).all(|w| w[0] < w[1]), "element order {pos:?}");
+    common::assert_element_order(&x);
     assert!(!x.contains("TypeDefinitions"));
     assert!(!x.contains("inf"), "no infinite values");
 

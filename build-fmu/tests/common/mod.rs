@@ -251,6 +251,24 @@ pub fn toy3() -> FmuDescriptor {
     d
 }
 
+/// The top-level elements of a model description appear in the schema's order (the same
+/// in FMI 2.0 and 3.0 for the elements the writer uses).
+pub fn assert_element_order(xml: &str) {
+    let order = [
+        "<CoSimulation ",
+        "<UnitDefinitions>",
+        "<LogCategories>",
+        "<DefaultExperiment ",
+        "<ModelVariables>",
+        "<ModelStructure>",
+    ];
+    let pos: Vec<usize> = order
+        .iter()
+        .map(|t| xml.find(t).unwrap_or_else(|| panic!("missing {t}")))
+        .collect();
+    assert!(pos.windows(2).all(|w| w[0] < w[1]), "element order {pos:?}");
+}
+
 /// The index (0-based) of a toy variable by name.
 pub fn idx(desc: &FmuDescriptor, name: &str) -> usize {
     desc.variables
