@@ -238,6 +238,37 @@ pub fn toy() -> FmuDescriptor {
     describe::<Toy>()
 }
 
+/// The toy for FMI 3.0: without its own independent variable (the last row), since the
+/// 3.0 writer adds `time` itself (at the value reference that row had).
+pub fn toy3() -> FmuDescriptor {
+    let mut d = toy();
+    let t = d.variables.pop().expect("the toy has rows");
+    assert_eq!(
+        t.meta.causality,
+        C::Independent,
+        "the toy's last row is its time"
+    );
+    d
+}
+
+/// The top-level elements of a model description appear in the schema's order (the same
+/// in FMI 2.0 and 3.0 for the elements the writer uses).
+pub fn assert_element_order(xml: &str) {
+    let order = [
+        "<CoSimulation ",
+        "<UnitDefinitions>",
+        "<LogCategories>",
+        "<DefaultExperiment ",
+        "<ModelVariables>",
+        "<ModelStructure>",
+    ];
+    let pos: Vec<usize> = order
+        .iter()
+        .map(|t| xml.find(t).unwrap_or_else(|| panic!("missing {t}")))
+        .collect();
+    assert!(pos.windows(2).all(|w| w[0] < w[1]), "element order {pos:?}");
+}
+
 /// The index (0-based) of a toy variable by name.
 pub fn idx(desc: &FmuDescriptor, name: &str) -> usize {
     desc.variables
