@@ -11,7 +11,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 secs=${FUZZ_SECONDS:-60}
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fmi_calls me_calls deserialize deserialize_payload uri)
+[ ${#targets[@]} -gt 0 ] || targets=(fmi_calls me_calls fmi3_calls deserialize deserialize_payload uri)
 
 if ! cargo +nightly --version >/dev/null 2>&1; then
     echo "fuzz: no nightly toolchain (rustup toolchain install nightly): skipped"

@@ -127,9 +127,11 @@ impl TrailingVrs {
             .filter(|&i| i < self.event_indicators)
             .map(|i| i as usize)
     }
-    /// The variable name of event indicator i (0-based): `eventIndicator.<i + 1>`.
+    /// The variable name of event indicator i (0-based): `eventIndicator[<i + 1>]`, the
+    /// form the FMI 3.0 standard uses for such variables (section 2.4.8), legal under
+    /// `variableNamingConvention="structured"`.
     pub fn event_indicator_name(i: usize) -> String {
-        format!("eventIndicator.{}", i + 1)
+        format!("eventIndicator[{}]", i + 1)
     }
     /// The variable name of the independent variable.
     pub const TIME_NAME: &'static str = "time";

@@ -41,15 +41,10 @@ pub const TIME_DESCRIPTION: &str = "Simulation time, the independent variable";
 /// unknown depends on, not how, so "no particular structure".
 pub const DEPENDENCY_KIND: &str = "dependent";
 
-/// The variable name of event indicator i (0-based): `eventIndicator[<i + 1>]`.
-///
-/// Not [`TrailingVrs::event_indicator_name`]: its `eventIndicator.<i + 1>` is not a legal
-/// name under `variableNamingConvention="structured"` (each component after a `.` must
-/// begin with a letter or `_`), and fmpy's `validate_fmu` rejects it. The form here is the
-/// one the standard itself uses for such dummy variables ("`eventIndicator[4]`", FMI 3.0
-/// section 2.4.8).
+/// The variable name of event indicator i (0-based), from the model layer
+/// ([`TrailingVrs::event_indicator_name`]: `eventIndicator[<i + 1>]`).
 pub fn event_indicator_name(i: usize) -> String {
-    format!("eventIndicator[{}]", i + 1)
+    TrailingVrs::event_indicator_name(i)
 }
 
 /// All problems of one model for FMI 3.0, in table order: those of the 2.0 rules (the
@@ -226,11 +221,17 @@ fn trailing_variables(desc: &FmuDescriptor) -> Vec<Variable> {
     out
 }
 
-/// `<ModelStructure>`: the 2.0 dependency information ([`structure`]) by value reference.
+/// `<ModelStructure>`: the outputs, state derivatives, initial unknowns and event
+/// indicators of the 2.0 structure ([`structure`]) by value reference, without
+/// `dependencies`.
 ///
-/// FMI 3.0 also counts parameters and the independent variable among the knowns of
-/// outputs and state derivatives; the table states neither (nor does the 2.0 XML, whose
-/// knowns do not include parameters), so the lists name inputs and states only, as in 2.0.
+/// FMI 3.0 counts parameters and the independent variable among the knowns of outputs and
+/// state derivatives (section 2.4.8: a known that is not listed has a partial derivative
+/// identically zero), and the models' outputs and derivatives depend on parameters (`a` on
+/// `load.m`) and on time (the built-in flow error). The model layer states only the input
+/// and state dependencies (all FMI 2.0 needs), so listing those would claim zeros that are
+/// not; no `dependencies` attribute means "depends on every known", which is true. (The
+/// FMI 2.0 XML keeps its lists: its knowns are inputs and states.)
 fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
     let st = structure(desc)?;
     let vr = |pos: usize| desc.variables[pos].vr;
@@ -250,12 +251,12 @@ fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
         outputs: st
             .outputs
             .iter()
-            .map(|(pos, deps)| listed(vr(*pos), Some(deps)))
+            .map(|(pos, _)| listed(vr(*pos), None))
             .collect(),
         continuous_state_derivatives: st
             .derivatives
             .iter()
-            .map(|(pos, deps)| listed(vr(*pos), deps.as_deref()))
+            .map(|(pos, _)| listed(vr(*pos), None))
             .collect(),
         initial_unknowns: st
             .initial_unknowns

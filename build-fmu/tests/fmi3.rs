@@ -270,11 +270,12 @@ fn model_structure_is_the_2_0_structure_by_value_reference() {
             }
             _ => false,
         };
-        // outputs: every output, in table order, with the 2.0 dependencies
+        // outputs: every output, in table order, without dependency lists (FMI 3.0's knowns
+        // include parameters and time, which the model layer's lists do not cover)
         let outputs2 = ms2.outputs.as_ref().map_or(&[][..], |u| &u.unknowns[..]);
         let expected: Vec<_> = outputs2
             .iter()
-            .map(|u| (vr_of_index(u.index), map(u.dependencies.as_ref())))
+            .map(|u| (vr_of_index(u.index), None))
             .collect();
         let got: Vec<_> = ms3
             .outputs
@@ -308,11 +309,16 @@ fn model_structure_is_the_2_0_structure_by_value_reference() {
         assert_eq!(derivs2.len(), derivs.len());
         let vars3 = by_vr(&md3);
         for (k, u) in ms3.continuous_state_derivatives.iter().enumerate() {
-            assert_eq!(
-                refs(u.dependencies.as_deref()),
-                derivs2[&u.value_reference],
+            assert!(
+                derivs2.contains_key(&u.value_reference),
                 "{id}: derivative {k}"
             );
+            assert_eq!(
+                refs(u.dependencies.as_deref()),
+                None,
+                "{id}: derivative {k}"
+            );
+            assert!(kinds_match(u));
             // its derivative attribute points at state k
             let Variable::Float64(d) = vars3[&u.value_reference] else {
                 panic!("{id}: derivative {k} is not Float64")

@@ -127,19 +127,19 @@
     <Float64 name="eventIndicator[9]" valueReference="50" description="(u_max + u)/u_max: lower command saturation (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="3" dependencies="31" dependenciesKind="dependent"/>
-    <Output valueReference="4" dependencies="32" dependenciesKind="dependent"/>
-    <Output valueReference="5" dependencies="1 32 33 34" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="6" dependencies="33 34" dependenciesKind="dependent dependent"/>
-    <Output valueReference="7" dependencies="33 34" dependenciesKind="dependent dependent"/>
-    <Output valueReference="8" dependencies="33 34" dependenciesKind="dependent dependent"/>
-    <Output valueReference="9" dependencies="0 33 34 35" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="10" dependencies="0 33 34 35" dependenciesKind="dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="36" dependencies="32" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="37" dependencies="1 32 33 34" dependenciesKind="dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="38" dependencies="0 2 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="39" dependencies="0 2 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="40" dependencies="0 35" dependenciesKind="dependent dependent"/>
+    <Output valueReference="3"/>
+    <Output valueReference="4"/>
+    <Output valueReference="5"/>
+    <Output valueReference="6"/>
+    <Output valueReference="7"/>
+    <Output valueReference="8"/>
+    <Output valueReference="9"/>
+    <Output valueReference="10"/>
+    <ContinuousStateDerivative valueReference="36"/>
+    <ContinuousStateDerivative valueReference="37"/>
+    <ContinuousStateDerivative valueReference="38"/>
+    <ContinuousStateDerivative valueReference="39"/>
+    <ContinuousStateDerivative valueReference="40"/>
     <InitialUnknown valueReference="3"/>
     <InitialUnknown valueReference="4"/>
     <InitialUnknown valueReference="5"/>

@@ -6,6 +6,7 @@ use crate::fmi3::{fmi3InstantiateCoSimulation, fmi3InstantiateModelExchange};
 use crate::fmus::ModelEntry;
 use crate::model::LOG_CATEGORIES;
 use std::ffi::{c_int, c_void, CStr, CString};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
 /// One message as the FMI 3.0 logger received it.
@@ -17,12 +18,36 @@ pub struct Record3 {
 }
 
 /// Collects the messages of the instances it is the environment of.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct Log3 {
     records: Mutex<Vec<Record3>>,
+    /// Keep the messages (tests) or only count them (fuzz targets).
+    keep: bool,
+    errors: AtomicU64,
+}
+
+impl Default for Log3 {
+    fn default() -> Self {
+        Log3 {
+            records: Mutex::default(),
+            keep: true,
+            errors: AtomicU64::new(0),
+        }
+    }
 }
 
 impl Log3 {
+    /// Counts the messages without keeping them (the fuzz targets).
+    pub fn counting() -> Log3 {
+        Log3 {
+            keep: false,
+            ..Log3::default()
+        }
+    }
+    /// Messages with status >= fmi3Error so far.
+    pub fn errors(&self) -> u64 {
+        self.errors.load(Ordering::Relaxed)
+    }
     pub fn all(&self) -> Vec<Record3> {
         self.records.lock().map(|r| r.clone()).unwrap_or_default()
     }
@@ -72,6 +97,12 @@ pub unsafe extern "C" fn log3(
         "undeclared category {category}"
     );
     assert!(!message.is_empty());
+    if status >= fmi3Status::fmi3Error as c_int {
+        log.errors.fetch_add(1, Ordering::Relaxed);
+    }
+    if !log.keep {
+        return;
+    }
     if let Ok(mut r) = log.records.lock() {
         r.push(Record3 {
             status,
