@@ -16,7 +16,6 @@ use servo_fmu::variables::{Causality, VarType};
 
 const OK: fmi3Status = fmi3Status::fmi3OK;
 const ERROR: fmi3Status = fmi3Status::fmi3Error;
-const DISCARD: fmi3Status = fmi3Status::fmi3Discard;
 
 fn entry(model: &str) -> &'static ModelEntry {
     MODELS
@@ -112,16 +111,24 @@ fn every_model_cs_reproduces_its_fmi2_twin_bit_for_bit() {
             let s3 = do_step(c3, t, h);
             // SAFETY: live instance.
             let s2 = unsafe { fmi2DoStep(c2, t, h, fmi2True) };
-            // the controller alone stops at a barrier: both the same way
-            assert_eq!(
-                s3.status as i32, s2 as i32,
-                "{} step {k}",
-                e.model_identifier
-            );
-            if s3.status != OK {
+            // the controller alone stops at a barrier: FMI 2.0 with Discard, FMI 3.0 with
+            // a Warning and terminateSimulation
+            if s2 != fmi2Status::fmi2OK {
+                assert_eq!(s2, fmi2Status::fmi2Discard);
+                assert_eq!(
+                    s3.status,
+                    fmi3Status::fmi3Warning,
+                    "{} step {k}",
+                    e.model_identifier
+                );
                 assert!(s3.terminate && !s3.early);
+                let mut t2 = 0.0;
+                // SAFETY: live instance; valid out-pointer.
+                unsafe { fmi2GetRealStatus(c2, fmi2LastSuccessfulTime, &mut t2) };
+                assert_eq!(s3.last, t2, "both stop at the same point");
                 break;
             }
+            assert_eq!(s3.status, OK, "{} step {k}", e.model_identifier);
             assert_eq!(
                 s3.last,
                 (k + 1) as f64 * h,
@@ -435,14 +442,15 @@ fn typed_access_and_bad_input() {
 }
 
 /// A step that crosses a barrier: with Event Mode and early return, it returns early at
-/// the last consistent point with the event; Event Mode asks to terminate with the reason;
-/// without, FMI 2.0's Discard with terminateSimulation.
+/// the last consistent point with the event, and Event Mode asks to terminate with the
+/// reason; otherwise a Warning with terminateSimulation at that point (earlyReturn where
+/// allowed).
 #[test]
 fn a_barrier_crossing_returns_early_with_the_event() {
     // the controller alone (measurements frozen) reaches a barrier within 2 s
     let e = entry("TvblfController");
     let h = 0.1;
-    for (event_mode, early) in [(true, true), (false, false), (true, false)] {
+    for (event_mode, early) in [(true, true), (false, false), (true, false), (false, true)] {
         let log = Log3::default();
         let c = instantiate_cs(e, &log, event_mode, early);
         // SAFETY: live instance.
@@ -462,7 +470,7 @@ fn a_barrier_crossing_returns_early_with_the_event() {
         let mut t = 0.0;
         let stop = loop {
             let s = do_step(c, t, h);
-            if s.status != OK || s.early {
+            if s.status != OK || s.early || s.terminate {
                 break s;
             }
             t += h;
@@ -509,11 +517,25 @@ fn a_barrier_crossing_returns_early_with_the_event() {
                 assert!(log.errors_since(from)[0].contains("asked to terminate"));
             }
         } else {
-            assert_eq!(stop.status, DISCARD);
-            assert!(stop.terminate && !stop.early && !stop.event);
-            assert!(stop.last >= t && stop.last < t + h);
-            // further steps are refused, Terminate is fine
+            // FMI 3.0's Discard would mean "unchanged since the call": a stop at the last
+            // consistent point is a Warning with terminateSimulation instead
+            assert_eq!(stop.status, fmi3Status::fmi3Warning);
+            assert!(stop.terminate && !stop.event);
+            assert_eq!(stop.early, early, "earlyReturn exactly where allowed");
+            assert!(stop.last > t - 1e-12 && stop.last < t + h);
+            let msgs: Vec<String> = log.all().iter().map(|r| r.message.clone()).collect();
+            assert!(
+                msgs.iter().any(|m| m.starts_with("fmi3DoStep:")
+                    && m.contains("barrier")
+                    && m.contains("terminateSimulation = true")),
+                "{msgs:?}"
+            );
+            // Get is legal, a further step is refused with the state named, Terminate ends it
+            let out = outputs(&(e.describe)());
+            assert!(get(c, &out).1.iter().all(|v| v.is_finite()));
+            let from = log.len();
             assert_eq!(do_step(c, stop.last, h).status, ERROR);
+            assert!(log.errors_since(from)[0].contains("StepMode after terminateSimulation"));
         }
         free(c);
     }

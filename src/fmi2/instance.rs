@@ -550,43 +550,60 @@ impl Instance {
         })
     }
 
-    /// `fmi3DoStep`: as [`Self::do_step`], and with Event Mode used and early return
-    /// allowed a model stop (barrier crossing, stroke end, non-finite value) ends the step
-    /// early at the last consistent point instead of a Discard: `Ok` with `early_return`
-    /// and `event_handling_needed`; the reason is logged, and the next
-    /// `fmi3UpdateDiscreteStates` in Event Mode asks to terminate
-    /// ([`Self::update_discrete_states`]). Without either, the FMI 2.0 behaviour: Discard,
-    /// `terminate_simulation`, `last_successful_time` at the last consistent point.
+    /// `fmi3DoStep`: as [`Self::do_step`] but for a model stop (a barrier crossing, a
+    /// stroke end, a non-finite value: FMI 2.0's Discard). FMI 3.0's Discard means "the FMU
+    /// is in the same state as before the call", which a stop at the last consistent point
+    /// is not, so the stop is reported the FMI 3.0 way, at that point
+    /// (`last_successful_time`):
+    /// - Event Mode used and early return allowed: `Ok` with `early_return` and
+    ///   `event_handling_needed` (the reason logged as an event); the next
+    ///   `fmi3UpdateDiscreteStates` asks to terminate with the reason
+    ///   ([`Self::new_discrete_states`]);
+    /// - otherwise: `Warning` with the reason, `terminate_simulation` (and `early_return`
+    ///   where allowed); the instance stays at that point, Get and FMU-state calls remain
+    ///   legal, a further step is refused.
     pub fn do_step_fmi3(&mut self, tc: f64, h: f64, report: &mut StepReport) -> Outcome {
         let f = Function::DoStep;
         *report = StepReport {
             last_successful_time: self.time(),
             ..StepReport::default()
         };
-        let r = self.call(f, |this| {
+        self.call(f, |this| {
             let now = this.check_step(f, tc, h)?;
-            let r = this.run_step(now, h);
-            match r {
-                Err(e) if e.stops_the_model() && this.event_mode_used && this.early_return_allowed => {
+            match this.run_step(now, h) {
+                Err(e) if e.stops_the_model() => {
                     let t_ok = this.consistent_time(now);
                     this.layer.clock = Clock::new(t_ok);
                     this.layer.last_successful_time = t_ok;
                     this.layer.dirty = false;
-                    report.early_return = true;
-                    report.event_handling_needed = true;
                     report.last_successful_time = t_ok;
-                    // an event, not a warning: logged as one (logEvents); the request to
-                    // terminate, with the reason, comes as fmi3UpdateDiscreteStates' Warning
-                    this.info(
+                    report.early_return = this.early_return_allowed;
+                    if this.event_mode_used && this.early_return_allowed {
+                        report.event_handling_needed = true;
+                        // an event, not a warning: logged as one (logEvents); the request
+                        // to terminate, with the reason, is fmi3UpdateDiscreteStates' Warning
+                        this.info(
+                            f,
+                            format_args!(
+                                "step [{now}, {}] s returned early at t = {t_ok} s: {e}. Event handling needed: \
+                                 fmi3UpdateDiscreteStates will ask to terminate the simulation",
+                                now + h
+                            ),
+                        );
+                        this.pending_stop = Some(e.to_string());
+                        return Ok(Done::Ok);
+                    }
+                    report.terminate_simulation = true;
+                    this.layer.terminated = true;
+                    this.layer.machine = MachineState::StepFailed;
+                    Ok(this.warning(
                         f,
                         format_args!(
-                            "step [{now}, {}] s returned early at t = {t_ok} s: {e}. Event handling needed: \
-                             fmi3UpdateDiscreteStates will ask to terminate the simulation",
+                            "step [{now}, {}] s stopped: {e}. The model stays at t = {t_ok} s \
+                             (terminateSimulation = true, lastSuccessfulTime = {t_ok}); fmi3Terminate ends the run",
                             now + h
                         ),
-                    );
-                    this.pending_stop = Some(e.to_string());
-                    Ok(Done::Ok)
+                    ))
                 }
                 r => {
                     let status = this.step_outcome(f, now, h, r)?;
@@ -595,12 +612,7 @@ impl Instance {
                     Ok(status)
                 }
             }
-        });
-        if self.layer.machine == MachineState::StepFailed {
-            report.terminate_simulation = true;
-            report.last_successful_time = self.layer.last_successful_time;
-        }
-        r
+        })
     }
 
     /// The checks of a step request (h, the communication point, the stop time, the

@@ -1134,8 +1134,9 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
 /// `fmi3DoStep`. With `eventModeUsed` and `earlyReturnAllowed`, a model stop inside the
 /// step (barrier crossing, stroke end, non-finite value) returns early at the last
 /// consistent point with `earlyReturn` and `eventHandlingNeeded`; otherwise it is a
-/// Discard with `terminateSimulation` (FMI 2.0's behaviour). `lastSuccessfulTime` is
-/// where the FMU stands after the call.
+/// Warning with the reason and `terminateSimulation` at that point (`earlyReturn` where
+/// allowed), not FMI 2.0's Discard: in FMI 3.0 a Discard says the FMU is unchanged since
+/// the call. `lastSuccessfulTime` is where the FMU stands after the call.
 ///
 /// # Safety
 /// `instance` is NULL or a live instance; the out-pointers are NULL or writable.

@@ -8,7 +8,9 @@
 //!   stop inside `fmi3DoStep` (a barrier crossing, a stroke end) returns early at the last
 //!   consistent point with `earlyReturn` and `eventHandlingNeeded`; `fmi3EnterEventMode`,
 //!   `fmi3UpdateDiscreteStates` (`terminateSimulation`, the reason logged) and
-//!   `fmi3EnterStepMode` follow. Without them, FMI 2.0's Discard.
+//!   `fmi3EnterStepMode` follow. Without them, a Warning with the reason and
+//!   `terminateSimulation` at that point (FMI 3.0's Discard would claim the FMU is
+//!   unchanged since the call, which a stop at the last consistent point is not).
 //! - Variables FMI 2.0 does not list: `time` and one Float64 per event indicator, at the
 //!   value references after the FMI 2.0 ones ([`crate::dyn_model::TrailingVrs`]).
 //! - `fmi3GetAdjointDerivative` from the same exact Jacobian columns as the directional

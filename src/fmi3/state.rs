@@ -3,7 +3,9 @@
 //! functions, states, interfaces and arguments, and the settability phases.
 //!
 //! States: the core's states under their FMI 3.0 names — StepComplete is Step Mode,
-//! StepFailed is Step Discarded (after a Discard of `fmi3DoStep`), Event Mode serves both
+//! StepFailed is Step Mode after a model stop that set `terminateSimulation` (where
+//! FMI 2.0 has its Discard; only Get, FMU-state calls, Terminate and Reset are legal
+//! there), Event Mode serves both
 //! interfaces (Co-Simulation only with `eventModeUsed`). Configuration and
 //! Reconfiguration Mode are not entered: the models have no structural parameters yet, so
 //! `fmi3EnterConfigurationMode` is refused with that reason.
@@ -209,7 +211,7 @@ fn phase(i: Interface, s: MachineState) -> Option<Phase> {
 fn state_name(s: MachineState) -> &'static str {
     match s {
         Step => "StepMode",
-        Disc => "StepDiscarded",
+        Disc => "StepMode after terminateSimulation",
         s => s.name(),
     }
 }
