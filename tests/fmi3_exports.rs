@@ -513,8 +513,13 @@ fn a_barrier_crossing_returns_early_with_the_event() {
                         .any(|m| m.contains("barrier") && m.contains("terminateSimulation = true")),
                     "{msgs:?}"
                 );
-                assert_eq!(fmi3EnterStepMode(c), ERROR);
-                assert!(log.errors_since(from)[0].contains("asked to terminate"));
+                // fmpy enters Step Mode before it ends: a Warning, and the next step stays
+                assert_eq!(fmi3EnterStepMode(c), fmi3Status::fmi3Warning);
+                let again = do_step(c, stop.last, h);
+                assert_eq!(again.status, fmi3Status::fmi3Warning);
+                assert!(again.terminate && again.early && again.last == stop.last);
+                assert!(log.errors_since(from).is_empty());
+                assert_eq!(fmi3Terminate(c), OK);
             }
         } else {
             // FMI 3.0's Discard would mean "unchanged since the call": a stop at the last

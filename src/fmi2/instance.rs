@@ -570,6 +570,17 @@ impl Instance {
         };
         self.call(f, |this| {
             let now = this.check_step(f, tc, h)?;
+            if this.layer.terminated {
+                // Step Mode again after a request to terminate: stay, and repeat it
+                report.terminate_simulation = true;
+                report.early_return = this.early_return_allowed;
+                return Ok(this.warning(
+                    f,
+                    format_args!(
+                        "the simulation was asked to terminate at t = {now} s; the FMU does not advance (terminateSimulation = true)"
+                    ),
+                ));
+            }
             match this.run_step(now, h) {
                 Err(e) if e.stops_the_model() => {
                     let t_ok = this.consistent_time(now);

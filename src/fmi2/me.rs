@@ -92,20 +92,33 @@ impl Instance {
     }
 
     /// `fmi3EnterStepMode` (Co-Simulation with Event Mode): from Event Mode back to
-    /// stepping; refused after a request to terminate.
+    /// stepping. After a request to terminate (which an importer should answer with
+    /// fmi3Terminate; fmpy enters Step Mode first) a Warning: the next `fmi3DoStep` does not
+    /// advance and repeats `terminateSimulation`.
     pub fn enter_step_mode(&mut self) -> Outcome {
         let f = Function::EnterStepMode;
         self.call(f, |this| {
-            if this.layer.terminated || this.pending_stop.is_some() {
-                return Err(this.error(
+            this.layer.machine = MachineState::StepComplete;
+            if let Some(reason) = this.pending_stop.take() {
+                // Event Mode left without fmi3UpdateDiscreteStates: the stop still holds
+                this.layer.terminated = true;
+                return Ok(this.warning(
                     f,
                     format_args!(
-                        "the simulation was asked to terminate at t = {} s (see the previous messages); call fmi3Terminate, or restore an earlier FMU state",
+                        "the model stopped at t = {} s: {reason}; fmi3DoStep will not advance (terminateSimulation)",
                         this.layer.last_successful_time
                     ),
                 ));
             }
-            this.layer.machine = MachineState::StepComplete;
+            if this.layer.terminated {
+                return Ok(this.warning(
+                    f,
+                    format_args!(
+                        "the simulation was asked to terminate at t = {} s (see the previous messages); fmi3DoStep will not advance, call fmi3Terminate",
+                        this.layer.last_successful_time
+                    ),
+                ));
+            }
             Ok(Done::Ok)
         })
     }

@@ -62,6 +62,21 @@ def fmu_path(fmu_dir):
     return lambda model: str(fmu_dir / f"{model}.fmu")
 
 
+# build-fmu's FMI 3.0 set: the directory of the 2.0 set with "3" appended to its name
+FMU3_DIR = FMU_DIR.with_name(FMU_DIR.name + "3")
+
+
+@pytest.fixture(scope="session")
+def fmu3_path(built_fmus):
+    """The FMI 3.0 archive of a model (the session's build writes the 3.0 set beside the
+    2.0 one)."""
+    def path(model):
+        p = FMU3_DIR / f"{model}.fmu"
+        assert p.is_file(), f"build-fmu wrote no {p}"
+        return str(p)
+    return path
+
+
 def run_servo_sim(tmp_path, preset, *extra):
     out = tmp_path / f"{preset}.csv"
     subprocess.run(

@@ -10,31 +10,18 @@ as fmpy sees them, from their XML and zip layout (fmpy and the fixtures of conft
   one variable per event indicator, as many states and indicators as the 2.0 twin;
 - the binaries under FMI 3.0 platform tuples, the same library bytes as the 2.0 archive's.
 
-Not here yet: instantiating or simulating the 3.0 archives (the library's fmi3* functions
-are a separate change)."""
+Simulating the 3.0 archives: test_fmi3.py."""
 import zipfile
 
 import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from conftest import FMU_DIR
+from conftest import FMU3_DIR
 from servo_tools.models import MODELS
 
-# build-fmu's FMI 3.0 set: the directory of the 2.0 set with "3" appended to its name
-FMU3_DIR = FMU_DIR.with_name(FMU_DIR.name + "3")
 TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
 TUPLES = {"linux64": "x86_64-linux", "win64": "x86_64-windows"}
-
-
-@pytest.fixture(scope="session")
-def fmu3_path(built_fmus):
-    """The session's build (conftest.built_fmus) writes the 3.0 set beside the 2.0 one."""
-    def path(model):
-        p = FMU3_DIR / f"{model}.fmu"
-        assert p.is_file(), f"build-fmu wrote no {p}"
-        return str(p)
-    return path
 
 
 @pytest.mark.parametrize("model", MODELS)
