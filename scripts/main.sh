@@ -11,7 +11,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 step() { printf '\n== %s ==\n' "$*"; }
 
-step "build the FMUs (linux64 + win64 in target/fmu, aarch64 in target/fmu-aarch64)"
+step "build the FMUs (FMI 2.0: linux64 + win64 in target/fmu, aarch64 in target/fmu-aarch64; FMI 3.0: all three in target/fmu3)"
 bash scripts/cross-toolchain.sh
 cargo run --release -q -p build-fmu -- --platforms linux64,win64,aarch64 --out target/fmu
 

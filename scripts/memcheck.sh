@@ -2,8 +2,10 @@
 # valgrind memcheck of the FMU library as a C host sees it: tools/memcheck/harness.c dlopens
 # target/release/libservo_fmu.so and, for every model in modelDescription/, instantiates,
 # runs, snapshots (get/set/overwrite/free), serializes/deserializes, provokes errors, resets,
-# terminates and frees (see the harness). Fails on any memcheck error and on any byte
-# definitely or indirectly lost.
+# terminates and frees (see the harness). Then the FMI 3.0 functions: the Rust test binary
+# of tests/fmi3_exports.rs (both interfaces' lifecycles, bad input, FMU states and images,
+# the early return at a barrier, the Jacobians; MEMCHECK_FMI3=0 skips it). Fails on any
+# memcheck error and on any byte definitely or indirectly lost.
 #   MEMCHECK_ROUNDS=3 MEMCHECK_STEPS=200 bash scripts/memcheck.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -30,5 +32,27 @@ set -e
 grep -E "ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|still reachable|in use at exit|total heap usage" "$log" | sed 's/^==[0-9]*== */  /'
 if [ $status -ne 0 ]; then
     echo "memcheck FAILED (exit $status); full report: $log"
+    exit 1
+fi
+
+[ "${MEMCHECK_FMI3:-1}" = 1 ] || exit 0
+exe=$(cargo test --workspace --release --test fmi3_exports --no-run --message-format=json 2>/dev/null |
+    python3 -c 'import json, sys
+for line in sys.stdin:
+    m = json.loads(line)
+    if m.get("reason") == "compiler-artifact" and m.get("executable") and m["target"]["name"] == "fmi3_exports":
+        print(m["executable"])' | tail -n 1)
+[ -x "$exe" ] || { echo "memcheck: no fmi3_exports test binary"; exit 1; }
+log3=target/memcheck/valgrind-fmi3.log
+set +e
+valgrind --tool=memcheck --error-exitcode=1 --leak-check=full \
+    --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect \
+    --track-origins=yes --log-file="$log3" "$exe" --test-threads 1 -q >target/memcheck/fmi3-tests.log 2>&1
+status=$?
+set -e
+echo "FMI 3.0 (tests/fmi3_exports.rs under memcheck): $(grep -E '^test result' target/memcheck/fmi3-tests.log)"
+grep -E "ERROR SUMMARY|definitely lost|indirectly lost" "$log3" | sed 's/^==[0-9]*== */  /'
+if [ $status -ne 0 ]; then
+    echo "memcheck of the FMI 3.0 tests FAILED (exit $status); full report: $log3"
     exit 1
 fi

@@ -53,7 +53,7 @@ if ! cargo test --workspace --release --test reliability_matrix --test reliabili
 fi
 grep -E '^([A-Za-z].*: [0-9]+ cases$|  fmi2|HydraulicServo: [0-9]+ steps|.*bit-identical|statics in)' "$log"
 
-step "build the FMUs (linux64 + win64 in target/fmu, aarch64 in target/fmu-aarch64; real release profile)"
+step "build the FMUs (FMI 2.0: linux64 + win64 in target/fmu, aarch64 in target/fmu-aarch64; FMI 3.0: all three in target/fmu3; real release profile)"
 cargo run --release -p build-fmu -- --platforms linux64,win64,aarch64 --out target/fmu
 
 step "reliability: valgrind memcheck of the C ABI (scripts/memcheck.sh)"
