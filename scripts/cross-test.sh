@@ -48,7 +48,7 @@ fi
 # time; the numbers are the same. Their own target dir (<target>/cross-<platform>-tests): the
 # archives' builds in <target>/cross-<platform> (build-fmu, also run by the Python tests beside
 # this script) never wait on this build's lock.
-rust_tests=(--lib --test fmi2_exports --test fmi2_alloc --test reliability_matrix)
+rust_tests=(--lib --test fmi2_exports --test fmi3_exports --test fmi2_alloc --test reliability_matrix)
 cross_cargo() { # platform triple subcommand args... (args may end in "-- test filters")
     local platform=$1 triple=$2 subcommand=$3; shift 3
     # as build-fmu does: the win64 std from source (rust-web-src)
@@ -73,7 +73,7 @@ for spec in "${specs[@]}"; do
         # qemu translates every instruction (~30x): of the unit tests only the FMI layer's
         # (the models' long closed-loop tests are plain arithmetic, checked bit-identical
         # through the harness above)
-        run() { cross_cargo "$platform" "$triple" test --lib -- fmi2:: &&
+        run() { cross_cargo "$platform" "$triple" test --lib -- fmi2:: fmi3:: &&
                 cross_cargo "$platform" "$triple" test "${rust_tests[@]:1}"; }
     else
         run() { cross_cargo "$platform" "$triple" test "${rust_tests[@]}"; }
