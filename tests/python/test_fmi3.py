@@ -33,15 +33,10 @@ class Log:
         return "\n".join(self.messages)
 
 
-class Log2:
-    def __init__(self):
-        self.messages = []
-
-    def __call__(self, component, instance_name, status, category, message):
-        self.messages.append(message.decode() if isinstance(message, bytes) else str(message))
-
-    def text(self):
-        return "\n".join(self.messages)
+# The FMI 2.0 runs here use fmpy's default logger (printed, read with capfd): a logger of our
+# own would go through fmpy's FMI 2.0 logger proxy, which keeps the last callback in one
+# process-wide static and does not forget it when simulate_fmu returns, so the next FMI 2.0
+# run with the default logger would call a freed callback (fmpy 0.3.32).
 
 
 def columns(r):
@@ -49,16 +44,18 @@ def columns(r):
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_cs_default_experiment_is_bit_identical_to_fmi2(fmu_path, fmu3_path, model):
-    log2, log3 = Log2(), Log()
-    r2 = simulate_fmu(fmu_path(model), logger=log2)
+def test_cs_default_experiment_is_bit_identical_to_fmi2(fmu_path, fmu3_path, model, capfd):
+    log3 = Log()
+    r2 = simulate_fmu(fmu_path(model))
+    out = capfd.readouterr()
+    log2 = out.out + out.err
     r3 = simulate_fmu(fmu3_path(model), logger=log3)
     names = columns(r2)
     assert names and all(n in r3.dtype.names for n in names)
     if model == "TvblfController":
         # alone, it crosses a barrier: FMI 2.0 stops with a Discard, FMI 3.0 with
         # terminateSimulation (fmpy records the 3.0 stop at the step's end: compare before)
-        assert "barrier crossed" in log2.text() and "barrier crossed" in log3.text()
+        assert "barrier crossed" in log2 and "barrier crossed" in log3.text()
         assert "terminateSimulation = true" in log3.text()
         n = len(r2) - 1
         assert len(r3) == len(r2)
@@ -74,7 +71,7 @@ def test_cs_default_experiment_is_bit_identical_to_fmi2(fmu_path, fmu3_path, mod
 def test_me_cvode_matches_fmi2(fmu_path, fmu3_path, model):
     kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
               output_interval=0.05, stop_time=1.0)
-    r2 = simulate_fmu(fmu_path(model), logger=Log2(), **kw)
+    r2 = simulate_fmu(fmu_path(model), **kw)
     r3 = simulate_fmu(fmu3_path(model), logger=Log(), **kw)
     assert len(r3) == len(r2)
     assert r3["time"][-1] == r2["time"][-1]
@@ -85,8 +82,7 @@ def test_me_cvode_matches_fmi2(fmu_path, fmu3_path, model):
 
 def test_barrier_crossing_with_event_mode_returns_early(fmu_path, fmu3_path):
     model = "TvblfController"
-    log2 = Log2()
-    r2 = simulate_fmu(fmu_path(model), logger=log2, output_interval=0.1, stop_time=3.0)
+    r2 = simulate_fmu(fmu_path(model), output_interval=0.1, stop_time=3.0)
     t_stop = r2["time"][-1]
     assert 0 < t_stop < 3.0
     log = Log()
