@@ -62,26 +62,47 @@ impl OdeState for LoopState {
     }
 }
 
-/// Time-dependent signals at one instant: reference, constraints and flow error w(t), and
-/// the phases they were computed from.
+/// Time-dependent signals at one instant: the phases, the flow error w(t), and (once
+/// `full`) the reference and constraints computed from the phases.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 struct TimeSample {
     t: f64,
     ph: Phases,
+    /// Valid when `full` (functions of `ph` alone: the fused step, which needs only their
+    /// parts, leaves them out).
     r: Reference,
     c: Constraints,
     w: f64,
+    /// `r` and `c` belong to `ph` (not serialised: a restored sample computes them again,
+    /// with the same values).
+    #[serde(skip)]
+    full: bool,
 }
 
 impl TimeSample {
-    #[inline]
-    fn fill(&mut self, t: f64, ph: Phases, p: &Preset) {
+    /// The phases and w(t) at t (r and c not yet).
+    #[inline(always)]
+    fn set(&mut self, t: f64, ph: Phases, p: &Preset) {
         self.t = t;
         self.ph = ph;
+        self.w = p.w_amp * (ph.s1 + 2.0); // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
+        self.full = false;
+    }
+
+    /// The reference and constraints from the phases, if not yet computed.
+    #[inline]
+    fn fill(&mut self, p: &Preset) {
+        if !self.full {
+            self.fill_from_phases(p);
+        }
+    }
+
+    #[inline(never)]
+    fn fill_from_phases(&mut self, p: &Preset) {
+        let ph = self.ph;
         self.r = p.controller.reference_from(&ph);
         p.controller.constraints_into(&ph, &mut self.c); // in place: no 312-byte copy
-                                                         // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
-        self.w = p.w_amp * (ph.s1 + 2.0);
+        self.full = true;
     }
 }
 
@@ -116,22 +137,39 @@ impl TimeCache {
         }
     }
 
+    /// Inserts the phases at t (and w(t)) into the older slot and returns its index.
     #[inline]
-    fn insert(&mut self, t: f64, ph: Phases, p: &Preset) -> &TimeSample {
+    fn insert(&mut self, t: f64, ph: Phases, p: &Preset) -> usize {
         // `& 1`: a deserialized state cannot point outside the two slots
         let k = self.next & 1;
-        self.slots[k].fill(t, ph, p);
+        self.slots[k].set(t, ph, p);
         self.valid[k] = true;
         self.next = 1 - k;
-        &self.slots[k]
+        k
     }
 
+    /// The slot of t (found, or made with the phases at t), with its phases and w(t) only.
     #[inline(always)]
-    fn get(&mut self, t: f64, p: &Preset) -> &TimeSample {
+    fn get_phases(&mut self, t: f64, p: &Preset) -> usize {
         match self.find(t) {
-            Some(k) => &self.slots[k],
+            Some(k) => k,
             None => self.insert(t, p.controller.phases(t), p),
         }
+    }
+
+    /// The full sample in slot `k` (the reference and constraints computed if not yet).
+    #[inline]
+    fn full(&mut self, k: usize, p: &Preset) -> &TimeSample {
+        let s = &mut self.slots[k & 1];
+        s.fill(p);
+        s
+    }
+
+    /// The full sample at t.
+    #[inline]
+    fn get(&mut self, t: f64, p: &Preset) -> &TimeSample {
+        let k = self.get_phases(t, p);
+        self.full(k, p)
     }
 
     /// Inserts the sample at the midpoint `t0 + half` of a step from `t0` and returns its
@@ -148,9 +186,7 @@ impl TimeCache {
             }
             None => p.controller.phases(t),
         };
-        let k = self.next & 1;
-        self.insert(t, ph, p);
-        k
+        self.insert(t, ph, p)
     }
 
     /// The phases of the half step `half` (kept while `half` stays the same).
@@ -265,7 +301,7 @@ impl OdeSystem<LoopState> for Coupled<'_> {
                     j
                 }
             };
-            &self.cache.slots[j & 1]
+            self.cache.full(j, p)
         } else {
             self.cache.get(t, p)
         };
@@ -715,7 +751,7 @@ impl ClosedLoop {
         }
 
         // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
-        let s0 = cache.get(t0, p);
+        let s0 = &cache.slots[cache.get_phases(t0, p)];
         let (w0, ph0) = (s0.w, s0.ph);
         let inp = PlantInputs {
             u,
@@ -770,11 +806,14 @@ impl ClosedLoop {
             return false;
         }
 
-        // k4 at t + h
+        // k4 at t + h: the phases there (new sin/cos/exp calls), and from them only what
+        // the stage and the law [M13] read of the reference and constraints (the rest of
+        // the sample is for the checked path, which computes it when it needs it)
         let tl = t0 + h;
-        let smp = cache.get(tl, p);
-        let (ct, wl) = (ChainTime::of(&smp.r, &smp.c), smp.w);
-        let Some(c) = held.stage::<UNIT>(ctl, tl, &ct, wl, &tx, &mut dx, phi) else {
+        let kl = cache.get_phases(tl, p);
+        let (phl, wl) = (cache.slots[kl].ph, cache.slots[kl].w);
+        let lt = ctl.law_time_from(&phl);
+        let Some(c) = held.stage::<UNIT>(ctl, tl, &lt.ct, wl, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
@@ -787,9 +826,12 @@ impl ClosedLoop {
             return false;
         }
 
-        // [M13] at (t_end, new state)
+        // [M13] at (t_end, new state): t_end is t + h within the cache's tolerance (it is
+        // the slot the cache finds for t_end; otherwise the checked path takes the step)
+        if t_end != tl && cache.find(t_end) != Some(kl) {
+            return false;
+        }
         let m = k.measure(&ax);
-        let smp = cache.get(t_end, p);
         if !UNIT {
             let phi_w = phi.as_mut_slice();
             ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
@@ -805,7 +847,7 @@ impl ClosedLoop {
         } else {
             (ctl.f_hat_from_phi(phi_s, &acc.w), acc.w.n)
         };
-        if !ctl.evaluate_fast(&smp.r, &smp.c, &m, n_w, f, out) {
+        if !ctl.evaluate_fast(&lt, &m, n_w, f, out) {
             return false;
         }
         base.x = ax;
@@ -823,7 +865,10 @@ impl ClosedLoop {
             base.w.copy_active_from(&acc.w);
         }
         *t = t_end;
-        *reference = smp.r;
+        let ct = &lt.ct;
+        *reference = Reference {
+            yd: [ct.yd[0], ct.yd[1], ct.yd[2], lt.tt.yd3],
+        };
         true
     }
 

@@ -120,6 +120,49 @@ impl ChainTime {
     }
 }
 
+/// The time-only inputs of [`Chain::tail`] at one instant: yd'' and yd''' ([M7] or
+/// external), k_a1, k_a1', k_a2, k_a2' ([M9]), gbar1', gbar2', gbar1'' (3.1) and beta1,
+/// beta2 ((20), 3).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TailTime<T = f64> {
+    pub yd2: T,
+    pub yd3: T,
+    pub ka1: [T; 2],
+    pub ka2: [T; 2],
+    pub gbar_dot: [T; 2],
+    pub gbar1_ddot: T,
+    pub beta: [T; 2],
+}
+
+impl<T: Real> TailTime<T> {
+    /// From a reference and constraints (with their gains).
+    #[inline(always)]
+    pub fn of(r: &Reference<T>, c: &Constraints<T>) -> TailTime<T> {
+        let gn = &c.gains;
+        TailTime {
+            yd2: r.yd[2],
+            yd3: r.yd[3],
+            ka1: [c.ka[0][0], c.ka[0][1]],
+            ka2: [c.ka[1][0], c.ka[1][1]],
+            gbar_dot: gn.gbar_dot,
+            gbar1_ddot: gn.gbar1_ddot,
+            beta: [gn.beta[0], gn.beta[1]],
+        }
+    }
+}
+
+/// The time-only inputs of one evaluation of the control law [M13] (the closed loop's fused
+/// step at t + h, [`super::ControllerParams::law_time_from`]): those of the chain and its
+/// tail, k_b1..k_b3 ([M8]) and beta3 ((20), 3) — what [`ChainTime::of`],
+/// [`TailTime::of`] and the law read from a full reference and constraints, nothing else.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct LawTime {
+    pub ct: ChainTime,
+    pub tt: TailTime,
+    pub kb: [f64; 3],
+    pub beta3: f64,
+}
+
 /// What the control law [M13] needs beyond [`Chain`].
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Tail<T = f64> {
@@ -289,19 +332,18 @@ impl<T: Real> Chain<T> {
 
     /// alpha1'', alpha2', rho12', rho23 (3.1, [M13]); generic as [`Chain::core`].
     #[inline(always)]
-    pub fn tail(&self, r: &Reference<T>, c: &Constraints<T>, m: &Measurement<T>) -> Tail<T> {
+    pub fn tail(&self, tt: &TailTime<T>, m: &Measurement<T>) -> Tail<T> {
         let ch = self;
         let k = T::c;
-        let yd = &r.yd;
-        let ka1 = &c.ka[0];
-        let ka2 = &c.ka[1];
-        let gn = &c.gains;
+        let ka1 = &tt.ka1;
+        let ka2 = &tt.ka2;
+        let gn = tt;
         let [z1, z2, _] = ch.z;
 
-        let z1dd = m.x3 - yd[2]; // 3.1: z1'' = x3 - yd''
-                                 // 3.1: alpha1'' = -gbar1'' z1 - 2 gbar1' z1' - beta1 z1'' + yd'''
+        let z1dd = m.x3 - tt.yd2; // 3.1: z1'' = x3 - yd''
+                                  // 3.1: alpha1'' = -gbar1'' z1 - 2 gbar1' z1' - beta1 z1'' + yd'''
         let alpha1dd =
-            -gn.gbar1_ddot * z1 - k(2.0) * gn.gbar_dot[0] * ch.z1d - gn.beta[0] * z1dd + yd[3];
+            -gn.gbar1_ddot * z1 - k(2.0) * gn.gbar_dot[0] * ch.z1d - gn.beta[0] * z1dd + tt.yd3;
 
         let z2d = m.x3 - ch.alpha1d; // 3.1: z2' = x3 - alpha1'
         let n12d = k(2.0) * ka2[0] * ka2[1] - k(2.0) * z2 * z2d; // 3.1: N12' = 2 k_a2 k_a2' - 2 z2 z2'

@@ -31,8 +31,8 @@ use crate::dual::{saturate, Real};
 use crate::model::{finite, require, ModelError};
 use adaptive::Stage;
 pub(crate) use adaptive::{RkStage, TauCoeffs, TauConsts};
-pub(crate) use backstep::ChainTime;
-use backstep::{Chain, Tail};
+use backstep::{Chain, Tail, TailTime};
+pub(crate) use backstep::{ChainTime, LawTime};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
@@ -476,7 +476,7 @@ impl ControllerParams {
         m: &Measurement,
     ) -> Result<VirtualControls, ModelError> {
         let ch = Chain::new(t, r, c, m)?;
-        let tl = ch.tail(r, c, m);
+        let tl = ch.tail(&TailTime::of(r, c), m);
         Ok(VirtualControls {
             z: ch.z,
             alpha: [ch.alpha1, ch.alpha2],
@@ -579,7 +579,7 @@ impl ControllerParams {
         f: [f64; 3],
     ) -> Result<ControlOutput, ModelError> {
         let ch = Chain::new(t, r, c, m)?;
-        let tl = ch.tail(r, c, m);
+        let tl = ch.tail(&TailTime::of(r, c), m);
         self.node_count(w)?;
         for (k, v) in f.iter().enumerate() {
             finite(t, F_HAT[k], *v)?;
@@ -666,7 +666,7 @@ impl ControllerParams {
     ) -> ControlOutput<T> {
         let n = w[0].len().min(MAX_NODES);
         let ch = Chain::core(&ChainTime::of(r, c), m);
-        let tl = ch.tail(r, c, m);
+        let tl = ch.tail(&TailTime::of(r, c), m);
         let mut phi = [T::c(0.0); MAX_NODES];
         self.net.for_each_phi(m, |j, v| phi[j] = v);
         let phi = &phi[..n];
@@ -679,39 +679,48 @@ impl ControllerParams {
         out
     }
 
-    /// [`ControllerParams::evaluate_with_f_hat`] for the closed loop's fused step: the same
-    /// values in the same order, with every check (barriers, finiteness, node count, the
-    /// sign of the denominator) folded into one test at the end. Writes `out` and returns
-    /// true exactly when `evaluate_with_f_hat` would succeed with the same `out`; otherwise
-    /// leaves `out` unchanged and returns false (the caller then takes the checked path,
-    /// which reports the error). `n_w` is the weights' node count.
-    #[allow(clippy::too_many_arguments)]
+    /// [`ControllerParams::evaluate_with_f_hat`] for the closed loop's fused step, from the
+    /// law's time-only inputs `lt` ([`ControllerParams::law_time_from`] the phases at t:
+    /// the values `evaluate_with_f_hat` reads from the reference and constraints at t): the
+    /// same values in the same order, with every check (barriers, finiteness, node count,
+    /// the sign of the denominator) folded into one test at the end. Writes `out` and
+    /// returns true exactly when `evaluate_with_f_hat` would succeed with the same `out`;
+    /// otherwise leaves `out` unchanged and returns false (the caller then takes the checked
+    /// path, which reports the error). `n_w` is the weights' node count.
     #[inline(always)]
     pub(crate) fn evaluate_fast(
         &self,
-        r: &Reference,
-        c: &Constraints,
+        lt: &LawTime,
         m: &Measurement,
         n_w: usize,
         f: [f64; 3],
         out: &mut ControlOutput,
     ) -> bool {
-        let Some(ch) = Chain::unchecked(r, c, m) else {
-            return false;
-        };
-        let tl = ch.tail(r, c, m);
+        let ct = &lt.ct;
+        let ch = Chain::core(ct, m);
+        let tl = ch.tail(&lt.tt, m);
         let n = self.net.nodes();
         let [z1, z2, z3] = ch.z;
-        let numerator = Self::numerator(c.gains.beta[2], &ch, &tl, &f, m.x2);
+        let [ka1, ka2, ka3] = ct.ka;
+        let numerator = Self::numerator(lt.beta3, &ch, &tl, &f, m.x2);
         // [M13] evaluation order: sgn(u) = sgn(N) (denominator > 0), sgn(0) = +1.
         let g = self.g_value(numerator >= 0.0, m.pl);
         let den = f[2] * g; // [M13] W3^T Phi3 g
         let u_unsat = numerator / den; // [M13] u = N/(W3^T Phi3 g)
-                                       // model.md 5: f_hat, N and u finite (v 0 is 0 exactly for finite v, NaN otherwise),
-                                       // den > 0 (false for NaN), the node count that of the configuration
+                                       // model.md 5: the chain's tests as in `Chain::unchecked` (its t-only tests are
+                                       // `ct.valid`; PL finite, |z_i| < k_ai), f_hat, N and u finite (v 0 is 0 exactly for
+                                       // finite v, NaN otherwise), den > 0 (false for NaN), the node count that of the
+                                       // configuration
         let zero = |v: f64| v * 0.0;
-        let ok = ((zero(f[0]) + zero(f[1])) + (zero(f[2]) + zero(numerator)) + zero(u_unsat)
-            == 0.0)
+        let ok = ct.valid
+            & (z1.abs() < ka1)
+            & (z2.abs() < ka2)
+            & (z3.abs() < ka3)
+            & ((zero(m.pl) + zero(f[0]))
+                + (zero(f[1]) + zero(f[2]))
+                + zero(numerator)
+                + zero(u_unsat)
+                == 0.0)
             & (den > 0.0)
             & (n != 0)
             & (n <= MAX_NODES)
@@ -727,16 +736,13 @@ impl ControllerParams {
         } else {
             u_unsat
         }; // 1.2 command saturation |u| <= u_max
-        let ka = [c.ka[0][0], c.ka[1][0], c.ka[2][0]];
-        let usage = (z1.abs() / ka[0])
-            .max(z2.abs() / ka[1])
-            .max(z3.abs() / ka[2]);
+        let usage = (z1.abs() / ka1).max(z2.abs() / ka2).max(z3.abs() / ka3);
         // field by field: no 224-byte temporary
         out.u = u;
         out.z = ch.z;
         out.alpha = [ch.alpha1, ch.alpha2];
-        out.ka = ka;
-        out.kb = [c.kb[0][0], c.kb[1][0], c.kb[2][0]];
+        out.ka = ct.ka;
+        out.kb = lt.kb;
         out.g = g;
         out.f_hat = f;
         out.barrier_usage = usage;

@@ -1,7 +1,7 @@
 //! The built-in reference [M7] and the time-varying constraints [M8]-[M9], each with its
 //! exact derivatives up to the third (model.md 2).
 
-use super::backstep::ChainTime;
+use super::backstep::{ChainTime, LawTime, TailTime};
 use super::{Constraints, ControllerParams, Reference};
 use crate::dual::Real;
 use crate::math;
@@ -256,6 +256,77 @@ impl ControllerParams {
         }
     }
 
+    /// The time-only inputs of the control law [M13] ([`LawTime`]) from the phases at t,
+    /// computed with the operations of [`ControllerParams::reference_from`] and
+    /// [`ControllerParams::constraints_into`] (so the same values), without the rest of the
+    /// reference and [`Constraints`] (the derivatives of k_bi, k_a3', k_a2''', r_1'' and
+    /// the other gains the law does not read): the closed loop's fused step at t + h.
+    #[inline(always)]
+    pub(crate) fn law_time_from(&self, ph: &Phases) -> LawTime {
+        let h = RefHead::new(self.ad, self.wd, ph.sd, ph.cd, ph.e);
+        let yd = h.yd();
+        let yd3 = h.yd3(self.ad, self.wd, ph.cd);
+        let (c, a, d, wk) = (&self.kb_c, &self.kb_a, &self.d, self.kb_w);
+        let (s, co) = (ph.sk, ph.ck);
+        let kb = [
+            c[0] + a[0] * s, // [M8] k_b1
+            c[1] + a[1] * s, // [M8] k_b2
+            c[2] + a[2] * s, // [M8] k_b3
+        ];
+        let ka = [kb[0] - d[0], kb[1] - d[1], kb[2] - d[2]]; // [M9] k_ai = k_bi - D_i
+        let kad = [a[0] * wk * co, a[1] * wk * co, a[2] * wk * co]; // [M8] k_ai' = k_bi'
+        let ka1dd = -a[0] * wk * wk * s; // [M8] k_a1''
+        let ka2dd = -a[1] * wk * wk * s; // [M8] k_a2''
+        let ka1ddd = -a[0] * wk * wk * wk * co; // [M8] k_a1'''
+                                                // the gains as `time_gains` forms them
+        let ik = [1.0 / ka[0], 1.0 / ka[1], 1.0 / ka[2]];
+        let r = [kad[0] * ik[0], kad[1] * ik[1], kad[2] * ik[2]]; // 3: r_i = k_ai'/k_ai
+        let r_dot = [
+            ka1dd * ik[0] - r[0] * r[0], // 3.1: r_i' = k_ai''/k_ai - r_i^2
+            ka2dd * ik[1] - r[1] * r[1], // 3.1: r_i'
+        ];
+        // 3.1: r_1'' = k_a1'''/k_a1 - k_a1'' k_a1'/k_a1^2 - 2 r_1 r_1'
+        let r1_ddot = ka1ddd * ik[0] - ka1dd * ik[0] * r[0] - 2.0 * r[0] * r_dot[0];
+        let gbar = [
+            (r[0] * r[0] + self.delta[0]).sqrt(), // (20) gbar_i = sqrt(r_i^2 + delta_i)
+            (r[1] * r[1] + self.delta[1]).sqrt(), // (20)
+            (r[2] * r[2] + self.delta[2]).sqrt(), // (20)
+        ];
+        let ig1 = 1.0 / gbar[0];
+        let rr1 = r[0] * r_dot[0];
+        let gbar_dot = [
+            rr1 * ig1,                 // 3.1: gbar_i' = r_i r_i'/gbar_i
+            r[1] * r_dot[1] / gbar[1], // 3.1: gbar_i'
+        ];
+        // 3.1: gbar_1'' = (r_1'^2 + r_1 r_1'')/gbar_1 - (r_1 r_1')^2/gbar_1^3
+        let gbar1_ddot = (r_dot[0] * r_dot[0] + r[0] * r1_ddot) * ig1 - rr1 * rr1 * ig1 * ig1 * ig1;
+        let beta = [
+            self.gamma[0] + gbar[0], // 3: beta_i = gamma_i + gbar_i
+            self.gamma[1] + gbar[1], // 3: beta_i
+            self.gamma[2] + gbar[2], // 3: beta_i
+        ];
+        LawTime {
+            ct: ChainTime {
+                yd,
+                ka,
+                beta: [beta[0], beta[1]],
+                gbar1_dot: gbar_dot[0],
+                valid: ChainTime::t_only_valid(yd3, beta[0], &ka),
+            },
+            tt: TailTime {
+                yd2: yd[2],
+                yd3,
+                ka1: [ka[0], kad[0]],
+                ka2: [ka[1], kad[1]],
+                gbar_dot,
+                gbar1_ddot,
+                beta: [beta[0], beta[1]],
+            },
+            kb,
+            beta3: beta[2],
+        }
+    }
+
     /// [`ControllerParams::constraints`] from the phases at t.
     #[inline]
     pub fn constraints_from(&self, ph: &Phases) -> Constraints {
@@ -294,6 +365,55 @@ mod tests {
                 };
                 assert_eq!(bits(&full), bits(&light), "t = {t}");
                 assert!(light.valid);
+            }
+        }
+    }
+
+    /// The law's time-only inputs are those of the full reference and constraints, bit for
+    /// bit (every field the chain, its tail and the law read, and the t-only validity).
+    #[test]
+    fn law_time_from_phases_matches_the_full_sample() {
+        let mut odd = presets::paper().controller;
+        odd.wd = 1e120; // yd''' not finite: invalid in both
+        for p in [
+            presets::paper().controller,
+            presets::physical().controller,
+            odd,
+        ] {
+            for k in 0..2000 {
+                let t = 0.0137 * k as f64;
+                let ph = p.phases(t);
+                let (r, c) = (p.reference_from(&ph), p.constraints_from(&ph));
+                let (ct, tt) = (ChainTime::of(&r, &c), TailTime::of(&r, &c));
+                let lt = p.law_time_from(&ph);
+                let bits = |ct: &ChainTime, tt: &TailTime, kb: [f64; 3], beta3: f64| {
+                    let mut v = vec![ct.gbar1_dot.to_bits(), ct.valid as u64];
+                    v.extend(
+                        ct.yd
+                            .iter()
+                            .chain(&ct.ka)
+                            .chain(&ct.beta)
+                            .map(|x| x.to_bits()),
+                    );
+                    v.extend(
+                        [tt.yd2, tt.yd3, tt.gbar1_ddot, beta3]
+                            .iter()
+                            .chain(&tt.ka1)
+                            .chain(&tt.ka2)
+                            .chain(&tt.gbar_dot)
+                            .chain(&tt.beta)
+                            .chain(&kb)
+                            .map(|x| x.to_bits()),
+                    );
+                    v
+                };
+                let kb = [c.kb[0][0], c.kb[1][0], c.kb[2][0]];
+                assert_eq!(
+                    bits(&ct, &tt, kb, c.gains.beta[2]),
+                    bits(&lt.ct, &lt.tt, lt.kb, lt.beta3),
+                    "t = {t}"
+                );
+                assert_eq!(r.yd[3].to_bits(), lt.tt.yd3.to_bits());
             }
         }
     }
