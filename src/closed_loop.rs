@@ -366,6 +366,9 @@ pub struct ClosedLoop {
     /// rebuilds the first stage's chain, with the same result).
     #[serde(skip)]
     evaluated: bool,
+    /// The measurement of the state `out` was evaluated at (valid when `evaluated`).
+    #[serde(skip)]
+    measured: Measurement,
     #[serde(skip, default = "fused_scratch")]
     fused: Fused,
     /// The plant's derived constants and the parameters they belong to (rebuilt when
@@ -527,6 +530,7 @@ impl ClosedLoop {
             rk: scratch(),
             backup: zero_state(),
             evaluated: false,
+            measured: Measurement::default(),
             fused: fused_scratch(),
             coeffs: None,
         };
@@ -538,6 +542,14 @@ impl ClosedLoop {
     #[inline]
     pub fn measure(&self) -> Measurement {
         self.with_coeffs(|k| k.measure(&self.state.x))
+    }
+
+    /// The measurement of the state at which the control output `out` was evaluated (the
+    /// last successful evaluation of [M13]: after `new` or a successful step, that of the
+    /// current state, with the values of [`Self::measure`]), if there is one.
+    #[inline]
+    pub fn evaluated_measurement(&self) -> Option<Measurement> {
+        self.evaluated.then_some(self.measured)
     }
 
     /// Calls `f` with the plant's derived constants: the memo if it belongs to the current
@@ -603,6 +615,7 @@ impl ClosedLoop {
         let f = ctl.f_hat_from_phi(phi, &self.state.w);
         self.out = ctl.evaluate_with_f_hat(self.t, &ts.r, &ts.c, &m, &self.state.w, f)?;
         self.reference = ts.r;
+        self.measured = m;
         self.evaluated = true;
         Ok(())
     }
@@ -691,6 +704,7 @@ impl ClosedLoop {
             reference,
             cache,
             evaluated,
+            measured,
             fused,
             coeffs,
             ..
@@ -865,6 +879,7 @@ impl ClosedLoop {
             base.w.copy_active_from(&acc.w);
         }
         *t = t_end;
+        *measured = m;
         let ct = &lt.ct;
         *reference = Reference {
             yd: [ct.yd[0], ct.yd[1], ct.yd[2], lt.tt.yd3],

@@ -42,10 +42,14 @@ impl Summary {
     }
 
     /// [`Summary::add`] of the loop's current [`ClosedLoop::sample`], without building the
-    /// sample (its weight norms and plant outputs are not needed here): the same figures.
+    /// sample (its weight norms and plant outputs are not needed here) and with the
+    /// measurement the last evaluation made (no second one): the same figures.
     #[inline]
     pub fn add_loop(&mut self, cl: &ClosedLoop) {
-        let m = cl.measure();
+        let m = match cl.evaluated_measurement() {
+            Some(m) => m,
+            None => cl.measure(),
+        };
         let o = &cl.out;
         self.add_values(cl.t, &[m.x1, m.x2, m.x3], &o.z, &o.ka, &o.kb, o.u);
     }

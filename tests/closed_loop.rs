@@ -170,3 +170,28 @@ fn gaussian_networks_not_worse_than_constant_basis() {
         );
     }
 }
+
+/// `Summary::add_loop` (servo-sim's per-step sampling, with the measurement the step's
+/// evaluation made) gives the figures of `Summary::add` of the full sample, bit for bit, and
+/// the evaluation's measurement is that of the state.
+#[test]
+fn add_loop_matches_add_of_the_sample() {
+    let mut g = presets::physical();
+    g.controller.net = presets::gaussian_network(27, &g);
+    for p in [presets::paper(), presets::physical(), g] {
+        let mut cl = ClosedLoop::new(p, 0.0).unwrap();
+        let (mut a, mut b) = (Summary::new(1.0), Summary::new(1.0));
+        for k in 0..3000 {
+            cl.step_to(p.step, (k + 1) as f64 * p.step).unwrap();
+            a.add_loop(&cl);
+            b.add(&cl.sample());
+            let (m, n) = (cl.evaluated_measurement().unwrap(), cl.measure());
+            assert_eq!(
+                [m.x1, m.x2, m.x3, m.pl].map(f64::to_bits),
+                [n.x1, n.x2, n.x3, n.pl].map(f64::to_bits),
+                "step {k}"
+            );
+        }
+        assert_eq!(a, b);
+    }
+}

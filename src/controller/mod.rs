@@ -233,7 +233,10 @@ impl HeldG {
             HeldG::Constant(g) => g,
             HeldG::Pressure { ps, sgn, floor_ps } => {
                 let dp = ps + sgn * pl; // [M6] Ps - sgn(u) PL
-                (dp.max(floor_ps) * 0.5).sqrt() // [M6] g, floored (model.md 4.2)
+                                        // max(dp, floor Ps) as f64::max forms it (the floor for a NaN dp; floor Ps
+                                        // > 0 is never NaN for valid parameters), in one comparison
+                let floored = if dp > floor_ps { dp } else { floor_ps };
+                (floored * 0.5).sqrt() // [M6] g, floored (model.md 4.2)
             }
         }
     }
