@@ -767,6 +767,11 @@ impl ClosedLoop {
         // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
         let s0 = &cache.slots[cache.get_phases(t0, p)];
         let (w0, ph0) = (s0.w, s0.ph);
+        // the phases at t + h (new sin/cos/exp calls) now, while few values are live (the
+        // cache's order of lookups is that of the stages: t, then t + h; the sample at t is
+        // read before, a new slot may take its place)
+        let tl = t0 + h;
+        let kl = cache.get_phases(tl, p);
         let inp = PlantInputs {
             u,
             d: p.d,
@@ -823,8 +828,6 @@ impl ClosedLoop {
         // k4 at t + h: the phases there (new sin/cos/exp calls), and from them only what
         // the stage and the law [M13] read of the reference and constraints (the rest of
         // the sample is for the checked path, which computes it when it needs it)
-        let tl = t0 + h;
-        let kl = cache.get_phases(tl, p);
         let (phl, wl) = (cache.slots[kl].ph, cache.slots[kl].w);
         let lt = ctl.law_time_from(&phl);
         let Some(c) = held.stage::<UNIT>(ctl, tl, &lt.ct, wl, &tx, &mut dx, phi) else {
