@@ -707,7 +707,7 @@ impl ControllerParams {
         let [ka1, ka2, ka3] = ct.ka;
         let numerator = Self::numerator(lt.beta3, &ch, &tl, &f, m.x2);
         // [M13] evaluation order: sgn(u) = sgn(N) (denominator > 0), sgn(0) = +1.
-        let g = self.g_value(numerator >= 0.0, m.pl);
+        let g = self.held_g(numerator >= 0.0).at(m.pl); // g_value's value
         let den = f[2] * g; // [M13] W3^T Phi3 g
         let u_unsat = numerator / den; // [M13] u = N/(W3^T Phi3 g)
                                        // model.md 5: the chain's tests as in `Chain::unchecked` (its t-only tests are
@@ -739,7 +739,10 @@ impl ControllerParams {
         } else {
             u_unsat
         }; // 1.2 command saturation |u| <= u_max
-        let usage = (z1.abs() / ka1).max(z2.abs() / ka2).max(z3.abs() / ka3);
+           // f64::max of the three quotients, each finite and >= +0 here (|z_i| < k_ai < inf):
+           // one comparison each
+        let max = |a: f64, b: f64| if a > b { a } else { b };
+        let usage = max(max(z1.abs() / ka1, z2.abs() / ka2), z3.abs() / ka3);
         // field by field: no 224-byte temporary
         out.u = u;
         out.z = ch.z;

@@ -261,7 +261,46 @@ impl PlantParams {
     /// start together the pressure warning comes first and the volume warning on the next
     /// call. Lumped: P1, P2 = (Ps + Pr +- PL)/2. StateSpace: only the volumes are checked
     /// (its constant g makes the pressures no part of the model, model.md 4.1).
+    #[inline]
     pub fn check_state(
+        &self,
+        t: f64,
+        x: &PlantState,
+        latch: &mut WarningLatch,
+    ) -> Option<ModelWarning> {
+        // the usual case first, without branches: no condition holds (the pressures inside
+        // [Pr, Ps], NaN counting as inside as below, the volumes above their thresholds), so
+        // both latches re-arm and there is no warning
+        let (lo, hi) = (self.pr, self.ps);
+        let outside = |p: f64| (p < lo) | (p > hi);
+        let pressure = match self.variant {
+            PlantVariant::TwoChamber => outside(x[2]) | outside(x[3]),
+            PlantVariant::Lumped => {
+                let mean = 0.5 * (self.ps + self.pr);
+                outside(mean + 0.5 * x[2]) | outside(mean - 0.5 * x[2])
+            }
+            PlantVariant::StateSpace => false,
+        };
+        let pos = match self.variant {
+            PlantVariant::StateSpace => x[0] / self.length_scale,
+            PlantVariant::TwoChamber | PlantVariant::Lumped => x[0],
+        };
+        let v1 = self.v01 + self.area * pos;
+        let v2 = self.v02 - self.area * pos;
+        let volume =
+            (v1 < VOLUME_WARNING_FRACTION * self.v01) | (v2 < VOLUME_WARNING_FRACTION * self.v02);
+        if !(pressure | volume) {
+            latch.pressure = false;
+            latch.volume = false;
+            return None;
+        }
+        self.check_state_raised(t, x, latch)
+    }
+
+    /// [`PlantParams::check_state`] when a condition holds.
+    #[cold]
+    #[inline(never)]
+    fn check_state_raised(
         &self,
         t: f64,
         x: &PlantState,
@@ -331,6 +370,47 @@ impl PlantParams {
 mod tests {
     use super::*;
     use crate::presets;
+
+    /// The branch-free usual case of `check_state` changes nothing the full check would
+    /// not: the same warnings and latches over states inside, outside and at the edges of
+    /// every condition, NaN included, for the three variants.
+    #[test]
+    fn check_state_fast_path_matches_the_full_check() {
+        let mut cases = vec![presets::physical().plant, presets::paper().plant];
+        let mut lumped = presets::physical().plant;
+        lumped.variant = PlantVariant::Lumped;
+        cases.push(lumped);
+        for p in cases {
+            let (ps, pr) = (p.ps, p.pr);
+            let stroke = p.v01 / p.area;
+            let scale = match p.variant {
+                PlantVariant::StateSpace => p.length_scale,
+                _ => 1.0,
+            };
+            let pressures = [pr - 1.0, pr, 0.5 * (ps + pr), ps, ps + 1.0, f64::NAN, -ps];
+            let positions = [0.0, 0.9 * stroke, 0.96 * stroke, -0.96 * stroke, f64::NAN];
+            for (k, &p1) in pressures.iter().enumerate() {
+                for &p2 in &pressures {
+                    for &x0 in &positions {
+                        for latch0 in [(false, false), (true, false), (false, true), (true, true)] {
+                            let x = PlantState::from_column_slice(&[x0 * scale, 0.0, p1, p2, 0.0]);
+                            let mut a = WarningLatch {
+                                pressure: latch0.0,
+                                volume: latch0.1,
+                            };
+                            let mut b = a;
+                            let t = k as f64;
+                            assert_eq!(
+                                p.check_state(t, &x, &mut a),
+                                p.check_state_raised(t, &x, &mut b)
+                            );
+                            assert_eq!((a.pressure, a.volume), (b.pressure, b.volume));
+                        }
+                    }
+                }
+            }
+        }
+    }
 
     fn close(a: f64, b: f64, rel: f64) -> bool {
         (a - b).abs() <= rel * a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
