@@ -418,11 +418,13 @@ fn same_params(a: &PlantParams, b: &PlantParams) -> bool {
         ]
     };
     let (fa, fb) = (f(a), f(b));
-    let mut diff = 0u64;
-    for i in 0..fa.len() {
-        diff |= fa[i].to_bits() ^ fb[i].to_bits();
+    // two lanes of bit differences (pairs of neighbouring fields: 16-byte loads), one test
+    let mut diff = [0u64; 2];
+    for i in 0..fa.len() / 2 {
+        diff[0] |= fa[2 * i].to_bits() ^ fb[2 * i].to_bits();
+        diff[1] |= fa[2 * i + 1].to_bits() ^ fb[2 * i + 1].to_bits();
     }
-    diff == 0 && a.variant == b.variant
+    ((diff[0] | diff[1]) == 0) & (a.variant == b.variant)
 }
 
 /// [`PlantCoeffs`] with the [`PlantParams`] they were derived from.
@@ -1010,6 +1012,38 @@ mod tests {
             assert_eq!(a.state, b.state, "step {k}");
             assert_eq!(a.out, b.out, "step {k}");
             assert_eq!(a.sample(), b.sample(), "step {k}");
+        }
+    }
+
+    /// Adaptation gains so large that tau overflows (the fused one-node update has no test
+    /// of tau of its own, the new weights cover it): step by step the same states, outputs
+    /// and errors as a loop that only takes the checked path.
+    #[test]
+    fn overflowing_adaptation_matches_the_checked_path() {
+        for (theta, sigma) in [(1e300, 0.0), (1e290, 1e20), (1e308, 1.0)] {
+            for mut p in [presets::paper(), presets::physical()] {
+                p.controller.theta = [theta; 3];
+                p.controller.sigma = [sigma; 3];
+                let mut a = ClosedLoop::new(p, 0.0).unwrap();
+                let mut b = a.clone();
+                for k in 0..200 {
+                    let t_end = (k + 1) as f64 * p.step;
+                    let ra = a.step_to(p.step, t_end);
+                    let kb = b.preset.plant.coeffs();
+                    let rb = b.checked_step(&kb, p.step, t_end);
+                    assert_eq!(a.state, b.state, "step {k}");
+                    assert_eq!(a.out, b.out, "step {k}");
+                    match (ra, rb) {
+                        (Ok(_), Ok(())) => {}
+                        (Err(ea), Err(eb)) => {
+                            // (by their text: the value may be NaN)
+                            assert_eq!(format!("{ea:?}"), format!("{eb:?}"));
+                            break;
+                        }
+                        (ra, rb) => panic!("step {k}: {ra:?} vs {rb:?}"),
+                    }
+                }
+            }
         }
     }
 

@@ -72,8 +72,14 @@ fn w3_rule(i: usize, tau: f64, w: f64, m_f3: f64) -> f64 {
 
 /// One node of [`ControllerParams::fused_weight_stage`] for network `i` (the one-node
 /// path): tau at the stage weight (`base` at the first stage, `tmp` otherwise), the W3
-/// rule, the stage update, with the checks left to the caller: returns
-/// (|tau|, |W| at the stage, the last stage's new weight is finite). `k` = (m_f3, bk, ck, phi).
+/// rule, the stage update, with the checks left to the caller: returns (|W| at the stage,
+/// the last stage's new weight is finite before the W3 floor). `k` = (m_f3, bk, ck, phi).
+///
+/// No test of tau itself: the new weight accumulates every stage's tau (after the W3 rule)
+/// with the positive weights h/6, h/3, so it is not finite whenever some tau is not (the
+/// checked path's error, dW not finite), and it is tested before the W3 floor (which would
+/// turn -inf into m_f3); a finite tau gives the checked path's values, bit for bit, however
+/// large (with one node the checked path's sum of |tau| is |tau|).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn fused_one(
@@ -84,7 +90,7 @@ fn fused_one(
     base: f64,
     tmp: &mut f64,
     acc: &mut f64,
-) -> (f64, f64, bool) {
+) -> (f64, bool) {
     let (mf3, bk, ck, phi) = k;
     let wj = if stage == RkStage::First { base } else { *tmp };
     let tau = w3_rule(i, c.a[i] * phi + c.b[i] * wj, wj, mf3); // [M14] tau_ij, 3.3
@@ -100,14 +106,14 @@ fn fused_one(
         }
         RkStage::Last => {
             let mut v = *acc + bk * tau; // RK4: + h/6 k4
+            fin = v.is_finite();
             if i == 2 && v < mf3 {
                 v = mf3; // 3.3: W3j <- max(W3j, m_f3) after the step
             }
-            fin = v.is_finite();
             *acc = v;
         }
     }
-    (tau.abs(), wj.abs(), fin)
+    (wj.abs(), fin)
 }
 
 const FIRST: u8 = 0;
@@ -414,7 +420,9 @@ impl ControllerParams {
     /// [`ControllerParams::fused_weight_stage`] for one node with the weights of the three
     /// networks in arrays (so that a caller can keep them in registers): `p` = phi_1 (1 for
     /// the constant basis), `base`, `tmp`, `acc` the networks' single weights. The same
-    /// operations in the same order.
+    /// operations in the same order. Returns false if some stage weight |W_i| exceeds 1e150
+    /// (or is not finite) or (last stage) a new weight is not finite before the W3 floor,
+    /// which covers every non-finite tau ([`fused_one`]).
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(crate) fn fused_weight_stage_one(
@@ -431,12 +439,12 @@ impl ControllerParams {
         let k = (self.m_f3, bk, ck, p);
         let [t1, t2, t3] = tmp;
         let [a1, a2, a3] = acc;
-        let (s1, w1, v1) = fused_one(stage, 0, c, k, base[0], t1, a1);
-        let (s2, w2, v2) = fused_one(stage, 1, c, k, base[1], t2, a2);
-        let (s3, w3, v3) = fused_one(stage, 2, c, k, base[2], t3, a3);
-        // one test for the three networks: the sums bound every term (and are NaN or
-        // infinite if one is)
-        ((s1 + s2) + s3 <= TAU_LIMIT) & ((w1 + w2) + w3 <= W_LIMIT) & v1 & v2 & v3
+        let (w1, v1) = fused_one(stage, 0, c, k, base[0], t1, a1);
+        let (w2, v2) = fused_one(stage, 1, c, k, base[1], t2, a2);
+        let (w3, v3) = fused_one(stage, 2, c, k, base[2], t3, a3);
+        // one test for the three networks: the sum bounds every term (and is NaN or
+        // infinite if one is); tau is covered by the new weights' test (see fused_one)
+        ((w1 + w2) + w3 <= W_LIMIT) & v1 & v2 & v3
     }
 
     /// The network estimates of one node with weights `w` (phi_1 = `p`): the values of
