@@ -82,8 +82,10 @@ if [[ $what == all || $what == fmu ]]; then
   dostep() {
     local out="$work/cg.$RANDOM"
     valgrind --tool=callgrind --callgrind-out-file="$out" "$work/harness" "$@" >/dev/null 2>&1
+    # (awk reads to the end: exiting early could end callgrind_annotate by SIGPIPE, a
+    # failure under pipefail)
     callgrind_annotate --inclusive=yes "$out" 2>/dev/null |
-      awk '/ [^ ]*:fmi2DoStep \[/ {gsub(",", "", $1); print $1; exit}'
+      awk '/ [^ ]*:fmi2DoStep \[/ && !f {gsub(",", "", $1); print $1; f = 1}'
   }
   echo
   echo "fmi2DoStep through the C ABI (callgrind, inclusive):"
