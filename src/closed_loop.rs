@@ -62,26 +62,47 @@ impl OdeState for LoopState {
     }
 }
 
-/// Time-dependent signals at one instant: reference, constraints and flow error w(t), and
-/// the phases they were computed from.
+/// Time-dependent signals at one instant: the phases, the flow error w(t), and (once
+/// `full`) the reference and constraints computed from the phases.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 struct TimeSample {
     t: f64,
     ph: Phases,
+    /// Valid when `full` (functions of `ph` alone: the fused step, which needs only their
+    /// parts, leaves them out).
     r: Reference,
     c: Constraints,
     w: f64,
+    /// `r` and `c` belong to `ph` (not serialised: a restored sample computes them again,
+    /// with the same values).
+    #[serde(skip)]
+    full: bool,
 }
 
 impl TimeSample {
-    #[inline]
-    fn fill(&mut self, t: f64, ph: Phases, p: &Preset) {
+    /// The phases and w(t) at t (r and c not yet).
+    #[inline(always)]
+    fn set(&mut self, t: f64, ph: Phases, p: &Preset) {
         self.t = t;
         self.ph = ph;
+        self.w = p.w_amp * (ph.s1 + 2.0); // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
+        self.full = false;
+    }
+
+    /// The reference and constraints from the phases, if not yet computed.
+    #[inline]
+    fn fill(&mut self, p: &Preset) {
+        if !self.full {
+            self.fill_from_phases(p);
+        }
+    }
+
+    #[inline(never)]
+    fn fill_from_phases(&mut self, p: &Preset) {
+        let ph = self.ph;
         self.r = p.controller.reference_from(&ph);
         p.controller.constraints_into(&ph, &mut self.c); // in place: no 312-byte copy
-                                                         // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
-        self.w = p.w_amp * (ph.s1 + 2.0);
+        self.full = true;
     }
 }
 
@@ -116,22 +137,39 @@ impl TimeCache {
         }
     }
 
+    /// Inserts the phases at t (and w(t)) into the older slot and returns its index.
     #[inline]
-    fn insert(&mut self, t: f64, ph: Phases, p: &Preset) -> &TimeSample {
+    fn insert(&mut self, t: f64, ph: Phases, p: &Preset) -> usize {
         // `& 1`: a deserialized state cannot point outside the two slots
         let k = self.next & 1;
-        self.slots[k].fill(t, ph, p);
+        self.slots[k].set(t, ph, p);
         self.valid[k] = true;
         self.next = 1 - k;
-        &self.slots[k]
+        k
     }
 
+    /// The slot of t (found, or made with the phases at t), with its phases and w(t) only.
     #[inline(always)]
-    fn get(&mut self, t: f64, p: &Preset) -> &TimeSample {
+    fn get_phases(&mut self, t: f64, p: &Preset) -> usize {
         match self.find(t) {
-            Some(k) => &self.slots[k],
+            Some(k) => k,
             None => self.insert(t, p.controller.phases(t), p),
         }
+    }
+
+    /// The full sample in slot `k` (the reference and constraints computed if not yet).
+    #[inline]
+    fn full(&mut self, k: usize, p: &Preset) -> &TimeSample {
+        let s = &mut self.slots[k & 1];
+        s.fill(p);
+        s
+    }
+
+    /// The full sample at t.
+    #[inline]
+    fn get(&mut self, t: f64, p: &Preset) -> &TimeSample {
+        let k = self.get_phases(t, p);
+        self.full(k, p)
     }
 
     /// Inserts the sample at the midpoint `t0 + half` of a step from `t0` and returns its
@@ -148,9 +186,7 @@ impl TimeCache {
             }
             None => p.controller.phases(t),
         };
-        let k = self.next & 1;
-        self.insert(t, ph, p);
-        k
+        self.insert(t, ph, p)
     }
 
     /// The phases of the half step `half` (kept while `half` stays the same).
@@ -265,7 +301,7 @@ impl OdeSystem<LoopState> for Coupled<'_> {
                     j
                 }
             };
-            &self.cache.slots[j & 1]
+            self.cache.full(j, p)
         } else {
             self.cache.get(t, p)
         };
@@ -330,6 +366,9 @@ pub struct ClosedLoop {
     /// rebuilds the first stage's chain, with the same result).
     #[serde(skip)]
     evaluated: bool,
+    /// The measurement of the state `out` was evaluated at (valid when `evaluated`).
+    #[serde(skip)]
+    measured: Measurement,
     #[serde(skip, default = "fused_scratch")]
     fused: Fused,
     /// The plant's derived constants and the parameters they belong to (rebuilt when
@@ -379,11 +418,13 @@ fn same_params(a: &PlantParams, b: &PlantParams) -> bool {
         ]
     };
     let (fa, fb) = (f(a), f(b));
-    let mut diff = 0u64;
-    for i in 0..fa.len() {
-        diff |= fa[i].to_bits() ^ fb[i].to_bits();
+    // two lanes of bit differences (pairs of neighbouring fields: 16-byte loads), one test
+    let mut diff = [0u64; 2];
+    for i in 0..fa.len() / 2 {
+        diff[0] |= fa[2 * i].to_bits() ^ fb[2 * i].to_bits();
+        diff[1] |= fa[2 * i + 1].to_bits() ^ fb[2 * i + 1].to_bits();
     }
-    diff == 0 && a.variant == b.variant
+    ((diff[0] | diff[1]) == 0) & (a.variant == b.variant)
 }
 
 /// [`PlantCoeffs`] with the [`PlantParams`] they were derived from.
@@ -491,6 +532,7 @@ impl ClosedLoop {
             rk: scratch(),
             backup: zero_state(),
             evaluated: false,
+            measured: Measurement::default(),
             fused: fused_scratch(),
             coeffs: None,
         };
@@ -502,6 +544,14 @@ impl ClosedLoop {
     #[inline]
     pub fn measure(&self) -> Measurement {
         self.with_coeffs(|k| k.measure(&self.state.x))
+    }
+
+    /// The measurement of the state at which the control output `out` was evaluated (the
+    /// last successful evaluation of [M13]: after `new` or a successful step, that of the
+    /// current state, with the values of [`Self::measure`]), if there is one.
+    #[inline]
+    pub fn evaluated_measurement(&self) -> Option<Measurement> {
+        self.evaluated.then_some(self.measured)
     }
 
     /// Calls `f` with the plant's derived constants: the memo if it belongs to the current
@@ -567,6 +617,7 @@ impl ClosedLoop {
         let f = ctl.f_hat_from_phi(phi, &self.state.w);
         self.out = ctl.evaluate_with_f_hat(self.t, &ts.r, &ts.c, &m, &self.state.w, f)?;
         self.reference = ts.r;
+        self.measured = m;
         self.evaluated = true;
         Ok(())
     }
@@ -655,6 +706,7 @@ impl ClosedLoop {
             reference,
             cache,
             evaluated,
+            measured,
             fused,
             coeffs,
             ..
@@ -715,8 +767,13 @@ impl ClosedLoop {
         }
 
         // k1 at (t, x, W): s3 from the evaluation there, phi kept by it
-        let s0 = cache.get(t0, p);
+        let s0 = &cache.slots[cache.get_phases(t0, p)];
         let (w0, ph0) = (s0.w, s0.ph);
+        // the phases at t + h (new sin/cos/exp calls) now, while few values are live (the
+        // cache's order of lookups is that of the stages: t, then t + h; the sample at t is
+        // read before, a new slot may take its place)
+        let tl = t0 + h;
+        let kl = cache.get_phases(tl, p);
         let inp = PlantInputs {
             u,
             d: p.d,
@@ -770,11 +827,12 @@ impl ClosedLoop {
             return false;
         }
 
-        // k4 at t + h
-        let tl = t0 + h;
-        let smp = cache.get(tl, p);
-        let (ct, wl) = (ChainTime::of(&smp.r, &smp.c), smp.w);
-        let Some(c) = held.stage::<UNIT>(ctl, tl, &ct, wl, &tx, &mut dx, phi) else {
+        // k4 at t + h: the phases there (new sin/cos/exp calls), and from them only what
+        // the stage and the law [M13] read of the reference and constraints (the rest of
+        // the sample is for the checked path, which computes it when it needs it)
+        let (phl, wl) = (cache.slots[kl].ph, cache.slots[kl].w);
+        let lt = ctl.law_time_from(&phl);
+        let Some(c) = held.stage::<UNIT>(ctl, tl, &lt.ct, wl, &tx, &mut dx, phi) else {
             return false;
         };
         for i in 0..5 {
@@ -787,9 +845,12 @@ impl ClosedLoop {
             return false;
         }
 
-        // [M13] at (t_end, new state)
+        // [M13] at (t_end, new state): t_end is t + h within the cache's tolerance (it is
+        // the slot the cache finds for t_end; otherwise the checked path takes the step)
+        if t_end != tl && cache.find(t_end) != Some(kl) {
+            return false;
+        }
         let m = k.measure(&ax);
-        let smp = cache.get(t_end, p);
         if !UNIT {
             let phi_w = phi.as_mut_slice();
             ctl.net.for_each_phi(&m, |j, v| phi_w[j] = v);
@@ -805,7 +866,7 @@ impl ClosedLoop {
         } else {
             (ctl.f_hat_from_phi(phi_s, &acc.w), acc.w.n)
         };
-        if !ctl.evaluate_fast(&smp.r, &smp.c, &m, n_w, f, out) {
+        if !ctl.evaluate_fast(&lt, &m, n_w, f, out) {
             return false;
         }
         base.x = ax;
@@ -823,7 +884,11 @@ impl ClosedLoop {
             base.w.copy_active_from(&acc.w);
         }
         *t = t_end;
-        *reference = smp.r;
+        *measured = m;
+        let ct = &lt.ct;
+        *reference = Reference {
+            yd: [ct.yd[0], ct.yd[1], ct.yd[2], lt.tt.yd3],
+        };
         true
     }
 
@@ -947,6 +1012,38 @@ mod tests {
             assert_eq!(a.state, b.state, "step {k}");
             assert_eq!(a.out, b.out, "step {k}");
             assert_eq!(a.sample(), b.sample(), "step {k}");
+        }
+    }
+
+    /// Adaptation gains so large that tau overflows (the fused one-node update has no test
+    /// of tau of its own, the new weights cover it): step by step the same states, outputs
+    /// and errors as a loop that only takes the checked path.
+    #[test]
+    fn overflowing_adaptation_matches_the_checked_path() {
+        for (theta, sigma) in [(1e300, 0.0), (1e290, 1e20), (1e308, 1.0)] {
+            for mut p in [presets::paper(), presets::physical()] {
+                p.controller.theta = [theta; 3];
+                p.controller.sigma = [sigma; 3];
+                let mut a = ClosedLoop::new(p, 0.0).unwrap();
+                let mut b = a.clone();
+                for k in 0..200 {
+                    let t_end = (k + 1) as f64 * p.step;
+                    let ra = a.step_to(p.step, t_end);
+                    let kb = b.preset.plant.coeffs();
+                    let rb = b.checked_step(&kb, p.step, t_end);
+                    assert_eq!(a.state, b.state, "step {k}");
+                    assert_eq!(a.out, b.out, "step {k}");
+                    match (ra, rb) {
+                        (Ok(_), Ok(())) => {}
+                        (Err(ea), Err(eb)) => {
+                            // (by their text: the value may be NaN)
+                            assert_eq!(format!("{ea:?}"), format!("{eb:?}"));
+                            break;
+                        }
+                        (ra, rb) => panic!("step {k}: {ra:?} vs {rb:?}"),
+                    }
+                }
+            }
         }
     }
 
