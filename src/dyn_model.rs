@@ -1,6 +1,7 @@
 //! Type erasure of [`Model`]: an object-safe trait so that one FMI layer can host any of
 //! the FMU models behind a `Box<dyn DynModel>`. Safe code; no FMI types.
 
+use crate::arrays::ArrayLayout;
 use crate::model::{
     DerivativeError, MeKind, MeVariable, Model, ModelError, ModelExchange, ModelInfo, StepResult,
 };
@@ -77,6 +78,8 @@ pub trait DynModel: Send {
     fn me_sizes(&self) -> (usize, usize);
     /// The ME variables (value references `table length + k`).
     fn me_variables(&self) -> &'static [MeVariable];
+    /// [`ModelExchange::arrays`]: the array view of the rows (FMI 3.0).
+    fn arrays(&self) -> &'static ArrayLayout;
     fn me_get_states(&self, x: &mut [f64]);
     fn me_set_states(&mut self, x: &[f64]);
     fn me_set_time(&mut self, t: f64);
@@ -396,6 +399,9 @@ impl<M: Model + ModelExchange> DynModel for M {
     }
     fn me_variables(&self) -> &'static [MeVariable] {
         M::me_variables()
+    }
+    fn arrays(&self) -> &'static ArrayLayout {
+        M::arrays()
     }
     fn me_get_states(&self, x: &mut [f64]) {
         ModelExchange::me_get_states(self, x)

@@ -11,6 +11,7 @@
 // model.md equation numbers such as [M7] are citations, not links
 #![allow(rustdoc::broken_intra_doc_links)]
 
+pub mod arrays;
 pub mod closed_loop;
 pub mod controller;
 pub mod dual;

@@ -4,6 +4,7 @@
 //! initialised, stepped, read and written through its variable table, and cloned or
 //! serialised for snapshots. The FMI layer (`crate::fmi2`) adapts any [`Model`] to the C ABI.
 
+use crate::arrays::ArrayLayout;
 use crate::variables::Variable;
 use serde::{de::DeserializeOwned, Serialize};
 use std::fmt;
@@ -520,6 +521,12 @@ pub enum Known {
 /// `weight_rhs`), at the current time, states and inputs, with the command u following the
 /// states continuously (no zero-order hold). They are pure: nothing is cached, so Get and
 /// Set may come in any order.
+/// The layout of a model without arrays.
+pub static NO_ARRAYS: ArrayLayout = ArrayLayout {
+    structural: Vec::new(),
+    arrays: Vec::new(),
+};
+
 pub trait ModelExchange: Model {
     /// Number of continuous states (fixed by the XML, whatever the parameters select).
     const STATES: usize = 0;
@@ -529,6 +536,12 @@ pub trait ModelExchange: Model {
     /// The ME variables: for each state its state row and its derivative row.
     fn me_variables() -> &'static [MeVariable] {
         &[]
+    }
+
+    /// How an interface with arrays (FMI 3.0) groups the rows into array variables, and
+    /// the structural parameters that size them ([`crate::arrays`]; default: none).
+    fn arrays() -> &'static ArrayLayout {
+        &NO_ARRAYS
     }
 
     /// The direct dependencies of the derivative of state `k` (`None`: on every state and

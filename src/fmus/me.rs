@@ -31,6 +31,7 @@
 
 use super::loops::{LoopFmu, PaperKind, ServoLoopKind};
 use super::{HydraulicServo, TvblfController};
+use crate::arrays::{ArrayLayout, ArraySpec, SpecSize};
 use crate::controller::{
     ControlOutput, ControllerParams, GMode, Measurement, Reference, ReferenceMode, Weights,
     MAX_NODES,
@@ -235,6 +236,48 @@ fn weight_specs() -> Vec<StateSpec> {
         }
     }
     v
+}
+
+// ----- arrays (FMI 3.0) ---------------------------------------------------------------------
+
+/// The structural parameters of the controller's networks: the grid, whose product is the
+/// node count (the weights' array shape).
+pub const NET_GRIDS: [&str; 3] = ["net.grid1", "net.grid2", "net.grid3"];
+
+/// The array view of the controller's rows (FMI 3.0, [`crate::arrays`]): the per-network
+/// gains whose three elements share unit and range, and the weights and their derivatives
+/// sized by the grid. Constraint parameters (c, a, D) stay scalars: their elements have
+/// different units (position, velocity, acceleration), as do the network input scales;
+/// the initial weights differ in range (W3(0) >= 0).
+fn controller_arrays() -> Vec<ArraySpec> {
+    let fixed = |first, name, description| ArraySpec {
+        first,
+        name,
+        description,
+        size: SpecSize::Fixed(3),
+    };
+    let nodes = |first, name, description| ArraySpec {
+        first,
+        name,
+        description,
+        size: SpecSize::Structural {
+            dims: NET_GRIDS,
+            capacity: MAX_NODES as u32,
+        },
+    };
+    vec![
+        fixed("gain.gamma1", "gain.gamma", "Constant gains gamma_i of beta_i = gamma_i + gbar_i (20), [M10], [M11], [M13]; i = 1..3"),
+        fixed("gain.delta1", "gain.delta", "delta_i of gbar_i = sqrt(r_i^2 + delta_i) (20); i = 1..3"),
+        fixed("adapt.Theta1", "adapt.Theta", "Adaptation gains Theta_i of W_i [M14]; i = 1..3"),
+        fixed("adapt.sigma1", "adapt.sigma", "sigma-modification sigma_i [M14]; i = 1..3"),
+        fixed("net.Phi1", "net.Phi", "Basis amplitudes Phi_i of network i: Phi_i phi(X) (paper: 0.2, 0.4, 0.06); i = 1..3"),
+        nodes("weights.W1[1]", "weights.W1", "Continuous states: the weights W1 of network 1 (estimates f1 of [M6]) [M14], one per node, shape [net.grid1][net.grid2][net.grid3] (node order of model.md 3.2); with the constant basis only element 1 is active"),
+        nodes("weights.W2[1]", "weights.W2", "Continuous states: the weights W2 of network 2 (estimates f2 of [M6]) [M14], one per node, shape [net.grid1][net.grid2][net.grid3]"),
+        nodes("weights.W3[1]", "weights.W3", "Continuous states: the weights W3 of network 3 (estimates f3 of [M6]) [M14], one per node, shape [net.grid1][net.grid2][net.grid3]"),
+        nodes("der(weights.W1[1])", "der(weights.W1)", "Time derivatives of weights.W1 [M14]"),
+        nodes("der(weights.W2[1])", "der(weights.W2)", "Time derivatives of weights.W2 [M14]"),
+        nodes("der(weights.W3[1])", "der(weights.W3)", "Time derivatives of weights.W3 [M14]"),
+    ]
 }
 
 // ----- dependencies -------------------------------------------------------------------------
@@ -597,6 +640,12 @@ impl ModelExchange for TvblfController {
     fn me_variables() -> &'static [MeVariable] {
         CONTROLLER_ROWS.get_or_init(|| rows(weight_specs()))
     }
+    fn arrays() -> &'static ArrayLayout {
+        static LAYOUT: OnceLock<ArrayLayout> = OnceLock::new();
+        LAYOUT.get_or_init(|| {
+            ArrayLayout::resolve::<Self>(Self::me_variables(), &NET_GRIDS, &controller_arrays())
+        })
+    }
     fn me_derivative_dependencies(k: usize) -> Option<Vec<Known>> {
         let m: Vec<Known> = S3_INPUTS.iter().map(|&n| Known::Input(n)).collect();
         weight_dependencies(k, 0, &m)
@@ -713,6 +762,16 @@ macro_rules! loop_model_exchange {
                     let mut s = plant_specs($units);
                     s.extend(weight_specs());
                     rows(s)
+                })
+            }
+            fn arrays() -> &'static ArrayLayout {
+                static LAYOUT: OnceLock<ArrayLayout> = OnceLock::new();
+                LAYOUT.get_or_init(|| {
+                    ArrayLayout::resolve::<Self>(
+                        Self::me_variables(),
+                        &NET_GRIDS,
+                        &controller_arrays(),
+                    )
                 })
             }
             fn me_derivative_dependencies(k: usize) -> Option<Vec<Known>> {

@@ -22,6 +22,9 @@ pub struct FmuDescriptor {
     /// [`crate::model::ModelExchange::DIRECTIONAL_DERIVATIVES`]
     /// (`providesDirectionalDerivative` of both interfaces).
     pub directional_derivatives: bool,
+    /// The array view of the rows and the structural parameters (FMI 3.0;
+    /// [`crate::arrays`]). Value references are those of `variables`.
+    pub arrays: crate::arrays::ArrayLayout,
 }
 
 impl FmuDescriptor {
@@ -142,6 +145,7 @@ pub fn describe<M: Model + ModelExchange>() -> FmuDescriptor {
         input_derivative_order: M::INPUT_DERIVATIVE_ORDER,
         output_derivative_order: M::OUTPUT_DERIVATIVE_ORDER,
         directional_derivatives: M::DIRECTIONAL_DERIVATIVES,
+        arrays: M::arrays().clone(),
         me: MeDescription {
             states: states.into_iter().map(|(_, s)| s).collect(),
             event_indicators: (0..M::EVENT_INDICATORS)

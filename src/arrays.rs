@@ -1,0 +1,420 @@
+//! Array variables over the scalar variable table: how an interface with arrays (FMI 3.0)
+//! groups consecutive scalar rows into one array variable, and which Integer parameters
+//! are structural (they size arrays). Model layer: no FMI types; the FMI 3.0 face and the
+//! exporter both read it, FMI 2.0 ignores it (there every element stays a scalar).
+//!
+//! An array variable takes the value reference of its element 0; its elements are the
+//! consecutive rows `vr, vr + 1, ..., vr + capacity - 1` of the table or of the Model
+//! Exchange rows (which follow the table), so the one scalar core serves both views and an
+//! FMU state taken under one view is a state of the other. Elements beyond the current size
+//! (nodes beyond the node count) are not part of the array: they keep their values and, as
+//! Model Exchange states, are not listed.
+//!
+//! The weights of the three networks are the arrays `weights.W1..3` of shape
+//! `[net.grid1][net.grid2][net.grid3]` (node j = (a grid2 + b) grid3 + c, the order of
+//! [`crate::controller::NetworkConfig`], row-major as FMI 3.0 serializes arrays), so their
+//! size is the grid product whatever the basis: with the constant basis (`net.gaussian =
+//! false`, one node per network) the default grid 1 x 1 x 1 gives exactly the paper's
+//! three weights; a larger grid with the constant basis keeps the extra elements inactive
+//! (derivative 0), as FMI 2.0 does for its 256 slots.
+
+use crate::dyn_model::DynModel;
+use crate::model::{MeVariable, Model};
+use crate::variables::Variable;
+
+/// How many elements an array has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Extent {
+    /// A fixed count (FMI 3.0 `<Dimension start="n"/>`).
+    Fixed(u32),
+    /// The product of the current values of the structural parameters at these value
+    /// references (one `<Dimension valueReference=".."/>` each), in that order.
+    Structural([u32; 3]),
+}
+
+/// One array variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArrayVar {
+    /// Value reference of the array = of its element 0.
+    pub vr: u32,
+    pub name: &'static str,
+    pub description: &'static str,
+    pub extent: Extent,
+    /// The largest number of elements: the rows `vr .. vr + capacity` are its elements.
+    pub capacity: u32,
+}
+
+impl ArrayVar {
+    /// Whether `vr` is one of the element rows after element 0 (a row that is not a
+    /// variable of the array view): its element index.
+    pub fn inner_element(&self, vr: u32) -> Option<u32> {
+        let k = vr.checked_sub(self.vr)?;
+        (k > 0 && k < self.capacity).then_some(k)
+    }
+}
+
+/// Declaration of an array by row names, resolved to value references once per model
+/// ([`ArrayLayout::resolve`]).
+#[derive(Debug, Clone, Copy)]
+pub struct ArraySpec {
+    /// Name of the row of element 0.
+    pub first: &'static str,
+    pub name: &'static str,
+    pub description: &'static str,
+    pub size: SpecSize,
+}
+
+/// The size of an [`ArraySpec`].
+#[derive(Debug, Clone, Copy)]
+pub enum SpecSize {
+    Fixed(u32),
+    /// The product of these structural Integer parameters (by name), at most `capacity`.
+    Structural {
+        dims: [&'static str; 3],
+        capacity: u32,
+    },
+}
+
+/// The arrays and structural parameters of one model (empty: scalars only).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ArrayLayout {
+    /// Value references of the structural parameters (Integer table rows, each >= 1).
+    pub structural: Vec<u32>,
+    /// The arrays, by increasing value reference; their element rows do not overlap.
+    pub arrays: Vec<ArrayVar>,
+}
+
+/// The smallest and largest value of a structural parameter.
+pub const STRUCTURAL_RANGE: (i32, i32) = (1, i32::MAX);
+
+impl ArrayLayout {
+    /// The layout of a model from its specs: row names resolved in the variable table,
+    /// then among the Model Exchange rows (value references after the table). Panics on a
+    /// name that is not a row or on overlapping arrays: a programming error the unit tests
+    /// of every model catch.
+    pub fn resolve<M: Model>(
+        me_rows: &[MeVariable],
+        structural: &[&'static str],
+        specs: &[ArraySpec],
+    ) -> ArrayLayout {
+        let table = M::variables();
+        let vr_of = |name: &str| -> u32 {
+            row_index(table, name)
+                .or_else(|| {
+                    me_rows
+                        .iter()
+                        .position(|r| r.meta.name == name)
+                        .map(|k| table.len() + k)
+                })
+                .unwrap_or_else(|| {
+                    panic!(
+                        "array layout of {}: no row {name:?}",
+                        M::INFO.model_identifier
+                    )
+                }) as u32
+        };
+        let structural: Vec<u32> = structural.iter().map(|n| vr_of(n)).collect();
+        let mut arrays: Vec<ArrayVar> = specs
+            .iter()
+            .map(|s| {
+                let (extent, capacity) = match s.size {
+                    SpecSize::Fixed(n) => (Extent::Fixed(n), n),
+                    SpecSize::Structural { dims, capacity } => {
+                        (Extent::Structural(dims.map(|d| vr_of(d))), capacity)
+                    }
+                };
+                ArrayVar {
+                    vr: vr_of(s.first),
+                    name: s.name,
+                    description: s.description,
+                    extent,
+                    capacity,
+                }
+            })
+            .collect();
+        arrays.sort_by_key(|a| a.vr);
+        for w in arrays.windows(2) {
+            assert!(
+                w[0].vr + w[0].capacity <= w[1].vr,
+                "array layout of {}: {} overlaps {}",
+                M::INFO.model_identifier,
+                w[0].name,
+                w[1].name
+            );
+        }
+        ArrayLayout { structural, arrays }
+    }
+
+    /// The array whose value reference is `vr`.
+    pub fn array(&self, vr: u32) -> Option<&ArrayVar> {
+        self.arrays
+            .binary_search_by_key(&vr, |a| a.vr)
+            .ok()
+            .map(|i| &self.arrays[i])
+    }
+
+    /// The array `vr` is an inner element row of (not element 0), and the element index.
+    pub fn inner_element(&self, vr: u32) -> Option<(&ArrayVar, u32)> {
+        let i = self.arrays.partition_point(|a| a.vr <= vr).checked_sub(1)?;
+        let a = &self.arrays[i];
+        a.inner_element(vr).map(|k| (a, k))
+    }
+
+    pub fn is_structural(&self, vr: u32) -> bool {
+        self.structural.contains(&vr)
+    }
+
+    /// The product of the current values of an array's structural parameters (saturating;
+    /// a value below 1 counts as 0), before any cap: what the configuration asks for.
+    pub fn requested_len(&self, a: &ArrayVar, m: &dyn DynModel) -> u64 {
+        match a.extent {
+            Extent::Fixed(n) => u64::from(n),
+            Extent::Structural(dims) => dims.iter().fold(1u64, |p, &d| {
+                let v = m.get_integer(d).unwrap_or(0).max(0) as u64;
+                p.saturating_mul(v)
+            }),
+        }
+    }
+
+    /// The current number of elements of an array (the requested size, at most its
+    /// capacity: a configuration beyond it is refused when Configuration Mode is left).
+    pub fn len(&self, a: &ArrayVar, m: &dyn DynModel) -> u32 {
+        self.requested_len(a, m).min(u64::from(a.capacity)) as u32
+    }
+
+    /// The continuous states an array view lists: the full state vector's index ranges
+    /// (start, count), in order. Arrays over state rows contribute their current elements,
+    /// every other state is listed. `table_len` is the number of table rows (the first
+    /// Model Exchange row's value reference).
+    pub fn state_segments(&self, m: &dyn DynModel, table_len: usize) -> StateSegments {
+        let n = m.me_sizes().0;
+        let rows = m.me_variables();
+        let mut seg = StateSegments::default();
+        let mut cursor = 0usize;
+        for a in &self.arrays {
+            let Some(k) = (a.vr as usize).checked_sub(table_len) else {
+                continue;
+            };
+            let Some(crate::model::MeKind::State { index, .. }) = rows.get(k).map(|r| r.kind)
+            else {
+                continue;
+            };
+            if index < cursor {
+                continue;
+            }
+            seg.push(cursor, index - cursor);
+            seg.push(index, self.len(a, m) as usize);
+            cursor = index + a.capacity as usize;
+        }
+        seg.push(cursor, n.saturating_sub(cursor));
+        seg
+    }
+}
+
+fn row_index<M>(table: &[Variable<M>], name: &str) -> Option<usize> {
+    table.iter().position(|v| v.meta.name == name)
+}
+
+/// Index ranges of the full state vector (at most [`StateSegments::MAX`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StateSegments {
+    ranges: [(u32, u32); StateSegments::MAX],
+    count: usize,
+}
+
+impl Default for StateSegments {
+    fn default() -> Self {
+        StateSegments {
+            ranges: [(0, 0); StateSegments::MAX],
+            count: 0,
+        }
+    }
+}
+
+impl StateSegments {
+    pub const MAX: usize = 16;
+
+    /// One range over all `n` states.
+    pub fn all(n: usize) -> StateSegments {
+        let mut s = StateSegments::default();
+        s.push(0, n);
+        s
+    }
+
+    /// Appends a range (empty ones are dropped, a contiguous one is merged).
+    fn push(&mut self, start: usize, count: usize) {
+        if count == 0 {
+            return;
+        }
+        if self.count > 0 {
+            let (s, c) = &mut self.ranges[self.count - 1];
+            if (*s + *c) as usize == start {
+                *c += count as u32;
+                return;
+            }
+        }
+        if self.count < Self::MAX {
+            self.ranges[self.count] = (start as u32, count as u32);
+            self.count += 1;
+        }
+    }
+
+    pub fn ranges(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        self.ranges[..self.count]
+            .iter()
+            .map(|&(s, c)| (s as usize, c as usize))
+    }
+
+    /// Number of listed states.
+    pub fn len(&self) -> usize {
+        self.ranges().map(|(_, c)| c).sum()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Whether the listed states are the full vector of `n`.
+    pub fn is_all(&self, n: usize) -> bool {
+        n == 0 || (self.count == 1 && self.ranges[0] == (0, n as u32))
+    }
+
+    /// Full-vector index of listed state `i`.
+    pub fn full_index(&self, mut i: usize) -> Option<usize> {
+        for (s, c) in self.ranges() {
+            if i < c {
+                return Some(s + i);
+            }
+            i -= c;
+        }
+        None
+    }
+
+    /// Copies the listed states of `full` into `listed` (`listed.len() == self.len()`).
+    pub fn gather(&self, full: &[f64], listed: &mut [f64]) {
+        let mut o = 0;
+        for (s, c) in self.ranges() {
+            listed[o..o + c].copy_from_slice(&full[s..s + c]);
+            o += c;
+        }
+    }
+
+    /// Writes `listed` into the listed positions of `full`.
+    pub fn scatter(&self, listed: &[f64], full: &mut [f64]) {
+        let mut o = 0;
+        for (s, c) in self.ranges() {
+            full[s..s + c].copy_from_slice(&listed[o..o + c]);
+            o += c;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmus::{HydraulicServo, PaperExample, ServoLoop, TvblfController};
+    use crate::model::ModelExchange;
+    use crate::variables::VarType;
+
+    /// Every model's layout resolves (no panic), its arrays' elements are rows of one type,
+    /// unit and causality, and the structural parameters are Integer parameters whose
+    /// default product is the default array size.
+    fn check_layout<M: Model + ModelExchange>(expect_arrays: usize) {
+        let l = M::arrays();
+        assert_eq!(
+            l.arrays.len(),
+            expect_arrays,
+            "{}",
+            M::INFO.model_identifier
+        );
+        let m = M::default();
+        let dm: &dyn DynModel = &m;
+        for &s in &l.structural {
+            let (meta, ty) = dm.variable(s).unwrap();
+            assert_eq!(ty, VarType::Integer, "{}", meta.name);
+            assert!(dm.get_integer(s).unwrap() >= STRUCTURAL_RANGE.0);
+        }
+        for a in &l.arrays {
+            let (m0, t0) = dm.variable(a.vr).unwrap();
+            for k in 1..a.capacity {
+                let (mk, tk) = dm
+                    .variable(a.vr + k)
+                    .unwrap_or_else(|| panic!("{} [{k}]", a.name));
+                assert_eq!(
+                    (tk, mk.unit, mk.causality, mk.variability),
+                    (t0, m0.unit, m0.causality, m0.variability),
+                    "{} [{k}]",
+                    a.name
+                );
+            }
+            assert_eq!(l.array(a.vr), Some(a));
+            assert_eq!(l.inner_element(a.vr), None);
+            if a.capacity > 1 {
+                assert_eq!(
+                    l.inner_element(a.vr + 1).map(|(b, k)| (b.vr, k)),
+                    Some((a.vr, 1))
+                );
+            }
+            assert!(l.len(a, dm) >= 1, "{}", a.name);
+        }
+    }
+
+    #[test]
+    fn every_model_has_a_consistent_layout() {
+        check_layout::<HydraulicServo>(0);
+        check_layout::<TvblfController>(11);
+        check_layout::<ServoLoop>(11);
+        check_layout::<PaperExample>(11);
+    }
+
+    /// The default configuration (constant basis, grid 1 x 1 x 1) lists the paper's three
+    /// weights; a 3 x 3 x 1 grid nine per network, after the plant's five states.
+    #[test]
+    fn state_segments_follow_the_grid() {
+        let mut m = ServoLoop::default();
+        let table = <ServoLoop as Model>::variables().len();
+        let l = <ServoLoop as ModelExchange>::arrays();
+        let seg = l.state_segments(&m, table);
+        assert_eq!(
+            seg.ranges().collect::<Vec<_>>(),
+            vec![(0, 6), (261, 1), (517, 1)]
+        );
+        let dm: &mut dyn DynModel = &mut m;
+        dm.set_integer(l.structural[0], 3).unwrap();
+        dm.set_integer(l.structural[1], 3).unwrap();
+        let seg = l.state_segments(dm, table);
+        assert_eq!(seg.len(), 5 + 27);
+        assert_eq!(seg.full_index(5 + 9), Some(5 + 256));
+        let c = TvblfController::default();
+        let seg = <TvblfController as ModelExchange>::arrays()
+            .state_segments(&c, <TvblfController as Model>::variables().len());
+        assert_eq!(
+            seg.ranges().collect::<Vec<_>>(),
+            vec![(0, 1), (256, 1), (512, 1)]
+        );
+    }
+
+    #[test]
+    fn segments_merge_and_map() {
+        let mut s = StateSegments::default();
+        s.push(0, 5);
+        s.push(5, 2);
+        s.push(261, 2);
+        s.push(300, 0);
+        assert_eq!(s.ranges().collect::<Vec<_>>(), vec![(0, 7), (261, 2)]);
+        assert_eq!(s.len(), 9);
+        assert_eq!(s.full_index(6), Some(6));
+        assert_eq!(s.full_index(7), Some(261));
+        assert_eq!(s.full_index(9), None);
+        let full: Vec<f64> = (0..300).map(f64::from).collect();
+        let mut l = [0.0; 9];
+        s.gather(&full, &mut l);
+        assert_eq!(l, [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 261.0, 262.0]);
+        let mut back = vec![-1.0; 300];
+        s.scatter(&l, &mut back);
+        assert_eq!(back[262], 262.0);
+        assert_eq!(back[7], -1.0);
+        assert!(StateSegments::all(4).is_all(4));
+        assert!(!s.is_all(300));
+    }
+}
