@@ -65,7 +65,7 @@ enum Operand {
     State(usize),
 }
 
-fn type_name(version: Version, t: VarType) -> &'static str {
+pub(super) fn type_name(version: Version, t: VarType) -> &'static str {
     match (version, t) {
         (Version::Fmi2, VarType::Real) => "Real",
         (Version::Fmi2, VarType::Integer) => "Integer",
@@ -306,7 +306,7 @@ impl Instance {
         }
     }
 
-    fn access_error(
+    pub(super) fn access_error(
         &self,
         f: Function,
         i: usize,
@@ -342,7 +342,7 @@ impl Instance {
                     f,
                     format_args!(
                         "value reference vr[{i}] = {vr} ({name}) is a {} variable, not {}",
-                        type_name(version, actual),
+                        self.type_name_of(vr, actual),
                         type_name(version, wanted)
                     ),
                 )
@@ -918,10 +918,9 @@ impl Instance {
     pub fn absent_type(&mut self, f: Function, type_label: &str, vr: &[u32]) -> Outcome {
         self.call(f, |this| {
             if let Some(&r) = vr.first() {
-                let version = this.face.version;
                 let what = match (this.model.variable(r), this.trailing_name(r)) {
                     (Some((m, t)), _) => {
-                        format!(" ({} is a {} variable)", m.name, type_name(version, t))
+                        format!(" ({} is a {} variable)", m.name, this.type_name_of(r, t))
                     }
                     (None, Some(name)) => format!(" ({name} is a Float64 variable)"),
                     (None, None) => String::new(),
@@ -963,7 +962,14 @@ impl Instance {
         if ty != wanted {
             return Err(self.access_error(f, i, vr, wanted, AccessError::WrongType { actual: ty }));
         }
-        let may = self.phase().is_some_and(|p| settable(meta, p));
+        if let Some(Err(why)) = self.structural_settable(vr) {
+            return Err(self.error(
+                f,
+                format_args!("{} (vr {vr}) {why}; nothing was set", meta.name),
+            ));
+        }
+        let may = self.structural_settable(vr).is_some()
+            || self.phase().is_some_and(|p| settable(meta, p));
         if !may {
             return Err(self.error(
                 f,
@@ -1432,7 +1438,7 @@ impl Instance {
     /// The one Set: checks the whole array (lengths, then every element: type,
     /// settability, finite, range), then applies it, then revalidates tunable changes.
     /// `real`: the value as a number for the checks (None: Booleans).
-    fn set_values<T: Copy + fmt::Display>(
+    pub(super) fn set_values<T: Copy + fmt::Display>(
         &mut self,
         f: Function,
         ty: VarType,

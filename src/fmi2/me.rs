@@ -18,7 +18,7 @@ use super::logger::Logger;
 use super::outcome::{Done, Outcome};
 use super::state::{Function, MachineState};
 use super::uri::ResourcePath;
-use crate::dyn_model::DynModel;
+use crate::dyn_model::{DynModel, MAX_ME_STATES};
 use crate::model::ModelError;
 
 /// What `fmi2NewDiscreteStates` reports (`fmi2EventInfo` without the C types).
@@ -126,11 +126,11 @@ impl Instance {
     /// `fmi3GetNumberOfContinuousStates` / `fmi3GetNumberOfEventIndicators`.
     pub fn get_number_of(&mut self, f: Function, n: &mut usize) -> Outcome {
         self.call(f, |this| {
-            let (states, indicators) = this.model.me_sizes();
+            let (_, indicators) = this.model.me_sizes();
             *n = if f == Function::GetNumberOfEventIndicators {
                 indicators
             } else {
-                states
+                this.state_segments().len()
             };
             Ok(Done::Ok)
         })
@@ -227,7 +227,8 @@ impl Instance {
         let f = Function::SetContinuousStates;
         self.call(f, |this| {
             let (n, _) = this.model.me_sizes();
-            this.sizes_match(f, "continuous states", "nx", x.len(), n)?;
+            let seg = this.state_segments();
+            this.sizes_match(f, "continuous states", "nx", x.len(), seg.len())?;
             if let Some(i) = x.iter().position(|v| !v.is_finite()) {
                 let name = this.state_name(i);
                 return Err(this.error(
@@ -238,14 +239,26 @@ impl Instance {
                     ),
                 ));
             }
-            this.model.me_set_states(x);
+            if seg.is_all(n) {
+                this.model.me_set_states(x);
+            } else {
+                // the listed states into the full vector (the others keep their values)
+                let mut full = [0.0; MAX_ME_STATES];
+                let full = &mut full[..n];
+                this.model.me_get_states(full);
+                seg.scatter(x, full);
+                this.model.me_set_states(full);
+            }
             this.layer.dirty = true;
             Ok(Done::Ok)
         })
     }
 
-    /// Name of continuous state `i` (for messages).
+    /// Name of listed continuous state `i` (for messages).
     fn state_name(&self, i: usize) -> &'static str {
+        let Some(i) = self.state_segments().full_index(i) else {
+            return "?";
+        };
         self.model
             .me_variables()
             .iter()
@@ -257,8 +270,18 @@ impl Instance {
         let f = Function::GetDerivatives;
         self.call(f, |this| {
             let (n, _) = this.model.me_sizes();
-            this.sizes_match(f, "continuous states", "nx", dx.len(), n)?;
-            match this.model.me_derivatives(dx) {
+            let seg = this.state_segments();
+            this.sizes_match(f, "continuous states", "nx", dx.len(), seg.len())?;
+            let r = if seg.is_all(n) {
+                this.model.me_derivatives(dx)
+            } else {
+                let mut full = [0.0; MAX_ME_STATES];
+                let full = &mut full[..n];
+                this.model
+                    .me_derivatives(full)
+                    .map(|()| seg.gather(full, dx))
+            };
+            match r {
                 Ok(()) => Ok(Done::Ok),
                 Err(e) => Err(this.model_failure(f, e)),
             }
@@ -281,8 +304,16 @@ impl Instance {
         let f = Function::GetContinuousStates;
         self.call(f, |this| {
             let (n, _) = this.model.me_sizes();
-            this.sizes_match(f, "continuous states", "nx", x.len(), n)?;
-            this.model.me_get_states(x);
+            let seg = this.state_segments();
+            this.sizes_match(f, "continuous states", "nx", x.len(), seg.len())?;
+            if seg.is_all(n) {
+                this.model.me_get_states(x);
+            } else {
+                let mut full = [0.0; MAX_ME_STATES];
+                let full = &mut full[..n];
+                this.model.me_get_states(full);
+                seg.gather(full, x);
+            }
             Ok(Done::Ok)
         })
     }
@@ -291,14 +322,18 @@ impl Instance {
         let f = Function::GetNominalsOfContinuousStates;
         self.call(f, |this| {
             let (n, _) = this.model.me_sizes();
-            this.sizes_match(f, "continuous states", "nx", x.len(), n)?;
+            let seg = this.state_segments();
+            this.sizes_match(f, "continuous states", "nx", x.len(), seg.len())?;
+            let mut full = [1.0; MAX_ME_STATES];
+            let full = &mut full[..n];
             for v in this.model.me_variables() {
                 if let crate::model::MeKind::State { index, nominal } = v.kind {
-                    if let Some(slot) = x.get_mut(index) {
+                    if let Some(slot) = full.get_mut(index) {
                         *slot = nominal;
                     }
                 }
             }
+            seg.gather(full, x);
             Ok(Done::Ok)
         })
     }

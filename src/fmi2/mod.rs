@@ -116,6 +116,7 @@
 #![warn(clippy::undocumented_unsafe_blocks)]
 
 pub mod args;
+pub mod array_view;
 pub mod clock;
 pub mod exports;
 pub mod face;

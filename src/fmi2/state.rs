@@ -28,6 +28,8 @@ pub enum MachineState {
     EventMode,
     /// Model Exchange only ([`super::me_state`]).
     ContinuousTimeMode,
+    /// FMI 3.0 only: structural parameters may be set ([`crate::fmi3::state`]).
+    ConfigurationMode,
 }
 
 impl MachineState {
@@ -82,6 +84,7 @@ impl MachineState {
             MachineState::Fatal => "Fatal",
             MachineState::EventMode => "EventMode",
             MachineState::ContinuousTimeMode => "ContinuousTimeMode",
+            MachineState::ConfigurationMode => "ConfigurationMode",
         }
     }
 }

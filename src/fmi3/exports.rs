@@ -20,6 +20,7 @@
 use super::state::FMI3;
 use super::types::*;
 use crate::fmi2::args::{array_in, array_out, panic_message, pointer_out};
+use crate::fmi2::array_view::Expanded;
 use crate::fmi2::exports::{fmu_state, free_component, guard_version, Component};
 use crate::fmi2::face::Version;
 use crate::fmi2::instance::{Instance, StepReport};
@@ -536,39 +537,84 @@ macro_rules! set_values {
     };
 }
 
+/// A typed Get or Set of `n` values through the array view: arrays become their element
+/// rows ([`Instance::expand`], which checks `n` against their sizes and refuses inner
+/// element rows), then `body` runs on the scalar rows. `not_structural`: the type name under
+/// which a structural parameter (UInt64) must be refused (Int32, which the core would
+/// otherwise serve). Scalar lists (the step's hot path) pass through untouched.
+fn with_elements(
+    inst: &mut Instance,
+    f: Function,
+    vr: &[u32],
+    n: usize,
+    not_structural: Option<&str>,
+    body: impl FnOnce(&mut Instance, &[u32]) -> Outcome,
+) -> Outcome {
+    if let Some(ty) = not_structural {
+        inst.call(f, |this| this.refuse_structural(f, vr, ty))?;
+    }
+    if !inst.needs_expansion(vr) {
+        return body(inst, vr);
+    }
+    let mut e = Expanded::default();
+    inst.call(f, |this| this.expand(f, vr, n, "nValues", &mut e))?;
+    body(inst, e.as_slice())
+}
+
 get_values!(
-    /// `fmi3GetFloat64`: the Real variables of FMI 2.0, `time` and the event indicators.
-    fmi3GetFloat64, GetReal, fmi3Float64, |inst, vr, out| inst.get_real(vr, out)
+    /// `fmi3GetFloat64`: the Real variables of FMI 2.0 (arrays in row-major order),
+    /// `time` and the event indicators.
+    fmi3GetFloat64, GetReal, fmi3Float64, |inst, vr, out| {
+        with_elements(inst, Function::GetReal, vr, out.len(), None, |i, e| i.get_real(e, out))
+    }
 );
 get_values!(
-    /// `fmi3GetInt32`: the Integer variables of FMI 2.0.
-    fmi3GetInt32, GetInteger, fmi3Int32, |inst, vr, out| inst.get_integer(vr, out)
+    /// `fmi3GetInt32`: the Integer variables of FMI 2.0 but the structural parameters.
+    fmi3GetInt32, GetInteger, fmi3Int32, |inst, vr, out| {
+        with_elements(inst, Function::GetInteger, vr, out.len(), Some("Int32"), |i, e| i.get_integer(e, out))
+    }
 );
 get_values!(
     /// `fmi3GetBoolean` (C `bool` values).
     fmi3GetBoolean, GetBoolean, fmi3Boolean, |inst, vr, out| {
-        let mut ints = vec![0; out.len()];
-        let status = inst.get_boolean(vr, &mut ints)?;
-        for (o, v) in out.iter_mut().zip(ints) {
-            put(o, v != 0);
-        }
-        Ok(status)
+        with_elements(inst, Function::GetBoolean, vr, out.len(), None, |i, e| {
+            let mut ints = vec![0; out.len()];
+            let status = i.get_boolean(e, &mut ints)?;
+            for (o, v) in out.iter_mut().zip(ints) {
+                put(o, v != 0);
+            }
+            Ok(status)
+        })
     }
+);
+get_values!(
+    /// `fmi3GetUInt64`: the structural parameters (the network grid).
+    fmi3GetUInt64, GetUInt64, fmi3UInt64, |inst, vr, out| inst.get_uint64(vr, out)
 );
 set_values!(
     /// `fmi3SetFloat64`: NaN/inf refused; the whole array is checked before any value changes.
-    fmi3SetFloat64, SetReal, fmi3Float64, |inst, vr, values| inst.set_real(vr, values)
+    fmi3SetFloat64, SetReal, fmi3Float64, |inst, vr, values| {
+        with_elements(inst, Function::SetReal, vr, values.len(), None, |i, e| i.set_real(e, values))
+    }
 );
 set_values!(
     /// `fmi3SetInt32`.
-    fmi3SetInt32, SetInteger, fmi3Int32, |inst, vr, values| inst.set_integer(vr, values)
+    fmi3SetInt32, SetInteger, fmi3Int32, |inst, vr, values| {
+        with_elements(inst, Function::SetInteger, vr, values.len(), Some("Int32"), |i, e| i.set_integer(e, values))
+    }
 );
 set_values!(
     /// `fmi3SetBoolean` (any nonzero byte is true).
     fmi3SetBoolean, SetBoolean, fmi3Boolean, |inst, vr, values| {
-        let ints: Vec<i32> = values.iter().map(|&b| i32::from(b != 0)).collect();
-        inst.set_boolean(vr, &ints)
+        with_elements(inst, Function::SetBoolean, vr, values.len(), None, |i, e| {
+            let ints: Vec<i32> = values.iter().map(|&b| i32::from(b != 0)).collect();
+            i.set_boolean(e, &ints)
+        })
     }
+);
+set_values!(
+    /// `fmi3SetUInt64`: the structural parameters, in Configuration Mode.
+    fmi3SetUInt64, SetUInt64, fmi3UInt64, |inst, vr, values| inst.set_uint64(vr, values)
 );
 
 /// Get and Set of the types no variable of these models has: `nValueReferences = 0` is
@@ -594,7 +640,6 @@ absent_types! {
     fmi3GetUInt16, GetUInt16, fmi3SetUInt16, SetUInt16, fmi3UInt16, "UInt16";
     fmi3GetUInt32, GetUInt32, fmi3SetUInt32, SetUInt32, fmi3UInt32, "UInt32";
     fmi3GetInt64, GetInt64, fmi3SetInt64, SetInt64, fmi3Int64, "Int64";
-    fmi3GetUInt64, GetUInt64, fmi3SetUInt64, SetUInt64, fmi3UInt64, "UInt64";
     fmi3GetString, GetString, fmi3SetString, SetString, fmi3String, "String";
 }
 
@@ -764,6 +809,29 @@ pub unsafe extern "C" fn fmi3SetClock(
     })
 }
 
+// ===== Configuration Mode =================================================================
+
+/// `fmi3EnterConfigurationMode`: from Instantiated, for the models with structural
+/// parameters (the network grid); Reconfiguration Mode is refused with the reason.
+///
+/// # Safety
+/// `instance` is NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    let f = Function::EnterConfigurationMode;
+    guarded!(instance, f, |comp| comp.instance.enter_configuration_mode())
+}
+
+/// `fmi3ExitConfigurationMode`: back to Instantiated once the arrays fit.
+///
+/// # Safety
+/// `instance` is NULL or a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    let f = Function::ExitConfigurationMode;
+    guarded!(instance, f, |comp| comp.instance.exit_configuration_mode())
+}
+
 // ===== capabilities not offered ===========================================================
 
 macro_rules! refused {
@@ -781,16 +849,6 @@ macro_rules! refused {
     };
 }
 
-refused!(
-    /// `fmi3EnterConfigurationMode`.
-    fmi3EnterConfigurationMode, EnterConfigurationMode,
-    "this FMU has no structural parameters, so there is no Configuration Mode", ()
-);
-refused!(
-    /// `fmi3ExitConfigurationMode`.
-    fmi3ExitConfigurationMode, ExitConfigurationMode,
-    "this FMU has no structural parameters, so there is no Configuration Mode to exit", ()
-);
 refused!(
     /// `fmi3GetNumberOfVariableDependencies`.
     fmi3GetNumberOfVariableDependencies, GetNumberOfVariableDependencies,
@@ -973,6 +1031,30 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
 
 // ===== derivatives ========================================================================
 
+/// One value-reference list of a derivative call: the list, the count of values its
+/// variables must hold, that count's argument name, and the room for its element rows.
+type ElementList<'a, 'e> = (&'a [u32], usize, &'static str, &'e mut Expanded);
+
+/// The unknowns and knowns of a derivative call as element rows (arrays expanded, each
+/// list's total size checked against its seed or sensitivity count).
+fn elements2<'a>(
+    inst: &mut Instance,
+    f: Function,
+    u: ElementList<'a, 'a>,
+    k: ElementList<'a, 'a>,
+) -> Outcome<(&'a [u32], &'a [u32])> {
+    let mut one = |(vr, n, label, e): ElementList<'a, 'a>| -> Outcome<&'a [u32]> {
+        if !inst.needs_expansion(vr) {
+            return Ok(vr);
+        }
+        inst.call(f, |this| this.expand(f, vr, n, label, e))?;
+        Ok(e.as_slice())
+    };
+    let u = one(u)?;
+    let k = one(k)?;
+    Ok((u, k))
+}
+
 /// The four arrays of the directional and adjoint derivatives: unknowns, knowns, seed,
 /// sensitivity.
 type DerivativeArrays<'a> = (&'a [u32], &'a [u32], &'a [f64], &'a mut [f64]);
@@ -1049,6 +1131,13 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
                 nSensitivity,
             )
         }?;
+        let (mut eu, mut ek) = (Expanded::default(), Expanded::default());
+        let (u, k) = elements2(
+            &mut comp.instance,
+            f,
+            (u, out.len(), "nSensitivity", &mut eu),
+            (k, s.len(), "nSeed", &mut ek),
+        )?;
         comp.instance.get_directional_derivative(u, k, s, out)
     })
 }
@@ -1087,6 +1176,13 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
                 nSensitivity,
             )
         }?;
+        let (mut eu, mut ek) = (Expanded::default(), Expanded::default());
+        let (u, k) = elements2(
+            &mut comp.instance,
+            f,
+            (u, s.len(), "nSeed", &mut eu),
+            (k, out.len(), "nSensitivity", &mut ek),
+        )?;
         comp.instance.get_adjoint_derivative(u, k, s, out)
     })
 }

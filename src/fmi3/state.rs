@@ -6,30 +6,36 @@
 //! StepFailed is Step Mode after a model stop that set `terminateSimulation` (where
 //! FMI 2.0 has its Discard; only Get, FMU-state calls, Terminate and Reset are legal
 //! there), Event Mode serves both
-//! interfaces (Co-Simulation only with `eventModeUsed`). Configuration and
-//! Reconfiguration Mode are not entered: the models have no structural parameters yet, so
-//! `fmi3EnterConfigurationMode` is refused with that reason.
+//! interfaces (Co-Simulation only with `eventModeUsed`). Configuration Mode (from
+//! Instantiated, models with structural parameters: the network grid) sets the structural
+//! parameters only; Reconfiguration Mode is refused (they are fixed).
 
 use crate::fmi2::face::{Face, Version};
 use crate::fmi2::layer::Interface;
 use crate::fmi2::state::{Function, MachineState, Phase, States};
 
 use MachineState::{
-    ContinuousTimeMode as Ctm, Error as Err_, EventMode as Ev, Fatal as Fat,
-    InitializationMode as Init, Instantiated as Inst, StepComplete as Step, StepFailed as Disc,
-    Terminated as Term,
+    ConfigurationMode as Cfg, ContinuousTimeMode as Ctm, Error as Err_, EventMode as Ev,
+    Fatal as Fat, InitializationMode as Init, Instantiated as Inst, StepComplete as Step,
+    StepFailed as Disc, Terminated as Term,
 };
 
 const NONE: States = States::of(&[]);
 const CS_ALL_BUT_FATAL: States = States::of(&[Inst, Init, Ev, Step, Disc, Term, Err_]);
+/// The calls of the FMU State Setable super state that are legal in Configuration Mode too.
+const CS_ANY: States = States::of(&[Inst, Cfg, Init, Ev, Step, Disc, Term, Err_]);
+const ME_ANY: States = States::of(&[Inst, Cfg, Init, Ev, Ctm, Term, Err_]);
 const ME_ALL_BUT_FATAL: States = States::of(&[Inst, Init, Ev, Ctm, Term, Err_]);
 /// Get: "for debugging" also after a Discard, in Terminated and in Error.
 const CS_GET: States = States::of(&[Init, Ev, Step, Disc, Term, Err_]);
 const ME_GET: States = States::of(&[Init, Ev, Ctm, Term, Err_]);
-const CS_SET: States = States::of(&[Inst, Init, Ev, Step]);
+const CS_UINT64_GET: States = States::of(&[Inst, Cfg, Init, Ev, Step, Disc, Term, Err_]);
+const ME_UINT64_GET: States = States::of(&[Inst, Cfg, Init, Ev, Ctm, Term, Err_]);
+/// Configuration Mode: only structural parameters (the core refuses the others).
+const CS_SET: States = States::of(&[Inst, Cfg, Init, Ev, Step]);
 /// Model Exchange: continuous-time inputs also in Continuous-Time Mode.
-const ME_SET_FLOAT: States = States::of(&[Inst, Init, Ev, Ctm]);
-const ME_SET_DISCRETE: States = States::of(&[Inst, Init, Ev]);
+const ME_SET_FLOAT: States = States::of(&[Inst, Cfg, Init, Ev, Ctm]);
+const ME_SET_DISCRETE: States = States::of(&[Inst, Cfg, Init, Ev]);
 
 /// One row: the FMI 3.0 C name of the operation, and where it is legal in Co-Simulation
 /// and in Model Exchange (`NONE`: not a function of that interface; both `NONE`: an FMI 2.0
@@ -38,11 +44,11 @@ pub fn row(f: Function) -> (&'static str, States, States) {
     use Function as F;
     let both = |name, cs, me| (name, cs, me);
     match f {
-        F::SetDebugLogging => both("fmi3SetDebugLogging", CS_ALL_BUT_FATAL, ME_ALL_BUT_FATAL),
+        F::SetDebugLogging => both("fmi3SetDebugLogging", CS_ANY, ME_ANY),
         F::FreeInstance => both(
             "fmi3FreeInstance",
-            States::of(&[Inst, Init, Ev, Step, Disc, Term, Err_, Fat]),
-            States::of(&[Inst, Init, Ev, Ctm, Term, Err_, Fat]),
+            States::of(&[Inst, Cfg, Init, Ev, Step, Disc, Term, Err_, Fat]),
+            States::of(&[Inst, Cfg, Init, Ev, Ctm, Term, Err_, Fat]),
         ),
         // fmi3EnterInitializationMode carries the experiment (FMI 2.0's SetupExperiment)
         F::SetupExperiment | F::EnterInitializationMode => both(
@@ -65,7 +71,7 @@ pub fn row(f: Function) -> (&'static str, States, States) {
             States::of(&[Ev, Step, Disc]),
             States::of(&[Ev, Ctm]),
         ),
-        F::Reset => both("fmi3Reset", CS_ALL_BUT_FATAL, ME_ALL_BUT_FATAL),
+        F::Reset => both("fmi3Reset", CS_ANY, ME_ANY),
         F::GetReal => both("fmi3GetFloat64", CS_GET, ME_GET),
         F::GetInteger => both("fmi3GetInt32", CS_GET, ME_GET),
         F::GetBoolean => both("fmi3GetBoolean", CS_GET, ME_GET),
@@ -77,7 +83,8 @@ pub fn row(f: Function) -> (&'static str, States, States) {
         F::GetUInt16 => both("fmi3GetUInt16", CS_GET, ME_GET),
         F::GetUInt32 => both("fmi3GetUInt32", CS_GET, ME_GET),
         F::GetInt64 => both("fmi3GetInt64", CS_GET, ME_GET),
-        F::GetUInt64 => both("fmi3GetUInt64", CS_GET, ME_GET),
+        // the structural parameters are UInt64: readable in Configuration Mode and Instantiated
+        F::GetUInt64 => both("fmi3GetUInt64", CS_UINT64_GET, ME_UINT64_GET),
         F::GetBinary => both("fmi3GetBinary", CS_GET, ME_GET),
         F::GetClock => both("fmi3GetClock", CS_GET, ME_GET),
         F::SetReal => both("fmi3SetFloat64", CS_SET, ME_SET_FLOAT),
@@ -139,13 +146,19 @@ pub fn row(f: Function) -> (&'static str, States, States) {
         F::GetNumberOfEventIndicators => {
             both("fmi3GetNumberOfEventIndicators", NONE, ME_ALL_BUT_FATAL)
         }
-        // refused in every state with the reason (no structural parameters, no clocks, ...)
+        // from Instantiated: Configuration Mode (models with structural parameters; the
+        // others are refused with that reason); from Event/Step Mode: Reconfiguration Mode,
+        // refused with its reason (the structural parameters are fixed)
         F::EnterConfigurationMode => both(
             "fmi3EnterConfigurationMode",
             States::of(&[Inst, Ev, Step]),
             States::of(&[Inst, Ev]),
         ),
-        F::ExitConfigurationMode => both("fmi3ExitConfigurationMode", NONE, NONE),
+        F::ExitConfigurationMode => both(
+            "fmi3ExitConfigurationMode",
+            States::of(&[Cfg]),
+            States::of(&[Cfg]),
+        ),
         F::GetNumberOfVariableDependencies => both(
             "fmi3GetNumberOfVariableDependencies",
             CS_ALL_BUT_FATAL,

@@ -1,0 +1,335 @@
+//! The array view of the core (the FMI 3.0 face): array variables, structural parameters
+//! and Configuration Mode over the one scalar core ([`crate::arrays`] is the model
+//! layer's description of it).
+//!
+//! - A Get or Set names array variables by their value reference; [`Instance::expand`]
+//!   turns the list into the element rows (the scalar core then checks and moves the
+//!   values exactly as for scalars: types, settability, ranges, all-or-nothing Set) after
+//!   checking that `nValues` is the total size, and refuses the rows of inner elements,
+//!   which are not variables of the array view.
+//! - The structural parameters (the network grid) are `UInt64` in FMI 3.0 and can be set in
+//!   Configuration Mode only, where nothing else can be set; leaving it checks that every
+//!   array fits its capacity.
+//! - Model Exchange lists the states of [`crate::arrays::ArrayLayout::state_segments`]: the
+//!   plant's, then the active elements of the weight arrays, so that the state vector has
+//!   exactly 3 x (net.grid1 net.grid2 net.grid3) weights.
+
+use super::face::Version;
+use super::instance::Instance;
+use super::outcome::{Done, Outcome};
+use super::state::{Function, MachineState};
+use crate::arrays::{ArrayLayout, Extent, StateSegments};
+use crate::variables::VarType;
+
+/// Element rows of an expanded value-reference list: on the stack up to its capacity.
+pub struct Expanded {
+    stack: [u32; Expanded::STACK],
+    len: usize,
+    heap: Vec<u32>,
+}
+
+impl Default for Expanded {
+    fn default() -> Self {
+        Expanded {
+            stack: [0; Expanded::STACK],
+            len: 0,
+            heap: Vec::new(),
+        }
+    }
+}
+
+impl Expanded {
+    const STACK: usize = 1024;
+
+    fn push(&mut self, vr: u32) {
+        if self.len < Self::STACK {
+            self.stack[self.len] = vr;
+        } else {
+            if self.heap.is_empty() {
+                self.heap.extend_from_slice(&self.stack);
+            }
+            self.heap.push(vr);
+        }
+        self.len += 1;
+    }
+
+    pub fn as_slice(&self) -> &[u32] {
+        if self.len <= Self::STACK {
+            &self.stack[..self.len]
+        } else {
+            &self.heap
+        }
+    }
+}
+
+impl Instance {
+    /// The array view of this instance's model (empty under FMI 2.0, which has none).
+    pub(crate) fn layout(&self) -> &'static ArrayLayout {
+        if self.face.version == Version::Fmi3 {
+            self.model.arrays()
+        } else {
+            &crate::model::NO_ARRAYS
+        }
+    }
+
+    /// The face's type name of variable `vr` of core type `t` (a structural parameter is a
+    /// `UInt64` in FMI 3.0).
+    pub(crate) fn type_name_of(&self, vr: u32, t: VarType) -> &'static str {
+        if self.layout().is_structural(vr) {
+            "UInt64"
+        } else {
+            super::instance::type_name(self.face.version, t)
+        }
+    }
+
+    /// Whether a value-reference list needs [`Instance::expand`] (it names an array or an
+    /// inner element); false for the scalars-only lists of the step's hot path.
+    pub(crate) fn needs_expansion(&self, vr: &[u32]) -> bool {
+        let l = self.layout();
+        !l.arrays.is_empty()
+            && vr
+                .iter()
+                .any(|&r| l.array(r).is_some() || l.inner_element(r).is_some())
+    }
+
+    /// The element rows of `vr` (arrays replaced by their current elements) into `out`,
+    /// after checking that they hold `n_values` values (else an error naming the sizes).
+    pub(crate) fn expand(
+        &self,
+        f: Function,
+        vr: &[u32],
+        n_values: usize,
+        label: &str,
+        out: &mut Expanded,
+    ) -> Outcome<()> {
+        let l = self.layout();
+        let mut first_array = None;
+        for (i, &r) in vr.iter().enumerate() {
+            if let Some((a, k)) = l.inner_element(r) {
+                return Err(self.error(
+                    f,
+                    format_args!(
+                        "valueReferences[{i}] = {r} is the row of element {} of the array {} (vr {}), not a variable of FMI 3.0: address the array by its value reference {}",
+                        k + 1,
+                        a.name,
+                        a.vr,
+                        a.vr
+                    ),
+                ));
+            }
+            match l.array(r) {
+                Some(a) => {
+                    let n = l.len(a, &*self.model);
+                    first_array.get_or_insert((a, n));
+                    for k in 0..n {
+                        out.push(r + k);
+                    }
+                }
+                None => out.push(r),
+            }
+        }
+        if out.len == n_values {
+            return Ok(());
+        }
+        let example = first_array.map_or(String::new(), |(a, n)| {
+            let how = match a.extent {
+                Extent::Fixed(_) => "fixed".to_owned(),
+                Extent::Structural(d) => self.dims_text(&d),
+            };
+            format!(" ({} has {n} elements: {how})", a.name)
+        });
+        Err(self.error(
+            f,
+            format_args!(
+                "{label} = {n_values}, but these {} variables hold {} values{example}; nothing was transferred",
+                vr.len(),
+                out.len
+            ),
+        ))
+    }
+
+    /// `net.grid1*net.grid2*net.grid3 = 3*3*1`: a structural size for messages.
+    fn dims_text(&self, dims: &[u32]) -> String {
+        let names: Vec<&str> = dims
+            .iter()
+            .map(|&d| self.model.variable(d).map_or("?", |(m, _)| m.name))
+            .collect();
+        let values: Vec<String> = dims
+            .iter()
+            .map(|&d| {
+                self.model
+                    .get_integer(d)
+                    .map_or("?".into(), |v| v.to_string())
+            })
+            .collect();
+        format!("{} = {}", names.join("*"), values.join("*"))
+    }
+
+    /// FMI 3.0 Int32/Float64/Boolean access of a structural parameter (a `UInt64`): the
+    /// error naming it.
+    pub(crate) fn refuse_structural(&self, f: Function, vr: &[u32], ty: &str) -> Outcome<()> {
+        let l = self.layout();
+        match vr.iter().position(|&r| l.is_structural(r)) {
+            None => Ok(()),
+            Some(i) => {
+                let r = vr[i];
+                let name = self.model.variable(r).map_or("?", |(m, _)| m.name);
+                Err(self.error(
+                    f,
+                    format_args!(
+                        "valueReferences[{i}] = {r} ({name}) is a UInt64 variable (a structural parameter), not {ty}: use fmi3GetUInt64/fmi3SetUInt64"
+                    ),
+                ))
+            }
+        }
+    }
+
+    /// The error for a `UInt64` access of a value reference that is not a structural
+    /// parameter (the only UInt64 variables).
+    fn not_uint64(&self, f: Function, i: usize, r: u32) -> super::outcome::Failure {
+        let l = self.layout();
+        let what = match (self.model.variable(r), self.trailing_name(r)) {
+            (Some((m, t)), _) => format!("{} is a {} variable", m.name, self.type_name_of(r, t)),
+            (None, Some(name)) => format!("{name} is a Float64 variable"),
+            (None, None) => "no variable has it".to_owned(),
+        };
+        let names: Vec<&str> = l
+            .structural
+            .iter()
+            .map(|&d| self.model.variable(d).map_or("?", |(m, _)| m.name))
+            .collect();
+        let have = if names.is_empty() {
+            "this model has no UInt64 variables".to_owned()
+        } else {
+            format!(
+                "the UInt64 variables are the structural parameters {}",
+                names.join(", ")
+            )
+        };
+        self.error(
+            f,
+            format_args!("valueReferences[{i}] = {r}: {what}; {have}"),
+        )
+    }
+
+    /// `fmi3GetUInt64`: the structural parameters.
+    pub fn get_uint64(&mut self, vr: &[u32], out: &mut [u64]) -> Outcome {
+        let f = Function::GetUInt64;
+        self.call(f, |this| {
+            this.lengths(f, vr.len(), out.len())?;
+            for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
+                if !this.layout().is_structural(r) {
+                    return Err(this.not_uint64(f, i, r));
+                }
+                match this.model.get_integer(r) {
+                    Ok(v) => *o = v.max(0) as u64,
+                    Err(e) => return Err(this.access_error(f, i, r, VarType::Integer, e)),
+                }
+            }
+            Ok(Done::Ok)
+        })
+    }
+
+    /// `fmi3SetUInt64`: the structural parameters, in Configuration Mode (the core's Set:
+    /// the whole array checked against the declared ranges first).
+    pub fn set_uint64(&mut self, vr: &[u32], values: &[u64]) -> Outcome {
+        let f = Function::SetUInt64;
+        self.call(f, |this| {
+            this.lengths(f, vr.len(), values.len())?;
+            if let Some(i) = vr.iter().position(|&r| !this.layout().is_structural(r)) {
+                return Err(this.not_uint64(f, i, vr[i]));
+            }
+            this.set_values(
+                f,
+                VarType::Integer,
+                vr,
+                values,
+                |v| Some(v as f64),
+                |m, r, v| m.set_integer(r, v.min(i32::MAX as u64) as i32),
+            )
+        })
+    }
+
+    /// The structural rule of a Set (FMI 3.0): a structural parameter only in
+    /// Configuration Mode, and nothing else there. `None`: the ordinary rules apply.
+    pub(crate) fn structural_settable(&self, vr: u32) -> Option<Result<(), String>> {
+        let structural = self.layout().is_structural(vr);
+        let cfg = self.layer.machine == MachineState::ConfigurationMode;
+        match (structural, cfg) {
+            (false, false) => None,
+            (true, true) => Some(Ok(())),
+            (true, false) => Some(Err(format!(
+                "is a structural parameter: it can be set in Configuration Mode only (fmi3EnterConfigurationMode from Instantiated), not in state {}",
+                self.machine_name()
+            ))),
+            (false, true) => Some(Err(
+                "cannot be set in Configuration Mode, where only the structural parameters can be set (fmi3ExitConfigurationMode first)".to_owned(),
+            )),
+        }
+    }
+
+    /// `fmi3EnterConfigurationMode`: from Instantiated into Configuration Mode for a model
+    /// with structural parameters; Reconfiguration Mode (from Event or Step Mode) and a
+    /// model without them are refused with the reason.
+    pub fn enter_configuration_mode(&mut self) -> Outcome {
+        let f = Function::EnterConfigurationMode;
+        self.call(f, |this| {
+            if this.layout().structural.is_empty() {
+                return Err(this.error(
+                    f,
+                    format_args!("this FMU has no structural parameters, so there is no Configuration Mode"),
+                ));
+            }
+            if this.layer.machine != MachineState::Instantiated {
+                return Err(this.error(
+                    f,
+                    format_args!(
+                        "Reconfiguration Mode (from state {}) is not offered: the structural parameters are fixed (variability fixed), they can be changed in Configuration Mode before initialization",
+                        this.machine_name()
+                    ),
+                ));
+            }
+            this.layer.machine = MachineState::ConfigurationMode;
+            Ok(Done::Ok)
+        })
+    }
+
+    /// `fmi3ExitConfigurationMode`: back to Instantiated once every array fits its
+    /// capacity (else an error naming the sizes; the instance is then in state Error).
+    pub fn exit_configuration_mode(&mut self) -> Outcome {
+        let f = Function::ExitConfigurationMode;
+        self.call(f, |this| {
+            let l = this.layout();
+            for a in &l.arrays {
+                let n = l.requested_len(a, &*this.model);
+                if let Extent::Structural(d) = a.extent {
+                    if n == 0 || n > u64::from(a.capacity) {
+                        return Err(this.error(
+                            f,
+                            format_args!(
+                                "{} = {n}: the array {} needs 1 to {} elements (nodes per network)",
+                                this.dims_text(&d),
+                                a.name,
+                                a.capacity
+                            ),
+                        ));
+                    }
+                }
+            }
+            this.layer.machine = MachineState::Instantiated;
+            Ok(Done::Ok)
+        })
+    }
+
+    /// The continuous states the face lists (FMI 2.0: all of them).
+    pub(crate) fn state_segments(&self) -> StateSegments {
+        let n = self.model.me_sizes().0;
+        let l = self.layout();
+        if l.arrays.is_empty() {
+            StateSegments::all(n)
+        } else {
+            let table = self.model.variable_count() - self.model.me_variables().len();
+            l.state_segments(&*self.model, table)
+        }
+    }
+}
