@@ -120,7 +120,7 @@ impl ArrayLayout {
                 let (extent, capacity) = match s.size {
                     SpecSize::Fixed(n) => (Extent::Fixed(n), n),
                     SpecSize::Structural { dims, capacity } => {
-                        (Extent::Structural(dims.map(|d| vr_of(d))), capacity)
+                        (Extent::Structural(dims.map(&vr_of)), capacity)
                     }
                 };
                 ArrayVar {

@@ -3,7 +3,10 @@
 //! Exchange), in-process. Checks: no crash or panic, every status is a valid fmi3Status,
 //! every fmi3Error of a live instance was logged, every message has a declared category
 //! (the recording logger aborts otherwise), a step that returned OK leaves finite outputs
-//! and a `lastSuccessfulTime` within the step, Booleans are written as 0/1.
+//! and a `lastSuccessfulTime` within the step, Booleans are written as 0/1. Also
+//! Configuration Mode with random grids (the structural parameters, UInt64; mostly small
+//! grids, sometimes the edges 0, 257, u64::MAX) and array Gets of random sizes; the state
+//! vector's size is asked of the instance (it follows the grid).
 //!
 //! The work is bounded: the harness never sets `solver.step` (Set calls skip its value
 //! reference), and steps are at most 0.1 s (1e3 internal steps of the default 1e-4 s).
@@ -36,6 +39,18 @@ fn valid(s: fmi3Status) -> bool {
     (0..=4).contains(&(s as i32))
 }
 
+/// The number of continuous states the instance lists now (0 where it cannot say).
+fn listed_states(c: fmi3Instance) -> usize {
+    let mut n = 0;
+    // SAFETY: live instance; a writable out-pointer.
+    let s = unsafe { fmi3GetNumberOfContinuousStates(c, &mut n) };
+    if s == fmi3Status::fmi3OK {
+        n
+    } else {
+        0
+    }
+}
+
 fuzz_target!(|data: &[u8]| {
     servo_fmu_fuzz::allow_known_contained_panics();
     let mut b = Bytes::new(data);
@@ -47,7 +62,7 @@ fuzz_target!(|data: &[u8]| {
         if b.is_empty() {
             break;
         }
-        let op = b.u8() % 20;
+        let op = b.u8() % 22;
         let k = (b.u8() % 2) as usize;
         if op == 0 {
             if let Some(old) = slots[k].take() {
@@ -153,7 +168,7 @@ fuzz_target!(|data: &[u8]| {
                     fmi3SetTime(c, t)
                 }
                 11 => {
-                    let n = descs[inst.model].me.states.len();
+                    let n = listed_states(c);
                     let mut x = vec![0.0; n];
                     let s = fmi3GetContinuousStates(c, x.as_mut_ptr(), n);
                     if n > 0 {
@@ -166,7 +181,7 @@ fuzz_target!(|data: &[u8]| {
                     fmi3SetContinuousStates(c, x.as_ptr(), len)
                 }
                 12 => {
-                    let n = descs[inst.model].me.states.len();
+                    let n = listed_states(c);
                     let mut dx = vec![0.0; n];
                     fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), n)
                 }
@@ -246,6 +261,44 @@ fuzz_target!(|data: &[u8]| {
                             n.min(2),
                         )
                     }
+                }
+                19 => {
+                    let grids: Vec<u32> = ["net.grid1", "net.grid2", "net.grid3"]
+                        .iter()
+                        .filter_map(|n| {
+                            descs[inst.model]
+                                .variables
+                                .iter()
+                                .find(|v| v.meta.name == *n)
+                                .map(|v| v.vr)
+                        })
+                        .collect();
+                    match b.u8() % 4 {
+                        0 => fmi3EnterConfigurationMode(c),
+                        1 => fmi3ExitConfigurationMode(c),
+                        _ => {
+                            let pick = |x: u8| match x % 16 {
+                                0 => 0,
+                                1 => 257,
+                                2 => u64::MAX,
+                                x => u64::from(x % 4 + 1),
+                            };
+                            let v = [pick(b.u8()), pick(b.u8()), pick(b.u8())];
+                            let n = grids.len().min((b.u8() % 4) as usize);
+                            let vrs = if grids.is_empty() {
+                                vec![vr; n]
+                            } else {
+                                grids[..n].to_vec()
+                            };
+                            fmi3SetUInt64(c, vrs.as_ptr(), n, v.as_ptr(), n)
+                        }
+                    }
+                }
+                20 => {
+                    // an array (or anything) with a random nValues
+                    let n = b.u8() as usize + (b.u8() % 4) as usize * 256;
+                    let mut v = vec![0.0; n];
+                    fmi3GetFloat64(c, [vr].as_ptr(), 1, v.as_mut_ptr(), n)
                 }
                 _ => match b.u8() % 4 {
                     0 => fmi3Terminate(c),

@@ -12,6 +12,8 @@ bit-identical; Model Exchange runs the same CVode on the same right-hand sides.
   point with the reason;
 - fmpy's FMU3Slave: the exact output derivatives and Jacobians of the 2.0 twin.
 """
+import ctypes
+
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
@@ -69,15 +71,55 @@ def test_cs_default_experiment_is_bit_identical_to_fmi2(fmu_path, fmu3_path, mod
 
 @pytest.mark.parametrize("model", MODELS)
 def test_me_cvode_matches_fmi2(fmu_path, fmu3_path, model):
+    """CVode on both interfaces. HydraulicServo has the same state vector in both: the
+    runs agree to the last bit (checked to 1e-12). The controller models list 5 + 3 states
+    in FMI 3.0 (the default 1 x 1 x 1 grid) where FMI 2.0 lists 5 + 768 (765 of them inactive,
+    derivative 0): the same right-hand side, but CVode's error norm is a mean over the state
+    vector, so the two runs take different steps and agree to the solver's accuracy:
+    1e-5 of each column's largest magnitude at relative_tolerance = 1e-8."""
     kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
               output_interval=0.05, stop_time=1.0)
     r2 = simulate_fmu(fmu_path(model), **kw)
     r3 = simulate_fmu(fmu3_path(model), logger=Log(), **kw)
     assert len(r3) == len(r2)
     assert r3["time"][-1] == r2["time"][-1]
+    same_states = model == "HydraulicServo"
     for name in columns(r2):
-        np.testing.assert_allclose(r3[name].astype(float), r2[name].astype(float),
-                                   rtol=1e-12, atol=0, err_msg=name)
+        a, b = r3[name].astype(float), r2[name].astype(float)
+        if same_states:
+            np.testing.assert_allclose(a, b, rtol=1e-12, atol=0, err_msg=name)
+        else:
+            np.testing.assert_allclose(a, b, rtol=0, atol=1e-5 * max(np.abs(b).max(), 1e-300),
+                                       err_msg=name)
+
+
+def test_me_state_vector_follows_the_structural_grid(fmu3_path):
+    """Model Exchange of the 3.0 TvblfController through fmpy's FMU3Model: the default grid
+    lists three weights, a 4 x 2 x 1 grid set in Configuration Mode 24, and the states are the
+    weight arrays' values."""
+    from fmpy import extract
+    from fmpy.fmi3 import FMU3Model
+    path = fmu3_path("TvblfController")
+    md = read_model_description(path)
+    assert md.numberOfContinuousStates == 3
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    for grid, n in (((1, 1, 1), 3), ((4, 2, 1), 24)):
+        fmu = FMU3Model(guid=md.instantiationToken, unzipDirectory=extract(path),
+                        modelIdentifier="TvblfController")
+        fmu.instantiate()
+        fmu.enterConfigurationMode()
+        fmu.setUInt64([vr["net.grid1"], vr["net.grid2"], vr["net.grid3"]], list(grid))
+        fmu.exitConfigurationMode()
+        fmu.setBoolean([vr["net.gaussian"]], [True])
+        fmu.enterInitializationMode(startTime=0.0)
+        fmu.exitInitializationMode()
+        assert fmu.getNumberOfContinuousStates() == n
+        x = np.zeros(n)
+        fmu.getContinuousStates(x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), n)
+        w = fmu.getFloat64([vr["weights.W1"], vr["weights.W2"], vr["weights.W3"]], nValues=n)
+        assert np.array_equal(x, np.array(w))
+        fmu.terminate()
+        fmu.freeInstance()
 
 
 def test_barrier_crossing_with_event_mode_returns_early(fmu_path, fmu3_path):
@@ -136,3 +178,62 @@ def test_fmu3slave_output_derivatives_and_jacobian(fmu3_path, fmu_path):
         fmu.freeInstance()
     assert out["FMU3Slave"] == out["FMU2Slave"]
     assert any(v != 0.0 for v in out["FMU3Slave"][0])
+
+
+def _configured_servo_loop(path, grid):
+    """An FMI 3.0 ServoLoop Co-Simulation instance whose network grid was set in
+    Configuration Mode (fmpy's simulate_fmu sets start values in Instantiated, where
+    structural parameters cannot be set), ready for simulate_fmu(fmu_instance=...)."""
+    from fmpy import extract
+    from fmpy.fmi3 import FMU3Slave
+    md = read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU3Slave(guid=md.instantiationToken, unzipDirectory=extract(path),
+                    modelIdentifier="ServoLoop")
+    fmu.instantiate()
+    fmu.enterConfigurationMode()
+    fmu.setUInt64([vr["net.grid1"], vr["net.grid2"], vr["net.grid3"]], list(grid))
+    fmu.exitConfigurationMode()
+    return md, fmu
+
+
+def test_gaussian_servo_loop_through_the_structural_grid_reproduces_servo_sim(fmu3_path,
+                                                                             tmp_path):
+    """ServoLoop's Gaussian configuration, selected through the structural parameters
+    net.grid1..3 = 3, 3, 1 (Configuration Mode) and the parameters of presets.rs's
+    physical_gaussian (the basis on, inputs x1/c1 and x2/c2, width 1, unit amplitudes as
+    the array net.Phi, Theta as the array adapt.Theta), against
+    `servo-sim --preset physical-gaussian`: the same RK4 steps of the same equations;
+    they differ only in how step start times are formed (rounding at the 1e-16 level).
+    Tolerance: 1e-6 of each column's largest magnitude. The weight arrays have the nine
+    nodes: the FMU's state vector is 5 + 27 in Model Exchange."""
+    from conftest import run_servo_sim
+    path = fmu3_path("ServoLoop")
+    md, fmu = _configured_servo_loop(path, (3, 3, 1))
+    start = {v.name: v.start for v in md.modelVariables}
+    assert start["net.gaussian"] == "false"
+    c1, c2 = float(start["constraint.c1"]), float(start["constraint.c2"])
+    values = {"net.gaussian": True, "net.scale_x1": c1, "net.scale_x2": c2,
+              "net.scale_x3": 0.0, "net.span": 1.0, "net.width": 1.0,
+              "net.normalized": True, "net.Phi": [1.0, 1.0, 1.0],
+              "adapt.Theta": [1.0, 1000.0, 1e-2]}
+    stop, every = 5.0, 0.01
+    names = ["yd", "x1", "x2", "x3", "z1", "z2", "z3", "u"]
+    res = simulate_fmu(path, fmu_instance=fmu, start_values=values, stop_time=stop,
+                       output_interval=every, output=names + ["weights.W1"],
+                       logger=Log())
+    w1 = res["weights.W1"]
+    assert w1.shape[1:] == (3, 3, 1), w1.shape
+    assert np.ptp(w1[-1]) > 0, "the nine nodes adapt differently"
+    fmu.freeInstance()
+    ref = run_servo_sim(tmp_path, "physical-gaussian", "--stop", str(stop), "--every",
+                        str(every))
+    assert len(res) == len(ref)
+    np.testing.assert_allclose(res["time"], ref["t"], atol=1e-9)
+    for n in names:
+        scale = max(np.abs(ref[n]).max(), 1e-12)
+        err = np.abs(res[n] - ref[n]).max()
+        assert err <= 1e-6 * scale, f"{n}: max deviation {err} of {scale}"
+    # the constant basis (the default configuration) is another trajectory
+    plain = simulate_fmu(path, stop_time=stop, output_interval=every, output=["z1"])
+    assert np.abs(plain["z1"] - ref["z1"]).max() > 1e-3 * np.abs(ref["z1"]).max()
