@@ -1,15 +1,16 @@
 //! Serde structs for the subset of the FMI 3.0 `modelDescription.xml` schema
 //! (fmi3ModelDescription.xsd and the files it includes) that the exporter writes: Model
-//! Exchange and Co-Simulation, scalar `Float64`, `Int32` and `Boolean` variables. Field
-//! order is the XSD's element order; attributes are `@`-prefixed fields.
+//! Exchange and Co-Simulation, `Float64`, `Int32`, `UInt64` and `Boolean` variables, each
+//! a scalar or an array (`<Dimension>` children). Field order is the XSD's element order;
+//! attributes are `@`-prefixed fields.
 //!
 //! The elements FMI 3.0 kept from 2.0 unchanged (`UnitDefinitions`, `LogCategories`,
 //! `DefaultExperiment`) are the 2.0 structs of [`crate::schema`].
 //!
-//! Not yet: arrays. A variable's `<Dimension start|valueReference>` children (issue 13,
-//! arrays sized by a structural parameter) would be a `Vec<Dimension>` field of
-//! [`Float64`]/[`Int32`]/[`Boolean`] (after the attributes, skipped when empty), and
-//! `causality="structuralParameter"` one more [`crate::describe`] causality string.
+//! Arrays (issue 13 item 3): a variable's `<Dimension start|valueReference>` children are
+//! its `dimensions` (none: a scalar); an array's `start` is the space-separated list of its
+//! elements' start values (row-major). The structural parameters that size arrays are
+//! `<UInt64 causality="structuralParameter">`.
 
 use serde::{Deserialize, Serialize};
 
@@ -160,6 +161,7 @@ pub struct ModelVariables {
 pub enum Variable {
     Float64(Float64),
     Int32(Int32),
+    UInt64(UInt64),
     Boolean(Boolean),
 }
 
@@ -168,6 +170,7 @@ impl Variable {
         match self {
             Variable::Float64(v) => &v.name,
             Variable::Int32(v) => &v.name,
+            Variable::UInt64(v) => &v.name,
             Variable::Boolean(v) => &v.name,
         }
     }
@@ -175,6 +178,7 @@ impl Variable {
         match self {
             Variable::Float64(v) => v.value_reference,
             Variable::Int32(v) => v.value_reference,
+            Variable::UInt64(v) => v.value_reference,
             Variable::Boolean(v) => v.value_reference,
         }
     }
@@ -182,14 +186,25 @@ impl Variable {
         match self {
             Variable::Float64(v) => v.causality.as_deref(),
             Variable::Int32(v) => v.causality.as_deref(),
+            Variable::UInt64(v) => v.causality.as_deref(),
             Variable::Boolean(v) => v.causality.as_deref(),
         }
     }
-    /// The element name (`Float64`, `Int32`, `Boolean`).
+    /// The `<Dimension>` children (empty: a scalar).
+    pub fn dimensions(&self) -> &[Dimension] {
+        match self {
+            Variable::Float64(v) => &v.dimensions,
+            Variable::Int32(v) => &v.dimensions,
+            Variable::UInt64(v) => &v.dimensions,
+            Variable::Boolean(v) => &v.dimensions,
+        }
+    }
+    /// The element name (`Float64`, `Int32`, `UInt64`, `Boolean`).
     pub fn type_name(&self) -> &'static str {
         match self {
             Variable::Float64(_) => "Float64",
             Variable::Int32(_) => "Int32",
+            Variable::UInt64(_) => "UInt64",
             Variable::Boolean(_) => "Boolean",
         }
     }
@@ -245,6 +260,9 @@ pub struct Float64 {
         default
     )]
     pub derivative: Option<u32>,
+    /// `<Dimension>` children: empty for a scalar.
+    #[serde(rename = "Dimension", skip_serializing_if = "Vec::is_empty", default)]
+    pub dimensions: Vec<Dimension>,
 }
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -279,6 +297,48 @@ pub struct Int32 {
     pub max: Option<i32>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
     pub start: Option<i32>,
+    /// `<Dimension>` children: empty for a scalar.
+    #[serde(rename = "Dimension", skip_serializing_if = "Vec::is_empty", default)]
+    pub dimensions: Vec<Dimension>,
+}
+
+/// `<UInt64>`: here only the structural parameters (`causality="structuralParameter"`),
+/// which size the arrays.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct UInt64 {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    #[serde(
+        rename = "@description",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub description: Option<String>,
+    #[serde(
+        rename = "@causality",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub causality: Option<String>,
+    #[serde(
+        rename = "@variability",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub variability: Option<String>,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none", default)]
+    pub initial: Option<String>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none", default)]
+    pub min: Option<u64>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none", default)]
+    pub max: Option<u64>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
+    pub start: Option<u64>,
+    /// `<Dimension>` children: empty for a scalar.
+    #[serde(rename = "Dimension", skip_serializing_if = "Vec::is_empty", default)]
+    pub dimensions: Vec<Dimension>,
 }
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -309,6 +369,23 @@ pub struct Boolean {
     pub initial: Option<String>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
     pub start: Option<bool>,
+    /// `<Dimension>` children: empty for a scalar.
+    #[serde(rename = "Dimension", skip_serializing_if = "Vec::is_empty", default)]
+    pub dimensions: Vec<Dimension>,
+}
+
+/// `<Dimension start|valueReference>`: one extent of an array, either fixed (`start`) or
+/// the current value of a structural parameter or constant (`valueReference`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Dimension {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none", default)]
+    pub start: Option<u64>,
+    #[serde(
+        rename = "@valueReference",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub value_reference: Option<u32>,
 }
 
 /// `<ModelStructure>`: each list in the XSD's order; every element is an [`Unknown`].
