@@ -13,29 +13,39 @@
 //! - `<ModelStructure>` refers to value references (2.0: indices); the state derivatives
 //!   in state order, which is the order of the state vector.
 //!
-//! Scalars only. Arrays (issue 13 item 3) need the table to say which rows form an array
-//! and which structural parameter sizes it; [`variable`] is where a `<Dimension>` would be
-//! added (see [`crate::schema3`]).
+//! Arrays (issue 13 item 3), from the descriptor's [`ArrayLayout`]: the structural
+//! parameters (Integer rows in 2.0) are `<UInt64 causality="structuralParameter">` at the
+//! same value reference; an array is one variable at the value reference of its element 0,
+//! with that row's type and attributes, the array's name and description, one
+//! `<Dimension start>` (fixed size) or one `<Dimension valueReference>` per structural
+//! parameter, and as `start` the element start values of the default size. The rows of its
+//! other elements are not 3.0 variables: they are left out of `<ModelVariables>` and of
+//! `<ModelStructure>` (an array derivative is one `<ContinuousStateDerivative>`, standing
+//! for as many states as the array has elements).
 
 use crate::describe::{
     causality_str, default_experiment, ensure_valid, generation_tool, initial_str,
-    is_structured_name, join_refs, log_categories, me_attributes, scalar_variable, structure,
-    to_xml, unit_definitions, used_units, validate as validate2, variability_str, XmlOptions,
-    AUTHOR,
+    is_structured_name, join_refs, log_categories, me_attributes, real_attr, scalar_variable,
+    structure, to_xml, unit_definitions, used_units, validate as validate2, variability_str,
+    XmlOptions, AUTHOR,
 };
 use crate::error::{Error, Result};
 use crate::schema::ScalarVariable;
 use crate::schema3::*;
+use servo_fmu::arrays::{ArrayLayout, ArrayVar, Extent};
 use servo_fmu::dyn_model::TrailingVrs;
 use servo_fmu::fmus::FmuDescriptor;
-use servo_fmu::variables::{Causality, Initial, Variability};
-use std::collections::HashMap;
+use servo_fmu::variables::{effective_initial, Causality, Initial, Value, VarType, Variability};
+use std::collections::{HashMap, HashSet};
 
 pub const FMI_VERSION: &str = "3.0";
 
 /// Unit and description of the `time` variable.
 pub const TIME_UNIT: &str = "s";
 pub const TIME_DESCRIPTION: &str = "Simulation time, the independent variable";
+
+/// The causality of the structural parameters.
+pub const STRUCTURAL_PARAMETER: &str = "structuralParameter";
 
 /// The `dependenciesKind` of every listed dependency: the table says which knowns an
 /// unknown depends on, not how, so "no particular structure".
@@ -96,7 +106,227 @@ pub fn validate(desc: &FmuDescriptor) -> Vec<String> {
             ));
         }
     }
+    validate_arrays(desc, &mut p);
     p
+}
+
+/// What a row of the table is in the FMI 3.0 view.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Row<'a> {
+    /// A scalar variable (as in 2.0).
+    Scalar,
+    /// A structural parameter (`<UInt64>`).
+    Structural,
+    /// Element 0 of an array: the array variable.
+    Array(&'a ArrayVar),
+    /// Element k > 0 of an array: not a variable.
+    Inner(&'a ArrayVar, u32),
+}
+
+fn row_kind(layout: &ArrayLayout, vr: u32) -> Row<'_> {
+    if let Some(a) = layout.array(vr) {
+        Row::Array(a)
+    } else if let Some((a, k)) = layout.inner_element(vr) {
+        Row::Inner(a, k)
+    } else if layout.is_structural(vr) {
+        Row::Structural
+    } else {
+        Row::Scalar
+    }
+}
+
+/// Whether the row at `vr` is a variable of the FMI 3.0 view (not an inner array element).
+pub fn is_fmi3_variable(desc: &FmuDescriptor, vr: u32) -> bool {
+    desc.arrays.inner_element(vr).is_none()
+}
+
+fn positions(desc: &FmuDescriptor) -> HashMap<u32, usize> {
+    desc.variables
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v.vr, i))
+        .collect()
+}
+
+/// The number of elements of array `a` at the default configuration: its fixed size, or
+/// the product of its structural parameters' start values (`None` where one has none).
+pub fn default_len(desc: &FmuDescriptor, a: &ArrayVar) -> Option<u64> {
+    match a.extent {
+        Extent::Fixed(n) => Some(u64::from(n)),
+        Extent::Structural(dims) => {
+            let pos = positions(desc);
+            dims.iter().try_fold(1u64, |p, d| {
+                match pos.get(d).and_then(|&i| desc.variables[i].start) {
+                    Some(Value::Integer(n)) if n >= 0 => Some(p.saturating_mul(n as u64)),
+                    _ => None,
+                }
+            })
+        }
+    }
+}
+
+/// The `<Dimension>` children of array `a`.
+fn dimensions(a: &ArrayVar) -> Vec<Dimension> {
+    match a.extent {
+        Extent::Fixed(n) => vec![Dimension {
+            start: Some(u64::from(n)),
+            value_reference: None,
+        }],
+        Extent::Structural(dims) => dims
+            .iter()
+            .map(|&d| Dimension {
+                start: None,
+                value_reference: Some(d),
+            })
+            .collect(),
+    }
+}
+
+/// The FMI 3.0 rules for arrays and structural parameters (the model layer's unit test
+/// checks the layout too; this catches a descriptor the writer cannot express).
+fn validate_arrays(desc: &FmuDescriptor, p: &mut Vec<String>) {
+    let layout = &desc.arrays;
+    let pos = positions(desc);
+    // structural parameters: Integer parameters, start >= 1, UInt64-representable bounds
+    for &s in &layout.structural {
+        let who = format!("structural parameter at valueReference {s}");
+        let Some(&i) = pos.get(&s) else {
+            p.push(format!("{who}: no such row"));
+            continue;
+        };
+        let v = &desc.variables[i];
+        let who = format!("structural parameter {:?}", v.meta.name);
+        if v.var_type != VarType::Integer {
+            p.push(format!("{who}: not an Integer row (it becomes a UInt64)"));
+        }
+        if v.meta.causality != Causality::Parameter
+            || !matches!(
+                v.meta.variability,
+                Variability::Fixed | Variability::Tunable
+            )
+        {
+            p.push(format!(
+                "{who}: not a fixed or tunable parameter (FMI 3.0 structuralParameter)"
+            ));
+        }
+        if !matches!(v.start, Some(Value::Integer(n)) if n >= 1) {
+            p.push(format!("{who}: its start is not an Integer >= 1"));
+        }
+        if v.meta.min.is_some_and(|m| m < 0.0) || v.meta.max.is_some_and(|m| m < 0.0) {
+            p.push(format!("{who}: min or max below 0 (a UInt64)"));
+        }
+        if layout.array(s).is_some() || layout.inner_element(s).is_some() {
+            p.push(format!("{who}: it is an array element"));
+        }
+    }
+    // names: structured, unique among the 3.0 variables
+    let mut names: HashSet<String> = desc
+        .variables
+        .iter()
+        .filter(|v| matches!(row_kind(layout, v.vr), Row::Scalar | Row::Structural))
+        .map(|v| v.meta.name.to_string())
+        .collect();
+    names.insert(TrailingVrs::TIME_NAME.into());
+    names.extend((0..desc.me.event_indicators.len()).map(event_indicator_name));
+    for w in layout.arrays.windows(2) {
+        if w[0].vr.saturating_add(w[0].capacity) > w[1].vr {
+            p.push(format!(
+                "array {:?}: its elements overlap array {:?}",
+                w[0].name, w[1].name
+            ));
+        }
+    }
+    for a in &layout.arrays {
+        let who = format!("array {:?}", a.name);
+        if !is_structured_name(a.name) {
+            p.push(format!("{who}: not a structured name"));
+        }
+        if !names.insert(a.name.to_string()) {
+            p.push(format!("{who}: the name is another FMI 3.0 variable's"));
+        }
+        if a.description.trim().is_empty() || a.description.chars().any(|c| c.is_control()) {
+            p.push(format!(
+                "{who}: its description is empty or has a control character"
+            ));
+        }
+        match a.extent {
+            Extent::Fixed(n) if n == 0 || n > a.capacity => {
+                p.push(format!(
+                    "{who}: fixed size {n} is not in 1..={}",
+                    a.capacity
+                ));
+            }
+            Extent::Fixed(_) => {}
+            Extent::Structural(dims) => {
+                for d in dims {
+                    if !layout.is_structural(d) {
+                        p.push(format!(
+                            "{who}: Dimension valueReference {d} is not a structural parameter                              (FMI 3.0: a UInt64 constant or structural parameter)"
+                        ));
+                    }
+                }
+            }
+        }
+        match default_len(desc, a) {
+            Some(n) if (1..=u64::from(a.capacity)).contains(&n) => {}
+            n => p.push(format!(
+                "{who}: default size {n:?} is not in 1..={}",
+                a.capacity
+            )),
+        }
+        // the elements: rows of one type, unit, causality, variability, initial and range
+        let Some(&i0) = pos.get(&a.vr) else {
+            p.push(format!("{who}: no row at its valueReference {}", a.vr));
+            continue;
+        };
+        let v0 = &desc.variables[i0];
+        if v0.var_type != VarType::Real {
+            p.push(format!(
+                "{who}: elements of type {:?} (the writer writes Float64 arrays only)",
+                v0.var_type
+            ));
+        }
+        let key = |v: &servo_fmu::fmus::VarDescription| {
+            let m = &v.meta;
+            (
+                v.var_type,
+                m.unit,
+                m.display_unit,
+                m.causality,
+                m.variability,
+                effective_initial(m),
+                m.min.map(f64::to_bits),
+                m.max.map(f64::to_bits),
+                v.start.is_some(),
+            )
+        };
+        for k in 1..a.capacity {
+            match pos.get(&(a.vr + k)) {
+                None => p.push(format!("{who}: no row for element {k}")),
+                Some(&i) if key(&desc.variables[i]) != key(v0) => p.push(format!(
+                    "{who}: element {k} ({:?}) differs from element 0 ({:?}) in type, unit,                      causality, variability, initial, range or having a start",
+                    desc.variables[i].meta.name, v0.meta.name
+                )),
+                Some(_) => {}
+            }
+        }
+    }
+    // states and derivatives: both scalars, or the same element of arrays of one extent
+    for (k, s) in desc.me.states.iter().enumerate() {
+        let sk = row_kind(layout, s.state_vr);
+        let dk = row_kind(layout, s.derivative_vr);
+        let element = |r: Row<'_>| match r {
+            Row::Array(a) => Some((a.extent, a.capacity, 0)),
+            Row::Inner(a, i) => Some((a.extent, a.capacity, i)),
+            _ => None,
+        };
+        if element(sk) != element(dk) {
+            p.push(format!(
+                "state {k} (valueReference {}) and its derivative ({}) are not the same element                  of arrays of one size",
+                s.state_vr, s.derivative_vr
+            ));
+        }
+    }
 }
 
 /// `<ModelExchange>`: the capabilities of the 2.0 element, in 3.0 terms.
@@ -135,10 +365,86 @@ fn co_simulation(desc: &FmuDescriptor) -> CoSimulation {
     }
 }
 
-/// The typed variable of the table row at `pos`: the 2.0 `<ScalarVariable>`'s attributes
-/// under the 3.0 element, `derivative` as the state's value reference. (An array row
-/// would get its `<Dimension>` here.)
-pub(crate) fn variable(desc: &FmuDescriptor, pos: usize) -> Result<Variable> {
+/// The FMI 3.0 variable of the table row at `pos`: a scalar, a structural parameter, an
+/// array (its element 0's row), or `None` for the other element rows of an array.
+pub(crate) fn variable(desc: &FmuDescriptor, pos: usize) -> Result<Option<Variable>> {
+    let v = &desc.variables[pos];
+    match row_kind(&desc.arrays, v.vr) {
+        Row::Scalar => scalar(desc, pos).map(Some),
+        Row::Structural => structural_parameter(desc, pos).map(Some),
+        Row::Array(a) => array(desc, pos, a).map(Some),
+        Row::Inner(..) => Ok(None),
+    }
+}
+
+/// A structural parameter: its Integer row as a `<UInt64 causality="structuralParameter">`.
+fn structural_parameter(desc: &FmuDescriptor, pos: usize) -> Result<Variable> {
+    let Variable::Int32(i) = scalar(desc, pos)? else {
+        return Err(Error::Xml(format!(
+            "structural parameter {:?} is not an Integer row",
+            desc.variables[pos].meta.name
+        )));
+    };
+    let unsigned = |x: Option<i32>| -> Result<Option<u64>> {
+        x.map(|n| {
+            u64::try_from(n)
+                .map_err(|_| Error::Xml(format!("structural parameter {:?}: {n} < 0", i.name)))
+        })
+        .transpose()
+    };
+    Ok(Variable::UInt64(UInt64 {
+        min: unsigned(i.min)?,
+        max: unsigned(i.max)?,
+        start: unsigned(i.start)?,
+        name: i.name,
+        value_reference: i.value_reference,
+        description: i.description,
+        causality: Some(STRUCTURAL_PARAMETER.into()),
+        variability: i.variability,
+        initial: i.initial,
+        dimensions: Vec::new(),
+    }))
+}
+
+/// An array: element 0's row under the array's name and description, its `<Dimension>`s,
+/// and the start values of the elements of the default size (where the rows have one).
+fn array(desc: &FmuDescriptor, pos: usize, a: &ArrayVar) -> Result<Variable> {
+    let Variable::Float64(mut f) = scalar(desc, pos)? else {
+        return Err(Error::Xml(format!(
+            "array {:?}: the writer writes Float64 arrays only",
+            a.name
+        )));
+    };
+    f.name = a.name.into();
+    f.description = Some(a.description.into());
+    f.dimensions = dimensions(a);
+    if f.start.is_some() {
+        let len = default_len(desc, a)
+            .ok_or_else(|| Error::Xml(format!("array {:?}: no default size", a.name)))?;
+        let pos_of = positions(desc);
+        let starts = (0..len)
+            .map(|k| {
+                let v = u32::try_from(k)
+                    .ok()
+                    .and_then(|k| pos_of.get(&(a.vr + k)))
+                    .map(|&i| &desc.variables[i]);
+                match v.and_then(|v| v.start) {
+                    Some(Value::Real(x)) => real_attr(a.name, x),
+                    _ => Err(Error::Xml(format!(
+                        "array {:?}: element {k} has no Real start",
+                        a.name
+                    ))),
+                }
+            })
+            .collect::<Result<Vec<_>>>()?;
+        f.start = Some(starts.join(" "));
+    }
+    Ok(Variable::Float64(f))
+}
+
+/// The typed scalar variable of the table row at `pos`: the 2.0 `<ScalarVariable>`'s
+/// attributes under the 3.0 element, `derivative` as the state's value reference.
+fn scalar(desc: &FmuDescriptor, pos: usize) -> Result<Variable> {
     let ScalarVariable {
         name,
         value_reference,
@@ -166,6 +472,7 @@ pub(crate) fn variable(desc: &FmuDescriptor, pos: usize) -> Result<Variable> {
             nominal: r.nominal,
             start: r.start,
             derivative,
+            dimensions: Vec::new(),
         }));
     }
     if let Some(i) = integer {
@@ -179,6 +486,7 @@ pub(crate) fn variable(desc: &FmuDescriptor, pos: usize) -> Result<Variable> {
             min: i.min,
             max: i.max,
             start: i.start,
+            dimensions: Vec::new(),
         }));
     }
     match boolean {
@@ -190,6 +498,7 @@ pub(crate) fn variable(desc: &FmuDescriptor, pos: usize) -> Result<Variable> {
             variability,
             initial,
             start: b.start,
+            dimensions: Vec::new(),
         })),
         None => Err(Error::Xml(format!("variable {name:?} has no type"))),
     }
@@ -223,7 +532,9 @@ fn trailing_variables(desc: &FmuDescriptor) -> Vec<Variable> {
 
 /// `<ModelStructure>`: the outputs, state derivatives, initial unknowns and event
 /// indicators of the 2.0 structure ([`structure`]) by value reference, without
-/// `dependencies`.
+/// `dependencies`. An array stands for its elements: an entry of an inner element row is
+/// dropped (element 0's, the array's value reference, comes first and is listed once), so
+/// an array derivative is one `<ContinuousStateDerivative>`, in state order.
 ///
 /// FMI 3.0 counts parameters and the independent variable among the knowns of outputs and
 /// state derivatives (section 2.4.8: a known that is not listed has a partial derivative
@@ -246,23 +557,20 @@ fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
             dependencies_kind,
         }
     };
+    // the 3.0 variables among `positions`, each once, in order
+    let of_variables = |positions: &mut dyn Iterator<Item = usize>| -> Vec<Unknown> {
+        let mut seen = HashSet::new();
+        positions
+            .map(vr)
+            .filter(|&r| is_fmi3_variable(desc, r) && seen.insert(r))
+            .map(|r| listed(r, None))
+            .collect()
+    };
     let tv = desc.trailing_vrs();
     Ok(ModelStructure {
-        outputs: st
-            .outputs
-            .iter()
-            .map(|(pos, _)| listed(vr(*pos), None))
-            .collect(),
-        continuous_state_derivatives: st
-            .derivatives
-            .iter()
-            .map(|(pos, _)| listed(vr(*pos), None))
-            .collect(),
-        initial_unknowns: st
-            .initial_unknowns
-            .iter()
-            .map(|&pos| listed(vr(pos), None))
-            .collect(),
+        outputs: of_variables(&mut st.outputs.iter().map(|(pos, _)| *pos)),
+        continuous_state_derivatives: of_variables(&mut st.derivatives.iter().map(|(pos, _)| *pos)),
+        initial_unknowns: of_variables(&mut st.initial_unknowns.iter().copied()),
         // their dependencies are for debugging only (FMI 3.0 section 2.4.8): not stated
         event_indicators: (0..tv.event_indicators)
             .map(|i| listed(tv.first_event_indicator + i, None))
@@ -277,7 +585,7 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
     let mut units = used_units(desc);
     units.insert(TIME_UNIT);
     let mut variables = (0..desc.variables.len())
-        .map(|i| variable(desc, i))
+        .filter_map(|i| variable(desc, i).transpose())
         .collect::<Result<Vec<_>>>()?;
     variables.extend(trailing_variables(desc));
     Ok(FmiModelDescription {
