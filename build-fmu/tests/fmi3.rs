@@ -1,21 +1,24 @@
 //! The FMI 3.0 model descriptions: the committed `modelDescription/fmi3/*.xml` are what the
 //! writer produces; each is the 2.0 description of the same model in 3.0 form (same
-//! variables, value references and dependencies, checked against the parsed 2.0 XML), plus
-//! `time` and the event indicators at the value references of `TrailingVrs`; the toy's
-//! header, flags and rejections.
+//! variables, value references and dependencies, checked against the parsed 2.0 XML; the
+//! rows of an array's elements as one array variable, the structural parameters as UInt64),
+//! plus `time` and the event indicators at the value references of `TrailingVrs`; the
+//! arrays of the controller models; the toy's header, flags and rejections.
 
 mod common;
 
 use build_fmu::describe::{self, XmlOptions};
 use build_fmu::describe3::{
-    event_indicator_name, generate_xml, parse_xml, validate, DEPENDENCY_KIND, TIME_DESCRIPTION,
+    self, event_indicator_name, generate_xml, parse_xml, validate, DEPENDENCY_KIND,
+    STRUCTURAL_PARAMETER, TIME_DESCRIPTION,
 };
 use build_fmu::schema::ScalarVariable;
-use build_fmu::schema3::{FmiModelDescription, Unknown, Variable};
+use build_fmu::schema3::{Dimension, FmiModelDescription, Unknown, Variable};
 use build_fmu::{
     committed_xml3_dir, describe_entry, golden_xml, golden_xml3, packaged_xml3, Error,
 };
 use common::{idx, toy, toy3};
+use servo_fmu::arrays::Extent;
 use servo_fmu::dyn_model::TrailingVrs;
 use servo_fmu::fmus::{FmuDescriptor, MODELS};
 use servo_fmu::variables::Causality;
@@ -157,6 +160,14 @@ fn root_and_interfaces() {
     }
 }
 
+/// The 2.0 rows that are no 3.0 variable: the inner elements of arrays.
+fn inner_rows(desc: &FmuDescriptor) -> usize {
+    desc.variables
+        .iter()
+        .filter(|v| desc.arrays.inner_element(v.vr).is_some())
+        .count()
+}
+
 #[test]
 fn every_2_0_variable_is_there_with_its_value_reference_and_type() {
     for (desc, md2, md3) in models() {
@@ -165,17 +176,42 @@ fn every_2_0_variable_is_there_with_its_value_reference_and_type() {
         let tv = desc.trailing_vrs();
         assert_eq!(
             vars.len(),
-            md2.model_variables.variables.len() + 1 + desc.me.event_indicators.len(),
-            "{id}: the 2.0 variables, time and the event indicators"
+            md2.model_variables.variables.len() - inner_rows(&desc)
+                + 1
+                + desc.me.event_indicators.len(),
+            "{id}: the 2.0 variables (an array once), time and the event indicators"
         );
         let v2_by_index = &md2.model_variables.variables;
         for sv in v2_by_index {
+            let vr = sv.value_reference;
+            // an array element k is element k of the array variable at the array's vr
+            let (array, k) = match desc.arrays.inner_element(vr) {
+                Some((a, k)) => (Some(a), k),
+                None => (desc.arrays.array(vr), 0),
+            };
+            let at = array.map_or(vr, |a| a.vr);
             let v = vars
-                .get(&sv.value_reference)
+                .get(&at)
                 .unwrap_or_else(|| panic!("{id}: {} missing", sv.name));
-            assert_eq!(v.name(), sv.name);
-            assert_eq!(v.causality(), sv.causality.as_deref());
-            check_type_mapping(id, sv, v, v2_by_index);
+            assert_eq!(v.causality().is_some(), sv.causality.is_some());
+            if desc.arrays.is_structural(vr) {
+                check_structural(id, sv, v);
+                continue;
+            }
+            assert_eq!(v.causality(), sv.causality.as_deref(), "{id}: {}", sv.name);
+            match array {
+                None => {
+                    assert_eq!(v.name(), sv.name);
+                    assert!(v.dimensions().is_empty(), "{id}: {} is a scalar", sv.name);
+                    check_type_mapping(id, sv, v, v2_by_index, None);
+                }
+                Some(a) => {
+                    assert_eq!(v.name(), a.name, "{id}: {} is in {}", sv.name, a.name);
+                    assert!(!v.dimensions().is_empty(), "{id}: {} is an array", a.name);
+                    let len = describe3::default_len(&desc, a).unwrap();
+                    check_type_mapping(id, sv, v, v2_by_index, Some((k, len)));
+                }
+            }
         }
         // time and the event indicators, at TrailingVrs's value references
         let Variable::Float64(t) = vars[&tv.time] else {
@@ -209,40 +245,80 @@ fn every_2_0_variable_is_there_with_its_value_reference_and_type() {
     }
 }
 
+/// A structural parameter: the 2.0 Integer row as a UInt64 structuralParameter, same name,
+/// value reference, description, bounds and start.
+fn check_structural(id: &str, sv: &ScalarVariable, v: &Variable) {
+    let who = format!("{id}: {}", sv.name);
+    let (Variable::UInt64(u), Some(i)) = (v, &sv.integer) else {
+        panic!("{who}: a structural parameter is an Integer row and a UInt64")
+    };
+    assert_eq!(u.name, sv.name);
+    assert_eq!(u.description, sv.description);
+    assert_eq!(u.causality.as_deref(), Some(STRUCTURAL_PARAMETER), "{who}");
+    assert_eq!(sv.causality.as_deref(), Some("parameter"), "{who}");
+    assert_eq!((&u.variability, &u.initial), (&sv.variability, &sv.initial));
+    let wide = |x: Option<i32>| x.map(|n| u64::try_from(n).unwrap());
+    assert_eq!(
+        (u.min, u.max, u.start),
+        (wide(i.min), wide(i.max), wide(i.start)),
+        "{who}"
+    );
+    assert!(u.start.unwrap() >= 1, "{who}");
+    assert!(u.dimensions.is_empty());
+}
+
 /// Real -> Float64, Integer -> Int32, Boolean -> Boolean with the same attributes; a 2.0
-/// `derivative` (1-based index) becomes the state's value reference.
-fn check_type_mapping(id: &str, sv: &ScalarVariable, v: &Variable, all2: &[ScalarVariable]) {
+/// `derivative` (1-based index) becomes the state's value reference. `element`: the row is
+/// element k of an array of default size len (its start is the k-th of the array's start
+/// list if k < len, none else; a derivative names the state array).
+fn check_type_mapping(
+    id: &str,
+    sv: &ScalarVariable,
+    v: &Variable,
+    all2: &[ScalarVariable],
+    element: Option<(u32, u64)>,
+) {
     let who = format!("{id}: {}", sv.name);
     match (v, &sv.real, &sv.integer, &sv.boolean) {
         (Variable::Float64(f), Some(r), None, None) => {
+            let start = match element {
+                None => f.start.clone(),
+                Some((k, len)) => f.start.as_ref().and_then(|list| {
+                    let items: Vec<&str> = list.split(' ').collect();
+                    assert_eq!(items.len() as u64, len, "{who}: start of each element");
+                    items.get(k as usize).map(|x| x.to_string())
+                }),
+            };
+            let start2 = match element {
+                Some((k, len)) if u64::from(k) >= len => None,
+                _ => r.start.clone(),
+            };
             assert_eq!(
-                (
-                    &f.unit,
-                    &f.display_unit,
-                    &f.min,
-                    &f.max,
-                    &f.nominal,
-                    &f.start
-                ),
+                (&f.unit, &f.display_unit, &f.min, &f.max, &f.nominal, &start),
                 (
                     &r.unit,
                     &r.display_unit,
                     &r.min,
                     &r.max,
                     &r.nominal,
-                    &r.start
+                    &start2
                 ),
                 "{who}"
             );
             assert_eq!((&f.variability, &f.initial), (&sv.variability, &sv.initial));
-            let state_vr = r.derivative.map(|i| all2[i as usize - 1].value_reference);
+            let k = element.map_or(0, |(k, _)| k);
+            let state_vr = r
+                .derivative
+                .map(|i| all2[i as usize - 1].value_reference - k);
             assert_eq!(f.derivative, state_vr, "{who}: derivative");
         }
         (Variable::Int32(n), None, Some(i), None) => {
+            assert!(element.is_none(), "{who}: Float64 arrays only");
             assert_eq!((n.min, n.max, n.start), (i.min, i.max, i.start), "{who}");
             assert_eq!((&n.variability, &n.initial), (&sv.variability, &sv.initial));
         }
         (Variable::Boolean(b), None, None, Some(b2)) => {
+            assert!(element.is_none(), "{who}: Float64 arrays only");
             assert_eq!(b.start, b2.start, "{who}");
             assert_eq!((&b.variability, &b.initial), (&sv.variability, &sv.initial));
         }
@@ -288,8 +364,16 @@ fn model_structure_is_the_2_0_structure_by_value_reference() {
             .filter(|v| v.causality.as_deref() == Some("output"))
             .count();
         assert_eq!(ms3.outputs.len(), n_out);
-        // state derivatives: in state order (the state vector's), 2.0 dependencies
-        let derivs: Vec<u32> = desc.me.states.iter().map(|s| s.derivative_vr).collect();
+        // state derivatives: in state order (the state vector's), an array derivative once
+        // (at its element 0, the first in state order), 2.0 dependencies
+        let is_var = |vr: &u32| desc.arrays.inner_element(*vr).is_none();
+        let derivs: Vec<u32> = desc
+            .me
+            .states
+            .iter()
+            .map(|s| s.derivative_vr)
+            .filter(is_var)
+            .collect();
         let got: Vec<u32> = ms3
             .continuous_state_derivatives
             .iter()
@@ -306,8 +390,14 @@ fn model_structure_is_the_2_0_structure_by_value_reference() {
             .iter()
             .map(|u| (vr_of_index(u.index), map(u.dependencies.as_ref())))
             .collect();
-        assert_eq!(derivs2.len(), derivs.len());
+        assert_eq!(derivs2.len(), desc.me.states.len());
         let vars3 = by_vr(&md3);
+        let state_of: HashMap<u32, u32> = desc
+            .me
+            .states
+            .iter()
+            .map(|s| (s.derivative_vr, s.state_vr))
+            .collect();
         for (k, u) in ms3.continuous_state_derivatives.iter().enumerate() {
             assert!(
                 derivs2.contains_key(&u.value_reference),
@@ -319,19 +409,21 @@ fn model_structure_is_the_2_0_structure_by_value_reference() {
                 "{id}: derivative {k}"
             );
             assert!(kinds_match(u));
-            // its derivative attribute points at state k
+            // its derivative attribute points at its state (array)
             let Variable::Float64(d) = vars3[&u.value_reference] else {
                 panic!("{id}: derivative {k} is not Float64")
             };
-            assert_eq!(d.derivative, Some(desc.me.states[k].state_vr));
+            assert_eq!(d.derivative, Some(state_of[&u.value_reference]));
+            assert!(vars3.contains_key(&state_of[&u.value_reference]));
         }
-        // initial unknowns: the same set as 2.0
+        // initial unknowns: the same set as 2.0, an array once
         let init2: BTreeSet<u32> = ms2
             .initial_unknowns
             .as_ref()
             .map_or(&[][..], |u| &u.unknowns[..])
             .iter()
             .map(|u| vr_of_index(u.index))
+            .filter(is_var)
             .collect();
         let init3: BTreeSet<u32> = ms3
             .initial_unknowns
@@ -459,4 +551,241 @@ fn fmi3_rules_reject_what_2_0_allows() {
     let mut d = toy3();
     d.variables[y].meta.causality = Causality::Input;
     assert!(!problems(&d).is_empty());
+}
+
+/// Every `<Dimension>` is fixed or refers to a UInt64 structural parameter; arrays exactly
+/// where the layout has them; the continuous states at the default grid.
+#[test]
+fn dimensions_refer_to_structural_parameters() {
+    for (desc, _, md3) in models() {
+        let id = desc.info.model_identifier;
+        let vars = by_vr(&md3);
+        let mut arrays = 0;
+        for v in &md3.model_variables.variables {
+            if v.dimensions().is_empty() {
+                continue;
+            }
+            arrays += 1;
+            let a = desc
+                .arrays
+                .array(v.value_reference())
+                .unwrap_or_else(|| panic!("{id}: {} is no array of the layout", v.name()));
+            assert_eq!(v.name(), a.name);
+            for d in v.dimensions() {
+                match (d.start, d.value_reference) {
+                    (Some(n), None) => assert!(n >= 1, "{id}: {}", a.name),
+                    (None, Some(r)) => {
+                        let Some(Variable::UInt64(p)) = vars.get(&r) else {
+                            panic!(
+                                "{id}: {}: Dimension valueReference {r} is not a UInt64",
+                                a.name
+                            )
+                        };
+                        assert_eq!(p.causality.as_deref(), Some(STRUCTURAL_PARAMETER));
+                    }
+                    other => panic!("{id}: {}: Dimension {other:?}", a.name),
+                }
+            }
+        }
+        assert_eq!(arrays, desc.arrays.arrays.len(), "{id}");
+        let structural = md3
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.causality() == Some(STRUCTURAL_PARAMETER))
+            .count();
+        assert_eq!(structural, desc.arrays.structural.len(), "{id}");
+        // the states the 3.0 description lists at the default configuration
+        let states: u64 = md3
+            .model_structure
+            .continuous_state_derivatives
+            .iter()
+            .map(|u| {
+                desc.arrays
+                    .array(u.value_reference)
+                    .map_or(1, |a| describe3::default_len(&desc, a).unwrap())
+            })
+            .sum();
+        let expected = match id {
+            "HydraulicServo" => 5,
+            "TvblfController" => 3,
+            "ServoLoop" | "PaperExample" => 8,
+            other => panic!("unknown model {other}"),
+        };
+        assert_eq!(
+            states, expected,
+            "{id}: continuous states at the default grid"
+        );
+    }
+}
+
+/// The ServoLoop's arrays as the brief of issue 13 item 3 has them: the weights sized by
+/// the grid, the gains as arrays of 3, the grid as UInt64 structural parameters, no inner
+/// element rows.
+#[test]
+fn servo_loop_arrays() {
+    let e = MODELS
+        .iter()
+        .find(|e| e.model_identifier == "ServoLoop")
+        .unwrap();
+    let desc = describe_entry(e).unwrap();
+    let xml = golden_xml3(&desc).unwrap();
+    let md3 = parse_xml(&xml).unwrap();
+    let by_name: HashMap<&str, &Variable> = md3
+        .model_variables
+        .variables
+        .iter()
+        .map(|v| (v.name(), v))
+        .collect();
+    let grid: Vec<u32> = ["net.grid1", "net.grid2", "net.grid3"]
+        .iter()
+        .map(|n| by_name[n].value_reference())
+        .collect();
+    assert_eq!(grid, desc.arrays.structural);
+    for (n, &vr) in ["net.grid1", "net.grid2", "net.grid3"].iter().zip(&grid) {
+        let Variable::UInt64(g) = by_name[n] else {
+            panic!("{n} is not a UInt64")
+        };
+        assert_eq!(g.value_reference, desc.variables[idx(&desc, n)].vr);
+        assert_eq!(g.value_reference, vr);
+        assert_eq!(g.causality.as_deref(), Some(STRUCTURAL_PARAMETER));
+        assert_eq!(g.variability.as_deref(), Some("fixed"));
+        assert_eq!(
+            (g.start, g.min, g.max),
+            (Some(1), Some(1), Some(256)),
+            "{n}"
+        );
+    }
+    let on_grid: Vec<Dimension> = grid
+        .iter()
+        .map(|&r| Dimension {
+            start: None,
+            value_reference: Some(r),
+        })
+        .collect();
+    let Variable::Float64(w1) = by_name["weights.W1"] else {
+        panic!("weights.W1 is not a Float64")
+    };
+    assert_eq!(w1.dimensions, on_grid);
+    assert_eq!(
+        w1.value_reference,
+        desc.variables[idx(&desc, "weights.W1[1]")].vr
+    );
+    assert_eq!(w1.causality.as_deref(), Some("local"));
+    assert_eq!(w1.variability.as_deref(), Some("continuous"));
+    let Variable::Float64(dw1) = by_name["der(weights.W1)"] else {
+        panic!("der(weights.W1) is not a Float64")
+    };
+    assert_eq!(dw1.dimensions, on_grid);
+    assert_eq!(dw1.derivative, Some(w1.value_reference));
+    let Variable::Float64(gamma) = by_name["gain.gamma"] else {
+        panic!("gain.gamma is not a Float64")
+    };
+    assert_eq!(
+        gamma.dimensions,
+        vec![Dimension {
+            start: Some(3),
+            value_reference: None
+        }]
+    );
+    assert_eq!(gamma.unit.as_deref(), Some("1/s"));
+    let starts: Vec<String> = ["gain.gamma1", "gain.gamma2", "gain.gamma3"]
+        .iter()
+        .map(|n| match desc.variables[idx(&desc, n)].start {
+            Some(servo_fmu::variables::Value::Real(x)) => describe::fmt_real(x).unwrap(),
+            other => panic!("{n}: start {other:?}"),
+        })
+        .collect();
+    assert_eq!(gamma.start.as_deref(), Some(starts.join(" ").as_str()));
+    // the inner element rows are no variables, neither in ModelVariables nor in the text
+    for gone in [
+        "weights.W1[1]",
+        "weights.W1[2]",
+        "der(weights.W1[2])",
+        "gain.gamma2",
+        "net.Phi3",
+    ] {
+        assert!(!by_name.contains_key(gone), "{gone}");
+        assert!(!xml.contains(&format!("name=\"{gone}\"")), "{gone}");
+    }
+    assert!(!xml.contains("<Int32 name=\"net.grid"));
+    // 5 plant states, then one derivative array per network
+    let derivs: Vec<u32> = md3
+        .model_structure
+        .continuous_state_derivatives
+        .iter()
+        .map(|u| u.value_reference)
+        .collect();
+    assert_eq!(derivs.len(), 8);
+    assert_eq!(derivs[5], dw1.value_reference);
+}
+
+/// The array rules of FMI 3.0 (validate): a Dimension on something that is not a structural
+/// parameter, a structural parameter that cannot be a UInt64, array names, elements that
+/// differ.
+#[test]
+fn fmi3_array_rules() {
+    let e = MODELS
+        .iter()
+        .find(|e| e.model_identifier == "ServoLoop")
+        .unwrap();
+    let good = describe_entry(e).unwrap();
+    assert_eq!(validate(&good), Vec::<String>::new());
+    let w1 = good
+        .arrays
+        .arrays
+        .iter()
+        .position(|a| a.name == "weights.W1")
+        .unwrap();
+    let gamma = good
+        .arrays
+        .arrays
+        .iter()
+        .position(|a| a.name == "gain.gamma")
+        .unwrap();
+    // a Dimension valueReference that is no structural parameter
+    let mut d = good.clone();
+    let not_structural = d.variables[idx(&d, "net.gaussian")].vr;
+    d.arrays.arrays[w1].extent = Extent::Structural([not_structural, 74, 75]);
+    assert!(describe::validate(&d).is_empty(), "fine for 2.0");
+    assert_rejected(&d, &["\"weights.W1\"", "not a structural parameter"]);
+    // a structural parameter that is no Integer parameter
+    let mut d = good.clone();
+    let g = idx(&d, "net.grid2");
+    d.variables[g].meta.causality = Causality::Local;
+    assert_rejected(&d, &["\"net.grid2\"", "structuralParameter"]);
+    let mut d = good.clone();
+    d.variables[g].start = Some(servo_fmu::variables::Value::Integer(0));
+    assert_rejected(&d, &["\"net.grid2\"", ">= 1"]);
+    // array names: structured, unique among the 3.0 variables
+    let mut d = good.clone();
+    d.arrays.arrays[gamma].name = "gain gamma";
+    assert_rejected(&d, &["\"gain gamma\"", "structured"]);
+    let mut d = good.clone();
+    let scalar = d.variables[0].meta.name;
+    assert!(d.arrays.array(d.variables[0].vr).is_none());
+    d.arrays.arrays[gamma].name = scalar;
+    assert_rejected(&d, &[&format!("{scalar:?}"), "another FMI 3.0 variable"]);
+    let mut d = good.clone();
+    d.arrays.arrays[gamma].name = TrailingVrs::TIME_NAME;
+    assert_rejected(&d, &["\"time\"", "another FMI 3.0 variable"]);
+    // elements of one unit and causality
+    let mut d = good.clone();
+    let g2 = idx(&d, "gain.gamma2");
+    d.variables[g2].meta.unit = Some("m");
+    assert!(describe::validate(&d).is_empty(), "fine for 2.0");
+    assert_rejected(&d, &["\"gain.gamma\"", "element 1", "unit"]);
+    let mut d = good.clone();
+    d.variables[g2].meta.causality = Causality::CalculatedParameter;
+    assert_rejected(&d, &["\"gain.gamma\"", "element 1"]);
+    // a state array whose derivative is no array of the same size
+    let mut d = good.clone();
+    let dw1 = d
+        .arrays
+        .arrays
+        .iter()
+        .position(|a| a.name == "der(weights.W1)")
+        .unwrap();
+    d.arrays.arrays.remove(dw1);
+    assert_rejected(&d, &["not the same element"]);
 }
