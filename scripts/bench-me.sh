@@ -2,8 +2,14 @@
 # Model Exchange cost through the C ABI (benches/me_harness.c, dlopen of the FMU binary):
 # ns per fmi2GetDerivatives, per solver call group SetTime + SetContinuousStates +
 # GetDerivatives + GetEventIndicators, and per Jacobian column (fmi2GetDirectionalDerivative
-# of all state derivatives along one state), best of 5 runs. Figures only; nothing asserts
-# a time.
+# of all state derivatives along one state), best of 5 runs; beside each, its FMI 3.0 twin
+# (benches/me3_harness.c: fmi3GetContinuousStateDerivatives, the same group with
+# fmi3GetEventIndicators, fmi3GetDirectionalDerivative) and the ratio 3.0 / 2.0. The 2.0 and
+# 3.0 harnesses run alternately, $rounds times per model; the table shows the lowest of each.
+# The FMI 3.0 instance's numbers of states and event indicators are its own
+# (fmi3GetNumberOfContinuousStates, fmi3GetNumberOfEventIndicators), not the XML's; its
+# Jacobian column is along the first scalar state of the 3.0 XML ("-": every state is an
+# array). Figures only; nothing asserts a time.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -12,7 +18,14 @@ lib="$root/target/release/libservo_fmu.so"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 gcc -O2 -Wall -Werror -o "$work/me_harness" benches/me_harness.c -ldl
-printf '%-18s %6s %4s %22s %18s %20s\n' model states ind "GetDerivatives [ns]" "call group [ns]" "Jacobian column [ns]"
+gcc -O2 -Wall -Werror -o "$work/me3_harness" benches/me3_harness.c -ldl
+rounds=3
+n=20000
+lowest() { printf '%s\n' "$@" | awk '$1 != "-" && NF && ($1 < m || m == "") {m = $1} END {print m == "" ? "-" : m}'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN {if (a + 0 > 0 && b + 0 > 0) printf "%.2f", b / a; else print "-"}'; }
+printf '%-16s %9s %7s | %-24s | %-24s | %-26s\n' "" "" "" "GetDerivatives [ns]" "call group [ns]" "Jacobian column [ns]"
+printf '%-16s %9s %7s | %8s %8s %6s | %8s %8s %6s | %9s %9s %6s\n' model "states" ind \
+  2.0 3.0 ratio 2.0 3.0 ratio 2.0 3.0 ratio
 for model in HydraulicServo TvblfController ServoLoop PaperExample; do
   read -r guid nx nz vs vd < <(python3 - "$root/modelDescription/$model.xml" <<'PY'
 import sys, xml.etree.ElementTree as ET
@@ -25,6 +38,88 @@ state_vr = svs[int(ders[0].find("Real").get("derivative")) - 1].get("valueRefere
 print(md.get("guid"), nx, md.get("numberOfEventIndicators"), state_vr, ders[0].get("valueReference"))
 PY
 )
-  read -r d g j < <("$work/me_harness" "$lib" "$guid" "$nx" "$nz" 20000 "$vs" "$vd" 2>/dev/null)
-  printf '%-18s %6s %4s %22s %18s %20s\n' "$model" "$nx" "$nz" "$d" "$g" "$j"
+  # FMI 3.0: "TOKEN KNOWN_VR NSENS UNKNOWN_VR...": the derivatives of <ModelStructure>'s
+  # <ContinuousStateDerivative> (their `derivative` attribute is the state's value
+  # reference), the known the first state without <Dimension> (an array counts per its
+  # size: the product of its dimensions, a `start` or a structural parameter's start)
+  read -r token known nsens unknowns < <(python3 - "$root/modelDescription/fmi3/$model.xml" <<'PY'
+import sys, xml.etree.ElementTree as ET
+md = ET.parse(sys.argv[1]).getroot()
+by_vr = {v.get("valueReference"): v for v in md.find("ModelVariables")}
+def size(v):
+    n = 1
+    for d in v.findall("Dimension"):
+        s = d.get("start")
+        if s is None:
+            p = by_vr.get(d.get("valueReference"))
+            s = p.get("start") if p is not None else None
+        if s is None:
+            return None
+        n *= int(s.split()[0])
+    return n
+ders = [by_vr[e.get("valueReference")] for e in md.find("ModelStructure").findall("ContinuousStateDerivative")]
+sizes = [size(d) for d in ders]
+if None in sizes:  # a size not known from the XML: the scalar derivatives only
+    ders = [d for d, s in zip(ders, sizes) if s == 1]
+    sizes = [1] * len(ders)
+known = next((by_vr[d.get("derivative")].get("valueReference") for d in ders
+              if by_vr[d.get("derivative")].find("Dimension") is None), "-1")
+print(md.get("instantiationToken"), known, sum(sizes), " ".join(d.get("valueReference") for d in ders))
+PY
+)
+  echo "$guid $nx $nz $vs $vd" > "$work/$model.me2"
+  echo "$token $known $nsens $unknowns" > "$work/$model.me3"
+  d2=() g2=() j2=() d3=() g3=() j3=()
+  nx3=- nz3=-
+  for _ in $(seq "$rounds"); do
+    read -r d g j < <("$work/me_harness" "$lib" "$guid" "$nx" "$nz" "$n" "$vs" "$vd" 2>/dev/null || echo "- - -")
+    d2+=("$d") g2+=("$g") j2+=("$j")
+    # shellcheck disable=SC2086
+    read -r nx3 nz3 d g j < <("$work/me3_harness" "$lib" "$token" "$n" "$known" "$nsens" $unknowns 2>/dev/null || echo "- - - - -")
+    d3+=("$d") g3+=("$g") j3+=("$j")
+  done
+  D2=$(lowest "${d2[@]}") G2=$(lowest "${g2[@]}") J2=$(lowest "${j2[@]}")
+  D3=$(lowest "${d3[@]}") G3=$(lowest "${g3[@]}") J3=$(lowest "${j3[@]}")
+  printf '%-16s %9s %7s | %8s %8s %6s | %8s %8s %6s | %9s %9s %6s\n' "$model" "$nx/$nx3" "$nz/$nz3" \
+    "$D2" "$D3" "$(ratio "$D2" "$D3")" "$G2" "$G3" "$(ratio "$G2" "$G3")" "$J2" "$J3" "$(ratio "$J2" "$J3")"
 done
+echo "(states, ind: FMI 2.0 XML / FMI 3.0 instance; ratio: 3.0 / 2.0)"
+
+# Instruction counts (callgrind: deterministic, unlike times on a shared machine): each
+# export's inclusive cost per call, from the harness's numbers of calls (N = $cn, 5 runs:
+# SetTime and GetEventIndicators 5 N, SetContinuousStates 5 N + 5, GetDerivatives 10 N,
+# i.e. the mean of the loop alone and the group's calls, the Jacobian column 5 N / 10).
+# 2.0 and 3.0 follow the same trajectory, so a difference is the FMI layer's.
+if command -v valgrind >/dev/null 2>&1 && command -v callgrind_annotate >/dev/null 2>&1; then
+  cn=2000
+  echo
+  echo "instructions per call (callgrind, N = $cn x 5 runs; GetDerivatives: mean of both loops):"
+  printf '%-16s %4s %8s %8s %15s %12s %16s\n' model FMI SetTime SetStates GetDerivatives EventInd "Jacobian column"
+  for model in HydraulicServo TvblfController ServoLoop PaperExample; do
+    read -r guid nx nz vs vd < "$work/$model.me2"
+    read -r token known nsens unknowns < "$work/$model.me3"
+    valgrind --tool=callgrind --callgrind-out-file="$work/$model.2.cg" "$work/me_harness" "$lib" \
+      "$guid" "$nx" "$nz" "$cn" "$vs" "$vd" >/dev/null 2>&1 || true
+    # shellcheck disable=SC2086
+    valgrind --tool=callgrind --callgrind-out-file="$work/$model.3.cg" "$work/me3_harness" "$lib" \
+      "$token" "$cn" "$known" "$nsens" $unknowns >/dev/null 2>&1 || true
+    for v in 2 3; do
+      callgrind_annotate --inclusive=yes --threshold=100 "$work/$model.$v.cg" 2>/dev/null | python3 -c '
+import re, sys
+cost = {}
+for line in sys.stdin:
+    m = re.match(r"\s*([\d,]+) \(\s*[\d.]+%\)\s+\S*?:(.*?) \[", line)
+    if m:
+        cost.setdefault(m.group(2).strip(), int(m.group(1).replace(",", "")))
+v, n = sys.argv[2], int(sys.argv[3])
+der = "GetDerivatives" if v == "2" else "GetContinuousStateDerivatives"
+def per(name, calls):
+    c = cost.get("fmi" + v + name)
+    return "%.0f" % (c / calls) if c else "-"
+print("%-16s %4s %8s %8s %15s %12s %16s" % (sys.argv[1], v + ".0", per("SetTime", 5 * n),
+      per("SetContinuousStates", 5 * n + 5), per(der, 10 * n), per("GetEventIndicators", 5 * n),
+      per("GetDirectionalDerivative", 5 * (n // 10))))
+' "$model" "$v" "$cn"
+    done
+  done
+fi
