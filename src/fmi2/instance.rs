@@ -1260,8 +1260,9 @@ impl Instance {
         let n_table = self.model.variable_count();
         let mut ds = vec![0.0; n_states];
         let mut du = vec![0.0; n_table];
+        let (known_arg, unknown_arg) = (arg("vKnown_ref"), arg("vUnknown_ref"));
         for (i, (&vr, &dv)) in known.iter().zip(dv_known).enumerate() {
-            let slot = self.directional_operand(f, arg("vKnown_ref"), i, vr, me, true)?;
+            let slot = self.directional_operand(f, known_arg, i, vr, me, true)?;
             if !dv.is_finite() {
                 return Err(self.error(
                     f,
@@ -1278,7 +1279,7 @@ impl Instance {
             }
         }
         for (i, &vr) in unknown.iter().enumerate() {
-            self.directional_operand(f, arg("vUnknown_ref"), i, vr, me, false)?;
+            self.directional_operand(f, unknown_arg, i, vr, me, false)?;
         }
         let mut d_der = vec![0.0; n_states];
         if let Err(e) = self
