@@ -218,12 +218,15 @@ fn no_mutable_global_state() {
                 // allowed: the variable tables (built once) and the model registries
                 // (constant rows; each GUID computed once into a OnceLock); the test
                 // support is not part of a shipped FMU; the faces and state-table rows
-                // (plain immutable data: no interior mutability, so constants)
+                // (plain immutable data: no interior mutability, so constants); the array
+                // layouts (built once from the tables, like them; the empty one a constant)
                 let test_support = f.components().any(|c| c.as_os_str() == "test_support");
                 let ok = is_static
                     && !l.contains("static mut")
                     && (l.contains(": OnceLock<Vec<Variable<")
                         || l.contains(": OnceLock<Vec<MeVariable>>")
+                        || l.contains(": OnceLock<ArrayLayout>")
+                        || l.contains("NO_ARRAYS: ArrayLayout = ArrayLayout {")
                         || l.contains("ModelEntry")
                         || l.contains(": Face = Face {")
                         || l.contains(": Rule = Rule {")

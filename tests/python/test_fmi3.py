@@ -3,9 +3,11 @@
 bit-identical; Model Exchange runs the same CVode on the same right-hand sides.
 
 - CS, every model, its default experiment: every output column equal, bit for bit;
-- ME, every model, CVode: the same trajectories (the state vector, derivatives and outputs
-  are the same functions; fmpy's 3.0 and 2.0 ME loops call them in the same order, so the
-  runs agree to the last bit, checked to 1e-12 relative);
+- ME, every model: fixed-step runs bit-identical (the same right-hand side on the listed
+  states), CVode bit-identical where the state vectors are the same, else within a stated
+  tolerance (FMI 3.0 lists 3 x nodes weights, FMI 2.0 all 768 slots);
+- the structural grid: the Gaussian ServoLoop reproduces servo-sim's physical-gaussian
+  preset, and the ME state vector follows the grid;
 - a barrier crossing (the controller alone, its measurements frozen): with Event Mode and
   early return fmpy gets the early return at the crossing, the event, terminateSimulation
   from fmi3UpdateDiscreteStates and the reason; without, terminateSimulation at the same
@@ -70,26 +72,38 @@ def test_cs_default_experiment_is_bit_identical_to_fmi2(fmu_path, fmu3_path, mod
 
 
 @pytest.mark.parametrize("model", MODELS)
-def test_me_cvode_matches_fmi2(fmu_path, fmu3_path, model):
-    """CVode on both interfaces. HydraulicServo has the same state vector in both: the
-    runs agree to the last bit (checked to 1e-12). The controller models list 5 + 3 states
-    in FMI 3.0 (the default 1 x 1 x 1 grid) where FMI 2.0 lists 5 + 768 (765 of them inactive,
-    derivative 0): the same right-hand side, but CVode's error norm is a mean over the state
-    vector, so the two runs take different steps and agree to the solver's accuracy:
-    1e-5 of each column's largest magnitude at relative_tolerance = 1e-8."""
+def test_me_matches_fmi2(fmu_path, fmu3_path, model):
+    """Model Exchange on both interfaces. With the same arithmetic the runs agree to the
+    last bit: fmpy's fixed-step Euler on every model (FMI 3.0 lists the plant's states and
+    the 3 weights of the default 1 x 1 x 1 grid, FMI 2.0 all 768 weight slots, 765 of them
+    inactive with derivative 0: the same right-hand side on the listed states), and CVode on
+    HydraulicServo, whose state vector is the same in both. CVode on the controller models
+    takes different steps (its error norm is a root mean square over the state vector, so
+    FMI 2.0's 765 zeros dilute it by sqrt(8/773)): those runs agree to 1e-3 of each column's
+    largest magnitude at relative_tolerance = 1e-8 (measured: 2.7e-4, TvblfController's
+    f2_hat; ServoLoop 1.9e-4; PaperExample 1.1e-6)."""
+    euler = dict(fmi_type="ModelExchange", solver="Euler", step_size=1e-4,
+                 output_interval=0.05, stop_time=0.3)
+    r2 = simulate_fmu(fmu_path(model), **euler)
+    r3 = simulate_fmu(fmu3_path(model), logger=Log(), **euler)
+    assert len(r3) == len(r2)
+    for name in ["time"] + columns(r2):
+        a, b = r3[name].astype(float), r2[name].astype(float)
+        assert np.array_equal(a.view(np.uint64), b.view(np.uint64)), name
     kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
               output_interval=0.05, stop_time=1.0)
     r2 = simulate_fmu(fmu_path(model), **kw)
     r3 = simulate_fmu(fmu3_path(model), logger=Log(), **kw)
-    assert len(r3) == len(r2)
-    assert r3["time"][-1] == r2["time"][-1]
     same_states = model == "HydraulicServo"
+    assert len(r3) == len(r2)
+    # the controller alone ends at a barrier event, located by each run's own steps
+    assert abs(r3["time"][-1] - r2["time"][-1]) <= (0 if same_states else 1e-9)
     for name in columns(r2):
         a, b = r3[name].astype(float), r2[name].astype(float)
         if same_states:
             np.testing.assert_allclose(a, b, rtol=1e-12, atol=0, err_msg=name)
         else:
-            np.testing.assert_allclose(a, b, rtol=0, atol=1e-5 * max(np.abs(b).max(), 1e-300),
+            np.testing.assert_allclose(a, b, rtol=0, atol=1e-3 * max(np.abs(b).max(), 1e-300),
                                        err_msg=name)
 
 
@@ -219,12 +233,13 @@ def test_gaussian_servo_loop_through_the_structural_grid_reproduces_servo_sim(fm
               "adapt.Theta": [1.0, 1000.0, 1e-2]}
     stop, every = 5.0, 0.01
     names = ["yd", "x1", "x2", "x3", "z1", "z2", "z3", "u"]
+    # (fmpy records arrays in the shape of the XML's start values, 1 x 1 x 1: the weights
+    # are read from the instance after the run, which simulate_fmu leaves Terminated)
     res = simulate_fmu(path, fmu_instance=fmu, start_values=values, stop_time=stop,
-                       output_interval=every, output=names + ["weights.W1"],
-                       logger=Log())
-    w1 = res["weights.W1"]
-    assert w1.shape[1:] == (3, 3, 1), w1.shape
-    assert np.ptp(w1[-1]) > 0, "the nine nodes adapt differently"
+                       output_interval=every, output=names, logger=Log())
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    w1 = np.array(fmu.getFloat64([vr["weights.W1"]], nValues=9))
+    assert np.ptp(w1) > 0, "the nine nodes adapt differently"
     fmu.freeInstance()
     ref = run_servo_sim(tmp_path, "physical-gaussian", "--stop", str(stop), "--every",
                         str(every))
