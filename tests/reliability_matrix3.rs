@@ -1,0 +1,1146 @@
+//! The FMI 3.0 bad-input matrix (the counterpart of `reliability_matrix.rs`): every FMI 3.0
+//! function that takes an instance × every reachable state of Co-Simulation (with and
+//! without `eventModeUsed`) and Model Exchange, and every variable of the 3.0 view (arrays by
+//! the value reference of element 0, the structural parameters, `time` and the event
+//! indicators) × every class of bad value, on every model, generated from tables.
+//!
+//! Each failing case asserts the exact status (fmi3Error), the message (starting with the
+//! function's name and naming the culprit), that the instance is then in state Error (the
+//! next fmi3DoStep / fmi3EnterContinuousTimeMode is an "illegal call in state Error") and that
+//! after fmi3Reset a full initialization and a few steps (CS) or Model Exchange calls succeed
+//! with finite outputs.
+//!
+//! The state table below is written from the FMI 3.0.2 text (sections 2.3, 3.2, 4.2: the
+//! "Allowed Function Calls" of each state), independently of `src/fmi3/state.rs`. Where the
+//! text is silent or self-contradictory a cell is `Either` (the call may be served or refused
+//! as illegal; whatever it does, an fmi3Error must leave the instance in state Error):
+//! - fmi3Get{VariableType} in Instantiated: the table of the state lists "Get variable start
+//!   values", its allowed calls do not;
+//! - fmi3Set{VariableType} of a type that cannot be continuous in Continuous-Time Mode (no
+//!   variable can be set, but nValueReferences = 0 is harmless);
+//! - fmi3SetTime in Event Mode (the text allows it in Continuous-Time Mode only, the
+//!   Reference FMUs also in Event Mode);
+//! - fmi3GetNominalsOfContinuousStates in Instantiated (FMI 2.0 allowed it; 3.0 does not
+//!   list it), fmi3GetNumberOf{ContinuousStates,EventIndicators} outside Instantiated and
+//!   Event Mode (3.0 lists only those two);
+//! - fmi3EnterConfigurationMode from Event/Step Mode (Reconfiguration Mode: "must not be
+//!   called" without tunable structural parameters), fmi3EnterEventMode in Co-Simulation
+//!   without eventModeUsed ("must not be called"): refused, illegal or with a reason;
+//! - capabilities the FMU does not have (per-element dependencies, EvaluateDiscreteStates,
+//!   clocks in the states that list them).
+
+use servo_fmu::arrays::{ArrayVar, Extent};
+use servo_fmu::fmi2::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
+use servo_fmu::fmi3::types::*;
+use servo_fmu::fmi3::*;
+use servo_fmu::fmus::{FmuDescriptor, ModelEntry, MODELS};
+use servo_fmu::variables::{Causality, Initial, Value, VarMeta, VarType, Variability};
+use std::collections::BTreeMap;
+use std::ffi::c_int;
+use std::ptr::{null, null_mut};
+
+const OK: fmi3Status = fmi3Status::fmi3OK;
+const ERROR: fmi3Status = fmi3Status::fmi3Error;
+const H: f64 = 1e-3;
+
+/// Counts cases per function and collects failures (reported together at the end).
+#[derive(Default)]
+struct Matrix {
+    counts: BTreeMap<String, usize>,
+    failures: Vec<String>,
+}
+
+impl Matrix {
+    fn case(&mut self, func: &str, label: impl std::fmt::Display, r: Result<(), String>) {
+        *self.counts.entry(func.to_owned()).or_default() += 1;
+        if let Err(e) = r {
+            self.failures.push(format!("{func} [{label}]: {e}"));
+        }
+    }
+
+    fn finish(self, title: &str) {
+        let total: usize = self.counts.values().sum();
+        println!("\n{title}: {total} cases");
+        for (f, n) in &self.counts {
+            println!("  {f:<38} {n:>6}");
+        }
+        for f in &self.failures {
+            println!("FAILED {f}");
+        }
+        assert!(
+            self.failures.is_empty(),
+            "{} of {total} cases failed:\n{}",
+            self.failures.len(),
+            self.failures[..self.failures.len().min(80)].join("\n")
+        );
+    }
+}
+
+fn ensure(ok: bool, msg: impl FnOnce() -> String) -> Result<(), String> {
+    if ok {
+        Ok(())
+    } else {
+        Err(msg())
+    }
+}
+
+// ===== instances, states, recovery ========================================================
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Iface {
+    Cs { event_mode: bool },
+    Me,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum St {
+    Inst,
+    Cfg,
+    Init,
+    Ev,
+    Step,
+    Ctm,
+    Term,
+}
+
+impl St {
+    fn name(self) -> &'static str {
+        match self {
+            St::Inst => "Instantiated",
+            St::Cfg => "ConfigurationMode",
+            St::Init => "InitializationMode",
+            St::Ev => "EventMode",
+            St::Step => "StepMode",
+            St::Ctm => "ContinuousTimeMode",
+            St::Term => "Terminated",
+        }
+    }
+}
+
+/// The states an interface reaches by legal calls (Configuration Mode: models with
+/// structural parameters).
+fn states(i: Iface, d: &FmuDescriptor) -> Vec<St> {
+    let mut s = vec![St::Inst];
+    if !d.arrays.structural.is_empty() {
+        s.push(St::Cfg);
+    }
+    s.push(St::Init);
+    match i {
+        Iface::Cs { event_mode } => {
+            if event_mode {
+                s.push(St::Ev);
+            }
+            s.push(St::Step);
+        }
+        Iface::Me => s.extend([St::Ev, St::Ctm]),
+    }
+    s.push(St::Term);
+    s
+}
+
+/// What a model needs to know across cases.
+struct Model {
+    e: &'static ModelEntry,
+    d: FmuDescriptor,
+    vars: Vec<V3>,
+    nx: usize,
+    nz: usize,
+}
+
+/// One instance with its own log (fresh per case) and an FMU state taken in Instantiated.
+struct Case<'m> {
+    m: &'m Model,
+    iface: Iface,
+    log: Box<Log3>,
+    c: fmi3Instance,
+    state: fmi3FMUState,
+    spare: fmi3FMUState,
+    image: Vec<u8>,
+    /// The time fmi3DoStep and fmi3SetTime are called with.
+    t: f64,
+}
+
+impl Drop for Case<'_> {
+    fn drop(&mut self) {
+        // SAFETY: live instance (or NULL after a fmi3FreeInstance case), freed once.
+        unsafe { fmi3FreeInstance(self.c) }
+    }
+}
+
+impl<'m> Case<'m> {
+    fn new(m: &'m Model, iface: Iface) -> Case<'m> {
+        let log = Box::<Log3>::default();
+        let c = match iface {
+            Iface::Cs { event_mode } => instantiate_cs(m.e, &log, event_mode, false),
+            Iface::Me => instantiate_me(m.e, &log),
+        };
+        assert!(!c.is_null(), "{}: {:?}", m.e.model_identifier, log.all());
+        let (mut state, mut spare, mut size) = (null_mut(), null_mut(), 0);
+        // SAFETY: live instance; valid out-pointers; the buffer holds `size` bytes.
+        let image = unsafe {
+            assert_eq!(fmi3GetFMUState(c, &mut state), OK);
+            assert_eq!(fmi3GetFMUState(c, &mut spare), OK);
+            assert_eq!(fmi3SerializedFMUStateSize(c, state, &mut size), OK);
+            let mut image = vec![0u8; size];
+            assert_eq!(
+                fmi3SerializeFMUState(c, state, image.as_mut_ptr(), size),
+                OK
+            );
+            image
+        };
+        Case {
+            m,
+            iface,
+            log,
+            c,
+            state,
+            spare,
+            image,
+            t: 0.0,
+        }
+    }
+
+    fn cs(&self) -> bool {
+        matches!(self.iface, Iface::Cs { .. })
+    }
+
+    /// The error messages logged from record `from` on.
+    fn errors(&self, from: usize) -> Vec<String> {
+        self.log.errors_since(from)
+    }
+
+    /// Runs the calls of `seq` (valid arguments, see [`call`]); each must return fmi3OK.
+    fn run(&mut self, why: &str, seq: &[&str]) -> Result<(), String> {
+        for f in seq {
+            let from = self.log.len();
+            // (fmi3SetContinuousStates only runs in Continuous-Time Mode here)
+            let s = call(self, f, St::Ctm);
+            ensure(s == OK, || {
+                format!("{why}: {f} gave {s:?} {:?}", self.errors(from))
+            })?;
+        }
+        Ok(())
+    }
+
+    /// Reaches `s` by the legal calls.
+    fn reach(&mut self, s: St) -> Result<(), String> {
+        let ev = matches!(self.iface, Iface::Cs { event_mode: true } | Iface::Me);
+        let init = ["fmi3EnterInitializationMode", "fmi3ExitInitializationMode"];
+        let mut seq: Vec<&str> = match s {
+            St::Inst => vec![],
+            St::Cfg => vec!["fmi3EnterConfigurationMode"],
+            St::Init => init[..1].to_vec(),
+            St::Ev | St::Step | St::Term => init.to_vec(),
+            St::Ctm => vec![init[0], init[1], "fmi3EnterContinuousTimeMode"],
+        };
+        if self.cs() && ev && matches!(s, St::Step | St::Term) {
+            seq.push("fmi3EnterStepMode");
+        }
+        if s == St::Term {
+            seq.push("fmi3Terminate");
+        }
+        self.run(&format!("reaching {}", s.name()), &seq)
+    }
+
+    /// The instance is in state Error: the next fmi3DoStep (CS) or
+    /// fmi3EnterContinuousTimeMode (ME; fmi3GetContinuousStates is a Get, which the FMU
+    /// serves in Error "for debugging") is an illegal call in state Error.
+    fn in_error(&mut self) -> Result<(), String> {
+        let from = self.log.len();
+        let f = if self.cs() {
+            "fmi3DoStep"
+        } else {
+            "fmi3EnterContinuousTimeMode"
+        };
+        let s = call(self, f, St::Ctm);
+        let errs = self.errors(from);
+        let want = format!("{f}: illegal call in state Error");
+        ensure(
+            s == ERROR && errs.first().is_some_and(|m| m.starts_with(&want)),
+            || format!("not in state Error afterwards ({f} gave {s:?}, {errs:?})"),
+        )
+    }
+
+    /// After fmi3Reset: a full initialization and a few steps or ME calls, finite outputs
+    /// (and, ME, finite derivatives).
+    fn usable(&mut self) -> Result<(), String> {
+        let why = "not usable after fmi3Reset";
+        self.t = 0.0;
+        self.run(
+            why,
+            &[
+                "fmi3Reset",
+                "fmi3EnterInitializationMode",
+                "fmi3ExitInitializationMode",
+            ],
+        )?;
+        let step: &[&str] = match self.iface {
+            Iface::Cs { event_mode } => {
+                if event_mode {
+                    self.run(why, &["fmi3EnterStepMode"])?;
+                }
+                &["fmi3DoStep"]
+            }
+            Iface::Me => {
+                self.run(
+                    why,
+                    &["fmi3UpdateDiscreteStates", "fmi3EnterContinuousTimeMode"],
+                )?;
+                &[
+                    "fmi3GetContinuousStates",
+                    "fmi3GetContinuousStateDerivatives",
+                    "fmi3SetTime",
+                    "fmi3SetContinuousStates",
+                    "fmi3CompletedIntegratorStep",
+                ]
+            }
+        };
+        for k in 0..3 {
+            self.t = k as f64 * H;
+            self.run(why, step)?;
+        }
+        let outs: Vec<&V3> = self.m.vars.iter().filter(|v| v.output()).collect();
+        let vr: Vec<u32> = outs.iter().map(|v| v.vr).collect();
+        let (s, mut y) = get_f64(self.c, &vr, outs.iter().map(|v| v.n).sum());
+        if !self.cs() {
+            let mut dx = vec![f64::NAN; self.m.nx];
+            // SAFETY: live instance; `dx` holds nx values.
+            unsafe { fmi3GetContinuousStateDerivatives(self.c, dx.as_mut_ptr(), dx.len()) };
+            y.extend(dx);
+        }
+        ensure(s == OK && y.iter().all(|v| v.is_finite()), || {
+            format!("{why}: outputs (and derivatives) {s:?} {y:?}")
+        })
+    }
+
+    /// `status` is fmi3Error; the first error since `from` starts with `func: ` and contains
+    /// every needle; then the instance is in Error and usable again after Reset.
+    fn refused(
+        &mut self,
+        from: usize,
+        status: fmi3Status,
+        func: &str,
+        needles: &[&str],
+    ) -> Result<(), String> {
+        let errs = self.errors(from);
+        ensure(status == ERROR, || {
+            format!("status {status:?}, expected fmi3Error ({errs:?})")
+        })?;
+        let first = errs.first().cloned().unwrap_or_default();
+        ensure(
+            first.starts_with(&format!("{func}: ")) && needles.iter().all(|n| first.contains(n)),
+            || {
+                format!(
+                    "logged {errs:?}, expected '{func}: ...{}...'",
+                    needles.join("...")
+                )
+            },
+        )?;
+        self.in_error()?;
+        self.usable()
+    }
+}
+
+fn get_f64(c: fmi3Instance, vr: &[u32], n: usize) -> (fmi3Status, Vec<f64>) {
+    let mut v = vec![f64::NAN; n];
+    // SAFETY: live instance; the arrays hold their counts.
+    let s = unsafe { fmi3GetFloat64(c, vr.as_ptr(), vr.len(), v.as_mut_ptr(), n) };
+    (s, v)
+}
+
+// ===== class 1: every function in every state ============================================
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Exp {
+    Legal,
+    Illegal,
+    Either,
+}
+
+/// The FMI 3.0.2 state table (see the header), for the functions that take an instance.
+fn expected(i: Iface, f: &str, s: St) -> Exp {
+    use Exp::*;
+    use St::*;
+    let cs = matches!(i, Iface::Cs { .. });
+    let me = !cs;
+    let when = |ok: bool| if ok { Legal } else { Illegal };
+    let either_or = |e: bool, ok: bool| if e { Either } else { when(ok) };
+    let typed = |pre: &str| f.strip_prefix(pre).filter(|t| TYPES.contains(t)).is_some();
+    let initialized = matches!(s, Ev | Step | Ctm);
+    match f {
+        // super state FMU State Settable: every state (Configuration Mode included)
+        "fmi3FreeInstance"
+        | "fmi3SetDebugLogging"
+        | "fmi3Reset"
+        | "fmi3GetFMUState"
+        | "fmi3SetFMUState"
+        | "fmi3FreeFMUState"
+        | "fmi3SerializedFMUStateSize"
+        | "fmi3SerializeFMUState"
+        | "fmi3DeserializeFMUState" => Legal,
+        "fmi3EnterInitializationMode" => when(s == Inst),
+        "fmi3ExitInitializationMode" => when(s == Init),
+        "fmi3EnterConfigurationMode" => either_or(initialized, s == Inst),
+        "fmi3ExitConfigurationMode" => when(s == Cfg),
+        "fmi3Terminate" => when(initialized),
+        _ if typed("fmi3Get") => either_or(s == Inst, matches!(s, Init | Ev | Step | Ctm | Term)),
+        _ if typed("fmi3Set") => {
+            let float = f.contains("Float");
+            either_or(
+                s == Ctm && !float,
+                matches!(s, Inst | Cfg | Init | Ev | Step | Ctm),
+            )
+        }
+        "fmi3GetClock" | "fmi3SetClock" => either_or(s == Ev, false),
+        "fmi3GetIntervalDecimal" | "fmi3GetIntervalFraction" => {
+            either_or(matches!(s, Init | Ev), false)
+        }
+        "fmi3GetShiftDecimal"
+        | "fmi3GetShiftFraction"
+        | "fmi3SetIntervalDecimal"
+        | "fmi3SetIntervalFraction"
+        | "fmi3SetShiftDecimal"
+        | "fmi3SetShiftFraction" => either_or(s == Init, false),
+        "fmi3GetNumberOfVariableDependencies"
+        | "fmi3GetVariableDependencies"
+        | "fmi3EvaluateDiscreteStates" => Either,
+        "fmi3GetDirectionalDerivative" | "fmi3GetAdjointDerivative" => {
+            when(matches!(s, Init | Ev | Step | Ctm | Term))
+        }
+        "fmi3ActivateModelPartition" => Illegal,
+        // Co-Simulation
+        "fmi3GetOutputDerivatives" => when(cs && matches!(s, Step | Term)),
+        "fmi3DoStep" => when(cs && s == Step),
+        "fmi3EnterStepMode" => when(cs && s == Ev),
+        "fmi3EnterEventMode" => match i {
+            Iface::Cs { event_mode } => either_or(s == Step && !event_mode, s == Step),
+            Iface::Me => when(s == Ctm),
+        },
+        "fmi3UpdateDiscreteStates" => when(s == Ev),
+        // Model Exchange
+        "fmi3EnterContinuousTimeMode" => when(me && s == Ev),
+        "fmi3CompletedIntegratorStep" | "fmi3SetContinuousStates" => when(me && s == Ctm),
+        "fmi3SetTime" => either_or(me && s == Ev, me && s == Ctm),
+        "fmi3GetContinuousStateDerivatives"
+        | "fmi3GetEventIndicators"
+        | "fmi3GetContinuousStates" => when(me && matches!(s, Init | Ev | Ctm | Term)),
+        "fmi3GetNominalsOfContinuousStates" => {
+            either_or(me && s == Inst, me && matches!(s, Init | Ev | Ctm | Term))
+        }
+        "fmi3GetNumberOfContinuousStates" | "fmi3GetNumberOfEventIndicators" => {
+            either_or(me && !matches!(s, Inst | Ev), me && matches!(s, Inst | Ev))
+        }
+        _ => panic!("{f}: not in the table"),
+    }
+}
+
+const TYPES: [&str; 13] = [
+    "Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
+    "Boolean", "String", "Binary",
+];
+
+/// Calls `f` on the case's instance with valid, harmless arguments (no value references,
+/// the FMU state taken at instantiation, the current states).
+fn call(k: &mut Case, f: &str, s: St) -> fmi3Status {
+    let c = k.c;
+    let (nx, nz) = (k.m.nx, k.m.nz);
+    let novr: [u32; 0] = [];
+    let vr = novr.as_ptr();
+    let (mut b1, mut b2, mut b3, mut b4, mut b5) = (0u8, 0u8, 0u8, 0u8, 0u8);
+    let (mut t, mut n) = (0.0f64, 0usize);
+    let mut buf = vec![0.0f64; nx.max(nz)];
+    let (mut st, mut u1, mut u2) = (null_mut(), [0u64; 0], [0u64; 0]);
+    let mut q = [0 as c_int; 0];
+    // the typed Get and Set with no value references
+    macro_rules! typed {
+        ($($get:ident $set:ident $t:ty),*) => {$(
+            if f == stringify!($get) {
+                let mut v: [$t; 0] = [];
+                // SAFETY: live instance; empty arrays (dangling, aligned pointers).
+                return unsafe { $get(c, vr, 0, v.as_mut_ptr(), 0) };
+            }
+            if f == stringify!($set) {
+                let v: [$t; 0] = [];
+                // SAFETY: as above.
+                return unsafe { $set(c, vr, 0, v.as_ptr(), 0) };
+            }
+        )*};
+    }
+    typed!(
+        fmi3GetFloat32 fmi3SetFloat32 f32, fmi3GetFloat64 fmi3SetFloat64 f64,
+        fmi3GetInt8 fmi3SetInt8 i8, fmi3GetUInt8 fmi3SetUInt8 u8,
+        fmi3GetInt16 fmi3SetInt16 i16, fmi3GetUInt16 fmi3SetUInt16 u16,
+        fmi3GetInt32 fmi3SetInt32 i32, fmi3GetUInt32 fmi3SetUInt32 u32,
+        fmi3GetInt64 fmi3SetInt64 i64, fmi3GetUInt64 fmi3SetUInt64 u64,
+        fmi3GetBoolean fmi3SetBoolean u8, fmi3GetString fmi3SetString fmi3String
+    );
+    // SAFETY: live instance; every array holds its count (0: a dangling, aligned pointer);
+    // the FMU states are this instance's.
+    unsafe {
+        match f {
+            "fmi3SetDebugLogging" => fmi3SetDebugLogging(c, 0, 0, null()),
+            "fmi3FreeInstance" => {
+                fmi3FreeInstance(c);
+                k.c = null_mut();
+                OK
+            }
+            "fmi3EnterInitializationMode" => fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0),
+            "fmi3ExitInitializationMode" => fmi3ExitInitializationMode(c),
+            "fmi3EnterEventMode" => fmi3EnterEventMode(c),
+            "fmi3Terminate" => fmi3Terminate(c),
+            "fmi3Reset" => fmi3Reset(c),
+            "fmi3EnterContinuousTimeMode" => fmi3EnterContinuousTimeMode(c),
+            "fmi3EnterStepMode" => fmi3EnterStepMode(c),
+            "fmi3EnterConfigurationMode" => fmi3EnterConfigurationMode(c),
+            "fmi3ExitConfigurationMode" => fmi3ExitConfigurationMode(c),
+            "fmi3EvaluateDiscreteStates" => fmi3EvaluateDiscreteStates(c),
+            "fmi3GetBinary" => {
+                let (mut sz, mut v) = ([0usize; 0], [] as [fmi3Binary; 0]);
+                fmi3GetBinary(c, vr, 0, sz.as_mut_ptr(), v.as_mut_ptr(), 0)
+            }
+            "fmi3SetBinary" => {
+                let (sz, v) = ([0usize; 0], [] as [fmi3Binary; 0]);
+                fmi3SetBinary(c, vr, 0, sz.as_ptr(), v.as_ptr(), 0)
+            }
+            "fmi3GetClock" => fmi3GetClock(c, vr, 0, [0u8; 0].as_mut_ptr()),
+            "fmi3SetClock" => fmi3SetClock(c, vr, 0, [0u8; 0].as_ptr()),
+            "fmi3GetNumberOfVariableDependencies" => {
+                fmi3GetNumberOfVariableDependencies(c, 0, &mut n)
+            }
+            "fmi3GetVariableDependencies" => fmi3GetVariableDependencies(
+                c,
+                0,
+                [0usize; 0].as_mut_ptr(),
+                [0u32; 0].as_mut_ptr(),
+                [0usize; 0].as_mut_ptr(),
+                [0 as c_int; 0].as_mut_ptr(),
+                0,
+            ),
+            "fmi3GetFMUState" => fmi3GetFMUState(c, &mut st),
+            "fmi3SetFMUState" => fmi3SetFMUState(c, k.state),
+            "fmi3FreeFMUState" => fmi3FreeFMUState(c, &mut k.spare),
+            "fmi3SerializedFMUStateSize" => fmi3SerializedFMUStateSize(c, k.state, &mut n),
+            "fmi3SerializeFMUState" => {
+                let mut img = vec![0u8; k.image.len()];
+                fmi3SerializeFMUState(c, k.state, img.as_mut_ptr(), img.len())
+            }
+            "fmi3DeserializeFMUState" => {
+                fmi3DeserializeFMUState(c, k.image.as_ptr(), k.image.len(), &mut st)
+            }
+            "fmi3GetDirectionalDerivative" | "fmi3GetAdjointDerivative" => {
+                let fun = if f == "fmi3GetAdjointDerivative" {
+                    fmi3GetAdjointDerivative
+                } else {
+                    fmi3GetDirectionalDerivative
+                };
+                fun(
+                    c,
+                    vr,
+                    0,
+                    vr,
+                    0,
+                    [0.0; 0].as_ptr(),
+                    0,
+                    [0.0; 0].as_mut_ptr(),
+                    0,
+                )
+            }
+            "fmi3GetIntervalDecimal" => {
+                fmi3GetIntervalDecimal(c, vr, 0, buf.as_mut_ptr(), q.as_mut_ptr())
+            }
+            "fmi3GetIntervalFraction" => {
+                fmi3GetIntervalFraction(c, vr, 0, u1.as_mut_ptr(), u2.as_mut_ptr(), q.as_mut_ptr())
+            }
+            "fmi3GetShiftDecimal" => fmi3GetShiftDecimal(c, vr, 0, buf.as_mut_ptr()),
+            "fmi3GetShiftFraction" => {
+                fmi3GetShiftFraction(c, vr, 0, u1.as_mut_ptr(), u2.as_mut_ptr())
+            }
+            "fmi3SetIntervalDecimal" => fmi3SetIntervalDecimal(c, vr, 0, buf.as_ptr()),
+            "fmi3SetIntervalFraction" => {
+                fmi3SetIntervalFraction(c, vr, 0, u1.as_ptr(), u2.as_ptr())
+            }
+            "fmi3SetShiftDecimal" => fmi3SetShiftDecimal(c, vr, 0, buf.as_ptr()),
+            "fmi3SetShiftFraction" => fmi3SetShiftFraction(c, vr, 0, u1.as_ptr(), u2.as_ptr()),
+            "fmi3UpdateDiscreteStates" => {
+                fmi3UpdateDiscreteStates(c, &mut b1, &mut b2, &mut b3, &mut b4, &mut b5, &mut t)
+            }
+            "fmi3CompletedIntegratorStep" => fmi3CompletedIntegratorStep(c, 1, &mut b1, &mut b2),
+            "fmi3SetTime" => fmi3SetTime(c, k.t),
+            "fmi3SetContinuousStates" => {
+                if s == St::Ctm {
+                    fmi3GetContinuousStates(c, buf.as_mut_ptr(), nx);
+                }
+                fmi3SetContinuousStates(c, buf.as_ptr(), nx)
+            }
+            "fmi3GetContinuousStateDerivatives" => {
+                fmi3GetContinuousStateDerivatives(c, buf.as_mut_ptr(), nx)
+            }
+            "fmi3GetEventIndicators" => fmi3GetEventIndicators(c, buf.as_mut_ptr(), nz),
+            "fmi3GetContinuousStates" => fmi3GetContinuousStates(c, buf.as_mut_ptr(), nx),
+            "fmi3GetNominalsOfContinuousStates" => {
+                fmi3GetNominalsOfContinuousStates(c, buf.as_mut_ptr(), nx)
+            }
+            "fmi3GetNumberOfEventIndicators" => fmi3GetNumberOfEventIndicators(c, &mut n),
+            "fmi3GetNumberOfContinuousStates" => fmi3GetNumberOfContinuousStates(c, &mut n),
+            "fmi3GetOutputDerivatives" => {
+                fmi3GetOutputDerivatives(c, vr, 0, [0i32; 0].as_ptr(), [0.0; 0].as_mut_ptr(), 0)
+            }
+            "fmi3DoStep" => {
+                let (mut l, mut e) = (0.0, 0u8);
+                fmi3DoStep(c, k.t, H, 0, &mut b1, &mut b2, &mut e, &mut l)
+            }
+            "fmi3ActivateModelPartition" => fmi3ActivateModelPartition(c, 0, 0.0),
+            _ => panic!("{f}: no call"),
+        }
+    }
+}
+
+#[test]
+fn every_function_in_every_state() {
+    let mut m = Matrix::default();
+    let funcs: Vec<&str> = EXPORTED_FUNCTIONS
+        .iter()
+        .copied()
+        .filter(|f| !matches!(*f, "fmi3GetVersion") && !f.starts_with("fmi3Instantiate"))
+        .collect();
+    for model in models() {
+        for iface in [
+            Iface::Cs { event_mode: false },
+            Iface::Cs { event_mode: true },
+            Iface::Me,
+        ] {
+            for s in states(iface, &model.d) {
+                for &f in &funcs {
+                    let mut k = Case::new(&model, iface);
+                    let want = expected(iface, f, s);
+                    let r = k.reach(s).and_then(|_| {
+                        let from = k.log.len();
+                        let status = call(&mut k, f, s);
+                        let errs = k.errors(from);
+                        let illegal = errs
+                            .first()
+                            .is_some_and(|e| e.contains("illegal call in state"));
+                        match want {
+                            Exp::Illegal => {
+                                let msg = format!("{f}: illegal call in state {}", s.name());
+                                k.refused(from, status, f, &[&msg[f.len() + 2..]])
+                            }
+                            Exp::Legal | Exp::Either => {
+                                ensure(want == Exp::Either || !illegal, || {
+                                    format!("a legal call refused as illegal: {status:?} {errs:?}")
+                                })?;
+                                if status == ERROR {
+                                    k.in_error()?;
+                                    k.usable()
+                                } else {
+                                    Ok(())
+                                }
+                            }
+                        }
+                    });
+                    m.case(
+                        f,
+                        format_args!(
+                            "{} {iface:?} {} ({want:?})",
+                            model.e.model_identifier,
+                            s.name()
+                        ),
+                        r,
+                    );
+                }
+            }
+        }
+    }
+    m.finish("FMI 3.0: every function in every state");
+}
+
+// ===== class 2: every variable of the 3.0 view ============================================
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum T3 {
+    Float64,
+    Int32,
+    Boolean,
+    UInt64,
+    Float32,
+}
+
+/// One variable of the FMI 3.0 view: a scalar row, an array (by element 0), a structural
+/// parameter, time or an event indicator.
+#[derive(Debug, Clone)]
+struct V3 {
+    vr: u32,
+    /// The name to expect in messages (time and event indicators: their value reference).
+    name: String,
+    ty: T3,
+    /// Number of values (an array's current size at the default configuration).
+    n: usize,
+    /// The rows of the elements (scalars: one): their metadata and start values.
+    rows: Vec<(VarMeta, Option<Value>)>,
+    array: Option<ArrayVar>,
+    state: bool,
+    structural: bool,
+}
+
+impl V3 {
+    fn meta(&self) -> Option<&VarMeta> {
+        self.rows.first().map(|r| &r.0)
+    }
+    fn output(&self) -> bool {
+        self.ty == T3::Float64
+            && self
+                .meta()
+                .is_some_and(|m| m.causality == Causality::Output)
+    }
+}
+
+fn models() -> Vec<Model> {
+    MODELS
+        .iter()
+        .map(|e| {
+            let d = (e.describe)();
+            let log = Log3::default();
+            let c = instantiate_me(e, &log);
+            let (mut nx, mut nz) = (0, 0);
+            // SAFETY: live instance, freed once.
+            unsafe {
+                assert_eq!(fmi3GetNumberOfContinuousStates(c, &mut nx), OK);
+                assert_eq!(fmi3GetNumberOfEventIndicators(c, &mut nz), OK);
+                fmi3FreeInstance(c);
+            }
+            let vars = view(&d);
+            Model { e, d, vars, nx, nz }
+        })
+        .collect()
+}
+
+fn start_int(d: &FmuDescriptor, vr: u32) -> u64 {
+    match d
+        .variables
+        .iter()
+        .find(|v| v.vr == vr)
+        .and_then(|v| v.start)
+    {
+        Some(Value::Integer(i)) => i.max(0) as u64,
+        _ => 0,
+    }
+}
+
+/// The variables of the 3.0 view of `d`.
+fn view(d: &FmuDescriptor) -> Vec<V3> {
+    let l = &d.arrays;
+    let states: Vec<u32> = d.me.states.iter().map(|s| s.state_vr).collect();
+    let mut out = Vec::new();
+    for v in &d.variables {
+        if l.inner_element(v.vr).is_some() {
+            continue;
+        }
+        let array = l.array(v.vr).copied();
+        let n = match array.map(|a| a.extent) {
+            None => 1,
+            Some(Extent::Fixed(n)) => n as usize,
+            Some(Extent::Structural(dims)) => {
+                dims.iter().map(|&r| start_int(d, r)).product::<u64>() as usize
+            }
+        };
+        let rows = (0..n as u32)
+            .map(|k| {
+                let r = d
+                    .variables
+                    .iter()
+                    .find(|x| x.vr == v.vr + k)
+                    .expect("element row");
+                (r.meta, r.start)
+            })
+            .collect();
+        let structural = l.is_structural(v.vr);
+        out.push(V3 {
+            vr: v.vr,
+            name: v.meta.name.to_owned(),
+            ty: match v.var_type {
+                _ if structural => T3::UInt64,
+                VarType::Real => T3::Float64,
+                VarType::Integer => T3::Int32,
+                VarType::Boolean => T3::Boolean,
+            },
+            n,
+            rows,
+            array,
+            state: states.contains(&v.vr),
+            structural,
+        });
+    }
+    let t = d.trailing_vrs();
+    for vr in
+        std::iter::once(t.time).chain((0..t.event_indicators).map(|k| t.first_event_indicator + k))
+    {
+        out.push(V3 {
+            vr,
+            name: format!("= {vr}"),
+            ty: T3::Float64,
+            n: 1,
+            rows: Vec::new(),
+            array: None,
+            state: false,
+            structural: false,
+        });
+    }
+    out
+}
+
+/// FMI 3.0's default `initial` (section 2.4.7.5) where none is given.
+fn initial(m: &VarMeta) -> Option<Initial> {
+    use Causality as C;
+    m.initial.or(match (m.causality, m.variability) {
+        (C::Parameter, _) => Some(Initial::Exact),
+        (C::CalculatedParameter, _) => Some(Initial::Calculated),
+        (C::Output | C::Local, Variability::Constant) => Some(Initial::Exact),
+        (C::Output | C::Local, _) => Some(Initial::Calculated),
+        (C::Input | C::Independent, _) => None,
+    })
+}
+
+/// Whether `v` can be set in `s` (FMI 3.0.2: the "Allowed Function Calls" of each state).
+fn settable(v: &V3, s: St) -> bool {
+    let Some(m) = v.meta() else {
+        return false; // time, event indicators
+    };
+    if v.structural || s == St::Cfg {
+        return v.structural && s == St::Cfg;
+    }
+    let input = m.causality == Causality::Input;
+    let not_const = m.variability != Variability::Constant;
+    match s {
+        St::Inst => {
+            input || (not_const && matches!(initial(m), Some(Initial::Exact | Initial::Approx)))
+        }
+        St::Init => input || (not_const && initial(m) == Some(Initial::Exact)),
+        St::Ev | St::Step => {
+            input || (m.causality == Causality::Parameter && m.variability == Variability::Tunable)
+        }
+        St::Ctm => (input && m.variability == Variability::Continuous) || v.state,
+        St::Cfg | St::Term => false,
+    }
+}
+
+fn type_name(t: T3) -> &'static str {
+    match t {
+        T3::Float64 => "Float64",
+        T3::Int32 => "Int32",
+        T3::Boolean => "Boolean",
+        T3::UInt64 => "UInt64",
+        T3::Float32 => "Float32",
+    }
+}
+
+/// One value per element of `v` as f64 (start values; 1 where there is none).
+fn starts(v: &V3) -> Vec<f64> {
+    let mut x: Vec<f64> = v
+        .rows
+        .iter()
+        .map(|(_, s)| match s {
+            Some(Value::Real(x)) => *x,
+            Some(Value::Integer(i)) => f64::from(*i),
+            Some(Value::Boolean(b)) => f64::from(u8::from(*b)),
+            None => 1.0,
+        })
+        .collect();
+    x.resize(v.n, 1.0);
+    x
+}
+
+/// Get of type `t` with `n` values.
+fn get_as(c: fmi3Instance, t: T3, vr: &[u32], n: usize) -> (fmi3Status, Vec<f64>) {
+    // SAFETY: live instance; the buffers hold n values.
+    unsafe {
+        match t {
+            T3::Float64 => get_f64(c, vr, n),
+            T3::Int32 => {
+                let mut v = vec![0i32; n];
+                let s = fmi3GetInt32(c, vr.as_ptr(), vr.len(), v.as_mut_ptr(), n);
+                (s, v.into_iter().map(f64::from).collect())
+            }
+            T3::Boolean => {
+                let mut v = vec![0u8; n];
+                let s = fmi3GetBoolean(c, vr.as_ptr(), vr.len(), v.as_mut_ptr(), n);
+                (s, v.into_iter().map(f64::from).collect())
+            }
+            T3::UInt64 => {
+                let mut v = vec![0u64; n];
+                let s = fmi3GetUInt64(c, vr.as_ptr(), vr.len(), v.as_mut_ptr(), n);
+                (s, v.into_iter().map(|x| x as f64).collect())
+            }
+            T3::Float32 => {
+                let mut v = vec![0f32; n];
+                let s = fmi3GetFloat32(c, vr.as_ptr(), vr.len(), v.as_mut_ptr(), n);
+                (s, v.into_iter().map(f64::from).collect())
+            }
+        }
+    }
+}
+
+/// Set of type `t` with the values `x` (converted).
+fn set_as(c: fmi3Instance, t: T3, vr: &[u32], x: &[f64]) -> fmi3Status {
+    let n = x.len();
+    // SAFETY: live instance; the buffers hold n values.
+    unsafe {
+        match t {
+            T3::Float64 => fmi3SetFloat64(c, vr.as_ptr(), vr.len(), x.as_ptr(), n),
+            T3::Int32 => {
+                let v: Vec<i32> = x.iter().map(|&v| v as i32).collect();
+                fmi3SetInt32(c, vr.as_ptr(), vr.len(), v.as_ptr(), n)
+            }
+            T3::Boolean => {
+                let v: Vec<u8> = x.iter().map(|&v| u8::from(v != 0.0)).collect();
+                fmi3SetBoolean(c, vr.as_ptr(), vr.len(), v.as_ptr(), n)
+            }
+            T3::UInt64 => {
+                let v: Vec<u64> = x.iter().map(|&v| v as u64).collect();
+                fmi3SetUInt64(c, vr.as_ptr(), vr.len(), v.as_ptr(), n)
+            }
+            T3::Float32 => {
+                let v: Vec<f32> = x.iter().map(|&v| v as f32).collect();
+                fmi3SetFloat32(c, vr.as_ptr(), vr.len(), v.as_ptr(), n)
+            }
+        }
+    }
+}
+
+/// The largest float below `x`.
+fn next_down(x: f64) -> f64 {
+    if x == 0.0 {
+        -f64::from_bits(1)
+    } else if x > 0.0 {
+        f64::from_bits(x.to_bits() - 1)
+    } else {
+        f64::from_bits(x.to_bits() + 1)
+    }
+}
+
+/// A case on a fresh instance in state `s`: `body` gets it and the log position.
+fn on<'m>(
+    model: &'m Model,
+    s: St,
+    body: impl FnOnce(&mut Case<'m>, usize) -> Result<(), String>,
+) -> Result<(), String> {
+    let iface = if matches!(s, St::Ev | St::Ctm) {
+        Iface::Me
+    } else {
+        Iface::Cs { event_mode: false }
+    };
+    let mut k = Case::new(model, iface);
+    k.reach(s)?;
+    let from = k.log.len();
+    body(&mut k, from)
+}
+
+/// After a refused Set: the variable still has the values `before` (read in state Error).
+fn unchanged(k: &Case, v: &V3, before: &[f64]) -> Result<(), String> {
+    let (s, now) = get_as(k.c, v.ty, &[v.vr], v.n);
+    ensure(
+        s == OK
+            && now
+                .iter()
+                .zip(before)
+                .all(|(a, b)| a.to_bits() == b.to_bits()),
+        || {
+            format!(
+                "a refused Set changed {}: {before:?} -> {now:?} ({s:?})",
+                v.name
+            )
+        },
+    )
+}
+
+#[test]
+fn every_variable_with_every_bad_value() {
+    let mut m = Matrix::default();
+    for model in &models() {
+        let id = model.e.model_identifier;
+        let cfg = !model.d.arrays.structural.is_empty();
+        let set_states: Vec<St> = [St::Inst, St::Cfg, St::Init, St::Step, St::Ev, St::Ctm]
+            .into_iter()
+            .filter(|&s| cfg || s != St::Cfg)
+            .collect();
+        for v in &model.vars {
+            let vr_named = format!("= {}", v.vr);
+            let name = v.name.as_str();
+            let x = starts(v);
+            // wrong types: Get in Initialization Mode, Set in Instantiated
+            for t in [T3::Float64, T3::Int32, T3::Boolean, T3::UInt64, T3::Float32] {
+                if t == v.ty {
+                    continue;
+                }
+                let get = format!("fmi3Get{}", type_name(t));
+                let r = on(model, St::Init, |k, from| {
+                    let s = get_as(k.c, t, &[v.vr], v.n).0;
+                    k.refused(from, s, &get, &[&vr_named])
+                });
+                m.case(&get, format_args!("{id} {name} as {t:?}"), r);
+                let set = format!("fmi3Set{}", type_name(t));
+                let r = on(model, St::Inst, |k, from| {
+                    let s = set_as(k.c, t, &[v.vr], &x);
+                    k.refused(from, s, &set, &[&vr_named])
+                });
+                m.case(&set, format_args!("{id} {name} as {t:?}"), r);
+            }
+            // Set of the start values in every state: OK where settable, else refused
+            let set = format!("fmi3Set{}", type_name(v.ty));
+            for &s in &set_states {
+                let ok = settable(v, s);
+                let r = on(model, s, |k, from| {
+                    let st = set_as(k.c, v.ty, &[v.vr], &x);
+                    if ok {
+                        ensure(st == OK, || {
+                            format!("settable, but {st:?} {:?}", k.errors(from))
+                        })
+                    } else {
+                        k.refused(from, st, &set, &[name])
+                    }
+                });
+                m.case(
+                    &set,
+                    format_args!("{id} {name} in {} (settable: {ok})", s.name()),
+                    r,
+                );
+            }
+            // min/max just outside (parameters, per element), NaN and inf (settable Float64)
+            let first_settable = [St::Cfg, St::Inst]
+                .into_iter()
+                .find(|&s| (cfg || s != St::Cfg) && settable(v, s));
+            let param = v
+                .meta()
+                .is_some_and(|m| m.causality == Causality::Parameter)
+                || v.structural;
+            if let (Some(s), true) = (first_settable, param) {
+                for (e, (meta, _)) in v.rows.iter().enumerate() {
+                    let mut bad = Vec::new();
+                    if let Some(lo) = meta.min {
+                        bad.push(if v.ty == T3::Float64 {
+                            next_down(lo)
+                        } else {
+                            lo - 1.0
+                        });
+                    }
+                    if let Some(hi) = meta.max {
+                        bad.push(if v.ty == T3::Float64 {
+                            -next_down(-hi)
+                        } else {
+                            hi + 1.0
+                        });
+                    }
+                    for b in bad {
+                        if (v.ty == T3::UInt64 && b < 0.0)
+                            || (v.ty == T3::Int32
+                                && (b < f64::from(i32::MIN) || b > f64::from(i32::MAX)))
+                        {
+                            continue;
+                        }
+                        let mut y = x.clone();
+                        y[e] = b;
+                        let r = on(model, s, |k, from| {
+                            let st = set_as(k.c, v.ty, &[v.vr], &y);
+                            ensure(st == ERROR, || format!("{st:?}"))
+                                .and_then(|_| unchanged(k, v, &x))
+                                .and_then(|_| {
+                                    k.refused(from, st, &set, &[meta.name, "nothing was set"])
+                                })
+                        });
+                        m.case(&set, format_args!("{id} {} = {b:e}", meta.name), r);
+                    }
+                }
+            }
+            if v.ty == T3::Float64 {
+                for s in [St::Inst, St::Init, St::Step, St::Ev, St::Ctm] {
+                    if !settable(v, s) {
+                        continue;
+                    }
+                    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                        let r = on(model, s, |k, from| {
+                            let before = if s == St::Inst {
+                                x.clone()
+                            } else {
+                                get_f64(k.c, &[v.vr], v.n).1
+                            };
+                            let mut y = before.clone();
+                            y[0] = bad;
+                            let st = set_as(k.c, v.ty, &[v.vr], &y);
+                            let named = v.rows[0].0.name;
+                            ensure(st == ERROR, || format!("{st:?}"))
+                                .and_then(|_| unchanged(k, v, &before))
+                                .and_then(|_| {
+                                    k.refused(from, st, &set, &[named, "not a finite number"])
+                                })
+                        });
+                        m.case(&set, format_args!("{id} {name} = {bad} in {}", s.name()), r);
+                    }
+                }
+            }
+            // arrays: nValues one too few and one too many; the inner element rows
+            if let Some(a) = v.array {
+                let get = format!("fmi3Get{}", type_name(v.ty));
+                for n in [v.n - 1, v.n + 1] {
+                    let needles = [format!("nValues = {n}"), format!("hold {} values", v.n)];
+                    let needles: Vec<&str> = needles.iter().map(|s| s.as_str()).collect();
+                    let r = on(model, St::Init, |k, from| {
+                        let st = get_as(k.c, v.ty, &[v.vr], n).0;
+                        k.refused(from, st, &get, &needles)
+                    });
+                    m.case(&get, format_args!("{id} {name} with nValues {n}"), r);
+                    let mut y = x.clone();
+                    y.resize(n, 1.0);
+                    let r = on(model, St::Inst, |k, from| {
+                        let st = set_as(k.c, v.ty, &[v.vr], &y);
+                        k.refused(from, st, &set, &needles)
+                    });
+                    m.case(&set, format_args!("{id} {name} with nValues {n}"), r);
+                }
+                let of = format!("of the array {}", a.name);
+                for e in 1..a.capacity {
+                    let r = on(model, St::Init, |k, from| {
+                        let st = get_as(k.c, v.ty, &[v.vr + e], 1).0;
+                        k.refused(from, st, &get, &[&of])
+                    });
+                    m.case(&get, format_args!("{id} element row {e} of {}", a.name), r);
+                    if e == 1 || e == a.capacity - 1 {
+                        let r = on(model, St::Inst, |k, from| {
+                            let st = set_as(k.c, v.ty, &[v.vr + e], &[1.0]);
+                            k.refused(from, st, &set, &[&of])
+                        });
+                        m.case(&set, format_args!("{id} element row {e} of {}", a.name), r);
+                    }
+                }
+            }
+        }
+        // unknown value references: beyond the last event indicator
+        let t = model.d.trailing_vrs();
+        let beyond = t.first_event_indicator + t.event_indicators;
+        for u in [beyond, beyond + 1, u32::MAX] {
+            for ty in [T3::Float64, T3::Int32, T3::Boolean] {
+                let get = format!("fmi3Get{}", type_name(ty));
+                let r = on(model, St::Init, |k, from| {
+                    let st = get_as(k.c, ty, &[u], 1).0;
+                    k.refused(
+                        from,
+                        st,
+                        &get,
+                        &["unknown value reference", &format!("= {u}")],
+                    )
+                });
+                m.case(&get, format_args!("{id} vr {u}"), r);
+                let set = format!("fmi3Set{}", type_name(ty));
+                let r = on(model, St::Inst, |k, from| {
+                    let st = set_as(k.c, ty, &[u], &[1.0]);
+                    k.refused(
+                        from,
+                        st,
+                        &set,
+                        &["unknown value reference", &format!("= {u}")],
+                    )
+                });
+                m.case(&set, format_args!("{id} vr {u}"), r);
+            }
+        }
+    }
+    m.finish("FMI 3.0: every variable with every bad value");
+}
