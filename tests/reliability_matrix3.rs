@@ -380,7 +380,8 @@ fn expected(i: Iface, f: &str, s: St) -> Exp {
         | "fmi3DeserializeFMUState" => Legal,
         "fmi3EnterInitializationMode" => when(s == Inst),
         "fmi3ExitInitializationMode" => when(s == Init),
-        "fmi3EnterConfigurationMode" => either_or(initialized, s == Inst),
+        // from Event Mode (ME) or Step Mode (CS): Reconfiguration Mode, not from CT Mode
+        "fmi3EnterConfigurationMode" => either_or(matches!(s, Ev | Step), s == Inst),
         "fmi3ExitConfigurationMode" => when(s == Cfg),
         "fmi3Terminate" => when(initialized),
         _ if typed("fmi3Get") => either_or(s == Inst, matches!(s, Init | Ev | Step | Ctm | Term)),
