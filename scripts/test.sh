@@ -43,15 +43,16 @@ cargo test --workspace --release
 step "closed-loop margins (printed)"
 cargo test --workspace --release --test closed_loop -- --nocapture --test-threads 1 2>&1 | grep -E '^(\||[a-z].*:$|  min|  max|  RMS|  constraints|physical @|test result)'
 
-step "reliability: bad-input matrix (cases per function), concurrency, numerics"
+step "reliability: bad-input matrices (FMI 2.0 and 3.0, cases per function), concurrency, numerics"
 log=target/reliability-tests.log
-if ! cargo test --workspace --release --test reliability_matrix --test reliability_concurrency \
-    --test reliability_numerics -- --nocapture --test-threads 2 >"$log" 2>&1; then
+if ! cargo test --workspace --release --test reliability_matrix --test reliability_matrix3 \
+    --test reliability_concurrency --test reliability_numerics -- --nocapture --test-threads 2 \
+    >"$log" 2>&1; then
     tail -n 80 "$log"
     echo "reliability tests FAILED (full output: $log)"
     exit 1
 fi
-grep -E '^([A-Za-z].*: [0-9]+ cases$|  fmi2|HydraulicServo: [0-9]+ steps|.*bit-identical|statics in)' "$log"
+grep -E '^([A-Za-z].*: [0-9]+ cases$|  fmi[23]|HydraulicServo: [0-9]+ steps|.*bit-identical|statics in)' "$log"
 
 step "build the FMUs (FMI 2.0: linux64 + win64 in target/fmu, aarch64 in target/fmu-aarch64; FMI 3.0: all three in target/fmu3; real release profile)"
 cargo run --release -p build-fmu -- --platforms linux64,win64,aarch64 --out target/fmu

@@ -215,7 +215,7 @@ impl<M: Model + ModelExchange> DynModel for M {
             Some(Access::Real { set: Some(_), .. })
                 | Some(Access::Integer { set: Some(_), .. })
                 | Some(Access::Boolean { set: Some(_), .. })
-        )
+        ) || me_row::<M>(vr).is_some_and(|r| matches!(r.kind, MeKind::State { .. }))
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, AccessError> {
@@ -264,9 +264,20 @@ impl<M: Model + ModelExchange> DynModel for M {
             })
     }
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), AccessError> {
-        if me_row::<M>(vr).is_some() {
-            // states are set with fmi2SetContinuousStates, derivatives are computed
-            return Err(AccessError::ReadOnly);
+        if let Some(me) = me_row::<M>(vr) {
+            // a state row (FMI 3.0 sets continuous-time states by value reference in
+            // Continuous-Time Mode; the FMI layer decides when); derivatives are computed
+            let MeKind::State { index, .. } = me.kind else {
+                return Err(AccessError::ReadOnly);
+            };
+            let n = M::STATES.min(MAX_ME_STATES);
+            let mut x = [0.0; MAX_ME_STATES];
+            self.me_get_states(&mut x[..n]);
+            if let Some(slot) = x.get_mut(index) {
+                *slot = value;
+            }
+            self.me_set_states(&x[..n]);
+            return Ok(());
         }
         match row::<M>(vr)?.access {
             Access::Real { set: Some(set), .. } => {

@@ -739,6 +739,8 @@ fn capabilities_not_offered_say_why() {
         assert_eq!(fmi3EvaluateDiscreteStates(c), ERROR);
         assert!(log.errors_since(from)[0].contains("providesEvaluateDiscreteStates"));
         assert_eq!(fmi3Reset(c), OK);
+        // (legal in Initialization and Event Mode: elsewhere an illegal call)
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), OK);
         let from = log.len();
         assert_eq!(
             fmi3GetIntervalDecimal(
@@ -1115,8 +1117,6 @@ fn structural_parameters_at_their_edges() {
         // each in range, the product not: refused when leaving Configuration Mode
         assert_eq!(fmi3EnterConfigurationMode(c), OK);
         assert_eq!(set_u64(c, &g, &[16, 16, 2]), OK);
-        assert_eq!(fmi3GetUInt64(c, g.as_ptr(), 3, u.as_mut_ptr(), 3), OK);
-        assert_eq!(u, [16, 16, 2]);
         let from = log.len();
         expect_error(
             fmi3ExitConfigurationMode(c),

@@ -189,6 +189,17 @@ impl Instance {
     fn not_uint64(&self, f: Function, i: usize, r: u32) -> super::outcome::Failure {
         let l = self.layout();
         let what = match (self.model.variable(r), self.trailing_name(r)) {
+            _ if l.array(r).is_some() => {
+                format!("{} is a Float64 array", l.array(r).map_or("?", |a| a.name))
+            }
+            _ if l.inner_element(r).is_some() => {
+                let (a, k) = l.inner_element(r).unwrap_or((&l.arrays[0], 0));
+                format!(
+                    "it is the row of element {} of the array {}, not a variable",
+                    k + 1,
+                    a.name
+                )
+            }
             (Some((m, t)), _) => format!("{} is a {} variable", m.name, self.type_name_of(r, t)),
             (None, Some(name)) => format!("{name} is a Float64 variable"),
             (None, None) => "no variable has it".to_owned(),
@@ -216,11 +227,11 @@ impl Instance {
     pub fn get_uint64(&mut self, vr: &[u32], out: &mut [u64]) -> Outcome {
         let f = Function::GetUInt64;
         self.call(f, |this| {
+            if let Some(i) = vr.iter().position(|&r| !this.layout().is_structural(r)) {
+                return Err(this.not_uint64(f, i, vr[i]));
+            }
             this.lengths(f, vr.len(), out.len())?;
             for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
-                if !this.layout().is_structural(r) {
-                    return Err(this.not_uint64(f, i, r));
-                }
                 match this.model.get_integer(r) {
                     Ok(v) => *o = v.max(0) as u64,
                     Err(e) => return Err(this.access_error(f, i, r, VarType::Integer, e)),
@@ -235,10 +246,10 @@ impl Instance {
     pub fn set_uint64(&mut self, vr: &[u32], values: &[u64]) -> Outcome {
         let f = Function::SetUInt64;
         self.call(f, |this| {
-            this.lengths(f, vr.len(), values.len())?;
             if let Some(i) = vr.iter().position(|&r| !this.layout().is_structural(r)) {
                 return Err(this.not_uint64(f, i, vr[i]));
             }
+            this.lengths(f, vr.len(), values.len())?;
             this.set_values(
                 f,
                 VarType::Integer,
@@ -250,9 +261,20 @@ impl Instance {
         })
     }
 
-    /// The structural rule of a Set (FMI 3.0): a structural parameter only in
-    /// Configuration Mode, and nothing else there. `None`: the ordinary rules apply.
-    pub(crate) fn structural_settable(&self, vr: u32) -> Option<Result<(), String>> {
+    /// The FMI 3.0 rules of a Set beyond FMI 2.0's: a structural parameter only in
+    /// Configuration Mode, and nothing else there; Model Exchange continuous-time states
+    /// by value reference in Continuous-Time Mode (FMI 3.0 section 3.2.2). `None`: the
+    /// ordinary rules apply.
+    pub(crate) fn face_settable(&self, vr: u32) -> Option<Result<(), String>> {
+        if self.face.version != Version::Fmi3 {
+            return None;
+        }
+        let me_state = self.layer.interface == super::layer::Interface::ModelExchange
+            && self.layer.machine == MachineState::ContinuousTimeMode
+            && self.is_state_row(vr);
+        if me_state {
+            return Some(Ok(()));
+        }
         let structural = self.layout().is_structural(vr);
         let cfg = self.layer.machine == MachineState::ConfigurationMode;
         match (structural, cfg) {
@@ -266,6 +288,16 @@ impl Instance {
                 "cannot be set in Configuration Mode, where only the structural parameters can be set (fmi3ExitConfigurationMode first)".to_owned(),
             )),
         }
+    }
+
+    /// Whether `vr` is the row of a continuous state (a Model Exchange row).
+    fn is_state_row(&self, vr: u32) -> bool {
+        let rows = self.model.me_variables();
+        let table = self.model.variable_count() - rows.len();
+        (vr as usize)
+            .checked_sub(table)
+            .and_then(|k| rows.get(k))
+            .is_some_and(|r| matches!(r.kind, crate::model::MeKind::State { .. }))
     }
 
     /// `fmi3EnterConfigurationMode`: from Instantiated into Configuration Mode for a model

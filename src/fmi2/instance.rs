@@ -290,9 +290,7 @@ impl Instance {
     /// A function this FMU refuses in every state, with the reason (FMI 3.0: configuration
     /// mode without structural parameters, clocks, ...): Error.
     pub fn refuse(&mut self, f: Function, why: &str) -> Outcome {
-        let r = Err(self.error(f, format_args!("{why}")));
-        self.settle(&r);
-        r
+        self.call(f, |this| Err(this.error(f, format_args!("{why}"))))
     }
 
     pub(crate) fn lengths(&self, f: Function, nvr: usize, nvalues: usize) -> Outcome<()> {
@@ -962,14 +960,14 @@ impl Instance {
         if ty != wanted {
             return Err(self.access_error(f, i, vr, wanted, AccessError::WrongType { actual: ty }));
         }
-        if let Some(Err(why)) = self.structural_settable(vr) {
+        let face_rule = self.face_settable(vr);
+        if let Some(Err(why)) = &face_rule {
             return Err(self.error(
                 f,
                 format_args!("{} (vr {vr}) {why}; nothing was set", meta.name),
             ));
         }
-        let may = self.structural_settable(vr).is_some()
-            || self.phase().is_some_and(|p| settable(meta, p));
+        let may = face_rule.is_some() || self.phase().is_some_and(|p| settable(meta, p));
         if !may {
             return Err(self.error(
                 f,
@@ -1367,15 +1365,13 @@ impl Instance {
     ) -> Outcome {
         let f = Function::GetRealOutputDerivatives;
         let (_, max) = self.model.derivative_orders();
-        if max == 0 {
-            let r = Err(self.error(
-                f,
-                format_args!("not supported by this FMU (maxOutputDerivativeOrder is 0 in modelDescription.xml)"),
-            ));
-            self.settle(&r);
-            return r;
-        }
         self.call(f, |this| {
+            if max == 0 {
+                return Err(this.error(
+                    f,
+                    format_args!("not supported by this FMU (maxOutputDerivativeOrder is 0 in modelDescription.xml)"),
+                ));
+            }
             this.lengths(f, vr.len(), out.len())?;
             this.lengths(f, vr.len(), order.len())?;
             for (i, (&r, &k)) in vr.iter().zip(order).enumerate() {

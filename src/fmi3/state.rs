@@ -29,13 +29,19 @@ const ME_ALL_BUT_FATAL: States = States::of(&[Inst, Init, Ev, Ctm, Term, Err_]);
 /// Get: "for debugging" also after a Discard, in Terminated and in Error.
 const CS_GET: States = States::of(&[Init, Ev, Step, Disc, Term, Err_]);
 const ME_GET: States = States::of(&[Init, Ev, Ctm, Term, Err_]);
-const CS_UINT64_GET: States = States::of(&[Inst, Cfg, Init, Ev, Step, Disc, Term, Err_]);
-const ME_UINT64_GET: States = States::of(&[Inst, Cfg, Init, Ev, Ctm, Term, Err_]);
+/// Clocks: Event Mode only; intervals and shifts: where FMI 3.0 lets them be read or set.
+const EVENT: States = States::of(&[Ev]);
+const INIT: States = States::of(&[Init]);
+const INIT_EVENT: States = States::of(&[Init, Ev]);
+const CS_UINT64_GET: States = States::of(&[Inst, Init, Ev, Step, Disc, Term, Err_]);
+const ME_UINT64_GET: States = States::of(&[Inst, Init, Ev, Ctm, Term, Err_]);
 /// Configuration Mode: only structural parameters (the core refuses the others).
 const CS_SET: States = States::of(&[Inst, Cfg, Init, Ev, Step]);
 /// Model Exchange: continuous-time inputs also in Continuous-Time Mode.
 const ME_SET_FLOAT: States = States::of(&[Inst, Cfg, Init, Ev, Ctm]);
-const ME_SET_DISCRETE: States = States::of(&[Inst, Cfg, Init, Ev]);
+/// Set is a legal call in Continuous-Time Mode for every type: the core refuses the
+/// variables that are not continuous inputs or states, naming them.
+const ME_SET_DISCRETE: States = ME_SET_FLOAT;
 
 /// One row: the FMI 3.0 C name of the operation, and where it is legal in Co-Simulation
 /// and in Model Exchange (`NONE`: not a function of that interface; both `NONE`: an FMI 2.0
@@ -83,10 +89,10 @@ pub fn row(f: Function) -> (&'static str, States, States) {
         F::GetUInt16 => both("fmi3GetUInt16", CS_GET, ME_GET),
         F::GetUInt32 => both("fmi3GetUInt32", CS_GET, ME_GET),
         F::GetInt64 => both("fmi3GetInt64", CS_GET, ME_GET),
-        // the structural parameters are UInt64: readable in Configuration Mode and Instantiated
+        // the structural parameters are UInt64: readable in Instantiated too (their start values)
         F::GetUInt64 => both("fmi3GetUInt64", CS_UINT64_GET, ME_UINT64_GET),
         F::GetBinary => both("fmi3GetBinary", CS_GET, ME_GET),
-        F::GetClock => both("fmi3GetClock", CS_GET, ME_GET),
+        F::GetClock => both("fmi3GetClock", EVENT, EVENT),
         F::SetReal => both("fmi3SetFloat64", CS_SET, ME_SET_FLOAT),
         F::SetFloat32 => both("fmi3SetFloat32", CS_SET, ME_SET_FLOAT),
         F::SetInteger => both("fmi3SetInt32", CS_SET, ME_SET_DISCRETE),
@@ -100,21 +106,13 @@ pub fn row(f: Function) -> (&'static str, States, States) {
         F::SetInt64 => both("fmi3SetInt64", CS_SET, ME_SET_DISCRETE),
         F::SetUInt64 => both("fmi3SetUInt64", CS_SET, ME_SET_DISCRETE),
         F::SetBinary => both("fmi3SetBinary", CS_SET, ME_SET_DISCRETE),
-        F::SetClock => both("fmi3SetClock", CS_SET, ME_SET_DISCRETE),
-        F::GetFMUstate => both("fmi3GetFMUState", CS_ALL_BUT_FATAL, ME_ALL_BUT_FATAL),
-        F::SetFMUstate => both("fmi3SetFMUState", CS_ALL_BUT_FATAL, ME_ALL_BUT_FATAL),
-        F::FreeFMUstate => both("fmi3FreeFMUState", CS_ALL_BUT_FATAL, ME_ALL_BUT_FATAL),
-        F::SerializedFMUstateSize => both(
-            "fmi3SerializedFMUStateSize",
-            CS_ALL_BUT_FATAL,
-            ME_ALL_BUT_FATAL,
-        ),
-        F::SerializeFMUstate => both("fmi3SerializeFMUState", CS_ALL_BUT_FATAL, ME_ALL_BUT_FATAL),
-        F::DeSerializeFMUstate => both(
-            "fmi3DeserializeFMUState",
-            CS_ALL_BUT_FATAL,
-            ME_ALL_BUT_FATAL,
-        ),
+        F::SetClock => both("fmi3SetClock", EVENT, EVENT),
+        F::GetFMUstate => both("fmi3GetFMUState", CS_ANY, ME_ANY),
+        F::SetFMUstate => both("fmi3SetFMUState", CS_ANY, ME_ANY),
+        F::FreeFMUstate => both("fmi3FreeFMUState", CS_ANY, ME_ANY),
+        F::SerializedFMUstateSize => both("fmi3SerializedFMUStateSize", CS_ANY, ME_ANY),
+        F::SerializeFMUstate => both("fmi3SerializeFMUState", CS_ANY, ME_ANY),
+        F::DeSerializeFMUstate => both("fmi3DeserializeFMUState", CS_ANY, ME_ANY),
         // Initialization Mode is in the rows; the core refuses it with its reason
         F::GetDirectionalDerivative => both("fmi3GetDirectionalDerivative", CS_GET, ME_GET),
         F::GetAdjointDerivative => both("fmi3GetAdjointDerivative", CS_GET, ME_GET),
@@ -175,14 +173,14 @@ pub fn row(f: Function) -> (&'static str, States, States) {
             ME_ALL_BUT_FATAL,
         ),
         F::ActivateModelPartition => both("fmi3ActivateModelPartition", NONE, NONE),
-        F::GetIntervalDecimal => both("fmi3GetIntervalDecimal", CS_GET, ME_GET),
-        F::GetIntervalFraction => both("fmi3GetIntervalFraction", CS_GET, ME_GET),
-        F::GetShiftDecimal => both("fmi3GetShiftDecimal", CS_GET, ME_GET),
-        F::GetShiftFraction => both("fmi3GetShiftFraction", CS_GET, ME_GET),
-        F::SetIntervalDecimal => both("fmi3SetIntervalDecimal", CS_SET, ME_SET_DISCRETE),
-        F::SetIntervalFraction => both("fmi3SetIntervalFraction", CS_SET, ME_SET_DISCRETE),
-        F::SetShiftDecimal => both("fmi3SetShiftDecimal", CS_SET, ME_SET_DISCRETE),
-        F::SetShiftFraction => both("fmi3SetShiftFraction", CS_SET, ME_SET_DISCRETE),
+        F::GetIntervalDecimal => both("fmi3GetIntervalDecimal", INIT_EVENT, INIT_EVENT),
+        F::GetIntervalFraction => both("fmi3GetIntervalFraction", INIT_EVENT, INIT_EVENT),
+        F::GetShiftDecimal => both("fmi3GetShiftDecimal", INIT, INIT),
+        F::GetShiftFraction => both("fmi3GetShiftFraction", INIT, INIT),
+        F::SetIntervalDecimal => both("fmi3SetIntervalDecimal", INIT, INIT),
+        F::SetIntervalFraction => both("fmi3SetIntervalFraction", INIT, INIT),
+        F::SetShiftDecimal => both("fmi3SetShiftDecimal", INIT, INIT),
+        F::SetShiftFraction => both("fmi3SetShiftFraction", INIT, INIT),
         // FMI 2.0 only
         F::SetRealInputDerivatives
         | F::CancelStep
@@ -250,8 +248,8 @@ fn arg(a: &'static str) -> &'static str {
 }
 
 /// The states of each interface (a restored FMU state must be in one of them).
-pub const CS_STATES: [MachineState; 8] = [Inst, Init, Ev, Step, Disc, Term, Err_, Fat];
-pub const ME_STATES: [MachineState; 7] = [Inst, Init, Ev, Ctm, Term, Err_, Fat];
+pub const CS_STATES: [MachineState; 9] = [Inst, Cfg, Init, Ev, Step, Disc, Term, Err_, Fat];
+pub const ME_STATES: [MachineState; 8] = [Inst, Cfg, Init, Ev, Ctm, Term, Err_, Fat];
 
 fn states(i: Interface) -> &'static [MachineState] {
     match i {
