@@ -252,3 +252,32 @@ def test_gaussian_servo_loop_through_the_structural_grid_reproduces_servo_sim(fm
     # the constant basis (the default configuration) is another trajectory
     plain = simulate_fmu(path, stop_time=stop, output_interval=every, output=["z1"])
     assert np.abs(plain["z1"] - ref["z1"]).max() > 1e-3 * np.abs(ref["z1"]).max()
+
+
+@pytest.mark.parametrize("interface", ["CoSimulation", "ModelExchange"])
+@pytest.mark.parametrize("model", MODELS)
+def test_cli_simulates_the_default_experiment(fmu3_path, model, interface, tmp_path):
+    """`fmpy simulate` of every FMI 3.0 archive, both interfaces, its default experiment:
+    exit 0 and finite results; the loops keep their constraints to the end, the controller
+    alone (constant measurements) stops at its barrier with the reason."""
+    import subprocess
+    import sys
+    from pathlib import Path
+    fmpy = str(Path(sys.executable).with_name("fmpy"))
+    out = tmp_path / f"{model}.csv"
+    r = subprocess.run([fmpy, "simulate", fmu3_path(model), "--interface-type", interface,
+                        "--output-file", str(out)],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    data = np.genfromtxt(out, delimiter=",", names=True, dtype=None, encoding=None)
+    for name in data.dtype.names:
+        if data[name].dtype.kind == "f":
+            assert np.all(np.isfinite(data[name])), f"{model}: {name} not finite"
+    md = read_model_description(fmu3_path(model))
+    if model == "TvblfController":
+        assert data["time"][-1] < 1.0
+        assert "barrier crossed" in r.stdout + r.stderr
+    else:
+        assert data["time"][-1] == pytest.approx(float(md.defaultExperiment.stopTime))
+    if model in ("ServoLoop", "PaperExample"):
+        assert np.all(np.char.lower(data["constraints_ok"].astype(str)) == "true")
