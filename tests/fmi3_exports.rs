@@ -1408,3 +1408,70 @@ fn directional_derivatives_of_arrays() {
     }
     free(c3);
 }
+
+/// An FMU state carries the configuration: restoring an image of a 3 x 3 x 1 instance into
+/// an instance of the default grid gives it the 5 + 27 states and the nine-node weights,
+/// and both continue bit for bit; an image taken in Configuration Mode restores it.
+#[test]
+fn fmu_states_carry_the_structural_grid() {
+    let e = entry("ServoLoop");
+    let d = (e.describe)();
+    let log = Log3::default();
+    let a = instantiate_me(e, &log);
+    configure(a, &d, [3, 3, 1]);
+    initialize(a);
+    let b = instantiate_me(e, &log);
+    initialize(b);
+    let w1 = vr_of(&d, "weights.W1[1]");
+    // SAFETY: live instances; every array holds its count; states freed once.
+    unsafe {
+        let mut s: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(fmi3GetFMUState(a, &mut s), OK);
+        let mut size = 0;
+        assert_eq!(fmi3SerializedFMUStateSize(a, s, &mut size), OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(fmi3SerializeFMUState(a, s, bytes.as_mut_ptr(), size), OK);
+        let mut t: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(fmi3DeserializeFMUState(b, bytes.as_ptr(), size, &mut t), OK);
+        let mut n = 0;
+        assert_eq!(fmi3GetNumberOfContinuousStates(b, &mut n), OK);
+        assert_eq!(n, 8);
+        assert_eq!(fmi3SetFMUState(b, t), OK);
+        assert_eq!(fmi3GetNumberOfContinuousStates(b, &mut n), OK);
+        assert_eq!(n, 5 + 27, "the image brought the grid");
+        let (st, wa) = get_n(a, &[w1], 9);
+        assert_eq!(st, OK);
+        assert_eq!(get_n(b, &[w1], 9), (OK, wa));
+        let (mut da, mut db) = (vec![0.0; n], vec![1.0; n]);
+        assert_eq!(fmi3GetContinuousStateDerivatives(a, da.as_mut_ptr(), n), OK);
+        assert_eq!(fmi3GetContinuousStateDerivatives(b, db.as_mut_ptr(), n), OK);
+        assert_eq!(da, db);
+        assert_eq!(fmi3FreeFMUState(a, &mut s), OK);
+        assert_eq!(fmi3FreeFMUState(b, &mut t), OK);
+        // Configuration Mode: the image of a configured instance restores the mode and grid
+        let c = instantiate_cs(e, &log, false, false);
+        let g: Vec<u32> = ["net.grid1", "net.grid2", "net.grid3"]
+            .iter()
+            .map(|n| vr_of(&d, n))
+            .collect();
+        assert_eq!(fmi3EnterConfigurationMode(c), OK);
+        assert_eq!(set_u64(c, &g, &[2, 2, 2]), OK);
+        let mut s: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(fmi3GetFMUState(c, &mut s), OK);
+        assert_eq!(fmi3Reset(c), OK);
+        assert_eq!(fmi3SetFMUState(c, s), OK);
+        assert_eq!(
+            fmi3ExitConfigurationMode(c),
+            OK,
+            "back in Configuration Mode"
+        );
+        let mut u = [0u64; 3];
+        assert_eq!(fmi3GetUInt64(c, g.as_ptr(), 3, u.as_mut_ptr(), 3), OK);
+        assert_eq!(u, [2, 2, 2]);
+        assert_eq!(fmi3FreeFMUState(c, &mut s), OK);
+        free(c);
+    }
+    free(a);
+    free(b);
+    assert!(log.errors_since(0).is_empty(), "{:?}", log.all());
+}
