@@ -240,27 +240,43 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const fmi2String,
 ) -> fmi2Status {
     let f = Function::SetDebugLogging;
-    guarded!(c, f, |comp| {
-        // SAFETY: contract: `categories` holds `nCategories` pointers.
-        let cats = unsafe {
-            array_in(
-                &comp.instance,
-                f,
-                "categories",
-                categories,
-                "nCategories",
-                nCategories,
-            )
-        }?;
-        let names: Vec<Option<&[u8]>> = cats
-            .iter()
-            .map(|&p| {
-                // SAFETY: contract: each non-NULL entry is a NUL-terminated string.
-                (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_bytes())
-            })
-            .collect();
-        comp.instance.set_debug_logging(loggingOn != 0, &names)
+    // SAFETY: forwarded contract.
+    guarded!(c, f, |comp| unsafe {
+        set_debug_logging(comp, f, loggingOn != 0, nCategories, categories)
     })
+}
+
+/// The body of `fmi2SetDebugLogging` and `fmi3SetDebugLogging`: the category names (a NULL
+/// entry is reported by the core), then the core's [`Instance::set_debug_logging`].
+///
+/// # Safety
+/// `categories` holds `n` pointers, each NULL or a NUL-terminated string.
+pub(crate) unsafe fn set_debug_logging(
+    comp: &mut Component,
+    f: Function,
+    on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> Outcome {
+    // SAFETY: contract: `categories` holds `n` pointers.
+    let cats = unsafe {
+        array_in(
+            &comp.instance,
+            f,
+            "categories",
+            categories,
+            "nCategories",
+            n,
+        )
+    }?;
+    let names: Vec<Option<&[u8]>> = cats
+        .iter()
+        .map(|&p| {
+            // SAFETY: contract: each non-NULL entry is a NUL-terminated string.
+            (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_bytes())
+        })
+        .collect();
+    comp.instance.set_debug_logging(on, &names)
 }
 
 /// `fmi2Instantiate`: picks the model by GUID in [`crate::fmus::MODELS`].

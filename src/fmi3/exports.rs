@@ -21,7 +21,9 @@ use super::state::FMI3;
 use super::types::*;
 use crate::fmi2::args::{array_in, array_out, panic_message, pointer_out};
 use crate::fmi2::array_view::Expanded;
-use crate::fmi2::exports::{fmu_state, free_component, guard_version, Component};
+use crate::fmi2::exports::{
+    fmu_state, free_component, guard_version, set_debug_logging, Component,
+};
 use crate::fmi2::face::Version;
 use crate::fmi2::instance::{Instance, StepReport};
 use crate::fmi2::layer::Interface;
@@ -67,26 +69,9 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     categories: *const fmi3String,
 ) -> fmi3Status {
     let f = Function::SetDebugLogging;
-    guarded!(instance, f, |comp| {
-        // SAFETY: contract: `categories` holds `nCategories` pointers.
-        let cats = unsafe {
-            array_in(
-                &comp.instance,
-                f,
-                "categories",
-                categories,
-                "nCategories",
-                nCategories,
-            )
-        }?;
-        let names: Vec<Option<&[u8]>> = cats
-            .iter()
-            .map(|&p| {
-                // SAFETY: contract: each non-NULL entry is a NUL-terminated string.
-                (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_bytes())
-            })
-            .collect();
-        comp.instance.set_debug_logging(loggingOn != 0, &names)
+    // SAFETY: forwarded contract.
+    guarded!(instance, f, |comp| unsafe {
+        set_debug_logging(comp, f, loggingOn != 0, nCategories, categories)
     })
 }
 
