@@ -40,6 +40,9 @@ pub struct Instance {
     /// FMI 3.0 Co-Simulation: why the model stopped in a step that returned early (the
     /// next `fmi3UpdateDiscreteStates` asks to terminate).
     pub(crate) pending_stop: Option<String>,
+    /// Room for the full continuous-state vector (FMI 3.0 lists a part of it, see
+    /// [`super::array_view`]), allocated once here so that the ME calls allocate nothing.
+    pub(super) me_scratch: Vec<f64>,
 }
 
 /// The out-arguments of `fmi3DoStep`.
@@ -98,6 +101,7 @@ impl Instance {
                 matches!(model.variable(vr), Some((meta, VarType::Real)) if meta.causality == Causality::Output)
             })
             .collect();
+        let me_scratch = vec![0.0; model.me_sizes().0];
         Instance {
             model,
             guid,
@@ -109,6 +113,7 @@ impl Instance {
             event_mode_used: false,
             early_return_allowed: false,
             pending_stop: None,
+            me_scratch,
         }
     }
 

@@ -243,15 +243,23 @@ impl Instance {
                 this.model.me_set_states(x);
             } else {
                 // the listed states into the full vector (the others keep their values)
-                let mut full = [0.0; MAX_ME_STATES];
-                let full = &mut full[..n];
-                this.model.me_get_states(full);
-                seg.scatter(x, full);
-                this.model.me_set_states(full);
+                let mut full = this.full_states(n);
+                this.model.me_get_states(&mut full);
+                seg.scatter(x, &mut full);
+                this.model.me_set_states(&full);
+                this.me_scratch = full;
             }
             this.layer.dirty = true;
             Ok(Done::Ok)
         })
+    }
+
+    /// The scratch vector of the full state vector (`n` values; allocated at
+    /// instantiation, so nothing is allocated here). Put it back into `me_scratch` after use.
+    fn full_states(&mut self, n: usize) -> Vec<f64> {
+        let mut v = std::mem::take(&mut self.me_scratch);
+        v.resize(n, 0.0);
+        v
     }
 
     /// Name of listed continuous state `i` (for messages).
@@ -275,11 +283,11 @@ impl Instance {
             let r = if seg.is_all(n) {
                 this.model.me_derivatives(dx)
             } else {
-                let mut full = [0.0; MAX_ME_STATES];
-                let full = &mut full[..n];
-                this.model
-                    .me_derivatives(full)
-                    .map(|()| seg.gather(full, dx))
+                let mut full = this.full_states(n);
+                let r = this.model.me_derivatives(&mut full);
+                seg.gather(&full, dx);
+                this.me_scratch = full;
+                r
             };
             match r {
                 Ok(()) => Ok(Done::Ok),
@@ -309,10 +317,10 @@ impl Instance {
             if seg.is_all(n) {
                 this.model.me_get_states(x);
             } else {
-                let mut full = [0.0; MAX_ME_STATES];
-                let full = &mut full[..n];
-                this.model.me_get_states(full);
-                seg.gather(full, x);
+                let mut full = this.full_states(n);
+                this.model.me_get_states(&mut full);
+                seg.gather(&full, x);
+                this.me_scratch = full;
             }
             Ok(Done::Ok)
         })

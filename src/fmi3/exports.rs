@@ -1018,7 +1018,8 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
 
 /// One value-reference list of a derivative call: the list, the count of values its
 /// variables must hold, that count's argument name, and the room for its element rows.
-type ElementList<'a, 'e> = (&'a [u32], usize, &'static str, &'e mut Expanded);
+/// (Room only taken when the list names an array.)
+type ElementList<'a, 'e> = (&'a [u32], usize, &'static str, &'e mut Option<Expanded>);
 
 /// The unknowns and knowns of a derivative call as element rows (arrays expanded, each
 /// list's total size checked against its seed or sensitivity count).
@@ -1032,6 +1033,7 @@ fn elements2<'a>(
         if !inst.needs_expansion(vr) {
             return Ok(vr);
         }
+        let e = e.get_or_insert_with(Expanded::default);
         inst.call(f, |this| this.expand(f, vr, n, label, e))?;
         Ok(e.as_slice())
     };
@@ -1116,7 +1118,7 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
                 nSensitivity,
             )
         }?;
-        let (mut eu, mut ek) = (Expanded::default(), Expanded::default());
+        let (mut eu, mut ek) = (None, None);
         let (u, k) = elements2(
             &mut comp.instance,
             f,
@@ -1161,7 +1163,7 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
                 nSensitivity,
             )
         }?;
-        let (mut eu, mut ek) = (Expanded::default(), Expanded::default());
+        let (mut eu, mut ek) = (None, None);
         let (u, k) = elements2(
             &mut comp.instance,
             f,
