@@ -84,6 +84,18 @@ pub struct ArrayLayout {
     pub arrays: Vec<ArrayVar>,
 }
 
+impl ArrayLayout {
+    /// Whether `vr` lies within the rows the arrays cover (a quick test before the
+    /// searches of [`ArrayLayout::array`] and [`ArrayLayout::inner_element`]).
+    #[inline]
+    pub fn covers(&self, vr: u32) -> bool {
+        match (self.arrays.first(), self.arrays.last()) {
+            (Some(a), Some(b)) => vr >= a.vr && vr < b.vr + b.capacity,
+            _ => false,
+        }
+    }
+}
+
 /// The smallest and largest value of a structural parameter.
 pub const STRUCTURAL_RANGE: (i32, i32) = (1, i32::MAX);
 

@@ -89,7 +89,7 @@ impl Instance {
         !l.arrays.is_empty()
             && vr
                 .iter()
-                .any(|&r| l.array(r).is_some() || l.inner_element(r).is_some())
+                .any(|&r| l.covers(r) && (l.array(r).is_some() || l.inner_element(r).is_some()))
     }
 
     /// The element rows of `vr` (arrays replaced by their current elements) into `out`,
