@@ -39,7 +39,7 @@ pub struct Instance {
     pub(crate) early_return_allowed: bool,
     /// FMI 3.0 Co-Simulation: why the model stopped in a step that returned early (the
     /// next `fmi3UpdateDiscreteStates` asks to terminate).
-    pub(crate) pending_stop: Option<String>,
+    pub(crate) pending_stop: Option<ModelError>,
     /// Room for the full continuous-state vector (FMI 3.0 lists a part of it, see
     /// [`super::array_view`]), allocated once here so that the ME calls allocate nothing.
     pub(super) me_scratch: Vec<f64>,
@@ -604,7 +604,7 @@ impl Instance {
                                 now + h
                             ),
                         );
-                        this.pending_stop = Some(e.to_string());
+                        this.pending_stop = Some(e);
                         return Ok(Done::Ok);
                     }
                     report.terminate_simulation = true;
