@@ -70,7 +70,7 @@ def _members(fmu) -> dict:
     """The archive's members and contents, without the build time (the exporter stamps the
     last commit's time, which may differ between two builds of the same sources)."""
     with zipfile.ZipFile(fmu) as z:
-        return {n: re.sub(rb'generationDateTime="[^"]*"', b"", z.read(n)) for n in z.namelist()}
+        return {n: re.sub(rb'generationDateAndTime="[^"]*"', b"", z.read(n)) for n in z.namelist()}
 
 
 # ---------------------------------------------------------------------------------------
