@@ -377,14 +377,15 @@ pub struct ClosedLoop {
     coeffs: Option<CoeffsMemo>,
 }
 
-/// Whether two parameter sets are the same bits (so that their derived constants are the
-/// same, NaN included): one branch-free comparison instead of fourteen.
+/// Whether two parameter sets derive the same [`PlantCoeffs`]: the same bits in every
+/// field the constants are built from (so that they are the same, NaN included; `stroke`
+/// is not one of them), in one branch-free comparison instead of fourteen.
 #[inline(always)]
 fn same_params(a: &PlantParams, b: &PlantParams) -> bool {
     // exhaustive: a new parameter field does not compile until it is compared here
     let f = |p: &PlantParams| {
         let PlantParams {
-            variant: _,
+            variant,
             m,
             area,
             b,
@@ -397,34 +398,37 @@ fn same_params(a: &PlantParams, b: &PlantParams) -> bool {
             kf,
             u_max,
             tau_v,
-            stroke,
+            stroke: _, // read by check_state from the parameters, not by PlantCoeffs
             length_scale,
         } = *p;
         [
-            m,
-            area,
-            b,
-            bv,
-            ps,
-            pr,
-            v01,
-            v02,
-            cm,
-            kf,
-            u_max,
-            tau_v,
-            stroke,
-            length_scale,
+            m.to_bits(),
+            area.to_bits(),
+            b.to_bits(),
+            bv.to_bits(),
+            ps.to_bits(),
+            pr.to_bits(),
+            v01.to_bits(),
+            v02.to_bits(),
+            cm.to_bits(),
+            kf.to_bits(),
+            u_max.to_bits(),
+            tau_v.to_bits(),
+            length_scale.to_bits(),
+            variant as u64,
         ]
     };
     let (fa, fb) = (f(a), f(b));
-    // two lanes of bit differences (pairs of neighbouring fields: 16-byte loads), one test
+    // two lanes of bit differences (pairs of fields: 16-byte SSE2 operations), one test;
+    // `black_box` keeps the OR of the differences from being split back into one compare
+    // and branch per field
     let mut diff = [0u64; 2];
     for i in 0..fa.len() / 2 {
-        diff[0] |= fa[2 * i].to_bits() ^ fb[2 * i].to_bits();
-        diff[1] |= fa[2 * i + 1].to_bits() ^ fb[2 * i + 1].to_bits();
+        diff[0] |= fa[2 * i] ^ fb[2 * i];
+        diff[1] |= fa[2 * i + 1] ^ fb[2 * i + 1];
     }
-    ((diff[0] | diff[1]) == 0) & (a.variant == b.variant)
+    let diff = std::hint::black_box(diff);
+    (diff[0] | diff[1]) == 0
 }
 
 /// [`PlantCoeffs`] with the [`PlantParams`] they were derived from.
@@ -637,10 +641,9 @@ impl ClosedLoop {
             let k = self.coeffs_copy();
             self.checked_step(&k, h, t_end)?;
         }
-        Ok(self
-            .preset
+        self.preset
             .plant
-            .check_state(t_end, &self.state.x, &mut self.latch))
+            .check_state_result(t_end, &self.state.x, &mut self.latch)
     }
 
     /// The checked step: generic RK4 over [`Coupled`], then the W3 floor, the finiteness
@@ -990,6 +993,31 @@ mod tests {
                 assert_eq!(a.reference, b.reference);
             }
         }
+    }
+
+    /// The memo's comparison leaves out `stroke`, the only parameter the plant constants
+    /// are not built from; every other parameter changes them.
+    #[test]
+    fn plant_constants_do_not_depend_on_the_stroke() {
+        let p = presets::physical().plant;
+        let q = PlantParams { stroke: 0.37, ..p };
+        assert_eq!(p.coeffs(), q.coeffs());
+        assert!(!same_params(&p, &PlantParams { pr: 1.0, ..p }));
+        assert!(!same_params(
+            &p,
+            &PlantParams {
+                length_scale: 2.0,
+                ..p
+            }
+        ));
+        assert!(!same_params(
+            &p,
+            &PlantParams {
+                variant: crate::plant::PlantVariant::Lumped,
+                ..p
+            }
+        ));
+        assert!(same_params(&p, &q));
     }
 
     /// The plant constants are a memo: a parameter changed between steps (the preset is

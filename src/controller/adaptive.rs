@@ -420,9 +420,9 @@ impl ControllerParams {
     /// [`ControllerParams::fused_weight_stage`] for one node with the weights of the three
     /// networks in arrays (so that a caller can keep them in registers): `p` = phi_1 (1 for
     /// the constant basis), `base`, `tmp`, `acc` the networks' single weights. The same
-    /// operations in the same order. Returns false if some stage weight |W_i| exceeds 1e150
-    /// (or is not finite) or (last stage) a new weight is not finite before the W3 floor,
-    /// which covers every non-finite tau ([`fused_one`]).
+    /// operations in the same order. Returns false if some stage weight |W_1|, |W_2| exceeds
+    /// 1e150 (or is NaN) or (last stage) a new weight is not finite before the W3 floor,
+    /// which covers every non-finite tau and stage weight ([`fused_one`]).
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(crate) fn fused_weight_stage_one(
@@ -441,10 +441,11 @@ impl ControllerParams {
         let [a1, a2, a3] = acc;
         let (w1, v1) = fused_one(stage, 0, c, k, base[0], t1, a1);
         let (w2, v2) = fused_one(stage, 1, c, k, base[1], t2, a2);
-        let (w3, v3) = fused_one(stage, 2, c, k, base[2], t3, a3);
-        // one test for the three networks: the sum bounds every term (and is NaN or
-        // infinite if one is); tau is covered by the new weights' test (see fused_one)
-        ((w1 + w2) + w3 <= W_LIMIT) & v1 & v2 & v3
+        let (_, v3) = fused_one(stage, 2, c, k, base[2], t3, a3);
+        // one test for W1 and W2, whose squares the checked path's norm projection test
+        // forms (the sum bounds both terms); W3 has no projection, and a non-finite stage
+        // weight, like tau, makes the new weight non-finite (see fused_one)
+        (w1 + w2 <= W_LIMIT) & v1 & v2 & v3
     }
 
     /// The network estimates of one node with weights `w` (phi_1 = `p`): the values of

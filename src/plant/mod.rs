@@ -268,6 +268,17 @@ impl PlantParams {
         x: &PlantState,
         latch: &mut WarningLatch,
     ) -> Option<ModelWarning> {
+        if self.check_state_usual(x, latch) {
+            return None;
+        }
+        self.check_state_raised(t, x, latch)
+    }
+
+    /// The usual case of [`PlantParams::check_state`]: true (both latches re-armed, no
+    /// warning) when no condition holds; false (nothing changed) when the full check must
+    /// run.
+    #[inline(always)]
+    fn check_state_usual(&self, x: &PlantState, latch: &mut WarningLatch) -> bool {
         // the usual case first, without branches: no condition holds (the pressures inside
         // [Pr, Ps], NaN counting as inside as below, the volumes above their thresholds), so
         // both latches re-arm and there is no warning
@@ -292,9 +303,24 @@ impl PlantParams {
         if !(pressure | volume) {
             latch.pressure = false;
             latch.volume = false;
-            return None;
+            return true;
         }
-        self.check_state_raised(t, x, latch)
+        false
+    }
+
+    /// [`PlantParams::check_state`] as a step's result: `Ok(None)` is written directly in
+    /// the usual case (no copy of a warning-sized temporary), the same value otherwise.
+    #[inline(always)]
+    pub(crate) fn check_state_result<E>(
+        &self,
+        t: f64,
+        x: &PlantState,
+        latch: &mut WarningLatch,
+    ) -> Result<Option<ModelWarning>, E> {
+        if self.check_state_usual(x, latch) {
+            return Ok(None);
+        }
+        Ok(self.check_state_raised(t, x, latch))
     }
 
     /// [`PlantParams::check_state`] when a condition holds.
