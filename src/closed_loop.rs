@@ -238,9 +238,8 @@ impl Held<'_> {
             w,
         };
         // the new state's finiteness test covers the derivative's (see fused_step)
-        k.rhs_held_unchecked_finite(ts, x, self.valve, &inp, dx)
-            .ok()?;
-        let m = k.measure(x);
+        // (the measurement's PL finite, see rhs_held_measured)
+        let m = k.rhs_held_measured(ts, x, self.valve, &inp, dx).ok()?;
         let s3 = ControllerParams::stage_s3(ct, &m)?;
         let g = self.g.at(m.pl); // [M6] g with sgn(u) of the held command
         if !UNIT {

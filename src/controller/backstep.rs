@@ -223,17 +223,17 @@ impl Chain {
         Some(ch)
     }
 
-    /// s3 = z3/(k_a3^2 - z3^2) (3.3) of the chain at a stage from its time-only inputs, or
-    /// `None` exactly where [`Chain::unchecked`] with the same values gives `None` (its
+    /// s3 = z3/(k_a3^2 - z3^2) (3.3) of the chain at a stage from its time-only inputs and a
+    /// measurement whose PL is finite (the fused step's, `PlantCoeffs::rhs_held_measured`),
+    /// or `None` exactly where [`Chain::unchecked`] with the same values gives `None` (its
     /// t-only tests are `ct.valid`).
     #[inline(always)]
     pub(crate) fn stage_s3(ct: &ChainTime, m: &Measurement) -> Option<f64> {
         let ch = Self::core(ct, m);
         let [z1, z2, z3] = ch.z;
         let [ka1, ka2, ka3] = ct.ka;
-        // model.md 5, as in `unchecked`: PL finite, |z_i| < k_ai
-        let ok =
-            ct.valid & (m.pl * 0.0 == 0.0) & (z1.abs() < ka1) & (z2.abs() < ka2) & (z3.abs() < ka3);
+        // model.md 5, as in `unchecked`: |z_i| < k_ai (PL finite: the caller's)
+        let ok = ct.valid & (z1.abs() < ka1) & (z2.abs() < ka2) & (z3.abs() < ka3);
         if !ok {
             return None;
         }

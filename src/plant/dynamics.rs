@@ -247,7 +247,31 @@ impl PlantCoeffs {
             Some(v) => v,
             None => self.valve(x, inp.u),
         };
-        self.rhs_core::<f64, false>(t, x, &v, inp, dx)
+        self.rhs_core::<f64, false>(t, x, &v, inp, dx, &mut Measurement::default())
+    }
+
+    /// [`PlantCoeffs::rhs_held_unchecked_finite`] that also returns the measurement of `x`
+    /// (the values of [`PlantCoeffs::measure`], formed in the variant's branch of the
+    /// right-hand side) with its PL finite where that is not implied: StateSpace derives
+    /// PL from the states and tests it (`Err` otherwise); for TwoChamber and Lumped PL is
+    /// the state P1 - P2 or PL and enters v' ([M1]) with a constant factor, so a non-finite
+    /// PL makes the derivative, hence the caller's new state, non-finite.
+    #[inline(always)]
+    pub(crate) fn rhs_held_measured(
+        &self,
+        t: f64,
+        x: &PlantState,
+        held: Option<Valve>,
+        inp: &PlantInputs,
+        dx: &mut PlantState,
+    ) -> Result<Measurement, ModelError> {
+        let v = match held {
+            Some(v) => v,
+            None => self.valve(x, inp.u),
+        };
+        let mut m = Measurement::default();
+        self.rhs_core::<f64, false>(t, x, &v, inp, dx, &mut m)?;
+        Ok(m)
     }
 
     /// λ PL of the state-space form: PLs = (m X3 + b X2 + λ d)/A ([M1] solved for PL).
@@ -270,7 +294,7 @@ impl PlantCoeffs {
         dx: &mut SVector<T, 5>,
     ) -> Result<(), ModelError> {
         let v = self.valve(x, inp.u);
-        self.rhs_core::<T, true>(t, x, &v, inp, dx)
+        self.rhs_core::<T, true>(t, x, &v, inp, dx, &mut Measurement::default())
     }
 
     #[inline(always)]
@@ -281,6 +305,7 @@ impl PlantCoeffs {
         v: &Valve<T>,
         inp: &PlantInputs<T>,
         dx: &mut SVector<T, 5>,
+        meas: &mut Measurement<T>,
     ) -> Result<(), ModelError> {
         let Valve { opening, dxs, k } = *v;
         let c = T::c;
@@ -315,6 +340,9 @@ impl PlantCoeffs {
                 dx[1] = c(self.a_over_m) * pl - (c(self.b_over_m) * vel + c(self.inv_m) * inp.d);
                 dx[2] = c(self.bv) / v1 * (q1 - shared);
                 dx[3] = c(self.bv) / v2 * (shared - q2);
+                if !FINITE {
+                    *meas = self.measurement_si(x, pl); // measure's values
+                }
                 &NAMES_TWO_CHAMBER
             }
             PlantVariant::Lumped => {
@@ -330,6 +358,9 @@ impl PlantCoeffs {
                 dx[1] = c(self.a_over_m) * pl - (c(self.b_over_m) * vel + c(self.inv_m) * inp.d);
                 dx[2] = flow - losses;
                 dx[3] = c(0.0);
+                if !FINITE {
+                    *meas = self.measurement_si(x, pl); // measure's values
+                }
                 &NAMES_LUMPED
             }
             PlantVariant::StateSpace => {
@@ -344,6 +375,18 @@ impl PlantCoeffs {
                 dx[1] = x3;
                 dx[2] = inputs - (c(self.k_x2) * x2 + c(self.k_x3) * x3);
                 dx[3] = c(0.0);
+                if !FINITE {
+                    let m = self.measurement_ss(x); // measure's values
+                    if m.pl.v() * 0.0 != 0.0 {
+                        // PL from the states, not finite (model.md 5)
+                        return Err(ModelError::NonFinite {
+                            t,
+                            name: "PL",
+                            value: m.pl.v(),
+                        });
+                    }
+                    *meas = m;
+                }
                 &NAMES_STATE_SPACE
             }
         };
@@ -462,23 +505,36 @@ impl PlantCoeffs {
     /// Measurement; see [`PlantParams::measure`].
     #[inline(always)]
     pub fn measure<T: Real>(&self, x: &SVector<T, 5>) -> Measurement<T> {
-        let c = T::c;
         match self.variant {
             PlantVariant::TwoChamber | PlantVariant::Lumped => {
-                let pl = self.load_pressure_si(x);
-                Measurement {
-                    x1: x[0],
-                    x2: x[1],
-                    x3: c(self.a_over_m) * pl - c(self.b_over_m) * x[1],
-                    pl,
-                }
+                self.measurement_si(x, self.load_pressure_si(x))
             }
-            PlantVariant::StateSpace => Measurement {
-                x1: x[0],
-                x2: x[1],
-                x3: x[2],
-                pl: self.pl_scaled(x[1], x[2], c(0.0)) * c(self.inv_lam),
-            },
+            PlantVariant::StateSpace => self.measurement_ss(x),
+        }
+    }
+
+    /// The measurement of an SI state with load pressure `pl`: x3 = (A PL - b v)/m ([M1]
+    /// without the load).
+    #[inline(always)]
+    fn measurement_si<T: Real>(&self, x: &SVector<T, 5>, pl: T) -> Measurement<T> {
+        let c = T::c;
+        Measurement {
+            x1: x[0],
+            x2: x[1],
+            x3: c(self.a_over_m) * pl - c(self.b_over_m) * x[1],
+            pl,
+        }
+    }
+
+    /// The measurement of a state-space state: PL = PLs/λ with d = 0.
+    #[inline(always)]
+    fn measurement_ss<T: Real>(&self, x: &SVector<T, 5>) -> Measurement<T> {
+        let c = T::c;
+        Measurement {
+            x1: x[0],
+            x2: x[1],
+            x3: x[2],
+            pl: self.pl_scaled(x[1], x[2], c(0.0)) * c(self.inv_lam),
         }
     }
 }
