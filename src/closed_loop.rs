@@ -89,6 +89,16 @@ impl TimeSample {
         self.full = false;
     }
 
+    /// [`TimeSample::set`] with the phases at t computed in place (no copy through a
+    /// temporary).
+    #[inline(always)]
+    fn set_at(&mut self, t: f64, p: &Preset) {
+        self.ph = p.controller.phases(t);
+        self.t = t;
+        self.w = p.w_amp * (self.ph.s1 + 2.0); // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
+        self.full = false;
+    }
+
     /// The reference and constraints from the phases, if not yet computed.
     #[inline]
     fn fill(&mut self, p: &Preset) {
@@ -140,9 +150,24 @@ impl TimeCache {
     /// Inserts the phases at t (and w(t)) into the older slot and returns its index.
     #[inline]
     fn insert(&mut self, t: f64, ph: Phases, p: &Preset) -> usize {
+        let k = self.take_slot();
+        self.slots[k].set(t, ph, p);
+        k
+    }
+
+    /// [`TimeCache::insert`] of the phases at t, computed in the slot.
+    #[inline(always)]
+    fn insert_at(&mut self, t: f64, p: &Preset) -> usize {
+        let k = self.take_slot();
+        self.slots[k].set_at(t, p);
+        k
+    }
+
+    /// The older slot's index, marked valid and the newer one (its sample is set next).
+    #[inline(always)]
+    fn take_slot(&mut self) -> usize {
         // `& 1`: a deserialized state cannot point outside the two slots
         let k = self.next & 1;
-        self.slots[k].set(t, ph, p);
         self.valid[k] = true;
         self.next = 1 - k;
         k
@@ -153,7 +178,7 @@ impl TimeCache {
     fn get_phases(&mut self, t: f64, p: &Preset) -> usize {
         match self.find(t) {
             Some(k) => k,
-            None => self.insert(t, p.controller.phases(t), p),
+            None => self.insert_at(t, p),
         }
     }
 
@@ -863,12 +888,13 @@ impl ClosedLoop {
         } else {
             &phi.as_slice()[..n]
         };
-        let (f, n_w) = if ONE {
-            (ctl.f_hat_one(phi_s[0], &aw), 1)
+        // (the weights' node count is n, the configuration's: tested before the first stage)
+        let f = if ONE {
+            ctl.f_hat_one(phi_s[0], &aw)
         } else {
-            (ctl.f_hat_from_phi(phi_s, &acc.w), acc.w.n)
+            ctl.f_hat_from_phi(phi_s, &acc.w)
         };
-        if !ctl.evaluate_fast(&lt, &m, n_w, f, out) {
+        if !ctl.evaluate_fast(&lt, &m, f, out) {
             return false;
         }
         base.x = ax;

@@ -685,24 +685,24 @@ impl ControllerParams {
     /// [`ControllerParams::evaluate_with_f_hat`] for the closed loop's fused step, from the
     /// law's time-only inputs `lt` ([`ControllerParams::law_time_from`] the phases at t:
     /// the values `evaluate_with_f_hat` reads from the reference and constraints at t): the
-    /// same values in the same order, with every check (barriers, finiteness, node count,
-    /// the sign of the denominator) folded into one test at the end. Writes `out` and
+    /// same values in the same order, with every check (barriers, finiteness, the sign of
+    /// the denominator) folded into one test at the end. Writes `out` and
     /// returns true exactly when `evaluate_with_f_hat` would succeed with the same `out`;
     /// otherwise leaves `out` unchanged and returns false (the caller then takes the checked
-    /// path, which reports the error). `n_w` is the weights' node count.
+    /// path, which reports the error). The node count is the caller's: the fused step runs
+    /// only with weights of the configuration's node count n, 1 <= n <= MAX_NODES (tested
+    /// before its first stage), the node test of `evaluate_with_f_hat`.
     #[inline(always)]
     pub(crate) fn evaluate_fast(
         &self,
         lt: &LawTime,
         m: &Measurement,
-        n_w: usize,
         f: [f64; 3],
         out: &mut ControlOutput,
     ) -> bool {
         let ct = &lt.ct;
         let ch = Chain::core(ct, m);
         let tl = ch.tail(&lt.tt, m);
-        let n = self.net.nodes();
         let [z1, z2, z3] = ch.z;
         let [ka1, ka2, ka3] = ct.ka;
         let numerator = Self::numerator(lt.beta3, &ch, &tl, &f, m.x2);
@@ -712,8 +712,7 @@ impl ControllerParams {
         let u_unsat = numerator / den; // [M13] u = N/(W3^T Phi3 g)
                                        // model.md 5: the chain's tests as in `Chain::unchecked` (its t-only tests are
                                        // `ct.valid`; PL finite, |z_i| < k_ai), f_hat, N and u finite (v 0 is 0 exactly for
-                                       // finite v, NaN otherwise), den > 0 (false for NaN), the node count that of the
-                                       // configuration
+                                       // finite v, NaN otherwise), den > 0 (false for NaN)
         let zero = |v: f64| v * 0.0;
         let ok = ct.valid
             & (z1.abs() < ka1)
@@ -724,10 +723,7 @@ impl ControllerParams {
                 + zero(numerator)
                 + zero(u_unsat)
                 == 0.0)
-            & (den > 0.0)
-            & (n != 0)
-            & (n <= MAX_NODES)
-            & (n_w == n);
+            & (den > 0.0);
         if !ok {
             return false;
         }
