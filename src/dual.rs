@@ -48,6 +48,16 @@ pub trait Real:
     fn max_c(self, c: f64) -> Self;
     /// max(self, o) with `f64::max`'s value; the tangent of the branch taken.
     fn max(self, o: Self) -> Self;
+    /// The zero-drop root of [M2]: 0 (a constant) for a negative value, else sqrt; NaN
+    /// stays NaN ([`crate::plant::valve::root_drop`]).
+    #[inline(always)]
+    fn root_drop(self) -> Self {
+        if self.v() < 0.0 {
+            Self::c(0.0)
+        } else {
+            self.sqrt()
+        }
+    }
 }
 
 /// Symmetric saturation |u| <= u_max (model.md 1.2), NaN passing through; `u_max = +inf`
@@ -99,6 +109,13 @@ impl Real for f64 {
     #[inline(always)]
     fn max(self, o: f64) -> f64 {
         f64::max(self, o)
+    }
+    /// The same values as the default: sqrt(+0) = +0 for a negative value, and -0, NaN and
+    /// the rest pass the select unchanged (one SSE2 `maxsd` of 0 and the value, instead of
+    /// a compare and a mask after the root).
+    #[inline(always)]
+    fn root_drop(self) -> f64 {
+        f64::sqrt(if 0.0 > self { 0.0 } else { self })
     }
 }
 

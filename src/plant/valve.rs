@@ -17,11 +17,7 @@ pub use crate::dual::saturate;
 /// dual numbers the same code gives exact directional derivatives.)
 #[inline]
 pub fn root_drop<T: Real>(dp: T) -> T {
-    if dp.v() < 0.0 {
-        T::c(0.0)
-    } else {
-        dp.sqrt()
-    }
+    dp.root_drop() // (f64: one select before the root, the same values)
 }
 
 /// [M2]: flows of the four-edge valve at opening `u` (spool position in command units,
@@ -73,6 +69,37 @@ mod tests {
 
     const KF: f64 = 1.2e-8;
     const PS: f64 = 7e6;
+
+    /// The f64 zero-drop root (a select before the root) is the rule's value bit for bit:
+    /// signed zeros, negative values, subnormals and infinities (and NaN stays NaN).
+    #[test]
+    fn f64_root_drop_is_the_zero_drop_rule() {
+        let rule = |dp: f64| if dp < 0.0 { 0.0 } else { dp.sqrt() };
+        for dp in [
+            0.0,
+            -0.0,
+            -1e-300,
+            -5e-324,
+            5e-324,
+            1e-310,
+            -1.0,
+            2.0,
+            3.5e6,
+            -7e6,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ] {
+            let (a, b) = (root_drop(dp), rule(dp));
+            if b.is_nan() {
+                assert!(a.is_nan(), "{dp:e}");
+            } else {
+                assert_eq!(a.to_bits(), b.to_bits(), "{dp:e}");
+            }
+        }
+    }
 
     #[test]
     fn saturation_clips_and_keeps_nan() {
