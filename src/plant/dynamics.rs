@@ -590,6 +590,13 @@ mod tests {
                     "{:?} u {u}",
                     p.variant
                 );
+                // with the measurement: the same derivative, measure's values
+                let mut c = PlantState::zeros();
+                let m = k
+                    .rhs_held_measured(0.1, &x, k.held_valve(u), &inp, &mut c)
+                    .unwrap();
+                assert_eq!(a.map(f64::to_bits), c.map(f64::to_bits));
+                assert_eq!(format!("{m:?}"), format!("{:?}", k.measure(&x)));
             }
         }
     }
