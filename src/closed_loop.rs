@@ -89,6 +89,16 @@ impl TimeSample {
         self.full = false;
     }
 
+    /// [`TimeSample::set`] with the phases at t computed in place (no copy through a
+    /// temporary).
+    #[inline(always)]
+    fn set_at(&mut self, t: f64, p: &Preset) {
+        self.ph = p.controller.phases(t);
+        self.t = t;
+        self.w = p.w_amp * (self.ph.s1 + 2.0); // model.md 4.1/4.2: w(t) = w_amp (sin t + 2)
+        self.full = false;
+    }
+
     /// The reference and constraints from the phases, if not yet computed.
     #[inline]
     fn fill(&mut self, p: &Preset) {
@@ -140,9 +150,24 @@ impl TimeCache {
     /// Inserts the phases at t (and w(t)) into the older slot and returns its index.
     #[inline]
     fn insert(&mut self, t: f64, ph: Phases, p: &Preset) -> usize {
+        let k = self.take_slot();
+        self.slots[k].set(t, ph, p);
+        k
+    }
+
+    /// [`TimeCache::insert`] of the phases at t, computed in the slot.
+    #[inline(always)]
+    fn insert_at(&mut self, t: f64, p: &Preset) -> usize {
+        let k = self.take_slot();
+        self.slots[k].set_at(t, p);
+        k
+    }
+
+    /// The older slot's index, marked valid and the newer one (its sample is set next).
+    #[inline(always)]
+    fn take_slot(&mut self) -> usize {
         // `& 1`: a deserialized state cannot point outside the two slots
         let k = self.next & 1;
-        self.slots[k].set(t, ph, p);
         self.valid[k] = true;
         self.next = 1 - k;
         k
@@ -153,7 +178,7 @@ impl TimeCache {
     fn get_phases(&mut self, t: f64, p: &Preset) -> usize {
         match self.find(t) {
             Some(k) => k,
-            None => self.insert(t, p.controller.phases(t), p),
+            None => self.insert_at(t, p),
         }
     }
 
@@ -238,9 +263,8 @@ impl Held<'_> {
             w,
         };
         // the new state's finiteness test covers the derivative's (see fused_step)
-        k.rhs_held_unchecked_finite(ts, x, self.valve, &inp, dx)
-            .ok()?;
-        let m = k.measure(x);
+        // (the measurement's PL finite, see rhs_held_measured)
+        let m = k.rhs_held_measured(ts, x, self.valve, &inp, dx).ok()?;
         let s3 = ControllerParams::stage_s3(ct, &m)?;
         let g = self.g.at(m.pl); // [M6] g with sgn(u) of the held command
         if !UNIT {
@@ -377,14 +401,15 @@ pub struct ClosedLoop {
     coeffs: Option<CoeffsMemo>,
 }
 
-/// Whether two parameter sets are the same bits (so that their derived constants are the
-/// same, NaN included): one branch-free comparison instead of fourteen.
+/// Whether two parameter sets derive the same [`PlantCoeffs`]: the same bits in every
+/// field the constants are built from (so that they are the same, NaN included; `stroke`
+/// is not one of them), in one branch-free comparison instead of fourteen.
 #[inline(always)]
 fn same_params(a: &PlantParams, b: &PlantParams) -> bool {
     // exhaustive: a new parameter field does not compile until it is compared here
     let f = |p: &PlantParams| {
         let PlantParams {
-            variant: _,
+            variant,
             m,
             area,
             b,
@@ -397,34 +422,37 @@ fn same_params(a: &PlantParams, b: &PlantParams) -> bool {
             kf,
             u_max,
             tau_v,
-            stroke,
+            stroke: _, // read by check_state from the parameters, not by PlantCoeffs
             length_scale,
         } = *p;
         [
-            m,
-            area,
-            b,
-            bv,
-            ps,
-            pr,
-            v01,
-            v02,
-            cm,
-            kf,
-            u_max,
-            tau_v,
-            stroke,
-            length_scale,
+            m.to_bits(),
+            area.to_bits(),
+            b.to_bits(),
+            bv.to_bits(),
+            ps.to_bits(),
+            pr.to_bits(),
+            v01.to_bits(),
+            v02.to_bits(),
+            cm.to_bits(),
+            kf.to_bits(),
+            u_max.to_bits(),
+            tau_v.to_bits(),
+            length_scale.to_bits(),
+            variant as u64,
         ]
     };
     let (fa, fb) = (f(a), f(b));
-    // two lanes of bit differences (pairs of neighbouring fields: 16-byte loads), one test
+    // two lanes of bit differences (pairs of fields: 16-byte SSE2 operations), one test;
+    // `black_box` keeps the OR of the differences from being split back into one compare
+    // and branch per field
     let mut diff = [0u64; 2];
     for i in 0..fa.len() / 2 {
-        diff[0] |= fa[2 * i].to_bits() ^ fb[2 * i].to_bits();
-        diff[1] |= fa[2 * i + 1].to_bits() ^ fb[2 * i + 1].to_bits();
+        diff[0] |= fa[2 * i] ^ fb[2 * i];
+        diff[1] |= fa[2 * i + 1] ^ fb[2 * i + 1];
     }
-    ((diff[0] | diff[1]) == 0) & (a.variant == b.variant)
+    let diff = std::hint::black_box(diff);
+    (diff[0] | diff[1]) == 0
 }
 
 /// [`PlantCoeffs`] with the [`PlantParams`] they were derived from.
@@ -637,10 +665,9 @@ impl ClosedLoop {
             let k = self.coeffs_copy();
             self.checked_step(&k, h, t_end)?;
         }
-        Ok(self
-            .preset
+        self.preset
             .plant
-            .check_state(t_end, &self.state.x, &mut self.latch))
+            .check_state_result(t_end, &self.state.x, &mut self.latch)
     }
 
     /// The checked step: generic RK4 over [`Coupled`], then the W3 floor, the finiteness
@@ -861,12 +888,13 @@ impl ClosedLoop {
         } else {
             &phi.as_slice()[..n]
         };
-        let (f, n_w) = if ONE {
-            (ctl.f_hat_one(phi_s[0], &aw), 1)
+        // (the weights' node count is n, the configuration's: tested before the first stage)
+        let f = if ONE {
+            ctl.f_hat_one(phi_s[0], &aw)
         } else {
-            (ctl.f_hat_from_phi(phi_s, &acc.w), acc.w.n)
+            ctl.f_hat_from_phi(phi_s, &acc.w)
         };
-        if !ctl.evaluate_fast(&lt, &m, n_w, f, out) {
+        if !ctl.evaluate_fast(&lt, &m, f, out) {
             return false;
         }
         base.x = ax;
@@ -990,6 +1018,31 @@ mod tests {
                 assert_eq!(a.reference, b.reference);
             }
         }
+    }
+
+    /// The memo's comparison leaves out `stroke`, the only parameter the plant constants
+    /// are not built from; every other parameter changes them.
+    #[test]
+    fn plant_constants_do_not_depend_on_the_stroke() {
+        let p = presets::physical().plant;
+        let q = PlantParams { stroke: 0.37, ..p };
+        assert_eq!(p.coeffs(), q.coeffs());
+        assert!(!same_params(&p, &PlantParams { pr: 1.0, ..p }));
+        assert!(!same_params(
+            &p,
+            &PlantParams {
+                length_scale: 2.0,
+                ..p
+            }
+        ));
+        assert!(!same_params(
+            &p,
+            &PlantParams {
+                variant: crate::plant::PlantVariant::Lumped,
+                ..p
+            }
+        ));
+        assert!(same_params(&p, &q));
     }
 
     /// The plant constants are a memo: a parameter changed between steps (the preset is
