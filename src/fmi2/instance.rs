@@ -292,6 +292,18 @@ impl Instance {
         r
     }
 
+    /// `maxOutputDerivativeOrder = 0`: the error, in any state.
+    fn unsupported_order(&mut self, f: Function) -> Outcome {
+        let r = Err(self.error(
+            f,
+            format_args!(
+                "not supported by this FMU (maxOutputDerivativeOrder is 0 in modelDescription.xml)"
+            ),
+        ));
+        self.settle(&r);
+        r
+    }
+
     /// A function this FMU refuses in every state, with the reason (FMI 3.0: configuration
     /// mode without structural parameters, clocks, ...): Error.
     pub fn refuse(&mut self, f: Function, why: &str) -> Outcome {
@@ -1370,7 +1382,13 @@ impl Instance {
     ) -> Outcome {
         let f = Function::GetRealOutputDerivatives;
         let (_, max) = self.model.derivative_orders();
+        if max == 0 && self.face.version == Version::Fmi2 {
+            // FMI 2.0: a capability not offered is refused in every state
+            return self.unsupported_order(f);
+        }
         self.call(f, |this| {
+            // FMI 3.0: the state table first (fmi3GetOutputDerivatives is a Co-Simulation
+            // function of Step Mode), then the capability
             if max == 0 {
                 return Err(this.error(
                     f,

@@ -288,9 +288,10 @@ mod tests {
             assert_eq!(cs(F::Reset, s), s != Fat, "{s}");
             assert!(cs(F::FreeInstance, s));
             assert!(!cs(F::SetContinuousStates, s));
+            // Configuration Mode: Set is legal, the core's structural rule decides per variable
             assert_eq!(
                 cs(F::SetReal, s),
-                phase(Interface::CoSimulation, s).is_some(),
+                phase(Interface::CoSimulation, s).is_some() || s == Cfg,
                 "{s}"
             );
         }
@@ -302,7 +303,7 @@ mod tests {
             assert!(!me(F::DoStep, s));
             assert_eq!(
                 me(F::SetReal, s),
-                phase(Interface::ModelExchange, s).is_some(),
+                phase(Interface::ModelExchange, s).is_some() || s == Cfg,
                 "{s}"
             );
         }
