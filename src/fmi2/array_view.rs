@@ -188,21 +188,22 @@ impl Instance {
     /// parameter (the only UInt64 variables).
     fn not_uint64(&self, f: Function, i: usize, r: u32) -> super::outcome::Failure {
         let l = self.layout();
-        let what = match (self.model.variable(r), self.trailing_name(r)) {
-            _ if l.array(r).is_some() => {
-                format!("{} is a Float64 array", l.array(r).map_or("?", |a| a.name))
+        let what = if let Some(a) = l.array(r) {
+            format!("{} is a Float64 array", a.name)
+        } else if let Some((a, k)) = l.inner_element(r) {
+            format!(
+                "it is the row of element {} of the array {}, not a variable",
+                k + 1,
+                a.name
+            )
+        } else {
+            match (self.model.variable(r), self.trailing_name(r)) {
+                (Some((m, t)), _) => {
+                    format!("{} is a {} variable", m.name, self.type_name_of(r, t))
+                }
+                (None, Some(name)) => format!("{name} is a Float64 variable"),
+                (None, None) => "no variable has it".to_owned(),
             }
-            _ if l.inner_element(r).is_some() => {
-                let (a, k) = l.inner_element(r).unwrap_or((&l.arrays[0], 0));
-                format!(
-                    "it is the row of element {} of the array {}, not a variable",
-                    k + 1,
-                    a.name
-                )
-            }
-            (Some((m, t)), _) => format!("{} is a {} variable", m.name, self.type_name_of(r, t)),
-            (None, Some(name)) => format!("{name} is a Float64 variable"),
-            (None, None) => "no variable has it".to_owned(),
         };
         let names: Vec<&str> = l
             .structural
