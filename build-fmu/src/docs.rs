@@ -291,6 +291,7 @@ fn model_exchange_section(desc: &FmuDescriptor, fmi: FmiVersion, h: &mut String)
             tv.first_event_indicator + tv.event_indicators.saturating_sub(1),
             api.get_real,
         );
+        h.push_str(&arrays_html(desc));
     }
     let _ = write!(
         h,
@@ -312,6 +313,58 @@ pub const MODEL_MD: &str = include_str!("../../docs/model.md");
 
 /// `documentation/model.html`: model.md as a self-contained page (headings as headings,
 /// everything else as preformatted text, so that the equations keep their layout).
+/// FMI 3.0: the arrays of the model's array view and the structural parameters that size
+/// them (nothing for a model without arrays).
+fn arrays_html(desc: &FmuDescriptor) -> String {
+    use servo_fmu::arrays::Extent;
+    let l = &desc.arrays;
+    if l.arrays.is_empty() {
+        return String::new();
+    }
+    let e = escape_html;
+    let name = |vr: u32| {
+        desc.variables
+            .iter()
+            .find(|v| v.vr == vr)
+            .map_or("?", |v| v.meta.name)
+    };
+    let grid: Vec<&str> = l.structural.iter().map(|&v| name(v)).collect();
+    let mut h = String::new();
+    let _ = write!(
+        h,
+        "<h3>Arrays and structural parameters (FMI 3.0)</h3>\n<p>The structural parameters \
+         <code>{}</code> (<code>UInt64</code>, settable in Configuration Mode only: \
+         <code>fmi3EnterConfigurationMode</code> from Instantiated, \
+         <code>fmi3ExitConfigurationMode</code> checks that each array fits) size the weight \
+         arrays; the Model Exchange state vector holds the listed states only (the plant's, \
+         then 3 x nodes weights). Where the table above numbers scalars, FMI 3.0 has one \
+         array at the value reference of element 1 (arrays are transferred in row-major \
+         order; the other elements' value references are not variables in FMI 3.0):</p>\n\
+         <table>\n<thead><tr><th>Array</th><th>Value reference</th><th>Shape</th>\
+         <th>Elements (the table's rows)</th><th>Description</th></tr></thead>\n<tbody>\n",
+        e(&grid.join(", "))
+    );
+    for a in &l.arrays {
+        let shape = match a.extent {
+            Extent::Fixed(n) => format!("[{n}]"),
+            Extent::Structural(d) => d.iter().map(|&v| format!("[{}]", name(v))).collect(),
+        };
+        let _ = writeln!(
+            h,
+            "<tr><td class=\"mono\">{}</td><td class=\"num\">{}</td><td class=\"mono\">{}</td>\
+             <td class=\"mono\">{} .. {}</td><td>{}</td></tr>",
+            e(a.name),
+            a.vr,
+            e(&shape),
+            e(name(a.vr)),
+            e(name(a.vr + a.capacity - 1)),
+            e(a.description)
+        );
+    }
+    h.push_str("</tbody>\n</table>\n");
+    h
+}
+
 pub fn model_html() -> String {
     let mut h = String::new();
     let _ = write!(

@@ -789,3 +789,30 @@ fn fmi3_array_rules() {
     d.arrays.arrays.remove(dw1);
     assert_rejected(&d, &["not the same element"]);
 }
+
+/// The FMI 3.0 documentation page lists the arrays (shape, value reference, the table rows
+/// they group) and the structural parameters; the 2.0 page and a model without arrays do not.
+#[test]
+fn the_fmi3_documentation_lists_the_arrays() {
+    use build_fmu::docs::index_html_for;
+    use build_fmu::package::FmiVersion;
+    for e in MODELS {
+        let desc = (e.describe)();
+        let v3 = index_html_for(&desc, FmiVersion::V3);
+        let v2 = index_html_for(&desc, FmiVersion::V2);
+        assert!(
+            !v2.contains("Arrays and structural parameters"),
+            "{}",
+            e.model_identifier
+        );
+        if desc.arrays.arrays.is_empty() {
+            assert!(!v3.contains("Arrays and structural parameters"));
+            continue;
+        }
+        assert!(v3.contains("Arrays and structural parameters (FMI 3.0)"));
+        assert!(v3.contains("<code>net.grid1, net.grid2, net.grid3</code>"));
+        assert!(v3.contains("[net.grid1][net.grid2][net.grid3]"));
+        assert!(v3.contains("weights.W1[1] .. weights.W1[256]"));
+        assert!(v3.contains("gain.gamma1 .. gain.gamma3"));
+    }
+}
