@@ -366,3 +366,28 @@ impl Instance {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Expanded;
+
+    /// The element list spills from the stack to the heap past its capacity, in order.
+    #[test]
+    fn expanded_keeps_order_across_the_spill() {
+        for n in [
+            0,
+            1,
+            Expanded::STACK - 1,
+            Expanded::STACK,
+            Expanded::STACK + 1,
+            3000,
+        ] {
+            let mut e = Expanded::default();
+            for k in 0..n as u32 {
+                e.push(k * 3);
+            }
+            let want: Vec<u32> = (0..n as u32).map(|k| k * 3).collect();
+            assert_eq!(e.as_slice(), &want[..], "{n}");
+        }
+    }
+}

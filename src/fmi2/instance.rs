@@ -22,6 +22,12 @@ use crate::model::{MeKind, ModelError, ModelWarning, StepResult};
 use crate::variables::{check_range, Causality, VarMeta, VarType};
 use std::fmt;
 
+/// An FMI Boolean in memory: FMI 2.0's `fmi2Boolean` (C int) or FMI 3.0's `fmi3Boolean`
+/// (C bool, one byte). Any nonzero value reads as true; true is written as 1.
+pub trait FmiBoolean: Copy + Default + PartialEq + From<bool> + fmt::Display {}
+impl FmiBoolean for types::fmi2Boolean {}
+impl FmiBoolean for u8 {}
+
 /// One FMU instance.
 pub struct Instance {
     pub(super) model: Box<dyn DynModel>,
@@ -903,14 +909,16 @@ impl Instance {
     }
 
     /// Booleans as `fmi2Boolean` (C int: 1 / 0).
-    pub fn get_boolean(&mut self, vr: &[u32], out: &mut [types::fmi2Boolean]) -> Outcome {
+    /// (`B`: FMI 2.0's `fmi2Boolean`, a C int, or FMI 3.0's `fmi3Boolean`, a C bool: true
+    /// is written as 1, false as 0.)
+    pub fn get_boolean<B: FmiBoolean>(&mut self, vr: &[u32], out: &mut [B]) -> Outcome {
         let f = Function::GetBoolean;
         self.call(f, |this| {
             this.lengths(f, vr.len(), out.len())?;
             let status = this.refresh(f)?;
             for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
                 match this.model.get_boolean(r) {
-                    Ok(v) => *o = if v { types::fmi2True } else { types::fmi2False },
+                    Ok(v) => *o = B::from(v),
                     Err(e) => return Err(this.access_error(f, i, r, VarType::Boolean, e)),
                 }
             }
@@ -1444,14 +1452,14 @@ impl Instance {
     }
 
     /// Booleans as `fmi2Boolean`: any nonzero value is true.
-    pub fn set_boolean(&mut self, vr: &[u32], values: &[types::fmi2Boolean]) -> Outcome {
+    pub fn set_boolean<B: FmiBoolean>(&mut self, vr: &[u32], values: &[B]) -> Outcome {
         self.set_values(
             Function::SetBoolean,
             VarType::Boolean,
             vr,
             values,
             |_| None,
-            |m, r, v| m.set_boolean(r, v != 0),
+            |m, r, v: B| m.set_boolean(r, v != B::default()),
         )
     }
 

@@ -562,14 +562,7 @@ get_values!(
 get_values!(
     /// `fmi3GetBoolean` (C `bool` values).
     fmi3GetBoolean, GetBoolean, fmi3Boolean, |inst, vr, out| {
-        with_elements(inst, Function::GetBoolean, vr, out.len(), None, |i, e| {
-            let mut ints = vec![0; out.len()];
-            let status = i.get_boolean(e, &mut ints)?;
-            for (o, v) in out.iter_mut().zip(ints) {
-                put(o, v != 0);
-            }
-            Ok(status)
-        })
+        with_elements(inst, Function::GetBoolean, vr, out.len(), None, |i, e| i.get_boolean(e, out))
     }
 );
 get_values!(
@@ -591,10 +584,7 @@ set_values!(
 set_values!(
     /// `fmi3SetBoolean` (any nonzero byte is true).
     fmi3SetBoolean, SetBoolean, fmi3Boolean, |inst, vr, values| {
-        with_elements(inst, Function::SetBoolean, vr, values.len(), None, |i, e| {
-            let ints: Vec<i32> = values.iter().map(|&b| i32::from(b != 0)).collect();
-            i.set_boolean(e, &ints)
-        })
+        with_elements(inst, Function::SetBoolean, vr, values.len(), None, |i, e| i.set_boolean(e, values))
     }
 );
 set_values!(
