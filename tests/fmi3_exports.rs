@@ -1015,12 +1015,15 @@ fn get_n(c: fmi3Instance, vr: &[u32], n: usize) -> (fmi3Status, Vec<f64>) {
     (s, v)
 }
 
+/// The value references of the structural parameters net.grid1..3 (the model layer's).
+fn grid_vrs(d: &FmuDescriptor) -> Vec<u32> {
+    assert_eq!(d.arrays.structural.len(), 3, "{}", d.info.model_identifier);
+    d.arrays.structural.clone()
+}
+
 /// The grid through Configuration Mode: (g1, g2, g3), then the Gaussian basis on.
 fn configure(c: fmi3Instance, d: &FmuDescriptor, grid: [u64; 3]) {
-    let g: Vec<u32> = ["net.grid1", "net.grid2", "net.grid3"]
-        .iter()
-        .map(|n| vr_of(d, n))
-        .collect();
+    let g = grid_vrs(d);
     // SAFETY: live instance.
     unsafe {
         assert_eq!(fmi3EnterConfigurationMode(c), OK);
@@ -1042,10 +1045,7 @@ fn configure(c: fmi3Instance, d: &FmuDescriptor, grid: [u64; 3]) {
 fn structural_parameters_at_their_edges() {
     let e = entry("ServoLoop");
     let d = (e.describe)();
-    let g: Vec<u32> = ["net.grid1", "net.grid2", "net.grid3"]
-        .iter()
-        .map(|n| vr_of(&d, n))
-        .collect();
+    let g = grid_vrs(&d);
     let log = Log3::default();
     let c = instantiate_cs(e, &log, false, false);
     let expect_error = |status: fmi3Status, from: usize, parts: &[&str]| {
@@ -1257,10 +1257,7 @@ fn array_access_with_wrong_sizes_and_the_largest_grid() {
     let cb = callbacks(&rec);
     // SAFETY: valid strings and callbacks.
     let c2 = unsafe { Instantiate::of(e, c"twin", &guid, &cb).call() };
-    let g: Vec<u32> = ["net.grid1", "net.grid2", "net.grid3"]
-        .iter()
-        .map(|n| vr_of(&d, n))
-        .collect();
+    let g = grid_vrs(&d);
     let out = outputs(&d);
     // SAFETY: live FMI 2.0 instance; arrays of their lengths.
     unsafe {
@@ -1324,10 +1321,7 @@ fn directional_derivatives_of_arrays() {
     // SAFETY: valid strings and callbacks; then live instances, arrays of their counts.
     unsafe {
         let c2 = me2.call();
-        let g: Vec<u32> = ["net.grid1", "net.grid2", "net.grid3"]
-            .iter()
-            .map(|n| vr_of(&d, n))
-            .collect();
+        let g = grid_vrs(&d);
         assert_eq!(
             fmi2SetInteger(c2, g.as_ptr(), 3, [2, 1, 1].as_ptr()),
             fmi2Status::fmi2OK
@@ -1450,10 +1444,7 @@ fn fmu_states_carry_the_structural_grid() {
         assert_eq!(fmi3FreeFMUState(b, &mut t), OK);
         // Configuration Mode: the image of a configured instance restores the mode and grid
         let c = instantiate_cs(e, &log, false, false);
-        let g: Vec<u32> = ["net.grid1", "net.grid2", "net.grid3"]
-            .iter()
-            .map(|n| vr_of(&d, n))
-            .collect();
+        let g = grid_vrs(&d);
         assert_eq!(fmi3EnterConfigurationMode(c), OK);
         assert_eq!(set_u64(c, &g, &[2, 2, 2]), OK);
         let mut s: fmi3FMUState = std::ptr::null_mut();

@@ -27,48 +27,10 @@ use servo_fmu::fmi2::state::{Function, MachineState};
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
 use servo_fmu::fmus::ModelEntry;
+use servo_fmu::test_support::matrix::{ensure, Matrix};
 use servo_fmu::variables::{Causality, VarType};
-use std::collections::BTreeMap;
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
-
-/// Counts cases per function and collects failures (reported together at the end).
-#[derive(Default)]
-struct Matrix {
-    counts: BTreeMap<&'static str, usize>,
-    failures: Vec<String>,
-}
-
-impl Matrix {
-    fn case(&mut self, func: &'static str, label: impl std::fmt::Display, r: Result<(), String>) {
-        *self.counts.entry(func).or_default() += 1;
-        if let Err(e) = r {
-            self.failures.push(format!("{func} [{label}]: {e}"));
-        }
-    }
-
-    fn finish(self, title: &str) {
-        let total: usize = self.counts.values().sum();
-        println!("\n{title}: {total} cases");
-        for (f, n) in &self.counts {
-            println!("  {f:<32} {n:>6}");
-        }
-        assert!(
-            self.failures.is_empty(),
-            "{} of {total} cases failed:\n{}",
-            self.failures.len(),
-            self.failures[..self.failures.len().min(60)].join("\n")
-        );
-    }
-}
-
-fn ensure(ok: bool, msg: impl FnOnce() -> String) -> Result<(), String> {
-    if ok {
-        Ok(())
-    } else {
-        Err(msg())
-    }
-}
 
 /// `status` is fmi2Error, an error naming `func` and containing `needle` was logged last, the
 /// instance is in state Error, and Reset makes it usable again.

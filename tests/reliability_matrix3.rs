@@ -34,55 +34,14 @@ use servo_fmu::fmi2::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
 use servo_fmu::fmi3::types::*;
 use servo_fmu::fmi3::*;
 use servo_fmu::fmus::{FmuDescriptor, ModelEntry, MODELS};
+use servo_fmu::test_support::matrix::{ensure, Matrix};
 use servo_fmu::variables::{Causality, Initial, Value, VarMeta, VarType, Variability};
-use std::collections::BTreeMap;
 use std::ffi::c_int;
 use std::ptr::{null, null_mut};
 
 const OK: fmi3Status = fmi3Status::fmi3OK;
 const ERROR: fmi3Status = fmi3Status::fmi3Error;
 const H: f64 = 1e-3;
-
-/// Counts cases per function and collects failures (reported together at the end).
-#[derive(Default)]
-struct Matrix {
-    counts: BTreeMap<String, usize>,
-    failures: Vec<String>,
-}
-
-impl Matrix {
-    fn case(&mut self, func: &str, label: impl std::fmt::Display, r: Result<(), String>) {
-        *self.counts.entry(func.to_owned()).or_default() += 1;
-        if let Err(e) = r {
-            self.failures.push(format!("{func} [{label}]: {e}"));
-        }
-    }
-
-    fn finish(self, title: &str) {
-        let total: usize = self.counts.values().sum();
-        println!("\n{title}: {total} cases");
-        for (f, n) in &self.counts {
-            println!("  {f:<38} {n:>6}");
-        }
-        for f in &self.failures {
-            println!("FAILED {f}");
-        }
-        assert!(
-            self.failures.is_empty(),
-            "{} of {total} cases failed:\n{}",
-            self.failures.len(),
-            self.failures[..self.failures.len().min(80)].join("\n")
-        );
-    }
-}
-
-fn ensure(ok: bool, msg: impl FnOnce() -> String) -> Result<(), String> {
-    if ok {
-        Ok(())
-    } else {
-        Err(msg())
-    }
-}
 
 // ===== instances, states, recovery ========================================================
 

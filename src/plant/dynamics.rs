@@ -251,11 +251,7 @@ impl PlantCoeffs {
         inp: &PlantInputs,
         dx: &mut PlantState,
     ) -> Result<(), ModelError> {
-        let v = match held {
-            Some(v) => v,
-            None => self.valve(x, inp.u),
-        };
-        self.rhs_core::<f64, false>(t, x, &v, inp, dx, &mut Measurement::default())
+        self.rhs_held_measured(t, x, held, inp, dx).map(|_| ())
     }
 
     /// [`PlantCoeffs::rhs_held_unchecked_finite`] that also returns the measurement of `x`

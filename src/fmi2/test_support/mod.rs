@@ -12,6 +12,9 @@
 pub mod toy;
 
 #[cfg(feature = "test-support")]
+pub mod matrix;
+
+#[cfg(feature = "test-support")]
 pub mod fmi3;
 #[cfg(feature = "test-support")]
 pub mod fmu;
