@@ -4,7 +4,7 @@ fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     #[cfg(feature = "test-support")]
     {
-        const LOGGER: &str = "src/fmi2/test_support/recording_logger.c";
+        const LOGGER: &str = "src/test_support/recording_logger.c";
         println!("cargo:rerun-if-changed={LOGGER}");
         cc::Build::new()
             .file(LOGGER)

@@ -3,13 +3,13 @@
 //! exported FMI functions in-process (the test support's `Fmu`: fmi2DoStep + fmi2GetReal of
 //! every Real output), to compare with the C-ABI harness of scripts/bench-ffi.sh. Figures only.
 
-use servo_fmu::controller::ReferenceMode;
 use servo_fmu::fmi2::types::fmi2Status;
-use servo_fmu::fmus::{HydraulicServo, PaperExample, ServoLoop, TvblfController};
-use servo_fmu::fmus::{ModelEntry, MODELS};
-use servo_fmu::model::Model;
 use servo_fmu::test_support::fmu::{Fmu, WARNING};
-use servo_fmu::variables::{Access, Causality};
+use servo_model::controller::ReferenceMode;
+use servo_model::fmus::{HydraulicServo, PaperExample, ServoLoop, TvblfController};
+use servo_model::fmus::{ModelEntry, MODELS};
+use servo_model::model::Model;
+use servo_model::variables::{Access, Causality};
 use std::hint::black_box;
 use std::time::Instant;
 

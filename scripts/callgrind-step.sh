@@ -57,7 +57,7 @@ for l in sys.stdin:
 fi
 
 if [[ $what == all || $what == sim ]]; then
-  cargo build --release -q --bin servo-sim
+  cargo build --release -q -p servo-model --bin servo-sim
   echo
   echo "servo-sim end to end (summary at every step; with and without the CSV every 0.01 s):"
   printf '%-32s %14s %14s\n' preset "no CSV" "CSV /dev/null"

@@ -20,7 +20,7 @@ bash scripts/python-env.sh
 
 mkdir -p out/figures
 step "servo-sim --preset paper (the same loop without the FMI layer, for comparison)"
-cargo run --release -q --bin servo-sim -- --preset paper --out out/servo-sim-paper.csv --every 0.01
+cargo run --release -q -p servo-model --bin servo-sim -- --preset paper --out out/servo-sim-paper.csv --every 0.01
 
 step "simulate PaperExample and ServoLoop through fmpy, draw Figures 1-6, summarize"
 start=$(date +%s)

@@ -6,8 +6,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-cargo build --release -q --bin servo-sim
+cargo build --release -q -p servo-model --bin servo-sim
 for preset in paper physical physical-gaussian; do
   target/release/servo-sim --preset "$preset" --every 0.5 \
-    --out "tests/data/reference-$preset.csv" >/dev/null
+    --out "servo-model/tests/data/reference-$preset.csv" >/dev/null
 done

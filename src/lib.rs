@@ -1,40 +1,29 @@
-//! servo-fmu: a nonlinear hydraulic servo and its adaptive RBF-NN backstepping controller
-//! with time-varying barrier Lyapunov functions (model.md), as FMI 2.0 Co-Simulation FMUs.
+//! servo_fmu: the FMI layer. It serves the models of the `servo-model` crate (which knows
+//! nothing of FMI) as FMI 2.0 and FMI 3.0 FMUs, Co-Simulation and Model Exchange, over the
+//! C ABI: this crate is the `cdylib` every archive ships.
 //!
-//! Layout: the physics and control core (`plant`, `controller`, `closed_loop`, `presets`,
-//! `ode`) is plain safe Rust that knows nothing of FMI. `fmus` wraps the core into the four
-//! FMU models, each with one variable table (`variables`). The FMI layer, `fmi2` (the
-//! generic core and the FMI 2.0 face) and `fmi3` (the FMI 3.0 face over that core), is the
-//! only code with `unsafe`: the C ABI, the state machines, logging and snapshots (and the
-//! test support behind the feature `test-support`). `signals` holds what plant and controller exchange.
+//! - [`fmi_core`]: the generic core: one instance (state machine, time keeping,
+//!   settability, stepping, FMU states, logging, argument checks, the array view) over any
+//!   model of the model layer.
+//! - [`fmi2`] and [`fmi3`]: the two faces: each its C types, state tables and exported
+//!   functions, over the core.
+//!
+//! The `unsafe` code of the crate is in the exported functions of the faces, the raw-pointer
+//! helpers of the core and the call of the importer's C logger; each block has a
+//! `// SAFETY:` comment.
 #![deny(unsafe_code)]
 // model.md equation numbers such as [M7] are citations, not links
 #![allow(rustdoc::broken_intra_doc_links)]
 
-pub mod arrays;
-pub mod closed_loop;
-pub mod controller;
-pub mod dual;
-pub mod dyn_model;
 #[allow(unsafe_code)]
 pub mod fmi2;
 #[allow(unsafe_code)]
 pub mod fmi3;
-pub mod fmus;
-pub mod math;
-pub mod model;
-pub mod ode;
-pub mod plant;
-pub mod presets;
-pub mod signals;
-pub mod summary;
-pub mod variables;
+#[allow(unsafe_code)]
+pub mod fmi_core;
 
-/// The test harness (feature `test-support`): see [`fmi2::test_support`].
+/// The test harness (feature `test-support`): a toy model, the recording C logger,
+/// instantiation helpers and a safe `Fmu` wrapper; never part of a shipped FMU.
 #[cfg(any(test, feature = "test-support"))]
-pub use fmi2::test_support;
-
-/// Version of this crate (the FMUs' `version` in modelDescription.xml).
-pub const VERSION: &str = env!("CARGO_PKG_VERSION");
-/// License of this crate (the FMUs' `license` in modelDescription.xml).
-pub const LICENSE: &str = env!("CARGO_PKG_LICENSE");
+#[allow(unsafe_code)]
+pub mod test_support;

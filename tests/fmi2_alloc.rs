@@ -75,22 +75,22 @@ fn do_step_get_real_set_real_do_not_allocate_toy() {
 
 #[test]
 fn do_step_get_real_set_real_do_not_allocate_real_models() {
-    for e in servo_fmu::fmus::MODELS {
+    for e in servo_model::fmus::MODELS {
         let rec = Recorder::default();
         let c = instantiate_logging(e, "alloc", &rec, true);
         let d = (e.describe)();
         let reals: Vec<u32> = d
             .variables
             .iter()
-            .filter(|v| v.var_type == servo_fmu::variables::VarType::Real)
+            .filter(|v| v.var_type == servo_model::variables::VarType::Real)
             .map(|v| v.vr)
             .collect();
         let inputs: Vec<u32> = d
             .variables
             .iter()
             .filter(|v| {
-                v.var_type == servo_fmu::variables::VarType::Real
-                    && v.meta.causality == servo_fmu::variables::Causality::Input
+                v.var_type == servo_model::variables::VarType::Real
+                    && v.meta.causality == servo_model::variables::Causality::Input
             })
             .map(|v| v.vr)
             .collect();

@@ -1,6 +1,6 @@
 //! The exported C functions, called in-process (the rlib exports them), with a recording
 //! logger. Most tests use the toy model through `instantiate_with`; `real_models_*` iterate
-//! over `servo_fmu::fmus::MODELS` through `fmi2Instantiate` itself.
+//! over `servo_model::fmus::MODELS` through `fmi2Instantiate` itself.
 
 mod common;
 
@@ -115,7 +115,7 @@ fn wrong_guid_returns_null_and_logs() {
     assert!(c.is_null());
     assert!(rec.last().message.contains("fmuGUID is NULL"));
     // the real models are listed in the message
-    for e in servo_fmu::fmus::MODELS {
+    for e in servo_model::fmus::MODELS {
         assert!(r.message.contains(e.model_identifier), "{}", r.message);
     }
     // regression (issue 15, defect 3): instantiate_with lists the models of the registry
@@ -133,7 +133,7 @@ fn wrong_guid_returns_null_and_logs() {
         m.contains(&format!("models here: ToyLag {}", TOY.guid())),
         "{m}"
     );
-    for e in servo_fmu::fmus::MODELS {
+    for e in servo_model::fmus::MODELS {
         assert!(!m.contains(e.model_identifier), "{m}");
     }
 }
@@ -892,9 +892,9 @@ fn instances_on_several_threads_through_c() {
 
 #[test]
 fn real_models_through_fmi2_instantiate() {
-    let models = servo_fmu::fmus::MODELS;
+    let models = servo_model::fmus::MODELS;
     if models.is_empty() {
-        eprintln!("WARNING: servo_fmu::fmus::MODELS is empty: no real model was exercised");
+        eprintln!("WARNING: servo_model::fmus::MODELS is empty: no real model was exercised");
         return;
     }
     for e in models {
@@ -927,7 +927,7 @@ fn real_models_through_fmi2_instantiate() {
                 rec.all()
             );
             // every variable readable with its type
-            use servo_fmu::variables::VarType;
+            use servo_model::variables::VarType;
             let of = |t: VarType| -> Vec<u32> {
                 desc.variables
                     .iter()
@@ -1038,7 +1038,7 @@ fn real_models_through_fmi2_instantiate() {
                 .filter(|v| v.var_type == VarType::Real)
                 .zip(&rv2)
             {
-                if let Some(servo_fmu::variables::Value::Real(start)) = v.start {
+                if let Some(servo_model::variables::Value::Real(start)) = v.start {
                     assert_eq!(
                         start.to_bits(),
                         d.to_bits(),

@@ -4,16 +4,16 @@
 //! adjoint), the early return of a step at a barrier crossing, and each FMI 3.0 instance
 //! against its FMI 2.0 twin (bit-identical: the same core and model code).
 
-use servo_fmu::arrays::StateSegments;
-use servo_fmu::dyn_model::TrailingVrs;
-use servo_fmu::fmi2::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
-use servo_fmu::fmi2::test_support::{callbacks, guid_c, Instantiate, Recorder};
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
 use servo_fmu::fmi3::types::*;
 use servo_fmu::fmi3::*;
-use servo_fmu::fmus::{FmuDescriptor, ModelEntry, MODELS};
-use servo_fmu::variables::{Causality, VarType};
+use servo_fmu::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
+use servo_fmu::test_support::{callbacks, guid_c, Instantiate, Recorder};
+use servo_model::arrays::StateSegments;
+use servo_model::dyn_model::TrailingVrs;
+use servo_model::fmus::{FmuDescriptor, ModelEntry, MODELS};
+use servo_model::variables::{Causality, VarType};
 
 const OK: fmi3Status = fmi3Status::fmi3OK;
 const ERROR: fmi3Status = fmi3Status::fmi3Error;
@@ -365,7 +365,7 @@ fn illegal_calls_are_errors_named_in_fmi3_terms() {
             0,
             0,
             log.env(),
-            Some(servo_fmu::fmi2::test_support::fmi3::log3),
+            Some(servo_fmu::test_support::fmi3::log3),
         )
     };
     assert!(c.is_null());
@@ -381,7 +381,7 @@ fn illegal_calls_are_errors_named_in_fmi3_terms() {
             0,
             0,
             log.env(),
-            Some(servo_fmu::fmi2::test_support::fmi3::log3),
+            Some(servo_fmu::test_support::fmi3::log3),
             None,
             None,
             None,

@@ -9,7 +9,7 @@ use common::*;
 use servo_fmu::fmi2::state::{Function, MachineState};
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
-use servo_fmu::fmus::{FmuDescriptor, ModelEntry, MODELS};
+use servo_model::fmus::{FmuDescriptor, ModelEntry, MODELS};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 
@@ -585,8 +585,8 @@ fn life_cycle_on_every_fmu() {
             .variables
             .iter()
             .filter(|v| {
-                v.meta.causality == servo_fmu::variables::Causality::Output
-                    && v.var_type == servo_fmu::variables::VarType::Real
+                v.meta.causality == servo_model::variables::Causality::Output
+                    && v.var_type == servo_model::variables::VarType::Real
             })
             .map(|v| v.vr)
             .collect();
@@ -883,12 +883,12 @@ impl Inst {
         };
         (s, out)
     }
-    fn real_vrs(&self, causality: servo_fmu::variables::Causality) -> Vec<u32> {
+    fn real_vrs(&self, causality: servo_model::variables::Causality) -> Vec<u32> {
         self.desc
             .variables
             .iter()
             .filter(|v| {
-                v.var_type == servo_fmu::variables::VarType::Real && v.meta.causality == causality
+                v.var_type == servo_model::variables::VarType::Real && v.meta.causality == causality
             })
             .map(|v| v.vr)
             .collect()
@@ -902,7 +902,7 @@ impl Inst {
             .iter()
             .map(|s| s.derivative_vr)
             .collect();
-        u.extend(self.real_vrs(servo_fmu::variables::Causality::Output));
+        u.extend(self.real_vrs(servo_model::variables::Causality::Output));
         u
     }
     /// TvblfController alone: moves x_meas, v_meas, a_meas halfway towards z1 = z2 = z3 = 0
@@ -922,7 +922,7 @@ impl Inst {
     /// The unknowns' values: derivatives, then the outputs (read after the change).
     fn unknown_values(&self) -> Vec<f64> {
         let mut v = self.derivatives();
-        v.extend(self.reals(&self.real_vrs(servo_fmu::variables::Causality::Output)));
+        v.extend(self.reals(&self.real_vrs(servo_model::variables::Causality::Output)));
         v
     }
 }
@@ -974,7 +974,7 @@ fn input_step(unit: Option<&str>, v0: f64) -> f64 {
 /// a solver asks for them); a combined seed gives the combination of the columns.
 #[test]
 fn directional_derivatives_match_central_differences_along_a_trajectory() {
-    use servo_fmu::variables::Causality;
+    use servo_model::variables::Causality;
     for e in MODELS {
         let mut inst = Inst::me(e);
         inst.init();
@@ -1059,7 +1059,7 @@ fn directional_derivatives_match_central_differences_along_a_trajectory() {
 /// feedthrough: 0, and their outputs do not move with an input either).
 #[test]
 fn co_simulation_directional_derivatives_are_the_output_jacobian() {
-    use servo_fmu::variables::Causality;
+    use servo_model::variables::Causality;
     for e in MODELS {
         let mut inst = Inst::new(e, fmi2CoSimulation);
         inst.init();
@@ -1100,7 +1100,7 @@ fn co_simulation_directional_derivatives_are_the_output_jacobian() {
 /// reference and the variable; after fmi2Reset the instance works again.
 #[test]
 fn directional_derivative_operands_are_checked() {
-    use servo_fmu::variables::{Causality, VarType};
+    use servo_model::variables::{Causality, VarType};
     for e in MODELS {
         let mut inst = Inst::me(e);
         inst.init();

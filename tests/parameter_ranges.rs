@@ -10,11 +10,11 @@ mod common;
 
 use common::fmu::*;
 use servo_fmu::fmi2::instance::MAX_INTERNAL_STEPS;
-use servo_fmu::fmus::rows::SOLVER_STEP_RANGE;
-use servo_fmu::fmus::{HydraulicServo, ModelEntry, PaperExample, ServoLoop, TvblfController};
-use servo_fmu::model::{Model, ModelError};
-use servo_fmu::presets::{self, Preset};
-use servo_fmu::variables::{check_parameter_ranges, Causality, VarMeta, VarType};
+use servo_model::fmus::rows::SOLVER_STEP_RANGE;
+use servo_model::fmus::{HydraulicServo, ModelEntry, PaperExample, ServoLoop, TvblfController};
+use servo_model::model::{Model, ModelError};
+use servo_model::presets::{self, Preset};
+use servo_model::variables::{check_parameter_ranges, Causality, VarMeta, VarType};
 
 /// The ranged parameters (Real and Integer) of a model: (vr, meta, type).
 fn ranged(e: &ModelEntry) -> Vec<(u32, VarMeta, VarType)> {

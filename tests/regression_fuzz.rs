@@ -13,9 +13,9 @@
 //! On the shared test support (the C recording logger).
 
 use servo_fmu::fmi2::instance::MAX_INTERNAL_STEPS;
-use servo_fmu::fmi2::test_support::{callbacks, guid_c, Instantiate, Recorder};
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
+use servo_fmu::test_support::{callbacks, guid_c, Instantiate, Recorder};
 
 const OK: fmi2Status = fmi2Status::fmi2OK;
 const ERROR: fmi2Status = fmi2Status::fmi2Error;
@@ -29,8 +29,8 @@ fn errors_since(log: &Recorder, from: usize) -> Vec<String> {
         .collect()
 }
 
-fn entry(model: &str) -> &'static servo_fmu::fmus::ModelEntry {
-    servo_fmu::fmus::MODELS
+fn entry(model: &str) -> &'static servo_model::fmus::ModelEntry {
+    servo_model::fmus::MODELS
         .iter()
         .find(|e| e.model_identifier == model)
         .expect("a model of the registry")
@@ -70,8 +70,8 @@ fn assert_outputs_finite(c: fmi2Component, model: &str) {
         .variables
         .iter()
         .filter(|v| {
-            v.var_type == servo_fmu::variables::VarType::Real
-                && v.meta.causality == servo_fmu::variables::Causality::Output
+            v.var_type == servo_model::variables::VarType::Real
+                && v.meta.causality == servo_model::variables::Causality::Output
         })
         .map(|v| v.vr)
         .collect();
@@ -215,7 +215,7 @@ fn fuzz_timeouts_deserialize_payload_running_loop_copy() {
         let data = std::fs::read(&path).unwrap();
         // as fuzz_targets/deserialize_payload.rs decodes its input
         let (&m, payload) = data.split_first().unwrap();
-        let models = servo_fmu::fmus::MODELS;
+        let models = servo_model::fmus::MODELS;
         let e = &models[m as usize % models.len()];
         assert_eq!(e.model_identifier, "ServoLoop", "{}", path.display());
         let image = encode_image(e.guid(), payload);
@@ -307,7 +307,7 @@ fn fuzz_crash_deserialize_payload_state_of_the_other_interface() {
         .join("fuzz/corpus/deserialize_payload/crash-serialize-after-load");
     let data = std::fs::read(&path).unwrap();
     let (&m, payload) = data.split_first().unwrap();
-    let models = servo_fmu::fmus::MODELS;
+    let models = servo_model::fmus::MODELS;
     let e = &models[m as usize % models.len()];
     assert_eq!(e.model_identifier, "HydraulicServo");
     let image = encode_image(e.guid(), payload);

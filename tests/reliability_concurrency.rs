@@ -9,8 +9,8 @@ mod common;
 use common::fmu::*;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
-use servo_fmu::fmus::ModelEntry;
-use servo_fmu::variables::{Causality, VarType};
+use servo_model::fmus::ModelEntry;
+use servo_model::variables::{Causality, VarType};
 use std::ptr::null_mut;
 
 const STEPS: usize = 120;
@@ -29,7 +29,7 @@ fn personalise(f: &mut Fmu, i: usize) {
             .vr;
         f.reset();
         let ad = f.desc.variables[vr as usize].start.map(|s| match s {
-            servo_fmu::variables::Value::Real(x) => x,
+            servo_model::variables::Value::Real(x) => x,
             _ => unreachable!(),
         });
         assert_eq!(

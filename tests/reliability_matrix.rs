@@ -26,9 +26,9 @@ use common::*;
 use servo_fmu::fmi2::state::{Function, MachineState};
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
-use servo_fmu::fmus::ModelEntry;
 use servo_fmu::test_support::matrix::{ensure, Matrix};
-use servo_fmu::variables::{Causality, VarType};
+use servo_model::fmus::ModelEntry;
+use servo_model::variables::{Causality, VarType};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 
@@ -1723,7 +1723,7 @@ fn scalar_arguments() {
             ("logAll", vec![c"logAll".as_ptr()], OK),
             (
                 "all known",
-                servo_fmu::model::LOG_CATEGORIES
+                servo_model::model::LOG_CATEGORIES
                     .iter()
                     .map(|(n, _)| CString::new(*n).unwrap().into_raw() as fmi2String)
                     .collect(),

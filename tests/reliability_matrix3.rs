@@ -29,13 +29,13 @@
 //! - capabilities the FMU does not have (per-element dependencies, EvaluateDiscreteStates,
 //!   clocks in the states that list them).
 
-use servo_fmu::arrays::{ArrayVar, Extent};
-use servo_fmu::fmi2::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
 use servo_fmu::fmi3::types::*;
 use servo_fmu::fmi3::*;
-use servo_fmu::fmus::{FmuDescriptor, ModelEntry, MODELS};
+use servo_fmu::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
 use servo_fmu::test_support::matrix::{ensure, Matrix};
-use servo_fmu::variables::{Causality, Initial, Value, VarMeta, VarType, Variability};
+use servo_model::arrays::{ArrayVar, Extent};
+use servo_model::fmus::{FmuDescriptor, ModelEntry, MODELS};
+use servo_model::variables::{Causality, Initial, Value, VarMeta, VarType, Variability};
 use std::ffi::c_int;
 use std::ptr::{null, null_mut};
 

@@ -4,15 +4,15 @@
 use crate::error::{Error, Result};
 use crate::schema::*;
 use crate::units;
-use servo_fmu::fmus::{FmuDescriptor, VarDescription};
-use servo_fmu::model::Known;
-use servo_fmu::variables::{
+use servo_model::fmus::{FmuDescriptor, VarDescription};
+use servo_model::model::Known;
+use servo_model::variables::{
     effective_initial, Causality, Dependencies, Initial, Value, VarType, Variability,
 };
 use std::collections::{HashMap, HashSet};
 
 /// The log categories declared in `<LogCategories>`: exactly those the FMI layer logs with.
-pub use servo_fmu::model::LOG_CATEGORIES;
+pub use servo_model::model::LOG_CATEGORIES;
 
 /// `author` of every FMU.
 pub const AUTHOR: &str = "servo-fmu contributors";
@@ -822,8 +822,8 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
         guid: desc.guid.clone(),
         description: Some(info.description.into()),
         author: Some(AUTHOR.into()),
-        version: Some(servo_fmu::VERSION.into()),
-        license: Some(servo_fmu::LICENSE.into()),
+        version: Some(servo_model::VERSION.into()),
+        license: Some(servo_model::LICENSE.into()),
         generation_tool: Some(generation_tool()),
         generation_date_and_time: opts.generation_date_and_time.clone(),
         variable_naming_convention: Some("structured".into()),

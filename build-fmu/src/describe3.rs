@@ -32,10 +32,10 @@ use crate::describe::{
 use crate::error::{Error, Result};
 use crate::schema::ScalarVariable;
 use crate::schema3::*;
-use servo_fmu::arrays::{ArrayLayout, ArrayVar, Extent};
-use servo_fmu::dyn_model::TrailingVrs;
-use servo_fmu::fmus::FmuDescriptor;
-use servo_fmu::variables::{effective_initial, Causality, Initial, Value, VarType, Variability};
+use servo_model::arrays::{ArrayLayout, ArrayVar, Extent};
+use servo_model::dyn_model::TrailingVrs;
+use servo_model::fmus::FmuDescriptor;
+use servo_model::variables::{effective_initial, Causality, Initial, Value, VarType, Variability};
 use std::collections::{HashMap, HashSet};
 
 pub const FMI_VERSION: &str = "3.0";
@@ -286,7 +286,7 @@ fn validate_arrays(desc: &FmuDescriptor, p: &mut Vec<String>) {
                 v0.var_type
             ));
         }
-        let key = |v: &servo_fmu::fmus::VarDescription| {
+        let key = |v: &servo_model::fmus::VarDescription| {
             let m = &v.meta;
             (
                 v.var_type,
@@ -594,8 +594,8 @@ pub fn model_description(desc: &FmuDescriptor, opts: &XmlOptions) -> Result<FmiM
         instantiation_token: desc.guid.clone(),
         description: Some(info.description.into()),
         author: Some(AUTHOR.into()),
-        version: Some(servo_fmu::VERSION.into()),
-        license: Some(servo_fmu::LICENSE.into()),
+        version: Some(servo_model::VERSION.into()),
+        license: Some(servo_model::LICENSE.into()),
         generation_tool: Some(generation_tool()),
         generation_date_and_time: opts.generation_date_and_time.clone(),
         variable_naming_convention: Some("structured".into()),

@@ -4,9 +4,9 @@
 use crate::describe::{causality_name, fmt_real, type_name, variability_name};
 use crate::describe3::event_indicator_name;
 use crate::package::FmiVersion;
-use servo_fmu::dyn_model::TrailingVrs;
-use servo_fmu::fmus::FmuDescriptor;
-use servo_fmu::variables::{effective_initial, Initial, Value};
+use servo_model::dyn_model::TrailingVrs;
+use servo_model::fmus::FmuDescriptor;
+use servo_model::variables::{effective_initial, Initial, Value};
 use std::fmt::Write;
 
 /// Escapes text for HTML element content and attribute values.
@@ -122,10 +122,10 @@ pub fn index_html_for(desc: &FmuDescriptor, fmi: FmiVersion) -> String {
         instantiate = api.instantiate,
         token = api.token,
         id = e(info.model_identifier),
-        ver = e(servo_fmu::VERSION),
+        ver = e(servo_model::VERSION),
         guid = e(&desc.guid),
         tool = e(env!("CARGO_PKG_VERSION")),
-        lic = e(servo_fmu::LICENSE),
+        lic = e(servo_model::LICENSE),
         desc = e(info.description),
         doc = info.documentation_html,
         t0 = num(Some(de.start_time)),
@@ -316,7 +316,7 @@ pub const MODEL_MD: &str = include_str!("../../docs/model.md");
 /// FMI 3.0: the arrays of the model's array view and the structural parameters that size
 /// them (nothing for a model without arrays).
 fn arrays_html(desc: &FmuDescriptor) -> String {
-    use servo_fmu::arrays::Extent;
+    use servo_model::arrays::Extent;
     let l = &desc.arrays;
     if l.arrays.is_empty() {
         return String::new();

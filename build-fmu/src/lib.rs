@@ -1,4 +1,4 @@
-//! build-fmu: packages the models of `servo_fmu::fmus::MODELS` as FMI 2.0 and FMI 3.0
+//! build-fmu: packages the models of `servo_model::fmus::MODELS` as FMI 2.0 and FMI 3.0
 //! FMUs (Co-Simulation and Model Exchange in one archive).
 //!
 //! - [`describe`] turns a variable table into a validated FMI 2.0 `modelDescription.xml`
@@ -21,7 +21,7 @@ pub mod units;
 pub use error::{Error, Result};
 
 use describe::XmlOptions;
-use servo_fmu::fmus::{FmuDescriptor, ModelEntry};
+use servo_model::fmus::{FmuDescriptor, ModelEntry};
 use std::path::{Path, PathBuf};
 
 /// The workspace root (the directory of the `servo_fmu` package).

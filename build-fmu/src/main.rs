@@ -16,7 +16,7 @@ use build_fmu::{
     assets_dir, check_registry, committed_xml_dir, describe_entry, docs, golden_xml, golden_xml3,
     packaged_xml, packaged_xml3, workspace_root, Error, Result, FMI3_XML_DIR,
 };
-use servo_fmu::fmus::{ModelEntry, MODELS};
+use servo_model::fmus::{ModelEntry, MODELS};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
@@ -127,7 +127,7 @@ fn selected(only: &[String]) -> Result<Vec<&'static ModelEntry>> {
     check_registry(MODELS)?;
     if MODELS.is_empty() {
         return Err(Error::Usage(
-            "servo_fmu::fmus::MODELS is empty: there is nothing to export".into(),
+            "servo_model::fmus::MODELS is empty: there is nothing to export".into(),
         ));
     }
     for id in only {

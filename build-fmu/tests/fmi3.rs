@@ -18,10 +18,10 @@ use build_fmu::{
     committed_xml3_dir, describe_entry, golden_xml, golden_xml3, packaged_xml3, Error,
 };
 use common::{idx, toy, toy3};
-use servo_fmu::arrays::Extent;
-use servo_fmu::dyn_model::TrailingVrs;
-use servo_fmu::fmus::{FmuDescriptor, MODELS};
-use servo_fmu::variables::Causality;
+use servo_model::arrays::Extent;
+use servo_model::dyn_model::TrailingVrs;
+use servo_model::fmus::{FmuDescriptor, MODELS};
+use servo_model::variables::Causality;
 use std::collections::{BTreeSet, HashMap};
 
 const REGENERATE: &str = "cargo run -p build-fmu -- --write-xml modelDescription";
@@ -692,7 +692,7 @@ fn servo_loop_arrays() {
     let starts: Vec<String> = ["gain.gamma1", "gain.gamma2", "gain.gamma3"]
         .iter()
         .map(|n| match desc.variables[idx(&desc, n)].start {
-            Some(servo_fmu::variables::Value::Real(x)) => describe::fmt_real(x).unwrap(),
+            Some(servo_model::variables::Value::Real(x)) => describe::fmt_real(x).unwrap(),
             other => panic!("{n}: start {other:?}"),
         })
         .collect();
@@ -755,7 +755,7 @@ fn fmi3_array_rules() {
     d.variables[g].meta.causality = Causality::Local;
     assert_rejected(&d, &["\"net.grid2\"", "structuralParameter"]);
     let mut d = good.clone();
-    d.variables[g].start = Some(servo_fmu::variables::Value::Integer(0));
+    d.variables[g].start = Some(servo_model::variables::Value::Integer(0));
     assert_rejected(&d, &["\"net.grid2\"", ">= 1"]);
     // array names: structured, unique among the 3.0 variables
     let mut d = good.clone();

@@ -6,8 +6,8 @@ mod common;
 use build_fmu::describe::{generate_xml, parse_xml, validate, XmlOptions, LOG_CATEGORIES};
 use build_fmu::Error;
 use common::{idx, toy, TOY_DESCRIPTION};
-use servo_fmu::fmus::FmuDescriptor;
-use servo_fmu::variables::{Causality, Dependencies, Initial, Value, Variability};
+use servo_model::fmus::FmuDescriptor;
+use servo_model::variables::{Causality, Dependencies, Initial, Value, Variability};
 
 fn xml(desc: &FmuDescriptor) -> String {
     generate_xml(desc, &XmlOptions::default()).expect("toy generates")

@@ -1,12 +1,12 @@
 //! The committed `modelDescription/<modelIdentifier>.xml` files are exactly what the
-//! generator produces for `servo_fmu::fmus::MODELS`, and every generated XML parses back
+//! generator produces for `servo_model::fmus::MODELS`, and every generated XML parses back
 //! with the GUID the binary checks.
 
 mod common;
 
 use build_fmu::describe::parse_xml;
 use build_fmu::{committed_xml_dir, describe_entry, golden_xml, packaged_xml};
-use servo_fmu::fmus::{find_by_guid, MODELS};
+use servo_model::fmus::{find_by_guid, MODELS};
 use std::path::Path;
 
 const REGENERATE: &str = "cargo run -p build-fmu -- --write-xml modelDescription";
@@ -77,7 +77,7 @@ fn no_orphan_committed_files() {
         };
         assert!(
             MODELS.iter().any(|m| m.model_identifier == id),
-            "modelDescription/{name} belongs to no model in servo_fmu::fmus::MODELS; delete it"
+            "modelDescription/{name} belongs to no model in servo_model::fmus::MODELS; delete it"
         );
     }
 }

@@ -11,7 +11,7 @@ fuzz_target!(|data: &[u8]| {
     let Some((&m, payload)) = data.split_first() else {
         return;
     };
-    let models = servo_fmu::fmus::MODELS;
+    let models = servo_model::fmus::MODELS;
     let entry = &models[m as usize % models.len()];
     let image = encode_image(entry.guid(), payload);
     check_image(m as usize, &image);

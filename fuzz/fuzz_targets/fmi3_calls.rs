@@ -13,10 +13,10 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use servo_fmu::fmi2::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
+use servo_fmu::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
 use servo_fmu::fmi3::types::*;
 use servo_fmu::fmi3::*;
-use servo_fmu::variables::{Causality, VarType};
+use servo_model::variables::{Causality, VarType};
 use servo_fmu_fuzz::Bytes;
 use std::ptr::null_mut;
 use std::sync::LazyLock;
@@ -54,7 +54,7 @@ fn listed_states(c: fmi3Instance) -> usize {
 fuzz_target!(|data: &[u8]| {
     servo_fmu_fuzz::allow_known_contained_panics();
     let mut b = Bytes::new(data);
-    let models = servo_fmu::fmus::MODELS;
+    let models = servo_model::fmus::MODELS;
     let descs = servo_fmu_fuzz::descriptors();
     let mut slots: [Option<Inst>; 2] = [None, None];
     let mut images: Vec<Vec<u8>> = Vec::new();

@@ -14,7 +14,7 @@ use libfuzzer_sys::fuzz_target;
 use servo_fmu::fmi2::instance::MAX_INTERNAL_STEPS;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
-use servo_fmu::variables::{Causality, VarType};
+use servo_model::variables::{Causality, VarType};
 use servo_fmu_fuzz::{callbacks, errors_logged, valid_status, Bytes};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
@@ -98,10 +98,10 @@ impl Steps {
 }
 
 /// The value reference of a model's `solver.step` and its start value.
-fn solver_step(d: &servo_fmu::fmus::FmuDescriptor) -> Option<(u32, Option<f64>)> {
+fn solver_step(d: &servo_model::fmus::FmuDescriptor) -> Option<(u32, Option<f64>)> {
     let v = d.variables.iter().find(|v| v.meta.name == "solver.step")?;
     let start = match v.start {
-        Some(servo_fmu::variables::Value::Real(x)) => Some(x),
+        Some(servo_model::variables::Value::Real(x)) => Some(x),
         _ => None,
     };
     Some((v.vr, start))
@@ -110,7 +110,7 @@ fn solver_step(d: &servo_fmu::fmus::FmuDescriptor) -> Option<(u32, Option<f64>)>
 fuzz_target!(|data: &[u8]| {
     servo_fmu_fuzz::allow_known_contained_panics();
     let mut b = Bytes::new(data);
-    let models = servo_fmu::fmus::MODELS;
+    let models = servo_model::fmus::MODELS;
     let descs = servo_fmu_fuzz::descriptors();
     let step_vars: Vec<_> = descs.iter().map(solver_step).collect();
     let start_step = |m: usize| Steps::of(step_vars[m].and_then(|(_, s)| s));

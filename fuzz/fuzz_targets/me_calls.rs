@@ -25,7 +25,7 @@ struct Inst {
 fuzz_target!(|data: &[u8]| {
     servo_fmu_fuzz::allow_known_contained_panics();
     let mut b = Bytes::new(data);
-    let models = servo_fmu::fmus::MODELS;
+    let models = servo_model::fmus::MODELS;
     let mut slots: [Option<Inst>; 2] = [None, None];
     let name = CString::new("me%fuzz").unwrap();
     let cb = callbacks();

@@ -117,9 +117,9 @@ pub fn callbacks() -> fmi2CallbackFunctions {
 /// The descriptions of the four models (`MODELS` order), built once: a description holds
 /// the Model Exchange dependency lists (768 weights each), which cost about 0.1 s per input
 /// in the instrumented build when rebuilt for every input.
-pub fn descriptors() -> &'static [servo_fmu::fmus::FmuDescriptor] {
-    static D: LazyLock<Vec<servo_fmu::fmus::FmuDescriptor>> =
-        LazyLock::new(|| servo_fmu::fmus::MODELS.iter().map(|e| (e.describe)()).collect());
+pub fn descriptors() -> &'static [servo_model::fmus::FmuDescriptor] {
+    static D: LazyLock<Vec<servo_model::fmus::FmuDescriptor>> =
+        LazyLock::new(|| servo_model::fmus::MODELS.iter().map(|e| (e.describe)()).collect());
     &D
 }
 
@@ -139,7 +139,7 @@ use std::ptr::null_mut;
 
 /// An instance of model `m` (index into `MODELS`, modulo).
 pub fn instantiate(m: usize, name: &CString) -> fmi2Component {
-    let models = servo_fmu::fmus::MODELS;
+    let models = servo_model::fmus::MODELS;
     let name = name.to_str().expect("UTF-8 instance name");
     let c = test_support::instantiate(&models[m % models.len()], name, &RECORDER);
     assert!(!c.is_null());

@@ -30,7 +30,7 @@ use super::snapshot::{Snapshot, SNAPSHOT_COOKIE};
 use super::state::Function;
 use super::types::*;
 use super::uri;
-use crate::fmus::ModelEntry;
+use servo_model::fmus::ModelEntry;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -86,7 +86,7 @@ macro_rules! guarded {
     }};
 }
 
-/// The models `fmi2Instantiate` chooses from by GUID ([`crate::fmus::MODELS`], or a
+/// The models `fmi2Instantiate` chooses from by GUID ([`servo_model::fmus::MODELS`], or a
 /// registry of test models).
 pub type Registry = &'static [ModelEntry];
 
@@ -279,7 +279,7 @@ pub(crate) unsafe fn set_debug_logging(
     comp.instance.set_debug_logging(on, &names)
 }
 
-/// `fmi2Instantiate`: picks the model by GUID in [`crate::fmus::MODELS`].
+/// `fmi2Instantiate`: picks the model by GUID in [`servo_model::fmus::MODELS`].
 ///
 /// # Safety
 /// Strings are NULL or NUL-terminated; `functions` is NULL or points to a callbacks struct.
@@ -296,7 +296,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     // SAFETY: forwarded contract.
     unsafe {
         instantiate_with(
-            crate::fmus::MODELS,
+            servo_model::fmus::MODELS,
             instanceName,
             fmuType,
             fmuGUID,
@@ -399,7 +399,7 @@ unsafe fn instantiate_checked(
     let guid_bytes = unsafe { CStr::from_ptr(guid) }.to_bytes();
     let found = std::str::from_utf8(guid_bytes)
         .ok()
-        .and_then(|g| crate::fmus::find_in(registry, g));
+        .and_then(|g| servo_model::fmus::find_in(registry, g));
     let Some(entry) = found else {
         // the models of the registry this call chose from (not necessarily MODELS)
         let known: Vec<String> = registry

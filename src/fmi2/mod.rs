@@ -6,16 +6,16 @@
 //! - [`outcome`]: typed call outcomes `Outcome = Result<Done, Failure>` (`Done::{Ok,
 //!   Warning}`, `Failure::{Discard, Error, Fatal}`) and the flat [`outcome::Status`].
 //! - [`logger`]: the master's logger (copied callback + environment), category filter,
-//!   message escaping; the categories are the model layer's [`crate::model::LOG_CATEGORIES`].
+//!   message escaping; the categories are the model layer's [`servo_model::model::LOG_CATEGORIES`].
 //! - [`snapshot`]: FMU states and their byte images; [`layer`]: the layer's part of an
 //!   instance state (saved in snapshots); [`clock`]: drift-free time; [`uri`]: the
 //!   resource-location parser.
 //! - [`args`]: the argument checks at the C boundary (`array_in`, `array_out`,
 //!   `pointer_out`: NULL, alignment and length checks, each failure a logged Error naming
 //!   the argument).
-//! - The value tables are the models' variable tables ([`crate::variables`]), reached
-//!   through [`crate::dyn_model::DynModel`]; ranges are checked by
-//!   [`crate::variables::check_range`] only.
+//! - The value tables are the models' variable tables ([`servo_model::variables`]), reached
+//!   through [`servo_model::dyn_model::DynModel`]; ranges are checked by
+//!   [`servo_model::variables::check_range`] only.
 //!
 //! FMI 2.0 Co-Simulation face:
 //! - [`types`]: the C types with their spec names.
@@ -35,7 +35,7 @@
 //!   Fatal) and the ME settability phases.
 //! - [`me`]: the 10 ME calls as methods of [`instance::Instance`] (time, continuous states,
 //!   derivatives, event indicators, nominals, event iteration), over the models'
-//!   [`crate::model::ModelExchange`] hooks.
+//!   [`servo_model::model::ModelExchange`] hooks.
 //!
 //! Where the `unsafe` is: the exported functions ([`exports`]) and the argument checks
 //! ([`args`]);
@@ -60,7 +60,7 @@
 //! `fmi2DoStep` adds the step checks (h > 0, the communication point, the stop time, at most
 //! [`instance::MAX_INTERNAL_STEPS`] steps of `Model::solver_step`), then
 //! `DynModel::do_step` and the output scan; a model error becomes Discard (state StepFailed)
-//! or Error. `fmi2Instantiate` looks the GUID up in a registry ([`crate::fmus::MODELS`], or
+//! or Error. `fmi2Instantiate` looks the GUID up in a registry ([`servo_model::fmus::MODELS`], or
 //! the one given to [`exports::instantiate_with`]) and boxes a `Component { cookie,
 //! instance, owned_states }`.
 //!
@@ -115,26 +115,17 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(clippy::undocumented_unsafe_blocks)]
 
-pub mod args;
-pub mod array_view;
-pub mod clock;
 pub mod exports;
-pub mod face;
-pub mod instance;
-pub mod layer;
-pub mod logger;
-pub mod me;
 pub mod me_state;
-pub mod outcome;
-pub mod snapshot;
 pub mod state;
 pub mod types;
-pub mod uri;
 
-#[cfg(test)]
-mod instance_tests;
+// transitional: the core's modules under their old paths
+pub use crate::fmi_core::{
+    args, array_view, clock, face, instance, layer, logger, me, outcome, snapshot, uri,
+};
 #[cfg(any(test, feature = "test-support"))]
-pub mod test_support;
+pub use crate::test_support;
 
-pub use crate::model::LOG_CATEGORIES;
 pub use exports::*;
+pub use servo_model::model::LOG_CATEGORIES;

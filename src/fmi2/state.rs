@@ -6,8 +6,8 @@
 //! Both are FMI 2.0 Co-Simulation rules: a Model Exchange or FMI 3.0 face brings its own
 //! table and phases, the model layer knows none of them.
 
-use crate::variables::{effective_initial, Causality, Initial, VarMeta, Variability};
 use serde::{Deserialize, Serialize};
+use servo_model::variables::{effective_initial, Causality, Initial, VarMeta, Variability};
 use std::fmt;
 
 /// The state of one instance (checklist section 2).

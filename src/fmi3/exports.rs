@@ -13,7 +13,7 @@
 //! the reason or the value reference.
 //!
 //! Value references: those of the FMI 2.0 variables, then `time` and the event indicators
-//! ([`crate::dyn_model::TrailingVrs`]); arrays are not used yet, so `nValues` must equal
+//! ([`servo_model::dyn_model::TrailingVrs`]); arrays are not used yet, so `nValues` must equal
 //! `nValueReferences`.
 #![allow(non_snake_case)]
 
@@ -86,7 +86,7 @@ struct Common {
 }
 
 /// Instantiation of either interface: the model by its instantiation token (the GUID of
-/// the FMI 2.0 archive, the same string) in [`crate::fmus::MODELS`].
+/// the FMI 2.0 archive, the same string) in [`servo_model::fmus::MODELS`].
 ///
 /// # Safety
 /// The strings are NULL or NUL-terminated; `log_message` is NULL or a function of the
@@ -122,9 +122,9 @@ unsafe fn instantiate(
         let token = unsafe { CStr::from_ptr(a.token) }.to_bytes();
         let found = std::str::from_utf8(token)
             .ok()
-            .and_then(crate::fmus::find_by_guid);
+            .and_then(servo_model::fmus::find_by_guid);
         let Some(entry) = found else {
-            let known: Vec<String> = crate::fmus::MODELS
+            let known: Vec<String> = servo_model::fmus::MODELS
                 .iter()
                 .map(|e| format!("{} {}", e.model_identifier, e.guid()))
                 .collect();

@@ -12,7 +12,7 @@
 //!   `terminateSimulation` at that point (FMI 3.0's Discard would claim the FMU is
 //!   unchanged since the call, which a stop at the last consistent point is not).
 //! - Variables FMI 2.0 does not list: `time` and one Float64 per event indicator, at the
-//!   value references after the FMI 2.0 ones ([`crate::dyn_model::TrailingVrs`]).
+//!   value references after the FMI 2.0 ones ([`servo_model::dyn_model::TrailingVrs`]).
 //! - `fmi3GetAdjointDerivative` from the same exact Jacobian columns as the directional
 //!   derivative.
 //!

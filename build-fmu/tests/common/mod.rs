@@ -2,9 +2,9 @@
 #![allow(dead_code)]
 
 use serde::{Deserialize, Serialize};
-use servo_fmu::fmus::{describe, FmuDescriptor};
-use servo_fmu::model::{DefaultExperiment, Model, ModelError, ModelInfo, StepResult};
-use servo_fmu::variables::{
+use servo_model::fmus::{describe, FmuDescriptor};
+use servo_model::model::{DefaultExperiment, Model, ModelError, ModelInfo, StepResult};
+use servo_model::variables::{
     Access, Causality as C, Dependencies, Initial, VarMeta, Variability as V, Variable,
 };
 use std::path::PathBuf;
@@ -287,4 +287,4 @@ pub fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-impl servo_fmu::model::ModelExchange for Toy {}
+impl servo_model::model::ModelExchange for Toy {}

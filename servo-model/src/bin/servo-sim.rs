@@ -8,9 +8,9 @@
 //! run and over the last 10 s, max|u|. A barrier crossing or an infeasible start exits with
 //! status 2 and the typed error's message.
 
-use servo_fmu::closed_loop::{ClosedLoop, Sample};
-use servo_fmu::presets::{self, Preset};
-use servo_fmu::summary::Summary;
+use servo_model::closed_loop::{ClosedLoop, Sample};
+use servo_model::presets::{self, Preset};
+use servo_model::summary::Summary;
 use std::io::{BufWriter, Write};
 use std::process::ExitCode;
 
@@ -142,7 +142,7 @@ fn row(s: &Sample, two_chamber: bool) -> String {
 
 fn run(a: &Args) -> Result<Summary, String> {
     let p = build_preset(a)?;
-    let two_chamber = p.plant.variant == servo_fmu::plant::PlantVariant::TwoChamber;
+    let two_chamber = p.plant.variant == servo_model::plant::PlantVariant::TwoChamber;
     let mut out: Option<BufWriter<std::fs::File>> = match &a.out {
         Some(path) => Some(BufWriter::new(
             std::fs::File::create(path).map_err(|e| format!("cannot create {path}: {e}"))?,

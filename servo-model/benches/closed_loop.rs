@@ -19,12 +19,12 @@
 //! target/release/deps/closed_loop-* --quick --steps 20000 'n = 64'` and divide the total by
 //! the step count. Figures only: nothing here asserts a time.
 
-use servo_fmu::closed_loop::ClosedLoop;
-use servo_fmu::controller::{ControllerParams, Measurement, Reference, Weights};
-use servo_fmu::model::ModelError;
-use servo_fmu::ode::{OdeSystem, Rk4};
-use servo_fmu::plant::{PlantCoeffs, PlantInputs, PlantParams, PlantState, PlantVariant};
-use servo_fmu::presets::{self, Preset};
+use servo_model::closed_loop::ClosedLoop;
+use servo_model::controller::{ControllerParams, Measurement, Reference, Weights};
+use servo_model::model::ModelError;
+use servo_model::ode::{OdeSystem, Rk4};
+use servo_model::plant::{PlantCoeffs, PlantInputs, PlantParams, PlantState, PlantVariant};
+use servo_model::presets::{self, Preset};
 use std::hint::black_box;
 use std::time::Instant;
 

@@ -3,8 +3,8 @@
 
 use crate::fmi3::types::*;
 use crate::fmi3::{fmi3InstantiateCoSimulation, fmi3InstantiateModelExchange};
-use crate::fmus::ModelEntry;
-use crate::model::LOG_CATEGORIES;
+use servo_model::fmus::ModelEntry;
+use servo_model::model::LOG_CATEGORIES;
 use std::ffi::{c_int, c_void, CStr, CString};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;

@@ -2,8 +2,8 @@
 
 use crate::fmi2::types::*;
 use crate::fmi2::{fmi2Instantiate, instantiate_with, Registry};
-use crate::fmus::{ModelEntry, MODELS};
-use crate::model::LOG_CATEGORIES;
+use servo_model::fmus::{ModelEntry, MODELS};
+use servo_model::model::LOG_CATEGORIES;
 use std::ffi::{c_int, c_void, CStr, CString};
 use std::ptr::null;
 use std::sync::atomic::{AtomicU64, Ordering};

@@ -19,7 +19,7 @@
 
 use super::outcome::Status;
 use super::types::{fmi2CallbackFunctions, fmi2ComponentEnvironment};
-use crate::model::LOG_CATEGORIES;
+use servo_model::model::LOG_CATEGORIES;
 use std::ffi::{CStr, CString};
 use std::fmt;
 

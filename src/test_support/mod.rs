@@ -23,7 +23,7 @@ mod recorder;
 #[cfg(feature = "test-support")]
 pub use recorder::*;
 
-use crate::fmus::{self, ModelEntry};
+use servo_model::fmus::{self, ModelEntry};
 
 pub use toy::{vr, Lag, PANIC_STEP};
 

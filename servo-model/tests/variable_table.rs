@@ -2,8 +2,8 @@
 //! dense unique value references, unique names, legal causality/variability/initial,
 //! start values where required, dependencies naming inputs, distinct GUIDs.
 
-use servo_fmu::fmus::{FmuDescriptor, MODELS};
-use servo_fmu::variables::{
+use servo_model::fmus::{FmuDescriptor, MODELS};
+use servo_model::variables::{
     effective_initial, Causality, Dependencies, Initial, Value, VarType, Variability,
 };
 use std::collections::HashSet;

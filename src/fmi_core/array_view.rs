@@ -1,5 +1,5 @@
 //! The array view of the core (the FMI 3.0 face): array variables, structural parameters
-//! and Configuration Mode over the one scalar core ([`crate::arrays`] is the model
+//! and Configuration Mode over the one scalar core ([`servo_model::arrays`] is the model
 //! layer's description of it).
 //!
 //! - A Get or Set names array variables by their value reference; [`Instance::expand`]
@@ -10,7 +10,7 @@
 //! - The structural parameters (the network grid) are `UInt64` in FMI 3.0 and can be set in
 //!   Configuration Mode only, where nothing else can be set; leaving it checks that every
 //!   array fits its capacity.
-//! - Model Exchange lists the states of [`crate::arrays::ArrayLayout::state_segments`]: the
+//! - Model Exchange lists the states of [`servo_model::arrays::ArrayLayout::state_segments`]: the
 //!   plant's, then the active elements of the weight arrays, so that the state vector has
 //!   exactly 3 x (net.grid1 net.grid2 net.grid3) weights.
 
@@ -18,8 +18,8 @@ use super::face::Version;
 use super::instance::Instance;
 use super::outcome::{Done, Outcome};
 use super::state::{Function, MachineState};
-use crate::arrays::{ArrayLayout, Extent, StateSegments};
-use crate::variables::VarType;
+use servo_model::arrays::{ArrayLayout, Extent, StateSegments};
+use servo_model::variables::VarType;
 
 /// Element rows of an expanded value-reference list: on the stack up to its capacity.
 pub struct Expanded {
@@ -68,7 +68,7 @@ impl Instance {
         if self.face.version == Version::Fmi3 {
             self.model.arrays()
         } else {
-            &crate::model::NO_ARRAYS
+            &servo_model::model::NO_ARRAYS
         }
     }
 
@@ -298,7 +298,7 @@ impl Instance {
         (vr as usize)
             .checked_sub(table)
             .and_then(|k| rows.get(k))
-            .is_some_and(|r| matches!(r.kind, crate::model::MeKind::State { .. }))
+            .is_some_and(|r| matches!(r.kind, servo_model::model::MeKind::State { .. }))
     }
 
     /// `fmi3EnterConfigurationMode`: from Instantiated into Configuration Mode for a model

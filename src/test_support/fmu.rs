@@ -5,8 +5,8 @@
 use super::{instantiate, Recorder};
 use crate::fmi2::types::*;
 use crate::fmi2::*;
-use crate::fmus::{FmuDescriptor, ModelEntry};
-use crate::variables::{Causality, VarType};
+use servo_model::fmus::{FmuDescriptor, ModelEntry};
+use servo_model::variables::{Causality, VarType};
 use std::ptr::null_mut;
 
 pub const OK: fmi2Status = fmi2Status::fmi2OK;
@@ -17,7 +17,7 @@ pub const ERROR: fmi2Status = fmi2Status::fmi2Error;
 /// The models under test: the four real ones and (for states the real models reach only
 /// with effort) the toy model.
 pub fn real_models() -> &'static [ModelEntry] {
-    crate::fmus::MODELS
+    servo_model::fmus::MODELS
 }
 
 /// One live instance; freed on drop (unless already freed through [`Fmu::free`]).

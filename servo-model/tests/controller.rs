@@ -2,13 +2,13 @@
 //! control law [M13] against an independent transcription and the Lyapunov function,
 //! feasibility and barrier errors, networks (3.2), adaptive laws [M14], parameter checks.
 
-use servo_fmu::controller::{
+use servo_model::controller::{
     BasisKind, Constraints, ControllerParams, GMode, Measurement, Reference, ReferenceMode,
     Weights, MAX_NODES,
 };
-use servo_fmu::model::ModelError;
-use servo_fmu::ode::{OdeSystem, Rk4};
-use servo_fmu::presets;
+use servo_model::model::ModelError;
+use servo_model::ode::{OdeSystem, Rk4};
+use servo_model::presets;
 
 use nalgebra::SVector;
 

@@ -2,12 +2,12 @@
 //! of the three variants, the mm scaling of [M6], parameter validation, warnings, stroke
 //! limit, saturation and spool lag.
 
-use servo_fmu::model::{ModelError, ModelWarning};
-use servo_fmu::ode::{OdeSystem, Rk4};
-use servo_fmu::plant::{
+use servo_model::model::{ModelError, ModelWarning};
+use servo_model::ode::{OdeSystem, Rk4};
+use servo_model::plant::{
     PlantCoeffs, PlantInputs, PlantParams, PlantState, PlantVariant, WarningLatch,
 };
-use servo_fmu::presets;
+use servo_model::presets;
 use std::f64::consts::PI;
 
 /// The plant driven by inputs that are a function of time (evaluated at every RK4 stage).

@@ -249,7 +249,7 @@ pub const SPLIT_GAMMA1: f64 = 100.0;
 /// [`SPLIT_GAMMA1`]; plant, flow error, the other gains, networks and adaptation unchanged.
 /// Keeps every constraint over 0..50 s with the flow error on under a Jacobi master (one
 /// step of loop lag) at every communication step from 1e-4 s to 6e-3 s
-/// (`examples/split_pair.rs`).
+/// (`servo-model/examples/split_pair.rs`).
 pub fn physical_split() -> Preset {
     let mut p = physical();
     p.controller.kb_c[2] = SPLIT_KB_C3;

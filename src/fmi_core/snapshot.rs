@@ -21,8 +21,8 @@
 //! (`DynModel::serialize_into`, postcard). The image must be exactly 40+n+m bytes long.
 
 use super::layer::LayerState;
-use crate::dyn_model::DynModel;
-use crate::variables::fnv1a128;
+use servo_model::dyn_model::DynModel;
+use servo_model::variables::fnv1a128;
 use std::fmt;
 
 pub const MAGIC: [u8; 8] = *b"SRVOFMU\0";

@@ -6,10 +6,10 @@
 //! Theta_i mean(sum_j phi_j^2), measured along the Gaussian run.
 //! Run with `cargo run --release --example gaussian_tuning`.
 
-use servo_fmu::closed_loop::ClosedLoop;
-use servo_fmu::controller::Weights;
-use servo_fmu::presets::{self, Preset};
-use servo_fmu::summary::Summary;
+use servo_model::closed_loop::ClosedLoop;
+use servo_model::controller::Weights;
+use servo_model::presets::{self, Preset};
+use servo_model::summary::Summary;
 use std::time::Instant;
 
 #[derive(Clone, Copy)]

@@ -5,9 +5,9 @@ use super::logger::Logger;
 use super::outcome::{Done, Failure, Status};
 use super::snapshot::{self, Snapshot};
 use super::state::{Function, MachineState, STATE_TABLE};
-use super::test_support::{vr, Lag};
 use super::types;
-use crate::fmus;
+use crate::test_support::{vr, Lag};
+use servo_model::fmus;
 use std::sync::{Arc, Mutex};
 
 type Log = Arc<Mutex<Vec<(Status, String, String)>>>;

@@ -15,11 +15,13 @@
 //! `integrator.dt` is the toy's fixed internal step, announced through the typed hook
 //! `Model::solver_step` under a name other than `solver.step`.
 
-use crate::model::{
+use serde::{Deserialize, Serialize};
+use servo_model::model::{
     DefaultExperiment, DerivativeError, Model, ModelError, ModelInfo, ModelWarning, StepResult,
 };
-use crate::variables::{Access, Causality, Dependencies, Initial, VarMeta, Variability, Variable};
-use serde::{Deserialize, Serialize};
+use servo_model::variables::{
+    Access, Causality, Dependencies, Initial, VarMeta, Variability, Variable,
+};
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Lag {
@@ -276,15 +278,15 @@ impl Model for Lag {
     }
 
     fn validate(&self) -> Result<(), ModelError> {
-        crate::model::require(self.t_const >= 1e-3, "T", self.t_const, "T >= 1e-3")?;
-        crate::model::require(
+        servo_model::model::require(self.t_const >= 1e-3, "T", self.t_const, "T >= 1e-3")?;
+        servo_model::model::require(
             (0.0..=100.0).contains(&self.k),
             "K",
             self.k,
             "0 <= K <= 100",
         )?;
-        crate::model::require(self.y_max > 0.0, "y_max", self.y_max, "y_max > 0")?;
-        crate::model::require(
+        servo_model::model::require(self.y_max > 0.0, "y_max", self.y_max, "y_max > 0")?;
+        servo_model::model::require(
             (1..=1000).contains(&self.n_sub),
             "n_sub",
             self.n_sub as f64,
@@ -431,4 +433,4 @@ impl Model for Lag {
 
 /// No Model Exchange states (the defaults): a Model Exchange instance of `Lag` has zero
 /// continuous states and event indicators.
-impl crate::model::ModelExchange for Lag {}
+impl servo_model::model::ModelExchange for Lag {}

@@ -4,7 +4,7 @@
 //!
 //! - Time is set by the importer (`fmi2SetTime`), states by `fmi2SetContinuousStates`;
 //!   both only mark the outputs stale (the next Get recomputes them once,
-//!   [`crate::model::ModelExchange::me_update_outputs`]).
+//!   [`servo_model::model::ModelExchange::me_update_outputs`]).
 //! - `fmi2GetDerivatives` and `fmi2GetEventIndicators` evaluate the model's own right-hand
 //!   side and indicators at the current time, states and inputs; they allocate nothing.
 //! - `fmi2NewDiscreteStates` applies the model's event rules (the W3 floor) and, when the
@@ -18,8 +18,8 @@ use super::logger::Logger;
 use super::outcome::{Done, Outcome};
 use super::state::{Function, MachineState};
 use super::uri::ResourcePath;
-use crate::dyn_model::{DynModel, MAX_ME_STATES};
-use crate::model::ModelError;
+use servo_model::dyn_model::{DynModel, MAX_ME_STATES};
+use servo_model::model::ModelError;
 
 /// What `fmi2NewDiscreteStates` reports (`fmi2EventInfo` without the C types).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -270,7 +270,9 @@ impl Instance {
         self.model
             .me_variables()
             .iter()
-            .find(|v| matches!(v.kind, crate::model::MeKind::State { index, .. } if index == i))
+            .find(
+                |v| matches!(v.kind, servo_model::model::MeKind::State { index, .. } if index == i),
+            )
             .map_or("?", |v| v.meta.name)
     }
 
@@ -335,7 +337,7 @@ impl Instance {
             let mut full = [1.0; MAX_ME_STATES];
             let full = &mut full[..n];
             for v in this.model.me_variables() {
-                if let crate::model::MeKind::State { index, nominal } = v.kind {
+                if let servo_model::model::MeKind::State { index, nominal } = v.kind {
                     if let Some(slot) = full.get_mut(index) {
                         *slot = nominal;
                     }

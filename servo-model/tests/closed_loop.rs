@@ -3,10 +3,10 @@
 //! basis. Run in release mode (`cargo test --release`): each run is 5e4..5e5 RK4 steps.
 //! Margins and figures are printed (`-- --nocapture` shows them).
 
-use servo_fmu::closed_loop::ClosedLoop;
-use servo_fmu::model::ModelError;
-use servo_fmu::presets::{self, Preset};
-use servo_fmu::summary::Summary;
+use servo_model::closed_loop::ClosedLoop;
+use servo_model::model::ModelError;
+use servo_model::presets::{self, Preset};
+use servo_model::summary::Summary;
 
 /// Runs a preset from 0 to `t_stop`, sampling the summary at every solver step.
 #[allow(clippy::result_large_err)] // a test helper: the summary up to the failure is the point

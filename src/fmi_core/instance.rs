@@ -17,9 +17,9 @@ use super::snapshot::{self, Snapshot};
 use super::state::{settable, Function, MachineState};
 use super::types;
 use super::uri::ResourcePath;
-use crate::dyn_model::{AccessError, DynModel, TrailingVrs};
-use crate::model::{MeKind, ModelError, ModelWarning, StepResult};
-use crate::variables::{check_range, Causality, VarMeta, VarType};
+use servo_model::dyn_model::{AccessError, DynModel, TrailingVrs};
+use servo_model::model::{MeKind, ModelError, ModelWarning, StepResult};
+use servo_model::variables::{check_range, Causality, VarMeta, VarType};
 use std::fmt;
 
 /// An FMI Boolean in memory: FMI 2.0's `fmi2Boolean` (C int) or FMI 3.0's `fmi3Boolean`
@@ -444,7 +444,7 @@ impl Instance {
                     Some(name) => {
                         if !this.logger.set_category(name, on) {
                             let known: Vec<&str> =
-                                crate::model::LOG_CATEGORIES.iter().map(|c| c.0).collect();
+                                servo_model::model::LOG_CATEGORIES.iter().map(|c| c.0).collect();
                             status = this.warning(
                                 f,
                                 format_args!(
@@ -1141,7 +1141,7 @@ impl Instance {
 
     /// `fmi2SetRealInputDerivatives`: checks the whole array (lengths, every element:
     /// input, order, finite value), then hands the derivatives to the model; they apply
-    /// from the current time over the next `fmi2DoStep` ([`crate::model::Model::set_input_derivative`]).
+    /// from the current time over the next `fmi2DoStep` ([`servo_model::model::Model::set_input_derivative`]).
     pub fn set_real_input_derivatives(
         &mut self,
         vr: &[u32],
@@ -1186,7 +1186,7 @@ impl Instance {
     /// exact Jacobian of the unknowns (Real outputs; in Model Exchange also state
     /// derivatives) with respect to the knowns (Real inputs; in Model Exchange also
     /// continuous states), from the model's own equations by dual numbers
-    /// ([`crate::model::ModelExchange::directional`]). Co-Simulation: the Jacobian of the
+    /// ([`servo_model::model::ModelExchange::directional`]). Co-Simulation: the Jacobian of the
     /// outputs with respect to the inputs at the current communication point (0 where an
     /// output has no direct feedthrough). Not in Initialization Mode (the Jacobian of the
     /// initial unknowns is not provided). Allocates its scratch (not a step's hot path).
@@ -1381,7 +1381,7 @@ impl Instance {
     }
 
     /// `fmi2GetRealOutputDerivatives`: the exact derivatives from the model's equations at
-    /// the current time ([`crate::model::Model::output_derivative`]).
+    /// the current time ([`servo_model::model::Model::output_derivative`]).
     pub fn get_real_output_derivatives(
         &mut self,
         vr: &[u32],

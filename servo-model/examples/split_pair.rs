@@ -26,13 +26,13 @@
 //! nice -n 10 cargo run --release --example split_pair -- loop          # ServoLoop's coupling
 //! ```
 
-use servo_fmu::closed_loop::ClosedLoop;
-use servo_fmu::controller::Measurement;
+use servo_model::closed_loop::ClosedLoop;
+use servo_model::controller::Measurement;
 
-use servo_fmu::fmus::{HydraulicServo, TvblfController};
-use servo_fmu::model::{Model, ModelError, ModelExchange};
-use servo_fmu::presets;
-use servo_fmu::variables::Causality;
+use servo_model::fmus::{HydraulicServo, TvblfController};
+use servo_model::model::{Model, ModelError, ModelExchange};
+use servo_model::presets;
+use servo_model::variables::Causality;
 
 #[derive(Clone, Copy, PartialEq, Debug)]
 enum Scheme {
@@ -68,7 +68,7 @@ struct Outcome {
 }
 
 fn set_by_name<M: Model + ModelExchange>(m: &mut M, name: &str, value: f64) {
-    use servo_fmu::dyn_model::DynModel;
+    use servo_model::dyn_model::DynModel;
     let vr = M::variables()
         .iter()
         .position(|v| v.meta.name == name)
@@ -80,8 +80,12 @@ fn set_by_name<M: Model + ModelExchange>(m: &mut M, name: &str, value: f64) {
     );
     let vr = vr as u32;
     let r = match DynModel::variable(m, vr).map(|(_, t)| t) {
-        Some(servo_fmu::variables::VarType::Boolean) => DynModel::set_boolean(m, vr, value != 0.0),
-        Some(servo_fmu::variables::VarType::Integer) => DynModel::set_integer(m, vr, value as i32),
+        Some(servo_model::variables::VarType::Boolean) => {
+            DynModel::set_boolean(m, vr, value != 0.0)
+        }
+        Some(servo_model::variables::VarType::Integer) => {
+            DynModel::set_integer(m, vr, value as i32)
+        }
         _ => DynModel::set_real(m, vr, value),
     };
     r.unwrap_or_else(|e| panic!("set {name} = {value}: {e:?}"));
@@ -241,7 +245,7 @@ fn servo_loop_rms(setup: &Setup, t_stop: f64) -> Outcome {
         }
     };
     let n = (t_stop / p.step).round() as u64;
-    let mut s = servo_fmu::summary::Summary::new(t_stop);
+    let mut s = servo_model::summary::Summary::new(t_stop);
     s.add(&cl.sample());
     for k in 0..n {
         let t = (k + 1) as f64 * p.step;
