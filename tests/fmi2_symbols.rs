@@ -7,7 +7,9 @@
 //!   system DLLs (libgcc and winpthread are linked statically).
 //!
 //! The cross libraries are built by `build-fmu --build-libs` (Debian's rustc-web; needs
-//! `bash scripts/cross-toolchain.sh`, else these tests fail saying so). Linux host only.
+//! `bash scripts/cross-toolchain.sh`). Without the cross toolchain these tests print
+//! `SKIPPED` with the reason and return, except under CI (`CI=true`), where the toolchain
+//! is required and its absence fails them. Linux host only.
 #![cfg(target_os = "linux")]
 
 use servo_fmu::fmi2::exports::EXPORTED_FUNCTIONS;
@@ -62,12 +64,12 @@ fn host_library() -> PathBuf {
 
 /// A cross library (`win64`, `aarch64`), always a release build: `build-fmu --build-libs
 /// --platforms P` builds it (or finds it up to date) and prints `P <path>`.
-fn cross_library(platform: &'static str) -> PathBuf {
+fn cross_library(platform: &'static str) -> Option<PathBuf> {
     static BUILT: OnceLock<Mutex<BTreeMap<&'static str, PathBuf>>> = OnceLock::new();
     let built = BUILT.get_or_init(Default::default);
     let mut built = built.lock().unwrap_or_else(|e| e.into_inner());
     if let Some(p) = built.get(platform) {
-        return p.clone();
+        return Some(p.clone());
     }
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
@@ -78,10 +80,18 @@ fn cross_library(platform: &'static str) -> PathBuf {
     }
     cmd.args(["--", "--build-libs", "--platforms", platform]);
     let out = cmd.output().expect("run build-fmu --build-libs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let ci = std::env::var("CI").is_ok_and(|v| v == "true");
+    if !out.status.success() && stderr.contains("cannot build") && stderr.contains("missing") && !ci
+    {
+        // build-fmu names what is missing; outside CI that is a skip, not a pass
+        eprintln!("SKIPPED: {platform} library: {}", stderr.trim());
+        return None;
+    }
     assert!(
         out.status.success(),
         "build-fmu --build-libs --platforms {platform} failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
+        stderr
     );
     let stdout = String::from_utf8_lossy(&out.stdout);
     let path = stdout
@@ -91,7 +101,7 @@ fn cross_library(platform: &'static str) -> PathBuf {
         .unwrap_or_else(|| panic!("no '{platform} <path>' line in:\n{stdout}"));
     assert!(path.is_file(), "{} not found", path.display());
     built.insert(platform, path.clone());
-    path
+    Some(path)
 }
 
 fn tool(name: &str, args: &[&str], file: &Path) -> String {
@@ -270,7 +280,9 @@ fn linux64_depends_only_on_the_c_runtime() {
 
 #[test]
 fn aarch64_exports_exactly_the_fmi2_and_fmi3_functions() {
-    let so = cross_library("aarch64");
+    let Some(so) = cross_library("aarch64") else {
+        return;
+    };
     let header = tool("readelf", &["-h"], &so);
     assert!(header.contains("AArch64"), "not an AArch64 ELF:\n{header}");
     check_elf_exports("aarch64", &so);
@@ -278,7 +290,10 @@ fn aarch64_exports_exactly_the_fmi2_and_fmi3_functions() {
 
 #[test]
 fn aarch64_depends_only_on_the_c_runtime() {
-    let floor = check_elf_dependencies("aarch64", &cross_library("aarch64"));
+    let Some(so) = cross_library("aarch64") else {
+        return;
+    };
+    let floor = check_elf_dependencies("aarch64", &so);
     check_glibc_floor("aarch64", floor);
 }
 
@@ -331,7 +346,10 @@ fn pe_tables(dll: &Path) -> (BTreeMap<String, BTreeSet<String>>, Vec<String>) {
 
 #[test]
 fn win64_exports_exactly_the_fmi2_and_fmi3_functions() {
-    let (_, exports) = pe_tables(&cross_library("win64"));
+    let Some(dll) = cross_library("win64") else {
+        return;
+    };
+    let (_, exports) = pe_tables(&dll);
     assert_exactly_fmi2("win64", &exports);
 }
 
@@ -349,7 +367,10 @@ fn win64_imports_only_windows_system_dlls() {
         "bcryptprimitives.dll",
         "api-ms-win-core-synch-l1-2-0.dll",
     ];
-    let (imports, _) = pe_tables(&cross_library("win64"));
+    let Some(dll) = cross_library("win64") else {
+        return;
+    };
+    let (imports, _) = pe_tables(&dll);
     assert!(
         imports.contains_key("kernel32.dll"),
         "no import table parsed: {imports:?}"

@@ -388,3 +388,44 @@ fn edges_at_exit_initialization() {
         }
     }
 }
+
+/// A solver step that makes the run take minutes (1e-7 s: 5e8 internal steps over the
+/// default 0..50 s) is warned of once, at fmi2ExitInitializationMode, with the figures;
+/// the default step is not.
+#[test]
+fn a_slow_configuration_is_warned_of_at_exit_initialization() {
+    use servo_fmu::fmi2::types::fmi2Status;
+    for e in real_models() {
+        let mut fmu = Fmu::new(e);
+        let vr = fmu.vr_of("solver.step");
+        assert_eq!(fmu.set_real(&[vr], &[1e-7]), fmi2Status::fmi2OK);
+        assert_eq!(fmu.setup(), fmi2Status::fmi2OK);
+        assert_eq!(fmu.enter(), fmi2Status::fmi2OK);
+        assert_eq!(
+            fmu.exit(),
+            fmi2Status::fmi2Warning,
+            "{}",
+            e.model_identifier
+        );
+        let log: Vec<String> = fmu.rec.all().into_iter().map(|r| r.text).collect();
+        let warned: Vec<_> = log
+            .iter()
+            .filter(|m| m.contains("slow configuration"))
+            .collect();
+        assert_eq!(warned.len(), 1, "{}: {log:?}", e.model_identifier);
+        assert!(
+            warned[0].contains("fmi2ExitInitializationMode")
+                && warned[0].contains("internal solver step 1e-7 s")
+                && warned[0].contains("5.000e8 steps to the stop time 50 s"),
+            "{}",
+            warned[0]
+        );
+        let mut fresh = Fmu::new(e);
+        fresh.init();
+        assert!(
+            !fresh.rec.contains("slow configuration"),
+            "{}",
+            e.model_identifier
+        );
+    }
+}

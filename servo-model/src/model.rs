@@ -6,7 +6,7 @@
 
 use crate::arrays::ArrayLayout;
 use crate::variables::Variable;
-use serde::{de::DeserializeOwned, Serialize};
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
 use std::fmt;
 
 /// The log categories of every FMU of this library (name, description): the exporter
@@ -256,6 +256,14 @@ pub enum ModelError {
         value: f64,
         requirement: &'static str,
     },
+    /// Parameters each valid alone that break a relation together (e.g. supply.Pr <
+    /// supply.Ps): every one of them is named with its value, since any of them may be
+    /// the one that was set (`params[..count]`).
+    InvalidCombination {
+        params: [(&'static str, f64); 4],
+        count: usize,
+        requirement: &'static str,
+    },
     /// A parameter is outside the range its variable declares (`min` / `max`).
     OutOfRange {
         name: &'static str,
@@ -298,6 +306,7 @@ impl ModelError {
         !matches!(
             self,
             ModelError::InvalidParameter { .. }
+                | ModelError::InvalidCombination { .. }
                 | ModelError::OutOfRange { .. }
                 | ModelError::InfeasibleStart { .. }
         )
@@ -312,8 +321,72 @@ pub enum MeasuredInputs {
     /// driving them (the controller runs alone, or its inputs are not connected).
     Frozen { since: f64 },
     /// They changed at the last communication point; `h` is the communication step
-    /// (the length of the current fmi2DoStep).
-    Sampled { h: f64 },
+    /// (the length of the current fmi2DoStep); `saturation`: the valve command had been
+    /// saturated up to the crossing (what then limits the loop is the actuator, not the
+    /// step or the barrier).
+    Sampled {
+        h: f64,
+        saturation: Option<Saturation>,
+    },
+}
+
+/// The controller's command sat at its limit |u| = u_max from time `since` up to a barrier
+/// crossing (model.md 1.2 saturation), with what the measurements said of the actuator's
+/// capacity then: the load pressure PL_meas against the supply pressure g.Ps of the
+/// controller's g (model.md 3.1; NaN when g is a constant and Ps unknown to it).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Saturation {
+    /// Since when (the first evaluation with |u_unsat| >= u_max of the current run) [s].
+    pub since: f64,
+    /// The saturated command [V] (+-u_max).
+    pub u: f64,
+    /// The measured load pressure PL_meas at the last evaluation [Pa].
+    pub pl: f64,
+    /// The supply pressure the controller's g uses [Pa] (NaN: not known to it).
+    pub ps: f64,
+}
+
+impl Saturation {
+    /// Whether the load pressure has reached (90 % of) the supply pressure: the actuator
+    /// delivers its full force A Ps ([M1] with |PL| -> Ps, [M3]) and the load needs more.
+    pub fn force_limited(&self) -> bool {
+        self.ps.is_finite() && self.pl.abs() >= 0.9 * self.ps
+    }
+}
+
+impl fmt::Display for Saturation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "the valve command has been saturated at u = {} V (the limit command.u_max) \
+             since t = {} s: ",
+            self.u, self.since
+        )?;
+        if self.force_limited() {
+            write!(
+                f,
+                "the actuator is at its capacity, the load pressure |PL_meas| = {:e} Pa \
+                 being {:.1} % of the supply pressure g.Ps = {:e} Pa, so the cylinder's \
+                 force A Ps cannot hold the load. No communication step or barrier width \
+                 helps while the valve is saturated: reduce the load, or raise the \
+                 plant's supply.Ps or cylinder.A (and the controller's g.Ps with it)",
+                self.pl.abs(),
+                100.0 * self.pl.abs() / self.ps,
+                self.ps
+            )
+        } else {
+            write!(
+                f,
+                "the valve is fully open and passes less flow than the motion asks for \
+                 (|PL_meas| = {:e} Pa against the supply pressure g.Ps = {:e} Pa). No \
+                 communication step or barrier width helps while the valve is saturated: \
+                 slow the reference (reference.wd, reference.Ad), or raise the valve's \
+                 capacity (valve.Kf, valve.u_max with command.u_max)",
+                self.pl.abs(),
+                self.ps
+            )
+        }
+    }
 }
 
 impl fmt::Display for ModelError {
@@ -327,6 +400,18 @@ impl fmt::Display for ModelError {
                 f,
                 "invalid parameter {name} = {value:e}: it must satisfy {requirement}"
             ),
+            ModelError::InvalidCombination {
+                params,
+                count,
+                requirement,
+            } => {
+                write!(f, "invalid parameter combination ")?;
+                for (k, (name, value)) in params.iter().take(count).enumerate() {
+                    let sep = if k == 0 { "" } else { ", " };
+                    write!(f, "{sep}{name} = {value:e}")?;
+                }
+                write!(f, ": together they must satisfy {requirement} (change any of them)")
+            }
             ModelError::OutOfRange {
                 name,
                 value,
@@ -341,11 +426,39 @@ impl fmt::Display for ModelError {
                     bound(max, "inf")
                 )
             }
-            ModelError::InfeasibleStart { t, i, z, ka } => write!(
-                f,
-                "infeasible start at t = {t} s: constraint i = {i} needs |z{i}| < k_a{i} > 0, \
-                 but z{i} = {z:e} and k_a{i} = {ka:e}"
-            ),
+            ModelError::InfeasibleStart { t, i, z, ka } => {
+                write!(
+                    f,
+                    "infeasible start at t = {t} s: constraint i = {i} needs |z{i}| < k_a{i} > 0, \
+                     but z{i} = {z:e} and k_a{i} = {ka:e}"
+                )?;
+                if ka <= 0.0 {
+                    // [M8]-[M9]: k_ai(t) = k_bi(t) - D_i - ... is not positive at t
+                    return write!(
+                        f,
+                        " (the barrier itself is closed at t = {t} s: k_a{i} = k_b{i} - D{i} \
+                         [M8]-[M9]; raise constraint.c{i} or lower constraint.D{i})"
+                    );
+                }
+                // [M10]-[M12]: z1 = x1 - yd, z2 = x2 - alpha1, z3 = x3 - alpha2
+                let what = match i {
+                    1 => "z1 = x1 - yd [M10]: the initial position does not fit the reference yd",
+                    2 => "z2 = x2 - alpha1 [M11]: the initial velocity does not fit the virtual control alpha1 (from yd, yd' and z1)",
+                    _ => "z3 = x3 - alpha2 [M12]: the initial acceleration (from the initial pressures) does not fit the virtual control alpha2 (from yd, yd', yd'' and z1, z2)",
+                };
+                write!(f, " ({what} at the start time t = {t} s")?;
+                if t != 0.0 {
+                    write!(
+                        f,
+                        ", which is not the t = 0 the start values and the reference are made for"
+                    )?;
+                }
+                write!(
+                    f,
+                    "; start where the reference fits the start values, set the start values \
+                     to the reference's there, or widen constraint.c{i})"
+                )
+            }
             ModelError::BarrierViolated { t, i, z, ka } => write!(
                 f,
                 "barrier crossed at t = {t} s: |z{i}| >= k_a{i} with z{i} = {z:e}, k_a{i} = {ka:e} \
@@ -374,7 +487,11 @@ impl fmt::Display for ModelError {
                          plant's x, v, a, PL, or supply a reference that fits the held \
                          measurements with reference.external = true)"
                     ),
-                    MeasuredInputs::Sampled { h } => write!(
+                    MeasuredInputs::Sampled {
+                        saturation: Some(sat),
+                        ..
+                    } => write!(f, "({sat})"),
+                    MeasuredInputs::Sampled { h, saturation: None } => write!(
                         f,
                         "(the measurements changed across the barrier within one \
                          communication step{}: either the step is too coarse for \
@@ -427,6 +544,51 @@ pub enum ModelWarning {
     /// The controller's inputs put an error z_i on or beyond its barrier; the controller
     /// outputs u = 0 until the next step reports the violation.
     Controller(ModelError),
+    /// The internal solver step is so small against the communication step or the run
+    /// that the run takes minutes or more (see [`slow_configuration`]).
+    SlowConfiguration {
+        /// solver.step [s].
+        step: f64,
+        /// The default experiment's communication step [s] and the internal steps in it.
+        comm_step: f64,
+        per_comm_step: f64,
+        /// The stop time [s] and the internal steps to it from the start.
+        stop: f64,
+        to_stop: f64,
+    },
+}
+
+/// More internal steps than this per communication step (of the default experiment) ...
+pub const SLOW_STEPS_PER_COMMUNICATION_STEP: f64 = 1e6;
+/// ... or than this from the start to the stop time make [`slow_configuration`] warn
+/// (at roughly a microsecond per RK4 step, 1e8 steps are minutes).
+pub const SLOW_STEPS_TO_STOP: f64 = 1e8;
+
+/// The warning for a configuration whose internal `step` (solver.step) needs more than
+/// [`SLOW_STEPS_PER_COMMUNICATION_STEP`] steps per communication step `comm_step`, or
+/// more than [`SLOW_STEPS_TO_STOP`] over [t0, stop]; None otherwise (or without a step).
+pub fn slow_configuration(
+    step: Option<f64>,
+    t0: f64,
+    stop: f64,
+    comm_step: f64,
+) -> Option<ModelWarning> {
+    let step = step.filter(|s| *s > 0.0 && s.is_finite())?;
+    let per_comm_step = comm_step / step;
+    let to_stop = if stop.is_finite() {
+        (stop - t0) / step
+    } else {
+        0.0
+    };
+    (per_comm_step > SLOW_STEPS_PER_COMMUNICATION_STEP || to_stop > SLOW_STEPS_TO_STOP).then_some(
+        ModelWarning::SlowConfiguration {
+            step,
+            comm_step,
+            per_comm_step,
+            stop,
+            to_stop,
+        },
+    )
 }
 
 impl fmt::Display for ModelWarning {
@@ -449,6 +611,21 @@ impl fmt::Display for ModelWarning {
                  (piston close to its stroke end)"
             ),
             ModelWarning::Controller(e) => write!(f, "controller output set to 0: {e}"),
+            ModelWarning::SlowConfiguration {
+                step,
+                comm_step,
+                per_comm_step,
+                stop,
+                to_stop,
+            } => write!(
+                f,
+                "slow configuration: the internal solver step {step:e} s takes \
+                 {per_comm_step:.3e} internal steps per communication step of {comm_step} s \
+                 (the default experiment's) and {to_stop:.3e} steps to the stop time \
+                 {stop} s; at about a microsecond per step that is {:.0} s or more of \
+                 computing. A larger internal step (solver.step) runs proportionally faster",
+                to_stop.max(per_comm_step) * 1e-6
+            ),
         }
     }
 }
@@ -465,6 +642,26 @@ pub fn finite(t: f64, name: &'static str, value: f64) -> Result<f64, ModelError>
 
 /// Parameter check helper: `Ok(())` if `ok`, else the named [`ModelError::InvalidParameter`].
 #[inline]
+/// [`ModelError::InvalidCombination`] naming every parameter of `params` (at most 4)
+/// unless `ok` (and no value is NaN).
+pub fn require_all(
+    ok: bool,
+    params: &[(&'static str, f64)],
+    requirement: &'static str,
+) -> Result<(), ModelError> {
+    if ok && params.iter().all(|(_, v)| !v.is_nan()) {
+        return Ok(());
+    }
+    let mut all = [("", 0.0); 4];
+    let count = params.len().min(4);
+    all[..count].copy_from_slice(&params[..count]);
+    Err(ModelError::InvalidCombination {
+        params: all,
+        count,
+        requirement,
+    })
+}
+
 pub fn require(
     ok: bool,
     name: &'static str,

@@ -478,6 +478,29 @@ fn d_equal_to_y_is_infeasible_with_paper_numbers() {
     }
     let msg = err.to_string();
     assert!(msg.contains("i = 3") && msg.contains("k_a3"), "{msg}");
+    // the message says what makes it infeasible: z3 = x3 - alpha2 [M12], at t = 0
+    assert!(
+        msg.contains("z3 = x3 - alpha2") && msg.contains("acceleration"),
+        "{msg}"
+    );
+    assert!(!msg.contains("not the t = 0"), "{msg}");
+}
+
+/// A start time other than the t = 0 the start values are made for: the message says
+/// so, with what does not fit (the position against the reference yd, [M10]).
+#[test]
+fn an_infeasible_start_time_is_explained() {
+    let p = paper();
+    let t0 = -1.3;
+    let r = p.reference(t0);
+    let m = Measurement::default();
+    let msg = match p.check_feasible(t0, &r, &p.constraints(t0), &m) {
+        Err(e @ ModelError::InfeasibleStart { .. }) => e.to_string(),
+        other => panic!("the paper's start values do not fit t = {t0}: {other:?}"),
+    };
+    assert!(msg.contains("start time t = -1.3 s"), "{msg}");
+    assert!(msg.contains("not the t = 0"), "{msg}");
+    assert!(msg.contains("does not fit"), "{msg}");
 }
 
 #[test]
@@ -1081,22 +1104,24 @@ fn norm_projection_bounds_w1_w2() {
 }
 
 fn expect_invalid(p: ControllerParams, name: &str, value: f64) {
-    match p.validate() {
+    let named = match p.validate() {
         Err(ModelError::InvalidParameter {
             name: got,
             value: v,
             ..
-        }) => {
-            assert_eq!(got, name);
-            assert!(
-                v == value || (v.is_nan() && value.is_nan()),
-                "{name}: value {v} vs {value}"
-            );
-            let msg = p.validate().unwrap_err().to_string();
-            assert!(msg.contains(name), "{msg}");
-        }
+        }) => vec![(got, v)],
+        // a relation between parameters names every one of them
+        Err(ModelError::InvalidCombination { params, count, .. }) => params[..count].to_vec(),
         other => panic!("expected InvalidParameter {name}, got {other:?}"),
-    }
+    };
+    assert!(
+        named
+            .iter()
+            .any(|&(n, v)| n == name && (v == value || (v.is_nan() && value.is_nan()))),
+        "{name} = {value} not among {named:?}"
+    );
+    let msg = p.validate().unwrap_err().to_string();
+    assert!(msg.contains(name), "{msg}");
 }
 
 #[test]
@@ -1119,6 +1144,10 @@ fn bad_parameters_are_named() {
     expect_invalid(set(&|p| p.theta[2] = -1.0), "adapt.Theta3", -1.0);
     expect_invalid(set(&|p| p.sigma[0] = -0.1), "adapt.sigma1", -0.1);
     expect_invalid(set(&|p| p.d[1] = -1.0), "constraint.D2", -1.0);
+    // k_a1 = c1 - |a1| - D1 must stay > 0: a large a1 names a1 (the one set), c1 and D1
+    let big_a = set(&|p| p.kb_a[0] = 1e3);
+    expect_invalid(big_a, "constraint.a1", 1e3);
+    expect_invalid(big_a, "constraint.c1", big_a.kb_c[0]);
     // c_2 - |a_2| - D_2 = 60 - 2 - 58.5 < 0: k_a2(t) would reach 0.
     expect_invalid(set(&|p| p.d[1] = 58.5), "constraint.c2", 60.0);
     expect_invalid(set(&|p| p.kb_a[0] = -41.0), "constraint.c1", 40.0);

@@ -514,26 +514,46 @@ fn initial_state_layouts() {
 // Validation
 
 fn expect_invalid(p: &PlantParams, name: &str, value: f64) {
-    match p.validate() {
-        Err(
-            e @ ModelError::InvalidParameter {
-                name: n, value: v, ..
-            },
-        ) => {
-            assert_eq!(n, name, "{e}");
-            assert!(
-                (v.is_nan() && value.is_nan()) || v == value,
-                "{e}: expected value {value}"
-            );
-            let msg = e.to_string();
-            assert!(msg.contains(name), "message must name {name}: {msg}");
-            assert!(
-                msg.contains(&format!("{value:e}")),
-                "message must give {value:e}: {msg}"
-            );
-        }
+    let e = p.validate().expect_err("invalid");
+    let named = match e {
+        ModelError::InvalidParameter {
+            name: n, value: v, ..
+        } => vec![(n, v)],
+        // a relation between parameters names every one of them
+        ModelError::InvalidCombination { params, count, .. } => params[..count].to_vec(),
         other => panic!("expected InvalidParameter {name} = {value}, got {other:?}"),
-    }
+    };
+    assert!(
+        named
+            .iter()
+            .any(|&(n, v)| n == name && ((v.is_nan() && value.is_nan()) || v == value)),
+        "{e}: expected {name} = {value} among {named:?}"
+    );
+    let msg = e.to_string();
+    assert!(msg.contains(name), "message must name {name}: {msg}");
+    assert!(
+        msg.contains(&format!("{value:e}")),
+        "message must give {value:e}: {msg}"
+    );
+}
+
+/// A relation between two parameters names both, so the one that was set is named: a
+/// return pressure above the supply pressure names supply.Pr (not only supply.Ps).
+#[test]
+fn a_broken_relation_names_every_parameter_in_it() {
+    let mut p = physical();
+    p.pr = 1e8;
+    expect_invalid(&p, "supply.Pr", 1e8);
+    expect_invalid(&p, "supply.Ps", p.ps);
+    let msg = p.validate().unwrap_err().to_string();
+    assert!(
+        msg.contains("Pr < Ps") && msg.contains("change any of them"),
+        "{msg}"
+    );
+    let mut p = physical();
+    p.v01 = 1e-6;
+    expect_invalid(&p, "cylinder.V01", 1e-6);
+    expect_invalid(&p, "cylinder.A", p.area);
 }
 
 #[test]

@@ -18,7 +18,7 @@ use super::state::{settable, Function, MachineState};
 use super::types;
 use super::uri::ResourcePath;
 use servo_model::dyn_model::{AccessError, DynModel, TrailingVrs};
-use servo_model::model::{MeKind, ModelError, ModelWarning, StepResult};
+use servo_model::model::{slow_configuration, MeKind, ModelError, ModelWarning, StepResult};
 use servo_model::variables::{check_range, Causality, VarMeta, VarType};
 use std::fmt;
 
@@ -525,7 +525,15 @@ impl Instance {
                     this.layer.last_successful_time = t0;
                     this.layer.terminated = false;
                     this.layer.dirty = false;
-                    Ok(this.warning_status(f, w))
+                    let done = this.warning_status(f, w);
+                    // a run that will take minutes says so once, here, with the figures
+                    let de = this.model.info().default_experiment;
+                    let stop = this.layer.stop_time.unwrap_or(de.stop_time);
+                    let slow = slow_configuration(this.model.solver_step(), t0, stop, de.step_size);
+                    Ok(match slow {
+                        Some(w) => this.warning(f, format_args!("{w}")),
+                        None => done,
+                    })
                 }
                 Err(e) => Err(this.error(f, format_args!("{e}"))),
             }

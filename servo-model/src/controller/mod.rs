@@ -28,7 +28,7 @@ mod reference;
 pub use reference::{PhaseStep, Phases};
 
 use crate::dual::{saturate, Real};
-use crate::model::{finite, require, ModelError};
+use crate::model::{finite, require, require_all, ModelError};
 use adaptive::Stage;
 pub(crate) use adaptive::{RkStage, TauCoeffs, TauConsts};
 use backstep::{Chain, Tail, TailTime};
@@ -283,10 +283,9 @@ impl ControllerParams {
             require(a.is_finite(), KB_A[i], a, "finite")?; // [M8]
             require(d.is_finite() && d >= 0.0, D[i], d, "finite and >= 0")?; // [M9]
                                                                              // [M8]-[M9]: min_t k_ai(t) = c_i - |a_i| - D_i must be > 0.
-            require(
+            require_all(
                 c - a.abs() - d > 0.0,
-                KB_C[i],
-                c,
+                &[(KB_C[i], c), (KB_A[i], a), (D[i], d)],
                 "constraint.c_i - |constraint.a_i| - constraint.D_i > 0 (k_ai(t) > 0 for all t, [M8]-[M9])",
             )?;
             let g = self.gamma[i];
@@ -308,11 +307,10 @@ impl ControllerParams {
             mf,
             "finite and > 0",
         )?; // 3.3
-        require(
+        require_all(
             self.w0[2] >= mf,
-            W0[2],
-            self.w0[2],
-            ">= adapt.mf3 (3.3: W3 starts above its floor)",
+            &[(W0[2], self.w0[2]), ("adapt.mf3", mf)],
+            "W3_start >= adapt.mf3 (3.3: W3 starts above its floor)",
         )?;
         require(
             self.u_max > 0.0,
@@ -366,10 +364,9 @@ impl ControllerParams {
             let mk = self.w_norm_max[k];
             require(mk > 0.0, W_NORM_MAX[k], mk, "> 0 (+inf = no projection)")?;
             let norm0 = self.w0[k].abs() * (n as f64).sqrt();
-            require(
+            require_all(
                 norm0 <= mk,
-                W0[k],
-                self.w0[k],
+                &[(W0[k], self.w0[k]), (NODES, n as f64), (W_NORM_MAX[k], mk)],
                 "|adapt.Wi_start| sqrt(nodes) <= adapt.Mi (initial weights inside the projection ball)",
             )?;
         }

@@ -425,6 +425,13 @@ mod tests {
                     assert_eq!(n, name);
                     assert!(plant.contains(&n), "{n}");
                 }
+                Err(ModelError::InvalidCombination { params, count, .. }) => {
+                    let named = &params[..count];
+                    assert!(named.iter().any(|&(n, _)| n == name), "{name}: {named:?}");
+                    for (n, _) in named {
+                        assert!(plant.contains(n), "{n}");
+                    }
+                }
                 other => panic!("{name}: {other:?}"),
             }
         }

@@ -11,11 +11,12 @@
 
 use super::rows::{self, HasController};
 use crate::controller::{
-    Constraints, ControlOutput, ControllerParams, Measurement, Reference, ReferenceMode, Weights,
+    Constraints, ControlOutput, ControllerParams, GMode, Measurement, Reference, ReferenceMode,
+    Weights,
 };
 use crate::model::{
     require, DefaultExperiment, DerivativeError, InputPolynomials, MeasuredInputs, Model,
-    ModelError, ModelInfo, ModelWarning, StepResult,
+    ModelError, ModelInfo, ModelWarning, Saturation, StepResult,
 };
 use crate::ode::{OdeSystem, Rk4, SubSteps};
 use crate::variables::{Dependencies, Variable};
@@ -48,6 +49,9 @@ pub struct TvblfController {
     prev_meas: Measurement,
     meas_since: f64,
     h_last: f64,
+    /// Since when the command has been saturated, |u_unsat| >= u_max (NaN: it is not):
+    /// what a barrier message reports first (model.md 1.2, 5).
+    sat_since: f64,
     #[serde(skip, default = "scratch")]
     rk: Rk4<Weights>,
 }
@@ -77,6 +81,7 @@ impl Default for TvblfController {
             prev_meas: Measurement::default(),
             meas_since: 0.0,
             h_last: 0.0,
+            sat_since: f64::NAN,
             rk: scratch(),
         };
         // start values of the outputs: the evaluation at t = 0 with zero inputs
@@ -115,6 +120,13 @@ impl TvblfController {
             Ok(o) => {
                 self.out = o;
                 self.ok = true;
+                // 1.2 command saturation: note when |u| first sat at its limit
+                let saturated = o.u_unsat.abs() >= self.ctrl.u_max;
+                if !saturated {
+                    self.sat_since = f64::NAN;
+                } else if self.sat_since.is_nan() {
+                    self.sat_since = self.t;
+                }
                 Ok(())
             }
             Err(e) => {
@@ -143,11 +155,31 @@ impl TvblfController {
                         since: self.meas_since,
                     }
                 } else {
-                    MeasuredInputs::Sampled { h: self.h_last }
+                    MeasuredInputs::Sampled {
+                        h: self.h_last,
+                        saturation: self.saturation(),
+                    }
                 },
             },
             e => e,
         }
+    }
+
+    /// The command's saturation up to now (None when the last evaluation was inside the
+    /// limits), with the measured load pressure and the supply pressure of g ([M13]).
+    fn saturation(&self) -> Option<Saturation> {
+        if self.sat_since.is_nan() {
+            return None;
+        }
+        Some(Saturation {
+            since: self.sat_since,
+            u: self.out.u_unsat.signum() * self.ctrl.u_max,
+            pl: self.meas.pl,
+            ps: match self.ctrl.g {
+                GMode::Pressure { ps, .. } => ps,
+                GMode::Constant(_) => f64::NAN,
+            },
+        })
     }
 
     /// Moves the inputs along their polynomials from the step's start `t` to the model's
@@ -496,6 +528,7 @@ impl Model for TvblfController {
         self.prev_meas = self.meas;
         self.meas_since = t0;
         self.h_last = 0.0;
+        self.sat_since = f64::NAN;
         self.evaluate()?;
         Ok(None)
     }
@@ -704,7 +737,7 @@ mod tests {
             matches!(
                 err,
                 ModelError::ControllerBarrier {
-                    inputs: MeasuredInputs::Sampled { h: hh },
+                    inputs: MeasuredInputs::Sampled { h: hh, .. },
                     ..
                 } if hh == h
             ),
@@ -713,6 +746,60 @@ mod tests {
         let msg = err.to_string();
         assert!(msg.contains("communication step of 0.007 s"), "{msg}");
         assert!(msg.contains("smaller communication step"), "{msg}");
+    }
+
+    /// A spring load k x with k = 2e5 N/m on the split pair at 1 ms (Jacobi): at x = 7 mm,
+    /// inside the reference's stroke, the spring force reaches the actuator's capacity
+    /// A Ps = 1 400 N, the valve saturates and an error crosses its barrier. The message says so first (since when, at
+    /// which limit, |PL_meas| against g.Ps) and does not advise a smaller step.
+    #[test]
+    #[cfg_attr(debug_assertions, ignore = "closed-loop run; use --release")]
+    fn barrier_message_names_a_saturated_valve() {
+        let (mut p, mut c) = (HydraulicServo::default(), TvblfController::default());
+        let (h, k_spring) = (1e-3, 2e5);
+        p.exit_initialization(0.0).unwrap();
+        c.exit_initialization(0.0).unwrap();
+        let mut err = None;
+        for k in 0..10_000 {
+            let t = k as f64 * h;
+            if let Err(e) = c.do_step(t, h) {
+                err = Some(e);
+                break;
+            }
+            p.inputs.d = k_spring * p.out.x; // [M1]: d opposes positive motion
+
+            p.do_step(t, h).unwrap();
+            c.meas = Measurement {
+                x1: p.out.x,
+                x2: p.out.v,
+                x3: p.out.a,
+                pl: p.out.pl,
+            };
+            p.inputs.u = c.out.u;
+        }
+        let err = err.expect("the spring outgrows the actuator");
+        let ModelError::ControllerBarrier {
+            t,
+            inputs:
+                MeasuredInputs::Sampled {
+                    saturation: Some(sat),
+                    ..
+                },
+            ..
+        } = err
+        else {
+            panic!("expected a barrier crossing with a saturated valve, got {err:?}");
+        };
+        assert!(sat.since < t, "saturated since {} before {t}", sat.since);
+        assert_eq!(sat.u.abs(), c.ctrl.u_max);
+        assert!(sat.force_limited(), "{sat:?}");
+        let msg = err.to_string();
+        assert!(
+            msg.contains("saturated") && msg.contains("capacity"),
+            "{msg}"
+        );
+        assert!(msg.contains(&format!("since t = {} s", sat.since)), "{msg}");
+        assert!(!msg.contains("smaller communication step"), "{msg}");
     }
 
     /// The weight integration extrapolates the measurements with their derivatives: the

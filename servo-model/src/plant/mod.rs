@@ -25,7 +25,7 @@ pub mod valve;
 
 pub use dynamics::PlantCoeffs;
 
-use crate::model::{require, ModelError, ModelWarning};
+use crate::model::{require, require_all, ModelError, ModelWarning};
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
@@ -138,11 +138,11 @@ impl PlantParams {
         require(nonneg(self.b), "load.b", self.b, "0 <= b < inf")?;
         require(pos(self.bv), "oil.Bv", self.bv, "0 < Bv < inf")?;
         require(nonneg(self.pr), "supply.Pr", self.pr, "0 <= Pr < inf")?;
-        require(
-            self.ps > self.pr && self.ps.is_finite(),
-            "supply.Ps",
-            self.ps,
-            "Pr < Ps < inf",
+        require(self.ps.is_finite(), "supply.Ps", self.ps, "Pr < Ps < inf")?;
+        require_all(
+            self.ps > self.pr,
+            &[("supply.Pr", self.pr), ("supply.Ps", self.ps)],
+            "Pr < Ps",
         )?;
         require(pos(self.v01), "cylinder.V01", self.v01, "0 < V01 < inf")?;
         require(pos(self.v02), "cylinder.V02", self.v02, "0 < V02 < inf")?;
@@ -174,16 +174,22 @@ impl PlantParams {
                     self.stroke,
                     "0 < stroke < inf (two-chamber model)",
                 )?;
-                require(
+                require_all(
                     self.v01 - self.area * self.stroke > 0.0,
-                    "cylinder.stroke",
-                    self.stroke,
+                    &[
+                        ("cylinder.A", self.area),
+                        ("cylinder.stroke", self.stroke),
+                        ("cylinder.V01", self.v01),
+                    ],
                     "A stroke < V01 (chamber 1 volume V1 = V01 + A x > 0 for |x| <= stroke, [M5])",
                 )?;
-                require(
+                require_all(
                     self.v02 - self.area * self.stroke > 0.0,
-                    "cylinder.stroke",
-                    self.stroke,
+                    &[
+                        ("cylinder.A", self.area),
+                        ("cylinder.stroke", self.stroke),
+                        ("cylinder.V02", self.v02),
+                    ],
                     "A stroke < V02 (chamber 2 volume V2 = V02 - A x > 0 for |x| <= stroke, [M5])",
                 )?;
             }
