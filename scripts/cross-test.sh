@@ -8,7 +8,8 @@
 #  3. the FMI-layer Rust tests (lib unit tests + FMI integration tests) built for win64 and
 #     run under wine (and, with CROSS_RUST_TESTS_AARCH64=1, for aarch64 under qemu: the
 #     cargo runners of .cargo/config.toml)
-# Needs scripts/cross-toolchain.sh (run here; idempotent) and the Python venv.
+# Needs scripts/cross-toolchain.sh (run here; idempotent; without it and without root the
+# script says SKIPPED and succeeds, except under CI=true) and the Python venv.
 #   CROSS_RUST_TESTS=0 skips step 3 (it then says so).
 #   CROSS_FMU_DIR=DIR puts the archives of step 1 in DIR and DIR-aarch64 (default
 #   <target>/fmu): test.sh runs this script beside the Python tests, which read <target>/fmu.
@@ -19,6 +20,11 @@ sub() { printf -- '-- %s\n' "$*"; }
 tdir=${CARGO_TARGET_DIR:-$root/target}
 fmu_dir=${CROSS_FMU_DIR:-$tdir/fmu}
 
+if ! bash scripts/cross-toolchain.sh --check >/dev/null && [ "${CI:-}" != true ] &&
+    [ "$(id -u)" -ne 0 ] && ! { command -v sudo >/dev/null && sudo -n true 2>/dev/null; }; then
+    echo "SKIPPED: cross toolchain not installed and not root: no win64/aarch64 tests under wine and qemu (sudo bash scripts/cross-toolchain.sh adds it)"
+    exit 0
+fi
 bash scripts/cross-toolchain.sh
 # one persistent wineserver for every wine program of this run (see scripts/cross-wine.sh)
 export WINEPREFIX=${WINEPREFIX:-$tdir/wine}

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The main job: the paper reproduction. On a fresh machine (Rust and Python 3 only):
-# installs the cross toolchains (scripts/cross-toolchain.sh, Debian packages), builds the
-# four FMUs (binaries for linux64 and win64; aarch64 Linux in target/fmu-aarch64),
+# The main job: the paper reproduction. On a fresh machine (Rust stable and Python 3 only; no
+# root, no system packages): builds the four FMUs, FMI 2.0 in target/fmu and FMI 3.0 in
+# target/fmu3, for linux64 and for every other platform whose cross toolchain is installed
+# (win64 in the same archives, aarch64 in target/fmu-aarch64; build-fmu detects them and says
+# in one line how to add the missing ones: scripts/cross-toolchain.sh, root and Debian),
 # simulates PaperExample and ServoLoop through fmpy (0..50 s),
 # writes the results to out/PaperExample.csv and out/ServoLoop.csv, draws the paper's
 # Figures 1-6 for both into out/figures/, compares PaperExample with servo-sim --preset
@@ -11,9 +13,10 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 step() { printf '\n== %s ==\n' "$*"; }
 
-step "build the FMUs (FMI 2.0: linux64 + win64 in target/fmu, aarch64 in target/fmu-aarch64; FMI 3.0: all three in target/fmu3)"
-bash scripts/cross-toolchain.sh
-cargo run --release -q -p build-fmu -- --platforms linux64,win64,aarch64 --out target/fmu
+step "build the FMUs (FMI 2.0 in target/fmu, FMI 3.0 in target/fmu3; every platform whose toolchain is installed)"
+# without --platforms build-fmu builds linux64 and each cross platform it finds a toolchain
+# for, and prints one line naming the skipped ones and how to add them
+cargo run --release -q -p build-fmu -- --out target/fmu
 
 step "python environment"
 bash scripts/python-env.sh

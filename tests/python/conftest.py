@@ -92,3 +92,30 @@ def run_servo_sim(tmp_path, preset, *extra):
 @pytest.fixture(scope="session")
 def paper_reference(tmp_path_factory):
     return run_servo_sim(tmp_path_factory.mktemp("sim"), "paper", "--every", "0.01")
+
+
+# ecospy's native library links against libtbb.so.12, a system package
+# (scripts/system-deps.sh). Where it is missing and cannot be installed (not root) a test that
+# fails for that reason alone is reported as skipped, with the reason; under CI (CI=true) the
+# package is required and the failure stands.
+_CI = os.environ.get("CI") == "true"
+_SYSTEM_LIBS = {"libtbb.so.12": "libtbb12 (ecospy's native library)"}
+
+
+def _missing_system_lib(excinfo):
+    if excinfo is None or not excinfo.errisinstance((OSError, ImportError)):
+        return None
+    text = str(excinfo.value)
+    return next((what for lib, what in _SYSTEM_LIBS.items() if lib in text), None)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    rep = outcome.get_result()
+    what = None if _CI or not rep.failed else _missing_system_lib(call.excinfo)
+    if what:
+        rep.outcome = "skipped"
+        rep.longrepr = (str(item.path), item.location[1] or 0,
+                        f"SKIPPED: {what} not installed (sudo bash scripts/system-deps.sh "
+                        f"adds it; required under CI=true)")
