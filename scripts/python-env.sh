@@ -8,7 +8,12 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 venv="$root/.venv"
 py=${PYTHON:-python3}
 if [ ! -x "$venv/bin/python" ]; then
-  "$py" -m venv "$venv"
+  if ! "$py" -m venv "$venv"; then
+    rm -rf "$venv"
+    echo "python-env.sh: '$py -m venv' failed; on Debian and Ubuntu the venv module is the package" \
+      "python3-venv (or set PYTHON to a Python 3 that has it)" >&2
+    exit 1
+  fi
 fi
 stamp="$venv/.servo-tools.sha"
 want=$(cat "$root/pyproject.toml" "$root/requirements.txt" | sha256sum | cut -d' ' -f1)
