@@ -14,7 +14,14 @@ ci=false
 [ "${CI:-}" = true ] && ci=true
 
 # package | how to see it is present | what needs it
-have_libtbb12() { ldconfig -p 2>/dev/null | grep -q 'libtbb\.so\.12'; }
+# ldconfig lives in /sbin or /usr/sbin, which an ordinary user's PATH may lack
+ldconfig_p() {
+    local l
+    for l in ldconfig /sbin/ldconfig /usr/sbin/ldconfig; do
+        command -v "$l" >/dev/null && { "$l" -p; return; }
+    done
+}
+have_libtbb12() { ldconfig_p 2>/dev/null | grep -q 'libtbb\.so\.12'; }
 have_valgrind() { command -v valgrind >/dev/null; }
 have_chromium() { command -v chromium >/dev/null || command -v chromium-browser >/dev/null; }
 declare -A why=(
