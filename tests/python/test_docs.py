@@ -271,7 +271,8 @@ def _num(text):
 def test_default_experiments_in_the_readme():
     text = (ROOT / "README.md").read_text(encoding="utf-8")
     rows = {m[1]: m for m in re.finditer(
-        r"^\| `(\w+)` \| [^\n]* \| (\S+)\.\.(\S+) s, step (\S+) s \| (\S+) s \|$", text, re.M)}
+        r"^\| \[?`(\w+)`(?:\]\([^)]*\))? \| [^\n]* \| (\S+)\.\.(\S+) s, step (\S+) s \| (\S+) s \|$",
+        text, re.M)}
     assert set(rows) == set(_models()), f"README's FMU table lists {sorted(rows)}"
     for model, m in rows.items():
         for path in (XML2 / f"{model}.xml", XML3 / f"{model}.xml"):
