@@ -48,7 +48,7 @@ cargo clippy --workspace --all-targets -- -D warnings
 
 # From here on every cargo build runs the release profile without fat LTO and with 16
 # codegen units: the same numbers (no fast-math, no target features;
-# tests/closed_loop_reference.rs checks them bit for bit), a fraction of the link time of ~25
+# servo-model/tests/closed_loop_reference.rs checks them bit for bit), a fraction of the link time of ~25
 # test binaries, and one build of each tool (build-fmu, servo-sim) serves every step. The
 # shipped libraries keep the real profile: build-fmu strips CARGO_PROFILE_* from its library
 # builds. Every cargo call here names --workspace: the features of the crate's self
