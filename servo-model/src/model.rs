@@ -260,8 +260,9 @@ pub enum ModelError {
     /// supply.Ps): every one of them is named with its value, since any of them may be
     /// the one that was set (`params[..count]`).
     InvalidCombination {
-        params: [(&'static str, f64); 4],
-        count: usize,
+        /// The parameters' names, and their values in the same order (at most 4).
+        names: &'static [&'static str],
+        values: [f64; 4],
         requirement: &'static str,
     },
     /// A parameter is outside the range its variable declares (`min` / `max`).
@@ -401,12 +402,12 @@ impl fmt::Display for ModelError {
                 "invalid parameter {name} = {value:e}: it must satisfy {requirement}"
             ),
             ModelError::InvalidCombination {
-                params,
-                count,
+                names,
+                values,
                 requirement,
             } => {
                 write!(f, "invalid parameter combination ")?;
-                for (k, (name, value)) in params.iter().take(count).enumerate() {
+                for (k, (name, value)) in names.iter().zip(values).enumerate() {
                     let sep = if k == 0 { "" } else { ", " };
                     write!(f, "{sep}{name} = {value:e}")?;
                 }
@@ -642,22 +643,23 @@ pub fn finite(t: f64, name: &'static str, value: f64) -> Result<f64, ModelError>
 
 /// Parameter check helper: `Ok(())` if `ok`, else the named [`ModelError::InvalidParameter`].
 #[inline]
-/// [`ModelError::InvalidCombination`] naming every parameter of `params` (at most 4)
-/// unless `ok` (and no value is NaN).
-pub fn require_all(
+/// [`ModelError::InvalidCombination`] naming every parameter of `names` (at most 4) with
+/// its value in `values` unless `ok` (and no value is NaN).
+pub fn require_all<const N: usize>(
     ok: bool,
-    params: &[(&'static str, f64)],
+    names: &'static [&'static str; N],
+    values: [f64; N],
     requirement: &'static str,
 ) -> Result<(), ModelError> {
-    if ok && params.iter().all(|(_, v)| !v.is_nan()) {
+    if ok && values.iter().all(|v| !v.is_nan()) {
         return Ok(());
     }
-    let mut all = [("", 0.0); 4];
-    let count = params.len().min(4);
-    all[..count].copy_from_slice(&params[..count]);
+    let mut all = [0.0; 4];
+    let n = N.min(4);
+    all[..n].copy_from_slice(&values[..n]);
     Err(ModelError::InvalidCombination {
-        params: all,
-        count,
+        names: &names[..n],
+        values: all,
         requirement,
     })
 }

@@ -1111,7 +1111,9 @@ fn expect_invalid(p: ControllerParams, name: &str, value: f64) {
             ..
         }) => vec![(got, v)],
         // a relation between parameters names every one of them
-        Err(ModelError::InvalidCombination { params, count, .. }) => params[..count].to_vec(),
+        Err(ModelError::InvalidCombination { names, values, .. }) => {
+            names.iter().copied().zip(values).collect()
+        }
         other => panic!("expected InvalidParameter {name}, got {other:?}"),
     };
     assert!(

@@ -520,7 +520,9 @@ fn expect_invalid(p: &PlantParams, name: &str, value: f64) {
             name: n, value: v, ..
         } => vec![(n, v)],
         // a relation between parameters names every one of them
-        ModelError::InvalidCombination { params, count, .. } => params[..count].to_vec(),
+        ModelError::InvalidCombination { names, values, .. } => {
+            names.iter().copied().zip(values).collect()
+        }
         other => panic!("expected InvalidParameter {name} = {value}, got {other:?}"),
     };
     assert!(

@@ -891,7 +891,10 @@ fn the_internal_step_guard_uses_the_models_typed_hook() {
     // the typed hook also tells ExitInitializationMode that the run will be slow
     assert_eq!(inst.exit_initialization_mode(), Status::Warning);
     let m = last_message(&log);
-    assert!(m.contains("slow configuration: the internal solver step 1e-9 s"), "{m}");
+    assert!(
+        m.contains("slow configuration: the internal solver step 1e-9 s"),
+        "{m}"
+    );
     assert_eq!(inst.do_step(0.0, 1.0, false), Status::Error);
     let m = last_message(&log);
     assert!(m.contains("would take 1.000e9 internal steps"), "{m}");

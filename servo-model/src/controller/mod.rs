@@ -258,6 +258,17 @@ const THETA: [&str; 3] = ["adapt.Theta1", "adapt.Theta2", "adapt.Theta3"];
 const SIGMA: [&str; 3] = ["adapt.sigma1", "adapt.sigma2", "adapt.sigma3"];
 const KB_C: [&str; 3] = ["constraint.c1", "constraint.c2", "constraint.c3"];
 const KB_A: [&str; 3] = ["constraint.a1", "constraint.a2", "constraint.a3"];
+/// The parameters of k_ai = c_i - |a_i| - D_i ([M8]-[M9]) that a refusal names together.
+const KB_CAD: [[&str; 3]; 3] = [
+    ["constraint.c1", "constraint.a1", "constraint.D1"],
+    ["constraint.c2", "constraint.a2", "constraint.D2"],
+    ["constraint.c3", "constraint.a3", "constraint.D3"],
+];
+/// The parameters of the projection-ball condition (3.3) that a refusal names together.
+const W0_NODES_M: [[&str; 3]; 2] = [
+    ["adapt.W1_start", NODES, "adapt.M1"],
+    ["adapt.W2_start", NODES, "adapt.M2"],
+];
 const D: [&str; 3] = ["constraint.D1", "constraint.D2", "constraint.D3"];
 const W0: [&str; 3] = ["adapt.W1_start", "adapt.W2_start", "adapt.W3_start"];
 const W_NORM_MAX: [&str; 2] = ["adapt.M1", "adapt.M2"];
@@ -285,7 +296,8 @@ impl ControllerParams {
                                                                              // [M8]-[M9]: min_t k_ai(t) = c_i - |a_i| - D_i must be > 0.
             require_all(
                 c - a.abs() - d > 0.0,
-                &[(KB_C[i], c), (KB_A[i], a), (D[i], d)],
+                &KB_CAD[i],
+                [c, a, d],
                 "constraint.c_i - |constraint.a_i| - constraint.D_i > 0 (k_ai(t) > 0 for all t, [M8]-[M9])",
             )?;
             let g = self.gamma[i];
@@ -309,7 +321,8 @@ impl ControllerParams {
         )?; // 3.3
         require_all(
             self.w0[2] >= mf,
-            &[(W0[2], self.w0[2]), ("adapt.mf3", mf)],
+            &[W0[2], "adapt.mf3"],
+            [self.w0[2], mf],
             "W3_start >= adapt.mf3 (3.3: W3 starts above its floor)",
         )?;
         require(
@@ -366,7 +379,8 @@ impl ControllerParams {
             let norm0 = self.w0[k].abs() * (n as f64).sqrt();
             require_all(
                 norm0 <= mk,
-                &[(W0[k], self.w0[k]), (NODES, n as f64), (W_NORM_MAX[k], mk)],
+                &W0_NODES_M[k],
+                [self.w0[k], n as f64, mk],
                 "|adapt.Wi_start| sqrt(nodes) <= adapt.Mi (initial weights inside the projection ball)",
             )?;
         }

@@ -425,10 +425,9 @@ mod tests {
                     assert_eq!(n, name);
                     assert!(plant.contains(&n), "{n}");
                 }
-                Err(ModelError::InvalidCombination { params, count, .. }) => {
-                    let named = &params[..count];
-                    assert!(named.iter().any(|&(n, _)| n == name), "{name}: {named:?}");
-                    for (n, _) in named {
+                Err(ModelError::InvalidCombination { names, .. }) => {
+                    assert!(names.contains(&name), "{name}: {names:?}");
+                    for n in names {
                         assert!(plant.contains(n), "{n}");
                     }
                 }

@@ -141,7 +141,8 @@ impl PlantParams {
         require(self.ps.is_finite(), "supply.Ps", self.ps, "Pr < Ps < inf")?;
         require_all(
             self.ps > self.pr,
-            &[("supply.Pr", self.pr), ("supply.Ps", self.ps)],
+            &["supply.Pr", "supply.Ps"],
+            [self.pr, self.ps],
             "Pr < Ps",
         )?;
         require(pos(self.v01), "cylinder.V01", self.v01, "0 < V01 < inf")?;
@@ -176,20 +177,14 @@ impl PlantParams {
                 )?;
                 require_all(
                     self.v01 - self.area * self.stroke > 0.0,
-                    &[
-                        ("cylinder.A", self.area),
-                        ("cylinder.stroke", self.stroke),
-                        ("cylinder.V01", self.v01),
-                    ],
+                    &["cylinder.A", "cylinder.stroke", "cylinder.V01"],
+                    [self.area, self.stroke, self.v01],
                     "A stroke < V01 (chamber 1 volume V1 = V01 + A x > 0 for |x| <= stroke, [M5])",
                 )?;
                 require_all(
                     self.v02 - self.area * self.stroke > 0.0,
-                    &[
-                        ("cylinder.A", self.area),
-                        ("cylinder.stroke", self.stroke),
-                        ("cylinder.V02", self.v02),
-                    ],
+                    &["cylinder.A", "cylinder.stroke", "cylinder.V02"],
+                    [self.area, self.stroke, self.v02],
                     "A stroke < V02 (chamber 2 volume V2 = V02 - A x > 0 for |x| <= stroke, [M5])",
                 )?;
             }
