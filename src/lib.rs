@@ -5,8 +5,10 @@
 //! - [`fmi_core`]: the generic core: one instance (state machine, time keeping,
 //!   settability, stepping, FMU states, logging, argument checks, the array view) over any
 //!   model of the model layer.
-//! - [`fmi2`] and [`fmi3`]: the two faces: each its C types, state tables and exported
-//!   functions, over the core.
+//! - [`operations`]: the one operation table (the `Function` enum, and per FMI version the
+//!   C names and the states in which each operation is legal).
+//! - [`fmi2`] and [`fmi3`]: the two faces: each its C types, state machines, face policy
+//!   ([`fmi_core::face::Face`]) and exported functions, over the core.
 //!
 //! The `unsafe` code of the crate is in the exported functions of the faces, the raw-pointer
 //! helpers of the core and the call of the importer's C logger; each block has a
@@ -19,8 +21,8 @@
 pub mod fmi2;
 #[allow(unsafe_code)]
 pub mod fmi3;
-#[allow(unsafe_code)]
 pub mod fmi_core;
+pub mod operations;
 
 /// The test harness (feature `test-support`): a toy model, the recording C logger,
 /// instantiation helpers and a safe `Fmu` wrapper; never part of a shipped FMU.

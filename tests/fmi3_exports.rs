@@ -344,7 +344,7 @@ fn illegal_calls_are_errors_named_in_fmi3_terms() {
         unsafe { fmi2Terminate(c as fmi2Component) },
         fmi2Status::fmi2Error
     );
-    assert!(log.errors_since(from)[0].contains("instance of FMI Fmi3"));
+    assert!(log.errors_since(from)[0].contains("instance of FMI 3.0"));
     free(c);
     // and the FMI 3.0 functions refuse NULL and foreign pointers without touching them
     let mut junk = [0u64; 4];
@@ -735,10 +735,21 @@ fn capabilities_not_offered_say_why() {
         assert_eq!(fmi3EnterConfigurationMode(c), ERROR);
         assert!(log.errors_since(from)[0].contains("no structural parameters"));
         assert_eq!(fmi3Reset(c), OK);
+        // fmi3EvaluateDiscreteStates is an Event Mode function (3.0.2 section 2.3.5):
+        // elsewhere an illegal call, in Event Mode the missing capability
         let from = log.len();
         assert_eq!(fmi3EvaluateDiscreteStates(c), ERROR);
-        assert!(log.errors_since(from)[0].contains("providesEvaluateDiscreteStates"));
+        assert_eq!(
+            log.errors_since(from),
+            ["fmi3EvaluateDiscreteStates: illegal call in state Instantiated"]
+        );
         assert_eq!(fmi3Reset(c), OK);
+        let me = instantiate_me(e, &log);
+        initialize(me);
+        let from = log.len();
+        assert_eq!(fmi3EvaluateDiscreteStates(me), ERROR);
+        assert!(log.errors_since(from)[0].contains("providesEvaluateDiscreteStates"));
+        free(me);
         // (legal in Initialization and Event Mode: elsewhere an illegal call)
         assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), OK);
         let from = log.len();

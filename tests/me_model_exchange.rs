@@ -6,7 +6,8 @@
 mod common;
 
 use common::*;
-use servo_fmu::fmi2::state::{Function, MachineState};
+use servo_fmu::fmi_core::state::MachineState;
+use servo_fmu::operations::Function;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
 use servo_model::fmus::{FmuDescriptor, ModelEntry, MODELS};
@@ -260,14 +261,13 @@ fn instance_functions() -> impl Iterator<Item = &'static str> {
 #[test]
 fn the_layers_me_table_is_the_standards() {
     for f in instance_functions() {
-        let func: Function = servo_fmu::fmi2::me_state::ME_STATE_TABLE
+        let func: Function = *Function::ALL
             .iter()
-            .find(|r| r.name == f)
-            .unwrap_or_else(|| panic!("{f} has no ME row"))
-            .function;
+            .find(|g| g.fmi2().name == f)
+            .unwrap_or_else(|| panic!("{f} has no row"));
         for (i, s) in STATES.iter().enumerate() {
             assert_eq!(
-                func.me_rule().allowed.contains(me_state(s)),
+                func.fmi2().me.contains(me_state(s)),
                 legal(f).as_bytes()[i] == b'X',
                 "{f} in {s}"
             );

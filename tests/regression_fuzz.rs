@@ -12,7 +12,7 @@
 //!
 //! On the shared test support (the C recording logger).
 
-use servo_fmu::fmi2::instance::MAX_INTERNAL_STEPS;
+use servo_fmu::fmi_core::instance::MAX_INTERNAL_STEPS;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
 use servo_fmu::test_support::{callbacks, guid_c, Instantiate, Recorder};
@@ -206,7 +206,7 @@ fn a_step_beyond_the_internal_step_budget_is_refused() {
 /// usable.
 #[test]
 fn fuzz_timeouts_deserialize_payload_running_loop_copy() {
-    use servo_fmu::fmi2::snapshot::encode_image;
+    use servo_fmu::fmi_core::snapshot::encode_image;
     use std::ffi::c_char;
     let dir =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus/deserialize_payload");
@@ -301,7 +301,7 @@ fn servo_loop_state_with_a_changed_load_input_still_loads() {
 /// the same reason.
 #[test]
 fn fuzz_crash_deserialize_payload_state_of_the_other_interface() {
-    use servo_fmu::fmi2::snapshot::encode_image;
+    use servo_fmu::fmi_core::snapshot::encode_image;
     use std::ffi::c_char;
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("fuzz/corpus/deserialize_payload/crash-serialize-after-load");

@@ -23,7 +23,8 @@ mod common;
 
 use common::fmu::*;
 use common::*;
-use servo_fmu::fmi2::state::{Function, MachineState};
+use servo_fmu::fmi_core::state::MachineState;
+use servo_fmu::operations::Function;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
 use servo_fmu::test_support::matrix::{ensure, Matrix};
@@ -931,10 +932,10 @@ fn enter(fmu: &mut Fmu, state: &str) {
 fn every_call_in_every_state() {
     // the independent table agrees with the layer's table
     let by_name = |n: &str| {
-        servo_fmu::fmi2::state::STATE_TABLE
+        Function::ALL
             .iter()
-            .find(|r| r.name == n)
-            .map(|r| r.function)
+            .copied()
+            .find(|f| f.fmi2().name == n && !f.fmi2().cs.is_empty())
     };
     let ms = [
         MachineState::Instantiated,
@@ -949,7 +950,7 @@ fn every_call_in_every_state() {
             let func: Function = func;
             for (i, s) in ms.iter().enumerate() {
                 assert_eq!(
-                    func.allowed_in(*s),
+                    func.fmi2().cs.contains(*s),
                     legal(f).as_bytes()[i] == b'X',
                     "{f} in {s}"
                 );

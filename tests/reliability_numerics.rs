@@ -6,7 +6,7 @@
 mod common;
 
 use common::fmu::*;
-use servo_fmu::fmi2::snapshot::encode_image;
+use servo_fmu::fmi_core::snapshot::encode_image;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
 use std::ffi::c_char;

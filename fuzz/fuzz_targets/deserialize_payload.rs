@@ -4,7 +4,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use servo_fmu::fmi2::snapshot::encode_image;
+use servo_fmu::fmi_core::snapshot::encode_image;
 use servo_fmu_fuzz::check_image;
 
 fuzz_target!(|data: &[u8]| {

@@ -3,7 +3,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use servo_fmu::fmi2::uri::parse_file_uri;
+use servo_fmu::fmi_core::uri::parse_file_uri;
 
 fuzz_target!(|data: &[u8]| {
     // a C string ends at its first NUL: that is all the FMU ever sees

@@ -21,16 +21,19 @@
 //! but not free it.
 #![allow(non_snake_case)]
 
-use super::args::{array_in, array_out, bad_pointer, panic_message, pointer_out};
-use super::face::Version;
-use super::instance::Instance;
-use super::logger::Logger;
-use super::outcome::{Done, Outcome, Status};
-use super::snapshot::{Snapshot, SNAPSHOT_COOKIE};
-use super::state::Function;
+use super::face::FMI2;
+use super::logger::from_callbacks;
 use super::types::*;
-use super::uri;
-use servo_model::fmus::ModelEntry;
+use crate::fmi_core::args::{array_in, array_out, bad_pointer, panic_message, pointer_out};
+use crate::fmi_core::face::Face;
+use crate::fmi_core::instance::{Instance, StatusKind, StatusQuery, StepReport};
+use crate::fmi_core::layer::Interface;
+use crate::fmi_core::logger::{Category, Logger};
+use crate::fmi_core::outcome::{Done, Outcome, Status};
+use crate::fmi_core::registry;
+use crate::fmi_core::snapshot::{Snapshot, SNAPSHOT_COOKIE};
+use crate::fmi_core::uri;
+use crate::operations::Function;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -86,9 +89,9 @@ macro_rules! guarded {
     }};
 }
 
-/// The models `fmi2Instantiate` chooses from by GUID ([`servo_model::fmus::MODELS`], or a
-/// registry of test models).
-pub type Registry = &'static [ModelEntry];
+/// The models `fmi2Instantiate` chooses from by GUID ([`registry::MODELS`], or a registry
+/// of test models).
+pub use crate::fmi_core::registry::Registry;
 
 /// The component behind `c`, if `c` looks like one of ours.
 ///
@@ -117,7 +120,7 @@ unsafe fn guard(
     body: impl FnOnce(&mut Component) -> Outcome,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { guard_version(c, f, Version::Fmi2, body) }.into()
+    unsafe { guard_version(c, f, &FMI2, body) }.into()
 }
 
 /// [`guard`] for the functions of one FMI version (also the FMI 3.0 face's): an instance
@@ -129,7 +132,7 @@ unsafe fn guard(
 pub(crate) unsafe fn guard_version(
     c: *mut std::ffi::c_void,
     f: Function,
-    version: Version,
+    face: &'static dyn Face,
     body: impl FnOnce(&mut Component) -> Outcome,
 ) -> Status {
     // SAFETY: forwarded contract.
@@ -140,12 +143,12 @@ pub(crate) unsafe fn guard_version(
         // SAFETY: `p` is a live component, and FMI forbids concurrent calls on one
         // instance, so this is the only reference to it.
         let comp = unsafe { &mut *p };
-        if comp.instance.face().version != version {
+        if comp.instance.face().version() != face.version() {
             let r: Outcome = Err(comp.instance.error(
                 f,
                 format_args!(
-                    "called with an instance of FMI {:?} (from the other version's Instantiate function); nothing was done",
-                    comp.instance.face().version
+                    "called with an instance of FMI {} (from the other version's Instantiate function); nothing was done",
+                    comp.instance.face().version()
                 ),
             ));
             return r;
@@ -279,7 +282,7 @@ pub(crate) unsafe fn set_debug_logging(
     comp.instance.set_debug_logging(on, &names)
 }
 
-/// `fmi2Instantiate`: picks the model by GUID in [`servo_model::fmus::MODELS`].
+/// `fmi2Instantiate`: picks the model by GUID in [`registry::MODELS`].
 ///
 /// # Safety
 /// Strings are NULL or NUL-terminated; `functions` is NULL or points to a callbacks struct.
@@ -296,7 +299,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     // SAFETY: forwarded contract.
     unsafe {
         instantiate_with(
-            servo_model::fmus::MODELS,
+            registry::MODELS,
             instanceName,
             fmuType,
             fmuGUID,
@@ -339,7 +342,7 @@ pub unsafe fn instantiate_with(
         unsafe { CStr::from_ptr(instanceName) }.to_bytes().to_vec()
     };
     let result = catch_unwind(AssertUnwindSafe(|| {
-        let logger = Logger::from_callbacks(callbacks.as_ref(), &name, loggingOn != 0);
+        let logger = from_callbacks(callbacks.as_ref(), &name, loggingOn != 0);
         // SAFETY: forwarded contract for the two strings.
         unsafe {
             instantiate_checked(
@@ -356,7 +359,7 @@ pub unsafe fn instantiate_with(
         Ok(c) => c,
         Err(payload) => {
             let _ = catch_unwind(AssertUnwindSafe(|| {
-                Logger::from_callbacks(callbacks.as_ref(), &name, loggingOn != 0).status(
+                from_callbacks(callbacks.as_ref(), &name, loggingOn != 0).status(
                     Status::Error,
                     format_args!(
                         "fmi2Instantiate: internal error (panic: {})",
@@ -397,19 +400,12 @@ unsafe fn instantiate_checked(
     }
     // SAFETY: contract: NUL-terminated.
     let guid_bytes = unsafe { CStr::from_ptr(guid) }.to_bytes();
-    let found = std::str::from_utf8(guid_bytes)
-        .ok()
-        .and_then(|g| servo_model::fmus::find_in(registry, g));
-    let Some(entry) = found else {
+    let Some(entry) = registry::find(registry, guid_bytes) else {
         // the models of the registry this call chose from (not necessarily MODELS)
-        let known: Vec<String> = registry
-            .iter()
-            .map(|e| format!("{} {}", e.model_identifier, e.guid()))
-            .collect();
         return fail(format_args!(
             "wrong GUID '{}': no model in this binary has it (the binary and modelDescription.xml do not match); models here: {}",
             String::from_utf8_lossy(guid_bytes),
-            if known.is_empty() { "none".to_owned() } else { known.join(", ") }
+            registry::known(registry)
         ));
     };
     let resource_path = if resource.is_null() {
@@ -438,7 +434,7 @@ unsafe fn instantiate_checked(
     let model = (entry.create)();
     logger.log(
         Status::Ok,
-        super::logger::Category::Events,
+        Category::Events,
         format_args!(
             "{F}: {} instantiated for {} (GUID {}), resources: {}",
             entry.model_identifier,
@@ -454,11 +450,12 @@ unsafe fn instantiate_checked(
         ),
     );
     let guid = entry.guid().to_owned();
-    let instance = if fmu_type == fmi2ModelExchange {
-        Instance::new_model_exchange(model, guid, logger, resource_path)
+    let interface = if fmu_type == fmi2ModelExchange {
+        Interface::ModelExchange
     } else {
-        Instance::new(model, guid, logger, resource_path)
+        Interface::CoSimulation
     };
+    let instance = Instance::new(&FMI2, interface, model, guid, logger, resource_path);
     Component::boxed(instance) as fmi2Component
 }
 
@@ -793,7 +790,7 @@ pub(crate) mod fmu_state {
         f: Function,
         FMUstate: *mut fmi2FMUstate,
     ) -> Outcome {
-        let state_arg = (comp.instance.face().arg)("FMUstate");
+        let state_arg = comp.instance.face().arg("FMUstate");
         // SAFETY: contract.
         let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
         if slot.is_null() {
@@ -812,7 +809,7 @@ pub(crate) mod fmu_state {
     /// # Safety
     /// As for `fmi2SetFMUstate`.
     pub(crate) unsafe fn set(comp: &mut Component, f: Function, FMUstate: fmi2FMUstate) -> Outcome {
-        let state_arg = (comp.instance.face().arg)("FMUstate");
+        let state_arg = comp.instance.face().arg("FMUstate");
         if FMUstate.is_null() {
             return Err(bad_pointer(&comp.instance, f, state_arg, "NULL"));
         }
@@ -830,7 +827,7 @@ pub(crate) mod fmu_state {
         f: Function,
         FMUstate: *mut fmi2FMUstate,
     ) -> Outcome {
-        let state_arg = (comp.instance.face().arg)("FMUstate");
+        let state_arg = comp.instance.face().arg("FMUstate");
         // SAFETY: contract.
         let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
         if slot.is_null() {
@@ -869,7 +866,7 @@ pub(crate) mod fmu_state {
         FMUstate: fmi2FMUstate,
         size: *mut usize,
     ) -> Outcome {
-        let state_arg = (comp.instance.face().arg)("FMUstate");
+        let state_arg = comp.instance.face().arg("FMUstate");
         if FMUstate.is_null() {
             return Err(bad_pointer(&comp.instance, f, state_arg, "NULL"));
         }
@@ -892,7 +889,7 @@ pub(crate) mod fmu_state {
         serializedState: *mut fmi2Byte,
         size: usize,
     ) -> Outcome {
-        let state_arg = (comp.instance.face().arg)("FMUstate");
+        let state_arg = comp.instance.face().arg("FMUstate");
         if FMUstate.is_null() {
             return Err(bad_pointer(&comp.instance, f, state_arg, "NULL"));
         }
@@ -935,7 +932,7 @@ pub(crate) mod fmu_state {
         size: usize,
         FMUstate: *mut fmi2FMUstate,
     ) -> Outcome {
-        let state_arg = (comp.instance.face().arg)("FMUstate");
+        let state_arg = comp.instance.face().arg("FMUstate");
         // SAFETY: contract: `size` readable bytes.
         let bytes = unsafe {
             array_in(
@@ -1097,15 +1094,34 @@ pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
-    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     guarded!(c, Function::DoStep, |comp| {
-        comp.instance.do_step(
-            currentCommunicationPoint,
-            communicationStepSize,
-            noSetFMUStatePriorToCurrentPoint != 0,
-        )
+        // FMI 2.0 reports a model stop by Discard and the status queries, not out-flags
+        let mut report = StepReport::default();
+        comp.instance
+            .do_step(currentCommunicationPoint, communicationStepSize, &mut report)
     })
+}
+
+/// The core's view of an `fmi2StatusKind`.
+#[allow(non_upper_case_globals)]
+pub(crate) fn status_kind(kind: fmi2StatusKind) -> StatusKind {
+    let (name, asks) = match kind {
+        fmi2DoStepStatus => ("fmi2DoStepStatus", None),
+        fmi2PendingStatus => ("fmi2PendingStatus", None),
+        fmi2LastSuccessfulTime => (
+            "fmi2LastSuccessfulTime",
+            Some(StatusQuery::LastSuccessfulTime),
+        ),
+        fmi2Terminated => ("fmi2Terminated", Some(StatusQuery::Terminated)),
+        _ => ("an unknown fmi2StatusKind", None),
+    };
+    StatusKind {
+        code: kind,
+        name,
+        asks,
+    }
 }
 
 macro_rules! status_query {
@@ -1121,7 +1137,7 @@ macro_rules! status_query {
                     // SAFETY: contract.
                     let $out = unsafe { pointer_out(&comp.instance, f, "value", value) }?;
                     let $inst = &mut comp.instance;
-                    let $kind = s;
+                    let $kind = status_kind(s);
                     $body
             })
         }

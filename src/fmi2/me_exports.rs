@@ -3,11 +3,11 @@
 //! checks and panic guard, [`guarded!`]).
 
 use super::{guard, Component};
-use crate::fmi2::args::{array_in, array_out, pointer_out};
-use crate::fmi2::me::EventInfo;
-use crate::fmi2::outcome::Outcome;
-use crate::fmi2::state::Function;
 use crate::fmi2::types::*;
+use crate::fmi_core::args::{array_in, array_out, pointer_out};
+use crate::fmi_core::me::EventInfo;
+use crate::fmi_core::outcome::Outcome;
+use crate::operations::Function;
 
 /// `fmi2EventInfo` (fmi2FunctionTypes.h), filled by `fmi2NewDiscreteStates`.
 #[repr(C)]

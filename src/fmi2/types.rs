@@ -36,10 +36,10 @@ pub enum fmi2Status {
     fmi2Pending = 5,
 }
 
-impl From<super::outcome::Status> for fmi2Status {
+impl From<crate::fmi_core::outcome::Status> for fmi2Status {
     #[inline]
-    fn from(s: super::outcome::Status) -> fmi2Status {
-        use super::outcome::Status;
+    fn from(s: crate::fmi_core::outcome::Status) -> fmi2Status {
+        use crate::fmi_core::outcome::Status;
         match s {
             Status::Ok => fmi2Status::fmi2OK,
             Status::Warning => fmi2Status::fmi2Warning,

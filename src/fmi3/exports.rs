@@ -1,7 +1,7 @@
 //! The 75 functions of the FMI 3.0 headers (v3.0.2), exported unprefixed beside the 44 of
-//! FMI 2.0 from the same library, over the same core ([`crate::fmi2::instance::Instance`]
+//! FMI 2.0 from the same library, over the same core ([`crate::fmi_core::instance::Instance`]
 //! under the [`FMI3`] face) and the same component, cookie, panic guard and argument
-//! checks as the FMI 2.0 exports ([`crate::fmi2::exports`]).
+//! checks as the FMI 2.0 exports (`crate::fmi2::exports`).
 //!
 //! Every export: (1) checks the instance pointer (NULL, misaligned, not ours, or an
 //! instance of FMI 2.0 ⇒ `fmi3Error`), (2) checks pointer arguments and array lengths
@@ -17,20 +17,22 @@
 //! `nValueReferences`.
 #![allow(non_snake_case)]
 
-use super::state::FMI3;
+use super::face::FMI3;
+use super::logger::from_callback;
 use super::types::*;
-use crate::fmi2::args::{array_in, array_out, panic_message, pointer_out};
-use crate::fmi2::array_view::Expanded;
 use crate::fmi2::exports::{
     fmu_state, free_component, guard_version, set_debug_logging, Component,
 };
-use crate::fmi2::face::Version;
-use crate::fmi2::instance::{Instance, StepReport};
-use crate::fmi2::layer::Interface;
-use crate::fmi2::logger::Logger;
-use crate::fmi2::me::EventInfo;
-use crate::fmi2::outcome::{Outcome, Status};
-use crate::fmi2::state::Function;
+use crate::fmi_core::args::{array_in, array_out, panic_message, pointer_out};
+use crate::fmi_core::array_view::Expanded;
+use crate::fmi_core::face::Face;
+use crate::fmi_core::instance::{Instance, StepReport};
+use crate::fmi_core::layer::Interface;
+use crate::fmi_core::logger::Category;
+use crate::fmi_core::me::EventInfo;
+use crate::fmi_core::outcome::{Outcome, Status};
+use crate::fmi_core::registry;
+use crate::operations::Function;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -41,7 +43,7 @@ macro_rules! guarded {
         let body = |$comp: &mut Component| -> Outcome { $body };
         // SAFETY: the export's contract: `c` is NULL or a live instance from an FMI 3.0
         // Instantiate function, not used concurrently.
-        fmi3Status::from(unsafe { guard_version($c, $f, Version::Fmi3, body) })
+        fmi3Status::from(unsafe { guard_version($c, $f, &FMI3, body) })
     }};
 }
 
@@ -86,7 +88,7 @@ struct Common {
 }
 
 /// Instantiation of either interface: the model by its instantiation token (the GUID of
-/// the FMI 2.0 archive, the same string) in [`servo_model::fmus::MODELS`].
+/// the FMI 2.0 archive, the same string) in [`registry::MODELS`].
 ///
 /// # Safety
 /// The strings are NULL or NUL-terminated; `log_message` is NULL or a function of the
@@ -105,7 +107,7 @@ unsafe fn instantiate(
             .to_bytes()
             .to_vec()
     };
-    let logger = || Logger::from_fmi3(a.log_message, a.env, &name, a.logging_on != 0);
+    let logger = || from_callback(a.log_message, a.env, &name, a.logging_on != 0);
     let result = catch_unwind(AssertUnwindSafe(|| {
         let logger = logger();
         let fail = |args: std::fmt::Arguments<'_>| {
@@ -120,18 +122,11 @@ unsafe fn instantiate(
         }
         // SAFETY: contract: NUL-terminated.
         let token = unsafe { CStr::from_ptr(a.token) }.to_bytes();
-        let found = std::str::from_utf8(token)
-            .ok()
-            .and_then(servo_model::fmus::find_by_guid);
-        let Some(entry) = found else {
-            let known: Vec<String> = servo_model::fmus::MODELS
-                .iter()
-                .map(|e| format!("{} {}", e.model_identifier, e.guid()))
-                .collect();
+        let Some(entry) = registry::find(registry::MODELS, token) else {
             return fail(format_args!(
                 "wrong instantiationToken '{}': no model in this binary has it (the binary and modelDescription.xml do not match); models here: {}",
                 String::from_utf8_lossy(token),
-                known.join(", ")
+                registry::known(registry::MODELS)
             ));
         };
         let resources = if a.resource_path.is_null() {
@@ -143,15 +138,15 @@ unsafe fn instantiate(
         };
         logger.log(
             Status::Ok,
-            crate::fmi2::logger::Category::Events,
+            Category::Events,
             format_args!(
                 "{f}: {} instantiated for {} (instantiationToken {}), resources: {resources} (not needed)",
                 entry.model_identifier,
-                (FMI3.interface_name)(interface),
+                FMI3.interface_name(interface),
                 entry.guid(),
             ),
         );
-        let mut instance = Instance::new_with_face(
+        let mut instance = Instance::new(
             &FMI3,
             interface,
             (entry.create)(),
@@ -278,7 +273,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
             // SAFETY: contract: a non-NULL instanceName is NUL-terminated.
             unsafe { CStr::from_ptr(instanceName) }.to_bytes().to_vec()
         };
-        Logger::from_fmi3(logMessage, instanceEnvironment, &name, loggingOn != 0).status(
+        from_callback(logMessage, instanceEnvironment, &name, loggingOn != 0).status(
             Status::Error,
             format_args!(
                 "fmi3InstantiateScheduledExecution: not supported by this FMU (modelDescription.xml has no ScheduledExecution interface; use Co-Simulation or Model Exchange)"
@@ -1236,7 +1231,7 @@ pub unsafe extern "C" fn fmi3DoStep(
         // SAFETY: as above.
         let last = unsafe { pointer_out(i, f, "lastSuccessfulTime", lastSuccessfulTime) }?;
         let mut report = StepReport::default();
-        let r = comp.instance.do_step_fmi3(
+        let r = comp.instance.do_step(
             currentCommunicationPoint,
             communicationStepSize,
             &mut report,

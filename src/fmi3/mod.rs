@@ -1,7 +1,23 @@
-//! The FMI 3.0 face of the FMI layer: the C types ([`types`]), the state tables and names
-//! ([`state`], the [`state::FMI3`] face) and the 75 exported functions ([`exports`]), over
-//! the generic core of [`crate::fmi2`] (instance, logging, snapshots and their images,
-//! argument checks, value tables). No model code knows it exists.
+//! The FMI 3.0 face of the FMI layer: the C types ([`types`]), the state machines
+//! ([`state`]; where each function is legal is FMI 3.0's column of the operation table,
+//! [`crate::operations`]), the face policy ([`face::FMI3`]), the logger sink ([`logger`])
+//! and the 75 exported functions ([`exports`]), over the generic core
+//! ([`crate::fmi_core`]: instance, logging, snapshots and their images, argument checks,
+//! value tables). No model code knows it exists.
+//!
+//! Call chain of `fmi3GetFloat64`:
+//! ```text
+//! fmi3GetFloat64(instance, vrs, nvr, values, nValues)      fmi3/exports.rs
+//!   guarded!/guard_version(c, f, &FMI3, body)  cookie, catch_unwind, instance of FMI 3.0
+//!     array_in(vrs, nvr)?, array_out(values, nValues)?     fmi_core/args.rs
+//!     Instance::needs_expansion / expand (arrays)          fmi_core/array_view.rs
+//!     Instance::get_real(vr, out)                          fmi_core/instance.rs
+//!       Instance::call(f, ..): face.allowed                operations.rs fmi3 column
+//!                              (Instantiated: start values, 3.0.2 section 2.3.2)
+//!         refresh (lazy feedthrough), DynModel::get_reals, trailing time/indicators
+//!       Instance::settle(&outcome)
+//!   fmi3Status::from(outcome)
+//! ```
 //!
 //! What FMI 3.0 adds on top of the core:
 //! - Co-Simulation with Event Mode: with `eventModeUsed` and `earlyReturnAllowed`, a model
@@ -22,6 +38,8 @@
 #![warn(clippy::undocumented_unsafe_blocks)]
 
 pub mod exports;
+pub mod face;
+pub mod logger;
 pub mod state;
 pub mod types;
 

@@ -43,9 +43,9 @@ pub enum fmi3Status {
     fmi3Fatal = 4,
 }
 
-impl From<crate::fmi2::outcome::Status> for fmi3Status {
-    fn from(s: crate::fmi2::outcome::Status) -> Self {
-        use crate::fmi2::outcome::Status as S;
+impl From<crate::fmi_core::outcome::Status> for fmi3Status {
+    fn from(s: crate::fmi_core::outcome::Status) -> Self {
+        use crate::fmi_core::outcome::Status as S;
         match s {
             S::Ok => fmi3Status::fmi3OK,
             S::Warning => fmi3Status::fmi3Warning,

@@ -5,7 +5,7 @@
 
 use super::instance::Instance;
 use super::outcome::{Failure, Outcome};
-use super::state::Function;
+use crate::operations::Function;
 use std::any::Any;
 
 /// The text of a caught panic.

@@ -1,4 +1,5 @@
-//! The array view of the core (the FMI 3.0 face): array variables, structural parameters
+//! The array view of the core (for the faces that serve it, [`Face::array_view`]: FMI
+//! 3.0): array variables, structural parameters
 //! and Configuration Mode over the one scalar core ([`servo_model::arrays`] is the model
 //! layer's description of it).
 //!
@@ -14,10 +15,14 @@
 //!   plant's, then the active elements of the weight arrays, so that the state vector has
 //!   exactly 3 x (net.grid1 net.grid2 net.grid3) weights.
 
-use super::face::Version;
+#![forbid(unsafe_code)]
+
+#[allow(unused_imports)] // the doc links
+use super::face::Face;
 use super::instance::Instance;
 use super::outcome::{Done, Outcome};
-use super::state::{Function, MachineState};
+use super::state::MachineState;
+use crate::operations::Function;
 use servo_model::arrays::{ArrayLayout, Extent, StateSegments};
 use servo_model::variables::VarType;
 
@@ -63,9 +68,9 @@ impl Expanded {
 }
 
 impl Instance {
-    /// The array view of this instance's model (empty under FMI 2.0, which has none).
+    /// The array view of this instance's model (empty under a face without one: FMI 2.0).
     pub(crate) fn layout(&self) -> &'static ArrayLayout {
-        if self.face.version == Version::Fmi3 {
+        if self.face.array_view() {
             self.model.arrays()
         } else {
             &servo_model::model::NO_ARRAYS
@@ -78,7 +83,7 @@ impl Instance {
         if self.layout().is_structural(vr) {
             "UInt64"
         } else {
-            super::instance::type_name(self.face.version, t)
+            self.face.type_name(t)
         }
     }
 
@@ -177,7 +182,9 @@ impl Instance {
                 Err(self.error(
                     f,
                     format_args!(
-                        "valueReferences[{i}] = {r} ({name}) is a UInt64 variable (a structural parameter), not {ty}: use fmi3GetUInt64/fmi3SetUInt64"
+                        "valueReferences[{i}] = {r} ({name}) is a UInt64 variable (a structural parameter), not {ty}: use {}/{}",
+                        self.fname(Function::GetUInt64),
+                        self.fname(Function::SetUInt64)
                     ),
                 ))
             }
@@ -262,19 +269,22 @@ impl Instance {
         })
     }
 
-    /// The FMI 3.0 rules of a Set beyond FMI 2.0's: a structural parameter only in
-    /// Configuration Mode, and nothing else there; Model Exchange continuous-time states
-    /// by value reference in Continuous-Time Mode (FMI 3.0 section 3.2.2). `None`: the
-    /// ordinary rules apply.
+    /// The rules of a Set beyond the settability phases ([`super::state::settable`]): a
+    /// structural parameter only in Configuration Mode, and nothing else there (faces
+    /// with the array view; FMI 3.0.2 section 2.3.6); continuous-time states by value
+    /// reference where the face allows them ([`Face::states_settable`]: FMI 3.0.2
+    /// sections 3.2.1 and 2.3.5; FMI 2.0 in Continuous-Time Mode, an interoperability
+    /// choice). `None`: the ordinary rules apply.
     pub(crate) fn face_settable(&self, vr: u32) -> Option<Result<(), String>> {
-        if self.face.version != Version::Fmi3 {
-            return None;
-        }
-        let me_state = self.layer.interface == super::layer::Interface::ModelExchange
-            && self.layer.machine == MachineState::ContinuousTimeMode
+        let state_by_vr = self
+            .face
+            .states_settable(self.layer.interface, self.layer.machine)
             && self.is_state_row(vr);
-        if me_state {
+        if state_by_vr {
             return Some(Ok(()));
+        }
+        if !self.face.array_view() {
+            return None;
         }
         let structural = self.layout().is_structural(vr);
         let cfg = self.layer.machine == MachineState::ConfigurationMode;
@@ -282,12 +292,14 @@ impl Instance {
             (false, false) => None,
             (true, true) => Some(Ok(())),
             (true, false) => Some(Err(format!(
-                "is a structural parameter: it can be set in Configuration Mode only (fmi3EnterConfigurationMode from Instantiated), not in state {}",
+                "is a structural parameter: it can be set in Configuration Mode only ({} from Instantiated), not in state {}",
+                self.fname(Function::EnterConfigurationMode),
                 self.machine_name()
             ))),
-            (false, true) => Some(Err(
-                "cannot be set in Configuration Mode, where only the structural parameters can be set (fmi3ExitConfigurationMode first)".to_owned(),
-            )),
+            (false, true) => Some(Err(format!(
+                "cannot be set in Configuration Mode, where only the structural parameters can be set ({} first)",
+                self.fname(Function::ExitConfigurationMode)
+            ))),
         }
     }
 

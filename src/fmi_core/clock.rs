@@ -1,5 +1,6 @@
 //! Communication time without drift: `time = anchor + k * h` while the step size stays the
 //! same, re-anchored when it changes (checklist pitfall 10, importers.md surprise 2).
+#![forbid(unsafe_code)]
 
 use serde::{Deserialize, Serialize};
 

@@ -1,6 +1,7 @@
-//! The safe core of one FMU instance: any `Box<dyn DynModel>` behind the FMI 2.0 CS state
-//! machine, settability rules, time keeping, logging and FMU states. No pointers, no FFI:
-//! the export layer converts C arguments into slices and calls these methods.
+//! The safe core of one FMU instance: any `Box<dyn DynModel>` behind the state machine of
+//! its face ([`super::face::Face`]), settability rules, time keeping, logging and FMU
+//! states. No pointers, no FFI, no FMI version: the export layer of a face converts C
+//! arguments into slices and calls these methods.
 //!
 //! Every public call runs through [`Instance::call`]: the state-table check, the body, then
 //! [`Instance::settle`] (an `Err(Failure::Error)` moves the instance to
@@ -8,24 +9,26 @@
 //! ([`Instance::error`], [`Instance::discard`]), which names the function, the offending
 //! argument / value reference / value.
 
+#![forbid(unsafe_code)]
+
 use super::clock::{time_tolerance, Clock};
-use super::face::{Face, Version, FMI2};
+use super::face::{Face, StopReport};
 use super::layer::{Interface, LayerState};
 use super::logger::{Category, Logger};
 use super::outcome::{Done, Failure, Outcome, Status};
 use super::snapshot::{self, Snapshot};
-use super::state::{settable, Function, MachineState};
-use super::types;
+use super::state::{settable, MachineState};
 use super::uri::ResourcePath;
+use crate::operations::Function;
 use servo_model::dyn_model::{AccessError, DynModel, TrailingVrs};
 use servo_model::model::{MeKind, ModelError, ModelWarning, StepResult};
 use servo_model::variables::{check_range, Causality, VarMeta, VarType};
 use std::fmt;
 
-/// An FMI Boolean in memory: FMI 2.0's `fmi2Boolean` (C int) or FMI 3.0's `fmi3Boolean`
-/// (C bool, one byte). Any nonzero value reads as true; true is written as 1.
+/// An FMI Boolean in memory: a C `int` (FMI 2.0's `fmi2Boolean`) or a C `bool`, one byte
+/// (FMI 3.0's `fmi3Boolean`). Any nonzero value reads as true; true is written as 1.
 pub trait FmiBoolean: Copy + Default + PartialEq + From<bool> + fmt::Display {}
-impl FmiBoolean for types::fmi2Boolean {}
+impl FmiBoolean for std::ffi::c_int {}
 impl FmiBoolean for u8 {}
 
 /// One FMU instance.
@@ -37,21 +40,23 @@ pub struct Instance {
     pub(super) layer: LayerState,
     /// Value references of the Real outputs (checked for finiteness after every step).
     pub(super) outputs: Vec<u32>,
-    /// The FMI version's names and state tables ([`super::face`]).
-    pub(super) face: &'static Face,
-    /// FMI 3.0 Co-Simulation: the importer uses Event Mode (`eventModeUsed`), and lets
-    /// `fmi3DoStep` return early at an event (`earlyReturnAllowed`). False in FMI 2.0.
+    /// The FMI version's names, state tables and policy ([`super::face`]).
+    pub(super) face: &'static dyn Face,
+    /// Co-Simulation with events (the importer's choice at instantiation, where the face
+    /// offers it): Event Mode is used after initialization and after a step that needs
+    /// event handling (`eventModeUsed`), and a step may return early at an event
+    /// (`earlyReturnAllowed`). False unless set.
     pub(crate) event_mode_used: bool,
     pub(crate) early_return_allowed: bool,
-    /// FMI 3.0 Co-Simulation: why the model stopped in a step that returned early (the
-    /// next `fmi3UpdateDiscreteStates` asks to terminate).
+    /// Co-Simulation with events: why the model stopped in a step that returned early (the
+    /// next event update asks to terminate).
     pub(crate) pending_stop: Option<ModelError>,
     /// Room for the full continuous-state vector (FMI 3.0 lists a part of it, see
     /// [`super::array_view`]), allocated once here so that the ME calls allocate nothing.
     pub(super) me_scratch: Vec<f64>,
 }
 
-/// The out-arguments of `fmi3DoStep`.
+/// The out-arguments of a step (FMI 3.0's `fmi3DoStep`; FMI 2.0 reads the status queries).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepReport {
     pub event_handling_needed: bool,
@@ -74,29 +79,30 @@ enum Operand {
     State(usize),
 }
 
-pub(super) fn type_name(version: Version, t: VarType) -> &'static str {
-    match (version, t) {
-        (Version::Fmi2, VarType::Real) => "Real",
-        (Version::Fmi2, VarType::Integer) => "Integer",
-        (Version::Fmi3, VarType::Real) => "Float64",
-        (Version::Fmi3, VarType::Integer) => "Int32",
-        (_, VarType::Boolean) => "Boolean",
-    }
+/// The kind asked of a status query (FMI 2.0's `fmi2StatusKind`, converted by the face).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StatusKind {
+    /// The C value as the importer passed it (for messages).
+    pub code: i32,
+    /// Its name, e.g. `fmi2LastSuccessfulTime` (or "an unknown ...").
+    pub name: &'static str,
+    /// What it asks for, if the core can answer it.
+    pub asks: Option<StatusQuery>,
 }
 
-fn status_kind_name(kind: types::fmi2StatusKind) -> &'static str {
-    match kind {
-        types::fmi2DoStepStatus => "fmi2DoStepStatus",
-        types::fmi2PendingStatus => "fmi2PendingStatus",
-        types::fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime",
-        types::fmi2Terminated => "fmi2Terminated",
-        _ => "an unknown fmi2StatusKind",
-    }
+/// The answerable status queries.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StatusQuery {
+    LastSuccessfulTime,
+    Terminated,
 }
 
 impl Instance {
-    /// A new instance in state Instantiated. `model` must be in its start state.
+    /// A new instance of `interface` under `face`, in state Instantiated. `model` must be
+    /// in its start state.
     pub fn new(
+        face: &'static dyn Face,
+        interface: Interface,
         model: Box<dyn DynModel>,
         guid: String,
         logger: Logger,
@@ -113,9 +119,12 @@ impl Instance {
             guid,
             logger,
             resource,
-            layer: LayerState::default(),
+            layer: LayerState {
+                interface,
+                ..LayerState::default()
+            },
             outputs,
-            face: &FMI2,
+            face,
             event_mode_used: false,
             early_return_allowed: false,
             pending_stop: None,
@@ -123,39 +132,24 @@ impl Instance {
         }
     }
 
-    /// A new instance of `interface` under another face (FMI 3.0), in state Instantiated.
-    pub fn new_with_face(
-        face: &'static Face,
-        interface: Interface,
-        model: Box<dyn DynModel>,
-        guid: String,
-        logger: Logger,
-        resource: Option<ResourcePath>,
-    ) -> Instance {
-        let mut i = Instance::new(model, guid, logger, resource);
-        i.face = face;
-        i.layer.interface = interface;
-        i
-    }
-
     /// The face (FMI version) this instance serves.
-    pub fn face(&self) -> &'static Face {
+    pub fn face(&self) -> &'static dyn Face {
         self.face
     }
 
     /// The exported C name of `f` under this instance's face.
     pub fn fname(&self, f: Function) -> &'static str {
-        (self.face.name)(f)
+        self.face.name(f)
     }
 
     /// The name of the current state under this instance's face.
     pub(crate) fn machine_name(&self) -> &'static str {
-        (self.face.state_name)(self.layer.machine)
+        self.face.state_name(self.layer.machine)
     }
 
     /// The name of this instance's interface under its face.
     pub(crate) fn interface_name(&self) -> &'static str {
-        (self.face.interface_name)(self.layer.interface)
+        self.face.interface_name(self.layer.interface)
     }
 
     // ----- accessors -------------------------------------------------------------------
@@ -248,9 +242,9 @@ impl Instance {
     pub fn begin(&self, f: Function) -> Outcome<()> {
         let s = self.layer.machine;
         let i = self.layer.interface;
-        if (self.face.allowed)(i, f, s) {
+        if self.face.allowed(i, f, s) {
             Ok(())
-        } else if !(self.face.of_interface)(i, f) {
+        } else if !self.face.of_interface(i, f) {
             Err(self.error(
                 f,
                 format_args!(
@@ -274,7 +268,7 @@ impl Instance {
 
     /// The settability phase of the current state (rules 1-3 of the interface).
     fn phase(&self) -> Option<super::state::Phase> {
-        (self.face.phase)(self.layer.interface, self.layer.machine)
+        self.face.phase(self.layer.interface, self.layer.machine)
     }
 
     /// Called by the export layer after catching a panic inside `f`.
@@ -335,13 +329,11 @@ impl Instance {
         wanted: VarType,
         e: AccessError,
     ) -> Failure {
-        let version = self.face.version;
-        let n = match version {
-            Version::Fmi2 => self.model.variable_count(),
-            Version::Fmi3 => {
-                let t = self.trailing_vrs();
-                (t.first_event_indicator + t.event_indicators) as usize
-            }
+        let n = if self.face.trailing_vrs() {
+            let t = self.trailing_vrs();
+            (t.first_event_indicator + t.event_indicators) as usize
+        } else {
+            self.model.variable_count()
         };
         match e {
             AccessError::UnknownReference => match self.trailing_name(vr) {
@@ -349,7 +341,7 @@ impl Instance {
                     f,
                     format_args!(
                         "value reference vr[{i}] = {vr} ({name}) is a Float64 variable, not {}",
-                        type_name(version, wanted)
+                        self.face.type_name(wanted)
                     ),
                 ),
                 None => self.error(
@@ -364,7 +356,7 @@ impl Instance {
                     format_args!(
                         "value reference vr[{i}] = {vr} ({name}) is a {} variable, not {}",
                         self.type_name_of(vr, actual),
-                        type_name(version, wanted)
+                        self.face.type_name(wanted)
                     ),
                 )
             }
@@ -559,31 +551,12 @@ impl Instance {
 
     // ----- stepping ----------------------------------------------------------------------
 
-    /// `fmi2DoStep`. Allocates nothing unless it logs.
-    pub fn do_step(&mut self, tc: f64, h: f64, _no_set_prior: bool) -> Outcome {
-        let f = Function::DoStep;
-        self.call(f, |this| {
-            let now = this.check_step(f, tc, h)?;
-            let r = this.run_step(now, h);
-            let status = this.step_outcome(f, now, h, r)?;
-            this.complete_step(h);
-            Ok(status)
-        })
-    }
-
-    /// `fmi3DoStep`: as [`Self::do_step`] but for a model stop (a barrier crossing, a
-    /// stroke end, a non-finite value: FMI 2.0's Discard). FMI 3.0's Discard means "the FMU
-    /// is in the same state as before the call", which a stop at the last consistent point
-    /// is not, so the stop is reported the FMI 3.0 way, at that point
-    /// (`last_successful_time`):
-    /// - Event Mode used and early return allowed: `Ok` with `early_return` and
-    ///   `event_handling_needed` (the reason logged as an event); the next
-    ///   `fmi3UpdateDiscreteStates` asks to terminate with the reason
-    ///   ([`Self::new_discrete_states`]);
-    /// - otherwise: `Warning` with the reason, `terminate_simulation` (and `early_return`
-    ///   where allowed); the instance stays at that point, Get and FMU-state calls remain
-    ///   legal, a further step is refused.
-    pub fn do_step_fmi3(&mut self, tc: f64, h: f64, report: &mut StepReport) -> Outcome {
+    /// One communication step from `tc` by `h`. Allocates nothing unless it logs. A model
+    /// stop inside the step (a barrier crossing, a stroke end, a non-finite value) is
+    /// reported as the face says ([`StopReport`]): FMI 2.0's Discard (state StepFailed),
+    /// or at the last consistent point ([`Self::stop_at_consistent_point`]). `report`
+    /// receives the out-flags either way.
+    pub fn do_step(&mut self, tc: f64, h: f64, report: &mut StepReport) -> Outcome {
         let f = Function::DoStep;
         *report = StepReport {
             last_successful_time: self.time(),
@@ -591,7 +564,8 @@ impl Instance {
         };
         self.call(f, |this| {
             let now = this.check_step(f, tc, h)?;
-            if this.layer.terminated {
+            let at_point = this.face.stop_report() == StopReport::AtLastConsistentPoint;
+            if at_point && this.layer.terminated {
                 // Step Mode again after a request to terminate: stay, and repeat it
                 report.terminate_simulation = true;
                 report.early_return = this.early_return_allowed;
@@ -603,48 +577,76 @@ impl Instance {
                 ));
             }
             match this.run_step(now, h) {
-                Err(e) if e.stops_the_model() => {
-                    let t_ok = this.consistent_time(now);
-                    this.layer.clock = Clock::new(t_ok);
-                    this.layer.last_successful_time = t_ok;
-                    this.layer.dirty = false;
-                    report.last_successful_time = t_ok;
-                    report.early_return = this.early_return_allowed;
-                    if this.event_mode_used && this.early_return_allowed {
-                        report.event_handling_needed = true;
-                        // an event, not a warning: logged as one (logEvents); the request
-                        // to terminate, with the reason, is fmi3UpdateDiscreteStates' Warning
-                        this.info(
-                            f,
-                            format_args!(
-                                "step [{now}, {}] s returned early at t = {t_ok} s: {e}. Event handling needed: \
-                                 fmi3UpdateDiscreteStates will ask to terminate the simulation",
-                                now + h
-                            ),
-                        );
-                        this.pending_stop = Some(e);
-                        return Ok(Done::Ok);
-                    }
-                    report.terminate_simulation = true;
-                    this.layer.terminated = true;
-                    this.layer.machine = MachineState::StepFailed;
-                    Ok(this.warning(
-                        f,
-                        format_args!(
-                            "step [{now}, {}] s stopped: {e}. The model stays at t = {t_ok} s \
-                             (terminateSimulation = true, lastSuccessfulTime = {t_ok}); fmi3Terminate ends the run",
-                            now + h
-                        ),
-                    ))
+                Err(e) if at_point && e.stops_the_model() => {
+                    this.stop_at_consistent_point(f, now, h, e, report)
                 }
                 r => {
-                    let status = this.step_outcome(f, now, h, r)?;
+                    let stopped = matches!(&r, Err(e) if e.stops_the_model());
+                    let status = this.step_outcome(f, now, h, r);
+                    if stopped {
+                        report.terminate_simulation = true;
+                        report.last_successful_time = this.layer.last_successful_time;
+                    }
+                    let status = status?;
                     this.complete_step(h);
                     report.last_successful_time = this.layer.last_successful_time;
                     Ok(status)
                 }
             }
         })
+    }
+
+    /// A model stop reported at the last consistent point (FMI 3.0's Discard means "the FMU
+    /// is in the same state as before the call", which a stop at that point is not):
+    /// - Event Mode used and early return allowed: `Ok` with `early_return` and
+    ///   `event_handling_needed` (the reason logged as an event); the next event update
+    ///   asks to terminate with the reason ([`Self::new_discrete_states`]);
+    /// - otherwise: `Warning` with the reason, `terminate_simulation` (and `early_return`
+    ///   where allowed); the instance stays at that point, Get and FMU-state calls remain
+    ///   legal, a further step is refused.
+    fn stop_at_consistent_point(
+        &mut self,
+        f: Function,
+        now: f64,
+        h: f64,
+        e: ModelError,
+        report: &mut StepReport,
+    ) -> Outcome {
+        let t_ok = self.consistent_time(now);
+        self.layer.clock = Clock::new(t_ok);
+        self.layer.last_successful_time = t_ok;
+        self.layer.dirty = false;
+        report.last_successful_time = t_ok;
+        report.early_return = self.early_return_allowed;
+        if self.event_mode_used && self.early_return_allowed {
+            report.event_handling_needed = true;
+            // an event, not a warning: logged as one (logEvents); the request to
+            // terminate, with the reason, is the event update's Warning
+            self.info(
+                f,
+                format_args!(
+                    "step [{now}, {}] s returned early at t = {t_ok} s: {e}. Event handling needed: \
+                     {} will ask to terminate the simulation",
+                    now + h,
+                    self.fname(Function::NewDiscreteStates)
+                ),
+            );
+            self.pending_stop = Some(e);
+            return Ok(Done::Ok);
+        }
+        report.terminate_simulation = true;
+        self.layer.terminated = true;
+        self.layer.machine = MachineState::StepFailed;
+        Ok(self.warning(
+            f,
+            format_args!(
+                "step [{now}, {}] s stopped: {e}. The model stays at t = {t_ok} s \
+                 ({}); {} ends the run",
+                now + h,
+                self.face.stop_flags(t_ok),
+                self.fname(Function::Terminate)
+            ),
+        ))
     }
 
     /// The checks of a step request (h, the communication point, the stop time, the
@@ -751,12 +753,7 @@ impl Instance {
                     format_args!(
                         "step [{now}, {}] s stopped: {e}. The model stays at t = {t_ok} s ({})",
                         now + h,
-                        match self.face.version {
-                            Version::Fmi2 =>
-                                format!("fmi2Terminated = true, fmi2LastSuccessfulTime = {t_ok}"),
-                            Version::Fmi3 =>
-                                format!("terminateSimulation = true, lastSuccessfulTime = {t_ok}"),
-                        }
+                        self.face.stop_flags(t_ok)
                     ),
                 ))
             }
@@ -765,25 +762,25 @@ impl Instance {
 
     // ----- status queries ----------------------------------------------------------------
 
-    fn no_status(&self, f: Function, kind: types::fmi2StatusKind) -> Failure {
+    fn no_status(&self, f: Function, kind: StatusKind) -> Failure {
         self.discard(
             f,
             format_args!(
-                "status kind {kind} ({}) is not available from this function (no asynchronous steps)",
-                status_kind_name(kind)
+                "status kind {} ({}) is not available from this function (no asynchronous steps)",
+                kind.code, kind.name
             ),
         )
     }
 
-    pub fn get_status(&mut self, kind: types::fmi2StatusKind) -> Outcome {
+    pub fn get_status(&mut self, kind: StatusKind) -> Outcome {
         let f = Function::GetStatus;
         self.call(f, |this| Err(this.no_status(f, kind)))
     }
 
-    pub fn get_real_status(&mut self, kind: types::fmi2StatusKind, value: &mut f64) -> Outcome {
+    pub fn get_real_status(&mut self, kind: StatusKind, value: &mut f64) -> Outcome {
         let f = Function::GetRealStatus;
         self.call(f, |this| {
-            if kind == types::fmi2LastSuccessfulTime {
+            if kind.asks == Some(StatusQuery::LastSuccessfulTime) {
                 *value = this.layer.last_successful_time;
                 Ok(Done::Ok)
             } else {
@@ -792,15 +789,15 @@ impl Instance {
         })
     }
 
-    pub fn get_integer_status(&mut self, kind: types::fmi2StatusKind) -> Outcome {
+    pub fn get_integer_status(&mut self, kind: StatusKind) -> Outcome {
         let f = Function::GetIntegerStatus;
         self.call(f, |this| Err(this.no_status(f, kind)))
     }
 
-    pub fn get_boolean_status(&mut self, kind: types::fmi2StatusKind, value: &mut bool) -> Outcome {
+    pub fn get_boolean_status(&mut self, kind: StatusKind, value: &mut bool) -> Outcome {
         let f = Function::GetBooleanStatus;
         self.call(f, |this| {
-            if kind == types::fmi2Terminated {
+            if kind.asks == Some(StatusQuery::Terminated) {
                 *value = this.layer.terminated;
                 Ok(Done::Ok)
             } else {
@@ -809,7 +806,7 @@ impl Instance {
         })
     }
 
-    pub fn get_string_status(&mut self, kind: types::fmi2StatusKind) -> Outcome {
+    pub fn get_string_status(&mut self, kind: StatusKind) -> Outcome {
         let f = Function::GetStringStatus;
         self.call(f, |this| Err(this.no_status(f, kind)))
     }
@@ -823,7 +820,7 @@ impl Instance {
             this.lengths(f, vr.len(), out.len())?;
             let status = this.refresh(f)?;
             let n = this.model.variable_count();
-            if this.face.version == Version::Fmi3 && vr.iter().any(|&r| r as usize >= n) {
+            if this.face.trailing_vrs() && vr.iter().any(|&r| r as usize >= n) {
                 this.get_with_trailing(f, vr, out)?;
             } else if let Err((i, e)) = this.model.get_reals(vr, out) {
                 return Err(this.access_error(f, i, vr[i], VarType::Real, e));
@@ -846,14 +843,15 @@ impl Instance {
         })
     }
 
-    /// The value references after the variables (FMI 3.0): time and the event indicators.
+    /// The value references after the variables (faces with trailing value references):
+    /// time and the event indicators.
     pub fn trailing_vrs(&self) -> TrailingVrs {
         TrailingVrs::of(self.model.variable_count(), self.model.me_sizes().1)
     }
 
-    /// The name of a trailing value reference (FMI 3.0), if `vr` is one.
+    /// The name of a trailing value reference, if the face has them and `vr` is one.
     pub(crate) fn trailing_name(&self, vr: u32) -> Option<String> {
-        if self.face.version != Version::Fmi3 {
+        if !self.face.trailing_vrs() {
             return None;
         }
         let t = self.trailing_vrs();
@@ -864,7 +862,7 @@ impl Instance {
         }
     }
 
-    /// Get of Float64 values with time and event indicators among them (FMI 3.0).
+    /// Get of Real values with time and event indicators among them.
     fn get_with_trailing(&self, f: Function, vr: &[u32], out: &mut [f64]) -> Outcome<()> {
         let t = self.trailing_vrs();
         let mut z: Option<Vec<f64>> = None;
@@ -998,7 +996,7 @@ impl Instance {
                 f,
                 format_args!(
                     "variable {} (vr {vr}, causality {:?}, variability {:?}) cannot be set in state {}; nothing was set",
-                    meta.name, meta.causality, meta.variability, (self.face.state_name)(state)
+                    meta.name, meta.causality, meta.variability, self.face.state_name(state)
                 ),
             ));
         }
@@ -1275,7 +1273,7 @@ impl Instance {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Outcome {
-        let arg = self.face.arg;
+        let arg = |a| self.face.arg(a);
         self.lengths(f, known.len(), dv_known.len())?;
         self.lengths(f, unknown.len(), dv_unknown.len())?;
         let me = self.layer.interface == Interface::ModelExchange;
@@ -1390,13 +1388,13 @@ impl Instance {
     ) -> Outcome {
         let f = Function::GetRealOutputDerivatives;
         let (_, max) = self.model.derivative_orders();
-        if max == 0 && self.face.version == Version::Fmi2 {
-            // FMI 2.0: a capability not offered is refused in every state
+        if max == 0 && self.face.capability_before_state() {
+            // a capability not offered, refused in every state (FMI 2.0)
             return self.unsupported_order(f);
         }
         self.call(f, |this| {
-            // FMI 3.0: the state table first (fmi3GetOutputDerivatives is a Co-Simulation
-            // function of Step Mode), then the capability
+            // else the state table first (FMI 3.0: fmi3GetOutputDerivatives is a
+            // Co-Simulation function of Step Mode), then the capability
             if max == 0 {
                 return Err(this.error(
                     f,
@@ -1505,7 +1503,7 @@ impl Instance {
                 f,
                 format_args!(
                     "the FMU state was taken from an instance of {}, this instance serves {}",
-                    (self.face.interface_name)(s.layer.interface),
+                    self.face.interface_name(s.layer.interface),
                     self.interface_name()
                 ),
             ));
@@ -1551,12 +1549,12 @@ impl Instance {
         let f = Function::SetFMUstate;
         self.call(f, |this| {
             this.check_snapshot(f, s)?;
-            if !(this.face.states)(s.layer.interface).contains(&s.layer.machine) {
+            if !this.face.states(s.layer.interface).contains(&s.layer.machine) {
                 return Err(this.error(
                     f,
                     format_args!(
                         "the FMU state is in state {}, which is not a state of {}",
-                        (this.face.state_name)(s.layer.machine),
+                        this.face.state_name(s.layer.machine),
                         this.interface_name()
                     ),
                 ));
@@ -1615,18 +1613,18 @@ impl Instance {
                     "refused a serialized state of {} bytes: it was taken from an instance of {}, \
                      this instance serves {}",
                     bytes.len(),
-                    (self.face.interface_name)(layer.interface),
+                    self.face.interface_name(layer.interface),
                     self.interface_name()
                 ),
             ));
         }
-        if !(self.face.states)(layer.interface).contains(&layer.machine) {
+        if !self.face.states(layer.interface).contains(&layer.machine) {
             return Err(self.error(
                 f,
                 format_args!(
                     "refused a serialized state of {} bytes: state {} is not a state of {}",
                     bytes.len(),
-                    (self.face.state_name)(layer.machine),
+                    self.face.state_name(layer.machine),
                     self.interface_name()
                 ),
             ));

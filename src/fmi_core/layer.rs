@@ -1,12 +1,13 @@
 //! The layer's part of an instance state (time, machine state, flags), saved in snapshots
 //! next to the model. Its own module so that [`super::instance`] and [`super::snapshot`]
 //! both depend on it and not on each other.
+#![forbid(unsafe_code)]
 
 use super::clock::Clock;
 use super::state::MachineState;
 use serde::{Deserialize, Serialize};
 
-/// Which FMI 2.0 interface an instance serves (the `fmuType` of `fmi2Instantiate`).
+/// Which interface an instance serves (chosen at instantiation).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 pub enum Interface {
     #[default]
@@ -15,11 +16,12 @@ pub enum Interface {
 }
 
 impl Interface {
-    /// The `fmi2Type` constant's name.
+    /// The core's name of the interface (a face names it its way in messages,
+    /// [`super::face::Face::interface_name`]).
     pub fn name(self) -> &'static str {
         match self {
-            Interface::CoSimulation => "fmi2CoSimulation",
-            Interface::ModelExchange => "fmi2ModelExchange",
+            Interface::CoSimulation => "Co-Simulation",
+            Interface::ModelExchange => "Model Exchange",
         }
     }
 }

@@ -1,24 +1,29 @@
-//! Logging to the master's `fmi2CallbackLogger` (checklist section 3).
+//! Logging through a face's sink (checklist section 3): the core formats, filters and
+//! hands each message to the [`LogSink`] the face made from the importer's callback
+//! (FMI 2.0's variadic `fmi2CallbackLogger`: `crate::fmi2::logger`; FMI 3.0's
+//! `fmi3LogMessageCallback`: `crate::fmi3::logger`), or to a Rust closure (tests).
 //!
-//! - Messages are formatted in Rust, escaped (`%` → `%%` because the message is a printf
-//!   format, `#` → `##` because `#r12#` would be a variable reference), and passed without
-//!   varargs. Formatting happens only when a message will actually be emitted.
+//! - Formatting happens only when a message will actually be emitted.
 //! - The category is never NULL and is one of [`LOG_CATEGORIES`].
-//! - `componentEnvironment` is the one from the callbacks struct (may be NULL: passed through);
-//!   the instance name is the one given to `fmi2Instantiate` ("?" if there was none).
 //!
-//! Filter (what `loggingOn` / `fmi2SetDebugLogging` switch):
-//! - Error and Fatal messages are always emitted; they cannot be switched off.
-//! - Warning and Discard messages (categories logStatusWarning, logStatusDiscard) are on by
-//!   default, whatever `loggingOn` says: a status worse than OK should come with its reason.
-//!   A master can switch them off explicitly with `fmi2SetDebugLogging(fmi2False, ...)`.
+//! Filter (what `loggingOn` / `SetDebugLogging` switch):
+//! - Error and Fatal messages are always emitted; they cannot be switched off (FMI 3.0.2
+//!   section 2.3.1 says that with `loggingOn = fmi3False` the FMU must not call the logger
+//!   at all; this FMU keeps its errors, as the Reference FMUs do, because the same text
+//!   also requires every status other than OK to come with its reason, and an importer
+//!   that lost the reason of an Error cannot tell the user anything).
+//! - Warning and Discard messages (categories logStatusWarning, logStatusDiscard): the
+//!   face decides whether they are on without `loggingOn` ([`Logger::new`]): FMI 2.0 keeps
+//!   them on by default (a status worse than OK should come with its reason); FMI 3.0
+//!   follows `loggingOn` (3.0.2 section 2.3.1). A master can switch them off explicitly
+//!   with `SetDebugLogging(false, ...)`, or on.
 //! - Informational messages (logEvents) follow `loggingOn`.
-//! - `fmi2SetDebugLogging(on, 0, NULL)` switches every category; with names, only those;
+//! - `SetDebugLogging(on, 0, NULL)` switches every category; with names, only those;
 //!   `logAll` stands for every category. An unknown name is ignored with a Warning (the
 //!   known names in the same call are still applied).
+#![forbid(unsafe_code)]
 
 use super::outcome::Status;
-use super::types::{fmi2CallbackFunctions, fmi2ComponentEnvironment};
 use servo_model::model::LOG_CATEGORIES;
 use std::ffi::{CStr, CString};
 use std::fmt;
@@ -50,7 +55,8 @@ impl Category {
         LOG_CATEGORIES[self as usize].0
     }
 
-    fn c_name(self) -> &'static CStr {
+    /// The category name as a C string.
+    pub fn c_name(self) -> &'static CStr {
         match self {
             Category::Events => c"logEvents",
             Category::StatusWarning => c"logStatusWarning",
@@ -79,52 +85,37 @@ impl Category {
     }
 }
 
-/// A Rust logging sink (tests, or a Rust host): receives status, category and the escaped
-/// message (exactly what a C logger would receive).
+/// A Rust logging sink (tests, or a Rust host): receives status, category and the message
+/// escaped as FMI 2.0's printf-style logger would receive it ([`escape_message`]).
 pub type RustSink = Box<dyn Fn(Status, &str, &str) + Send>;
+
+/// Where a face sends the messages of an instance: the importer's C callback, called with
+/// the face's C types. `text` is the formatted message (each face escapes what its
+/// callback needs); `instance_name` the name given at instantiation ("?" if none).
+pub trait LogSink: Send {
+    fn emit(&self, status: Status, category: Category, instance_name: &CStr, text: &str);
+}
 
 enum Sink {
     None,
-    C {
-        logger: unsafe extern "C" fn(
-            fmi2ComponentEnvironment,
-            *const std::ffi::c_char,
-            super::types::fmi2Status,
-            *const std::ffi::c_char,
-            *const std::ffi::c_char,
-            ...
-        ),
-        env: fmi2ComponentEnvironment,
-    },
-    /// FMI 3.0's `fmi3LogMessageCallback` (not variadic: the message is passed as it is).
-    C3 {
-        logger: unsafe extern "C" fn(
-            *mut std::ffi::c_void,
-            std::ffi::c_int,
-            *const std::ffi::c_char,
-            *const std::ffi::c_char,
-        ),
-        env: *mut std::ffi::c_void,
-    },
+    Face(Box<dyn LogSink>),
     Rust(RustSink),
 }
 
-/// Where and what an instance logs. Holds copies of the callback fields, never the
-/// caller's struct pointer.
+/// Where and what an instance logs.
 pub struct Logger {
     sink: Sink,
     instance_name: CString,
     enabled: [bool; N_CATEGORIES],
 }
 
-// SAFETY: the only non-Send fields are the master's logger function pointer and its opaque
-// `componentEnvironment`, which the FMU never dereferences and only hands back to that
-// logger. FMI 2.0 lets a master call one instance from different threads (one call at a
-// time), so the master must already cope with its logger being called from any thread.
-unsafe impl Send for Logger {}
-
 impl Logger {
-    fn with_sink(sink: Sink, instance_name: &[u8], logging_on: bool) -> Logger {
+    fn with_sink(
+        sink: Sink,
+        instance_name: &[u8],
+        logging_on: bool,
+        status_reasons_by_default: bool,
+    ) -> Logger {
         let name = if instance_name.is_empty() {
             b"?".as_slice()
         } else {
@@ -136,60 +127,34 @@ impl Logger {
             enabled: [false; N_CATEGORIES],
         };
         l.set_all(logging_on);
-        l.enabled[Category::StatusWarning as usize] = true;
-        l.enabled[Category::StatusDiscard as usize] = true;
+        if status_reasons_by_default {
+            l.enabled[Category::StatusWarning as usize] = true;
+            l.enabled[Category::StatusDiscard as usize] = true;
+        }
         l
+    }
+
+    /// A logger into a face's sink (`None`: no logging). `status_reasons_by_default`:
+    /// Warning and Discard are on even with `logging_on = false` (the face's policy, see
+    /// the module documentation).
+    pub fn new(
+        sink: Option<Box<dyn LogSink>>,
+        instance_name: &[u8],
+        logging_on: bool,
+        status_reasons_by_default: bool,
+    ) -> Logger {
+        let sink = sink.map_or(Sink::None, Sink::Face);
+        Logger::with_sink(sink, instance_name, logging_on, status_reasons_by_default)
     }
 
     /// A logger that drops everything.
     pub fn none(instance_name: &[u8]) -> Logger {
-        Logger::with_sink(Sink::None, instance_name, false)
+        Logger::with_sink(Sink::None, instance_name, false, true)
     }
 
-    /// From the master's callbacks (copied). `None` or a NULL logger: no logging.
-    pub fn from_callbacks(
-        callbacks: Option<&fmi2CallbackFunctions>,
-        instance_name: &[u8],
-        logging_on: bool,
-    ) -> Logger {
-        let sink = match callbacks {
-            Some(fmi2CallbackFunctions {
-                logger: Some(logger),
-                componentEnvironment,
-                ..
-            }) => Sink::C {
-                logger: *logger,
-                env: *componentEnvironment,
-            },
-            _ => Sink::None,
-        };
-        Logger::with_sink(sink, instance_name, logging_on)
-    }
-
-    /// From FMI 3.0's `logMessage` callback and `instanceEnvironment` (`None`: no logging).
-    pub fn from_fmi3(
-        logger: Option<
-            unsafe extern "C" fn(
-                *mut std::ffi::c_void,
-                std::ffi::c_int,
-                *const std::ffi::c_char,
-                *const std::ffi::c_char,
-            ),
-        >,
-        env: *mut std::ffi::c_void,
-        instance_name: &[u8],
-        logging_on: bool,
-    ) -> Logger {
-        let sink = match logger {
-            Some(logger) => Sink::C3 { logger, env },
-            None => Sink::None,
-        };
-        Logger::with_sink(sink, instance_name, logging_on)
-    }
-
-    /// Logging into a Rust closure.
+    /// Logging into a Rust closure (Warning and Discard on by default).
     pub fn rust(sink: RustSink, instance_name: &[u8], logging_on: bool) -> Logger {
-        Logger::with_sink(Sink::Rust(sink), instance_name, logging_on)
+        Logger::with_sink(Sink::Rust(sink), instance_name, logging_on, true)
     }
 
     pub fn instance_name(&self) -> &CStr {
@@ -233,54 +198,26 @@ impl Logger {
         self.log(status, Category::for_status(status), args);
     }
 
-    /// Formats, escapes and emits one message, if enabled. Allocates only then.
+    /// Formats and emits one message, if enabled. Allocates only then.
     pub fn log(&self, status: Status, category: Category, args: fmt::Arguments<'_>) {
         if !self.enabled(status, category) {
             return;
         }
         let text = fmt::format(args);
-        if let Sink::C3 { logger, env } = &self.sink {
-            // FMI 3.0: a plain message (no printf format, no `#` references); NUL bytes,
-            // which would cut it, become `?`
-            let message = c_string_lossy(text.as_bytes());
-            // SAFETY: `logger` is the master's fmi3LogMessageCallback copied at
-            // instantiation; both strings are valid NUL-terminated C strings that outlive
-            // the call; the status is one of fmi3Status's values (0..=4).
-            unsafe {
-                logger(
-                    *env,
-                    status as std::ffi::c_int,
-                    category.c_name().as_ptr(),
-                    message.as_ptr(),
-                )
-            };
-            return;
-        }
-        let message = escape_message(&text);
         match &self.sink {
-            Sink::None | Sink::C3 { .. } => {}
-            Sink::C { logger, env } => {
-                // SAFETY: `logger` is the master's fmi2CallbackLogger copied at instantiation;
-                // every string argument is a valid NUL-terminated C string that outlives the
-                // call; the message is fully formatted with `%` escaped, so the variadic
-                // callee reads no varargs.
-                unsafe {
-                    logger(
-                        *env,
-                        self.instance_name.as_ptr(),
-                        status.into(),
-                        category.c_name().as_ptr(),
-                        message.as_ptr(),
-                    )
-                }
-            }
-            Sink::Rust(f) => f(status, category.name(), &message.to_string_lossy()),
+            Sink::None => {}
+            Sink::Face(sink) => sink.emit(status, category, &self.instance_name, &text),
+            Sink::Rust(f) => f(
+                status,
+                category.name(),
+                &escape_message(&text).to_string_lossy(),
+            ),
         }
     }
 }
 
 /// A C string from bytes; interior NUL bytes become `?`.
-fn c_string_lossy(bytes: &[u8]) -> CString {
+pub fn c_string_lossy(bytes: &[u8]) -> CString {
     let v: Vec<u8> = bytes
         .iter()
         .map(|&b| if b == 0 { b'?' } else { b })
@@ -390,6 +327,26 @@ mod tests {
         assert!(l.set_category(b"logAll", true));
         l.log(Status::Ok, Category::Events, format_args!("event again"));
         assert_eq!(rec.lock().unwrap().len(), 2);
+    }
+
+    #[test]
+    fn a_face_may_keep_warnings_off_without_logging_on() {
+        struct Count(Arc<Mutex<Vec<Status>>>);
+        impl LogSink for Count {
+            fn emit(&self, status: Status, _: Category, _: &CStr, _: &str) {
+                self.0.lock().unwrap().push(status);
+            }
+        }
+        let seen: Arc<Mutex<Vec<Status>>> = Arc::default();
+        let l = Logger::new(Some(Box::new(Count(seen.clone()))), b"i", false, false);
+        l.status(Status::Warning, format_args!("w"));
+        l.status(Status::Discard, format_args!("d"));
+        l.log(Status::Ok, Category::Events, format_args!("e"));
+        l.status(Status::Error, format_args!("kept"));
+        assert_eq!(*seen.lock().unwrap(), [Status::Error]);
+        let l = Logger::new(Some(Box::new(Count(seen.clone()))), b"i", false, true);
+        l.status(Status::Warning, format_args!("w"));
+        assert_eq!(*seen.lock().unwrap(), [Status::Error, Status::Warning]);
     }
 
     #[test]

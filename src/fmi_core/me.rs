@@ -12,13 +12,14 @@
 //!   volume reached zero), sets `terminateSimulation = true` and logs the same reason that
 //!   Co-Simulation logs with its Discard.
 
+#![forbid(unsafe_code)]
+
 use super::instance::Instance;
 use super::layer::Interface;
-use super::logger::Logger;
 use super::outcome::{Done, Outcome};
-use super::state::{Function, MachineState};
-use super::uri::ResourcePath;
-use servo_model::dyn_model::{DynModel, MAX_ME_STATES};
+use super::state::MachineState;
+use crate::operations::Function;
+use servo_model::dyn_model::MAX_ME_STATES;
 use servo_model::model::ModelError;
 
 /// What `fmi2NewDiscreteStates` reports (`fmi2EventInfo` without the C types).
@@ -32,18 +33,6 @@ pub struct EventInfo {
 }
 
 impl Instance {
-    /// A new Model Exchange instance in state Instantiated.
-    pub fn new_model_exchange(
-        model: Box<dyn DynModel>,
-        guid: String,
-        logger: Logger,
-        resource: Option<ResourcePath>,
-    ) -> Instance {
-        let mut i = Instance::new(model, guid, logger, resource);
-        i.layer.interface = Interface::ModelExchange;
-        i
-    }
-
     /// Number of continuous states and of event indicators.
     pub fn me_sizes(&self) -> (usize, usize) {
         self.model.me_sizes()
@@ -64,7 +53,7 @@ impl Instance {
                 f,
                 format_args!(
                     "{} = {n}, but this model has {expected} {what} (see modelDescription.xml)",
-                    (self.face.arg)(arg)
+                    self.face.arg(arg)
                 ),
             ))
         }
@@ -105,8 +94,9 @@ impl Instance {
                 return Ok(this.warning(
                     f,
                     format_args!(
-                        "the model stopped at t = {} s: {reason}; fmi3DoStep will not advance (terminateSimulation)",
-                        this.layer.last_successful_time
+                        "the model stopped at t = {} s: {reason}; {} will not advance (terminateSimulation)",
+                        this.layer.last_successful_time,
+                        this.fname(Function::DoStep)
                     ),
                 ));
             }
@@ -114,8 +104,10 @@ impl Instance {
                 return Ok(this.warning(
                     f,
                     format_args!(
-                        "the simulation was asked to terminate at t = {} s (see the previous messages); fmi3DoStep will not advance, call fmi3Terminate",
-                        this.layer.last_successful_time
+                        "the simulation was asked to terminate at t = {} s (see the previous messages); {} will not advance, call {}",
+                        this.layer.last_successful_time,
+                        this.fname(Function::DoStep),
+                        this.fname(Function::Terminate)
                     ),
                 ));
             }

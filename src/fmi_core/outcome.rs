@@ -6,6 +6,7 @@
 //! (`Instance::error`, `Instance::discard`), and a [`Failure`] can only travel in the
 //! `Err` arm, so "an error that returns OK" cannot be written; `?` propagates failures.
 //! [`Status`] is the flat form for the logger and the ABI (`fmi2Status`).
+#![forbid(unsafe_code)]
 
 use std::cmp::Ordering;
 

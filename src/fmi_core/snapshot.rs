@@ -221,6 +221,7 @@ pub fn decode_payload(payload: &[u8]) -> Result<(LayerState, &[u8]), ImageError>
 }
 
 #[cfg(test)]
+#[allow(unsafe_code)]
 mod tests {
     use super::*;
 

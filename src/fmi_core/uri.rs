@@ -8,6 +8,7 @@
 //! as RFC 3986 says (a literal `#` in a folder name must arrive as `%23`). Raw non-ASCII bytes
 //! are accepted as they are (some tools do not encode UTF-8). Never chops a fixed prefix.
 //! Pure and panic-free on any input (it is fuzzed).
+#![forbid(unsafe_code)]
 
 use std::fmt;
 use std::path::PathBuf;

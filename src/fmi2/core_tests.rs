@@ -1,11 +1,16 @@
-//! Tests of the safe core ([`Instance`]) driven with the toy model of the test support (`test_support::toy`).
+//! Tests of the safe core ([`Instance`]) under the FMI 2.0 face, driven with the toy model of
+//! the test support (`test_support::toy`).
 
-use super::instance::Instance;
-use super::logger::Logger;
-use super::outcome::{Done, Failure, Status};
-use super::snapshot::{self, Snapshot};
-use super::state::{Function, MachineState, STATE_TABLE};
+use super::exports::status_kind;
+use super::face::FMI2;
 use super::types;
+use crate::fmi_core::instance::{Instance, StepReport};
+use crate::fmi_core::layer::Interface;
+use crate::fmi_core::logger::Logger;
+use crate::fmi_core::outcome::{Done, Failure, Status};
+use crate::fmi_core::snapshot::{self, Snapshot};
+use crate::fmi_core::state::MachineState;
+use crate::operations::Function;
 use crate::test_support::{vr, Lag};
 use servo_model::fmus;
 use std::sync::{Arc, Mutex};
@@ -20,7 +25,14 @@ fn new_instance() -> (Instance, Log) {
         b"toy",
         false,
     );
-    let inst = Instance::new(Box::new(Lag::default()), fmus::guid::<Lag>(), logger, None);
+    let inst = Instance::new(
+        &FMI2,
+        Interface::CoSimulation,
+        Box::new(Lag::default()),
+        fmus::guid::<Lag>(),
+        logger,
+        None,
+    );
     (inst, log)
 }
 
@@ -73,7 +85,7 @@ fn in_state(target: MachineState) -> (Instance, Log) {
             let _ = inst.set_real(&[vr::Y_MAX, vr::U], &[0.05, 1.0]);
             let _ = inst.enter_initialization_mode();
             let _ = inst.exit_initialization_mode();
-            assert_eq!(inst.do_step(0.0, 1.0, false), Status::Discard);
+            assert_eq!(inst.do_step(0.0, 1.0, &mut StepReport::default()), Status::Discard);
         }
         S::Terminated => {
             let _ = inst.enter_initialization_mode();
@@ -81,7 +93,7 @@ fn in_state(target: MachineState) -> (Instance, Log) {
             assert_eq!(inst.terminate(), Status::Ok);
         }
         S::Error => {
-            assert_eq!(inst.do_step(0.0, 1.0, false), Status::Error);
+            assert_eq!(inst.do_step(0.0, 1.0, &mut StepReport::default()), Status::Error);
         }
         other => panic!("{other} is not reachable"),
     }
@@ -130,13 +142,13 @@ fn call(inst: &mut Instance, f: Function, snap: &Snapshot, image: &[u8]) -> Stat
         F::GetDirectionalDerivative | F::CancelStep => inst.unsupported(f, "x"),
         F::DoStep => {
             let t = inst.time();
-            inst.do_step(t, 0.01, false)
+            inst.do_step(t, 0.01, &mut StepReport::default())
         }
-        F::GetStatus => inst.get_status(types::fmi2DoStepStatus),
-        F::GetRealStatus => inst.get_real_status(types::fmi2LastSuccessfulTime, &mut 0.0),
-        F::GetIntegerStatus => inst.get_integer_status(types::fmi2DoStepStatus),
-        F::GetBooleanStatus => inst.get_boolean_status(types::fmi2Terminated, &mut false),
-        F::GetStringStatus => inst.get_string_status(types::fmi2PendingStatus),
+        F::GetStatus => inst.get_status(status_kind(types::fmi2DoStepStatus)),
+        F::GetRealStatus => inst.get_real_status(status_kind(types::fmi2LastSuccessfulTime), &mut 0.0),
+        F::GetIntegerStatus => inst.get_integer_status(status_kind(types::fmi2DoStepStatus)),
+        F::GetBooleanStatus => inst.get_boolean_status(status_kind(types::fmi2Terminated), &mut false),
+        F::GetStringStatus => inst.get_string_status(status_kind(types::fmi2PendingStatus)),
         // Model Exchange (legal in no Co-Simulation state)
         F::EnterEventMode => inst.enter_event_mode(),
         F::NewDiscreteStates => inst.new_discrete_states(&mut Default::default()),
@@ -154,6 +166,14 @@ fn call(inst: &mut Instance, f: Function, snap: &Snapshot, image: &[u8]) -> Stat
     outcome.into()
 }
 
+/// The FMI 2.0 Co-Simulation functions that take an instance (31).
+fn cs_functions() -> impl Iterator<Item = Function> {
+    Function::ALL
+        .iter()
+        .copied()
+        .filter(|f| !f.fmi2().cs.is_empty())
+}
+
 #[test]
 fn every_call_in_every_reachable_state_follows_the_table() {
     let (mut donor, _) = in_state(MachineState::StepComplete);
@@ -164,27 +184,26 @@ fn every_call_in_every_reachable_state_follows_the_table() {
     let unsupported = [Function::GetDirectionalDerivative, Function::CancelStep];
     let mut checked = 0;
     for state in REACHABLE {
-        for rule in STATE_TABLE.iter() {
-            let f = rule.function;
+        for f in cs_functions() {
             if f == Function::FreeInstance || unsupported.contains(&f) {
                 continue;
             }
             let (mut inst, log) = in_state(state);
             let status = call(&mut inst, f, &snap, &image);
-            if rule.allowed.contains(state) {
+            if f.fmi2().cs.contains(state) {
                 assert_ne!(
                     status,
                     Status::Error,
-                    "{f} in {state}: {}",
+                    "{f:?} in {state}: {}",
                     last_message(&log)
                 );
             } else {
-                assert_eq!(status, Status::Error, "{f} in {state} must be illegal");
-                assert_eq!(inst.state(), MachineState::Error, "{f} in {state}");
+                assert_eq!(status, Status::Error, "{f:?} in {state} must be illegal");
+                assert_eq!(inst.state(), MachineState::Error, "{f:?} in {state}");
                 assert_eq!(
                     last_message(&log),
-                    format!("{f}: illegal call in state {state}"),
-                    "{f} in {state}"
+                    format!("{}: illegal call in state {state}", f.fmi2().name),
+                    "{f:?} in {state}"
                 );
                 let rec = log.lock().unwrap();
                 assert_eq!(rec.last().unwrap().1, "logStatusError");
@@ -192,7 +211,7 @@ fn every_call_in_every_reachable_state_follows_the_table() {
             checked += 1;
         }
     }
-    assert_eq!(checked, REACHABLE.len() * (STATE_TABLE.len() - 3));
+    assert_eq!(checked, REACHABLE.len() * (cs_functions().count() - 3));
 }
 
 #[test]
@@ -204,7 +223,10 @@ fn unsupported_capabilities_are_errors_naming_the_function() {
             Err(Failure::Error)
         );
         let m = last_message(&log);
-        assert!(m.starts_with(&format!("{f}: not supported")), "{m}");
+        assert!(
+            m.starts_with(&format!("{}: not supported", f.fmi2().name)),
+            "{m}"
+        );
         assert_eq!(inst.state(), MachineState::Error);
     }
 }
@@ -229,7 +251,7 @@ fn full_lifecycle() {
     assert_eq!(inst.state(), MachineState::StepComplete);
     let h = 0.01;
     for i in 0..100 {
-        let s = inst.do_step(i as f64 * h, h, true);
+        let s = inst.do_step(i as f64 * h, h, &mut StepReport::default());
         assert_eq!(s, Status::Ok, "{}", last_message(&log));
     }
     assert!((inst.time() - 1.0).abs() < 1e-12);
@@ -240,19 +262,19 @@ fn full_lifecycle() {
     assert_eq!(boolean(&mut inst, vr::HIGH), 0);
     let mut t_ok = 0.0;
     assert_eq!(
-        inst.get_real_status(types::fmi2LastSuccessfulTime, &mut t_ok),
+        inst.get_real_status(status_kind(types::fmi2LastSuccessfulTime), &mut t_ok),
         Status::Ok
     );
     assert!((t_ok - 1.0).abs() < 1e-12);
     // the stop time is honoured
-    assert_eq!(inst.do_step(1.0, h, true), Status::Error);
+    assert_eq!(inst.do_step(1.0, h, &mut StepReport::default()), Status::Error);
     assert!(
         last_message(&log).contains("exceeds the stop time 1"),
         "{}",
         last_message(&log)
     );
     let (mut inst, _) = in_state(MachineState::StepComplete);
-    assert_eq!(inst.do_step(0.0, 0.5, false), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.5, &mut StepReport::default()), Status::Ok);
     assert_eq!(inst.terminate(), Status::Ok);
     assert_eq!(inst.state(), MachineState::Terminated);
     real(&mut inst, vr::Y);
@@ -422,8 +444,8 @@ fn do_step_feeds_through_pending_inputs_first() {
     let _ = a.set_real(&[vr::U], &[1.0]);
     let _ = b.set_real(&[vr::U], &[1.0]);
     real(&mut b, vr::E);
-    let _ = a.do_step(0.0, 0.1, false);
-    let _ = b.do_step(0.0, 0.1, false);
+    let _ = a.do_step(0.0, 0.1, &mut StepReport::default());
+    let _ = b.do_step(0.0, 0.1, &mut StepReport::default());
     assert_eq!(real(&mut a, vr::Y).to_bits(), real(&mut b, vr::Y).to_bits());
     assert_eq!(real(&mut a, vr::E).to_bits(), real(&mut b, vr::E).to_bits());
 }
@@ -436,14 +458,14 @@ fn discard_sets_terminated_and_last_successful_time() {
     let _ = inst.exit_initialization_mode();
     let mut terminated = true;
     assert_eq!(
-        inst.get_boolean_status(types::fmi2Terminated, &mut terminated),
+        inst.get_boolean_status(status_kind(types::fmi2Terminated), &mut terminated),
         Status::Ok
     );
     assert!(!terminated);
     let h = 0.1;
     let mut k = 0;
     let status = loop {
-        let s = inst.do_step(k as f64 * h, h, false);
+        let s = inst.do_step(k as f64 * h, h, &mut StepReport::default());
         if s != Status::Ok {
             break s;
         }
@@ -462,11 +484,11 @@ fn discard_sets_terminated_and_last_successful_time() {
         rec.2
     );
     assert!(
-        inst.get_boolean_status(types::fmi2Terminated, &mut terminated) == Status::Ok && terminated
+        inst.get_boolean_status(status_kind(types::fmi2Terminated), &mut terminated) == Status::Ok && terminated
     );
     let mut t_ok = 0.0;
     assert_eq!(
-        inst.get_real_status(types::fmi2LastSuccessfulTime, &mut t_ok),
+        inst.get_real_status(status_kind(types::fmi2LastSuccessfulTime), &mut t_ok),
         Status::Ok
     );
     let t_step = k as f64 * h;
@@ -478,21 +500,21 @@ fn discard_sets_terminated_and_last_successful_time() {
     assert!(t_ok > t_step, "the model got some sub-steps done: {t_ok}");
     // values are readable for debugging, stepping is over
     assert!(real(&mut inst, vr::Y) <= 0.5);
-    assert_eq!(inst.get_status(types::fmi2DoStepStatus), Status::Discard);
+    assert_eq!(inst.get_status(status_kind(types::fmi2DoStepStatus)), Status::Discard);
     assert_eq!(
-        inst.get_real_status(types::fmi2Terminated, &mut t_ok),
+        inst.get_real_status(status_kind(types::fmi2Terminated), &mut t_ok),
         Status::Discard
     );
     assert_eq!(
-        inst.get_integer_status(types::fmi2LastSuccessfulTime),
+        inst.get_integer_status(status_kind(types::fmi2LastSuccessfulTime)),
         Status::Discard
     );
     assert_eq!(
-        inst.get_string_status(types::fmi2PendingStatus),
+        inst.get_string_status(status_kind(types::fmi2PendingStatus)),
         Status::Discard
     );
     assert_eq!(
-        inst.get_boolean_status(42, &mut terminated),
+        inst.get_boolean_status(status_kind(42), &mut terminated),
         Status::Discard
     );
     assert_eq!(
@@ -510,7 +532,7 @@ fn model_warning_in_a_step() {
     let _ = inst.exit_initialization_mode();
     let mut warnings = 0;
     for k in 0..50 {
-        match inst.do_step(k as f64 * 0.1, 0.1, false) {
+        match inst.do_step(k as f64 * 0.1, 0.1, &mut StepReport::default()) {
             Ok(Done::Ok) => {}
             Ok(Done::Warning) => warnings += 1,
             s => panic!("{s:?}"),
@@ -563,25 +585,25 @@ fn setup_experiment_checks_and_defaults() {
     let _ = inst.enter_initialization_mode();
     let _ = inst.exit_initialization_mode();
     assert_eq!(inst.time(), 2.0);
-    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Error);
+    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Error);
     // never called: start = 0
     let (mut inst, _) = initialized();
     assert_eq!(inst.time(), 0.0);
-    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
 }
 
 #[test]
 fn do_step_argument_checks() {
     for h in [0.0, -0.1, f64::NAN, f64::INFINITY] {
         let (mut inst, log) = initialized();
-        assert_eq!(inst.do_step(0.0, h, false), Status::Error, "h = {h}");
+        assert_eq!(inst.do_step(0.0, h, &mut StepReport::default()), Status::Error, "h = {h}");
         let m = last_message(&log);
         assert!(m.starts_with("fmi2DoStep: communicationStepSize = "), "{m}");
     }
     let (mut inst, log) = initialized();
-    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
     assert_eq!(
-        inst.do_step(0.2, 0.1, false),
+        inst.do_step(0.2, 0.1, &mut StepReport::default()),
         Status::Error,
         "a skipped step"
     );
@@ -592,20 +614,20 @@ fn do_step_argument_checks() {
     );
     // rounding noise is accepted
     let (mut inst, _) = initialized();
-    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Ok);
-    assert_eq!(inst.do_step(0.1 + 3e-12, 0.1, false), Status::Ok);
-    assert_eq!(inst.do_step(0.2 - 1e-12, 0.1, false), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
+    assert_eq!(inst.do_step(0.1 + 3e-12, 0.1, &mut StepReport::default()), Status::Ok);
+    assert_eq!(inst.do_step(0.2 - 1e-12, 0.1, &mut StepReport::default()), Status::Ok);
     let (mut inst, _) = initialized();
-    assert_eq!(inst.do_step(f64::NAN, 0.1, false), Status::Error);
+    assert_eq!(inst.do_step(f64::NAN, 0.1, &mut StepReport::default()), Status::Error);
     // stop time: a last step that ends at stop time up to rounding is fine
     let (mut inst, _) = new_instance();
     let _ = inst.setup_experiment(None, 0.0, Some(0.3));
     let _ = inst.enter_initialization_mode();
     let _ = inst.exit_initialization_mode();
     for k in 0..3 {
-        assert_eq!(inst.do_step(k as f64 * 0.1, 0.1, false), Status::Ok);
+        assert_eq!(inst.do_step(k as f64 * 0.1, 0.1, &mut StepReport::default()), Status::Ok);
     }
-    assert_eq!(inst.do_step(0.3, 1e-3, false), Status::Error);
+    assert_eq!(inst.do_step(0.3, 1e-3, &mut StepReport::default()), Status::Error);
 }
 
 #[test]
@@ -616,7 +638,7 @@ fn time_does_not_drift_over_a_million_steps() {
     let _ = inst.exit_initialization_mode();
     let h = 1e-4;
     for k in 0..1_000_000u32 {
-        let s = inst.do_step(k as f64 * h, h, true);
+        let s = inst.do_step(k as f64 * h, h, &mut StepReport::default());
         if s != Status::Ok {
             panic!("step {k}: {s:?} {}", last_message(&log));
         }
@@ -630,7 +652,7 @@ fn trajectory(inst: &mut Instance, t0: f64, n: usize) -> Vec<u64> {
     for k in 0..n {
         let t = t0 + k as f64 * h;
         let _ = inst.set_real(&[vr::U], &[(3.0 * t).sin()]);
-        assert!(inst.do_step(t, h, false) <= Status::Warning);
+        assert!(inst.do_step(t, h, &mut StepReport::default()) <= Status::Warning);
         out.push(real(inst, vr::Y).to_bits());
         out.push(real(inst, vr::E).to_bits());
         out.push(int(inst, vr::STEPS) as u64);
@@ -684,15 +706,15 @@ fn set_fmu_state_leaves_step_failed_and_error() {
     let _ = inst.enter_initialization_mode();
     let _ = inst.exit_initialization_mode();
     let snap = inst.get_fmu_state().unwrap();
-    assert_eq!(inst.do_step(0.0, 10.0, false), Status::Discard);
+    assert_eq!(inst.do_step(0.0, 10.0, &mut StepReport::default()), Status::Discard);
     assert_eq!(inst.set_fmu_state(&snap), Status::Ok);
     assert_eq!(inst.state(), MachineState::StepComplete);
     let mut terminated = true;
-    let _ = inst.get_boolean_status(types::fmi2Terminated, &mut terminated);
+    let _ = inst.get_boolean_status(status_kind(types::fmi2Terminated), &mut terminated);
     assert!(!terminated);
-    assert_eq!(inst.do_step(0.0, 0.01, false), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.01, &mut StepReport::default()), Status::Ok);
     // from Error
-    assert_eq!(inst.do_step(5.0, 0.01, false), Status::Error);
+    assert_eq!(inst.do_step(5.0, 0.01, &mut StepReport::default()), Status::Error);
     assert_eq!(inst.state(), MachineState::Error);
     assert_eq!(inst.set_fmu_state(&snap), Status::Ok);
     assert_eq!(inst.state(), MachineState::StepComplete);
@@ -815,7 +837,7 @@ fn reset_is_deterministic_and_keeps_logging_settings() {
     let a = run(&mut inst);
     assert_eq!(inst.reset(), Status::Ok);
     assert_eq!(inst.state(), MachineState::Instantiated);
-    assert_eq!(inst.layer(), &super::layer::LayerState::default());
+    assert_eq!(inst.layer(), &crate::fmi_core::layer::LayerState::default());
     assert_eq!(inst.model().get_real(vr::K), Ok(2.0), "start values back");
     let before = log.lock().unwrap().len();
     let b = run(&mut inst);
@@ -854,7 +876,7 @@ fn set_debug_logging_categories() {
     let before = log.lock().unwrap().len();
     let _ = inst.exit_initialization_mode();
     assert_eq!(log.lock().unwrap().len(), before);
-    let _ = inst.do_step(1.0, 0.1, false);
+    let _ = inst.do_step(1.0, 0.1, &mut StepReport::default());
     assert_eq!(log.lock().unwrap().len(), before + 1);
 }
 
@@ -889,7 +911,7 @@ fn the_internal_step_guard_uses_the_models_typed_hook() {
     assert_eq!(inst.set_real(&[vr::DT], &[1e-9]), Status::Ok);
     let _ = inst.enter_initialization_mode();
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
-    assert_eq!(inst.do_step(0.0, 1.0, false), Status::Error);
+    assert_eq!(inst.do_step(0.0, 1.0, &mut StepReport::default()), Status::Error);
     let m = last_message(&log);
     assert!(m.contains("would take 1.000e9 internal steps"), "{m}");
     assert_eq!(inst.state(), MachineState::Error);
@@ -902,13 +924,13 @@ fn a_step_after_new_inputs_evaluates_the_model_once() {
     let (mut inst, _) = initialized();
     let before = int(&mut inst, vr::N_CALC);
     assert_eq!(inst.set_real(&[vr::U], &[0.5]), Status::Ok);
-    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
     assert_eq!(int(&mut inst, vr::N_CALC), before);
     // and the step used the new input: the same as after a Get that refreshed e
     let (mut other, _) = initialized();
     assert_eq!(other.set_real(&[vr::U], &[0.5]), Status::Ok);
     let _ = real(&mut other, vr::E);
-    assert_eq!(other.do_step(0.0, 0.1, false), Status::Ok);
+    assert_eq!(other.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
     assert_eq!(real(&mut inst, vr::Y), real(&mut other, vr::Y));
 }
 
@@ -926,14 +948,14 @@ fn input_derivatives_apply_until_the_next_set_real() {
         "{}",
         last_message(&log)
     );
-    assert!(inst.do_step(0.0, 0.5, false) <= Status::Warning);
+    assert!(inst.do_step(0.0, 0.5, &mut StepReport::default()) <= Status::Warning);
     // u(0.5) = 1 + 2 (0.5) + 4 (0.5)^2 / 2
     assert_eq!(real(&mut inst, vr::U), 2.5);
-    assert!(inst.do_step(0.5, 0.5, false) <= Status::Warning);
+    assert!(inst.do_step(0.5, 0.5, &mut StepReport::default()) <= Status::Warning);
     // still applying, from u(0.5) with u'(0.5) = 2 + 4 (0.5)
     assert_eq!(real(&mut inst, vr::U), 2.5 + 0.5 * 4.0 + 0.5 * 0.25 * 4.0);
     assert_eq!(inst.set_real(&[vr::U], &[1.0]), Status::Ok);
-    assert!(inst.do_step(1.0, 0.5, false) <= Status::Warning);
+    assert!(inst.do_step(1.0, 0.5, &mut StepReport::default()) <= Status::Warning);
     assert_eq!(
         real(&mut inst, vr::U),
         1.0,
@@ -946,7 +968,7 @@ fn input_derivatives_apply_until_the_next_set_real() {
 fn output_derivatives_come_from_the_model() {
     let (mut inst, log) = initialized();
     assert_eq!(inst.set_real(&[vr::U], &[0.7]), Status::Ok);
-    assert_eq!(inst.do_step(0.0, 0.1, false), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
     let y = real(&mut inst, vr::Y);
     let mut d = [f64::NAN];
     assert_eq!(
@@ -1075,7 +1097,7 @@ fn snapshots_carry_the_input_derivatives() {
     let image = inst
         .serialize_fmu_state(Function::SerializeFMUstate, &snap)
         .unwrap();
-    assert_eq!(inst.do_step(0.0, 0.25, false), Status::Ok);
+    assert_eq!(inst.do_step(0.0, 0.25, &mut StepReport::default()), Status::Ok);
     let want = (real(&mut inst, vr::Y), real(&mut inst, vr::U));
     assert!(want.1 != 0.3);
     for from_image in [false, true] {
@@ -1086,7 +1108,7 @@ fn snapshots_carry_the_input_derivatives() {
             snapshot_clone(&snap)
         };
         assert_eq!(other.set_fmu_state(&s), Status::Ok);
-        assert_eq!(other.do_step(0.0, 0.25, false), Status::Ok);
+        assert_eq!(other.do_step(0.0, 0.25, &mut StepReport::default()), Status::Ok);
         assert_eq!(
             (real(&mut other, vr::Y), real(&mut other, vr::U)),
             want,
@@ -1109,6 +1131,8 @@ fn snapshot_clone(s: &Snapshot) -> Snapshot {
 fn output_derivatives_of_a_model_without_them_are_errors() {
     let logger = Logger::rust(Box::new(|_, _, _| {}), b"c", false);
     let mut inst = Instance::new(
+        &FMI2,
+        Interface::CoSimulation,
         Box::new(fmus::ServoLoop::default()),
         fmus::guid::<fmus::ServoLoop>(),
         logger,

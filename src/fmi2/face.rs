@@ -1,0 +1,90 @@
+//! The FMI 2.0 face of the core ([`FMI2`]): FMI 2.0's column of the operation table, its
+//! state names, the Discard of a model stop inside a step, no trailing value references
+//! and no array view.
+#![forbid(unsafe_code)]
+
+use super::state::{cs_phase, me_phase, CS_STATES, ME_STATES};
+use crate::fmi_core::face::{Face, StopReport};
+use crate::fmi_core::layer::Interface;
+use crate::fmi_core::state::{MachineState, Phase};
+use crate::operations::Function;
+use servo_model::variables::VarType;
+
+/// The FMI 2.0 face (Co-Simulation and Model Exchange).
+pub struct Fmi2Face;
+
+/// The one FMI 2.0 face.
+pub static FMI2: Fmi2Face = Fmi2Face;
+
+impl Face for Fmi2Face {
+    fn version(&self) -> &'static str {
+        "2.0"
+    }
+    fn name(&self, f: Function) -> &'static str {
+        f.fmi2().name
+    }
+    fn allowed(&self, i: Interface, f: Function, s: MachineState) -> bool {
+        match i {
+            Interface::CoSimulation => f.fmi2().cs.contains(s),
+            Interface::ModelExchange => f.fmi2().me.contains(s),
+        }
+    }
+    fn of_interface(&self, i: Interface, f: Function) -> bool {
+        match i {
+            Interface::CoSimulation => !f.fmi2().cs.is_empty(),
+            Interface::ModelExchange => !f.fmi2().me.is_empty(),
+        }
+    }
+    fn phase(&self, i: Interface, s: MachineState) -> Option<Phase> {
+        match i {
+            Interface::CoSimulation => cs_phase(s),
+            Interface::ModelExchange => me_phase(s),
+        }
+    }
+    fn state_name(&self, s: MachineState) -> &'static str {
+        s.name()
+    }
+    fn interface_name(&self, i: Interface) -> &'static str {
+        match i {
+            Interface::CoSimulation => "fmi2CoSimulation",
+            Interface::ModelExchange => "fmi2ModelExchange",
+        }
+    }
+    fn states(&self, i: Interface) -> &'static [MachineState] {
+        match i {
+            Interface::CoSimulation => &CS_STATES,
+            Interface::ModelExchange => &ME_STATES,
+        }
+    }
+    fn type_name(&self, t: VarType) -> &'static str {
+        match t {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+        }
+    }
+    fn trailing_vrs(&self) -> bool {
+        false
+    }
+    fn array_view(&self) -> bool {
+        false
+    }
+    fn stop_report(&self) -> StopReport {
+        StopReport::Discard
+    }
+    fn stop_flags(&self, t: f64) -> String {
+        format!("fmi2Terminated = true, fmi2LastSuccessfulTime = {t}")
+    }
+    /// `fmi2SetReal` of continuous states in Continuous-Time Mode acts like
+    /// `fmi2SetContinuousStates` for those elements. FMI 2.0 (section 3.2.3) lists only
+    /// continuous inputs there, and is silent on states by value reference; this is a
+    /// deliberate interoperability choice: CasADi's `DaeBuilder` sets the states of
+    /// `f(x, u)` that way. Not in Event Mode (the states are FMI 2.0's to re-initialise
+    /// there, through `valuesOfContinuousStatesChanged`).
+    fn states_settable(&self, i: Interface, s: MachineState) -> bool {
+        i == Interface::ModelExchange && s == MachineState::ContinuousTimeMode
+    }
+    fn capability_before_state(&self) -> bool {
+        true
+    }
+}

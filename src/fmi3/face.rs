@@ -1,0 +1,102 @@
+//! The FMI 3.0 face of the core ([`FMI3`]): FMI 3.0's column of the operation table, its
+//! names of states, interfaces, types and arguments, time and the event indicators as
+//! variables after the table, the array view, and a model stop inside a step reported at
+//! the last consistent point (Event Mode and early return where the importer allows them).
+#![forbid(unsafe_code)]
+
+use super::state::{phase, state_name, CS_STATES, ME_STATES};
+use crate::fmi_core::face::{Face, StopReport};
+use crate::fmi_core::layer::Interface;
+use crate::fmi_core::state::{MachineState, Phase};
+use crate::operations::Function;
+use servo_model::variables::VarType;
+
+/// The FMI 3.0 face (Co-Simulation and Model Exchange).
+pub struct Fmi3Face;
+
+/// The one FMI 3.0 face.
+pub static FMI3: Fmi3Face = Fmi3Face;
+
+impl Face for Fmi3Face {
+    fn version(&self) -> &'static str {
+        "3.0"
+    }
+    fn name(&self, f: Function) -> &'static str {
+        f.fmi3().name
+    }
+    fn allowed(&self, i: Interface, f: Function, s: MachineState) -> bool {
+        match i {
+            Interface::CoSimulation => f.fmi3().cs.contains(s),
+            Interface::ModelExchange => f.fmi3().me.contains(s),
+        }
+    }
+    fn of_interface(&self, i: Interface, f: Function) -> bool {
+        match i {
+            Interface::CoSimulation => !f.fmi3().cs.is_empty(),
+            Interface::ModelExchange => !f.fmi3().me.is_empty(),
+        }
+    }
+    fn phase(&self, i: Interface, s: MachineState) -> Option<Phase> {
+        phase(i, s)
+    }
+    fn state_name(&self, s: MachineState) -> &'static str {
+        state_name(s)
+    }
+    fn interface_name(&self, i: Interface) -> &'static str {
+        match i {
+            Interface::CoSimulation => "fmi3CoSimulation",
+            Interface::ModelExchange => "fmi3ModelExchange",
+        }
+    }
+    fn arg(&self, a: &'static str) -> &'static str {
+        match a {
+            "nx" => "nContinuousStates",
+            "ni" => "nEventIndicators",
+            "vKnown_ref" => "knowns",
+            "vUnknown_ref" => "unknowns",
+            "dvKnown" => "seed",
+            "dvUnknown" => "sensitivity",
+            "FMUstate" => "FMUState",
+            a => a,
+        }
+    }
+    fn states(&self, i: Interface) -> &'static [MachineState] {
+        match i {
+            Interface::CoSimulation => &CS_STATES,
+            Interface::ModelExchange => &ME_STATES,
+        }
+    }
+    fn type_name(&self, t: VarType) -> &'static str {
+        match t {
+            VarType::Real => "Float64",
+            VarType::Integer => "Int32",
+            VarType::Boolean => "Boolean",
+        }
+    }
+    fn trailing_vrs(&self) -> bool {
+        true
+    }
+    fn array_view(&self) -> bool {
+        true
+    }
+    fn stop_report(&self) -> StopReport {
+        StopReport::AtLastConsistentPoint
+    }
+    fn stop_flags(&self, t: f64) -> String {
+        format!("terminateSimulation = true, lastSuccessfulTime = {t}")
+    }
+    /// 3.0.2 section 3.2.1 (Continuous-Time Mode: "continuous-time states") and 2.3.5
+    /// (Event Mode: "continuous-time states with reinit = false"; no state of the models
+    /// declares `reinit`, whose default is false). Event Mode is a common state (2.3.5),
+    /// so Co-Simulation with `eventModeUsed` may set them there too.
+    fn states_settable(&self, i: Interface, s: MachineState) -> bool {
+        match s {
+            MachineState::ContinuousTimeMode => i == Interface::ModelExchange,
+            MachineState::EventMode => true,
+            _ => false,
+        }
+    }
+    fn capability_before_state(&self) -> bool {
+        false
+    }
+}
