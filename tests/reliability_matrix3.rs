@@ -11,23 +11,26 @@
 //! with finite outputs.
 //!
 //! The state table below is written from the FMI 3.0.2 text (sections 2.3, 3.2, 4.2: the
-//! "Allowed Function Calls" of each state), independently of `src/fmi3/state.rs`. Where the
-//! text is silent or self-contradictory a cell is `Either` (the call may be served or refused
-//! as illegal; whatever it does, an fmi3Error must leave the instance in state Error):
-//! - fmi3Get{VariableType} in Instantiated: the table of the state lists "Get variable start
-//!   values", its allowed calls do not;
-//! - fmi3Set{VariableType} of a type that cannot be continuous in Continuous-Time Mode (no
-//!   variable can be set, but nValueReferences = 0 is harmless);
-//! - fmi3SetTime in Event Mode (the text allows it in Continuous-Time Mode only, the
-//!   Reference FMUs also in Event Mode);
-//! - fmi3GetNominalsOfContinuousStates in Instantiated (FMI 2.0 allowed it; 3.0 does not
-//!   list it), fmi3GetNumberOf{ContinuousStates,EventIndicators} outside Instantiated and
-//!   Event Mode (3.0 lists only those two);
-//! - fmi3EnterConfigurationMode from Event/Step Mode (Reconfiguration Mode: "must not be
-//!   called" without tunable structural parameters), fmi3EnterEventMode in Co-Simulation
-//!   without eventModeUsed ("must not be called"): refused, illegal or with a reason;
-//! - capabilities the FMU does not have (per-element dependencies, EvaluateDiscreteStates,
-//!   clocks in the states that list them).
+//! "Allowed Function Calls" of each state and its table of "Functions Influencing
+//! Equations"), independently of the operation table (`src/operations.rs`). "Legal" means
+//! the state admits the call; the FMU may still refuse it with a reason (a capability it
+//! does not have: clocks, Reconfiguration Mode, Event Mode without `eventModeUsed`,
+//! `fmi3EvaluateDiscreteStates`), never as an illegal call. Readings taken where the text
+//! leaves room (the same as the operation table's):
+//! - fmi3Get{VariableType} in Instantiated: legal (the table of 2.3.2 lists "Get variable
+//!   start values as defined in modelDescription.xml"; its list of allowed calls does not);
+//! - fmi3Get{VariableType} in Configuration Mode: legal (2.3.6 is silent; read back the
+//!   structural parameters just set, and the start values of 2.3.2);
+//! - fmi3Set{VariableType} in Continuous-Time Mode: legal for every type (3.2.1 restricts
+//!   the variables, continuous inputs and states, not the function; nValueReferences = 0
+//!   sets nothing);
+//! - fmi3SetTime: Continuous-Time Mode only (3.2.1; 2.3.5 does not list it);
+//! - fmi3GetNominalsOfContinuousStates: Initialization Mode, Initialized (Event and
+//!   Continuous-Time Mode) and Terminated, not Instantiated (2.3.2 does not list it);
+//!   fmi3GetNumberOf{ContinuousStates,EventIndicators}: Instantiated and Event Mode (the
+//!   only two states that list them);
+//! - `Either` (served or refused as illegal) only where the text names no state at all:
+//!   fmi3GetNumberOfVariableDependencies and fmi3GetVariableDependencies (2.2.10).
 
 use servo_fmu::fmi3::types::*;
 use servo_fmu::fmi3::*;
@@ -323,7 +326,6 @@ fn expected(i: Iface, f: &str, s: St) -> Exp {
     let cs = matches!(i, Iface::Cs { .. });
     let me = !cs;
     let when = |ok: bool| if ok { Legal } else { Illegal };
-    let either_or = |e: bool, ok: bool| if e { Either } else { when(ok) };
     let typed = |pre: &str| f.strip_prefix(pre).filter(|t| TYPES.contains(t)).is_some();
     let initialized = matches!(s, Ev | Step | Ctm);
     match f {
@@ -340,55 +342,61 @@ fn expected(i: Iface, f: &str, s: St) -> Exp {
         "fmi3EnterInitializationMode" => when(s == Inst),
         "fmi3ExitInitializationMode" => when(s == Init),
         // from Event Mode (ME) or Step Mode (CS): Reconfiguration Mode, not from CT Mode
-        "fmi3EnterConfigurationMode" => either_or(matches!(s, Ev | Step), s == Inst),
+        // 2.3.2 (into Configuration Mode), 2.3.5 and 4.2.1 (into Reconfiguration Mode)
+        "fmi3EnterConfigurationMode" => when(matches!(s, Inst | Ev | Step)),
         "fmi3ExitConfigurationMode" => when(s == Cfg),
+        // 2.3.4 Initialized
         "fmi3Terminate" => when(initialized),
-        _ if typed("fmi3Get") => either_or(s == Inst, matches!(s, Init | Ev | Step | Ctm | Term)),
-        _ if typed("fmi3Set") => {
-            let float = f.contains("Float");
-            either_or(
-                s == Ctm && !float,
-                matches!(s, Inst | Cfg | Init | Ev | Step | Ctm),
-            )
-        }
-        "fmi3GetClock" | "fmi3SetClock" => either_or(s == Ev, false),
-        "fmi3GetIntervalDecimal" | "fmi3GetIntervalFraction" => {
-            either_or(matches!(s, Init | Ev), false)
-        }
+        // 2.3.2, (Configuration Mode: reading), 2.3.3, 2.3.5, 3.2.1, 4.2.1, 2.3.8
+        _ if typed("fmi3Get") => when(matches!(s, Inst | Cfg | Init | Ev | Step | Ctm | Term)),
+        // 2.3.2, 2.3.6, 2.3.3, 2.3.5, 3.2.1, 4.2.1
+        _ if typed("fmi3Set") => when(matches!(s, Inst | Cfg | Init | Ev | Step | Ctm)),
+        // 2.3.5
+        "fmi3GetClock" | "fmi3SetClock" | "fmi3EvaluateDiscreteStates" => when(s == Ev),
+        // 2.3.3, 2.3.5
+        "fmi3GetIntervalDecimal" | "fmi3GetIntervalFraction" => when(matches!(s, Init | Ev)),
+        // 2.3.3
         "fmi3GetShiftDecimal"
         | "fmi3GetShiftFraction"
         | "fmi3SetIntervalDecimal"
         | "fmi3SetIntervalFraction"
         | "fmi3SetShiftDecimal"
-        | "fmi3SetShiftFraction" => either_or(s == Init, false),
-        "fmi3GetNumberOfVariableDependencies"
-        | "fmi3GetVariableDependencies"
-        | "fmi3EvaluateDiscreteStates" => Either,
+        | "fmi3SetShiftFraction" => when(s == Init),
+        // 2.2.10: no state named
+        "fmi3GetNumberOfVariableDependencies" | "fmi3GetVariableDependencies" => Either,
+        // 2.3.3, 2.3.5, 3.2.1, 4.2.1, 2.3.8
         "fmi3GetDirectionalDerivative" | "fmi3GetAdjointDerivative" => {
             when(matches!(s, Init | Ev | Step | Ctm | Term))
         }
+        // Scheduled Execution only
         "fmi3ActivateModelPartition" => Illegal,
-        // Co-Simulation
+        // Co-Simulation: 4.2.1, 2.3.8
         "fmi3GetOutputDerivatives" => when(cs && matches!(s, Step | Term)),
         "fmi3DoStep" => when(cs && s == Step),
+        // 2.3.5
         "fmi3EnterStepMode" => when(cs && s == Ev),
+        // 4.2.1 (Co-Simulation; refused with the reason without eventModeUsed), 3.2.1
         "fmi3EnterEventMode" => match i {
-            Iface::Cs { event_mode } => either_or(s == Step && !event_mode, s == Step),
+            Iface::Cs { .. } => when(s == Step),
             Iface::Me => when(s == Ctm),
         },
+        // 2.3.5
         "fmi3UpdateDiscreteStates" => when(s == Ev),
-        // Model Exchange
+        // Model Exchange: 2.3.5
         "fmi3EnterContinuousTimeMode" => when(me && s == Ev),
-        "fmi3CompletedIntegratorStep" | "fmi3SetContinuousStates" => when(me && s == Ctm),
-        "fmi3SetTime" => either_or(me && s == Ev, me && s == Ctm),
+        // 3.2.1
+        "fmi3CompletedIntegratorStep" | "fmi3SetContinuousStates" | "fmi3SetTime" => {
+            when(me && s == Ctm)
+        }
+        // 2.3.3, 2.3.5, 3.2.1, 2.3.8
         "fmi3GetContinuousStateDerivatives"
         | "fmi3GetEventIndicators"
         | "fmi3GetContinuousStates" => when(me && matches!(s, Init | Ev | Ctm | Term)),
-        "fmi3GetNominalsOfContinuousStates" => {
-            either_or(me && s == Inst, me && matches!(s, Init | Ev | Ctm | Term))
-        }
+        // 2.3.3, 2.3.4, 2.3.8
+        "fmi3GetNominalsOfContinuousStates" => when(me && matches!(s, Init | Ev | Ctm | Term)),
+        // 2.3.2, 2.3.5
         "fmi3GetNumberOfContinuousStates" | "fmi3GetNumberOfEventIndicators" => {
-            either_or(me && !matches!(s, Inst | Ev), me && matches!(s, Inst | Ev))
+            when(me && matches!(s, Inst | Ev))
         }
         _ => panic!("{f}: not in the table"),
     }
@@ -775,9 +783,18 @@ fn settable(v: &V3, s: St) -> bool {
             input || (not_const && matches!(initial(m), Some(Initial::Exact | Initial::Approx)))
         }
         St::Init => input || (not_const && initial(m) == Some(Initial::Exact)),
-        St::Ev | St::Step => {
+        // 4.2.1 (Step Mode): inputs and tunable parameters
+        St::Step => {
             input || (m.causality == Causality::Parameter && m.variability == Variability::Tunable)
         }
+        // 2.3.5: also the continuous-time states with reinit = false (no state declares
+        // reinit, whose default is false)
+        St::Ev => {
+            input
+                || (m.causality == Causality::Parameter && m.variability == Variability::Tunable)
+                || v.state
+        }
+        // 3.2.1: continuous inputs and the continuous-time states
         St::Ctm => (input && m.variability == Variability::Continuous) || v.state,
         St::Cfg | St::Term => false,
     }

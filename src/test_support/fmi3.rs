@@ -117,12 +117,24 @@ pub fn token(entry: &ModelEntry) -> CString {
     CString::new(entry.guid()).expect("no NUL in a GUID")
 }
 
-/// `fmi3InstantiateCoSimulation` of `entry`, logging into `log` (which must outlive it).
+/// `fmi3InstantiateCoSimulation` of `entry`, logging into `log` (which must outlive it),
+/// with `loggingOn = fmi3True`.
 pub fn instantiate_cs(
     entry: &ModelEntry,
     log: &Log3,
     event_mode_used: bool,
     early_return_allowed: bool,
+) -> fmi3Instance {
+    instantiate_cs_logging(entry, log, event_mode_used, early_return_allowed, true)
+}
+
+/// [`instantiate_cs`] with the given `loggingOn`.
+pub fn instantiate_cs_logging(
+    entry: &ModelEntry,
+    log: &Log3,
+    event_mode_used: bool,
+    early_return_allowed: bool,
+    logging_on: bool,
 ) -> fmi3Instance {
     let t = token(entry);
     // SAFETY: valid NUL-terminated strings, a logger of the callback's type and its
@@ -133,7 +145,7 @@ pub fn instantiate_cs(
             t.as_ptr(),
             std::ptr::null(),
             fmi3False,
-            fmi3True,
+            u8::from(logging_on),
             u8::from(event_mode_used),
             u8::from(early_return_allowed),
             std::ptr::null(),
