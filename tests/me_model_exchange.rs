@@ -6,10 +6,10 @@
 mod common;
 
 use common::*;
-use servo_fmu::fmi_core::state::MachineState;
-use servo_fmu::operations::Function;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
+use servo_fmu::fmi_core::state::MachineState;
+use servo_fmu::operations::Function;
 use servo_model::fmus::{FmuDescriptor, ModelEntry, MODELS};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
@@ -198,7 +198,7 @@ const STATES: [&str; 6] = [
     "Error",
 ];
 
-/// FMI 2.0 section 3.2.3, written out independently of `me_state.rs`: one character per
+/// FMI 2.0 section 3.2.3, written out independently of the operation table (`src/operations.rs`): one character per
 /// state of [`STATES`], X legal.
 fn legal(f: &str) -> &'static str {
     match f {

@@ -12,9 +12,9 @@
 //!
 //! On the shared test support (the C recording logger).
 
-use servo_fmu::fmi_core::instance::MAX_INTERNAL_STEPS;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
+use servo_fmu::fmi_core::instance::MAX_INTERNAL_STEPS;
 use servo_fmu::test_support::{callbacks, guid_c, Instantiate, Recorder};
 
 const OK: fmi2Status = fmi2Status::fmi2OK;

@@ -23,10 +23,10 @@ mod common;
 
 use common::fmu::*;
 use common::*;
-use servo_fmu::fmi_core::state::MachineState;
-use servo_fmu::operations::Function;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
+use servo_fmu::fmi_core::state::MachineState;
+use servo_fmu::operations::Function;
 use servo_fmu::test_support::matrix::{ensure, Matrix};
 use servo_model::fmus::ModelEntry;
 use servo_model::variables::{Causality, VarType};

@@ -6,9 +6,9 @@
 mod common;
 
 use common::fmu::*;
-use servo_fmu::fmi_core::snapshot::encode_image;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
+use servo_fmu::fmi_core::snapshot::encode_image;
 use std::ffi::c_char;
 use std::ptr::null_mut;
 use std::time::Instant;

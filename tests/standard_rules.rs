@@ -76,7 +76,8 @@ fn typed_getters_return_the_start_values_in_instantiated() {
             let vr: Vec<u32> = reals.iter().map(|r| r.0).collect();
             let mut out = vec![f64::NAN; vr.len()];
             // SAFETY: live instance; the arrays hold their counts.
-            let s = unsafe { fmi3GetFloat64(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len()) };
+            let s =
+                unsafe { fmi3GetFloat64(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len()) };
             assert_eq!(s, OK3, "{id}: {:?}", log.all());
             for ((r, start), got) in reals.iter().zip(&out) {
                 let Value::Real(want) = start else { panic!() };
@@ -110,11 +111,14 @@ fn typed_getters_return_the_start_values_in_instantiated() {
             let vr = d.arrays.structural.clone();
             let mut out = vec![u64::MAX; vr.len()];
             // SAFETY: as above.
-            let s =
-                unsafe { fmi3GetUInt64(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len()) };
+            let s = unsafe { fmi3GetUInt64(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), out.len()) };
             assert_eq!(s, OK3, "{id}: {:?}", log.all());
             for (r, got) in vr.iter().zip(&out) {
-                let start = d.variables.iter().find(|v| v.vr == *r).and_then(|v| v.start);
+                let start = d
+                    .variables
+                    .iter()
+                    .find(|v| v.vr == *r)
+                    .and_then(|v| v.start);
                 assert_eq!(start, Some(Value::Integer(*got as i32)), "{id} vr {r}");
             }
             checked += vr.len();
@@ -152,7 +156,10 @@ fn structural_parameters_read_back_in_configuration_mode() {
         // SAFETY: live instance; the arrays hold their counts.
         unsafe {
             assert_eq!(fmi3EnterConfigurationMode(c), OK3, "{id}: {:?}", log.all());
-            assert_eq!(fmi3SetUInt64(c, vr.as_ptr(), vr.len(), want.as_ptr(), want.len()), OK3);
+            assert_eq!(
+                fmi3SetUInt64(c, vr.as_ptr(), vr.len(), want.as_ptr(), want.len()),
+                OK3
+            );
             let s = fmi3GetUInt64(c, vr.as_ptr(), vr.len(), got.as_mut_ptr(), got.len());
             assert_eq!(s, OK3, "{id}: {:?}", log.all());
             assert_eq!(got, want, "{id} in Configuration Mode");
@@ -163,7 +170,10 @@ fn structural_parameters_read_back_in_configuration_mode() {
             assert_eq!(Value::Real(x[0]), reals[0].1, "{id}");
             assert_eq!(fmi3ExitConfigurationMode(c), OK3, "{id}: {:?}", log.all());
             got.fill(0);
-            assert_eq!(fmi3GetUInt64(c, vr.as_ptr(), vr.len(), got.as_mut_ptr(), got.len()), OK3);
+            assert_eq!(
+                fmi3GetUInt64(c, vr.as_ptr(), vr.len(), got.as_mut_ptr(), got.len()),
+                OK3
+            );
             assert_eq!(got, want, "{id} in Instantiated");
         }
         assert!(log.errors_since(0).is_empty(), "{id}: {:?}", log.all());
@@ -178,7 +188,10 @@ fn me3_vectors(c: fmi3Instance, nx: usize) -> (Vec<f64>, Vec<f64>) {
     // SAFETY: live instance; the arrays hold nx values.
     unsafe {
         assert_eq!(fmi3GetContinuousStates(c, x.as_mut_ptr(), nx), OK3);
-        assert_eq!(fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), nx), OK3);
+        assert_eq!(
+            fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), nx),
+            OK3
+        );
     }
     (x, dx)
 }
@@ -226,7 +239,12 @@ fn fmi3_states_settable_by_value_reference() {
         x[2] = v[1];
         // SAFETY: live instances; the arrays hold their counts.
         unsafe {
-            assert_eq!(fmi3SetFloat64(a, vr.as_ptr(), 2, v.as_ptr(), 2), OK3, "{:?}", la.all());
+            assert_eq!(
+                fmi3SetFloat64(a, vr.as_ptr(), 2, v.as_ptr(), 2),
+                OK3,
+                "{:?}",
+                la.all()
+            );
             if !ctm {
                 assert_eq!(fmi3EnterContinuousTimeMode(a), OK3);
                 assert_eq!(fmi3SetTime(a, 0.01), OK3);
@@ -261,7 +279,12 @@ fn fmi3_cs_state_set_in_event_mode_starts_the_next_step() {
     unsafe {
         assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), OK3);
         assert_eq!(fmi3ExitInitializationMode(c), OK3);
-        assert_eq!(fmi3SetFloat64(c, &x_vr, 1, &1e-3, 1), OK3, "{:?}", log.all());
+        assert_eq!(
+            fmi3SetFloat64(c, &x_vr, 1, &1e-3, 1),
+            OK3,
+            "{:?}",
+            log.all()
+        );
         assert_eq!(
             fmi3UpdateDiscreteStates(c, &mut b1, &mut b2, &mut b3, &mut b4, &mut b5, &mut t),
             OK3
@@ -305,7 +328,15 @@ impl Me2 {
         let mut info = fmi2EventInfo::default();
         // SAFETY: valid strings and callbacks (the recorder outlives the instance).
         let c = unsafe {
-            fmi2Instantiate(name.as_ptr(), fmi2ModelExchange, guid.as_ptr(), null(), &cb, 0, 0)
+            fmi2Instantiate(
+                name.as_ptr(),
+                fmi2ModelExchange,
+                guid.as_ptr(),
+                null(),
+                &cb,
+                0,
+                0,
+            )
         };
         assert!(!c.is_null());
         // SAFETY: live instance; valid arguments.
@@ -328,7 +359,10 @@ impl Me2 {
         let (mut x, mut dx) = (vec![f64::NAN; self.nx], vec![f64::NAN; self.nx]);
         // SAFETY: live instance; nx values.
         unsafe {
-            assert_eq!(fmi2GetContinuousStates(self.c, x.as_mut_ptr(), self.nx), OK2);
+            assert_eq!(
+                fmi2GetContinuousStates(self.c, x.as_mut_ptr(), self.nx),
+                OK2
+            );
             assert_eq!(fmi2GetDerivatives(self.c, dx.as_mut_ptr(), self.nx), OK2);
         }
         (x, dx)
@@ -350,7 +384,12 @@ fn fmi2_set_real_of_states_in_continuous_time_mode() {
     let mut back = [0.0; 2];
     // SAFETY: live instances; the arrays hold their counts.
     unsafe {
-        assert_eq!(fmi2SetReal(a.c, vr.as_ptr(), 2, v.as_ptr()), OK2, "{:?}", a.rec.all());
+        assert_eq!(
+            fmi2SetReal(a.c, vr.as_ptr(), 2, v.as_ptr()),
+            OK2,
+            "{:?}",
+            a.rec.all()
+        );
         assert_eq!(fmi2SetContinuousStates(b.c, x.as_ptr(), b.nx), OK2);
         assert_eq!(fmi2GetReal(a.c, vr.as_ptr(), 2, back.as_mut_ptr()), OK2);
     }
@@ -396,7 +435,11 @@ fn fmi3_logging_off_passes_only_errors() {
             .iter()
             .filter(|r| r.status == fmi3Status::fmi3Warning as i32)
             .count();
-        let events = log.all().iter().filter(|r| r.category == "logEvents").count();
+        let events = log
+            .all()
+            .iter()
+            .filter(|r| r.category == "logEvents")
+            .count();
         if on {
             assert_eq!(warnings, 1, "{:?}", log.all());
             assert!(events > 0, "{:?}", log.all());

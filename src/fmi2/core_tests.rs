@@ -85,7 +85,10 @@ fn in_state(target: MachineState) -> (Instance, Log) {
             let _ = inst.set_real(&[vr::Y_MAX, vr::U], &[0.05, 1.0]);
             let _ = inst.enter_initialization_mode();
             let _ = inst.exit_initialization_mode();
-            assert_eq!(inst.do_step(0.0, 1.0, &mut StepReport::default()), Status::Discard);
+            assert_eq!(
+                inst.do_step(0.0, 1.0, &mut StepReport::default()),
+                Status::Discard
+            );
         }
         S::Terminated => {
             let _ = inst.enter_initialization_mode();
@@ -93,7 +96,10 @@ fn in_state(target: MachineState) -> (Instance, Log) {
             assert_eq!(inst.terminate(), Status::Ok);
         }
         S::Error => {
-            assert_eq!(inst.do_step(0.0, 1.0, &mut StepReport::default()), Status::Error);
+            assert_eq!(
+                inst.do_step(0.0, 1.0, &mut StepReport::default()),
+                Status::Error
+            );
         }
         other => panic!("{other} is not reachable"),
     }
@@ -145,9 +151,13 @@ fn call(inst: &mut Instance, f: Function, snap: &Snapshot, image: &[u8]) -> Stat
             inst.do_step(t, 0.01, &mut StepReport::default())
         }
         F::GetStatus => inst.get_status(status_kind(types::fmi2DoStepStatus)),
-        F::GetRealStatus => inst.get_real_status(status_kind(types::fmi2LastSuccessfulTime), &mut 0.0),
+        F::GetRealStatus => {
+            inst.get_real_status(status_kind(types::fmi2LastSuccessfulTime), &mut 0.0)
+        }
         F::GetIntegerStatus => inst.get_integer_status(status_kind(types::fmi2DoStepStatus)),
-        F::GetBooleanStatus => inst.get_boolean_status(status_kind(types::fmi2Terminated), &mut false),
+        F::GetBooleanStatus => {
+            inst.get_boolean_status(status_kind(types::fmi2Terminated), &mut false)
+        }
         F::GetStringStatus => inst.get_string_status(status_kind(types::fmi2PendingStatus)),
         // Model Exchange (legal in no Co-Simulation state)
         F::EnterEventMode => inst.enter_event_mode(),
@@ -267,14 +277,20 @@ fn full_lifecycle() {
     );
     assert!((t_ok - 1.0).abs() < 1e-12);
     // the stop time is honoured
-    assert_eq!(inst.do_step(1.0, h, &mut StepReport::default()), Status::Error);
+    assert_eq!(
+        inst.do_step(1.0, h, &mut StepReport::default()),
+        Status::Error
+    );
     assert!(
         last_message(&log).contains("exceeds the stop time 1"),
         "{}",
         last_message(&log)
     );
     let (mut inst, _) = in_state(MachineState::StepComplete);
-    assert_eq!(inst.do_step(0.0, 0.5, &mut StepReport::default()), Status::Ok);
+    assert_eq!(
+        inst.do_step(0.0, 0.5, &mut StepReport::default()),
+        Status::Ok
+    );
     assert_eq!(inst.terminate(), Status::Ok);
     assert_eq!(inst.state(), MachineState::Terminated);
     real(&mut inst, vr::Y);
@@ -484,7 +500,8 @@ fn discard_sets_terminated_and_last_successful_time() {
         rec.2
     );
     assert!(
-        inst.get_boolean_status(status_kind(types::fmi2Terminated), &mut terminated) == Status::Ok && terminated
+        inst.get_boolean_status(status_kind(types::fmi2Terminated), &mut terminated) == Status::Ok
+            && terminated
     );
     let mut t_ok = 0.0;
     assert_eq!(
@@ -500,7 +517,10 @@ fn discard_sets_terminated_and_last_successful_time() {
     assert!(t_ok > t_step, "the model got some sub-steps done: {t_ok}");
     // values are readable for debugging, stepping is over
     assert!(real(&mut inst, vr::Y) <= 0.5);
-    assert_eq!(inst.get_status(status_kind(types::fmi2DoStepStatus)), Status::Discard);
+    assert_eq!(
+        inst.get_status(status_kind(types::fmi2DoStepStatus)),
+        Status::Discard
+    );
     assert_eq!(
         inst.get_real_status(status_kind(types::fmi2Terminated), &mut t_ok),
         Status::Discard
@@ -585,23 +605,36 @@ fn setup_experiment_checks_and_defaults() {
     let _ = inst.enter_initialization_mode();
     let _ = inst.exit_initialization_mode();
     assert_eq!(inst.time(), 2.0);
-    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Error);
+    assert_eq!(
+        inst.do_step(0.0, 0.1, &mut StepReport::default()),
+        Status::Error
+    );
     // never called: start = 0
     let (mut inst, _) = initialized();
     assert_eq!(inst.time(), 0.0);
-    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
+    assert_eq!(
+        inst.do_step(0.0, 0.1, &mut StepReport::default()),
+        Status::Ok
+    );
 }
 
 #[test]
 fn do_step_argument_checks() {
     for h in [0.0, -0.1, f64::NAN, f64::INFINITY] {
         let (mut inst, log) = initialized();
-        assert_eq!(inst.do_step(0.0, h, &mut StepReport::default()), Status::Error, "h = {h}");
+        assert_eq!(
+            inst.do_step(0.0, h, &mut StepReport::default()),
+            Status::Error,
+            "h = {h}"
+        );
         let m = last_message(&log);
         assert!(m.starts_with("fmi2DoStep: communicationStepSize = "), "{m}");
     }
     let (mut inst, log) = initialized();
-    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
+    assert_eq!(
+        inst.do_step(0.0, 0.1, &mut StepReport::default()),
+        Status::Ok
+    );
     assert_eq!(
         inst.do_step(0.2, 0.1, &mut StepReport::default()),
         Status::Error,
@@ -614,20 +647,38 @@ fn do_step_argument_checks() {
     );
     // rounding noise is accepted
     let (mut inst, _) = initialized();
-    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
-    assert_eq!(inst.do_step(0.1 + 3e-12, 0.1, &mut StepReport::default()), Status::Ok);
-    assert_eq!(inst.do_step(0.2 - 1e-12, 0.1, &mut StepReport::default()), Status::Ok);
+    assert_eq!(
+        inst.do_step(0.0, 0.1, &mut StepReport::default()),
+        Status::Ok
+    );
+    assert_eq!(
+        inst.do_step(0.1 + 3e-12, 0.1, &mut StepReport::default()),
+        Status::Ok
+    );
+    assert_eq!(
+        inst.do_step(0.2 - 1e-12, 0.1, &mut StepReport::default()),
+        Status::Ok
+    );
     let (mut inst, _) = initialized();
-    assert_eq!(inst.do_step(f64::NAN, 0.1, &mut StepReport::default()), Status::Error);
+    assert_eq!(
+        inst.do_step(f64::NAN, 0.1, &mut StepReport::default()),
+        Status::Error
+    );
     // stop time: a last step that ends at stop time up to rounding is fine
     let (mut inst, _) = new_instance();
     let _ = inst.setup_experiment(None, 0.0, Some(0.3));
     let _ = inst.enter_initialization_mode();
     let _ = inst.exit_initialization_mode();
     for k in 0..3 {
-        assert_eq!(inst.do_step(k as f64 * 0.1, 0.1, &mut StepReport::default()), Status::Ok);
+        assert_eq!(
+            inst.do_step(k as f64 * 0.1, 0.1, &mut StepReport::default()),
+            Status::Ok
+        );
     }
-    assert_eq!(inst.do_step(0.3, 1e-3, &mut StepReport::default()), Status::Error);
+    assert_eq!(
+        inst.do_step(0.3, 1e-3, &mut StepReport::default()),
+        Status::Error
+    );
 }
 
 #[test]
@@ -706,15 +757,24 @@ fn set_fmu_state_leaves_step_failed_and_error() {
     let _ = inst.enter_initialization_mode();
     let _ = inst.exit_initialization_mode();
     let snap = inst.get_fmu_state().unwrap();
-    assert_eq!(inst.do_step(0.0, 10.0, &mut StepReport::default()), Status::Discard);
+    assert_eq!(
+        inst.do_step(0.0, 10.0, &mut StepReport::default()),
+        Status::Discard
+    );
     assert_eq!(inst.set_fmu_state(&snap), Status::Ok);
     assert_eq!(inst.state(), MachineState::StepComplete);
     let mut terminated = true;
     let _ = inst.get_boolean_status(status_kind(types::fmi2Terminated), &mut terminated);
     assert!(!terminated);
-    assert_eq!(inst.do_step(0.0, 0.01, &mut StepReport::default()), Status::Ok);
+    assert_eq!(
+        inst.do_step(0.0, 0.01, &mut StepReport::default()),
+        Status::Ok
+    );
     // from Error
-    assert_eq!(inst.do_step(5.0, 0.01, &mut StepReport::default()), Status::Error);
+    assert_eq!(
+        inst.do_step(5.0, 0.01, &mut StepReport::default()),
+        Status::Error
+    );
     assert_eq!(inst.state(), MachineState::Error);
     assert_eq!(inst.set_fmu_state(&snap), Status::Ok);
     assert_eq!(inst.state(), MachineState::StepComplete);
@@ -911,7 +971,10 @@ fn the_internal_step_guard_uses_the_models_typed_hook() {
     assert_eq!(inst.set_real(&[vr::DT], &[1e-9]), Status::Ok);
     let _ = inst.enter_initialization_mode();
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
-    assert_eq!(inst.do_step(0.0, 1.0, &mut StepReport::default()), Status::Error);
+    assert_eq!(
+        inst.do_step(0.0, 1.0, &mut StepReport::default()),
+        Status::Error
+    );
     let m = last_message(&log);
     assert!(m.contains("would take 1.000e9 internal steps"), "{m}");
     assert_eq!(inst.state(), MachineState::Error);
@@ -924,13 +987,19 @@ fn a_step_after_new_inputs_evaluates_the_model_once() {
     let (mut inst, _) = initialized();
     let before = int(&mut inst, vr::N_CALC);
     assert_eq!(inst.set_real(&[vr::U], &[0.5]), Status::Ok);
-    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
+    assert_eq!(
+        inst.do_step(0.0, 0.1, &mut StepReport::default()),
+        Status::Ok
+    );
     assert_eq!(int(&mut inst, vr::N_CALC), before);
     // and the step used the new input: the same as after a Get that refreshed e
     let (mut other, _) = initialized();
     assert_eq!(other.set_real(&[vr::U], &[0.5]), Status::Ok);
     let _ = real(&mut other, vr::E);
-    assert_eq!(other.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
+    assert_eq!(
+        other.do_step(0.0, 0.1, &mut StepReport::default()),
+        Status::Ok
+    );
     assert_eq!(real(&mut inst, vr::Y), real(&mut other, vr::Y));
 }
 
@@ -968,7 +1037,10 @@ fn input_derivatives_apply_until_the_next_set_real() {
 fn output_derivatives_come_from_the_model() {
     let (mut inst, log) = initialized();
     assert_eq!(inst.set_real(&[vr::U], &[0.7]), Status::Ok);
-    assert_eq!(inst.do_step(0.0, 0.1, &mut StepReport::default()), Status::Ok);
+    assert_eq!(
+        inst.do_step(0.0, 0.1, &mut StepReport::default()),
+        Status::Ok
+    );
     let y = real(&mut inst, vr::Y);
     let mut d = [f64::NAN];
     assert_eq!(
@@ -1097,7 +1169,10 @@ fn snapshots_carry_the_input_derivatives() {
     let image = inst
         .serialize_fmu_state(Function::SerializeFMUstate, &snap)
         .unwrap();
-    assert_eq!(inst.do_step(0.0, 0.25, &mut StepReport::default()), Status::Ok);
+    assert_eq!(
+        inst.do_step(0.0, 0.25, &mut StepReport::default()),
+        Status::Ok
+    );
     let want = (real(&mut inst, vr::Y), real(&mut inst, vr::U));
     assert!(want.1 != 0.3);
     for from_image in [false, true] {
@@ -1108,7 +1183,10 @@ fn snapshots_carry_the_input_derivatives() {
             snapshot_clone(&snap)
         };
         assert_eq!(other.set_fmu_state(&s), Status::Ok);
-        assert_eq!(other.do_step(0.0, 0.25, &mut StepReport::default()), Status::Ok);
+        assert_eq!(
+            other.do_step(0.0, 0.25, &mut StepReport::default()),
+            Status::Ok
+        );
         assert_eq!(
             (real(&mut other, vr::Y), real(&mut other, vr::U)),
             want,

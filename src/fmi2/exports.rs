@@ -1099,8 +1099,11 @@ pub unsafe extern "C" fn fmi2DoStep(
     guarded!(c, Function::DoStep, |comp| {
         // FMI 2.0 reports a model stop by Discard and the status queries, not out-flags
         let mut report = StepReport::default();
-        comp.instance
-            .do_step(currentCommunicationPoint, communicationStepSize, &mut report)
+        comp.instance.do_step(
+            currentCommunicationPoint,
+            communicationStepSize,
+            &mut report,
+        )
     })
 }
 

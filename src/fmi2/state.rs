@@ -16,8 +16,8 @@ use crate::fmi_core::state::{MachineState, Phase};
 
 use MachineState::{
     ContinuousTimeMode as Ctm, Error as Err_, EventMode as Ev, Fatal as Fat,
-    InitializationMode as Init, Instantiated as Inst, StepCanceled as Canc,
-    StepComplete as Compl, StepFailed as Fail, StepInProgress as Prog, Terminated as Term,
+    InitializationMode as Init, Instantiated as Inst, StepCanceled as Canc, StepComplete as Compl,
+    StepFailed as Fail, StepInProgress as Prog, Terminated as Term,
 };
 
 /// Every Co-Simulation state.

@@ -95,7 +95,10 @@ mod tests {
             assert_eq!(me(F::GetNumberOfContinuousStates, s), s == Inst || s == Ev);
         }
         assert_eq!(F::GetReal.fmi3().name, "fmi3GetFloat64");
-        assert_eq!(F::DeSerializeFMUstate.fmi3().name, "fmi3DeserializeFMUState");
+        assert_eq!(
+            F::DeSerializeFMUstate.fmi3().name,
+            "fmi3DeserializeFMUState"
+        );
         assert_eq!(
             F::GetDerivatives.fmi3().name,
             "fmi3GetContinuousStateDerivatives"

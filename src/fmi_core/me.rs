@@ -1,6 +1,7 @@
 //! The Model Exchange face of the core: the 10 ME functions as methods of the one
 //! [`Instance`] (same lifecycle, logging, snapshots, argument checks and value tables as
-//! Co-Simulation; only the state table — [`super::me_state`] — and these methods differ).
+//! Co-Simulation; only the state table — the faces' Model Exchange column of
+//! [`crate::operations`] — and these methods differ).
 //!
 //! - Time is set by the importer (`fmi2SetTime`), states by `fmi2SetContinuousStates`;
 //!   both only mark the outputs stale (the next Get recomputes them once,

@@ -12,7 +12,9 @@
 pub mod args;
 pub mod array_view;
 pub mod clock;
+mod derivatives;
 pub mod face;
+mod fmu_states;
 pub mod instance;
 pub mod layer;
 pub mod logger;
@@ -21,4 +23,6 @@ pub mod outcome;
 pub mod registry;
 pub mod snapshot;
 pub mod state;
+mod step;
 pub mod uri;
+mod values;
