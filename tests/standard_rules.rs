@@ -8,8 +8,9 @@
 //! - FMI 2.0 (an interoperability choice, CasADi sets states this way): `fmi2SetReal` of a
 //!   continuous state in Continuous-Time Mode acts like `fmi2SetContinuousStates` for it;
 //!   in Event Mode it stays refused;
-//! - section 2.3.1 (`loggingOn`): with `loggingOn = fmi3False` the FMU passes no Warning or
-//!   event message, only its errors (the Reference FMUs' choice, documented in the code).
+//! - section 2.3.1 (`loggingOn`): with `loggingOn = fmi3False` the FMU passes no event
+//!   message, only the reasons of statuses worse than OK (the documented deviation: the
+//!   same section requires those reasons; the Reference FMUs keep their errors).
 
 mod common;
 
@@ -410,46 +411,55 @@ fn fmi2_set_real_of_states_in_continuous_time_mode() {
     );
 }
 
-/// 3.0.2 section 2.3.1: with loggingOn = fmi3False no Warning, Discard or event message
-/// reaches the logger; errors still do (documented deviation). With loggingOn = fmi3True
-/// the same Warning is passed.
+/// 3.0.2 section 2.3.1: with loggingOn = fmi3False no event message reaches the logger;
+/// the reasons of Warning and Error still do (documented deviation, `fmi3::logger`), until
+/// fmi3SetDebugLogging switches their categories off. With loggingOn = fmi3True the events
+/// are passed too.
 #[test]
-fn fmi3_logging_off_passes_only_errors() {
+fn fmi3_logging_off_passes_only_the_reasons_of_bad_statuses() {
     let e = entry("HydraulicServo");
     let cat = CString::new("logNoSuchCategory").unwrap();
-    let cats = [cat.as_ptr()];
+    let warn = CString::new("logStatusWarning").unwrap();
     for on in [false, true] {
         let log = Log3::default();
         let c = instantiate_cs_logging(e, &log, false, false, on);
-        // SAFETY: live instance; one category name.
+        let count = |status: fmi3Status| {
+            log.all()
+                .iter()
+                .filter(|r| r.status == status as i32)
+                .count()
+        };
+        // SAFETY: live instance; one category name each.
         unsafe {
             // an unknown category: fmi3Warning with its reason
             assert_eq!(
-                fmi3SetDebugLogging(c, 0, 1, cats.as_ptr()),
+                fmi3SetDebugLogging(c, 0, 1, [cat.as_ptr()].as_ptr()),
                 fmi3Status::fmi3Warning
             );
             assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), OK3);
         }
-        let warnings = log
-            .all()
-            .iter()
-            .filter(|r| r.status == fmi3Status::fmi3Warning as i32)
-            .count();
+        assert_eq!(count(fmi3Status::fmi3Warning), 1, "{:?}", log.all());
         let events = log
             .all()
             .iter()
             .filter(|r| r.category == "logEvents")
             .count();
-        if on {
-            assert_eq!(warnings, 1, "{:?}", log.all());
-            assert!(events > 0, "{:?}", log.all());
-        } else {
-            assert_eq!(log.len(), 0, "{:?}", log.all());
-        }
+        assert_eq!(events > 0, on, "{:?}", log.all());
         // an error is passed either way
         // SAFETY: live instance.
         assert_eq!(unsafe { fmi3ExitConfigurationMode(c) }, ERROR3);
         assert_eq!(log.errors_since(0).len(), 1, "{:?}", log.all());
+        // the importer switches the warnings off: the next one is silent
+        // SAFETY: live instance; one category name each.
+        unsafe {
+            assert_eq!(fmi3Reset(c), OK3);
+            assert_eq!(fmi3SetDebugLogging(c, 0, 1, [warn.as_ptr()].as_ptr()), OK3);
+            assert_eq!(
+                fmi3SetDebugLogging(c, 0, 1, [cat.as_ptr()].as_ptr()),
+                fmi3Status::fmi3Warning
+            );
+        }
+        assert_eq!(count(fmi3Status::fmi3Warning), 1, "{:?}", log.all());
         free3(c);
     }
 }

@@ -14,7 +14,7 @@ use servo_model::variables::VarType;
 pub struct Fmi2Face;
 
 /// The one FMI 2.0 face.
-pub static FMI2: Fmi2Face = Fmi2Face;
+pub const FMI2: Fmi2Face = Fmi2Face;
 
 impl Face for Fmi2Face {
     fn version(&self) -> &'static str {

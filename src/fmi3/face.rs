@@ -15,7 +15,7 @@ use servo_model::variables::VarType;
 pub struct Fmi3Face;
 
 /// The one FMI 3.0 face.
-pub static FMI3: Fmi3Face = Fmi3Face;
+pub const FMI3: Fmi3Face = Fmi3Face;
 
 impl Face for Fmi3Face {
     fn version(&self) -> &'static str {

@@ -3,10 +3,16 @@
 //! which would cut it, become `?`).
 //!
 //! With `loggingOn = fmi3False` (3.0.2 section 2.3.1, `loggingOn`: "any logging is
-//! disabled and the logMessage callback function must not be called by the FMU") only
-//! Error and Fatal messages are still passed: the deviation of the Reference FMUs, which
-//! keep their errors, for the reason given in [`crate::fmi_core::logger`]. Warnings,
-//! Discards and events follow `loggingOn` and `fmi3SetDebugLogging`.
+//! disabled and the logMessage callback function must not be called by the FMU") the FMU
+//! still passes the reason of every status worse than OK (Warning, Discard, Error, Fatal);
+//! only the informational messages (logEvents) follow `loggingOn`. A documented deviation:
+//! the same section also says "If a function does not return fmi3OK, it must provide the
+//! reason by calling logMessage at least once with this status", and the Reference FMUs
+//! keep their errors whatever `loggingOn` says; this FMU keeps its Warnings and Discards
+//! too, because a model stop inside a step (a barrier crossing) is reported as a Warning
+//! with `terminateSimulation`, and an importer that lost that reason cannot tell the user
+//! why the simulation ended. `fmi3SetDebugLogging(fmi3False, ...)` switches the Warning
+//! and Discard categories off for an importer that wants silence.
 
 use super::types::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
 use crate::fmi_core::logger::{c_string_lossy, Category, LogSink, Logger};
@@ -50,5 +56,5 @@ pub fn from_callback(
     logging_on: bool,
 ) -> Logger {
     let sink = logger.map(|logger| Box::new(Fmi3Sink { logger, env }) as Box<dyn LogSink>);
-    Logger::new(sink, instance_name, logging_on, false)
+    Logger::new(sink, instance_name, logging_on, true)
 }

@@ -9,14 +9,14 @@
 //! Filter (what `loggingOn` / `SetDebugLogging` switch):
 //! - Error and Fatal messages are always emitted; they cannot be switched off (FMI 3.0.2
 //!   section 2.3.1 says that with `loggingOn = fmi3False` the FMU must not call the logger
-//!   at all; this FMU keeps its errors, as the Reference FMUs do, because the same text
+//!   at all; this FMU keeps its errors, as the Reference FMUs do, because the same section
 //!   also requires every status other than OK to come with its reason, and an importer
 //!   that lost the reason of an Error cannot tell the user anything).
-//! - Warning and Discard messages (categories logStatusWarning, logStatusDiscard): the
-//!   face decides whether they are on without `loggingOn` ([`Logger::new`]): FMI 2.0 keeps
-//!   them on by default (a status worse than OK should come with its reason); FMI 3.0
-//!   follows `loggingOn` (3.0.2 section 2.3.1). A master can switch them off explicitly
-//!   with `SetDebugLogging(false, ...)`, or on.
+//! - Warning and Discard messages (categories logStatusWarning, logStatusDiscard): on
+//!   without `loggingOn` where the face says so ([`Logger::new`]); both faces do (the same
+//!   reason: a status worse than OK comes with its reason; see `crate::fmi3::logger` for
+//!   the FMI 3.0 deviation). A master can switch them off explicitly with
+//!   `SetDebugLogging(false, ...)`, or on.
 //! - Informational messages (logEvents) follow `loggingOn`.
 //! - `SetDebugLogging(on, 0, NULL)` switches every category; with names, only those;
 //!   `logAll` stands for every category. An unknown name is ignored with a Warning (the
