@@ -3,7 +3,7 @@
 //! and Configuration Mode over the one scalar core ([`servo_model::arrays`] is the model
 //! layer's description of it).
 //!
-//! - A Get or Set names array variables by their value reference; [`Instance::expand`]
+//! - A Get or Set names array variables by their value reference; `Instance::expand`
 //!   turns the list into the element rows (the scalar core then checks and moves the
 //!   values exactly as for scalars: types, settability, ranges, all-or-nothing Set) after
 //!   checking that `nValues` is the total size, and refuses the rows of inner elements,

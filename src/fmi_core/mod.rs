@@ -3,8 +3,22 @@
 //! no FMI version: no C type, no function name, no state table of either; the operations
 //! it runs are those of the one operation table ([`crate::operations`]).
 //!
+//! - [`instance`]: [`instance::Instance`] (its state, the one `call` every operation runs
+//!   through, errors and warnings with their messages, the life cycle), with its other
+//!   responsibilities in `step` (stepping, status queries), `values` (Get and Set),
+//!   `derivatives` (input, output, directional and adjoint derivatives), `fmu_states`,
+//!   [`me`] (the Model Exchange operations) and [`array_view`] (arrays, structural
+//!   parameters, Configuration Mode, for faces that serve them);
+//! - [`face`]: the [`face::Face`] trait a face implements (names, state tables, policy);
+//! - [`state`]: the instance states, state sets and settability phases;
+//! - [`logger`]: filtering and formatting, into a face's [`logger::LogSink`];
+//! - [`registry`]: the models a face instantiates, by GUID;
+//! - [`outcome`], [`layer`], [`clock`], [`snapshot`], [`uri`]: typed outcomes, the
+//!   layer's part of a state, drift-free time, FMU-state images, resource locations;
+//! - [`args`]: the argument checks at the C boundary (raw pointers to slices).
+//!
 //! `unsafe` is forbidden in every module but [`args`], the raw-pointer helpers of the C
-//! boundary.
+//! boundary (and one unit test of [`snapshot`] that reads the cookie of a dropped state).
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(clippy::undocumented_unsafe_blocks)]
 

@@ -48,7 +48,7 @@ impl Instance {
     /// One communication step from `tc` by `h`. Allocates nothing unless it logs. A model
     /// stop inside the step (a barrier crossing, a stroke end, a non-finite value) is
     /// reported as the face says ([`StopReport`]): FMI 2.0's Discard (state StepFailed),
-    /// or at the last consistent point ([`Self::stop_at_consistent_point`]). `report`
+    /// or at the last consistent point (`Self::stop_at_consistent_point`). `report`
     /// receives the out-flags either way.
     pub fn do_step(&mut self, tc: f64, h: f64, report: &mut StepReport) -> Outcome {
         let f = Function::DoStep;
