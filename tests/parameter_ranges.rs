@@ -9,7 +9,7 @@
 mod common;
 
 use common::fmu::*;
-use servo_fmu::fmi_core::instance::MAX_INTERNAL_STEPS;
+use servo_fmu::fmi_core::step::MAX_INTERNAL_STEPS;
 use servo_model::fmus::rows::SOLVER_STEP_RANGE;
 use servo_model::fmus::{HydraulicServo, ModelEntry, PaperExample, ServoLoop, TvblfController};
 use servo_model::model::{Model, ModelError};

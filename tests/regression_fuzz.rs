@@ -14,7 +14,7 @@
 
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
-use servo_fmu::fmi_core::instance::MAX_INTERNAL_STEPS;
+use servo_fmu::fmi_core::step::MAX_INTERNAL_STEPS;
 use servo_fmu::test_support::{callbacks, guid_c, Instantiate, Recorder};
 
 const OK: fmi2Status = fmi2Status::fmi2OK;

@@ -11,7 +11,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use servo_fmu::fmi_core::instance::MAX_INTERNAL_STEPS;
+use servo_fmu::fmi_core::step::MAX_INTERNAL_STEPS;
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
 use servo_model::variables::{Causality, VarType};

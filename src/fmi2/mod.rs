@@ -46,7 +46,7 @@
 //!   capabilities are fmi2Error. The unavailable status kinds of `fmi2Get*Status` are
 //!   fmi2Discard.
 //! - Safety nets (tests/reliability_*.rs): a `fmi2DoStep` that would take more than
-//!   [`crate::fmi_core::instance::MAX_INTERNAL_STEPS`] internal steps (`h / Model::solver_step()`, e.g. a
+//!   [`crate::fmi_core::step::MAX_INTERNAL_STEPS`] internal steps (`h / Model::solver_step()`, e.g. a
 //!   legal but tiny `solver.step = 1e-300`) is refused with fmi2Error instead of hanging the
 //!   host; a step the model reports as successful but that leaves a non-finite output
 //!   becomes a Discard; a `fmi2GetReal` that returns a non-finite value (outputs after a

@@ -26,12 +26,13 @@ use crate::fmi2::exports::{
 use crate::fmi_core::args::{array_in, array_out, panic_message, pointer_out};
 use crate::fmi_core::array_view::Expanded;
 use crate::fmi_core::face::Face;
-use crate::fmi_core::instance::{Instance, StepReport};
+use crate::fmi_core::instance::Instance;
 use crate::fmi_core::layer::Interface;
 use crate::fmi_core::logger::Category;
 use crate::fmi_core::me::EventInfo;
 use crate::fmi_core::outcome::{Outcome, Status};
 use crate::fmi_core::registry;
+use crate::fmi_core::step::StepReport;
 use crate::operations::Function;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};

@@ -24,8 +24,6 @@ use servo_model::model::{ModelError, ModelWarning};
 use servo_model::variables::{Causality, VarType};
 use std::fmt;
 
-pub use super::step::{StatusKind, StatusQuery, StepReport, MAX_INTERNAL_STEPS};
-
 /// An FMI Boolean in memory: a C `int` (FMI 2.0's `fmi2Boolean`) or a C `bool`, one byte
 /// (FMI 3.0's `fmi3Boolean`). Any nonzero value reads as true; true is written as 1.
 pub trait FmiBoolean: Copy + Default + PartialEq + From<bool> + fmt::Display {}

@@ -5,7 +5,7 @@
 //!
 //! - [`instance`]: [`instance::Instance`] (its state, the one `call` every operation runs
 //!   through, errors and warnings with their messages, the life cycle), with its other
-//!   responsibilities in `step` (stepping, status queries), `values` (Get and Set),
+//!   responsibilities in [`step`] (stepping, status queries), `values` (Get and Set),
 //!   `derivatives` (input, output, directional and adjoint derivatives), `fmu_states`,
 //!   [`me`] (the Model Exchange operations) and [`array_view`] (arrays, structural
 //!   parameters, Configuration Mode, for faces that serve them);
@@ -37,6 +37,6 @@ pub mod outcome;
 pub mod registry;
 pub mod snapshot;
 pub mod state;
-mod step;
+pub mod step;
 pub mod uri;
 mod values;

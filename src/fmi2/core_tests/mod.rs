@@ -4,12 +4,13 @@
 use super::exports::status_kind;
 use super::face::FMI2;
 use super::types;
-use crate::fmi_core::instance::{Instance, StepReport};
+use crate::fmi_core::instance::Instance;
 use crate::fmi_core::layer::Interface;
 use crate::fmi_core::logger::Logger;
 use crate::fmi_core::outcome::{Done, Failure, Status};
 use crate::fmi_core::snapshot::{self, Snapshot};
 use crate::fmi_core::state::MachineState;
+use crate::fmi_core::step::StepReport;
 use crate::operations::Function;
 use crate::test_support::{vr, Lag};
 use servo_model::fmus;
