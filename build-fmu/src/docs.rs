@@ -1,29 +1,23 @@
-//! `documentation/index.html`: a self-contained page per FMU (inline CSS, no external
-//! assets) with the model's description, its documentation fragment and its variables.
+//! `documentation/`: self-contained pages per FMU (inline CSS, no external assets, no
+//! script): `index.html` with the model's description, its documentation fragment, the sign
+//! conventions and capacity ([`crate::conventions`]) and its variables; `model.html`, the
+//! specification docs/model.md rendered ([`crate::markdown`]) with its equations typeset as
+//! MathML ([`crate::mathml`]); and `model.md` itself. Every link resolves inside the archive.
 
+use crate::conventions;
 use crate::describe::{causality_name, fmt_real, type_name, variability_name};
 use crate::describe3::event_indicator_name;
-use crate::package::FmiVersion;
+use crate::markdown::{self, equation_html, labelled_equations, EqLine, Links};
+use crate::mathml::to_mathml;
+use crate::version::FmiVersion;
 use servo_model::dyn_model::TrailingVrs;
-use servo_model::fmus::FmuDescriptor;
-use servo_model::variables::{effective_initial, Initial, Value};
+use servo_model::fmus::{FmuDescriptor, VarDescription};
+use servo_model::variables::{effective_initial, Initial, Value, VarType};
+use std::collections::BTreeMap;
 use std::fmt::Write;
+use std::sync::OnceLock;
 
-/// Escapes text for HTML element content and attribute values.
-pub fn escape_html(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '&' => out.push_str("&amp;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
+pub use crate::markdown::escape_html;
 
 const STYLE: &str = "\
 body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,sans-serif;margin:2em auto;max-width:70em;padding:0 1em;color:#222;line-height:1.45}
@@ -31,6 +25,9 @@ h1{font-size:1.6em;margin-bottom:.2em}h2{font-size:1.25em;margin-top:1.6em;borde
 .meta{color:#555;font-size:.9em}code,.mono{font-family:ui-monospace,Menlo,Consolas,monospace}
 table{border-collapse:collapse;width:100%;font-size:.9em}th,td{border:1px solid #ccc;padding:.25em .5em;text-align:left;vertical-align:top}
 th{background:#f2f2f2}tr:nth-child(even) td{background:#fafafa}td.num{text-align:right;white-space:nowrap}
+.eq{margin:.6em 0 .8em 1em}.eqrow{display:flex;align-items:baseline;gap:.8em;margin:.15em 0}
+.eqno{min-width:3.2em;color:#555;font-size:.9em}math{font-size:1.1em}
+.notes p{margin:.4em 0}
 ";
 
 fn num(x: Option<f64>) -> String {
@@ -38,6 +35,140 @@ fn num(x: Option<f64>) -> String {
         Some(x) => fmt_real(x).unwrap_or_else(|e| e),
         None => String::new(),
     }
+}
+
+/// docs/model.md, the specification the equation numbers [Mn] refer to (shipped in every
+/// FMU as `documentation/model.md` and `documentation/model.html`).
+pub const MODEL_MD: &str = include_str!("../../docs/model.md");
+
+/// The labelled equations of model.md.
+fn equations() -> &'static BTreeMap<String, Vec<EqLine>> {
+    static EQ: OnceLock<BTreeMap<String, Vec<EqLine>>> = OnceLock::new();
+    EQ.get_or_init(|| labelled_equations(MODEL_MD))
+}
+
+/// Links from the FMU's own page: equations live in model.html.
+fn page_links() -> Links<'static> {
+    Links {
+        equations_page: "model.html",
+        labels: equations(),
+    }
+}
+
+/// The files of `documentation/` for one FMU of version `fmi`: (name, bytes), `index.html`
+/// first.
+pub fn documentation(desc: &FmuDescriptor, fmi: FmiVersion) -> Vec<(String, Vec<u8>)> {
+    vec![
+        ("index.html".into(), index_html_for(desc, fmi).into_bytes()),
+        ("model.html".into(), model_html().into_bytes()),
+        ("model.md".into(), MODEL_MD.as_bytes().to_vec()),
+    ]
+}
+
+/// The equation labels a documentation fragment includes (`[[M2 M5]]`).
+fn fragment_refs(fragment: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = fragment;
+    while let Some(i) = rest.find("[[") {
+        let after = &rest[i + 2..];
+        let end = after.find("]]").unwrap_or(after.len());
+        out.extend(after[..end].split_whitespace().map(String::from));
+        rest = &after[end.min(after.len())..];
+    }
+    out
+}
+
+/// Checks that a model's documentation fragment can be expanded: every equation it
+/// includes is a labelled equation of model.md, every `$` formula is closed.
+pub fn check(desc: &FmuDescriptor) -> Result<(), String> {
+    let frag = desc.info.documentation_html;
+    let missing: Vec<_> = fragment_refs(frag)
+        .into_iter()
+        .filter(|k| !equations().contains_key(k))
+        .collect();
+    if !missing.is_empty() {
+        return Err(format!(
+            "{}: the documentation includes {} which docs/model.md does not label",
+            desc.info.model_identifier,
+            missing.join(", ")
+        ));
+    }
+    if frag.matches('$').count() % 2 != 0 {
+        return Err(format!(
+            "{}: an unclosed $ formula in the documentation",
+            desc.info.model_identifier
+        ));
+    }
+    Ok(())
+}
+
+/// `[Mn]` in HTML text as links to model.html (labels model.md does not have stay text).
+fn link_labels(html: &str) -> String {
+    let mut out = String::with_capacity(html.len());
+    let mut rest = html;
+    while let Some(i) = rest.find("[M") {
+        out.push_str(&rest[..i]);
+        let r = &rest[i..];
+        let n = r[2..].chars().take_while(|c| c.is_ascii_digit()).count();
+        if n > 0 && r[2 + n..].starts_with(']') {
+            let label = &r[1..2 + n];
+            if equations().contains_key(label) {
+                let _ = write!(out, "<a href=\"model.html#{label}\">[{label}]</a>");
+            } else {
+                out.push_str(&r[..3 + n]);
+            }
+            rest = &r[3 + n..];
+        } else {
+            out.push_str("[M");
+            rest = &r[2..];
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// A documentation fragment expanded: `[[M2 M5]]` paragraphs as display equations,
+/// `$...$` as inline MathML, `[Mn]` as links to model.html.
+pub fn expand_fragment(fragment: &str) -> String {
+    let mut out = String::new();
+    for line in fragment.lines() {
+        let t = line.trim();
+        if let Some(inner) = t.strip_prefix("[[").and_then(|r| r.strip_suffix("]]")) {
+            let lines: Vec<EqLine> = inner
+                .split_whitespace()
+                .filter_map(|k| equations().get(k))
+                .flatten()
+                .cloned()
+                .collect();
+            out.push_str(&equation_html(&lines, Some("model.html")));
+            continue;
+        }
+        let mut l = String::new();
+        for (i, part) in line.split('$').enumerate() {
+            if i % 2 == 1 {
+                l.push_str(&to_mathml(part, false));
+            } else {
+                l.push_str(&link_labels(part));
+            }
+        }
+        out.push_str(&l);
+        out.push('\n');
+    }
+    out
+}
+
+/// A fragment split into (everything else, the body of its `<h2>Events</h2>` section).
+fn split_events(fragment: &str) -> (String, Option<String>) {
+    const H: &str = "<h2>Events</h2>";
+    let Some(i) = fragment.find(H) else {
+        return (fragment.to_string(), None);
+    };
+    let after = &fragment[i + H.len()..];
+    let end = after.find("<h2>").unwrap_or(after.len());
+    (
+        format!("{}{}", &fragment[..i], &after[end..]),
+        Some(after[..end].to_string()),
+    )
 }
 
 /// The names the page uses for one FMI version's functions and fields.
@@ -50,7 +181,6 @@ struct Api {
     directional: &'static str,
     exit_init: &'static str,
     discrete: &'static str,
-    discard: &'static str,
 }
 
 impl Api {
@@ -71,7 +201,6 @@ const API2: Api = Api {
     directional: "fmi2GetDirectionalDerivative",
     exit_init: "fmi2ExitInitializationMode",
     discrete: "fmi2NewDiscreteStates",
-    discard: "fmi2Discard",
 };
 
 const API3: Api = Api {
@@ -84,7 +213,6 @@ const API3: Api = Api {
     directional: "fmi3GetDirectionalDerivative",
     exit_init: "fmi3ExitInitializationMode",
     discrete: "fmi3UpdateDiscreteStates",
-    discard: "fmi3Discard",
 };
 
 /// The FMI 2.0 page for one FMU ([`index_html_for`]).
@@ -92,13 +220,125 @@ pub fn index_html(desc: &FmuDescriptor) -> String {
     index_html_for(desc, FmiVersion::V2)
 }
 
-/// The page for one FMU of FMI version `fmi`. `documentation_html` is inserted as is (it
-/// is the model's own HTML fragment); every other text is escaped.
+/// One row of the variable table: a variable, or a run of array elements
+/// (`weights.W1[1..256]`) with the same metadata.
+pub struct Row<'a> {
+    pub first: &'a VarDescription,
+    /// How many consecutive elements (value references `first.vr ..`) the row stands for.
+    pub count: usize,
+}
+
+impl Row<'_> {
+    /// `name`, or `name[1..n]` for a run (`der(weights.W1[1..256])`).
+    pub fn label(&self) -> String {
+        let n = self.first.meta.name;
+        match (self.count, n.split_once('[')) {
+            (1, _) | (_, None) => n.to_string(),
+            (c, Some((base, rest))) => {
+                let after = rest.split_once(']').map_or("", |(_, a)| a);
+                format!("{base}[1..{c}]{after}")
+            }
+        }
+    }
+
+    /// The description; of a run, the first element's with its index as the range
+    /// (`weight 1 of network 1` -> `weight 1..256 of network 1`).
+    pub fn description(&self) -> String {
+        let d = self.first.meta.description;
+        if self.count == 1 {
+            return d.to_string();
+        }
+        let range = format!("1..{}", self.count);
+        if d.contains("[1]") {
+            d.replacen("[1]", &format!("[{range}]"), 1)
+        } else if d.contains(" 1 ") {
+            d.replacen(" 1 ", &format!(" {range} "), 1)
+        } else {
+            format!("{d} (elements 1..{})", self.count)
+        }
+    }
+
+    /// `vr`, or `first..last` for a run.
+    pub fn vrs(&self) -> String {
+        match self.count {
+            1 => self.first.vr.to_string(),
+            c => format!("{}..{}", self.first.vr, self.first.vr + c as u32 - 1),
+        }
+    }
+}
+
+/// The variables as table rows, array elements `X[1]`, `X[2]`, ... of equal description
+/// folded into one row; `skip` leaves out value references listed elsewhere.
+pub fn variable_rows<'a>(
+    desc: &'a FmuDescriptor,
+    skip: &std::collections::HashSet<u32>,
+) -> Vec<Row<'a>> {
+    let mut rows: Vec<Row<'a>> = Vec::new();
+    for v in desc.variables.iter().filter(|v| !skip.contains(&v.vr)) {
+        let base = |name: &str| name.split_once('[').map(|(b, _)| b.to_string());
+        if let Some(last) = rows.last_mut() {
+            let f = last.first;
+            let (a, b) = (&f.meta, &v.meta);
+            let same = base(a.name).is_some()
+                && base(a.name) == base(b.name)
+                && (a.causality, a.variability, a.unit) == (b.causality, b.variability, b.unit)
+                && f.var_type == v.var_type
+                && f.vr + last.count as u32 == v.vr;
+            if same {
+                last.count += 1;
+                continue;
+            }
+        }
+        rows.push(Row { first: v, count: 1 });
+    }
+    rows
+}
+
+/// The start column: the value, `(calculated)`, or empty.
+pub fn start_text(v: &VarDescription) -> String {
+    match v.start {
+        Some(Value::Real(x)) => num(Some(x)),
+        Some(Value::Integer(i)) => i.to_string(),
+        Some(Value::Boolean(b)) => b.to_string(),
+        None => match effective_initial(&v.meta) {
+            Some(Initial::Calculated) => "(calculated)".into(),
+            _ => String::new(),
+        },
+    }
+}
+
+/// (causality, type) as the version's XML names them.
+pub fn xml_names(
+    desc: &FmuDescriptor,
+    v: &VarDescription,
+    fmi: FmiVersion,
+) -> (&'static str, &'static str) {
+    let causality = causality_name(v.meta.causality);
+    match fmi {
+        FmiVersion::V2 => (causality, type_name(v.var_type)),
+        FmiVersion::V3 if desc.arrays.structural.contains(&v.vr) => {
+            ("structuralParameter", "UInt64")
+        }
+        FmiVersion::V3 => (
+            causality,
+            match v.var_type {
+                VarType::Real => "Float64",
+                VarType::Integer => "Int32",
+                VarType::Boolean => "Boolean",
+            },
+        ),
+    }
+}
+
+/// The page for one FMU of FMI version `fmi`. The model's documentation fragment is
+/// inserted as HTML with its markers expanded ([`expand_fragment`]); every other text is
+/// escaped.
 pub fn index_html_for(desc: &FmuDescriptor, fmi: FmiVersion) -> String {
     let api = Api::of(fmi);
     let info = &desc.info;
     let de = &info.default_experiment;
     let e = escape_html;
+    let (fragment, events) = split_events(info.documentation_html);
     let mut h = String::new();
     let _ = write!(
         h,
@@ -109,14 +349,13 @@ pub fn index_html_for(desc: &FmuDescriptor, fmi: FmiVersion) -> String {
          (one binary, {instantiate}), \
          version {ver}, {token} <code>{guid}</code>, generated by servo-fmu build-fmu {tool}. \
          License: {lic}.</p>\n\
-         <p>{desc}</p>\n<p>Equation numbers [Mn] refer to the specification shipped with this \
-         FMU: <a href=\"model.html\">model.html</a> (the same text as \
+         <p>{desc}</p>\n<p>Contents: <a href=\"#conventions\">signs and capacity</a>, \
+         <a href=\"#variables\">variables</a>, <a href=\"#model-exchange\">Model Exchange and \
+         events</a>. Equation numbers [Mn] refer to the specification shipped with this \
+         FMU: <a href=\"model.html\">model.html</a> (its source: \
          <a href=\"model.md\">model.md</a>).</p>\n<section>\n{doc}\n</section>\n\
          <h2>Default experiment</h2>\n<p>Start time {t0} s, stop time {t1} s, \
-         communication step size {dt} s{tol}.</p>\n\
-         <h2>Variables</h2>\n<table>\n<thead><tr><th>#</th><th>Name</th><th>Causality</th>\
-         <th>Variability</th><th>Type</th><th>Unit</th><th>Start</th><th>Min</th><th>Max</th>\
-         <th>Description</th></tr></thead>\n<tbody>\n",
+         communication step size {dt} s{tol}.</p>\n",
         name = e(info.model_name),
         fmi = api.version,
         instantiate = api.instantiate,
@@ -127,7 +366,7 @@ pub fn index_html_for(desc: &FmuDescriptor, fmi: FmiVersion) -> String {
         tool = e(env!("CARGO_PKG_VERSION")),
         lic = e(servo_model::LICENSE),
         desc = e(info.description),
-        doc = info.documentation_html,
+        doc = expand_fragment(&fragment),
         t0 = num(Some(de.start_time)),
         t1 = num(Some(de.stop_time)),
         dt = num(Some(de.step_size)),
@@ -136,50 +375,54 @@ pub fn index_html_for(desc: &FmuDescriptor, fmi: FmiVersion) -> String {
             .map(|t| format!(", tolerance {}", num(Some(t))))
             .unwrap_or_default(),
     );
+    h.push_str("<h2 id=\"conventions\">Signs and capacity</h2>\n<div class=\"notes\">\n");
+    let notes = conventions::notes(desc);
+    if notes.is_empty() {
+        h.push_str("<p>This FMU has no hydraulic inputs or outputs.</p>\n");
+    }
+    for n in notes {
+        let _ = writeln!(h, "<p>{}</p>", markdown::inline(&n, &page_links()));
+    }
+    h.push_str("</div>\n");
+    let _ = write!(
+        h,
+        "<h2 id=\"variables\">Variables</h2>\n<p>Value references (vr) are those of \
+         <code>modelDescription.xml</code>; units are SI, the display unit is what a tool shows \
+         (the table of units is in the XML). Start values are the defaults.</p>\n<table>\n\
+         <thead><tr><th>vr</th><th>Name</th><th>Causality</th><th>Variability</th><th>Type</th>\
+         <th>Unit</th><th>Display unit</th><th>Start</th><th>Min</th><th>Max</th>\
+         <th>Description</th></tr></thead>\n<tbody>\n"
+    );
     let me_rows: std::collections::HashSet<u32> = desc
         .me
         .states
         .iter()
         .flat_map(|s| [s.state_vr, s.derivative_vr])
         .collect();
-    for (i, v) in desc.variables.iter().enumerate() {
-        if me_rows.contains(&v.vr) {
-            continue; // listed in the Model Exchange section
-        }
+    for row in variable_rows(desc, &me_rows) {
+        let v = row.first;
         let m = &v.meta;
-        let start = match v.start {
-            Some(Value::Real(x)) => num(Some(x)),
-            Some(Value::Integer(i)) => i.to_string(),
-            Some(Value::Boolean(b)) => b.to_string(),
-            None => match effective_initial(m) {
-                Some(Initial::Calculated) => "(calculated)".into(),
-                _ => String::new(),
-            },
-        };
-        let unit = match (m.unit, m.display_unit) {
-            (Some(u), Some(d)) => format!("{} (shown in {})", e(u), e(d)),
-            (Some(u), None) => e(u),
-            _ => String::new(),
-        };
+        let (causality, ty) = xml_names(desc, v, fmi);
         let _ = writeln!(
             h,
             "<tr><td class=\"num\">{}</td><td class=\"mono\">{}</td><td>{}</td><td>{}</td>\
-             <td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>\
              <td class=\"num\">{}</td><td>{}</td></tr>",
-            i + 1,
-            e(m.name),
-            causality_name(m.causality),
+            row.vrs(),
+            e(&row.label()),
+            causality,
             variability_name(m.variability),
-            type_name(v.var_type),
-            unit,
-            e(&start),
+            ty,
+            e(m.unit.unwrap_or("")),
+            e(m.display_unit.unwrap_or("")),
+            e(&start_text(v)),
             num(m.min),
             num(m.max),
-            e(m.description),
+            link_labels(&e(&row.description())),
         );
     }
     h.push_str("</tbody>\n</table>\n");
-    model_exchange_section(desc, fmi, &mut h);
+    model_exchange_section(desc, fmi, events.as_deref(), &mut h);
     h.push_str("</body>\n</html>\n");
     h
 }
@@ -191,7 +434,12 @@ fn group_name(name: &str) -> &str {
 
 /// The Model Exchange section: continuous states (arrays of weights as one row each),
 /// their derivatives, nominal values, the event indicators and the event rules.
-fn model_exchange_section(desc: &FmuDescriptor, fmi: FmiVersion, h: &mut String) {
+fn model_exchange_section(
+    desc: &FmuDescriptor,
+    fmi: FmiVersion,
+    events: Option<&str>,
+    h: &mut String,
+) {
     let api = Api::of(fmi);
     let me = &desc.me;
     if me.states.is_empty() {
@@ -201,7 +449,7 @@ fn model_exchange_section(desc: &FmuDescriptor, fmi: FmiVersion, h: &mut String)
     let var = |vr: u32| &desc.variables[vr as usize];
     let _ = write!(
         h,
-        "<h2>Model Exchange</h2>\n<p>{n} continuous states (fixed for every parameter setting: \
+        "<h2 id=\"model-exchange\">Model Exchange</h2>\n<p>{n} continuous states (fixed for every parameter setting: \
          states a configuration does not use have derivative 0, as their descriptions say), \
          {m} event indicators. The derivatives are the model's own right-hand sides, the \
          functions the Co-Simulation step integrates; in Model Exchange the command u of [M13] \
@@ -213,7 +461,7 @@ fn model_exchange_section(desc: &FmuDescriptor, fmi: FmiVersion, h: &mut String)
          Exchange) and of the outputs with respect to the inputs (Co-Simulation, 0 where an output \
          has no direct feedthrough), from the same equations by forward-mode dual numbers \
          (no finite differences); it is available after <code>{exit_init}</code>.</p>\n\
-         <h3>States</h3>\n<table>\n<thead><tr><th>#</th><th>State</th><th>Value references \
+         <h3>States</h3>\n<table>\n<thead><tr><th>Index</th><th>State</th><th>Value references \
          (state, derivative)</th><th>Unit</th><th>Nominal</th><th>Description</th></tr></thead>\n<tbody>\n",
         n = me.states.len(),
         m = me.event_indicators.len(),
@@ -262,7 +510,7 @@ fn model_exchange_section(desc: &FmuDescriptor, fmi: FmiVersion, h: &mut String)
         k = end;
     }
     h.push_str(
-        "</tbody>\n</table>\n<h3>Event indicators</h3>\n<table>\n<thead><tr><th>#</th>\
+        "</tbody>\n</table>\n<h3>Event indicators</h3>\n<table>\n<thead><tr><th>Index</th>\
                 <th>Indicator (a zero crossing is an event)</th></tr></thead>\n<tbody>\n",
     );
     for (i, d) in me.event_indicators.iter().enumerate() {
@@ -293,26 +541,18 @@ fn model_exchange_section(desc: &FmuDescriptor, fmi: FmiVersion, h: &mut String)
         );
         h.push_str(&arrays_html(desc));
     }
-    let _ = write!(
+    let _ = writeln!(
         h,
-        "<h3>Events</h3>\n<p>At an event (<code>{}</code>) \
-         the model applies its discrete rules: the weights W3j are clamped to the floor m_f3 \
-         (3.3; <code>valuesOfContinuousStatesChanged</code> then is true). A barrier margin \
-         k_ai - z_i or k_ai + z_i within 1e-6 k_ai of zero, or a chamber volume at zero, ends \
-         the simulation: <code>terminateSimulation = true</code>, with the reason logged \
-         (the message Co-Simulation logs with its {}). Between the crossing and its \
-         location by the solver (trial points beyond a barrier) the controller is frozen: \
-         u = 0 and W' = 0.</p>\n",
-        api.discrete, api.discard
+        "<h3 id=\"events\">Events</h3>\n<p>At an event (<code>{}</code>) the model applies \
+         the rules below.</p>",
+        api.discrete
     );
+    match events {
+        Some(ev) => h.push_str(&expand_fragment(ev)),
+        None => h.push_str("<p>This model has no event rules of its own.</p>\n"),
+    }
 }
 
-/// docs/model.md, the specification the equation numbers [Mn] refer to (shipped in every
-/// FMU as `documentation/model.md` and `documentation/model.html`).
-pub const MODEL_MD: &str = include_str!("../../docs/model.md");
-
-/// `documentation/model.html`: model.md as a self-contained page (headings as headings,
-/// everything else as preformatted text, so that the equations keep their layout).
 /// FMI 3.0: the arrays of the model's array view and the structural parameters that size
 /// them (nothing for a model without arrays).
 fn arrays_html(desc: &FmuDescriptor) -> String {
@@ -365,41 +605,19 @@ fn arrays_html(desc: &FmuDescriptor) -> String {
     h
 }
 
+/// `documentation/model.html`: model.md as a self-contained page, its markdown rendered and
+/// its equations typeset as MathML, each labelled equation with the anchor `#Mn`.
 pub fn model_html() -> String {
-    let mut h = String::new();
-    let _ = write!(
-        h,
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <title>servo-fmu model specification (model.md)</title>\n<style>\n{STYLE}\
-         pre{{white-space:pre-wrap;font-family:ui-monospace,Menlo,Consolas,monospace;font-size:.9em}}\n\
-         </style>\n</head>\n<body>\n"
-    );
-    let mut block = String::new();
-    let flush = |block: &mut String, h: &mut String| {
-        if !block.trim().is_empty() {
-            let _ = writeln!(h, "<pre>{}</pre>", escape_html(block.trim_end()));
-        }
-        block.clear();
+    let links = Links {
+        equations_page: "",
+        labels: equations(),
     };
-    let mut in_code = false;
-    for line in MODEL_MD.lines() {
-        if line.trim_start().starts_with("```") {
-            in_code = !in_code;
-        }
-        let level = line.chars().take_while(|&c| c == '#').count();
-        if !in_code && (1..=6).contains(&level) && line[level..].starts_with(' ') {
-            flush(&mut block, &mut h);
-            let _ = writeln!(
-                h,
-                "<h{level}>{}</h{level}>",
-                escape_html(line[level..].trim())
-            );
-        } else {
-            block.push_str(line);
-            block.push('\n');
-        }
-    }
-    flush(&mut block, &mut h);
-    h.push_str("</body>\n</html>\n");
-    h
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <title>servo-fmu model specification</title>\n<style>\n{STYLE}</style>\n</head>\n\
+         <body>\n<p class=\"meta\">The specification the FMU's documentation cites; its \
+         source is <a href=\"model.md\">model.md</a>. Back to the \
+         <a href=\"index.html\">FMU's page</a>.</p>\n{}</body>\n</html>\n",
+        markdown::to_html(MODEL_MD, &links, 0)
+    )
 }

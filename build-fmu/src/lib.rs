@@ -4,19 +4,26 @@
 //! - [`describe`] turns a variable table into a validated FMI 2.0 `modelDescription.xml`
 //!   (via [`schema`] and [`units`]), [`describe3`] into the FMI 3.0 one (via [`schema3`],
 //!   sharing the 2.0 writer's units, attributes and dependency structure),
-//! - [`docs`] writes `documentation/index.html`,
-//! - [`package`] writes the reproducible zip,
+//! - [`docs`] writes `documentation/` (the FMU's page with [`conventions`], and model.md
+//!   rendered by [`markdown`] with equations typeset by [`mathml`]), [`fmus_md`] docs/fmus.md
+//!   from the same tables,
+//! - [`package`] writes the reproducible zip (the FMI version of its layout: [`version`]),
 //! - [`time`] gives the build epoch (`SOURCE_DATE_EPOCH`, git, fixed) and `xs:dateTime`.
 
+pub mod conventions;
 pub mod describe;
 pub mod describe3;
 pub mod docs;
 pub mod error;
+pub mod fmus_md;
+pub mod markdown;
+pub mod mathml;
 pub mod package;
 pub mod schema;
 pub mod schema3;
 pub mod time;
 pub mod units;
+pub mod version;
 
 pub use error::{Error, Result};
 

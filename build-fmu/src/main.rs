@@ -5,6 +5,7 @@
 //!                                      [--lib [PLATFORM=]PATH ...] [--build-libs]
 //! cargo run -p build-fmu -- --check [--only ID ...]
 //! cargo run -p build-fmu -- --write-xml DIR [--only ID ...]
+//! cargo run -p build-fmu -- --write-docs docs/fmus.md
 //! ```
 
 use build_fmu::package::{
@@ -25,13 +26,15 @@ usage: build-fmu [--out DIR] [--only ID ...] [--platforms LIST] [--lib [PLATFORM
        build-fmu --build-libs [--platforms LIST]
        build-fmu --check [--only ID ...]
        build-fmu --write-xml DIR [--only ID ...]
+       build-fmu --write-docs FILE
 
   (default)        build the release library of every platform (cargo build --release --lib
                    -p servo_fmu [--target T]) and write DIR/<modelIdentifier>.fmu for every
                    model (DIR: <target>/fmu) with binaries/linux64 and binaries/win64, and
-                   DIR-aarch64/<modelIdentifier>.fmu with the aarch64 .so in binaries/linux64
-                   (FMI 2.0); and DIR3/<modelIdentifier>.fmu (FMI 3.0) with every platform
-                   under its tuple: binaries/x86_64-linux, x86_64-windows, aarch64-linux
+                   DIR-aarch64/<modelIdentifier>-aarch64-linux.fmu with the aarch64 .so in
+                   binaries/aarch64-linux (FMI 2.0); and DIR3/<modelIdentifier>.fmu (FMI 3.0)
+                   with every platform under its tuple: binaries/x86_64-linux,
+                   x86_64-windows, aarch64-linux
   --out DIR        output directory for the .fmu files
   --only ID ...    only these modelIdentifiers (repeatable)
   --platforms LIST linux64,win64,aarch64 (comma-separated); default: every platform whose
@@ -45,6 +48,7 @@ usage: build-fmu [--out DIR] [--only ID ...] [--platforms LIST] [--lib [PLATFORM
                    modelDescription/fmi3/<modelIdentifier>.xml (FMI 3.0); builds nothing
   --write-xml DIR  write DIR/<modelIdentifier>.xml and DIR/fmi3/<modelIdentifier>.xml
                    (the committed golden forms)
+  --write-docs FILE write the FMUs' reference (docs/fmus.md) from the variable tables
 ";
 
 #[derive(Debug, Default)]
@@ -56,6 +60,7 @@ struct Args {
     build_libs: bool,
     check: bool,
     write_xml: Option<PathBuf>,
+    write_docs: Option<PathBuf>,
 }
 
 fn parse_args(args: &[String]) -> Result<Option<Args>> {
@@ -92,6 +97,7 @@ fn parse_args(args: &[String]) -> Result<Option<Args>> {
                 continue;
             }
             "--write-xml" => a.write_xml = Some(PathBuf::from(value(i, "--write-xml")?)),
+            "--write-docs" => a.write_docs = Some(PathBuf::from(value(i, "--write-docs")?)),
             "--check" => {
                 a.check = true;
                 i += 1;
@@ -114,10 +120,15 @@ fn parse_args(args: &[String]) -> Result<Option<Args>> {
         }
         i += 2; // flag + value
     }
-    let modes = [a.check, a.write_xml.is_some(), a.build_libs];
+    let modes = [
+        a.check,
+        a.write_xml.is_some(),
+        a.build_libs,
+        a.write_docs.is_some(),
+    ];
     if modes.iter().filter(|m| **m).count() > 1 {
         return Err(Error::Usage(
-            "--check, --write-xml and --build-libs exclude each other".into(),
+            "--check, --write-xml, --write-docs and --build-libs exclude each other".into(),
         ));
     }
     Ok(Some(a))
@@ -418,15 +429,19 @@ fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
     let mut prepared = Vec::new();
     for m in models {
         let desc = describe_entry(m)?;
+        docs::check(&desc).map_err(|why| Error::Invalid {
+            model: desc.info.model_identifier.to_string(),
+            problems: vec![why],
+        })?;
         let v2 = (
             FmiVersion::V2,
             packaged_xml(&desc, epoch)?,
-            docs::index_html_for(&desc, FmiVersion::V2),
+            docs::documentation(&desc, FmiVersion::V2),
         );
         let v3 = (
             FmiVersion::V3,
             packaged_xml3(&desc, epoch)?,
-            docs::index_html_for(&desc, FmiVersion::V3),
+            docs::documentation(&desc, FmiVersion::V3),
         );
         prepared.push((desc, [v2, v3]));
     }
@@ -462,7 +477,7 @@ fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
                     fmi: *fmi,
                     model_identifier: id,
                     model_description_xml: xml,
-                    documentation_html: html,
+                    documentation: html,
                     libraries: &set_libs,
                     icon: icon.as_deref(),
                     epoch,
@@ -497,6 +512,13 @@ fn run() -> Result<()> {
         for (p, lib) in libraries(&args)? {
             println!("{} {}", p.name, lib.display());
         }
+        return Ok(());
+    }
+    if let Some(path) = &args.write_docs {
+        check_registry(MODELS)?;
+        let text = build_fmu::fmus_md::fmus_md(MODELS)?;
+        std::fs::write(path, text).map_err(|e| Error::io("write", path, e))?;
+        println!("wrote    {}", path.display());
         return Ok(());
     }
     let models = selected(&args.only)?;
@@ -637,6 +659,8 @@ mod tests {
             "--frobnicate",
             "--check --write-xml d",
             "--check --build-libs",
+            "--write-docs",
+            "--write-docs f --check",
             "--platforms",
             "--platforms win32",
             "--platforms win64,win64",

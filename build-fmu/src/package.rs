@@ -9,6 +9,8 @@ use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
+pub use crate::version::FmiVersion;
+
 /// The file format and machine a platform's library must have (checked before packing, so
 /// that e.g. an aarch64 `.so` never lands in an x86_64 archive's `binaries/linux64`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -69,10 +71,14 @@ pub struct Platform {
     pub cargo_file: &'static str,
     pub format: BinaryFormat,
     /// FMI 2.0 archive set: `""` for the main set (`--out`, default `target/fmu`), else the
-    /// suffix of its own directory (`<out>-aarch64`). FMI 2.0 has one folder for Linux
-    /// (`linux64`) and fmpy loads it on aarch64 too, so the aarch64 `.so` gets archives of
-    /// its own. (FMI 3.0 archives carry every platform: [`FMI3_SET`].)
+    /// suffix of its own directory (`<out>-aarch64`). fmpy 0.3 loads an FMI 2.0 binary from
+    /// `binaries/linux64` on aarch64 Linux too, so an archive with both Linux libraries
+    /// would hand an aarch64 fmpy the x86_64 one: the aarch64 `.so` gets archives of its
+    /// own. (FMI 3.0 archives carry every platform: [`FMI3_SET`].)
     pub set: &'static str,
+    /// Appended to the file stem of this set's FMI 2.0 archives (`<modelIdentifier><suffix>.fmu`),
+    /// so that an archive of another machine cannot be taken for an x86_64 one by its name.
+    pub fmi2_file_suffix: &'static str,
     /// The linker (from `.cargo/config.toml`) that must be on PATH.
     pub linker: Option<&'static str>,
     /// The std comes from source (`-Zbuild-std`, Debian's `rust-web-src`) instead of a
@@ -89,6 +95,7 @@ pub const LINUX64: Platform = Platform {
     cargo_file: "libservo_fmu.so",
     format: BinaryFormat::Elf { machine: 62 },
     set: "",
+    fmi2_file_suffix: "",
     linker: None,
     build_std: false,
 };
@@ -102,19 +109,25 @@ pub const WIN64: Platform = Platform {
     cargo_file: "servo_fmu.dll",
     format: BinaryFormat::Pe { machine: 0x8664 },
     set: "",
+    fmi2_file_suffix: "",
     linker: Some("x86_64-w64-mingw32-gcc"),
     build_std: true,
 };
 
+/// FMI 2.0 names only x86 platforms ("linux64" is 64-bit x86); for any other one FMI 2.0.4
+/// section 2.3 says to use the FMI 3.0 platform tuple (3.0 section 2.5.1.4.1): the aarch64
+/// library goes to `binaries/aarch64-linux/` in both versions, and its FMI 2.0 archives are
+/// named `<modelIdentifier>-aarch64-linux.fmu`.
 pub const AARCH64: Platform = Platform {
     name: "aarch64",
-    folder: "linux64",
+    folder: "aarch64-linux",
     tuple: "aarch64-linux",
     extension: "so",
     target: Some("aarch64-unknown-linux-gnu"),
     cargo_file: "libservo_fmu.so",
     format: BinaryFormat::Elf { machine: 183 },
     set: "-aarch64",
+    fmi2_file_suffix: "-aarch64-linux",
     linker: Some("aarch64-linux-gnu-gcc"),
     build_std: false,
 };
@@ -125,26 +138,6 @@ pub const PLATFORMS: &[Platform] = &[LINUX64, WIN64, AARCH64];
 /// The suffix of the FMI 3.0 archives' directory (`<out>3`, default `target/fmu3`): one
 /// archive per model with every platform's library under its platform tuple.
 pub const FMI3_SET: &str = "3";
-
-/// The FMI version an archive is laid out for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FmiVersion {
-    /// `binaries/<folder>/` (`linux64`, `win64`), icon `model.png`.
-    V2,
-    /// `binaries/<platform tuple>/` (`x86_64-linux`, `x86_64-windows`, `aarch64-linux`),
-    /// icon `terminalsAndIcons/icon.png` (FMI 3.0 section 2.5.1).
-    V3,
-}
-
-impl FmiVersion {
-    /// The archive entry of the icon.
-    pub fn icon_entry(self) -> &'static str {
-        match self {
-            FmiVersion::V2 => "model.png",
-            FmiVersion::V3 => "terminalsAndIcons/icon.png",
-        }
-    }
-}
 
 /// The directory beside `out` with `suffix` appended to its name (`target/fmu` ->
 /// `target/fmu-aarch64`, `target/fmu3`); `out` itself for an empty suffix.
@@ -239,8 +232,9 @@ pub struct FmuContents<'a> {
     pub model_identifier: &'a str,
     /// Text of `modelDescription.xml`.
     pub model_description_xml: &'a str,
-    /// Text of `documentation/index.html`.
-    pub documentation_html: &'a str,
+    /// The files of `documentation/` (name below it, bytes), in archive order;
+    /// `index.html` first (FMI 2.0 section 2.3, FMI 3.0 section 2.5.1: the entry point).
+    pub documentation: &'a [(String, Vec<u8>)],
     /// The compiled libraries, each copied to `binaries/<folder>/<modelIdentifier>.<ext>`
     /// of its platform ([`Platform::binaries_folder`]); packed in table order, one per
     /// folder.
@@ -294,25 +288,28 @@ pub fn entries(c: &FmuContents<'_>) -> Result<Vec<(String, Vec<u8>)>> {
                 folder(p)
             )));
         }
+        if let Some((q, _)) = libs[..i]
+            .iter()
+            .find(|(q, _)| c.fmi == FmiVersion::V2 && q.set != p.set)
+        {
+            return Err(Error::Build(format!(
+                "platforms {} and {} belong in separate FMI 2.0 archives (fmpy loads \
+                 binaries/linux64 on aarch64 too)",
+                q.name, p.name
+            )));
+        }
         let lib = read(path, "read the library")?;
         p.format.check(&lib).map_err(|why| {
             Error::Build(format!("library {} for {}: {why}", path.display(), p.name))
         })?;
         out.push((p.entry_name(c.model_identifier, c.fmi), lib));
     }
-    out.push((
-        "documentation/index.html".to_string(),
-        c.documentation_html.as_bytes().to_vec(),
-    ));
-    // the specification the pages cite ([Mn]), so that the archive is complete on its own
-    out.push((
-        "documentation/model.html".to_string(),
-        crate::docs::model_html().into_bytes(),
-    ));
-    out.push((
-        "documentation/model.md".to_string(),
-        crate::docs::MODEL_MD.as_bytes().to_vec(),
-    ));
+    if !c.documentation.iter().any(|(n, _)| n == "index.html") {
+        return Err(Error::Build("no documentation/index.html to pack".into()));
+    }
+    for (name, data) in c.documentation {
+        out.push((format!("documentation/{name}"), data.clone()));
+    }
     Ok(out)
 }
 
@@ -340,13 +337,29 @@ pub fn archive(c: &FmuContents<'_>) -> Result<Vec<u8>> {
     zip_entries(&entries(c)?, c.epoch)
 }
 
-/// Writes `<out_dir>/<modelIdentifier>.fmu` (via a temporary file and a rename) and
-/// returns its path and size.
+impl FmuContents<'_> {
+    /// The archive's file name: `<modelIdentifier>.fmu`, FMI 2.0 archives of another
+    /// machine with their set's suffix (`HydraulicServo-aarch64-linux.fmu`).
+    pub fn file_name(&self) -> String {
+        let suffix = match self.fmi {
+            FmiVersion::V2 => self
+                .libraries
+                .first()
+                .map_or("", |(p, _)| p.fmi2_file_suffix),
+            FmiVersion::V3 => "",
+        };
+        format!("{}{suffix}.fmu", self.model_identifier)
+    }
+}
+
+/// Writes `<out_dir>/<file name>` ([`FmuContents::file_name`]; via a temporary file and a
+/// rename) and returns its path and size.
 pub fn package_fmu(c: &FmuContents<'_>, out_dir: &Path) -> Result<(PathBuf, u64)> {
     let bytes = archive(c)?;
     std::fs::create_dir_all(out_dir).map_err(|e| Error::io("create", out_dir, e))?;
-    let path = out_dir.join(format!("{}.fmu", c.model_identifier));
-    let tmp = out_dir.join(format!(".{}.fmu.tmp", c.model_identifier));
+    let name = c.file_name();
+    let path = out_dir.join(&name);
+    let tmp = out_dir.join(format!(".{name}.tmp"));
     std::fs::write(&tmp, &bytes).map_err(|e| Error::io("write", &tmp, e))?;
     std::fs::rename(&tmp, &path).map_err(|e| Error::io("rename into place", &path, e))?;
     Ok((path, bytes.len() as u64))

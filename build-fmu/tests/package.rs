@@ -4,7 +4,7 @@
 
 mod common;
 
-use build_fmu::docs::{index_html, index_html_for};
+use build_fmu::docs::{documentation, index_html, index_html_for};
 use build_fmu::package::{
     archive, archive_sets, check_entry_name, find_icon, package_fmu, parse_platforms, sibling_dir,
     BinaryFormat, FmiVersion, FmuContents, Platform, AARCH64, FMI3_SET, LINUX64, PLATFORMS,
@@ -39,6 +39,7 @@ const EPOCH: i64 = 1_709_251_199; // 2024-02-29T23:59:59Z
 struct Inputs {
     xml: String,
     html: String,
+    docs: Vec<(String, Vec<u8>)>,
 }
 
 fn inputs(epoch: i64) -> Inputs {
@@ -46,6 +47,7 @@ fn inputs(epoch: i64) -> Inputs {
     Inputs {
         xml: packaged_xml(&desc, epoch).unwrap(),
         html: index_html(&desc),
+        docs: documentation(&desc, FmiVersion::V2),
     }
 }
 
@@ -54,6 +56,7 @@ fn inputs3(epoch: i64) -> Inputs {
     Inputs {
         xml: packaged_xml3(&desc, epoch).unwrap(),
         html: index_html_for(&desc, FmiVersion::V3),
+        docs: documentation(&desc, FmiVersion::V3),
     }
 }
 
@@ -83,7 +86,7 @@ fn contents_for<'a>(
         fmi,
         model_identifier: "Toy",
         model_description_xml: &i.xml,
-        documentation_html: &i.html,
+        documentation: &i.docs,
         libraries: Box::leak(libs.into_boxed_slice()),
         icon,
         epoch,
@@ -196,7 +199,7 @@ fn archive_has_exactly_the_expected_entries() {
     // the specification the pages cite travels with them
     assert_eq!(es[4].1, build_fmu::docs::MODEL_MD.as_bytes());
     let model_html = String::from_utf8(es[3].1.clone()).unwrap();
-    assert!(model_html.contains("[M13]") && model_html.contains("<h1>"));
+    assert!(model_html.contains("id=\"M13\"") && model_html.contains("<h1 id="));
     let stamp = time::zip_date_time(EPOCH);
     for (name, _, mode, method, mtime) in &es {
         check_entry_name(name).unwrap();
@@ -363,7 +366,8 @@ fn a_library_of_the_wrong_machine_or_format_is_refused() {
     assert!(BinaryFormat::Pe { machine: 0x8664 }
         .check(&fake_pe(0x8664))
         .is_ok());
-    // linux64 and aarch64 both need binaries/linux64: never in one archive
+    // linux64 and aarch64 are separate FMI 2.0 archive sets (fmpy loads binaries/linux64
+    // on aarch64 too): never in one FMI 2.0 archive
     let msg = archive(&contents_with(
         &i,
         &[(&LINUX64, so), (&AARCH64, arm)],
@@ -372,7 +376,7 @@ fn a_library_of_the_wrong_machine_or_format_is_refused() {
     ))
     .unwrap_err()
     .to_string();
-    assert!(msg.contains("separate archives"), "{msg}");
+    assert!(msg.contains("separate FMI 2.0 archives"), "{msg}");
     let msg = archive(&contents_with(&i, &[], None, EPOCH))
         .unwrap_err()
         .to_string();
@@ -389,9 +393,10 @@ fn platform_table_and_archive_sets() {
         WIN64.entry_name("ServoLoop", v2),
         "binaries/win64/ServoLoop.dll"
     );
+    // FMI 2.0.4 section 2.3: platforms beyond x86 use the FMI 3.0 platform tuple
     assert_eq!(
         AARCH64.entry_name("ServoLoop", v2),
-        "binaries/linux64/ServoLoop.so"
+        "binaries/aarch64-linux/ServoLoop.so"
     );
     // FMI 3.0 platform tuples (FMI 3.0 section 2.5.1.4)
     let tuples: Vec<_> = PLATFORMS.iter().map(|p| p.entry_name("S", v3)).collect();
@@ -518,13 +523,22 @@ fn missing_toolchains_are_skipped_by_default_and_fail_when_asked_for() {
         main.contains(&"binaries/win64/ServoLoop.dll".to_string()),
         "{main:?}"
     );
-    let arm = entries(std::fs::read(root.join("all-aarch64").join("ServoLoop.fmu")).unwrap());
+    // the aarch64 set: a name and a binaries folder no x86_64 tool takes for its own
+    let arm_dir = root.join("all-aarch64");
+    let arm_names: Vec<_> = std::fs::read_dir(&arm_dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    assert_eq!(arm_names, ["ServoLoop-aarch64-linux.fmu"]);
+    let arm = entries(std::fs::read(arm_dir.join("ServoLoop-aarch64-linux.fmu")).unwrap());
     let so_entry = arm
         .iter()
-        .find(|e| e.0 == "binaries/linux64/ServoLoop.so")
-        .expect("aarch64 .so in binaries/linux64");
+        .find(|e| e.0 == "binaries/aarch64-linux/ServoLoop.so")
+        .expect("aarch64 .so in binaries/aarch64-linux");
     assert_eq!(so_entry.1, fake_elf(183));
-    assert!(!arm.iter().any(|e| e.0.contains("win64")));
+    assert!(!arm
+        .iter()
+        .any(|e| e.0.contains("win64") || e.0.contains("linux64")));
     // FMI 3.0: one archive beside them with all three under their platform tuples
     let v3 = entries(std::fs::read(root.join("all3").join("ServoLoop.fmu")).unwrap());
     let bin = |name: &str| v3.iter().find(|e| e.0 == name).map(|e| e.1.clone());
@@ -609,7 +623,7 @@ fn fmi3_archive_carries_every_platform_under_its_tuple_reproducibly() {
     ))
     .unwrap();
     assert!(bytes == again, "two builds differ");
-    // the same two Linux libraries cannot share an FMI 2.0 archive
+    // the two Linux libraries cannot share an FMI 2.0 archive (the message says why)
     let c2 = contents_for(FmiVersion::V2, &i, &libs, None, EPOCH);
     let msg = archive(&c2).unwrap_err().to_string();
     assert!(msg.contains("binaries/linux64"), "{msg}");
@@ -628,7 +642,10 @@ fn documentation_is_self_contained_and_escaped() {
         );
     }
     assert!(h.contains("A toy &lt;gain&gt; &amp; &quot;friends&quot; &#39;quoted&#39;"));
-    assert!(h.contains("Command &lt;u&gt; &amp; &quot;co&quot; &#39;x&#39; [M1]"));
+    // a [Mn] of a description links to the equation in model.html
+    assert!(h.contains(
+        "Command &lt;u&gt; &amp; &quot;co&quot; &#39;x&#39; <a href=\"model.html#M1\">[M1]</a>"
+    ));
     assert!(
         h.contains("<p>y = k&nbsp;u</p>"),
         "documentation_html is inserted as HTML"
@@ -637,4 +654,137 @@ fn documentation_is_self_contained_and_escaped() {
         assert!(!h.contains(external), "external asset {external}");
     }
     assert!(h.contains(&desc.guid));
+}
+
+/// The real FMUs' pages: the value reference of every variable (not a row index), both
+/// versions; the sign conventions and the capacity computed from the defaults; equations
+/// typeset (MathML, no raw notation markers); links only to files the archive carries.
+#[test]
+fn fmu_pages_answer_the_first_questions() {
+    use build_fmu::conventions::{capacity, figure};
+    use servo_model::fmus::MODELS;
+    for e in MODELS {
+        let desc = (e.describe)();
+        build_fmu::docs::check(&desc).unwrap();
+        for fmi in [FmiVersion::V2, FmiVersion::V3] {
+            let files = documentation(&desc, fmi);
+            let names: Vec<_> = files.iter().map(|(n, _)| n.as_str()).collect();
+            assert_eq!(names, ["index.html", "model.html", "model.md"]);
+            let h = String::from_utf8(files[0].1.clone()).unwrap();
+            let id = e.model_identifier;
+            assert!(
+                h.contains("<th>vr</th>") && h.contains("<th>Display unit</th>"),
+                "{id}"
+            );
+            // a variable whose vr differs from its 1-based row number shows its vr
+            let x = desc
+                .variables
+                .iter()
+                .find(|v| v.vr >= 3 && v.meta.causality != servo_model::variables::Causality::Local)
+                .unwrap();
+            let cell = format!(
+                "<tr><td class=\"num\">{}</td><td class=\"mono\">{}</td>",
+                x.vr, x.meta.name
+            );
+            assert!(h.contains(&cell), "{id}: {cell}");
+            assert!(h.contains("<math"), "{id}: no MathML");
+            for raw in ["[[", "$", "**", "`", "<pre>"] {
+                assert!(!h.contains(raw), "{id} {fmi:?}: raw {raw:?} left");
+            }
+            for href in h.split("href=\"").skip(1) {
+                let target = &href[..href.find('"').unwrap()];
+                let file = target.split('#').next().unwrap();
+                assert!(
+                    file.is_empty() || names.contains(&file),
+                    "{id}: link {target} leaves the archive"
+                );
+            }
+            assert!(!h.contains("This preset is a starting point"));
+            if let Some(c) = capacity(&desc) {
+                // the figure follows the defaults (A (Ps - Pr)), not a literal
+                let want = format!("= {} N", figure(c.force));
+                assert!(h.contains(&want), "{id}: {want}");
+                assert!(h.contains("No-load flow at full opening"), "{id}");
+            }
+            if desc.variables.iter().any(|v| v.meta.name == "F_load") {
+                assert!(
+                    h.contains("a positive value opposes positive motion"),
+                    "{id}"
+                );
+            }
+        }
+        // the model page: markdown rendered, every labelled equation typeset with its anchor
+        let m = String::from_utf8(documentation(&desc, FmiVersion::V2)[1].1.clone()).unwrap();
+        for k in 1..=14 {
+            assert!(m.contains(&format!("id=\"M{k}\"")), "M{k} has no anchor");
+        }
+        for raw in [
+            "**",
+            "`",
+            "```",
+            "<pre>",
+            "../paper.md",
+            "split_pair.rs",
+            "README",
+        ] {
+            assert!(!m.contains(raw), "model.html: raw {raw:?}");
+        }
+    }
+    // the physical plant's figures ([M1], [M2] with the physical preset of model.md 4.2)
+    let hs = MODELS
+        .iter()
+        .find(|e| e.model_identifier == "HydraulicServo")
+        .map(|e| (e.describe)())
+        .unwrap();
+    let c = capacity(&hs).unwrap();
+    assert!((c.force - 1400.0).abs() < 1e-9, "{}", c.force);
+    let (q, speed) = c.no_load.unwrap();
+    assert!(
+        (q - 1.2e-8 * 10.0 * 3.5e6f64.sqrt()).abs() < 1e-15 && (speed - q / 2e-4).abs() < 1e-12
+    );
+}
+
+/// Each FMU's Events section is its own: the plant's names the stroke end and no
+/// controller rule, the controller's the barriers and the W3 floor.
+#[test]
+fn each_fmu_describes_its_own_events() {
+    use servo_model::fmus::MODELS;
+    let page = |id: &str| {
+        let e = MODELS.iter().find(|e| e.model_identifier == id).unwrap();
+        let h = index_html(&(e.describe)());
+        let i = h.find("<h3 id=\"events\">").expect("an Events section");
+        h[i..].to_string()
+    };
+    let plant = page("HydraulicServo");
+    assert!(
+        plant.contains("stroke end") && !plant.contains("W3"),
+        "{plant}"
+    );
+    let ctrl = page("TvblfController");
+    assert!(ctrl.contains("W3 floor") && ctrl.contains("barrier") && !ctrl.contains("stroke end"));
+    let both = page("ServoLoop");
+    assert!(both.contains("stroke end") && both.contains("W3 floor"));
+}
+
+/// docs/fmus.md is what `build-fmu --write-docs` writes from the variable tables.
+#[test]
+fn docs_fmus_md_is_generated_from_the_tables() {
+    let path = build_fmu::workspace_root().join("docs").join("fmus.md");
+    let committed = std::fs::read_to_string(&path).unwrap();
+    let generated = build_fmu::fmus_md::fmus_md(servo_model::fmus::MODELS).unwrap();
+    assert!(
+        committed == generated,
+        "{} is stale: run `{}`",
+        path.display(),
+        build_fmu::fmus_md::COMMAND
+    );
+    for needle in [
+        "| vr |",
+        "1 400 N",
+        "opposes positive motion",
+        "aarch64-linux",
+    ] {
+        assert!(generated.contains(needle), "{needle}");
+    }
+    assert!(!generated.contains("Four FMI 2.0 Co-Simulation FMUs"));
 }
