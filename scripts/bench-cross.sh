@@ -14,7 +14,7 @@ fmu=${SERVO_FMU_DIR:-$tdir/fmu}
 n=${BENCH_STEPS:-200000}
 model=ServoLoop
 bash scripts/cross-toolchain.sh >/dev/null
-if [ ! -f "$fmu/$model.fmu" ] || [ ! -f "$fmu-aarch64/$model.fmu" ]; then
+if [ ! -f "$fmu/$model.fmu" ] || [ ! -f "$fmu-aarch64/$model-aarch64-linux.fmu" ]; then
     cargo run --release -q -p build-fmu -- --platforms linux64,win64,aarch64 --out "$fmu"
 fi
 work=$(mktemp -d)
@@ -24,9 +24,8 @@ flags=(-std=c11 -O2 -Wall -Wextra -Werror)
 gcc "${flags[@]}" -o "$work/h-linux64" "$src" -ldl -lm
 x86_64-w64-mingw32-gcc "${flags[@]}" -static -o "$work/h-win64.exe" "$src"
 aarch64-linux-gnu-gcc "${flags[@]}" -o "$work/h-aarch64" "$src" -ldl -lm
-for set in linux64:"$fmu" aarch64:"$fmu-aarch64"; do
-    python3 -m zipfile -e "${set#*:}/$model.fmu" "$work/${set%%:*}"
-done
+python3 -m zipfile -e "$fmu/$model.fmu" "$work/linux64"
+python3 -m zipfile -e "$fmu-aarch64/$model-aarch64-linux.fmu" "$work/aarch64"
 winpath() { echo "Z:$(echo "$1" | tr / '\\')"; }
 xml="$work/linux64/modelDescription.xml"
 printf '%-9s %-28s %14s %14s\n' platform "runs as" "wall ns/step" "CPU ns/step"
@@ -37,7 +36,7 @@ for p in linux64 win64 aarch64; do
             cmd=(bash scripts/cross-wine.sh "$work/h-win64.exe" bench
                  "$(winpath "$work/linux64/binaries/win64/$model.dll")" "$(winpath "$xml")") ;;
         aarch64) how="qemu-aarch64 (indicative)"
-            cmd=(qemu-aarch64 "$work/h-aarch64" bench "$work/aarch64/binaries/linux64/$model.so"
+            cmd=(qemu-aarch64 "$work/h-aarch64" bench "$work/aarch64/binaries/aarch64-linux/$model.so"
                  "$work/aarch64/modelDescription.xml") ;;
     esac
     steps=$n

@@ -93,7 +93,7 @@ pub fn check(desc: &FmuDescriptor) -> Result<(), String> {
             missing.join(", ")
         ));
     }
-    if frag.matches('$').count() % 2 != 0 {
+    if !frag.matches('$').count().is_multiple_of(2) {
         return Err(format!(
             "{}: an unclosed $ formula in the documentation",
             desc.info.model_identifier
@@ -226,11 +226,17 @@ pub struct Row<'a> {
     pub first: &'a VarDescription,
     /// How many consecutive elements (value references `first.vr ..`) the row stands for.
     pub count: usize,
+    /// An FMI 3.0 array variable (one value reference for all its elements).
+    pub array: Option<&'a servo_model::arrays::ArrayVar>,
 }
 
 impl Row<'_> {
-    /// `name`, or `name[1..n]` for a run (`der(weights.W1[1..256])`).
+    /// `name`, or `name[1..n]` for a run (`der(weights.W1[1..256])`), or the FMI 3.0
+    /// array's name.
     pub fn label(&self) -> String {
+        if let Some(a) = self.array {
+            return a.name.to_string();
+        }
         let n = self.first.meta.name;
         match (self.count, n.split_once('[')) {
             (1, _) | (_, None) => n.to_string(),
@@ -244,6 +250,9 @@ impl Row<'_> {
     /// The description; of a run, the first element's with its index as the range
     /// (`weight 1 of network 1` -> `weight 1..256 of network 1`).
     pub fn description(&self) -> String {
+        if let Some(a) = self.array {
+            return format!("{} (array of {} elements)", a.description, self.count);
+        }
         let d = self.first.meta.description;
         if self.count == 1 {
             return d.to_string();
@@ -261,20 +270,37 @@ impl Row<'_> {
     /// `vr`, or `first..last` for a run.
     pub fn vrs(&self) -> String {
         match self.count {
+            _ if self.array.is_some() => self.first.vr.to_string(),
             1 => self.first.vr.to_string(),
             c => format!("{}..{}", self.first.vr, self.first.vr + c as u32 - 1),
         }
     }
 }
 
-/// The variables as table rows, array elements `X[1]`, `X[2]`, ... of equal description
-/// folded into one row; `skip` leaves out value references listed elsewhere.
+/// The variables as table rows, array elements `X[1]`, `X[2]`, ... of equal metadata
+/// folded into one row; `skip` leaves out value references listed elsewhere. FMI 3.0: the
+/// rows of an array of the array view are that one array variable.
 pub fn variable_rows<'a>(
     desc: &'a FmuDescriptor,
     skip: &std::collections::HashSet<u32>,
+    fmi: FmiVersion,
 ) -> Vec<Row<'a>> {
     let mut rows: Vec<Row<'a>> = Vec::new();
     for v in desc.variables.iter().filter(|v| !skip.contains(&v.vr)) {
+        if fmi == FmiVersion::V3 {
+            let arrays = &desc.arrays.arrays;
+            if arrays.iter().any(|a| a.inner_element(v.vr).is_some()) {
+                continue;
+            }
+            if let Some(a) = arrays.iter().find(|a| a.vr == v.vr) {
+                rows.push(Row {
+                    first: v,
+                    count: a.capacity as usize,
+                    array: Some(a),
+                });
+                continue;
+            }
+        }
         let base = |name: &str| name.split_once('[').map(|(b, _)| b.to_string());
         if let Some(last) = rows.last_mut() {
             let f = last.first;
@@ -289,7 +315,11 @@ pub fn variable_rows<'a>(
                 continue;
             }
         }
-        rows.push(Row { first: v, count: 1 });
+        rows.push(Row {
+            first: v,
+            count: 1,
+            array: None,
+        });
     }
     rows
 }
@@ -399,7 +429,7 @@ pub fn index_html_for(desc: &FmuDescriptor, fmi: FmiVersion) -> String {
         .iter()
         .flat_map(|s| [s.state_vr, s.derivative_vr])
         .collect();
-    for row in variable_rows(desc, &me_rows) {
+    for row in variable_rows(desc, &me_rows, fmi) {
         let v = row.first;
         let m = &v.meta;
         let (causality, ty) = xml_names(desc, v, fmi);

@@ -138,7 +138,7 @@ fn model_section(desc: &FmuDescriptor, s: &mut String) {
         "### Variables\n\n| vr | name | causality | variability | type | unit | display unit | \
          start | min | max | description |\n|---|---|---|---|---|---|---|---|---|---|---|"
     );
-    for row in variable_rows(desc, &HashSet::new()) {
+    for row in variable_rows(desc, &HashSet::new(), FmiVersion::V2) {
         let v = row.first;
         let m = &v.meta;
         let (causality, ty) = xml_names(desc, v, FmiVersion::V2);

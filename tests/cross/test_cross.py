@@ -2,7 +2,8 @@
 
 tests/cross/harness.c (one source) is built with gcc, x86_64-w64-mingw32-gcc and
 aarch64-linux-gnu-gcc. For every platform it loads each FMU's binary from the unzipped
-archive (target/fmu: linux64 + win64; target/fmu-aarch64: aarch64 in binaries/linux64),
+archive (target/fmu: linux64 + win64; target/fmu-aarch64/<id>-aarch64-linux.fmu: aarch64 in
+binaries/aarch64-linux),
 checks the exports, the full lifecycle and a bad-input subset, and runs the default
 experiment of ServoLoop and PaperExample (0..50 s). The results are compared with linux64:
 
@@ -37,7 +38,7 @@ PLATFORMS = {
     # name: (compiler, extra flags, binary folder in archive, library extension)
     "linux64": ("gcc", ["-ldl", "-lm"], "linux64", "so"),
     "win64": ("x86_64-w64-mingw32-gcc", ["-static"], "win64", "dll"),
-    "aarch64": ("aarch64-linux-gnu-gcc", ["-ldl", "-lm"], "linux64", "so"),
+    "aarch64": ("aarch64-linux-gnu-gcc", ["-ldl", "-lm"], "aarch64-linux", "so"),
 }
 
 
@@ -45,12 +46,18 @@ def archive_dir(platform):
     return AARCH64_DIR if platform == "aarch64" else FMU_DIR
 
 
+def archive(platform, model):
+    """The FMI 2.0 archive of `model` for `platform` (aarch64: <id>-aarch64-linux.fmu)."""
+    suffix = "-aarch64-linux" if platform == "aarch64" else ""
+    return archive_dir(platform) / f"{model}{suffix}.fmu"
+
+
 @pytest.fixture(scope="session")
 def work(tmp_path_factory):
-    for d in (FMU_DIR, AARCH64_DIR):
-        missing = [m for m in MODELS if not (d / f"{m}.fmu").is_file()]
+    for p in ("linux64", "aarch64"):
+        missing = [m for m in MODELS if not archive(p, m).is_file()]
         assert not missing, (
-            f"{d}: no archives for {missing}; build them with "
+            f"{archive_dir(p)}: no archives for {missing}; build them with "
             "cargo run --release -p build-fmu -- --platforms linux64,win64,aarch64")
     return tmp_path_factory.mktemp("cross")
 
@@ -75,7 +82,7 @@ def unzipped(work):
     for p, (_, _, folder, ext) in PLATFORMS.items():
         for m in MODELS:
             d = work / p / m
-            with zipfile.ZipFile(archive_dir(p) / f"{m}.fmu") as z:
+            with zipfile.ZipFile(archive(p, m)) as z:
                 z.extractall(d)
             out[p, m] = (d / "binaries" / folder / f"{m}.{ext}", d / "modelDescription.xml")
     return out
@@ -119,8 +126,8 @@ def experiment(harness, unzipped, platform, model):
 def test_archives_carry_the_platforms():
     from fmpy.validation import validate_fmu
     for m in MODELS:
-        for d in (FMU_DIR, AARCH64_DIR):
-            assert validate_fmu(str(d / f"{m}.fmu")) == [], f"fmpy validate {d / m}.fmu"
+        for p in ("linux64", "aarch64"):
+            assert validate_fmu(str(archive(p, m))) == [], f"fmpy validate {archive(p, m)}"
         with zipfile.ZipFile(FMU_DIR / f"{m}.fmu") as z:
             names = z.namelist()
             xml = z.read("modelDescription.xml")
@@ -133,10 +140,11 @@ def test_archives_carry_the_platforms():
         assert struct.unpack_from("<H", dll, pe + 4)[0] == 0x8664, "x86_64 PE"
         # no link time in the COFF header (--no-insert-timestamp): reproducible bytes
         assert struct.unpack_from("<I", dll, pe + 8)[0] == 0, "PE TimeDateStamp set"
-        with zipfile.ZipFile(AARCH64_DIR / f"{m}.fmu") as z:
-            assert sorted(z.namelist()) == sorted(n for n in names if "/win64/" not in n)
+        with zipfile.ZipFile(archive("aarch64", m)) as z:
+            assert sorted(z.namelist()) == sorted(
+                n.replace("/linux64/", "/aarch64-linux/") for n in names if "/win64/" not in n)
             assert z.read("modelDescription.xml") == xml, "same description in both sets"
-            arm = z.read(f"binaries/linux64/{m}.so")
+            arm = z.read(f"binaries/aarch64-linux/{m}.so")
         assert struct.unpack_from("<H", arm, 18)[0] == 183, "aarch64 ELF in the aarch64 set"
 
 
