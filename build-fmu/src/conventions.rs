@@ -126,19 +126,25 @@ pub fn notes(desc: &FmuDescriptor) -> Vec<String> {
     let mut out = Vec::new();
     if v.has("F_load", Causality::Input) {
         out.push(format!(
-            "**Load force.** {} [N] is the load force d of [M1], $m x'' = A PL - b x' - d$: a \
-             positive value opposes positive motion (it pushes the rod toward negative x). \
+            "**Load force.** {} [N] enters [M1] as the load force d, $m x'' = A PL - b x' - d$: \
+             a positive value opposes positive motion (it pushes the rod toward negative x). \
              Position, velocity, acceleration and PL are positive in the same direction.",
             v.named("F_load")
         ));
     }
-    if v.vr("P1").is_some() || v.vr("PL").is_some() {
+    if v.vr("P1").is_some() {
         out.push(
             "**Pressures.** `P1`, `P2` are absolute chamber pressures in Pa (the model is valid \
              for Pr <= P <= Ps and warns outside); $PL = P1 - P2$, positive PL pushes toward \
              positive x."
                 .to_string(),
         );
+    } else if v.vr("PL").is_some() {
+        out.push(format!(
+            "**Pressures.** {} is the load pressure of [M1] in Pa; positive PL pushes toward \
+             positive x.",
+            v.named("PL")
+        ));
     }
     if v.vr("Q1").is_some() {
         out.push(format!(
@@ -186,9 +192,10 @@ pub fn notes(desc: &FmuDescriptor) -> Vec<String> {
         let Some(u) = v.start(name) else { continue };
         out.push(if u > 0.0 {
             format!(
-                "**Command range ({what}).** $|u| <= u_max$ = {} V ({}); 0 means no saturation.",
-                figure(u),
-                v.named(name)
+                "**Command range ({what}).** $|u| <= u_max$ with {} = {} V; 0 means no \
+                 saturation.",
+                v.named(name),
+                figure(u)
             )
         } else {
             format!(

@@ -8,8 +8,7 @@ use crate::describe::{fmt_real, variability_name};
 use crate::docs::{start_text, variable_rows, xml_names};
 use crate::package::{sibling_dir, FMI3_SET, PLATFORMS};
 use crate::version::FmiVersion;
-use crate::{describe_entry, Result};
-use servo_model::fmus::{FmuDescriptor, ModelEntry};
+use servo_model::fmus::FmuDescriptor;
 use std::collections::HashSet;
 use std::fmt::Write;
 use std::path::Path;
@@ -160,8 +159,9 @@ fn model_section(desc: &FmuDescriptor, s: &mut String) {
     }
 }
 
-/// The text of docs/fmus.md for the registry `models`.
-pub fn fmus_md(models: &[ModelEntry]) -> Result<String> {
+/// The text of docs/fmus.md for the described models (the registry's, in its order:
+/// [`crate::describe_entry`] of each entry of `servo_model::fmus::MODELS`).
+pub fn fmus_md(descs: &[FmuDescriptor]) -> String {
     let mut s = String::new();
     let _ = write!(
         s,
@@ -172,12 +172,10 @@ pub fn fmus_md(models: &[ModelEntry]) -> Result<String> {
          is picked by its GUID (FMI 3.0: instantiation token). Equation numbers [Mn] are those \
          of [model.md](model.md); every archive carries that specification and a page with the \
          tables below (`documentation/index.html`).\n\n",
-        n = models.len()
+        n = descs.len()
     );
     s.push_str("| modelIdentifier | what it is | default experiment |\n|---|---|---|\n");
-    let mut descs = Vec::new();
-    for m in models {
-        let d = describe_entry(m)?;
+    for d in descs {
         let de = &d.info.default_experiment;
         let _ = writeln!(
             s,
@@ -189,7 +187,6 @@ pub fn fmus_md(models: &[ModelEntry]) -> Result<String> {
             t1 = num(Some(de.stop_time)),
             dt = num(Some(de.step_size)),
         );
-        descs.push(d);
     }
     let _ = write!(
         s,
@@ -202,8 +199,8 @@ pub fn fmus_md(models: &[ModelEntry]) -> Result<String> {
         archives(),
         COUPLING
     );
-    for d in &descs {
+    for d in descs {
         model_section(d, &mut s);
     }
-    Ok(s)
+    s
 }

@@ -516,7 +516,11 @@ fn run() -> Result<()> {
     }
     if let Some(path) = &args.write_docs {
         check_registry(MODELS)?;
-        let text = build_fmu::fmus_md::fmus_md(MODELS)?;
+        let descs = MODELS
+            .iter()
+            .map(describe_entry)
+            .collect::<Result<Vec<_>>>()?;
+        let text = build_fmu::fmus_md::fmus_md(&descs);
         std::fs::write(path, text).map_err(|e| Error::io("write", path, e))?;
         println!("wrote    {}", path.display());
         return Ok(());

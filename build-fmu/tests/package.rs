@@ -771,7 +771,11 @@ fn each_fmu_describes_its_own_events() {
 fn docs_fmus_md_is_generated_from_the_tables() {
     let path = build_fmu::workspace_root().join("docs").join("fmus.md");
     let committed = std::fs::read_to_string(&path).unwrap();
-    let generated = build_fmu::fmus_md::fmus_md(servo_model::fmus::MODELS).unwrap();
+    let descs: Vec<_> = servo_model::fmus::MODELS
+        .iter()
+        .map(|e| build_fmu::describe_entry(e).unwrap())
+        .collect();
+    let generated = build_fmu::fmus_md::fmus_md(&descs);
     assert!(
         committed == generated,
         "{} is stale: run `{}`",

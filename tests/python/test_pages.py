@@ -32,8 +32,12 @@ RAW = ["**", "`", "$", "[[", "```"]
 
 @pytest.fixture(scope="session")
 def chromium():
-    path = shutil.which("chromium") or ("/usr/bin/chromium" if Path("/usr/bin/chromium").is_file()
-                                         else None)
+    given = os.environ.get("SERVO_CHROMIUM")  # a chromium elsewhere (a path that does not
+    if given is not None:                    # exist: as if chromium were absent)
+        path = given if Path(given).is_file() else None
+    else:
+        path = shutil.which("chromium") or (
+            "/usr/bin/chromium" if Path("/usr/bin/chromium").is_file() else None)
     if path is None:
         why = "chromium is not installed (Debian: apt-get install chromium)"
         if os.environ.get("CI") == "true":
@@ -184,3 +188,26 @@ def test_pages_in_chromium(chromium, fmu_path, fmu3_path, tmp_path, fmi, model):
             continue
         assert name in vrs, f"{model}: {name} is not in modelDescription.xml"
         assert int(vr) == vrs[name], f"{model}: {name} shown with vr {vr}, the XML has {vrs[name]}"
+
+
+def test_the_checks_catch_what_they_look_for(tmp_path):
+    """The checkers fail on a link out of the archive, a dangling anchor, an equation row
+    without MathML and raw markup (no chromium needed: the DOM of a hand-written page)."""
+    (tmp_path / "documentation").mkdir()
+    (tmp_path / "documentation" / "model.html").write_text("<p id='M1'></p>")
+    good = parse("<a href='#a' id='a'></a><a href='model.html#M1'></a>"
+                 "<div class='eqrow'><span>[M1]</span><math><mi>x</mi></math></div>")
+    doms = {"model.html": parse("<p id='M1'></p>")}
+    check_links(good, "index.html", tmp_path, doms)
+    check_equations(good, "index.html")
+    for bad in ["<a href='../paper.md'></a>", "<a href='#nowhere'></a>",
+                "<a href='model.html#M9'></a>", "<a href='https://example.org/'></a>",
+                "<img src='README'>"]:
+        with pytest.raises(AssertionError):
+            check_links(parse(bad), "index.html", tmp_path, doms)
+    for bad in ["<div class='eqrow'><span>[M1]</span> m x'' = A PL</div>",
+                "<div class='eqrow'><math></math></div><p>**Erratum:**</p>",
+                "<div class='eqrow'><math></math></div><p>`code`</p>",
+                "<p>no equations at all</p>"]:
+        with pytest.raises(AssertionError):
+            check_equations(parse(bad), "index.html")
