@@ -132,20 +132,66 @@ enum Tok {
     Space(usize),
 }
 
-fn lex(s: &str) -> Vec<Tok> {
-    let c: Vec<char> = s.chars().collect();
-    let mut i = 0;
-    let mut out = Vec::new();
-    let braced = |i: &mut usize| -> String {
-        // at '{': up to the matching '}'
+/// At `c[*i] == '{'`: the text up to the matching `}`, and `*i` after it.
+fn braced(c: &[char], i: &mut usize) -> String {
+    let mut depth = 0;
+    let start = *i + 1;
+    while *i < c.len() {
+        match c[*i] {
+            '{' => depth += 1,
+            '}' => {
+                depth -= 1;
+                if depth == 0 {
+                    break;
+                }
+            }
+            _ => {}
+        }
+        *i += 1;
+    }
+    let end = (*i).min(c.len());
+    *i += 1;
+    c[start..end].iter().collect()
+}
+
+/// At the start of a number: the index after it (digits, a point, an exponent).
+fn number_end(c: &[char], i: usize) -> usize {
+    let mut j = i;
+    while j < c.len() && (c[j].is_ascii_digit() || c[j] == '.') {
+        j += 1;
+    }
+    // an exponent: e or E, optional sign, digits
+    if j < c.len() && (c[j] == 'e' || c[j] == 'E') {
+        let mut k = j + 1;
+        if k < c.len() && (c[k] == '-' || c[k] == '+') {
+            k += 1;
+        }
+        if k < c.len() && c[k].is_ascii_digit() {
+            while k < c.len() && c[k].is_ascii_digit() {
+                k += 1;
+            }
+            j = k;
+        }
+    }
+    j
+}
+
+/// After a `^`: its raw argument (`{...}` without braces, `(...)` with parentheses, or a
+/// signed word), and `*i` after it.
+fn superscript(c: &[char], i: &mut usize) -> String {
+    if c.get(*i) == Some(&'{') {
+        return braced(c, i);
+    }
+    let start = *i;
+    if c.get(*i) == Some(&'(') {
         let mut depth = 0;
-        let start = *i + 1;
         while *i < c.len() {
             match c[*i] {
-                '{' => depth += 1,
-                '}' => {
+                '(' => depth += 1,
+                ')' => {
                     depth -= 1;
                     if depth == 0 {
+                        *i += 1;
                         break;
                     }
                 }
@@ -153,10 +199,21 @@ fn lex(s: &str) -> Vec<Tok> {
             }
             *i += 1;
         }
-        let end = (*i).min(c.len());
-        *i += 1;
-        c[start..end].iter().collect()
-    };
+    } else {
+        if c.get(*i) == Some(&'-') {
+            *i += 1;
+        }
+        while *i < c.len() && (c[*i].is_ascii_alphanumeric() || c[*i] == '.') {
+            *i += 1;
+        }
+    }
+    c[start..*i].iter().collect()
+}
+
+fn lex(s: &str) -> Vec<Tok> {
+    let c: Vec<char> = s.chars().collect();
+    let mut i = 0;
+    let mut out = Vec::new();
     while i < c.len() {
         let ch = c[i];
         if ch == ' ' {
@@ -173,29 +230,13 @@ fn lex(s: &str) -> Vec<Tok> {
         } else if ch.is_ascii_digit()
             || (ch == '.' && c.get(i + 1).is_some_and(|d| d.is_ascii_digit()))
         {
-            let mut j = i;
-            while j < c.len() && (c[j].is_ascii_digit() || c[j] == '.') {
-                j += 1;
-            }
-            // an exponent: e or E, optional sign, digits
-            if j < c.len() && (c[j] == 'e' || c[j] == 'E') {
-                let mut k = j + 1;
-                if k < c.len() && (c[k] == '-' || c[k] == '+') {
-                    k += 1;
-                }
-                if k < c.len() && c[k].is_ascii_digit() {
-                    while k < c.len() && c[k].is_ascii_digit() {
-                        k += 1;
-                    }
-                    j = k;
-                }
-            }
+            let j = number_end(&c, i);
             out.push(Tok::Num(c[i..j].iter().collect()));
             i = j;
         } else if ch == '_' {
             i += 1;
             if c.get(i) == Some(&'{') {
-                out.push(Tok::Sub(braced(&mut i)));
+                out.push(Tok::Sub(braced(&c, &mut i)));
             } else {
                 let n = c[i..]
                     .iter()
@@ -206,36 +247,7 @@ fn lex(s: &str) -> Vec<Tok> {
             }
         } else if ch == '^' {
             i += 1;
-            if c.get(i) == Some(&'{') {
-                out.push(Tok::Sup(braced(&mut i)));
-            } else if c.get(i) == Some(&'(') {
-                let mut depth = 0;
-                let start = i;
-                while i < c.len() {
-                    match c[i] {
-                        '(' => depth += 1,
-                        ')' => {
-                            depth -= 1;
-                            if depth == 0 {
-                                i += 1;
-                                break;
-                            }
-                        }
-                        _ => {}
-                    }
-                    i += 1;
-                }
-                out.push(Tok::Sup(c[start..i].iter().collect()));
-            } else {
-                let start = i;
-                if c.get(i) == Some(&'-') {
-                    i += 1;
-                }
-                while i < c.len() && (c[i].is_ascii_alphanumeric() || c[i] == '.') {
-                    i += 1;
-                }
-                out.push(Tok::Sup(c[start..i].iter().collect()));
-            }
+            out.push(Tok::Sup(superscript(&c, &mut i)));
         } else if ch == '\'' {
             let n = c[i..].iter().take_while(|&&x| x == '\'').count();
             out.push(Tok::Primes(n));
