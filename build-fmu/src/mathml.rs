@@ -85,26 +85,29 @@ fn mn(s: &str) -> String {
     format!("<mn>{}</mn>", esc(s))
 }
 
-/// A subscript's text: digits as numbers, letters as identifiers, in one row.
+/// A subscript's text in one row: digits as numbers, a run of three or more letters as one
+/// (upright) word (`u_max`, `w_amp`), shorter runs as single letters (`k_ai`, `W3j`).
 fn sub_row(s: &str) -> String {
     let mut o = String::from("<mrow>");
-    let mut digits = String::new();
-    for c in s.chars() {
-        if c.is_ascii_digit() {
-            digits.push(c);
-            continue;
+    let chars: Vec<char> = s.chars().collect();
+    let mut i = 0;
+    while i < chars.len() {
+        let digit = chars[i].is_ascii_digit();
+        let n = chars[i..]
+            .iter()
+            .take_while(|c| c.is_ascii_digit() == digit)
+            .count();
+        let run: String = chars[i..i + n].iter().collect();
+        if digit {
+            o.push_str(&mn(&run));
+        } else if n >= 3 {
+            o.push_str(&mi(&run));
+        } else {
+            for c in run.chars() {
+                o.push_str(&mi(&c.to_string()));
+            }
         }
-        if !digits.is_empty() {
-            o.push_str(&mn(&digits));
-            digits.clear();
-        }
-        match greek(&c.to_string()) {
-            Some(g) => o.push_str(&mi(&g.to_string())),
-            None => o.push_str(&mi(&c.to_string())),
-        }
-    }
-    if !digits.is_empty() {
-        o.push_str(&mn(&digits));
+        i += n;
     }
     o.push_str("</mrow>");
     o
