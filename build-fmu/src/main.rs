@@ -453,7 +453,7 @@ fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
     }
     let assets = assets_dir();
     let chosen: Vec<_> = libs.iter().map(|(p, _)| *p).collect();
-    // FMI 2.0: one archive set per binaries/linux64 (x86_64 with win64, aarch64 apart);
+    // FMI 2.0: the x86_64 set (linux64 with win64) and the aarch64 set apart (Platform::set);
     // FMI 3.0: every platform under its tuple in one archive, in <out>3
     let mut sets: Vec<(FmiVersion, PathBuf, Vec<&Platform>)> = archive_sets(&chosen)
         .into_iter()

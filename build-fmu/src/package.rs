@@ -232,8 +232,8 @@ pub struct FmuContents<'a> {
     pub model_identifier: &'a str,
     /// Text of `modelDescription.xml`.
     pub model_description_xml: &'a str,
-    /// The files of `documentation/` (name below it, bytes), in archive order;
-    /// `index.html` first (FMI 2.0 section 2.3, FMI 3.0 section 2.5.1: the entry point).
+    /// The files of `documentation/` (name below it, bytes), in archive order; one of them
+    /// is `index.html`, the entry point (FMI 2.0 section 2.3, FMI 3.0 section 2.5.1.1).
     pub documentation: &'a [(String, Vec<u8>)],
     /// The compiled libraries, each copied to `binaries/<folder>/<modelIdentifier>.<ext>`
     /// of its platform ([`Platform::binaries_folder`]); packed in table order, one per
