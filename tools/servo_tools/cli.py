@@ -1,26 +1,10 @@
-"""What the console commands share: where the checkout is (for their default paths), and
-the system arguments of servo-ssp and servo-osp (`--fmu-dir`, `--load`, `--set
-inst.var=value ...`)."""
+"""What the console commands share: the system arguments of servo-ssp and servo-osp
+(`--fmu-dir`, `--load`, `--set inst.var=value ...`), the parsing of `inst.var=value`
+overrides, and the problem report. Where the checkout is comes from `system` (re-exported
+here for the commands)."""
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
-
-def project_root(start: str | os.PathLike | None = None) -> Path:
-    """The servo-fmu checkout that contains `start` (default: the current directory): the
-    nearest ancestor holding Cargo.toml and build-fmu/. Without one, `start` itself, so the
-    defaults below become paths relative to where the command runs."""
-    here = Path(start or os.getcwd()).resolve()
-    for d in (here, *here.parents):
-        if (d / "Cargo.toml").is_file() and (d / "build-fmu").is_dir():
-            return d
-    return here
-
-
-def default_fmu_dir() -> Path:
-    """Where build-fmu writes the FMUs: <checkout>/target/fmu."""
-    return project_root() / "target" / "fmu"
+from .system import default_fmu_dir, project_root, servo_system  # noqa: F401  (re-exported)
 
 
 def parse_value(text: str):
@@ -58,8 +42,6 @@ def add_system_arguments(ap) -> None:
 def system_from_arguments(ap, a):
     """(fmus, connections, overrides) of servo_tools.cosim.servo_system from the parsed
     arguments; a malformed override is a usage error."""
-    from .cosim import servo_system
-
     try:
         overrides = parse_sets(a.set)
     except ValueError as e:

@@ -30,89 +30,16 @@ from __future__ import annotations
 
 import argparse
 import os
-from dataclasses import dataclass, field
+import textwrap
 from pathlib import Path
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmpy import read_model_description
 
-# plant outputs -> controller inputs, controller u -> plant u (design/fmus.md)
-SERVO_CONNECTIONS = [
-    ("plant", "x", "controller", "x_meas"),
-    ("plant", "v", "controller", "v_meas"),
-    ("plant", "a", "controller", "a_meas"),
-    ("plant", "PL", "controller", "PL_meas"),
-    ("controller", "u", "plant", "u"),
-]
-# a load model between the rod motion and the plant's external force input
-LOAD_CONNECTIONS = [
-    ("plant", "x", "load", "x"),
-    ("plant", "v", "load", "v"),
-    ("load", "F_load", "plant", "F_load"),
-]
-# what the tests and figures watch on the controller
-MONITORS = [("controller", n) for n in
-            ("u", "z1", "z2", "z3", "ka1", "ka2", "ka3", "x_meas", "constraints_ok")]
-
-
-def servo_system(fmu_dir, load_fmu=None):
-    """The plant + controller system (+ the load when its FMU is given)."""
-    fmu_dir = Path(fmu_dir)
-    fmus = {"plant": str(fmu_dir / "HydraulicServo.fmu"),
-            "controller": str(fmu_dir / "TvblfController.fmu")}
-    conns = list(SERVO_CONNECTIONS)
-    if load_fmu is not None:
-        fmus["load"] = str(load_fmu)
-        conns += LOAD_CONNECTIONS
-    return fmus, conns
-
-
-@dataclass
-class Variable:
-    vr: int
-    type: str  # Real, Integer, Boolean, String
-    causality: str
-
-
-_MD_CACHE: dict = {}
-
-
-def variables(fmu_path) -> dict[str, Variable]:
-    """name -> Variable of an FMU (cached per path)."""
-    key = os.fspath(fmu_path)
-    if key not in _MD_CACHE:
-        md = read_model_description(key)
-        _MD_CACHE[key] = {v.name: Variable(v.valueReference, v.type, v.causality)
-                          for v in md.modelVariables}
-    return _MD_CACHE[key]
-
-
-@dataclass
-class Result:
-    """Samples after each step (t = h, 2h, ..., n h). ``values[(inst, var)]`` is an array;
-    for ``run_python`` ``post`` holds the values read after the connection transfer."""
-    time: np.ndarray
-    values: dict
-    post: dict = field(default_factory=dict)
-    log: str = ""
-
-    def __getitem__(self, key):
-        return self.values[key]
-
-
-def _check_names(fmus, connections, record, start_values):
-    for src, sv, dst, dv in connections:
-        for inst, name in ((src, sv), (dst, dv)):
-            if name not in variables(fmus[inst]):
-                raise KeyError(f"{inst} ({fmus[inst]}) has no variable {name!r}")
-    for inst, name in record:
-        if name not in variables(fmus[inst]):
-            raise KeyError(f"{inst} has no variable {name!r}")
-    for inst, vals in (start_values or {}).items():
-        for name in vals:
-            if name not in variables(fmus[inst]):
-                raise KeyError(f"{inst} has no variable {name!r}")
+from .python_master import run_python
+from .system import (LOAD_CONNECTIONS, MONITORS, SERVO_CONNECTIONS,  # noqa: F401  (re-exported)
+                     FunctionLoad, Result, Variable, check_names, default_fmu_dir,
+                     servo_system, variables)
 
 
 # ---------------------------------------------------------------------------------------
@@ -127,7 +54,7 @@ def run_libcosim(fmus, connections, h, n, record, start_values=None, log_level="
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
 
-    _check_names(fmus, connections, record, start_values)
+    check_names(fmus, connections, record, start_values)
     log_output_level(getattr(CosimLogLevel, log_level))
     h_ns = int(round(h * 1e9))
     if abs(h_ns * 1e-9 - h) > 1e-15:
@@ -235,7 +162,7 @@ def run_ecos(fmus, connections, h, n, record, start_values=None, log_level="warn
     each step."""
     from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
 
-    _check_names(fmus, connections, record, start_values)
+    check_names(fmus, connections, record, start_values)
     EcosLib.set_log_level(log_level)
     ss = EcosSimulationStructure()
     for inst, p in fmus.items():
@@ -256,142 +183,6 @@ def run_ecos(fmus, connections, h, n, record, start_values=None, log_level="warn
         pset = "start"
     with EcosSimulation(structure=ss, step_size=h) as sim:
         return _ecos_steps(sim, pset, fmus, n, record)
-
-
-# ---------------------------------------------------------------------------------------
-# the Python reference master
-
-class _Slave:
-    def __init__(self, inst, path):
-        md = read_model_description(os.fspath(path))
-        self.path = os.fspath(path)
-        self.dir = extract(self.path)
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=inst)
-        self.vars = variables(path)
-        self.can_interpolate = bool(md.coSimulation.canInterpolateInputs)
-        self.max_output_order = int(md.coSimulation.maxOutputDerivativeOrder or 0)
-
-    def output_derivative(self, name):
-        return self.fmu.getRealOutputDerivatives([self.vars[name].vr], [1])[0]
-
-    def set_derivative(self, name, value):
-        self.fmu.setRealInputDerivatives([self.vars[name].vr], [1], [value])
-
-    def get(self, name):
-        var = self.vars[name]
-        return {"Real": self.fmu.getReal, "Integer": self.fmu.getInteger,
-                "Boolean": self.fmu.getBoolean}[var.type]([var.vr])[0]
-
-    def set(self, name, value):
-        var = self.vars[name]
-        {"Real": self.fmu.setReal, "Integer": self.fmu.setInteger,
-         "Boolean": self.fmu.setBoolean}[var.type]([var.vr], [value])
-
-
-def run_python(fmus, connections, h, n, record, start_values=None, scheme="jacobi",
-               order=None, derivatives=None):
-    """The same system under a master written here over FMU2Slave.
-
-    ``scheme="jacobi"`` repeats the call sequence of libcosim's fixed-step algorithm:
-    initialization mode, one transfer of every connection, exit; then per step: DoStep on
-    every component, read every connected output, write the connected inputs. ``Result``
-    holds the recorded variables read before the transfer (libcosim's view) and, in
-    ``post``, after it (ecos's view).
-
-    ``scheme="gauss-seidel"``: per step, for each component in ``order`` (default: as
-    listed), its connected inputs are set from the current outputs, then all components
-    step. With the direct-feedthrough components first (the controller, the load) and the
-    plant last, the plant applies u(t_k) computed from x(t_k): no lag.
-
-    ``derivatives`` (Real connections into an FMU with ``canInterpolateInputs="true"``;
-    after every transfer, first order):
-
-    * ``None``: none (the inputs are held over the step);
-    * ``"backward"``: (value now - value at the previous transfer)/h, the slope of the
-      samples the master has - what ``fmpy.simulate_fmu(set_input_derivatives=True)`` sets
-      from an input table, here from the loop's own past (0 at the first transfer);
-    * ``"output"``: the source output's exact derivative (``fmi2GetRealOutputDerivatives``,
-      where the source declares ``maxOutputDerivativeOrder`` >= 1), the way OMSimulator
-      extrapolates inputs; connections whose source has none stay held.
-    """
-    if derivatives not in (None, "backward", "output"):
-        raise ValueError(f"derivatives = {derivatives!r}: None, 'backward' or 'output'")
-    _check_names(fmus, connections, record, start_values)
-    slaves = {inst: _Slave(inst, p) for inst, p in fmus.items()}
-    try:
-        for inst, s in slaves.items():
-            s.fmu.instantiate()
-            for name, value in (start_values or {}).get(inst, {}).items():
-                s.set(name, value)
-            s.fmu.setupExperiment(startTime=0.0)
-            s.fmu.enterInitializationMode()
-
-        previous = {}
-        initializing = [True]
-
-        def rate(src, sv, dst, dv, value):
-            """The derivative to hand to dst's input dv, or None (held)."""
-            if derivatives is None or not slaves[dst].can_interpolate \
-                    or slaves[dst].vars[dv].type != "Real":
-                return None
-            if derivatives == "output":
-                # fmi2GetRealOutputDerivatives is not a call of initialization mode
-                if slaves[src].max_output_order < 1 or initializing[0]:
-                    return None
-                return slaves[src].output_derivative(sv)
-            key = (dst, dv)
-            last = previous.get(key)
-            previous[key] = value
-            return 0.0 if last is None else (value - last) / h
-
-        def deliver(conns, got):
-            rates = [rate(*c, v) for c, v in zip(conns, got)]
-            for (_, _, dst, dv), value in zip(conns, got):
-                slaves[dst].set(dv, value)
-            # after every fmi2SetReal: it ends the derivatives of its input
-            for (_, _, dst, dv), d in zip(conns, rates):
-                if d is not None:
-                    slaves[dst].set_derivative(dv, d)
-
-        def transfer_all():
-            got = [slaves[src].get(sv) for src, sv, _, _ in connections]
-            deliver(connections, got)
-
-        def feed(dst_inst):
-            conns = [c for c in connections if c[2] == dst_inst]
-            deliver(conns, [slaves[src].get(sv) for src, sv, _, _ in conns])
-
-        transfer_all()
-        initializing[0] = False
-        for s in slaves.values():
-            s.fmu.exitInitializationMode()
-        t = np.empty(n)
-        pre = {key: np.empty(n) for key in record}
-        post = {key: np.empty(n) for key in record}
-        for k in range(n):
-            tk = k * h
-            if scheme == "gauss-seidel":
-                for inst in order or slaves:
-                    feed(inst)
-            for s in slaves.values():
-                s.fmu.doStep(tk, h)
-            t[k] = (k + 1) * h
-            for key in record:
-                pre[key][k] = slaves[key[0]].get(key[1])
-            if scheme == "jacobi":
-                transfer_all()
-            for key in record:
-                post[key][k] = slaves[key[0]].get(key[1])
-        for s in slaves.values():
-            s.fmu.terminate()
-        return Result(t, pre, post)
-    finally:
-        for s in slaves.values():
-            try:
-                s.fmu.freeInstance()
-            except Exception:  # noqa: BLE001 - already freed or never instantiated
-                pass
 
 
 def constraint_report(res: Result, post=False):
@@ -439,26 +230,237 @@ def split_pair_table(fmu_dir, derivatives, steps=(1e-3, 2e-3, 5e-3, 6e-3, 6.5e-3
     return rows
 
 
-def main(argv=None) -> int:
-    """servo-cosim: a quick look, plant + controller under libcosim and ecos."""
-    from .cli import default_fmu_dir
+# ---------------------------------------------------------------------------------------
+# the split pair with a load given as a Python function
 
-    ap = argparse.ArgumentParser(description="plant + controller co-simulated by libcosim and ecos "
-                                             "(1 s at h = 1e-4 s): the constraint margins")
+HOOK_RECORD = [("plant", "x"), ("plant", "v"), ("load", "F_load"), ("controller", "u"),
+               ("controller", "z1"), ("controller", "z2"), ("controller", "z3"),
+               ("controller", "ka1"), ("controller", "ka2"), ("controller", "ka3"),
+               ("controller", "barrier_usage"), ("controller", "constraints_ok")]
+MASTERS = {"jacobi": "Jacobi", "gauss-seidel": "Gauss-Seidel"}
+
+
+def capacity(fmu_dir=None, start_values=None):
+    """The actuator's capacity from HydraulicServo's parameters (with the overrides of
+    ``start_values["plant"]``): {"A": piston area [m2], "Ps": supply pressure [Pa],
+    "force": A (Ps - Pr), the largest force the cylinder can hold against a load [N],
+    "u_max": the valve's command limit [V] (0: none)}."""
+    path = Path(fmu_dir or default_fmu_dir()) / "HydraulicServo.fmu"
+    md = read_model_description(os.fspath(path))
+    p = {v.name: float(v.start) for v in md.modelVariables
+         if v.causality == "parameter" and v.type == "Real"}
+    p.update({k: float(v) for k, v in (start_values or {}).get("plant", {}).items()
+              if k in p})
+    return {"A": p["cylinder.A"], "Ps": p["supply.Ps"],
+            "force": p["cylinder.A"] * (p["supply.Ps"] - p["supply.Pr"]),
+            "u_max": p["valve.u_max"]}
+
+
+def run_load_hook(F_load, h=1e-3, t_end=5.0, master="jacobi", fmu_dir=None,
+                  start_values=None, record=None, progress=True, echo=False):
+    """HydraulicServo + TvblfController (their defaults: the split preset, docs/model.md
+    4.3) with the load F_load(t, x, v) [N] (a Python function; see `FunctionLoad` for its
+    sign and timing) under the Python master at communication step h [s] over 0..t_end,
+    ``master`` "jacobi" (libcosim's call sequence) or "gauss-seidel" (load, controller,
+    plant: no lag). ``start_values``: {"plant"|"controller": {variable: value}}.
+
+    Returns the `Result` of `run_python` (``record`` defaults to `HOOK_RECORD`: x, v,
+    F_load, u, z_i, k_ai, barrier_usage, constraints_ok), ending where an FMU stopped the
+    run: then ``stopped_at`` is the time and ``reason`` what the FMU said (the run never
+    raises for a failed step). ``progress``: a tqdm bar over the steps. ``echo``: print
+    the FMUs' log messages as they come (they are kept in ``messages`` either way)."""
+    if master not in MASTERS:
+        raise ValueError(f"master = {master!r}: one of {sorted(MASTERS)}")
+    if not (h > 0 and t_end >= h):
+        raise ValueError(f"need h > 0 and t_end >= h (h = {h}, t_end = {t_end})")
+    load = F_load if isinstance(F_load, FunctionLoad) else FunctionLoad(F_load)
+    fmus, conns = servo_system(fmu_dir or default_fmu_dir(), load)
+    n = int(round(t_end / h))
+    order = ["load", "controller", "plant"] if master == "gauss-seidel" else None
+    res = run_python(fmus, conns, h, n, record or HOOK_RECORD, start_values=start_values,
+                     scheme=master, order=order, progress=progress, echo=echo,
+                     on_stop="return")
+    res.log = (f"split pair + {load.name} under {MASTERS[master]} at h = {h:g} s over "
+               f"0..{t_end:g} s")
+    return res
+
+
+def saturated_since(res: Result, u_max):
+    """The time from which the valve command u stayed at its limit +-u_max to the end of
+    the run (None: not saturated at the end, or no limit)."""
+    u = res.values.get(("controller", "u"))
+    if u is None or not len(u) or not u_max > 0:
+        return None
+    at = np.abs(u) >= u_max * (1.0 - 1e-9)
+    if not at[-1]:
+        return None
+    first = len(at) - int(np.argmin(at[::-1])) if not np.all(at) else 0
+    return float(res.time[first])
+
+
+def describe_run(res: Result, fmu_dir=None, start_values=None) -> str:
+    """Labelled lines about a run of `run_load_hook`: where it ended and why, the force
+    and command it reached against the actuator's capacity (HydraulicServo's A (Ps - Pr)
+    and u_max), and since when the command sat at its limit."""
+    lines = [res.log or "run"]
+    end = float(res.time[-1]) if len(res.time) else 0.0
+    if res.completed:
+        lines.append(f"completed: t = {end:g} s")
+    else:
+        lines.append(f"stopped by an FMU in the step from t = {res.stopped_at:g} s "
+                     f"(the result holds 0..{end:g} s)")
+        lines.append(f"reason: {res.reason}")
+    vals = res.values
+    for key, label, unit, f in ((("load", "F_load"), "max |F_load|", "N", 1.0),
+                                (("controller", "u"), "max |u|", "V", 1.0),
+                                (("plant", "x"), "max |x|", "mm", 1e3)):
+        if key in vals and len(vals[key]):
+            lines.append(f"{label} = {f * float(np.max(np.abs(vals[key]))):.6g} {unit}")
+    cap = capacity(fmu_dir, start_values)
+    lines.append(f"actuator capacity A (Ps - Pr) = {cap['force']:.6g} N, "
+                 f"command limit u_max = {cap['u_max']:g} V")
+    since = saturated_since(res, cap["u_max"])
+    if since is not None:
+        f_end = abs(float(vals[("load", "F_load")][-1])) if ("load", "F_load") in vals else 0.0
+        lines.append(f"valve saturated: |u| = u_max from t = {since:g} s to the end; "
+                     f"|F_load| = {f_end:.6g} N at the end"
+                     + (" exceeds the capacity" if f_end > cap["force"] else ""))
+    return "\n".join(lines)
+
+
+def plot_load_run(res: Result, path, fmu_dir=None, start_values=None, title=None):
+    """Four panels over time of a `run_load_hook` result: the rod position x [mm]; the
+    load force F_load [N] against the cylinder's capacity +-A (Ps - Pr); the valve command
+    u [V] against +-u_max; the barrier usage max_i |z_i|/k_ai (1 = a barrier). A stopped
+    run is marked where it stopped, with the FMU's reason (first line). Returns path."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cap = capacity(fmu_dir, start_values)
+    t = res.time
+    v = res.values
+    fig, axes = plt.subplots(4, 1, figsize=(8, 8.5), sharex=True)
+    axes[0].plot(t, 1e3 * v[("plant", "x")], "C0-", lw=1.0)
+    axes[0].set_ylabel("rod position $x$ [mm]")
+    axes[1].plot(t, v[("load", "F_load")], "C1-", lw=1.0, label="$F_{load}$")
+    for sign in (1, -1):
+        axes[1].axhline(sign * cap["force"], color="r", ls=":", lw=1.0,
+                        label=r"$\pm A (P_s - P_r)$" if sign > 0 else None)
+    axes[1].set_ylabel("load force $F_{load}$ [N]")
+    axes[1].legend(loc="upper left", fontsize=8)
+    axes[2].plot(t, v[("controller", "u")], "C2-", lw=1.0, label="$u$")
+    if cap["u_max"] > 0:
+        for sign in (1, -1):
+            axes[2].axhline(sign * cap["u_max"], color="r", ls=":", lw=1.0,
+                            label=r"$\pm u_{max}$" if sign > 0 else None)
+    axes[2].set_ylabel("valve command $u$ [V]")
+    axes[2].legend(loc="upper left", fontsize=8)
+    axes[3].plot(t, v[("controller", "barrier_usage")], "C3-", lw=1.0)
+    axes[3].axhline(1.0, color="r", ls=":", lw=1.0)
+    axes[3].set_ylabel(r"$\max_i |z_i|/k_{ai}$ [-]")
+    axes[3].set_xlabel("time $t$ [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        if not res.completed:
+            ax.axvline(res.stopped_at, color="k", lw=0.8, ls="--")
+    head = title or res.log or "split pair with a Python load"
+    if res.completed:
+        sub = f"completed to t = {float(t[-1]):g} s"
+    else:
+        sub = f"stopped in the step from t = {res.stopped_at:g} s: {short_reason(res.reason)}"
+    fig.suptitle(textwrap.fill(head, 100) + "\n" + textwrap.fill(sub, 100), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def short_reason(reason: str) -> str:
+    """The gist of an FMU's stop message for a figure title: its first line without the
+    function/step prefix, up to the first parenthesis."""
+    first = reason.splitlines()[0] if reason else "(no message)"
+    if "stopped: " in first:
+        first = first.split("stopped: ", 1)[1]
+    return first.split(" (", 1)[0]
+
+
+def load_function(expression: str):
+    """F_load(t, x, v) from an expression in t, x, v (numpy as np), e.g. "1e5*x"."""
+    code = compile(expression, "<F_load>", "eval")
+    names = set(code.co_names) - {"np", "t", "x", "v"}
+    if names:
+        raise ValueError(f"F_load expression {expression!r}: unknown names {sorted(names)} "
+                         "(use t, x, v and np)")
+
+    def f(t, x, v):
+        return eval(code, {"__builtins__": {}, "np": np}, {"t": t, "x": x, "v": v})
+
+    f.__name__ = f"F_load = {expression}"
+    return f
+
+
+def _quick_look(fmu_dir, verbose):
+    """servo-cosim without options: 1 s of the split pair at 1e-4 s under libcosim and ecos,
+    labelled."""
+    f, c = servo_system(fmu_dir)
+    runs = (("libcosim", lambda: run_libcosim(f, c, 1e-4, 10000, MONITORS,
+                                              log_level="INFO" if verbose else "WARNING")),
+            ("ecos", lambda: run_ecos(f, c, 1e-4, 10000, MONITORS,
+                                      log_level="info" if verbose else "warn")))
+    units = ("mm", "mm/s", "mm/s^2")
+    for name, run in runs:
+        r = run()
+        margins, ok = constraint_report(r)
+        print(f"{name}: HydraulicServo + TvblfController, h = 1e-4 s, t_end = "
+              f"{float(r.time[-1]):g} s")
+        for i, (m, u) in enumerate(zip(margins, units), start=1):
+            print(f"  min over t of k_a{i} - |z{i}| = {1e3 * m:.6g} {u}")
+        print(f"  constraints_ok throughout: {'yes' if ok else 'no'}", flush=True)
+
+
+def main(argv=None) -> int:
+    """servo-cosim: a quick look, plant + controller under libcosim and ecos; the README's
+    step table; or the split pair with a load given as an expression."""
+    ap = argparse.ArgumentParser(
+        description="plant + controller co-simulated by libcosim and ecos (1 s at h = 1e-4 s): "
+                    "the constraint margins; or, with --derivatives, the split pair's step "
+                    "table; or, with --load, the split pair with a Python load F_load(t, x, v)")
     ap.add_argument("fmu_dir", nargs="?", default=str(default_fmu_dir()))
     ap.add_argument("--derivatives", choices=["none", "backward", "output"],
                     help="instead: the split pair over 0..50 s under the Python Jacobi "
                          "master at 1 ... 10 ms with these input derivatives (README table)")
-    ap.add_argument("--scheme", choices=["jacobi", "gauss-seidel"], default="jacobi")
+    ap.add_argument("--scheme", choices=list(MASTERS), default="jacobi",
+                    help="the Python master's coupling (--derivatives, --load)")
+    ap.add_argument("--load", metavar="EXPR",
+                    help="instead: the split pair with the load F_load = EXPR [N] in t [s], "
+                         "x [m], v [m/s] (e.g. '1e5*x', a 1e5 N/m spring)")
+    ap.add_argument("--step", type=float, default=1e-3, help="communication step for --load [s]")
+    ap.add_argument("--stop-time", type=float, default=5.0, help="end time for --load [s]")
+    ap.add_argument("--plot", help="with --load: write the run's figure here (PNG)")
+    ap.add_argument("--verbose", action="store_true",
+                    help="libcosim and ecos at info level, the FMUs' messages as they come "
+                         "(default: warnings only)")
     a = ap.parse_args(argv)
+    if a.load:
+        try:
+            f = load_function(a.load)
+        except (SyntaxError, ValueError) as e:
+            ap.error(str(e))
+        res = run_load_hook(f, a.step, a.stop_time, a.scheme, a.fmu_dir, echo=a.verbose)
+        print(describe_run(res, a.fmu_dir))
+        if a.plot:
+            print(f"wrote {plot_load_run(res, a.plot, a.fmu_dir)}")
+        return 0 if res.completed else 3
     if a.derivatives:
         d = None if a.derivatives == "none" else a.derivatives
+        print(f"split pair, Python {MASTERS[a.scheme]} master, input derivatives: "
+              f"{a.derivatives}, 0..50 s", flush=True)
         for h, kept, t_stop, rms, why in split_pair_table(a.fmu_dir, d, scheme=a.scheme):
-            print(f"h = {h:g} s: {'kept' if kept else 'crossed'} t = {t_stop:g} s, "
-                  f"RMS z1 40..50 s = {rms:.4f} mm {why[:120]}", flush=True)
+            end = "kept every constraint to" if kept else "crossed a barrier at"
+            rms_text = f"RMS z1 over 40..50 s = {rms:.4f} mm" if kept else "RMS z1: -"
+            print(f"  h = {h:g} s: {end} t = {t_stop:g} s, {rms_text}"
+                  + (f" ({why.splitlines()[0][:120]})" if why else ""), flush=True)
         return 0
-    f, c = servo_system(a.fmu_dir)
-    for run in (run_libcosim, run_ecos):
-        r = run(f, c, 1e-4, 10000, MONITORS)
-        print(run.__name__, "t_end", r.time[-1], "margins", constraint_report(r))
+    _quick_look(a.fmu_dir, a.verbose)
     return 0

@@ -12,7 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Polygon, Rectangle  # noqa: E402
 
-from .cli import project_root  # noqa: E402
+from .system import project_root  # noqa: E402
 from .models import MODELS  # noqa: E402
 
 STEEL, OIL, DARK, ACCENT, CTRL = "#9aa5b1", "#e0a32e", "#2b3440", "#c0392b", "#2e86c1"

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .cli import default_fmu_dir, project_root
+from .system import default_fmu_dir, project_root
 
 OUTPUTS = ["yd", "x1", "x2", "x3", "z1", "z2", "z3", "ka1", "ka2", "ka3", "kb1", "kb2", "kb3",
            "u", "W1", "W2", "W3", "PL"]

@@ -1,6 +1,6 @@
 """SSP 1.0 packages of the servo system, generated from the FMUs' modelDescription.xml.
 
-    servo-ssp OUT.ssp [--fmu-dir target/fmu] [--load RodLoad.fmu]
+    servo-ssp OUT.ssp [--fmu-dir target/fmu] [--load RodLoad.fmu] [--preset NAME]
                   [--set inst.var=value ...]
 
 The archive holds
@@ -9,7 +9,8 @@ The archive holds
                         definitions, and a default experiment;
   resources/<Model>.fmu the FMUs;
   resources/<inst>.ssv  one parameter set per component: every parameter of the FMU with its
-                        start value from modelDescription.xml, plus the overrides given;
+                        start value from modelDescription.xml (or, with --preset, the
+                        preset's value: servo_tools.presets), plus the overrides given;
                         bound to the component with ssd:ParameterBindings. All sets are
                         named PARAMETER_SET ("initial"): ecos applies SSV bindings only for
                         the set named at init, libcosim applies every binding.
@@ -31,30 +32,16 @@ from pathlib import Path
 from fmpy import read_model_description
 from lxml import etree
 
+from . import presets as preset_sets
 from .cli import add_system_arguments, report_problems, system_from_arguments
+from .ssv import NS, read_ssv_tree, unit_element, xml_bytes
+from .ssv import build_ssv as _build_ssv
+from .ssv import q as _q
 
-NS = {
-    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
-}
 FMU_TYPE = "application/x-fmu-sharedlibrary"
-BASE_UNITS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
 # every component's SSV carries this set name: ecos applies SSV bindings only for the set
 # named at init (EcosSimulation.init(parameter_set=PARAMETER_SET)); libcosim applies them all
 PARAMETER_SET = "initial"
-
-
-def _q(prefix, tag):
-    return f"{{{NS[prefix]}}}{tag}"
-
-
-def _fmt(value, typ):
-    if typ == "Boolean":
-        return "true" if value in (True, 1, "true", "1") else "false"
-    if typ == "Integer":
-        return str(int(value))
-    return repr(float(value))
 
 
 def _connectors(md):
@@ -71,10 +58,15 @@ def _parameters(md):
             if v.causality == "parameter" and v.start is not None]
 
 
-def build_ssd(fmus: dict, connections, overrides=None, stop_time=5.0, name="servo"):
+def build_ssd(fmus: dict, connections, overrides=None, stop_time=5.0, name="servo",
+              base=None):
     """The SystemStructure.ssd tree and the per-component SSV trees.
-    fmus: {instance: fmu_path}; overrides: {instance: {parameter: value}}."""
-    overrides = overrides or {}
+    fmus: {instance: fmu_path}; overrides: {instance: {parameter: value}}; base: {instance:
+    {parameter: value}} that replace the start values before the overrides (a preset)."""
+    merged = {inst: dict(vals) for inst, vals in (base or {}).items()}
+    for inst, vals in (overrides or {}).items():
+        merged.setdefault(inst, {}).update(vals)
+    overrides = merged
     mds = {inst: read_model_description(os.fspath(p)) for inst, p in fmus.items()}
     # units: the FMU's own, else the connected partner's
     unit_of = {}
@@ -128,55 +120,33 @@ def build_ssd(fmus: dict, connections, overrides=None, stop_time=5.0, name="serv
     if used_units:
         units = etree.SubElement(root, _q("ssd", "Units"))
         for uname in sorted(used_units):
-            u = unit_defs[uname]
-            ue = etree.SubElement(units, _q("ssc", "Unit"), name=uname)
-            bu = u.baseUnit
-            attrs = {}
-            if bu is not None:
-                for b in BASE_UNITS:
-                    e = getattr(bu, b, 0)
-                    if e:
-                        attrs[b] = str(int(e))
-                if getattr(bu, "factor", 1.0) != 1.0:
-                    attrs["factor"] = repr(float(bu.factor))
-                if getattr(bu, "offset", 0.0) != 0.0:
-                    attrs["offset"] = repr(float(bu.offset))
-            etree.SubElement(ue, _q("ssc", "BaseUnit"), **attrs)
+            unit_element(units, uname, unit_defs[uname])
     etree.SubElement(root, _q("ssd", "DefaultExperiment"), startTime="0",
                      stopTime=repr(float(stop_time)))
     return root, ssvs
 
 
 def build_ssv(inst, params, overrides, md):
-    units = {v.name: v.unit for v in md.modelVariables}
-    root = etree.Element(_q("ssv", "ParameterSet"), nsmap={"ssv": NS["ssv"], "ssc": NS["ssc"]},
-                         version="1.0", name=PARAMETER_SET)
-    ps = etree.SubElement(root, _q("ssv", "Parameters"))
+    """The component's SSV tree: every parameter (name, type, start) at its start value
+    unless overridden, as the set PARAMETER_SET."""
+    values = []
     for pname, typ, start in params:
-        value = overrides.get(pname, start)
-        if typ == "Boolean" and isinstance(value, str):
-            value = value.lower() == "true"
-        p = etree.SubElement(ps, _q("ssv", "Parameter"), name=pname)
-        attrs = {"value": _fmt(value, typ)}
-        if typ == "Real" and units.get(pname):
-            attrs["unit"] = units[pname]
-        etree.SubElement(p, _q("ssv", typ), **attrs)
-    return root
+        values.append((pname, typ, overrides.get(pname, start)))
+    return _build_ssv(values, md, PARAMETER_SET)
 
 
-def _xml_bytes(tree):
-    return etree.tostring(tree, xml_declaration=True, encoding="UTF-8", pretty_print=True)
-
-
-def write_ssp(out, fmus, connections, overrides=None, stop_time=5.0):
-    """Writes the .ssp archive; returns its path."""
+def write_ssp(out, fmus, connections, overrides=None, stop_time=5.0, preset=None):
+    """Writes the .ssp archive; returns its path. ``preset``: a preset's parameter sets
+    (servo_tools.presets) replace the FMUs' start values, per component, before the
+    overrides."""
     out = Path(out)
-    ssd, ssvs = build_ssd(fmus, connections, overrides, stop_time)
+    base = preset_sets.system_values(preset, fmus) if preset else None
+    ssd, ssvs = build_ssd(fmus, connections, overrides, stop_time, base=base)
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", _xml_bytes(ssd))
+        z.writestr("SystemStructure.ssd", xml_bytes(ssd))
         for inst, tree in ssvs.items():
-            z.writestr(f"resources/{inst}.ssv", _xml_bytes(tree))
+            z.writestr(f"resources/{inst}.ssv", xml_bytes(tree))
         for p in fmus.values():
             z.write(p, f"resources/{Path(p).name}")
     return out
@@ -235,8 +205,6 @@ def read_ssp(path, workdir=None):
         z.extractall(workdir)
     ssd = etree.parse(str(workdir / "SystemStructure.ssd")).getroot()
     fmus, start_values = {}, {}
-    conv = {"Real": float, "Integer": int, "Boolean": lambda s: s.lower() == "true",
-            "String": str}
     for comp in ssd.iterfind(".//ssd:Component", NS):
         inst = comp.get("name")
         if comp.get("type", FMU_TYPE) != FMU_TYPE:
@@ -246,13 +214,10 @@ def read_ssp(path, workdir=None):
         for pb in comp.iterfind("ssd:ParameterBindings/ssd:ParameterBinding", NS):
             prefix = pb.get("prefix", "")
             ssv = etree.parse(str(workdir / pb.get("source"))).getroot()
-            for p in ssv.iterfind(".//ssv:Parameter", NS):
-                typed = p[0]
-                typ = etree.QName(typed).localname
-                name = p.get("name")
+            for name, value in read_ssv_tree(ssv).items():
                 if prefix and name.startswith(prefix):
                     name = name[len(prefix):]
-                vals[name] = conv[typ](typed.get("value"))
+                vals[name] = value
         if vals:
             start_values[inst] = vals
     connections = [(c.get("startElement"), c.get("startConnector"), c.get("endElement"),
@@ -265,7 +230,13 @@ def main(argv=None):
     ap.add_argument("out")
     add_system_arguments(ap)
     ap.add_argument("--stop-time", type=float, default=5.0)
+    ap.add_argument("--preset", choices=preset_sets.PRESETS,
+                    help="start from this preset's parameter sets (servo-preset list) instead "
+                         "of the FMUs' start values")
     a = ap.parse_args(argv)
     fmus, conns, overrides = system_from_arguments(ap, a)
-    path = write_ssp(a.out, fmus, conns, overrides, a.stop_time)
+    try:
+        path = write_ssp(a.out, fmus, conns, overrides, a.stop_time, preset=a.preset)
+    except KeyError as e:
+        ap.error(str(e))
     return report_problems(validate_ssp(path), path)

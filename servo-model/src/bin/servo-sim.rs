@@ -1,16 +1,29 @@
 //! `servo-sim`: runs the closed loop (plant + TVBLF controller) of a preset and writes CSV.
 //!
 //! ```text
-//! servo-sim --preset paper|physical|physical-gaussian --out FILE.csv [--step H] [--stop T] [--every DT]
-//!           [--nodes N] [--no-w]
+//! servo-sim --preset paper|physical|physical-split|physical-gaussian --out FILE.csv [--step H]
+//!           [--stop T] [--every DT] [--nodes N] [--no-w]
+//! servo-sim --preset P [--step H] [--nodes N] [--no-w] --parameters MODEL
 //! ```
 //! Prints a summary: min over t of k_bi - |x_i| and of k_ai - |z_i|, max|z1|, RMS z1 over the
 //! run and over the last 10 s, max|u|. A barrier crossing or an infeasible start exits with
 //! status 2 and the typed error's message.
+//!
+//! `--parameters MODEL` (HydraulicServo, TvblfController, ServoLoop or PaperExample) runs
+//! nothing: it prints the preset as that FMU's parameter set, one `name<TAB>type<TAB>value`
+//! line per parameter of the model's variable table (the values its getters read from a
+//! model configured with the preset). It checks the set round-trips: a default model with
+//! every listed value set through the table's setters must hold the preset (the model's part
+//! of it); a preset the FMU cannot express (e.g. paper on ServoLoop) exits with status 2.
+//! `servo-preset generate` (tools/servo_tools/presets) writes the `.ssv` files from this.
 
 use servo_model::closed_loop::{ClosedLoop, Sample};
+use servo_model::fmus::{HydraulicServo, PaperExample, ServoLoop, TvblfController};
+use servo_model::model::Model;
 use servo_model::presets::{self, Preset};
 use servo_model::summary::Summary;
+use servo_model::variables::{Access, Causality};
+use std::fmt::Debug;
 use std::io::{BufWriter, Write};
 use std::process::ExitCode;
 
@@ -22,11 +35,12 @@ struct Args {
     every: f64,
     nodes: Option<usize>,
     no_w: bool,
+    parameters: Option<String>,
 }
 
-const USAGE: &str =
-    "usage: servo-sim --preset paper|physical|physical-gaussian [--out FILE.csv] [--step H] \
-[--stop T] [--every DT] [--nodes N] [--no-w]";
+const USAGE: &str = "usage: servo-sim --preset paper|physical|physical-split|physical-gaussian \
+[--out FILE.csv] [--step H] [--stop T] [--every DT] [--nodes N] [--no-w] \
+[--parameters HydraulicServo|TvblfController|ServoLoop|PaperExample]";
 
 fn parse_args() -> Result<Args, String> {
     let mut a = Args {
@@ -37,6 +51,7 @@ fn parse_args() -> Result<Args, String> {
         every: 0.01,
         nodes: None,
         no_w: false,
+        parameters: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -63,6 +78,7 @@ fn parse_args() -> Result<Args, String> {
                 )
             }
             "--no-w" => a.no_w = true,
+            "--parameters" => a.parameters = Some(value("--parameters")?),
             "-h" | "--help" => return Err(USAGE.to_string()),
             other => return Err(format!("unknown argument '{other}'\n{USAGE}")),
         }
@@ -77,10 +93,11 @@ fn build_preset(a: &Args) -> Result<Preset, String> {
     let mut p = match a.preset.as_str() {
         "paper" => presets::paper(),
         "physical" => presets::physical(),
+        "physical-split" => presets::physical_split(),
         "physical-gaussian" => presets::physical_gaussian(),
         other => {
             return Err(format!(
-                "unknown preset '{other}' (paper|physical|physical-gaussian)"
+                "unknown preset '{other}' (paper|physical|physical-split|physical-gaussian)"
             ))
         }
     };
@@ -197,6 +214,105 @@ fn run(a: &Args) -> Result<Summary, String> {
     }
 }
 
+/// The parameter rows of `M`'s table read from `target`, as `name<TAB>type<TAB>value` lines,
+/// after checking that setting them on `M::default()` gives a model whose `key` equals
+/// `target`'s (the preset's part that `M` holds).
+fn parameter_lines<M: Model, K: Debug>(
+    target: &M,
+    key: impl Fn(&M) -> K,
+) -> Result<Vec<String>, String> {
+    let mut rebuilt = M::default();
+    let mut lines = Vec::new();
+    for v in M::variables()
+        .iter()
+        .filter(|v| v.meta.causality == Causality::Parameter)
+    {
+        let name = v.meta.name;
+        let missing = || {
+            format!(
+                "{} parameter {name} has no setter",
+                M::INFO.model_identifier
+            )
+        };
+        let line = match v.access {
+            Access::Real { get, set } => {
+                let x = get(target);
+                set.ok_or_else(missing)?(&mut rebuilt, x);
+                format!("{name}\tReal\t{x:?}")
+            }
+            Access::Integer { get, set } => {
+                let x = get(target);
+                set.ok_or_else(missing)?(&mut rebuilt, x);
+                format!("{name}\tInteger\t{x}")
+            }
+            Access::Boolean { get, set } => {
+                let x = get(target);
+                set.ok_or_else(missing)?(&mut rebuilt, x);
+                format!("{name}\tBoolean\t{x}")
+            }
+        };
+        lines.push(line);
+    }
+    let (want, got) = (format!("{:?}", key(target)), format!("{:?}", key(&rebuilt)));
+    if want != got {
+        // the first field that differs, as Debug shows it
+        let w: Vec<&str> = want.split(", ").collect();
+        let g: Vec<&str> = got.split(", ").collect();
+        let i = w.iter().zip(&g).position(|(a, b)| a != b).unwrap_or(0);
+        let at = |v: &[&str]| v.get(i).copied().unwrap_or("").to_string();
+        return Err(format!(
+            "{}'s parameters cannot express it: set from them the model holds `{}` \
+             where the preset has `{}`",
+            M::INFO.model_identifier,
+            at(&g),
+            at(&w)
+        ));
+    }
+    Ok(lines)
+}
+
+/// `--parameters MODEL`: the preset as the parameter set of FMU model `model`.
+fn parameter_set(p: &Preset, model: &str) -> Result<Vec<String>, String> {
+    // what a loop FMU holds of the preset: all of it but the default stop time
+    let loop_key = |q: &Preset| Preset { t_stop: 0.0, ..*q };
+    match model {
+        "ServoLoop" => {
+            let mut m = ServoLoop::default();
+            m.preset = *p;
+            parameter_lines(&m, |m: &ServoLoop| loop_key(&m.preset))
+        }
+        "PaperExample" => {
+            let mut m = PaperExample::default();
+            m.preset = *p;
+            parameter_lines(&m, |m: &PaperExample| loop_key(&m.preset))
+        }
+        "HydraulicServo" => {
+            if p.d != 0.0 {
+                return Err(format!(
+                    "HydraulicServo has no constant load d (the preset's is {} N)",
+                    p.d
+                ));
+            }
+            let mut m = HydraulicServo::default();
+            m.plant = p.plant;
+            m.start = [p.x0, p.v0, p.p1_0, p.p2_0];
+            m.step = p.step;
+            m.w_amp = p.w_amp;
+            parameter_lines(&m, |m: &HydraulicServo| (m.plant, m.start, m.step, m.w_amp))
+        }
+        "TvblfController" => {
+            let mut m = TvblfController::default();
+            m.ctrl = p.controller;
+            m.step = p.step;
+            parameter_lines(&m, |m: &TvblfController| (m.ctrl, m.step))
+        }
+        other => Err(format!(
+            "--parameters: unknown model '{other}' \
+             (HydraulicServo|TvblfController|ServoLoop|PaperExample)"
+        )),
+    }
+}
+
 fn main() -> ExitCode {
     let args = match parse_args() {
         Ok(a) => a,
@@ -205,6 +321,18 @@ fn main() -> ExitCode {
             return ExitCode::from(1);
         }
     };
+    if let Some(model) = &args.parameters {
+        return match build_preset(&args).and_then(|p| parameter_set(&p, model)) {
+            Ok(lines) => {
+                println!("{}", lines.join("\n"));
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("servo-sim: preset {}: {e}", args.preset);
+                ExitCode::from(2)
+            }
+        };
+    }
     match run(&args) {
         Ok(s) => {
             println!("{}", s.report());

@@ -15,7 +15,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from ..cli import project_root
+from ..system import project_root
 
 SCRIPT = Path(__file__).resolve().parent / "RodLoad.py"
 
