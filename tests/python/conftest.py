@@ -80,7 +80,7 @@ def fmu3_path(built_fmus):
 def run_servo_sim(tmp_path, preset, *extra):
     out = tmp_path / f"{preset}.csv"
     subprocess.run(
-        ["cargo", "run", "--release", "-q", "--bin", "servo-sim", "--",
+        ["cargo", "run", "--release", "-q", "-p", "servo-model", "--bin", "servo-sim", "--",
          "--preset", preset, "--out", str(out), *extra],
         cwd=ROOT,
         check=True,

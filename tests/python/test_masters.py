@@ -191,3 +191,27 @@ def test_start_values_reach_the_fmus(system):
     d = 0.03 - c1  # k_a1 = c1 + a1 sin(w t) - D1 shifts by the change of c1
     for r in (lc, ec, py):
         np.testing.assert_allclose(r[rec[0]] - base[rec[0]], d, rtol=1e-9)
+
+
+def test_servo_cosim_prints_labelled_margins_and_is_quiet(fmu_dir):
+    """servo-cosim: each master's margins by name and unit, no bare tuple, and libcosim
+    and ecos at warning level unless --verbose."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    exe = Path(sys.executable).with_name("servo-cosim")
+    r = subprocess.run([str(exe), str(fmu_dir)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    for master in ("libcosim", "ecos"):
+        assert f"{master}: HydraulicServo + TvblfController, h = 1e-4 s, t_end = 1 s" in r.stdout
+    for i, unit in ((1, "mm"), (2, "mm/s"), (3, "mm/s^2")):
+        assert r.stdout.count(f"min over t of k_a{i} - |z{i}| = ") == 2
+        assert f" {unit}\n" in r.stdout
+    assert r.stdout.count("constraints_ok throughout: yes") == 2
+    assert "(" not in r.stdout and "[" not in r.stdout  # no tuple or list printed
+    quiet = len((r.stdout + r.stderr).splitlines())
+    assert quiet == 10, r.stdout + r.stderr
+    loud = subprocess.run([str(exe), str(fmu_dir), "--verbose"], capture_output=True, text=True)
+    assert loud.returncode == 0
+    assert len((loud.stdout + loud.stderr).splitlines()) > quiet + 5

@@ -43,7 +43,8 @@ def test_summary_margins():
     assert s["min(kb2 - abs(x2))"] == pytest.approx(4.0 - 2.0)
     assert s["min(ka3 - abs(z3))"] == pytest.approx(1.0 - 0.3 * np.sin(1.0))
     assert s["max abs(z1)"] == pytest.approx(0.1 * np.sin(1.0))
-    assert s["RMS z1"] == pytest.approx(np.sqrt(np.mean(z ** 2)))
+    assert s["RMS z1 over 0..1 s"] == pytest.approx(np.sqrt(np.mean(z ** 2)))
+    assert not any(k.startswith("RMS z1 over") and k != "RMS z1 over 0..1 s" for k in s)
     assert s["max abs(u) [V]"] == pytest.approx(3.0)
     # ServoLoop is SI: positions are reported in mm
     s2 = pf.summary(rec, "ServoLoop")
@@ -51,6 +52,22 @@ def test_summary_margins():
     table = pf.summary_table({"PaperExample": s, "ServoLoop": s2})
     lines = table.splitlines()
     assert all(line.count("|") == 4 for line in lines), table  # no stray '|' in a cell
+    assert "| RMS z1 over 0..1 s [mm] |" in table
+
+
+def test_summary_labels_the_rms_windows():
+    """A 50 s run: RMS z1 over the whole run and over 40..50 s, each labelled."""
+    t = np.linspace(0.0, 50.0, 5001)
+    z = np.where(t > 40.0, 0.1, 1.0)
+    rec = {"time": t, "u": 0 * t, "z1": z, "z2": z, "z3": z}
+    for i in (1, 2, 3):
+        rec[f"x{i}"] = 0 * t
+        rec[f"kb{i}"] = rec[f"ka{i}"] = np.full_like(t, 5.0)
+    s = pf.summary(rec, "PaperExample")
+    assert s["RMS z1 over 40..50 s"] == pytest.approx(np.sqrt(np.mean(z[t >= 40.0] ** 2)))
+    assert s["RMS z1 over 0..50 s"] == pytest.approx(np.sqrt(np.mean(z ** 2)))
+    assert s["RMS z1 over 40..50 s"] < 0.2 < s["RMS z1 over 0..50 s"]
+    assert pf.zoom_start(t) == 1.0 and pf.zoom_start(np.linspace(0, 2, 5)) == pytest.approx(0.2)
 
 
 def test_figures_from_fmpy_and_from_servo_sim(fmu_dir, tmp_path):

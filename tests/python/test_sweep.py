@@ -132,6 +132,17 @@ def test_csv_round_trips_every_value_exactly(tmp_path):
     assert report.sidecar(path, ".png") == tmp_path / "r.png"
 
 
+def test_plot_axes_carry_units(tmp_path):
+    recs = [_record(i, ok=i != 2, **{"load.m": 30.0 + i, "net.grid1": 1 + i, "t_end": 1.0})
+            for i in range(4)]
+    ranges = [sampling.Vary("load.m", 30, 33), sampling.Vary("net.grid1", 1, 4)]
+    labels = report.plot(tmp_path / "p.png", recs, ranges, units={"load.m": "kg"})
+    assert labels[:2] == ["load.m [kg]", "net.grid1 [-]"]
+    assert any("[-]" in y for y in labels[2:]) and "max |z1| [mm]" in labels
+    assert "time reached [s]" in labels  # a sample failed
+    assert (tmp_path / "p.png").stat().st_size > 10_000
+
+
 def test_summary_fraction_status_counts_and_percentiles():
     recs = [_record(i, ok=i % 4 != 0, rms_z1=float(i)) for i in range(101)]
     recs[3]["rms_z1"] = math.nan

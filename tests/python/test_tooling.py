@@ -109,7 +109,8 @@ def test_package_is_installed_from_this_checkout():
 
 
 @pytest.mark.parametrize("command", ["servo-sweep", "servo-ssp", "servo-osp", "servo-figures",
-                                     "servo-load-fmu", "servo-icons", "servo-cosim"])
+                                     "servo-load-fmu", "servo-icons", "servo-cosim",
+                                     "servo-preset"])
 def test_console_commands_are_installed_and_answer_help(command):
     exe = Path(sys.executable).with_name(command)
     r = subprocess.run([str(exe), "--help"], capture_output=True, text=True, timeout=120)
@@ -125,3 +126,49 @@ def test_parse_sets_rejects_malformed_overrides():
     for bad in ("controller=1", "nodot", ".x=1"):
         with pytest.raises(ValueError, match="instance.variable=value"):
             parse_sets([bad])
+
+
+def _package_imports():
+    """{module: {modules of servo_tools it imports}} from the sources (relative imports,
+    also those inside functions)."""
+    top = ROOT / "tools"
+    graph = {}
+    for path in sorted((top / "servo_tools").rglob("*.py")):
+        parts = list(path.relative_to(top).with_suffix("").parts)
+        is_pkg = parts[-1] == "__init__"
+        mod = ".".join(parts[:-1] if is_pkg else parts)
+        package = mod.split(".") if is_pkg else mod.split(".")[:-1]
+        deps = set()
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            if isinstance(node, ast.ImportFrom) and node.level:
+                base = package[:len(package) - (node.level - 1)]
+                if node.module:
+                    deps.add(".".join(base + node.module.split(".")))
+                else:
+                    deps.update(".".join(base + [a.name]) for a in node.names)
+        graph[mod] = deps
+    return graph
+
+
+def test_the_package_has_no_import_circles():
+    """No module of servo_tools imports, directly or through others, one that imports it
+    back (a package counts as its __init__)."""
+    graph = _package_imports()
+    assert "servo_tools.cosim" in graph and "servo_tools.system" in graph["servo_tools.cosim"]
+    state, circles = {}, []
+
+    def visit(m, path):
+        state[m] = "open"
+        for d in sorted(graph.get(m, ())):
+            if d not in graph:
+                continue
+            if state.get(d) == "open":
+                circles.append(path[path.index(d):] + [d])
+            elif d not in state:
+                visit(d, path + [d])
+        state[m] = "done"
+
+    for m in graph:
+        if m not in state:
+            visit(m, [m])
+    assert circles == [], circles

@@ -1,9 +1,10 @@
-"""Co-simulation of the servo FMUs (and a load FMU) under three masters, with one system
-description for all of them:
+"""Co-simulation of the servo FMUs (and a load FMU, or a load written as a Python function)
+under three masters, with one system description for all of them:
 
 * libcosim through libcosimpy (``run_libcosim``),
 * ecos through ecospy (``run_ecos``),
-* a small Python master over ``fmpy.fmi2.FMU2Slave`` (``run_python``), which either
+* a small Python master over ``fmpy.fmi2.FMU2Slave`` (``run_python``, defined in
+  `python_master` and re-exported here), which either
   reproduces the fixed-step Jacobi scheme both third-party masters use (``scheme="jacobi"``)
   or couples without lag (``scheme="gauss-seidel"``: outputs read, fed through and applied at
   the start of each step, in the order the components are listed); optionally it also hands
@@ -25,10 +26,19 @@ a one-step lag across the loop. libcosim's observer reports the values read afte
 (before the transfer); ecos's ``get_real`` reports the values after the transfer (the
 controller's monitors then already see the new measurements). ``run_python`` records both
 views ("pre" and "post").
+
+The load hook: ``run_load_hook(F_load, h, t_end, master)`` runs the split pair with the
+load F_load(t, x, v) given as a Python function (a `FunctionLoad`) under the Python
+master's Jacobi or Gauss-Seidel coupling, with a progress bar, and ends cleanly where an
+FMU stops the run (``Result.stopped_at``, ``Result.reason``: the FMU's message);
+``describe_run`` and ``plot_load_run`` report it. docs/python-tools.md has the stiff-spring
+example. The system's description (connections, `servo_system`, `variables`, `Result`)
+lives in `system` and is re-exported here.
 """
 from __future__ import annotations
 
 import argparse
+import ast
 import os
 import textwrap
 from pathlib import Path
@@ -195,7 +205,7 @@ def constraint_report(res: Result, post=False):
     return margins, ok
 
 
-def split_pair_run(fmu_dir, h, derivatives=None, scheme="jacobi", t_end=50.0):
+def split_pair_run(fmu_dir, h, derivatives=None, scheme="jacobi", t_end=50.0, progress=None):
     """HydraulicServo + TvblfController with their defaults (the plant's flow error on)
     under ``run_python`` at communication step h over 0..t_end: ``(kept, t_stop,
     rms_z1, why)`` - whether every constraint held at every communication point (constraints_ok
@@ -208,7 +218,8 @@ def split_pair_run(fmu_dir, h, derivatives=None, scheme="jacobi", t_end=50.0):
            ("controller", "constraints_ok")]
     try:
         r = run_python(fmus, conns, h, n, rec, scheme=scheme, derivatives=derivatives,
-                       order=["controller", "plant"] if scheme == "gauss-seidel" else None)
+                       order=["controller", "plant"] if scheme == "gauss-seidel" else None,
+                       progress=progress)
     except Exception as e:  # noqa: BLE001 - fmpy raises on the fmi2Discard of a crossing
         return False, float("nan"), float("nan"), str(e)
     ok = r[("controller", "constraints_ok")] != 0
@@ -220,12 +231,14 @@ def split_pair_run(fmu_dir, h, derivatives=None, scheme="jacobi", t_end=50.0):
 
 
 def split_pair_table(fmu_dir, derivatives, steps=(1e-3, 2e-3, 5e-3, 6e-3, 6.5e-3, 7e-3, 8e-3,
-                                                   1e-2), scheme="jacobi"):
+                                                   1e-2), scheme="jacobi", progress=None):
     """The README table's row for one way of handing derivatives over: per step
-    (ascending) whether the pair kept its constraints, where it stopped, RMS z1 [mm]."""
+    (ascending) whether the pair kept its constraints, where it stopped, RMS z1 [mm].
+    progress: a tqdm bar per run."""
     rows = []
     for h in steps:
-        kept, t_stop, rms, why = split_pair_run(fmu_dir, h, derivatives, scheme)
+        kept, t_stop, rms, why = split_pair_run(fmu_dir, h, derivatives, scheme,
+                                                progress=progress)
         rows.append((h, kept, t_stop, rms * 1e3, why))
     return rows
 
@@ -387,8 +400,9 @@ def short_reason(reason: str) -> str:
 
 def load_function(expression: str):
     """F_load(t, x, v) from an expression in t, x, v (numpy as np), e.g. "1e5*x"."""
-    code = compile(expression, "<F_load>", "eval")
-    names = set(code.co_names) - {"np", "t", "x", "v"}
+    tree = ast.parse(expression, "<F_load>", "eval")
+    names = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)} - {"np", "t", "x", "v"}
+    code = compile(tree, "<F_load>", "eval")
     if names:
         raise ValueError(f"F_load expression {expression!r}: unknown names {sorted(names)} "
                          "(use t, x, v and np)")
@@ -456,7 +470,8 @@ def main(argv=None) -> int:
         d = None if a.derivatives == "none" else a.derivatives
         print(f"split pair, Python {MASTERS[a.scheme]} master, input derivatives: "
               f"{a.derivatives}, 0..50 s", flush=True)
-        for h, kept, t_stop, rms, why in split_pair_table(a.fmu_dir, d, scheme=a.scheme):
+        for h, kept, t_stop, rms, why in split_pair_table(a.fmu_dir, d, scheme=a.scheme,
+                                                          progress=True):
             end = "kept every constraint to" if kept else "crossed a barrier at"
             rms_text = f"RMS z1 over 40..50 s = {rms:.4f} mm" if kept else "RMS z1: -"
             print(f"  h = {h:g} s: {end} t = {t_stop:g} s, {rms_text}"

@@ -11,12 +11,12 @@ an fmpy CSV (column "time") or a servo-sim CSV (column "t"; model PaperExample f
 --preset paper, ServoLoop for --preset physical).
 
 Figures (paper.md):
-  1  (a) x1 (dashed) and y_d (solid) with +-k_b1   (b) z1 with +-k_a1
-  2  (a) x2 and y_d'  with +-k_b2                   (b) z2 with +-k_a2
-  3  (a) x3 and y_d'' with +-k_b3                   (b) z3 with +-k_a3
-  4  the phase portrait of the tracking errors z1, z2, z3
+  1  (a) x1 (dashed) and y_d (solid) with +-k_b1   (b) tracking error z1 with +-k_a1
+  2  (a) x2 and y_d'  with +-k_b2                   (b) virtual-control error z2 with +-k_a2
+  3  (a) x3 and y_d'' with +-k_b3                   (b) virtual-control error z3 with +-k_a3
+  4  the phase portrait of the errors z1, z2, z3
   5  the adaptive weights W1, W2, W3
-  6  the control u
+  6  the control u: (a) the whole run, (b) zoomed past the start-up transient
 y_d's derivatives come from the reference of model.md [M7] (y_d = Ad atan(sin(wd t))
 (1 - e^-t)) with Ad, wd read from the FMU's modelDescription.xml.
 PaperExample is in mm, mm/s, mm/s^2; ServoLoop (SI) is drawn in the same mm units.
@@ -39,6 +39,11 @@ UNITS = {
     "ServoLoop": (1e3, ("mm", "mm/s", "mm/s$^2$")),
 }
 PREFIX = {"PaperExample": "paper", "ServoLoop": "servo"}
+# what z_i is ([M10]-[M12]): z1 tracks the reference, z2 and z3 are the errors of the
+# states against the virtual controls alpha1, alpha2 of the backstepping
+ERROR_NAME = {1: "tracking error $z_1 = x_1 - y_d$",
+              2: r"virtual-control error $z_2 = x_2 - \alpha_1$",
+              3: r"virtual-control error $z_3 = x_3 - \alpha_2$"}
 TITLE = {"PaperExample": "PaperExample (paper preset, model.md 4.1)",
          "ServoLoop": "ServoLoop (physical preset, model.md 4.2)"}
 
@@ -66,10 +71,29 @@ def start_values(fmu):
 
 # --- runs ---------------------------------------------------------------------------------
 
-def simulate(fmu, stop_time, interval=0.01):
+def simulate(fmu, stop_time, interval=0.01, progress=False):
+    """fmpy's simulate_fmu of the FMU over 0..stop_time; progress: a tqdm bar in simulated
+    seconds."""
     from fmpy import simulate_fmu
-    return simulate_fmu(str(fmu), stop_time=stop_time, output_interval=interval,
-                        output=OUTPUTS + ["constraints_ok"])
+
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=float(stop_time), desc=Path(fmu).stem, unit="s", leave=False,
+                   mininterval=0.5, bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} s [{elapsed}]")
+
+    def step(time, recorder):
+        if bar is not None:
+            bar.update(float(time) - bar.n)
+        return True
+
+    try:
+        return simulate_fmu(str(fmu), stop_time=stop_time, output_interval=interval,
+                            output=OUTPUTS + ["constraints_ok"],
+                            step_finished=step if bar is not None else None)
+    finally:
+        if bar is not None:
+            bar.close()
 
 
 def write_csv(res, path):
@@ -87,6 +111,18 @@ def read_csv(path):
     return data
 
 
+def rms_windows(t):
+    """The windows the summary's RMS z1 is taken over, each with its label: the whole run
+    0..T and, for runs longer than 10 s, the last 10 s (T-10..T, the window model.md and
+    the README quote: 40..50 s of the default experiment)."""
+    t = np.asarray(t, dtype=float)
+    t0, t_end = float(t[0]), float(t[-1])
+    out = [(f"RMS z1 over {t0:g}..{t_end:g} s", np.ones(len(t), dtype=bool))]
+    if t_end - t0 > 10.0:
+        out.append((f"RMS z1 over {t_end - 10.0:g}..{t_end:g} s", t >= t_end - 10.0 - 1e-9))
+    return out
+
+
 def summary(res, model):
     """Constraint margins and tracking figures, in the drawn units (mm for positions)."""
     f, _ = UNITS[model]
@@ -96,7 +132,8 @@ def summary(res, model):
     for i in (1, 2, 3):
         row[f"min(ka{i} - abs(z{i}))"] = f * float(np.min(res[f"ka{i}"] - np.abs(res[f"z{i}"])))
     row["max abs(z1)"] = f * float(np.max(np.abs(res["z1"])))
-    row["RMS z1"] = f * float(np.sqrt(np.mean(np.asarray(res["z1"]) ** 2)))
+    for label, sel in rms_windows(res["time"]):
+        row[label] = f * float(np.sqrt(np.mean(np.asarray(res["z1"])[sel] ** 2)))
     row["max abs(u) [V]"] = float(np.max(np.abs(res["u"])))
     row["t_end [s]"] = float(res["time"][-1])
     return row
@@ -108,11 +145,14 @@ def summary_table(rows):
     units = {"min(kb1 - abs(x1))": "mm", "min(kb2 - abs(x2))": "mm/s",
              "min(kb3 - abs(x3))": "mm/s^2", "min(ka1 - abs(z1))": "mm",
              "min(ka2 - abs(z2))": "mm/s", "min(ka3 - abs(z3))": "mm/s^2",
-             "max abs(z1)": "mm", "RMS z1": "mm"}
+             "max abs(z1)": "mm"}
     lines = ["| quantity | " + " | ".join(models) + " |",
              "|---|" + "---:|" * len(models)]
     for key in rows[models[0]]:
-        label = f"{key} [{units[key]}]" if key in units else key
+        if any(key not in rows[m] for m in models):
+            continue
+        unit = units.get(key, "mm" if key.startswith("RMS z1") else None)
+        label = f"{key} [{unit}]" if unit else key
         lines.append(f"| {label} | " + " | ".join(f"{rows[m][key]:.6g}" for m in models) + " |")
     return "\n".join(lines)
 
@@ -175,8 +215,8 @@ def draw(res, model, fmu, out_dir):
         b.set_ylabel(f"$z_{i}$ [{units[i - 1]}]")
         b.set_xlabel("time $t$ [s]")
         zmax = float(np.max(np.abs(z)))
-        b.set_title(f"(b) tracking error $z_{i}$ (max $|z_{i}|$ = {zmax:.3g} {units[i - 1]}) "
-                    rf"and its barrier $\pm k_{{a{i}}}(t)$")
+        b.set_title(f"(b) {ERROR_NAME[i]} (max $|z_{i}|$ = {zmax:.3g} {units[i - 1]}) "
+                    rf"and its barrier $\pm k_{{a{i}}}(t)$", fontsize=9)
         top = float(np.max(ka))
         b.set_ylim(-1.12 * top, 1.45 * top)
         b.legend(loc="upper right", fontsize=8, ncol=2)
@@ -188,7 +228,7 @@ def draw(res, model, fmu, out_dir):
             ax.plot(t, z, "C2-", lw=1.0)
             ax.set_xlabel("time $t$ [s]")
             ax.set_ylabel(f"$z_{i}$ [{units[i - 1]}]")
-            ax.set_title(f"Figure {i}(b), zoomed: $z_{i}$ "
+            ax.set_title(f"Figure {i}(b), zoomed: {ERROR_NAME[i]} "
                          rf"(the barrier $k_{{a{i}}} \geq$ {float(np.min(ka)):.3g} "
                          f"{units[i - 1]} is off scale)")
             save(fig, f"fig{i}b_z{i}_zoom")
@@ -204,7 +244,8 @@ def draw(res, model, fmu, out_dir):
     ax.set_ylabel(f"$z_2$ [{units[1]}]")
     ax.set_zlabel(f"$z_3$ [{units[2]}]")
     ax.legend(loc="upper left", fontsize=8)
-    ax.set_title(f"Figure 4: phase portrait of the tracking errors\n{TITLE[model]}", fontsize=10)
+    ax.set_title("Figure 4: phase portrait of the errors: $z_1$ (tracking), $z_2$, $z_3$ "
+                 f"(virtual-control)\n{TITLE[model]}", fontsize=10)
     save(fig, "fig4_phase_portrait")
 
     length = "mm" if model == "PaperExample" else "m"
@@ -220,13 +261,31 @@ def draw(res, model, fmu, out_dir):
     fig.suptitle(f"Figure 5: NN weight estimates, {TITLE[model]}", fontsize=11)
     save(fig, "fig5_weights")
 
-    fig, ax = plt.subplots(figsize=(8, 3.6))
-    ax.plot(t, res["u"], "C0-", lw=1.0)
-    ax.set_xlabel("time $t$ [s]")
-    ax.set_ylabel("$u$ [V]")
-    ax.set_title(f"Figure 6: control input $u$, {TITLE[model]}", fontsize=11)
+    u = np.asarray(res["u"], dtype=float)
+    t_zoom = zoom_start(t)
+    late = t >= t_zoom
+    fig, (a, b) = plt.subplots(2, 1, figsize=(8, 6.0))
+    a.plot(t, u, "C0-", lw=1.0)
+    a.set_ylabel("$u$ [V]")
+    a.set_xlabel("time $t$ [s]")
+    a.set_title(f"(a) the whole run (max $|u|$ = {float(np.max(np.abs(u))):.4g} V at "
+                f"t = {float(t[np.argmax(np.abs(u))]):.3g} s)", fontsize=10)
+    b.plot(t[late], u[late], "C0-", lw=1.0)
+    b.set_ylabel("$u$ [V]")
+    b.set_xlabel("time $t$ [s]")
+    b.set_title(f"(b) zoomed: t >= {t_zoom:g} s, without the start-up transient "
+                f"(max $|u|$ there = {float(np.max(np.abs(u[late]))):.4g} V)", fontsize=10)
+    fig.suptitle(f"Figure 6: control input $u$, {TITLE[model]}", fontsize=11)
     save(fig, "fig6_u")
     return paths
+
+
+def zoom_start(t):
+    """Where Figure 6(b) starts: 1 s (past the start-up transient: the reference and the
+    errors start at 0 with the weights far from their values, so u spikes at t = 0), or a
+    tenth of a run shorter than 10 s."""
+    t = np.asarray(t, dtype=float)
+    return min(1.0, 0.1 * float(t[-1] - t[0])) + float(t[0])
 
 
 def main(argv=None):
@@ -237,6 +296,7 @@ def main(argv=None):
     ap.add_argument("--csv", help="draw from this result file instead of simulating")
     ap.add_argument("--model", default="PaperExample", choices=list(UNITS))
     ap.add_argument("--compare", help="a servo-sim --preset paper CSV to compare PaperExample with")
+    ap.add_argument("--quiet", "-q", action="store_true", help="no progress bars")
     a = ap.parse_args(argv)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -247,7 +307,7 @@ def main(argv=None):
     else:
         runs = []
         for model in ("PaperExample", "ServoLoop"):
-            res = simulate(fmu_dir / f"{model}.fmu", a.stop_time)
+            res = simulate(fmu_dir / f"{model}.fmu", a.stop_time, progress=not a.quiet)
             write_csv(res, out / f"{model}.csv")
             print(f"wrote {out / f'{model}.csv'} ({len(res)} rows, t_end = {res['time'][-1]:g} s)")
             runs.append((model, res))
@@ -266,7 +326,8 @@ def main(argv=None):
             for name, dev in compare(paper, read_csv(a.compare)).items():
                 print(f"  max |difference| of {name:>3}: {dev:.3g}")
     table = summary_table(rows)
-    print("\nConstraint margins and tracking (positions in mm; for both presets):\n")
+    print("\nConstraint margins and tracking (positions in mm; for both presets; RMS z1 over "
+          "the whole run and over its last 10 s):\n")
     print(table)
     (out / "summary.md").write_text(table + "\n")
     return 0

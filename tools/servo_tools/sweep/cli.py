@@ -51,7 +51,7 @@ def parse_args(argv=None):
     p.add_argument("--chunk", type=int, default=None,
                    help="samples per Dask task (default: about 8 tasks per worker thread)")
     p.add_argument("--no-plot", action="store_true", help="skip the PNG")
-    p.add_argument("--quiet", "-q", action="store_true", help="no progress output")
+    p.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
     a = p.parse_args(argv)
     if a.samples < 1:
         p.error("--samples must be >= 1")
@@ -107,7 +107,9 @@ def main(argv=None) -> int:
     )
     report.sidecar(out, ".summary.txt").write_text(text + "\n")
     if not a.no_plot:
-        report.plot(report.sidecar(out, ".png"), res.records, ranges, title=f"{md.modelName} sweep")
+        units = {v.name: v.unit for v in md.modelVariables if v.unit}
+        report.plot(report.sidecar(out, ".png"), res.records, ranges,
+                    title=f"{md.modelName} sweep", units=units)
     print(text)
     print(f"wrote {out}" + ("" if a.no_plot else f", {report.sidecar(out, '.png')}"), file=sys.stderr)
     return 0

@@ -132,11 +132,14 @@ def summary_text(summary: dict, ranges=None, extra: str = "") -> str:
 # plot
 
 
-def plot(path, records, ranges, title: str = "Monte Carlo sweep") -> None:
+def plot(path, records, ranges, title: str = "Monte Carlo sweep", units=None) -> list:
     """Per varied parameter (columns): the relative error margin, max|z1| and (if any sample
     failed) the time reached (rows) of every sample; failed samples as red crosses (at the
     bottom of the axis if the value is not finite, e.g. an initialization error; margins
-    below -1 are drawn at -1)."""
+    below -1 are drawn at -1). ``units``: {parameter: unit} for the x axes (the FMU's
+    units; a parameter without one is marked [-]). Returns the axis labels (x of the
+    bottom row, then y of the first column)."""
+    units = units or {}
     import matplotlib
 
     matplotlib.use("Agg")
@@ -144,7 +147,7 @@ def plot(path, records, ranges, title: str = "Monte Carlo sweep") -> None:
 
     varied = [v for v in ranges if v.hi > v.lo] or list(ranges)
     ok = np.array([r["ok"] for r in records], dtype=bool)
-    rows = [("min_error_margin_rel", "min rel. error margin\n1 - max |z_i|/k_ai"),
+    rows = [("min_error_margin_rel", "min rel. error margin\n1 - max |z_i|/k_ai [-]"),
             ("max_abs_z1", "max |z1| [mm]")]
     if (~ok).any():
         rows.append(("t_end", "time reached [s]"))
@@ -169,7 +172,7 @@ def plot(path, records, ranges, title: str = "Monte Carlo sweep") -> None:
             if col == "min_error_margin_rel":
                 ax.axhline(0.0, color="k", lw=0.6)
             if i == len(rows) - 1:
-                ax.set_xlabel(v.name)
+                ax.set_xlabel(f"{v.name} [{units.get(v.name) or '-'}]")
             if j == 0:
                 ax.set_ylabel(label)
             ax.grid(alpha=0.3)
@@ -178,4 +181,6 @@ def plot(path, records, ranges, title: str = "Monte Carlo sweep") -> None:
     fig.suptitle(f"{title}: {n_ok}/{len(records)} samples kept every constraint")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
+    labels = [ax.get_xlabel() for ax in axes[-1]] + [ax.get_ylabel() for ax in axes[:, 0]]
     plt.close(fig)
+    return labels

@@ -139,17 +139,25 @@ def run_sweep(
     return SweepResult(records, timings, wall, setup, n_workers, n_threads)
 
 
-def progress_printer(stream=sys.stderr):
-    last = [0.0]
-    tty = hasattr(stream, "isatty") and stream.isatty()
+class progress_printer:
+    """The sweep's progress: a tqdm bar over the samples on the client (tqdm is imported
+    here only: the workers never import this), called as show(done, total); close() ends
+    it (also when all samples are done)."""
 
-    def show(done, total):
-        now = time.perf_counter()
-        if done == total or now - last[0] > (1.0 if tty else 10.0):
-            last[0] = now
-            if tty:
-                print(f"\r  {done}/{total} samples", end="\n" if done == total else "", file=stream, flush=True)
-            else:
-                print(f"  {done}/{total} samples", file=stream, flush=True)
+    def __init__(self, stream=sys.stderr):
+        self.stream = stream
+        self.bar = None
 
-    return show
+    def __call__(self, done, total):
+        if self.bar is None:
+            from tqdm import tqdm
+            self.bar = tqdm(total=total, desc="samples", unit="sim", file=self.stream,
+                            mininterval=0.5 if self.stream.isatty() else 10.0)
+        self.bar.update(done - self.bar.n)
+        if done == total:
+            self.close()
+
+    def close(self):
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None
