@@ -121,12 +121,12 @@ def system_values(preset: str, fmus: dict) -> dict:
     return out
 
 
-def simulate(preset: str, fmu, start_values_=None, **kwargs):
-    """fmpy.simulate_fmu of one FMU with a preset applied (then `start_values_` on top);
-    the other arguments go to simulate_fmu."""
+def simulate(preset: str, fmu, overrides=None, **kwargs):
+    """fmpy.simulate_fmu of one FMU with a preset applied (then `overrides`, {name: value},
+    on top); the other arguments go to simulate_fmu."""
     from fmpy import simulate_fmu
 
-    return simulate_fmu(os.fspath(fmu), start_values=start_values(preset, fmu, start_values_),
+    return simulate_fmu(os.fspath(fmu), start_values=start_values(preset, fmu, overrides),
                         **kwargs)
 
 
