@@ -137,3 +137,21 @@ def test_a_bad_load_function_is_named(fmu_dir):
         cosim.load_function("k*x")
     f = cosim.load_function("2e4*x + 10*v - np.sin(t)")
     assert f(0.5, 0.01, 0.2) == pytest.approx(2e4 * 0.01 + 10 * 0.2 - np.sin(0.5))
+
+
+def test_captured_messages_leave_other_runs_logging_as_before(fmu_dir, capfd):
+    """A hook run captures the FMUs' messages in its own list; a later run with fmpy's
+    default callbacks still prints its FMU's messages, and the first list does not grow."""
+    from fmpy.fmi1 import FMICallException
+
+    stiff = cosim.FunctionLoad(lambda t, x, v: 1e5 * x, "spring")
+    first = cosim.run_load_hook(stiff, 1e-3, 3.0, "jacobi", fmu_dir, progress=False)
+    assert not first.completed and first.messages
+    kept = list(first.messages)
+    capfd.readouterr()
+    fmus, conns = cosim.servo_system(fmu_dir, stiff)
+    with pytest.raises(FMICallException):
+        cosim.run_python(fmus, conns, 1e-3, 3000, KEYS)
+    out = capfd.readouterr()
+    assert "barrier crossed" in out.out + out.err
+    assert first.messages == kept

@@ -5,7 +5,6 @@ a clean end where an FMU stops the run. `servo_tools.cosim` re-exports `run_pyth
 """
 from __future__ import annotations
 
-import ctypes
 import os
 
 import numpy as np
@@ -30,6 +29,7 @@ class _Slave:
         self.vars = variables(path)
         self.can_interpolate = bool(md.coSimulation.canInterpolateInputs)
         self.max_output_order = int(md.coSimulation.maxOutputDerivativeOrder or 0)
+        # the ctypes structure (and its logger) must outlive the instance: kept here
         self.callbacks = None if messages is None else _capturing_callbacks(messages, echo)
 
     def instantiate(self, start):
@@ -64,13 +64,20 @@ _STATUS = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
 
 
 def _capturing_callbacks(messages, echo):
-    """fmi2CallbackFunctions whose logger appends (status, category, text) to messages."""
+    """fmi2CallbackFunctions whose logger appends (status, category, text) to messages.
+
+    Without fmpy's native formatting proxy (fmpy.logging.addLoggerProxy): that proxy keeps
+    one logger for the whole process, so installing it here would route every later FMU's
+    messages, those of fmpy's default callbacks too, to this list. The message arrives as
+    the printf format the FMU passed; the servo FMUs pass their text fully formatted with
+    `%` written `%%` and `#` written `##` (FMI 2.0 2.1.5), which is undone here."""
     from fmpy import calloc, free
     from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                            fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 
     def logger(env, instance_name, status, category, message):
         text = message.decode("utf-8", "replace") if message else ""
+        text = text.replace("%%", "%").replace("##", "#")
         cat = category.decode("utf-8", "replace") if category else ""
         messages.append((int(status), cat, text))
         if echo:
@@ -82,12 +89,6 @@ def _capturing_callbacks(messages, echo):
     cb.logger = fmi2CallbackLoggerTYPE(logger)
     cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
     cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    try:  # fmpy's native proxy formats printf-style messages before they reach Python
-        from fmpy.logging import addLoggerProxy
-        addLoggerProxy(ctypes.byref(cb))
-    except Exception:  # noqa: BLE001 - messages then arrive unformatted
-        pass
-    cb._keep = logger  # the ctypes callback must outlive the instance
     return cb
 
 

@@ -115,8 +115,8 @@ class Result:
 class FunctionLoad:
     """A load given as a Python function, in the place of a load FMU (x, v in; F_load out):
     ``F_load = f(t, x, v)`` [N], the force the load exerts against the rod (the plant's input
-    F_load: m x'' = A PL - b x' - F_load, so a positive value opposes positive motion), with
-    x [m] and v [m/s] the rod's position and velocity.
+    F_load = d of model.md [M1]: m x'' = A PL - b x' - d, so a positive value opposes positive
+    motion), with x [m] and v [m/s] the rod's position and velocity.
 
     Under ``run_python`` it behaves as a direct-feedthrough FMU would: its output is
     computed when the master reads it, from the inputs the master last handed it and its
