@@ -3,7 +3,7 @@
 # target/release/libservo_fmu.so and, for every model in modelDescription/, instantiates,
 # runs, snapshots (get/set/overwrite/free), serializes/deserializes, provokes errors, resets,
 # terminates and frees (see the harness). Then the FMI 3.0 functions: the Rust test binary
-# of tests/fmi3_exports.rs (both interfaces' lifecycles, bad input, FMU states and images,
+# of tests/fmi3_exports/ (both interfaces' lifecycles, bad input, FMU states and images,
 # the early return at a barrier, the Jacobians; MEMCHECK_FMI3=0 skips it). Fails on any
 # memcheck error and on any byte definitely or indirectly lost.
 #   MEMCHECK_ROUNDS=3 MEMCHECK_STEPS=200 bash scripts/memcheck.sh
@@ -50,7 +50,7 @@ valgrind --tool=memcheck --error-exitcode=1 --leak-check=full \
     --track-origins=yes --log-file="$log3" "$exe" --test-threads 1 -q >target/memcheck/fmi3-tests.log 2>&1
 status=$?
 set -e
-echo "FMI 3.0 (tests/fmi3_exports.rs under memcheck): $(grep -E '^test result' target/memcheck/fmi3-tests.log)"
+echo "FMI 3.0 (tests/fmi3_exports/ under memcheck): $(grep -E '^test result' target/memcheck/fmi3-tests.log)"
 grep -E "ERROR SUMMARY|definitely lost|indirectly lost" "$log3" | sed 's/^==[0-9]*== */  /'
 if [ $status -ne 0 ]; then
     echo "memcheck of the FMI 3.0 tests FAILED (exit $status); full report: $log3"
