@@ -13,6 +13,26 @@ use servo_model::fmus::{FmuDescriptor, ModelEntry, MODELS};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 
+/// The variable with value reference `vr`.
+fn var(d: &FmuDescriptor, vr: u32) -> &servo_model::fmus::VarDescription {
+    d.variables
+        .iter()
+        .find(|v| v.vr == vr)
+        .unwrap_or_else(|| panic!("no variable with value reference {vr}"))
+}
+
+/// The FMI 2.0 archives as shipped: a model with networks sized for its default grid
+/// (the plant's states and three weights), the others as registered.
+fn archives() -> &'static [&'static ModelEntry] {
+    static A: std::sync::OnceLock<Vec<&'static ModelEntry>> = std::sync::OnceLock::new();
+    A.get_or_init(|| {
+        MODELS
+            .iter()
+            .map(|e| e.sized(servo_model::fmus::DEFAULT_GRID).unwrap_or(e))
+            .collect()
+    })
+}
+
 const OK: fmi2Status = fmi2Status::fmi2OK;
 const WARNING: fmi2Status = fmi2Status::fmi2Warning;
 const ERROR: fmi2Status = fmi2Status::fmi2Error;
@@ -40,7 +60,7 @@ impl Inst {
         Inst {
             c,
             rec,
-            desc: (entry.describe)(),
+            desc: entry.describe_fmi2(),
             entry,
         }
     }
@@ -389,7 +409,7 @@ fn call(inst: &mut Inst, f: &str, state: fmi2FMUstate, image: &[u8]) -> fmi2Stat
 fn every_call_in_every_me_state() {
     let mut failures = Vec::new();
     let mut cases = 0;
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         // a state and its image, taken in EventMode (valid in every state)
         inst.init();
@@ -477,7 +497,7 @@ fn every_call_in_every_me_state() {
 
 #[test]
 fn cs_instances_refuse_the_me_functions_and_me_instances_the_cs_ones() {
-    for e in MODELS {
+    for &e in archives() {
         let mut cs = Inst::new(e, fmi2CoSimulation);
         cs.init();
         cs.rec.clear();
@@ -502,7 +522,7 @@ fn cs_instances_refuse_the_me_functions_and_me_instances_the_cs_ones() {
 
 #[test]
 fn life_cycle_on_every_fmu() {
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         assert!(inst.nx() > 0 && inst.nz() > 0, "{}", inst.id());
         inst.init();
@@ -604,7 +624,7 @@ fn life_cycle_on_every_fmu() {
 /// ME derivative, up to O(h^2 |f'| ) and rounding.
 #[test]
 fn derivatives_are_the_cs_right_hand_side() {
-    for e in MODELS {
+    for &e in archives() {
         let mut me = Inst::me(e);
         me.init();
         me.enter_ctm();
@@ -651,7 +671,7 @@ fn derivatives_are_the_cs_right_hand_side() {
 
 #[test]
 fn fmu_states_and_images_in_model_exchange() {
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
@@ -722,7 +742,7 @@ fn fmu_states_and_images_in_model_exchange() {
 
 #[test]
 fn reset_returns_to_a_fresh_model_exchange_instance() {
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
@@ -757,10 +777,10 @@ fn instances_on_threads_give_the_same_numbers() {
         inst.euler(0.0, 1e-5, 200);
         inst.states().iter().map(|v| v.to_bits()).collect()
     };
-    let reference: Vec<Vec<u64>> = MODELS.iter().map(run).collect();
+    let reference: Vec<Vec<u64>> = archives().iter().map(|&e| run(e)).collect();
     let handles: Vec<_> = (0..8)
         .map(|k| {
-            let e = &MODELS[k % MODELS.len()];
+            let e = archives()[k % MODELS.len()];
             std::thread::spawn(move || (k % MODELS.len(), run(e)))
         })
         .collect();
@@ -775,7 +795,7 @@ fn instances_on_threads_give_the_same_numbers() {
 #[test]
 fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
     // the controller alone: a measured position far outside the barrier k_a1
-    let e = MODELS
+    let e = *archives()
         .iter()
         .find(|e| e.model_identifier == "TvblfController")
         .unwrap();
@@ -812,7 +832,10 @@ fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
 
     // the loop: states pushed beyond the barrier in continuous-time mode, then a step
     for id in ["ServoLoop", "PaperExample"] {
-        let e = MODELS.iter().find(|e| e.model_identifier == id).unwrap();
+        let e = *archives()
+            .iter()
+            .find(|e| e.model_identifier == id)
+            .unwrap();
         let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
@@ -835,24 +858,21 @@ fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
 
 #[test]
 fn the_xml_declares_what_the_binary_does() {
-    for e in MODELS {
+    for &e in archives() {
         let inst = Inst::me(e);
         let d = &inst.desc;
         // every state has a derivative variable, listed once, in state order
         let mut seen = std::collections::HashSet::new();
         for s in &d.me.states {
             assert!(seen.insert(s.derivative_vr));
-            assert!(d.variables[s.derivative_vr as usize]
-                .meta
-                .name
-                .starts_with("der("));
+            assert!(var(&d, s.derivative_vr).meta.name.starts_with("der("));
         }
         // inactive states say so
         let inactive =
             d.me.states
                 .iter()
                 .filter(|s| {
-                    d.variables[s.state_vr as usize]
+                    var(&d, s.state_vr)
                         .meta
                         .description
                         .contains("derivative 0")
@@ -975,14 +995,14 @@ fn input_step(unit: Option<&str>, v0: f64) -> f64 {
 #[test]
 fn directional_derivatives_match_central_differences_along_a_trajectory() {
     use servo_model::variables::Causality;
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
         let unknown = inst.me_unknowns();
         let names: Vec<String> = unknown
             .iter()
-            .map(|&vr| inst.desc.variables[vr as usize].meta.name.to_string())
+            .map(|&vr| var(&inst.desc, vr).meta.name.to_string())
             .collect();
         let inputs = inst.real_vrs(Causality::Input);
         let mut t = 0.0;
@@ -1024,7 +1044,7 @@ fn directional_derivatives_match_central_differences_along_a_trajectory() {
             }
             for &u in &inputs {
                 let v0 = inst.reals(&[u])[0];
-                let h = input_step(inst.desc.variables[u as usize].meta.unit, v0);
+                let h = input_step(var(&inst.desc, u).meta.unit, v0);
                 let (st, ad) = inst.directional(&unknown, &[u], &[1.0]);
                 assert_eq!(st, OK, "{}: {:?}", inst.id(), inst.rec.all().last());
                 assert_eq!(inst.set_real(&[u], &[v0 + h]), OK);
@@ -1032,7 +1052,7 @@ fn directional_derivatives_match_central_differences_along_a_trajectory() {
                 assert_eq!(inst.set_real(&[u], &[v0 - h]), OK);
                 let fm = inst.unknown_values();
                 assert_eq!(inst.set_real(&[u], &[v0]), OK);
-                let name = inst.desc.variables[u as usize].meta.name;
+                let name = var(&inst.desc, u).meta.name;
                 let what = format!("t = {t:.2} s, column {name}");
                 assert_column_matches(inst.id(), &what, &ad, (&fp, &fm, h), &names);
             }
@@ -1060,7 +1080,7 @@ fn directional_derivatives_match_central_differences_along_a_trajectory() {
 #[test]
 fn co_simulation_directional_derivatives_are_the_output_jacobian() {
     use servo_model::variables::Causality;
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::new(e, fmi2CoSimulation);
         inst.init();
         // SAFETY: live instance.
@@ -1073,12 +1093,12 @@ fn co_simulation_directional_derivatives_are_the_output_jacobian() {
         let outputs = inst.real_vrs(Causality::Output);
         let names: Vec<String> = outputs
             .iter()
-            .map(|&vr| inst.desc.variables[vr as usize].meta.name.to_string())
+            .map(|&vr| var(&inst.desc, vr).meta.name.to_string())
             .collect();
         let mut nonzero = 0;
         for &u in &inst.real_vrs(Causality::Input) {
             let v0 = inst.reals(&[u])[0];
-            let h = input_step(inst.desc.variables[u as usize].meta.unit, v0);
+            let h = input_step(var(&inst.desc, u).meta.unit, v0);
             let (st, ad) = inst.directional(&outputs, &[u], &[1.0]);
             assert_eq!(st, OK, "{}: {:?}", inst.id(), inst.rec.all().last());
             assert_eq!(inst.set_real(&[u], &[v0 + h]), OK);
@@ -1086,7 +1106,7 @@ fn co_simulation_directional_derivatives_are_the_output_jacobian() {
             assert_eq!(inst.set_real(&[u], &[v0 - h]), OK);
             let fm = inst.reals(&outputs);
             assert_eq!(inst.set_real(&[u], &[v0]), OK);
-            let name = inst.desc.variables[u as usize].meta.name;
+            let name = var(&inst.desc, u).meta.name;
             let what = format!("CS, column {name}");
             assert_column_matches(inst.id(), &what, &ad, (&fp, &fm, h), &names);
             nonzero += ad.iter().filter(|v| **v != 0.0).count();
@@ -1101,7 +1121,7 @@ fn co_simulation_directional_derivatives_are_the_output_jacobian() {
 #[test]
 fn directional_derivative_operands_are_checked() {
     use servo_model::variables::{Causality, VarType};
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
@@ -1223,5 +1243,64 @@ fn directional_derivative_operands_are_checked() {
             "{:?}",
             cs.rec.all()
         );
+    }
+}
+
+// ===== archives sized for a network grid =================================================
+
+/// The default archives of the models with networks list the plant's states and three
+/// weights; one built for the 3 x 3 x 1 Gaussian grid lists 27 weights and integrates
+/// them; a configuration with more nodes than the archive's state vector holds is refused
+/// when initialization ends (and the full-grid FMI 3.0 token still lists every slot).
+#[test]
+fn sized_archives_list_the_states_of_their_grid() {
+    for e in MODELS.iter().filter(|e| e.has_grid()) {
+        let plant = if e.model_identifier == "TvblfController" {
+            0
+        } else {
+            5
+        };
+        let mut inst = Inst::me(e.sized(servo_model::fmus::DEFAULT_GRID).unwrap());
+        assert_eq!(inst.nx(), plant + 3);
+        let g = inst.vr("net.grid1");
+        // SAFETY: live instance, one value.
+        assert_eq!(unsafe { fmi2SetInteger(inst.c, &g, 1, &3) }, OK);
+        let b = inst.vr("net.gaussian");
+        // SAFETY: live instance, one value.
+        assert_eq!(unsafe { fmi2SetBoolean(inst.c, &b, 1, &1) }, OK);
+        // SAFETY: live instance.
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(fmi2EnterInitializationMode(inst.c), OK);
+            assert_eq!(fmi2ExitInitializationMode(inst.c), ERROR);
+        }
+        assert!(
+            inst.rec.contains("the networks have 3 nodes")
+                && inst.rec.contains("holds 1 per network"),
+            "{:?}",
+            inst.rec.all()
+        );
+
+        let sized = e.sized([3, 3, 1]).unwrap();
+        let mut inst = Inst::me(sized);
+        assert_eq!(inst.nx(), plant + 27);
+        assert_eq!(inst.id(), format!("{}_3x3x1", e.model_identifier));
+        inst.init();
+        inst.enter_ctm();
+        let x0 = inst.states();
+        assert_eq!(x0.len(), plant + 27);
+        let (t, _) = inst.euler(0.0, 1e-5, 200);
+        assert!(t > 0.0);
+        let x = inst.states();
+        // the Gaussian nodes adapt: more than one weight per network moves
+        let moved = (0..27).filter(|&k| x[plant + k] != x0[plant + k]).count();
+        assert!(moved > 3, "{}: {moved} weights moved", inst.id());
+
+        let mut full = Inst::me(e);
+        full.init();
+        let mut x = vec![0.0; plant + 768];
+        // SAFETY: room for the values.
+        let s = unsafe { fmi2GetContinuousStates(full.c, x.as_mut_ptr(), x.len()) };
+        assert_eq!(s, OK, "{:?}", full.rec.all());
     }
 }

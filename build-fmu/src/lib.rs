@@ -114,6 +114,20 @@ pub fn describe_entry(entry: &ModelEntry) -> Result<FmuDescriptor> {
     }
 }
 
+/// Describes a registry entry's FMI 2.0 archive ([`ModelEntry::describe_fmi2`]: for a
+/// model with networks, the archive sized for its grid) and checks it as
+/// [`describe_entry`] does.
+pub fn describe_entry2(entry: &'static ModelEntry) -> Result<FmuDescriptor> {
+    if entry.grid.is_none() {
+        describe_entry(entry)?;
+    }
+    let desc = std::panic::catch_unwind(|| entry.describe_fmi2()).map_err(|_| Error::Invalid {
+        model: entry.model_identifier.to_string(),
+        problems: vec!["describing the FMI 2.0 archive panicked".into()],
+    })?;
+    Ok(desc)
+}
+
 /// Checks that model identifiers and GUIDs are unique across the registry.
 pub fn check_registry(models: &[ModelEntry]) -> Result<()> {
     let mut problems = Vec::new();

@@ -13,15 +13,17 @@ use build_fmu::package::{
 };
 use build_fmu::time::{build_epoch, xs_date_time, EpochSource};
 use build_fmu::{
-    assets_dir, check_registry, committed_xml_dir, describe_entry, docs, golden_xml, golden_xml3,
-    packaged_xml, packaged_xml3, workspace_root, Error, Result, FMI3_XML_DIR,
+    assets_dir, check_registry, committed_xml_dir, describe_entry, describe_entry2, docs,
+    golden_xml, golden_xml3, packaged_xml, packaged_xml3, workspace_root, Error, Result,
+    FMI3_XML_DIR,
 };
-use servo_model::fmus::{ModelEntry, MODELS};
+use servo_model::fmus::{Grid, ModelEntry, MODELS};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 const USAGE: &str = "\
 usage: build-fmu [--out DIR] [--only ID ...] [--platforms LIST] [--lib [PLATFORM=]PATH ...]
+                 [--grid G1xG2xG3 ...]
        build-fmu --build-libs [--platforms LIST]
        build-fmu --check [--only ID ...]
        build-fmu --write-xml DIR [--only ID ...]
@@ -39,6 +41,12 @@ usage: build-fmu [--out DIR] [--only ID ...] [--platforms LIST] [--lib [PLATFORM
                    toolchain is missing is an error (scripts/cross-toolchain.sh installs them)
   --lib [P=]PATH   package this library for platform P (default linux64) instead of
                    building it (repeatable)
+  --grid G1xG2xG3  also write FMI 2.0 archives <modelIdentifier>_G1xG2xG3.fmu of the models
+                   with networks (TvblfController, ServoLoop, PaperExample) whose Model
+                   Exchange state vector holds G1 G2 G3 weights per network (Gaussian
+                   basis; 1 <= Gi, G1 G2 G3 <= 256; repeatable). The default FMI 2.0
+                   archives hold the default grid 1 x 1 x 1 (3 weights); FMI 3.0 archives
+                   size their state vector by the structural parameters net.grid1..3
   --build-libs     only build the libraries and print <platform> <path> for each
   --check          validate every model and compare its XML with the committed
                    modelDescription/<modelIdentifier>.xml (FMI 2.0) and
@@ -56,6 +64,18 @@ struct Args {
     build_libs: bool,
     check: bool,
     write_xml: Option<PathBuf>,
+    grids: Vec<Grid>,
+}
+
+/// `G1xG2xG3` as a network grid.
+fn parse_grid(s: &str) -> Result<Grid> {
+    let parts: Vec<Option<u32>> = s.split('x').map(|p| p.parse().ok()).collect();
+    match parts.as_slice() {
+        [Some(a), Some(b), Some(c)] if servo_model::fmus::grid_ok([*a, *b, *c]) => Ok([*a, *b, *c]),
+        _ => Err(Error::Usage(format!(
+            "--grid {s:?}: expected G1xG2xG3 with 1 <= Gi and G1 G2 G3 <= 256 nodes"
+        ))),
+    }
 }
 
 fn parse_args(args: &[String]) -> Result<Option<Args>> {
@@ -91,6 +111,7 @@ fn parse_args(args: &[String]) -> Result<Option<Args>> {
                 i += 1;
                 continue;
             }
+            "--grid" => a.grids.push(parse_grid(&value(i, "--grid")?)?),
             "--write-xml" => a.write_xml = Some(PathBuf::from(value(i, "--write-xml")?)),
             "--check" => {
                 a.check = true;
@@ -365,16 +386,16 @@ fn libraries(args: &Args) -> Result<Vec<(&'static Platform, PathBuf)>> {
 
 /// The golden XML files of one model: (path under `dir`, text), FMI 2.0 at
 /// `dir/<id>.xml`, FMI 3.0 at `dir/fmi3/<id>.xml`.
-fn golden_files(m: &ModelEntry, dir: &Path) -> Result<Vec<(PathBuf, String)>> {
+fn golden_files(m: &'static ModelEntry, dir: &Path) -> Result<Vec<(PathBuf, String)>> {
     let desc = describe_entry(m)?;
     let file = format!("{}.xml", m.model_identifier);
     Ok(vec![
-        (dir.join(&file), golden_xml(&desc)?),
+        (dir.join(&file), golden_xml(&describe_entry2(m)?)?),
         (dir.join(FMI3_XML_DIR).join(&file), golden_xml3(&desc)?),
     ])
 }
 
-fn check(models: &[&ModelEntry]) -> Result<()> {
+fn check(models: &[&'static ModelEntry]) -> Result<()> {
     let dir = committed_xml_dir();
     let mut stale = Vec::new();
     for m in models {
@@ -393,7 +414,7 @@ fn check(models: &[&ModelEntry]) -> Result<()> {
     }
 }
 
-fn write_xml(models: &[&ModelEntry], dir: &Path) -> Result<()> {
+fn write_xml(models: &[&'static ModelEntry], dir: &Path) -> Result<()> {
     for m in models {
         for (path, xml) in golden_files(m, dir)? {
             let parent = path.parent().unwrap_or(dir);
@@ -405,7 +426,7 @@ fn write_xml(models: &[&ModelEntry], dir: &Path) -> Result<()> {
     Ok(())
 }
 
-fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
+fn build(models: &[&'static ModelEntry], args: &Args) -> Result<()> {
     let (epoch, source) = build_epoch(&workspace_root()).map_err(Error::Usage)?;
     let source = match source {
         EpochSource::SourceDateEpoch => "SOURCE_DATE_EPOCH",
@@ -414,21 +435,34 @@ fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
     };
     let stamp = xs_date_time(epoch).map_err(Error::Usage)?;
     // Validate everything before the (slow) library build.
-    // per model: (descriptor, [(version, XML, page)] for FMI 2.0 and 3.0)
+    // per archive: (descriptor, version, XML, page); FMI 2.0 of a model with networks
+    // sized for its default grid, and for every --grid
     let mut prepared = Vec::new();
     for m in models {
         let desc = describe_entry(m)?;
-        let v2 = (
-            FmiVersion::V2,
-            packaged_xml(&desc, epoch)?,
-            docs::index_html_for(&desc, FmiVersion::V2),
+        let desc2 = describe_entry2(m)?;
+        let (xml2, html2) = (
+            packaged_xml(&desc2, epoch)?,
+            docs::index_html_for(&desc2, FmiVersion::V2),
         );
-        let v3 = (
-            FmiVersion::V3,
+        prepared.push((desc2, FmiVersion::V2, xml2, html2));
+        for &g in &args.grids {
+            let Some(e) = m.sized(g) else { continue };
+            if e.grid == Some(servo_model::fmus::DEFAULT_GRID) {
+                continue;
+            }
+            let d = describe_entry2(e)?;
+            let (x, h) = (
+                packaged_xml(&d, epoch)?,
+                docs::index_html_for(&d, FmiVersion::V2),
+            );
+            prepared.push((d, FmiVersion::V2, x, h));
+        }
+        let (xml3, html3) = (
             packaged_xml3(&desc, epoch)?,
             docs::index_html_for(&desc, FmiVersion::V3),
         );
-        prepared.push((desc, [v2, v3]));
+        prepared.push((desc, FmiVersion::V3, xml3, html3));
     }
     let libs = libraries(args)?;
     let out = args.out.clone().unwrap_or_else(|| target_dir().join("fmu"));
@@ -451,10 +485,10 @@ fn build(models: &[&ModelEntry], args: &Args) -> Result<()> {
             .filter(|(p, _)| set.contains(p))
             .map(|(p, l)| (*p, l.as_path()))
             .collect();
-        for (desc, versions) in &prepared {
-            let Some((_, xml, html)) = versions.iter().find(|(v, _, _)| v == fmi) else {
+        for (desc, version, xml, html) in &prepared {
+            if version != fmi {
                 continue;
-            };
+            }
             let id = desc.info.model_identifier;
             let icon = find_icon(&assets, id);
             let (path, size) = package_fmu(

@@ -5,7 +5,7 @@
 mod common;
 
 use build_fmu::describe::parse_xml;
-use build_fmu::{committed_xml_dir, describe_entry, golden_xml, packaged_xml};
+use build_fmu::{committed_xml_dir, describe_entry, describe_entry2, golden_xml, packaged_xml};
 use servo_model::fmus::{find_by_guid, MODELS};
 use std::path::Path;
 
@@ -49,7 +49,7 @@ fn committed_model_descriptions_are_up_to_date() {
     let dir = committed_xml_dir();
     let mut failures = Vec::new();
     for entry in MODELS {
-        let desc = describe_entry(entry).unwrap_or_else(|e| panic!("{e}"));
+        let desc = describe_entry2(entry).unwrap_or_else(|e| panic!("{e}"));
         let xml = golden_xml(&desc).unwrap_or_else(|e| panic!("{e}"));
         let path = dir.join(format!("{}.xml", entry.model_identifier));
         if let Err(e) = compare_golden(&path, &xml) {
@@ -82,13 +82,60 @@ fn no_orphan_committed_files() {
     }
 }
 
+/// The FMI 2.0 archives: a model with networks is sized for its default grid (the plant's
+/// states and three weights, at most 10 states), its GUID names that archive (and finds its
+/// model), and other grids give their own archive, identifier and GUID.
+#[test]
+fn fmi2_archives_hold_the_states_their_grid_integrates() {
+    for entry in MODELS {
+        let desc = describe_entry2(entry).unwrap_or_else(|e| panic!("{e}"));
+        let md = parse_xml(&golden_xml(&desc).unwrap()).unwrap();
+        let states = md
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.real.as_ref().is_some_and(|r| r.derivative.is_some()))
+            .count();
+        assert!(states <= 10, "{}: {states} states", entry.model_identifier);
+        assert_eq!(states, desc.me.states.len());
+        let found = find_by_guid(&md.guid).expect("the archive's GUID is known");
+        assert_eq!(found.model_identifier, entry.model_identifier);
+        assert_eq!(found.new_model().me_grid().is_some(), entry.has_grid());
+        if !entry.has_grid() {
+            assert_eq!(md.guid, entry.guid());
+            continue;
+        }
+        assert_ne!(md.guid, entry.guid(), "{}", entry.model_identifier);
+        let sized = entry.sized([3, 3, 1]).expect("a 3 x 3 x 1 archive");
+        let d = describe_entry2(sized).unwrap();
+        let md3 = parse_xml(&golden_xml(&d).unwrap()).unwrap();
+        let n = md3
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.real.as_ref().is_some_and(|r| r.derivative.is_some()))
+            .count();
+        assert_eq!(n, states - 3 + 27, "{}", entry.model_identifier);
+        assert_eq!(
+            md3.co_simulation.model_identifier,
+            format!("{}_3x3x1", entry.model_identifier)
+        );
+        assert_ne!(md3.guid, md.guid);
+        assert!(std::ptr::eq(find_by_guid(&md3.guid).unwrap(), sized));
+        assert!(entry.sized([16, 16, 2]).is_none());
+        // a GUID with another grid in its tail belongs to no archive
+        let forged = format!("{}002001}}", &md3.guid[..md3.guid.len() - 7]);
+        assert!(find_by_guid(&forged).is_none(), "{forged}");
+    }
+}
+
 #[test]
 fn generated_xml_parses_back_with_the_registry_guid() {
     for entry in MODELS {
-        let desc = describe_entry(entry).unwrap_or_else(|e| panic!("{e}"));
+        let desc = describe_entry2(entry).unwrap_or_else(|e| panic!("{e}"));
         for xml in [golden_xml(&desc).unwrap(), packaged_xml(&desc, 0).unwrap()] {
             let md = parse_xml(&xml).unwrap_or_else(|e| panic!("{}: {e}", entry.model_identifier));
-            assert_eq!(md.guid, entry.guid(), "{}", entry.model_identifier);
+            assert_eq!(md.guid, desc.guid, "{}", entry.model_identifier);
             assert_eq!(md.co_simulation.model_identifier, entry.model_identifier);
             let found = find_by_guid(&md.guid).map(|e| e.model_identifier);
             assert_eq!(found, Some(entry.model_identifier));

@@ -199,6 +199,27 @@ impl ArrayLayout {
     /// every other state is listed. `table_len` is the number of table rows (the first
     /// Model Exchange row's value reference).
     pub fn state_segments(&self, m: &dyn DynModel, table_len: usize) -> StateSegments {
+        self.segments_by(m, table_len, |a| self.len(a, m))
+    }
+
+    /// The continuous states of an FMI 2.0 archive sized for `nodes` nodes per network
+    /// ([`crate::fmus::sized`]): as [`ArrayLayout::state_segments`], but every array over
+    /// state rows contributes its first `nodes` elements whatever the current grid.
+    pub fn sized_state_segments(
+        &self,
+        m: &dyn DynModel,
+        table_len: usize,
+        nodes: u32,
+    ) -> StateSegments {
+        self.segments_by(m, table_len, |a| nodes.min(a.capacity))
+    }
+
+    fn segments_by(
+        &self,
+        m: &dyn DynModel,
+        table_len: usize,
+        len: impl Fn(&ArrayVar) -> u32,
+    ) -> StateSegments {
         let n = m.me_sizes().0;
         let rows = m.me_variables();
         let mut seg = StateSegments::default();
@@ -215,7 +236,7 @@ impl ArrayLayout {
                 continue;
             }
             seg.push(cursor, index - cursor);
-            seg.push(index, self.len(a, m) as usize);
+            seg.push(index, len(a) as usize);
             cursor = index + a.capacity as usize;
         }
         seg.push(cursor, n.saturating_sub(cursor));

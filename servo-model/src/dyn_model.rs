@@ -87,6 +87,13 @@ pub trait DynModel: Send {
     fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError>;
     fn me_update_outputs(&mut self) -> StepResult;
     fn me_event_update(&mut self) -> Result<bool, ModelError>;
+    /// [`ModelExchange::me_grid`].
+    fn me_grid(&self) -> Option<[u32; 3]>;
+    /// [`ModelExchange::me_nodes_needed`].
+    fn me_nodes_needed(&self) -> usize;
+    /// The continuous states the FMI 2.0 face lists: those of the archive's grid
+    /// ([`ModelExchange::me_grid`]), else all of them.
+    fn fmi2_state_segments(&self) -> crate::arrays::StateSegments;
 
     /// [`ModelExchange::DIRECTIONAL_DERIVATIVES`].
     fn provides_directional_derivative(&self) -> bool;
@@ -388,7 +395,12 @@ impl<M: Model + ModelExchange> DynModel for M {
     }
 
     fn reset(&mut self) {
+        // a sized archive's instance stays that archive's (its start values)
+        let grid = ModelExchange::me_grid(self);
         *self = M::default();
+        if let Some(g) = grid {
+            self.set_me_grid(g);
+        }
     }
     fn clone_box(&self) -> Box<dyn DynModel> {
         Box::new(self.clone())
@@ -401,6 +413,13 @@ impl<M: Model + ModelExchange> DynModel for M {
     fn deserialize_from(&mut self, bytes: &[u8]) -> Result<(), String> {
         let m: M = postcard::from_bytes(bytes).map_err(|e| e.to_string())?;
         DynModel::validate(&m).map_err(|e| e.to_string())?;
+        if ModelExchange::me_grid(&m) != ModelExchange::me_grid(self) {
+            return Err(format!(
+                "the FMU state was taken from an archive with another state vector (network grid {:?}, this one {:?})",
+                ModelExchange::me_grid(&m),
+                ModelExchange::me_grid(self)
+            ));
+        }
         *self = m;
         Ok(())
     }
@@ -434,6 +453,22 @@ impl<M: Model + ModelExchange> DynModel for M {
     }
     fn me_event_update(&mut self) -> Result<bool, ModelError> {
         ModelExchange::me_event_update(self)
+    }
+    fn me_grid(&self) -> Option<[u32; 3]> {
+        ModelExchange::me_grid(self)
+    }
+    fn me_nodes_needed(&self) -> usize {
+        ModelExchange::me_nodes_needed(self)
+    }
+    fn fmi2_state_segments(&self) -> crate::arrays::StateSegments {
+        match ModelExchange::me_grid(self) {
+            Some(g) => M::arrays().sized_state_segments(
+                self,
+                M::variables().len(),
+                g.iter().product::<u32>(),
+            ),
+            None => crate::arrays::StateSegments::all(M::STATES),
+        }
     }
 
     fn provides_directional_derivative(&self) -> bool {

@@ -562,6 +562,20 @@ pub trait ModelExchange: Model {
         ""
     }
 
+    /// The network grid of an FMI 2.0 archive sized for it ([`crate::fmus::sized`]): its
+    /// Model Exchange state vector lists, after the plant's states, the first
+    /// grid1 grid2 grid3 weights of each network (`None`: every slot, 256 per network).
+    fn me_grid(&self) -> Option<[u32; 3]> {
+        None
+    }
+    /// Makes this instance the sized archive's: the grid's start values (the Gaussian
+    /// basis for more than one node) and [`ModelExchange::me_grid`].
+    fn set_me_grid(&mut self, _grid: [u32; 3]) {}
+    /// The node count per network the current configuration integrates (0: no networks).
+    fn me_nodes_needed(&self) -> usize {
+        0
+    }
+
     /// Current continuous states (`x.len() == STATES`).
     fn me_get_states(&self, _x: &mut [f64]) {}
     /// Replaces the continuous states (values are finite: the FMI layer checks).

@@ -435,7 +435,7 @@ unsafe fn instantiate_checked(
             }
         }
     };
-    let model = (entry.create)();
+    let model = entry.new_model();
     logger.log(
         Status::Ok,
         super::logger::Category::Events,

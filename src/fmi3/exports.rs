@@ -154,7 +154,7 @@ unsafe fn instantiate(
         let mut instance = Instance::new_with_face(
             &FMI3,
             interface,
-            (entry.create)(),
+            entry.new_model(),
             entry.guid().to_owned(),
             logger,
             None,

@@ -354,11 +354,14 @@ impl Instance {
         })
     }
 
-    /// The continuous states the face lists (FMI 2.0: all of them).
+    /// The continuous states the face lists (FMI 2.0: those of the archive's grid, see
+    /// [`servo_model::fmus::ModelEntry::sized`]; all of them for the full interface).
     pub(crate) fn state_segments(&self) -> StateSegments {
         let n = self.model.me_sizes().0;
         let l = self.layout();
-        if l.arrays.is_empty() {
+        if self.face.version != Version::Fmi3 {
+            self.model.fmi2_state_segments()
+        } else if l.arrays.is_empty() {
             StateSegments::all(n)
         } else {
             let table = self.model.variable_count() - self.model.me_variables().len();

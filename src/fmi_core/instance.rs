@@ -513,6 +513,7 @@ impl Instance {
         let f = Function::ExitInitializationMode;
         self.call(f, |this| {
             let t0 = this.layer.start_time;
+            this.check_state_capacity(f)?;
             match this.model.exit_initialization(t0) {
                 Ok(w) => {
                     this.layer.machine = match this.layer.interface {

@@ -44,6 +44,31 @@ impl Instance {
         i
     }
 
+    /// FMI 2.0 Model Exchange of an archive sized for a network grid: the configuration
+    /// must fit the state vector the archive declares (its nodes per network).
+    pub(super) fn check_state_capacity(&self, f: Function) -> Outcome<()> {
+        if self.layer.interface != Interface::ModelExchange
+            || self.face.version == super::face::Version::Fmi3
+        {
+            return Ok(());
+        }
+        let Some(g) = self.model.me_grid() else {
+            return Ok(());
+        };
+        let capacity = g.iter().product::<u32>() as usize;
+        let needed = self.model.me_nodes_needed();
+        if needed <= capacity {
+            return Ok(());
+        }
+        Err(self.error(
+            f,
+            format_args!(
+                "the networks have {needed} nodes (net.gaussian, net.grid1*net.grid2*net.grid3), but this archive's Model Exchange state vector holds {capacity} per network (grid {} x {} x {}); use the FMI 3.0 archive (its grid is structural) or an FMI 2.0 archive built for this grid (build-fmu --grid G1xG2xG3)",
+                g[0], g[1], g[2]
+            ),
+        ))
+    }
+
     /// Number of continuous states and of event indicators.
     pub fn me_sizes(&self) -> (usize, usize) {
         self.model.me_sizes()

@@ -35,13 +35,21 @@ pub struct LoopFmu<K: LoopKind> {
     pub cl: ClosedLoop,
     pub sample: Sample,
     initialized: bool,
+    /// The grid of the FMI 2.0 archive this instance belongs to ([`crate::fmus::sized`]).
+    pub(super) me_grid: Option<[u32; 3]>,
     #[serde(skip)]
     kind: PhantomData<K>,
 }
 
 impl<K: LoopKind> Default for LoopFmu<K> {
     fn default() -> Self {
-        let preset = K::preset();
+        Self::with_preset(K::preset())
+    }
+}
+
+impl<K: LoopKind> LoopFmu<K> {
+    /// A new instance with these parameters as its start values.
+    pub(super) fn with_preset(preset: Preset) -> Self {
         let cl = ClosedLoop::unchecked(preset, 0.0);
         LoopFmu {
             preset,
@@ -49,6 +57,7 @@ impl<K: LoopKind> Default for LoopFmu<K> {
             sample: cl.sample(),
             cl,
             initialized: false,
+            me_grid: None,
             kind: PhantomData,
         }
     }

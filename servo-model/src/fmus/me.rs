@@ -653,6 +653,18 @@ impl ModelExchange for TvblfController {
     fn me_event_indicator_description(k: usize) -> &'static str {
         CONTROLLER_INDICATORS.get(k).copied().unwrap_or("")
     }
+    fn me_grid(&self) -> Option<[u32; 3]> {
+        self.me_grid
+    }
+    fn set_me_grid(&mut self, grid: [u32; 3]) {
+        apply_grid(&mut self.ctrl, grid);
+        self.weights = self.ctrl.initial_weights();
+        let _ = self.evaluate();
+        self.me_grid = Some(grid);
+    }
+    fn me_nodes_needed(&self) -> usize {
+        self.ctrl.net.nodes()
+    }
     fn me_output_dependencies(name: &str) -> (Option<Vec<usize>>, &'static [&'static str]) {
         // the weights enter only through the network estimates (u, f_hat, the monitors of
         // the weights); the errors, virtual controls and barriers depend on the inputs only
@@ -724,6 +736,15 @@ impl ModelExchange for TvblfController {
     }
 }
 
+/// The start values of a sized archive's grid: the grid, and the Gaussian basis when it
+/// has more than one node (model.md 3.2).
+fn apply_grid(c: &mut ControllerParams, grid: [u32; 3]) {
+    c.net.grid = grid.map(|g| g as usize);
+    if grid.iter().product::<u32>() > 1 {
+        c.net.kind = crate::controller::BasisKind::Gaussian;
+    }
+}
+
 // ----- the loops ----------------------------------------------------------------------------
 
 /// The loop's derivative dependencies: plant states s0..s4 (`pl` the pressure states the
@@ -780,6 +801,18 @@ macro_rules! loop_model_exchange {
                     return Some(Vec::new());
                 }
                 loop_dependencies(k, $two_chamber, $with_input)
+            }
+            fn me_grid(&self) -> Option<[u32; 3]> {
+                self.me_grid
+            }
+            fn set_me_grid(&mut self, grid: [u32; 3]) {
+                let mut p = self.preset;
+                apply_grid(&mut p.controller, grid);
+                *self = LoopFmu::with_preset(p);
+                self.me_grid = Some(grid);
+            }
+            fn me_nodes_needed(&self) -> usize {
+                self.preset.controller.net.nodes()
             }
             fn me_event_indicator_description(k: usize) -> &'static str {
                 PLANT_INDICATORS

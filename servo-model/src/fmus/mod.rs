@@ -100,7 +100,11 @@ fn write_counts(s: &mut String, states: usize, indicators: usize) -> std::fmt::R
 
 /// Describes model `M` from its variable table, its ME rows and its default instance.
 pub fn describe<M: Model + ModelExchange>() -> FmuDescriptor {
-    let model = M::default();
+    describe_model(&M::default())
+}
+
+/// Describes model `M` with the start values of `model`.
+fn describe_model<M: Model + ModelExchange>(model: &M) -> FmuDescriptor {
     let mut variables: Vec<VarDescription> = M::variables()
         .iter()
         .enumerate()
@@ -108,7 +112,7 @@ pub fn describe<M: Model + ModelExchange>() -> FmuDescriptor {
             vr: vr as u32,
             meta: v.meta,
             var_type: v.access.var_type(),
-            start: v.has_start().then(|| v.value(&model)),
+            start: v.has_start().then(|| v.value(model)),
         })
         .collect();
     let base = variables.len() as u32;
@@ -169,12 +173,34 @@ pub fn describe<M: Model + ModelExchange>() -> FmuDescriptor {
 
 /// One entry of the model registry: how to describe and how to create a model. Its GUID
 /// is computed on first use and stored (a registry lives in a `static`).
+///
+/// An entry describes the model's full interface: FMI 3.0 (whose structural grid sizes
+/// the state vector) and, under the same GUID, FMI 2.0 with every weight slot as a state.
+/// The FMI 2.0 archives of the models with networks are sized for one grid ([`sized`]):
+/// [`ModelEntry::sized`] gives the entry of the archive for a grid.
 pub struct ModelEntry {
     pub model_identifier: &'static str,
     guid: OnceLock<String>,
     compute_guid: fn() -> String,
     pub describe: fn() -> FmuDescriptor,
     pub create: fn() -> Box<dyn DynModel>,
+    /// How to make this model's FMI 2.0 archives sized for a grid (models with networks).
+    sizing: Option<Sizing>,
+    /// The grid of a sized archive's entry ([`ModelEntry::sized`]).
+    pub grid: Option<Grid>,
+}
+
+/// A network grid: centres per network input (net.grid1, net.grid2, net.grid3).
+pub type Grid = [u32; 3];
+
+/// The grid of the default configuration (one node per network, the paper's networks).
+pub const DEFAULT_GRID: Grid = [1, 1, 1];
+
+#[derive(Clone, Copy)]
+struct Sizing {
+    describe: fn(Grid, &str, &'static str) -> FmuDescriptor,
+    create: fn(Grid) -> Box<dyn DynModel>,
+    states: fn(Grid) -> usize,
 }
 
 impl ModelEntry {
@@ -182,6 +208,122 @@ impl ModelEntry {
     pub fn guid(&self) -> &str {
         self.guid.get_or_init(self.compute_guid)
     }
+
+    /// A new instance of the model (a sized archive's: with its grid's start values).
+    pub fn new_model(&self) -> Box<dyn DynModel> {
+        match (self.grid, self.sizing) {
+            (Some(g), Some(s)) => (s.create)(g),
+            _ => (self.create)(),
+        }
+    }
+
+    /// The description of this entry's FMI 2.0 archive: a sized archive's, or for a
+    /// model with networks the default archive's (sized for [`DEFAULT_GRID`]); otherwise
+    /// the model's.
+    pub fn describe_fmi2(&'static self) -> FmuDescriptor {
+        match (self.sizing, self.grid) {
+            (Some(s), Some(g)) => (s.describe)(g, self.guid(), self.model_identifier),
+            (Some(_), None) => self
+                .sized(DEFAULT_GRID)
+                .map_or_else(|| (self.describe)(), |e| e.describe_fmi2()),
+            _ => (self.describe)(),
+        }
+    }
+
+    /// Whether this model's FMI 2.0 archives are sized for a network grid.
+    pub fn has_grid(&self) -> bool {
+        self.sizing.is_some() && self.grid.is_none()
+    }
+
+    /// The entry of this model's FMI 2.0 archive sized for `grid` (1 <= each, product <=
+    /// 256; `None` for a model without networks or a grid outside): model identifier
+    /// `<id>` for [`DEFAULT_GRID`], else `<id>_<g1>x<g2>x<g3>`, and its own GUID. Entries
+    /// are made once per grid and kept for the life of the process.
+    pub fn sized(&'static self, grid: Grid) -> Option<&'static ModelEntry> {
+        let s = self.sizing?;
+        if self.grid.is_some() || !grid_ok(grid) {
+            return None;
+        }
+        // (the entry made from, the sized entry)
+        type Made = Vec<(&'static ModelEntry, &'static ModelEntry)>;
+        static MADE: std::sync::Mutex<Made> = std::sync::Mutex::new(Vec::new());
+        let mut made = MADE.lock().unwrap_or_else(|p| p.into_inner());
+        if let Some((_, e)) = made
+            .iter()
+            .find(|(b, e)| e.grid == Some(grid) && std::ptr::eq(*b, self))
+        {
+            return Some(e);
+        }
+        let id: &'static str = if grid == DEFAULT_GRID {
+            self.model_identifier
+        } else {
+            leak_str(format!(
+                "{}_{}x{}x{}",
+                self.model_identifier, grid[0], grid[1], grid[2]
+            ))
+        };
+        let guid = sized_guid(self.guid(), id, grid, (s.states)(grid));
+        let e: &'static ModelEntry = Box::leak(Box::new(ModelEntry {
+            model_identifier: id,
+            guid: OnceLock::from(guid),
+            compute_guid: self.compute_guid,
+            describe: self.describe,
+            create: self.create,
+            sizing: Some(s),
+            grid: Some(grid),
+        }));
+        made.push((self, e));
+        Some(e)
+    }
+}
+
+fn leak_str(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+/// 1 <= each centre count and the node count at most [`crate::controller::MAX_NODES`].
+pub fn grid_ok(g: Grid) -> bool {
+    g.iter().all(|&c| c >= 1)
+        && u64::from(g[0]) * u64::from(g[1]) * u64::from(g[2])
+            <= crate::controller::MAX_NODES as u64
+}
+
+/// The GUID of a sized FMI 2.0 archive: the hash of the model's interface (its full GUID),
+/// the archive's identifier, grid and state count, with the grid written into the last
+/// nine hex digits (three per centre count), so that `fmi2Instantiate` finds the archive's
+/// model from its GUID alone ([`find_in`]).
+fn sized_guid(full_guid: &str, id: &str, grid: Grid, states: usize) -> String {
+    let text = format!(
+        "{full_guid}|{id}|grid={}x{}x{}|states={states}",
+        grid[0], grid[1], grid[2]
+    );
+    let h = crate::variables::fnv1a128(&[text.as_bytes()]);
+    let hex = format!("{h:032x}");
+    format!(
+        "{{{}-{}-{}-{}-{}{:03x}{:03x}{:03x}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..23],
+        grid[0],
+        grid[1],
+        grid[2]
+    )
+}
+
+/// The grid a sized archive's GUID carries ([`sized_guid`]).
+fn grid_in_guid(guid: &str) -> Option<Grid> {
+    let b = guid.as_bytes();
+    if b.len() != 38 || b[0] != b'{' || b[37] != b'}' {
+        return None;
+    }
+    let hex = |r: std::ops::Range<usize>| {
+        std::str::from_utf8(&b[r])
+            .ok()
+            .and_then(|s| u32::from_str_radix(s, 16).ok())
+    };
+    Some([hex(28..31)?, hex(31..34)?, hex(34..37)?])
 }
 
 impl fmt::Debug for ModelEntry {
@@ -200,23 +342,123 @@ pub const fn entry<M: Model + ModelExchange>() -> ModelEntry {
         compute_guid: guid::<M>,
         describe: describe::<M>,
         create: || Box::new(M::default()),
+        sizing: None,
+        grid: None,
     }
+}
+
+/// The registry entry of model `M` with networks, whose FMI 2.0 archives are sized for a
+/// grid ([`ModelEntry::sized`]).
+pub const fn entry_with_grid<M: Model + ModelExchange>() -> ModelEntry {
+    ModelEntry {
+        sizing: Some(Sizing {
+            describe: describe_sized::<M>,
+            create: |g| {
+                let mut m = M::default();
+                m.set_me_grid(g);
+                Box::new(m)
+            },
+            states: |g| {
+                let mut m = M::default();
+                m.set_me_grid(g);
+                DynModel::fmi2_state_segments(&m).len()
+            },
+        }),
+        model_identifier: M::INFO.model_identifier,
+        guid: OnceLock::new(),
+        compute_guid: guid::<M>,
+        describe: describe::<M>,
+        create: || Box::new(M::default()),
+        grid: None,
+    }
+}
+
+/// The FMI 2.0 description of model `M`'s archive sized for `grid`: the model's with the
+/// grid's start values, only the listed continuous states (and their derivatives) as
+/// variables and states, dependencies renumbered to the listed states.
+fn describe_sized<M: Model + ModelExchange>(
+    grid: Grid,
+    guid: &str,
+    id: &'static str,
+) -> FmuDescriptor {
+    let mut m = M::default();
+    m.set_me_grid(grid);
+    let mut d = describe_model(&m);
+    let seg = DynModel::fmi2_state_segments(&m);
+    let mut listed = vec![None; M::STATES];
+    for i in 0..seg.len() {
+        if let Some(k) = seg.full_index(i) {
+            listed[k] = Some(i);
+        }
+    }
+    let base = M::variables().len() as u32;
+    let me_rows = M::me_variables();
+    d.variables.retain(|v| {
+        let Some(row) = v.vr.checked_sub(base).and_then(|k| me_rows.get(k as usize)) else {
+            return true;
+        };
+        match row.kind {
+            MeKind::State { index, .. } | MeKind::Derivative { index } => listed[index].is_some(),
+        }
+    });
+    let remap = |k: &usize| listed.get(*k).copied().flatten();
+    d.me.states =
+        d.me.states
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| listed[*k].is_some())
+            .map(|(_, s)| {
+                let mut s = s.clone();
+                s.dependencies = s.dependencies.map(|list| {
+                    list.into_iter()
+                        .filter_map(|k| match k {
+                            Known::State(j) => remap(&j).map(Known::State),
+                            other => Some(other),
+                        })
+                        .collect()
+                });
+                s
+            })
+            .collect();
+    for o in &mut d.me.outputs {
+        if let Some(list) = &mut o.1 {
+            *list = list.iter().filter_map(remap).collect();
+        }
+    }
+    if grid != DEFAULT_GRID {
+        d.info.model_identifier = id;
+        d.info.model_name = leak_str(format!(
+            "{} (FMI 2.0, network grid {} x {} x {})",
+            d.info.model_name, grid[0], grid[1], grid[2]
+        ));
+    }
+    d.guid = guid.to_owned();
+    d
 }
 
 static REGISTRY: [ModelEntry; 4] = [
     entry::<HydraulicServo>(),
-    entry::<TvblfController>(),
-    entry::<ServoLoop>(),
-    entry::<PaperExample>(),
+    entry_with_grid::<TvblfController>(),
+    entry_with_grid::<ServoLoop>(),
+    entry_with_grid::<PaperExample>(),
 ];
 
 /// The one list of FMU models in this library (fmus.md). `fmi2Instantiate` looks models up
 /// here by GUID; `build-fmu` packages each of them.
 pub static MODELS: &[ModelEntry] = &REGISTRY;
 
-/// The entry of `registry` whose GUID is `guid`.
+/// The entry of `registry` whose GUID is `guid`: a model's (its full interface), or the
+/// sized FMI 2.0 archive of one of [`MODELS`] whose GUID carries its grid.
 pub fn find_in<'a>(registry: &'a [ModelEntry], guid: &str) -> Option<&'a ModelEntry> {
-    registry.iter().find(|e| e.guid() == guid)
+    if let Some(e) = registry.iter().find(|e| e.guid() == guid) {
+        return Some(e);
+    }
+    let grid = grid_in_guid(guid)?;
+    MODELS
+        .iter()
+        .filter(|m| registry.iter().any(|r| std::ptr::eq(r, *m)))
+        .filter_map(|m| m.sized(grid))
+        .find(|e| e.guid() == guid)
 }
 
 /// The entry of [`MODELS`] whose GUID is `guid`.

@@ -48,6 +48,8 @@ pub struct TvblfController {
     prev_meas: Measurement,
     meas_since: f64,
     h_last: f64,
+    /// The grid of the FMI 2.0 archive this instance belongs to ([`crate::fmus::sized`]).
+    pub(super) me_grid: Option<[u32; 3]>,
     #[serde(skip, default = "scratch")]
     rk: Rk4<Weights>,
 }
@@ -77,6 +79,7 @@ impl Default for TvblfController {
             prev_meas: Measurement::default(),
             meas_since: 0.0,
             h_last: 0.0,
+            me_grid: None,
             rk: scratch(),
         };
         // start values of the outputs: the evaluation at t = 0 with zero inputs
@@ -104,7 +107,7 @@ impl TvblfController {
     }
 
     /// Evaluates [M13] at (t, inputs, weights) into `out`.
-    fn evaluate(&mut self) -> Result<(), ModelError> {
+    pub(super) fn evaluate(&mut self) -> Result<(), ModelError> {
         let r = self.reference_at(self.t);
         let c = self.ctrl.constraints(self.t);
         self.reference = r;
