@@ -123,8 +123,8 @@
     <Float64 name="eventIndicator[5]" valueReference="46" description="(Ps - P2)/Ps: metering edge P-&gt;B (two-chamber [M2]; otherwise 1)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[6]" valueReference="47" description="V1/V01: chamber 1 volume, the stroke end at 0 ends the simulation (two-chamber [M5]; otherwise 1)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[7]" valueReference="48" description="V2/V02: chamber 2 volume, the stroke end at 0 ends the simulation (two-chamber [M5]; otherwise 1)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[8]" valueReference="49" description="(u_max - u)/u_max: upper command saturation (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[9]" valueReference="50" description="(u_max + u)/u_max: lower command saturation (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[8]" valueReference="49" description="(u_max - u)/u_max: upper command saturation, u before saturation (the input u; in a loop the controller&apos;s unsaturated command) (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[9]" valueReference="50" description="(u_max + u)/u_max: lower command saturation, u before saturation (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PaperExample" instantiationToken="{df7bead9-acae-4f74-dd9c-eade4ab3a849}" description="The paper&apos;s simulation example as model.md 4.1 defines it: state-space plant [M6] under the adaptive RBF-NN TVBLF controller, in mm" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PaperExample" instantiationToken="{41b509c7-84e4-94bf-dcd6-85e190b18cf7}" description="The paper&apos;s simulation example as model.md 4.1 defines it: state-space plant [M6] under the adaptive RBF-NN TVBLF controller, in mm" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="PaperExample" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="PaperExample" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -170,9 +170,9 @@
     <Float64 name="eventIndicator[5]" valueReference="1618" description="(Ps - P2)/Ps: metering edge P-&gt;B (two-chamber [M2]; otherwise 1)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[6]" valueReference="1619" description="V1/V01: chamber 1 volume, the stroke end at 0 ends the simulation (two-chamber [M5]; otherwise 1)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[7]" valueReference="1620" description="V2/V02: chamber 2 volume, the stroke end at 0 ends the simulation (two-chamber [M5]; otherwise 1)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[8]" valueReference="1621" description="(u_max - u)/u_max: upper command saturation (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[9]" valueReference="1622" description="(u_max + u)/u_max: lower command saturation (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[10]" valueReference="1623" description="min_j (W3j - m_f3)/m_f3: the W3 floor of the adaptive law (3.3)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[8]" valueReference="1621" description="(u_max - u)/u_max: upper command saturation, u before saturation (the input u; in a loop the controller&apos;s unsaturated command) (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[9]" valueReference="1622" description="(u_max + u)/u_max: lower command saturation, u before saturation (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[10]" valueReference="1623" description="min_j of (W3j - m_f3)/m_f3 above the floor, tau3j (1 s)/m_f3 on it: the W3 floor of the adaptive law (3.3), which W3j leaves when tau3j turns positive" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[11]" valueReference="1624" description="(k_a1 - z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[12]" valueReference="1625" description="(k_a1 + z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[13]" valueReference="1626" description="(k_a2 - z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
@@ -183,8 +183,14 @@
     <Float64 name="eventIndicator[18]" valueReference="1631" description="(Ps - sgn(u) PL - floor Ps)/Ps: the floor of the pressure-dependent g (model.md 4.2; constant g: 1)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[19]" valueReference="1632" description="(u_max - u)/u_max before saturation: upper command saturation (1 without)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[20]" valueReference="1633" description="(u_max + u)/u_max before saturation: lower command saturation (1 without)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[21]" valueReference="1634" description="(M1 - ||W1||)/M1: norm projection of W1 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[22]" valueReference="1635" description="(M2 - ||W2||)/M2: norm projection of W2 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[21]" valueReference="1634" description="(M1 - ||W1||)/M1 inside the bound, -W1^T tau1/M1^2 (1 s) on it: norm projection of W1 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[22]" valueReference="1635" description="(M2 - ||W2||)/M2 inside the bound, -W2^T tau2/M2^2 (1 s) on it: norm projection of W2 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[23]" valueReference="1636" description="(k_b1 - x1)/k_b1: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[24]" valueReference="1637" description="(k_b1 + x1)/k_b1: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[25]" valueReference="1638" description="(k_b2 - x2)/k_b2: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[26]" valueReference="1639" description="(k_b2 + x2)/k_b2: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[27]" valueReference="1640" description="(k_b3 - x3)/k_b3: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[28]" valueReference="1641" description="(k_b3 + x3)/k_b3: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="0"/>
@@ -273,5 +279,11 @@
     <EventIndicator valueReference="1633"/>
     <EventIndicator valueReference="1634"/>
     <EventIndicator valueReference="1635"/>
+    <EventIndicator valueReference="1636"/>
+    <EventIndicator valueReference="1637"/>
+    <EventIndicator valueReference="1638"/>
+    <EventIndicator valueReference="1639"/>
+    <EventIndicator valueReference="1640"/>
+    <EventIndicator valueReference="1641"/>
   </ModelStructure>
 </fmiModelDescription>

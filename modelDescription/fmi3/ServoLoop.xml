@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ServoLoop" instantiationToken="{b10722ac-5584-2666-34ab-6b59f884c7e4}" description="Hydraulic servo (two-chamber plant) under the adaptive RBF-NN TVBLF controller, coupled inside one FMU (physical preset, model.md 4.2)" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ServoLoop" instantiationToken="{c9dae27c-27e3-f71a-b4df-16e8d579ab7a}" description="Hydraulic servo (two-chamber plant) under the adaptive RBF-NN TVBLF controller, coupled inside one FMU (physical preset, model.md 4.2)" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="ServoLoop" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="ServoLoop" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -222,9 +222,9 @@
     <Float64 name="eventIndicator[5]" valueReference="1641" description="(Ps - P2)/Ps: metering edge P-&gt;B (two-chamber [M2]; otherwise 1)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[6]" valueReference="1642" description="V1/V01: chamber 1 volume, the stroke end at 0 ends the simulation (two-chamber [M5]; otherwise 1)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[7]" valueReference="1643" description="V2/V02: chamber 2 volume, the stroke end at 0 ends the simulation (two-chamber [M5]; otherwise 1)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[8]" valueReference="1644" description="(u_max - u)/u_max: upper command saturation (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[9]" valueReference="1645" description="(u_max + u)/u_max: lower command saturation (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[10]" valueReference="1646" description="min_j (W3j - m_f3)/m_f3: the W3 floor of the adaptive law (3.3)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[8]" valueReference="1644" description="(u_max - u)/u_max: upper command saturation, u before saturation (the input u; in a loop the controller&apos;s unsaturated command) (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[9]" valueReference="1645" description="(u_max + u)/u_max: lower command saturation, u before saturation (model.md 1.2; 1 without saturation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[10]" valueReference="1646" description="min_j of (W3j - m_f3)/m_f3 above the floor, tau3j (1 s)/m_f3 on it: the W3 floor of the adaptive law (3.3), which W3j leaves when tau3j turns positive" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[11]" valueReference="1647" description="(k_a1 - z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[12]" valueReference="1648" description="(k_a1 + z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[13]" valueReference="1649" description="(k_a2 - z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
@@ -235,8 +235,14 @@
     <Float64 name="eventIndicator[18]" valueReference="1654" description="(Ps - sgn(u) PL - floor Ps)/Ps: the floor of the pressure-dependent g (model.md 4.2; constant g: 1)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[19]" valueReference="1655" description="(u_max - u)/u_max before saturation: upper command saturation (1 without)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[20]" valueReference="1656" description="(u_max + u)/u_max before saturation: lower command saturation (1 without)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[21]" valueReference="1657" description="(M1 - ||W1||)/M1: norm projection of W1 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[22]" valueReference="1658" description="(M2 - ||W2||)/M2: norm projection of W2 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[21]" valueReference="1657" description="(M1 - ||W1||)/M1 inside the bound, -W1^T tau1/M1^2 (1 s) on it: norm projection of W1 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[22]" valueReference="1658" description="(M2 - ||W2||)/M2 inside the bound, -W2^T tau2/M2^2 (1 s) on it: norm projection of W2 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[23]" valueReference="1659" description="(k_b1 - x1)/k_b1: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[24]" valueReference="1660" description="(k_b1 + x1)/k_b1: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[25]" valueReference="1661" description="(k_b2 - x2)/k_b2: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[26]" valueReference="1662" description="(k_b2 + x2)/k_b2: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[27]" valueReference="1663" description="(k_b3 - x3)/k_b3: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[28]" valueReference="1664" description="(k_b3 + x3)/k_b3: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1"/>
@@ -329,5 +335,11 @@
     <EventIndicator valueReference="1656"/>
     <EventIndicator valueReference="1657"/>
     <EventIndicator valueReference="1658"/>
+    <EventIndicator valueReference="1659"/>
+    <EventIndicator valueReference="1660"/>
+    <EventIndicator valueReference="1661"/>
+    <EventIndicator valueReference="1662"/>
+    <EventIndicator valueReference="1663"/>
+    <EventIndicator valueReference="1664"/>
   </ModelStructure>
 </fmiModelDescription>

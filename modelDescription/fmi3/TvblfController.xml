@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TvblfController" instantiationToken="{f1c394fd-a247-42ad-25fa-f69974a3c113}" description="Adaptive RBF neural-network backstepping controller with time-varying barrier Lyapunov functions for a hydraulic servo (model.md sections 2-3)" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TvblfController" instantiationToken="{22b2d714-f83c-1819-b726-1e57b051ae39}" description="Adaptive RBF neural-network backstepping controller with time-varying barrier Lyapunov functions for a hydraulic servo (model.md sections 2-3)" author="servo-fmu contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="servo-fmu build-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="TvblfController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="TvblfController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -156,7 +156,7 @@
       <Dimension valueReference="59"/>
     </Float64>
     <Float64 name="time" valueReference="1609" description="Simulation time, the independent variable" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="eventIndicator[1]" valueReference="1610" description="min_j (W3j - m_f3)/m_f3: the W3 floor of the adaptive law (3.3)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[1]" valueReference="1610" description="min_j of (W3j - m_f3)/m_f3 above the floor, tau3j (1 s)/m_f3 on it: the W3 floor of the adaptive law (3.3), which W3j leaves when tau3j turns positive" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[2]" valueReference="1611" description="(k_a1 - z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[3]" valueReference="1612" description="(k_a1 + z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[4]" valueReference="1613" description="(k_a2 - z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
@@ -167,8 +167,14 @@
     <Float64 name="eventIndicator[9]" valueReference="1618" description="(Ps - sgn(u) PL - floor Ps)/Ps: the floor of the pressure-dependent g (model.md 4.2; constant g: 1)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[10]" valueReference="1619" description="(u_max - u)/u_max before saturation: upper command saturation (1 without)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[11]" valueReference="1620" description="(u_max + u)/u_max before saturation: lower command saturation (1 without)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[12]" valueReference="1621" description="(M1 - ||W1||)/M1: norm projection of W1 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[13]" valueReference="1622" description="(M2 - ||W2||)/M2: norm projection of W2 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[12]" valueReference="1621" description="(M1 - ||W1||)/M1 inside the bound, -W1^T tau1/M1^2 (1 s) on it: norm projection of W1 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[13]" valueReference="1622" description="(M2 - ||W2||)/M2 inside the bound, -W2^T tau2/M2^2 (1 s) on it: norm projection of W2 (3.3; 1 without projection)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[14]" valueReference="1623" description="(k_b1 - x1)/k_b1: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[15]" valueReference="1624" description="(k_b1 + x1)/k_b1: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[16]" valueReference="1625" description="(k_b2 - x2)/k_b2: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[17]" valueReference="1626" description="(k_b2 + x2)/k_b2: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[18]" valueReference="1627" description="(k_b3 - x3)/k_b3: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[19]" valueReference="1628" description="(k_b3 + x3)/k_b3: state constraint [M8]; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="8"/>
@@ -227,5 +233,11 @@
     <EventIndicator valueReference="1620"/>
     <EventIndicator valueReference="1621"/>
     <EventIndicator valueReference="1622"/>
+    <EventIndicator valueReference="1623"/>
+    <EventIndicator valueReference="1624"/>
+    <EventIndicator valueReference="1625"/>
+    <EventIndicator valueReference="1626"/>
+    <EventIndicator valueReference="1627"/>
+    <EventIndicator valueReference="1628"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -277,6 +277,25 @@ pub enum ModelError {
         ka: f64,
         inputs: MeasuredInputs,
     },
+    /// Model Exchange: |z_i| reached its barrier k_ai at time t (model.md section 5) in the
+    /// continuous-time loop (no solver step, no hold: the command follows the states).
+    /// `frozen_since`: the controller FMU's measurement inputs have not changed since then
+    /// (it runs without a plant); `None` for a loop or inputs that moved.
+    MeBarrier {
+        t: f64,
+        i: usize,
+        z: f64,
+        ka: f64,
+        plant: MePlant,
+    },
+    /// Model Exchange: a state constraint |x_i| < k_bi ([M8]) reached its bound at time t.
+    StateConstraint {
+        t: f64,
+        i: usize,
+        x: f64,
+        kb: f64,
+        plant: MePlant,
+    },
     /// A computed quantity became NaN or infinite.
     NonFinite {
         t: f64,
@@ -301,6 +320,47 @@ impl ModelError {
                 | ModelError::OutOfRange { .. }
                 | ModelError::InfeasibleStart { .. }
         )
+    }
+}
+
+/// Where a Model Exchange constraint crossing's states came from (what its message says).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MePlant {
+    /// A loop FMU: its own plant.
+    Inside,
+    /// The controller FMU: measurement inputs that moved.
+    Measured,
+    /// The controller FMU: measurement inputs unchanged since time `since` (no plant).
+    Frozen { since: f64 },
+}
+
+impl MePlant {
+    fn advice(&self, f: &mut fmt::Formatter<'_>, what: &str) -> fmt::Result {
+        match *self {
+            MePlant::Inside => write!(
+                f,
+                " (Model Exchange: the command follows the states continuously, so the \
+                 closed loop itself reached {what}: the controller cannot keep it against \
+                 this disturbance; widen the constraint, reduce the disturbance or \
+                 load, or, if a variable-step solver overshot, tighten its tolerance; \
+                 model.md 5)"
+            ),
+            MePlant::Measured => write!(
+                f,
+                " (Model Exchange: the measurement inputs x_meas, v_meas, a_meas, PL_meas \
+                 reached {what}: the measured plant was driven faster than the controller \
+                 allows, e.g. by a stiff load contact; widen the constraint or reduce the \
+                 disturbance; model.md 5)"
+            ),
+            MePlant::Frozen { since } => write!(
+                f,
+                " (the measurements x_meas, v_meas, a_meas, PL_meas have not changed \
+                 since t = {since} s while the reference and the constraints moved on: \
+                 the controller is running without a plant. Connect them to the \
+                 plant's x, v, a, PL, or supply a reference that fits the held \
+                 measurements with reference.external = true)"
+            ),
+        }
     }
 }
 
@@ -391,6 +451,22 @@ impl fmt::Display for ModelError {
                         }
                     ),
                 }
+            }
+            ModelError::MeBarrier { t, i, z, ka, plant } => {
+                write!(
+                    f,
+                    "barrier crossed at t = {t} s: |z{i}| >= k_a{i} with z{i} = {z:e}, \
+                     k_a{i} = {ka:e}"
+                )?;
+                plant.advice(f, &format!("the barrier k_a{i}"))
+            }
+            ModelError::StateConstraint { t, i, x, kb, plant } => {
+                write!(
+                    f,
+                    "state constraint crossed at t = {t} s: |x{i}| >= k_b{i} with x{i} = \
+                     {x:e}, k_b{i} = {kb:e} ([M8])"
+                )?;
+                plant.advice(f, &format!("the constraint k_b{i}"))
             }
             ModelError::NonFinite { t, name, value } => {
                 write!(f, "non-finite value at t = {t} s: {name} = {value}")

@@ -3,12 +3,16 @@
 //!
 //! # State vectors (fixed for every parameter setting)
 //!
-//! | FMU | states |
+//! | FMU | states (full interface) |
 //! |---|---|
 //! | `HydraulicServo` | the plant's 5: x, v, P1 (lumped: PL), P2 (lumped: unused), spool x_s |
 //! | `TvblfController` | the weights W1[1..256], W2[1..256], W3[1..256] ([M14]) |
 //! | `ServoLoop` | the plant's 5, then the 768 weights |
 //! | `PaperExample` | x1, x2, x3 ([M6] in mm), unused, spool x_s, then the 768 weights |
+//!
+//! The faces list a part of it: FMI 3.0 the weights of the current grid (a structural
+//! parameter), an FMI 2.0 archive the weights of the grid it was built for
+//! ([`crate::fmus::ModelEntry::sized`]; by default 1 x 1 x 1: three weights).
 //!
 //! Inactive states (P2 of the lumped plant, the unused slot of [M6], the spool without
 //! lag, the weights of nodes beyond the network's node count) have derivative 0.
@@ -25,9 +29,14 @@
 //!
 //! # Event indicators
 //! See [`PLANT_INDICATORS`] and [`CONTROLLER_INDICATORS`] (a loop has the plant's, then the
-//! controller's). At an event, a barrier margin k_ai -/+ z_i within 1e-6 k_ai of zero or a
-//! chamber volume <= 0 ends the simulation with the message Co-Simulation logs with its
-//! Discard.
+//! controller's). Every indicator changes sign at its event and is never identically zero
+//! over an interval (a clamped quantity's indicator reads, on its bound, the rate that
+//! would leave it; the saturation indicators read the command before saturation). At an
+//! event, a barrier margin k_ai -/+ z_i or a state-constraint margin k_bi -/+ x_i ([M8])
+//! within 1e-6 of its bound, or a chamber volume <= 0, ends the simulation
+//! (`terminateSimulation`) with its reason; a barrier says what Co-Simulation's Discard
+//! says, in Model Exchange's terms (no solver step, no held command), and the controller
+//! alone says when it runs without a plant.
 
 use super::loops::{LoopFmu, PaperKind, ServoLoopKind};
 use super::{HydraulicServo, TvblfController};
@@ -36,7 +45,7 @@ use crate::controller::{
     ControlOutput, ControllerParams, GMode, Measurement, Reference, ReferenceMode, Weights,
     MAX_NODES,
 };
-use crate::model::{Known, MeKind, MeVariable, ModelError, ModelExchange, StepResult};
+use crate::model::{Known, MeKind, MePlant, MeVariable, ModelError, ModelExchange, StepResult};
 use crate::plant::{PlantCoeffs, PlantInputs, PlantParams, PlantState, PlantVariant};
 use crate::variables::{Causality, Initial, VarMeta, Variability};
 use std::sync::OnceLock;
@@ -55,13 +64,13 @@ pub const PLANT_INDICATORS: [&str; 9] = [
     "(Ps - P2)/Ps: metering edge P->B (two-chamber [M2]; otherwise 1)",
     "V1/V01: chamber 1 volume, the stroke end at 0 ends the simulation (two-chamber [M5]; otherwise 1)",
     "V2/V02: chamber 2 volume, the stroke end at 0 ends the simulation (two-chamber [M5]; otherwise 1)",
-    "(u_max - u)/u_max: upper command saturation (model.md 1.2; 1 without saturation)",
-    "(u_max + u)/u_max: lower command saturation (model.md 1.2; 1 without saturation)",
+    "(u_max - u)/u_max: upper command saturation, u before saturation (the input u; in a loop the controller's unsaturated command) (model.md 1.2; 1 without saturation)",
+    "(u_max + u)/u_max: lower command saturation, u before saturation (model.md 1.2; 1 without saturation)",
 ];
 
 /// The controller's event indicators (dimensionless; an inactive one is constant 1).
-pub const CONTROLLER_INDICATORS: [&str; 13] = [
-    "min_j (W3j - m_f3)/m_f3: the W3 floor of the adaptive law (3.3)",
+pub const CONTROLLER_INDICATORS: [&str; 19] = [
+    "min_j of (W3j - m_f3)/m_f3 above the floor, tau3j (1 s)/m_f3 on it: the W3 floor of the adaptive law (3.3), which W3j leaves when tau3j turns positive",
     "(k_a1 - z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)",
     "(k_a1 + z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)",
     "(k_a2 - z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)",
@@ -72,8 +81,14 @@ pub const CONTROLLER_INDICATORS: [&str; 13] = [
     "(Ps - sgn(u) PL - floor Ps)/Ps: the floor of the pressure-dependent g (model.md 4.2; constant g: 1)",
     "(u_max - u)/u_max before saturation: upper command saturation (1 without)",
     "(u_max + u)/u_max before saturation: lower command saturation (1 without)",
-    "(M1 - ||W1||)/M1: norm projection of W1 (3.3; 1 without projection)",
-    "(M2 - ||W2||)/M2: norm projection of W2 (3.3; 1 without projection)",
+    "(M1 - ||W1||)/M1 inside the bound, -W1^T tau1/M1^2 (1 s) on it: norm projection of W1 (3.3; 1 without projection)",
+    "(M2 - ||W2||)/M2 inside the bound, -W2^T tau2/M2^2 (1 s) on it: norm projection of W2 (3.3; 1 without projection)",
+    "(k_b1 - x1)/k_b1: state constraint [M8]; zero ends the simulation (model.md 5)",
+    "(k_b1 + x1)/k_b1: state constraint [M8]; zero ends the simulation (model.md 5)",
+    "(k_b2 - x2)/k_b2: state constraint [M8]; zero ends the simulation (model.md 5)",
+    "(k_b2 + x2)/k_b2: state constraint [M8]; zero ends the simulation (model.md 5)",
+    "(k_b3 - x3)/k_b3: state constraint [M8]; zero ends the simulation (model.md 5)",
+    "(k_b3 + x3)/k_b3: state constraint [M8]; zero ends the simulation (model.md 5)",
 ];
 
 /// Relative distance to a barrier at which an event ends the simulation (the solver locates
@@ -375,7 +390,11 @@ fn weight_derivatives(
     Ok(out.u)
 }
 
-/// The controller's 13 event indicators at (t, m, w).
+/// The controller's 19 event indicators at (t, m, w). Each is a smooth function of the
+/// states and inputs that changes sign at its event and is never identically zero over an
+/// interval: a clamped quantity's indicator switches, on its bound, to the rate that would
+/// leave it (the W3 floor to tau3j, a norm bound to the outward rate W^T tau), and the
+/// saturation indicators read the command before saturation.
 fn controller_indicators(
     p: &ControllerParams,
     t: f64,
@@ -386,18 +405,47 @@ fn controller_indicators(
 ) {
     z.iter_mut().for_each(|v| *v = 1.0);
     let n = w.active();
+    let out = control(p, t, r, m, w);
+    let on_floor = (0..n).any(|j| w.w[2][j] <= p.m_f3);
+    let norms = [0, 1].map(|k| (0..n).map(|j| w.w[k][j] * w.w[k][j]).sum::<f64>().sqrt());
+    let on_norm = (0..2).any(|k| p.w_norm_max[k].is_finite() && norms[k] >= p.w_norm_max[k]);
+    // [M14] tau without the floor and the projection (only on a bound)
+    let raw = match (&out, on_floor || on_norm) {
+        (Ok(o), true) => raw_rates(p, t, r, m, o.u, w),
+        _ => None,
+    };
     let floor = (0..n)
-        .map(|j| (w.w[2][j] - p.m_f3) / p.m_f3)
+        .map(|j| {
+            let v = w.w[2][j];
+            if v > p.m_f3 {
+                (v - p.m_f3) / p.m_f3
+            } else {
+                raw.as_ref().map_or(-1.0, |d| d.w[2][j] / p.m_f3)
+            }
+        })
         .fold(f64::INFINITY, f64::min);
     z[0] = if floor.is_finite() { floor } else { 1.0 };
     for k in 0..2 {
         let mk = p.w_norm_max[k];
         if mk.is_finite() {
-            let norm = (0..n).map(|j| w.w[k][j] * w.w[k][j]).sum::<f64>().sqrt();
-            z[11 + k] = (mk - norm) / mk;
+            z[11 + k] = if norms[k] < mk {
+                (mk - norms[k]) / mk
+            } else {
+                let wt: f64 = raw
+                    .as_ref()
+                    .map_or(1.0, |d| (0..n).map(|j| w.w[k][j] * d.w[k][j]).sum());
+                -wt / (mk * mk)
+            };
         }
     }
-    match control(p, t, r, m, w) {
+    let c = p.constraints(t);
+    let x = [m.x1, m.x2, m.x3];
+    for i in 0..3 {
+        let kb = c.kb[i][0]; // [M8]
+        z[13 + 2 * i] = (kb - x[i]) / kb;
+        z[14 + 2 * i] = (kb + x[i]) / kb;
+    }
+    match out {
         Ok(o) => {
             for i in 0..3 {
                 z[1 + 2 * i] = (o.ka[i] - o.z[i]) / o.ka[i];
@@ -425,29 +473,68 @@ fn controller_indicators(
     }
 }
 
-/// The event check of the controller: a barrier reached (within [`BARRIER_EVENT_MARGIN`])
-/// is the reason to stop; then the W3 floor clamp (3.3). Ok(states changed).
+/// The adaptive law's rates tau_ij ([M14]) at (t, m, u, w) without the W3 floor and the
+/// norm projection (3.3): what the clamped weights' indicators read on their bounds.
+fn raw_rates(
+    p: &ControllerParams,
+    t: f64,
+    r: &Reference,
+    m: &Measurement,
+    u: f64,
+    w: &Weights,
+) -> Option<Weights> {
+    let mut q = *p;
+    q.m_f3 = f64::NEG_INFINITY;
+    q.w_norm_max = [f64::INFINITY; 2];
+    let c = p.constraints(t);
+    let mut dw = Weights::zeros(w.n);
+    q.weight_rhs(t, r, &c, m, u, w, &mut dw).ok().map(|_| dw)
+}
+
+/// The event check of the controller: a state constraint or a barrier reached (within
+/// [`BARRIER_EVENT_MARGIN`]) is the reason to stop; then the W3 floor clamp (3.3).
+/// Ok(states changed). `plant`: where the states came from (for the message).
 fn controller_event(
     p: &ControllerParams,
     t: f64,
     r: &Reference,
     m: &Measurement,
     w: &mut Weights,
+    plant: MePlant,
 ) -> Result<bool, ModelError> {
+    let near = |v: f64, bound: f64| v.abs() >= bound * (1.0 - BARRIER_EVENT_MARGIN);
+    // the state constraints first: what constraints_ok reports
+    let c = p.constraints(t);
+    let x = [m.x1, m.x2, m.x3];
+    for i in 0..3 {
+        let kb = c.kb[i][0]; // [M8]
+        if near(x[i], kb) {
+            return Err(ModelError::StateConstraint {
+                t,
+                i: i + 1,
+                x: x[i],
+                kb,
+                plant,
+            });
+        }
+    }
     match control(p, t, r, m, w) {
         Ok(o) => {
             for i in 0..3 {
-                if o.z[i].abs() >= o.ka[i] * (1.0 - BARRIER_EVENT_MARGIN) {
-                    return Err(ModelError::BarrierViolated {
+                if near(o.z[i], o.ka[i]) {
+                    return Err(ModelError::MeBarrier {
                         t,
                         i: i + 1,
                         z: o.z[i],
                         ka: o.ka[i],
+                        plant,
                     });
                 }
             }
         }
-        Err(e @ ModelError::BarrierViolated { .. }) => return Err(e),
+        Err(ModelError::BarrierViolated { i, z, ka, .. }) => {
+            return Err(ModelError::MeBarrier { t, i, z, ka, plant })
+        }
         Err(_) => {}
     }
     let mut changed = false;
@@ -625,6 +712,20 @@ impl ModelExchange for HydraulicServo {
 static CONTROLLER_ROWS: OnceLock<Vec<MeVariable>> = OnceLock::new();
 
 impl TvblfController {
+    /// Where the measured states came from at time t: frozen inputs (no plant) when they
+    /// have not changed since an earlier time.
+    fn me_plant(&mut self, t: f64) -> MePlant {
+        let changed = self.meas != self.prev_meas;
+        self.note_inputs(t);
+        if !changed && self.meas_since < t {
+            MePlant::Frozen {
+                since: self.meas_since,
+            }
+        } else {
+            MePlant::Measured
+        }
+    }
+
     pub(super) fn me_reference(&self) -> Reference {
         match self.ctrl.reference {
             ReferenceMode::Builtin => self.ctrl.reference(self.t),
@@ -697,6 +798,7 @@ impl ModelExchange for TvblfController {
         Ok(())
     }
     fn me_update_outputs(&mut self) -> StepResult {
+        self.note_inputs(self.t);
         let r = self.me_reference();
         let c = self.ctrl.constraints(self.t);
         self.reference = r;
@@ -721,7 +823,8 @@ impl ModelExchange for TvblfController {
     fn me_event_update(&mut self) -> Result<bool, ModelError> {
         let r = self.me_reference();
         let (t, m) = (self.t, self.meas);
-        controller_event(&self.ctrl, t, &r, &m, &mut self.weights)
+        let plant = self.me_plant(t);
+        controller_event(&self.ctrl, t, &r, &m, &mut self.weights, plant)
     }
     const DIRECTIONAL_DERIVATIVES: bool = true;
     fn directional(
@@ -916,7 +1019,9 @@ fn loop_indicators<K: super::loops::LoopKind>(l: &LoopFmu<K>, z: &mut [f64]) {
     let k = p.plant.coeffs();
     let m = k.measure(&cl.state.x);
     let r = p.controller.reference(t);
-    let u = control(&p.controller, t, &r, &m, &cl.state.w).map_or(0.0, |o| o.u);
+    // the command before saturation: the saturation indicators cross zero at the bound
+    // and do not stay at it (the clamped u would)
+    let u = control(&p.controller, t, &r, &m, &cl.state.w).map_or(0.0, |o| o.u_unsat);
     let (zp, zc) = z.split_at_mut(PLANT_INDICATORS.len());
     plant_indicators(&p.plant, &k, &cl.state.x, u, zp);
     controller_indicators(&p.controller, t, &r, &m, &cl.state.w, zc);
@@ -948,5 +1053,5 @@ fn loop_event<K: super::loops::LoopKind>(l: &mut LoopFmu<K>) -> Result<bool, Mod
     let p = l.cl.preset.controller;
     let m = l.cl.preset.plant.measure(&l.cl.state.x);
     let r = p.reference(t);
-    controller_event(&p, t, &r, &m, &mut l.cl.state.w)
+    controller_event(&p, t, &r, &m, &mut l.cl.state.w, MePlant::Inside)
 }

@@ -45,8 +45,8 @@ pub struct TvblfController {
     pub ok: bool,
     /// The measurements at the last communication point where they changed, that time,
     /// and the last communication step: what a barrier message reports (model.md 5).
-    prev_meas: Measurement,
-    meas_since: f64,
+    pub(super) prev_meas: Measurement,
+    pub(super) meas_since: f64,
     h_last: f64,
     /// The grid of the FMI 2.0 archive this instance belongs to ([`crate::fmus::sized`]).
     pub(super) me_grid: Option<[u32; 3]>,
@@ -169,7 +169,7 @@ impl TvblfController {
     }
 
     /// Notes whether the measurement inputs changed at communication point t.
-    fn note_inputs(&mut self, t: f64) {
+    pub(super) fn note_inputs(&mut self, t: f64) {
         if self.meas != self.prev_meas {
             self.prev_meas = self.meas;
             self.meas_since = t;
