@@ -531,23 +531,43 @@ fn trailing_variables(desc: &FmuDescriptor) -> Vec<Variable> {
 }
 
 /// `<ModelStructure>`: the outputs, state derivatives, initial unknowns and event
-/// indicators of the 2.0 structure ([`structure`]) by value reference, without
-/// `dependencies`. An array stands for its elements: an entry of an inner element row is
-/// dropped (element 0's, the array's value reference, comes first and is listed once), so
-/// an array derivative is one `<ContinuousStateDerivative>`, in state order.
+/// indicators of the 2.0 structure ([`structure`]) by value reference, each with its
+/// `dependencies` (importers such as CasADi read them and have no default for a missing
+/// list). An array stands for its elements: an entry of an inner element row is dropped
+/// (element 0's, the array's value reference, comes first and is listed once), so an array
+/// derivative is one `<ContinuousStateDerivative>`, in state order, and a dependency on an
+/// element is one on the array.
 ///
-/// FMI 3.0 counts parameters and the independent variable among the knowns of outputs and
-/// state derivatives (section 2.4.8: a known that is not listed has a partial derivative
-/// identically zero), and the models' outputs and derivatives depend on parameters (`a` on
-/// `load.m`) and on time (the built-in flow error). The model layer states only the input
-/// and state dependencies (all FMI 2.0 needs), so listing those would claim zeros that are
-/// not; no `dependencies` attribute means "depends on every known", which is true. (The
-/// FMI 2.0 XML keeps its lists: its knowns are inputs and states.)
+/// The knowns (FMI 3.0.2 section 2.4.8, `dependencies`): for `<Output>` and
+/// `<ContinuousStateDerivative>` the inputs, the continuous states, the parameters and the
+/// independent variable; for `<InitialUnknown>` the inputs, the variables with
+/// initial = exact (the parameters) and the independent variable. The model layer states
+/// the input and state dependencies exactly (those FMI 2.0 lists); it does not say which
+/// parameters an unknown reads, so every unknown lists every parameter and time (the
+/// built-in flow error, the reference and the constraints move with it): a listed known
+/// may have a zero partial derivative, an unlisted one may not have a nonzero one, so the
+/// lists are true. `dependencies` of event indicators are for debugging only and not
+/// stated.
 fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
     let st = structure(desc)?;
     let vr = |pos: usize| desc.variables[pos].vr;
-    let listed = |vr_of: u32, deps: Option<&[usize]>| {
-        let dependencies = deps.map(|list| join_refs(list.iter().map(|&p| vr(p)).collect()));
+    let tv = desc.trailing_vrs();
+    // the 3.0 variable a row belongs to (an inner element: its array)
+    let owner = |r: u32| desc.arrays.inner_element(r).map_or(r, |(a, _)| a.vr);
+    let of_causality = |c: Causality| -> Vec<u32> {
+        desc.variables
+            .iter()
+            .filter(|v| v.meta.causality == c && !desc.arrays.is_structural(v.vr))
+            .map(|v| owner(v.vr))
+            .collect()
+    };
+    let parameters = of_causality(Causality::Parameter);
+    let inputs = of_causality(Causality::Input);
+    let states: Vec<u32> = desc.me.states.iter().map(|s| owner(s.state_vr)).collect();
+    let mut every_known: Vec<u32> = inputs.clone();
+    every_known.extend(&states);
+    let listed = |vr_of: u32, deps: Option<Vec<u32>>| {
+        let dependencies = deps.map(join_refs);
         let dependencies_kind = dependencies
             .as_deref()
             .map(|d| vec![DEPENDENCY_KIND; d.split_whitespace().count()].join(" "));
@@ -557,20 +577,45 @@ fn model_structure(desc: &FmuDescriptor) -> Result<ModelStructure> {
             dependencies_kind,
         }
     };
-    // the 3.0 variables among `positions`, each once, in order
-    let of_variables = |positions: &mut dyn Iterator<Item = usize>| -> Vec<Unknown> {
+    // inputs and states of a 2.0 list (None: all of them), plus parameters and time
+    let with_parameters = |deps: Option<&[usize]>, base: &[u32]| -> Vec<u32> {
+        let mut d: Vec<u32> = match deps {
+            Some(list) => list.iter().map(|&p| owner(vr(p))).collect(),
+            None => base.to_vec(),
+        };
+        d.extend(&parameters);
+        d.push(tv.time);
+        d
+    };
+    // the 3.0 variables among `entries`, each once, in order
+    let of_variables = |entries: &mut dyn Iterator<Item = (usize, Vec<u32>)>| -> Vec<Unknown> {
         let mut seen = HashSet::new();
-        positions
-            .map(vr)
-            .filter(|&r| is_fmi3_variable(desc, r) && seen.insert(r))
-            .map(|r| listed(r, None))
+        entries
+            .map(|(pos, deps)| (vr(pos), deps))
+            .filter(|(r, _)| is_fmi3_variable(desc, *r) && seen.insert(*r))
+            .map(|(r, deps)| listed(r, Some(deps)))
             .collect()
     };
-    let tv = desc.trailing_vrs();
     Ok(ModelStructure {
-        outputs: of_variables(&mut st.outputs.iter().map(|(pos, _)| *pos)),
-        continuous_state_derivatives: of_variables(&mut st.derivatives.iter().map(|(pos, _)| *pos)),
-        initial_unknowns: of_variables(&mut st.initial_unknowns.iter().copied()),
+        outputs: of_variables(
+            &mut st
+                .outputs
+                .iter()
+                .map(|(pos, deps)| (*pos, with_parameters(Some(deps), &every_known))),
+        ),
+        continuous_state_derivatives: of_variables(
+            &mut st
+                .derivatives
+                .iter()
+                .map(|(pos, deps)| (*pos, with_parameters(deps.as_deref(), &every_known))),
+        ),
+        // initialization: the inputs, the parameters and the start time
+        initial_unknowns: of_variables(
+            &mut st
+                .initial_unknowns
+                .iter()
+                .map(|&pos| (pos, with_parameters(None, &inputs))),
+        ),
         // their dependencies are for debugging only (FMI 3.0 section 2.4.8): not stated
         event_indicators: (0..tv.event_indicators)
             .map(|i| listed(tv.first_event_indicator + i, None))

@@ -346,12 +346,35 @@ fn model_structure_is_the_2_0_structure_by_value_reference() {
             }
             _ => false,
         };
-        // outputs: every output, in table order, without dependency lists (FMI 3.0's knowns
-        // include parameters and time, which the model layer's lists do not cover)
+        // FMI 3.0's knowns add the parameters and time to the 2.0 lists (inputs, states;
+        // an element stands for its array)
+        let owner = |r: u32| desc.arrays.inner_element(r).map_or(r, |(a, _)| a.vr);
+        let of_causality = |c: &str| -> BTreeSet<u32> {
+            md3.model_variables
+                .variables
+                .iter()
+                .filter(|v| v.causality() == Some(c))
+                .map(|v| v.value_reference())
+                .collect()
+        };
+        let mut extra = of_causality("parameter");
+        extra.extend(of_causality("independent"));
+        assert_eq!(of_causality("independent").len(), 1);
+        let inputs3 = of_causality("input");
+        let states3: BTreeSet<u32> = desc.me.states.iter().map(|s| owner(s.state_vr)).collect();
+        let full = |deps: Option<BTreeSet<u32>>| -> Option<BTreeSet<u32>> {
+            let mut d: BTreeSet<u32> = match deps {
+                Some(d) => d.into_iter().map(owner).collect(),
+                None => inputs3.union(&states3).copied().collect(),
+            };
+            d.extend(&extra);
+            Some(d)
+        };
+        // outputs: every output, in table order, with its dependencies
         let outputs2 = ms2.outputs.as_ref().map_or(&[][..], |u| &u.unknowns[..]);
         let expected: Vec<_> = outputs2
             .iter()
-            .map(|u| (vr_of_index(u.index), None))
+            .map(|u| (vr_of_index(u.index), full(map(u.dependencies.as_ref()))))
             .collect();
         let got: Vec<_> = ms3
             .outputs
@@ -405,7 +428,7 @@ fn model_structure_is_the_2_0_structure_by_value_reference() {
             );
             assert_eq!(
                 refs(u.dependencies.as_deref()),
-                None,
+                full(derivs2[&u.value_reference].clone()),
                 "{id}: derivative {k}"
             );
             assert!(kinds_match(u));
@@ -431,6 +454,17 @@ fn model_structure_is_the_2_0_structure_by_value_reference() {
             .map(|u| u.value_reference)
             .collect();
         assert_eq!(init3, init2, "{id}: initial unknowns");
+        // ... each depending on the inputs, the parameters and the start time
+        let mut init_knowns = inputs3.clone();
+        init_knowns.extend(&extra);
+        for u in &ms3.initial_unknowns {
+            assert_eq!(
+                refs(u.dependencies.as_deref()).as_ref(),
+                Some(&init_knowns),
+                "{id}: initial unknown {}",
+                u.value_reference
+            );
+        }
         assert_eq!(init3.len(), ms3.initial_unknowns.len(), "{id}: no repeats");
         // event indicators: every one, in order
         let tv = desc.trailing_vrs();
@@ -459,7 +493,10 @@ fn model_structure_is_the_2_0_structure_by_value_reference() {
             for r in refs(u.dependencies.as_deref()).unwrap_or_default() {
                 let known = vars3.get(&r).and_then(|v| v.causality());
                 assert!(
-                    matches!(known, Some("input") | Some("local")),
+                    matches!(
+                        known,
+                        Some("input") | Some("local") | Some("parameter") | Some("independent")
+                    ),
                     "{id}: dependency {r} of {} is {known:?}",
                     u.value_reference
                 );
