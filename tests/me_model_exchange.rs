@@ -458,12 +458,6 @@ fn every_call_in_every_me_state() {
                 } else if is_legal {
                     !illegal_logged
                         && (status <= WARNING
-                            || (f == "fmi2GetDirectionalDerivative"
-                                && *s == "InitializationMode"
-                                && status == ERROR
-                                && inst
-                                    .rec
-                                    .contains("not available in state InitializationMode"))
                             || (f == "fmi2ExitInitializationMode" && status == ERROR))
                 } else {
                     let m = inst
@@ -1428,5 +1422,76 @@ fn sized_archives_list_the_states_of_their_grid() {
         // SAFETY: room for the values.
         let s = unsafe { fmi2GetContinuousStates(full.c, x.as_mut_ptr(), x.len()) };
         assert_eq!(s, OK, "{:?}", full.rec.all());
+    }
+}
+
+// ===== Jacobian of the initial unknowns ====================================================
+
+/// In Initialization Mode (FMI 2.0 section 2.1.9) fmi2GetDirectionalDerivative gives the
+/// Jacobian of the initial unknowns (the Real outputs; in Model Exchange also the states,
+/// whose start values do not follow the inputs, and their derivatives) with respect to the
+/// Real inputs, in both interfaces, equal to central differences of the values read in
+/// Initialization Mode; a parameter or a state as known is refused with a Discard that
+/// leaves the instance usable.
+#[test]
+fn directional_derivatives_in_initialization_mode_match_central_differences() {
+    for &e in archives() {
+        for ty in [fmi2ModelExchange, fmi2CoSimulation] {
+            let mut inst = Inst::new(e, ty);
+            inst.excite();
+            // SAFETY: live instance.
+            unsafe {
+                assert_eq!(fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0), OK);
+                assert_eq!(fmi2EnterInitializationMode(inst.c), OK);
+            }
+            let me = ty == fmi2ModelExchange;
+            let mut unknown = inst.real_vrs(servo_model::variables::Causality::Output);
+            if me {
+                for s in &inst.desc.me.states {
+                    unknown.push(s.derivative_vr);
+                    unknown.push(s.state_vr);
+                }
+            }
+            let names: Vec<String> = unknown
+                .iter()
+                .map(|&vr| var(&inst.desc, vr).meta.name.to_string())
+                .collect();
+            let what = format!("{} ({})", inst.id(), if me { "ME" } else { "CS" });
+            for u in inst.real_vrs(servo_model::variables::Causality::Input) {
+                let (s, ad) = inst.directional(&unknown, &[u], &[1.0]);
+                assert_eq!(s, OK, "{what}: {:?}", inst.rec.all());
+                let v0 = inst.reals(&[u])[0];
+                let h = input_step(var(&inst.desc, u).meta.unit, v0);
+                assert_eq!(inst.set_real(&[u], &[v0 + h]), OK);
+                let fp = inst.reals(&unknown);
+                assert_eq!(inst.set_real(&[u], &[v0 - h]), OK);
+                let fm = inst.reals(&unknown);
+                assert_eq!(inst.set_real(&[u], &[v0]), OK);
+                let name = &var(&inst.desc, u).meta.name;
+                assert_column_matches(&what, name, &ad, (&fp, &fm, h), &names);
+            }
+            // refused knowns: Discard, still in Initialization Mode
+            let p = inst
+                .desc
+                .variables
+                .iter()
+                .find(|v| {
+                    v.meta.causality == servo_model::variables::Causality::Parameter
+                        && v.var_type == servo_model::variables::VarType::Real
+                })
+                .unwrap()
+                .vr;
+            let mut refused = vec![p];
+            if me {
+                refused.push(inst.desc.me.states[0].state_vr);
+            }
+            for k in refused {
+                let (s, _) = inst.directional(&unknown[..1], &[k], &[1.0]);
+                assert_eq!(s, fmi2Status::fmi2Discard, "{what}: {:?}", inst.rec.all());
+            }
+            // SAFETY: live instance: still usable
+            let s = unsafe { fmi2ExitInitializationMode(inst.c) };
+            assert!(s == OK || s == WARNING, "{what}: {:?}", inst.rec.all());
+        }
     }
 }

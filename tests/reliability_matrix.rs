@@ -1039,10 +1039,6 @@ fn run_state_case(
         logged_error(fmu, f, "not supported by this FMU")
             .and_then(|_| ensure(s == ERROR, || format!("{s:?}")))
             .and_then(|_| in_error_state(fmu))
-    } else if is_legal && f == "fmi2GetDirectionalDerivative" && state == "InitializationMode" {
-        // legal, but the Jacobian of the initial unknowns is not provided: a clear error
-        ensure(!illegal_logged && s == ERROR, || format!("{s:?}"))
-            .and_then(|_| logged_error(fmu, f, "not available in state InitializationMode"))
     } else if is_legal {
         let expected: &[fmi2Status] = match f {
             "fmi2GetStatus" | "fmi2GetIntegerStatus" | "fmi2GetStringStatus" => &[DISCARD],

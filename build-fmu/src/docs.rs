@@ -198,7 +198,13 @@ fn model_exchange_section(desc: &FmuDescriptor, fmi: FmiVersion, h: &mut String)
         return;
     }
     let e = escape_html;
-    let var = |vr: u32| &desc.variables[vr as usize];
+    // by value reference (a sized FMI 2.0 archive lists only some of the ME rows)
+    let var = |vr: u32| {
+        desc.variables
+            .iter()
+            .find(|v| v.vr == vr)
+            .expect("a state's variable is described")
+    };
     let _ = write!(
         h,
         "<h2>Model Exchange</h2>\n<p>{n} continuous states (fixed for every parameter setting: \

@@ -1189,8 +1189,9 @@ impl Instance {
     /// continuous states), from the model's own equations by dual numbers
     /// ([`servo_model::model::ModelExchange::directional`]). Co-Simulation: the Jacobian of the
     /// outputs with respect to the inputs at the current communication point (0 where an
-    /// output has no direct feedthrough). Not in Initialization Mode (the Jacobian of the
-    /// initial unknowns is not provided). Allocates its scratch (not a step's hot path).
+    /// output has no direct feedthrough). In Initialization Mode the Jacobian of the initial
+    /// unknowns with respect to the Real inputs ([`Self::directional_state`]). Allocates
+    /// its scratch (not a step's hot path).
     pub fn get_directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -1251,19 +1252,49 @@ impl Instance {
         })
     }
 
-    /// Directional and adjoint derivatives are not offered in Initialization Mode.
-    fn directional_state(&self, f: Function) -> Outcome<()> {
+    /// Directional and adjoint derivatives in every state the table allows. In
+    /// Initialization Mode (FMI 2.0 section 2.1.9, FMI 3.0.2 section 3.2.3: the Jacobian of
+    /// the initial unknowns with respect to the knowns of `InitialUnknowns`) the point is
+    /// the one the start values and inputs give (the outputs are recomputed first).
+    fn directional_state(&mut self, f: Function) -> Outcome<()> {
         if self.layer.machine == MachineState::InitializationMode {
-            return Err(self.error(
-                f,
-                format_args!(
-                    "not available in state {}: the directional derivatives are those of the equations after {} (the Jacobian of the initial unknowns is not provided)",
-                    self.machine_name(),
-                    self.fname(Function::ExitInitializationMode)
-                ),
-            ));
+            self.refresh(f)?;
         }
         Ok(())
+    }
+
+    /// Initialization Mode: a known that the Jacobian of the initial unknowns does not
+    /// provide (a state, an initial unknown itself; a parameter, whose partial derivatives
+    /// the model does not compute), or a state as unknown (its start value does not follow
+    /// the inputs: 0). A refusal is a Discard: the instance stays usable.
+    fn init_operand(&self, f: Function, known: bool, i: usize, vr: u32) -> Outcome<bool> {
+        let me_rows = self.model.me_variables();
+        let n_table = self.model.variable_count() - me_rows.len();
+        let me_kind = (vr as usize)
+            .checked_sub(n_table)
+            .and_then(|k| me_rows.get(k))
+            .map(|v| v.kind);
+        let arg = (self.face.arg)(if known { "vKnown_ref" } else { "vUnknown_ref" });
+        match (known, me_kind) {
+            (true, Some(_)) => Err(self.discard(
+                f,
+                format_args!(
+                    "{arg}[{i}] = {vr}: in Initialization Mode the continuous states and their derivatives are initial unknowns (initial = calculated), not knowns; the knowns there are the Real inputs"
+                ),
+            )),
+            (true, None) => match self.model.variable(vr) {
+                Some((meta, _)) if meta.causality == Causality::Parameter => Err(self.discard(
+                    f,
+                    format_args!(
+                        "{arg}[{i}] = {vr} ({}): the Jacobian of the initial unknowns is provided with respect to the Real inputs, not to parameters (differentiate by finite differences of fmi2SetReal/fmi3SetFloat64)",
+                        meta.name
+                    ),
+                )),
+                _ => Ok(false),
+            },
+            (false, Some(MeKind::State { .. })) => Ok(true),
+            _ => Ok(false),
+        }
     }
 
     /// `dv_unknown = J dv_known` (the body of the directional derivative; the state check
@@ -1285,7 +1316,11 @@ impl Instance {
         let mut ds = vec![0.0; n_states];
         let mut du = vec![0.0; n_table];
         let (known_arg, unknown_arg) = (arg("vKnown_ref"), arg("vUnknown_ref"));
+        let init = self.layer.machine == MachineState::InitializationMode;
         for (i, (&vr, &dv)) in known.iter().zip(dv_known).enumerate() {
+            if init {
+                self.init_operand(f, true, i, vr)?;
+            }
             let slot = self.directional_operand(f, known_arg, i, vr, me, true)?;
             if !dv.is_finite() {
                 return Err(self.error(
@@ -1303,14 +1338,21 @@ impl Instance {
             }
         }
         for (i, &vr) in unknown.iter().enumerate() {
-            self.directional_operand(f, unknown_arg, i, vr, me, false)?;
+            // Initialization Mode: a state (ME) is an initial unknown, tangent 0
+            if !(init && me && self.init_operand(f, false, i, vr)?) {
+                self.directional_operand(f, unknown_arg, i, vr, me, false)?;
+            }
         }
         let mut d_der = vec![0.0; n_states];
-        if let Err(e) = self
-            .model
-            .directional(!me, &ds, &du, &mut d_der, unknown, dv_unknown)
+        // Initialization Mode: the outputs follow the inputs at the start point in both
+        // interfaces (the Model Exchange view; the states do not follow the inputs)
+        if let Err(e) =
+            self.model
+                .directional(!me && !init, &ds, &du, &mut d_der, unknown, dv_unknown)
         {
-            return Err(self.error(f, format_args!("at t = {} s: {e}", self.time())));
+            // the point is outside the model's domain (e.g. beyond a barrier): Discard,
+            // the instance stays usable
+            return Err(self.discard(f, format_args!("at t = {} s: {e}", self.time())));
         }
         // as fmi2GetReal: a non-finite value (extreme seeds or states) comes with a Warning
         if let Some((i, v)) = dv_unknown.iter().enumerate().find(|(_, v)| !v.is_finite()) {

@@ -41,6 +41,9 @@ pub struct HydraulicServo {
     pub t: f64,
     pub out: PlantOutputs,
     latch: WarningLatch,
+    /// Whether Initialization Mode was left (before: the outputs follow the start values
+    /// and the inputs, the initial unknowns).
+    initialized: bool,
     #[serde(skip, default = "scratch")]
     rk: Rk4<PlantState>,
 }
@@ -64,6 +67,7 @@ impl Default for HydraulicServo {
             t: 0.0,
             out: PlantOutputs::default(),
             latch: WarningLatch::default(),
+            initialized: false,
             rk: scratch(),
         };
         me.load_start_state();
@@ -351,7 +355,16 @@ impl Model for HydraulicServo {
         Model::validate(self)?;
         self.t = t0;
         self.load_start_state();
+        self.initialized = true;
         Ok(self.plant.check_state(t0, &self.state, &mut self.latch))
+    }
+
+    fn calculate_values(&mut self) -> StepResult {
+        // Initialization Mode: the initial unknowns follow the start values and inputs
+        if !self.initialized {
+            self.load_start_state();
+        }
+        Ok(None)
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> StepResult {
