@@ -267,14 +267,17 @@ impl Instance {
     /// by value reference in Continuous-Time Mode (FMI 3.0 section 3.2.2). `None`: the
     /// ordinary rules apply.
     pub(crate) fn face_settable(&self, vr: u32) -> Option<Result<(), String>> {
-        if self.face.version != Version::Fmi3 {
-            return None;
-        }
         let me_state = self.layer.interface == super::layer::Interface::ModelExchange
             && self.layer.machine == MachineState::ContinuousTimeMode
             && self.is_state_row(vr);
         if me_state {
+            // temporary (FMI 2.0): fmi2SetReal of a continuous state in Continuous-Time
+            // Mode acts as fmi2SetContinuousStates for it, as fmi3SetFloat64 does (CasADi
+            // sets states this way); the core's operation table takes this over
             return Some(Ok(()));
+        }
+        if self.face.version != Version::Fmi3 {
+            return None;
         }
         let structural = self.layout().is_structural(vr);
         let cfg = self.layer.machine == MachineState::ConfigurationMode;
