@@ -123,3 +123,40 @@ print("%-16s %4s %8s %8s %15s %12s %16s" % (sys.argv[1], v + ".0", per("SetTime"
     done
   done
 fi
+
+# fmpy's CVode (dense Jacobian by differences, fmpy's default tolerance) over 0..50 s of the
+# loops from the FMI 2.0 archives (target/fmu: sized for the default grid, the plant's states
+# and 3 weights) and the FMI 3.0 ones (target/fmu3: the structural grid), side by side, best
+# of $cvode_rounds wall-clock runs each, and the 2.0 / 3.0 ratio. Needs .venv
+# (scripts/python-env.sh) and builds the linux64 archives if they are stale. Figures only.
+if [ -x "$root/.venv/bin/python" ]; then
+  cargo run --release -q -p build-fmu -- --platforms linux64 --out "$root/target/fmu" >/dev/null
+  cvode_rounds=${CVODE_ROUNDS:-3}
+  echo
+  echo "fmpy CVode, 0..50 s, best of $cvode_rounds ($(date -u +%Y-%m-%d)):"
+  "$root/.venv/bin/python" - "$root/target/fmu" "$root/target/fmu3" "$cvode_rounds" <<'PY'
+import sys, time
+from fmpy import read_model_description, simulate_fmu
+d2, d3, rounds = sys.argv[1], sys.argv[2], int(sys.argv[3])
+print("%-14s %7s %7s | %9s %9s %6s | %s" % ("model", "states2", "states3", "2.0 [s]", "3.0 [s]", "ratio", "2.0 run ends at"))
+for model in ("ServoLoop", "PaperExample"):
+    row = []
+    for d in (d2, d3):
+        path = f"{d}/{model}.fmu"
+        best, end = None, None
+        for _ in range(rounds):
+            t0 = time.perf_counter()
+            r = simulate_fmu(path, fmi_type="ModelExchange", solver="CVode", stop_time=50.0,
+                             output_interval=0.01, output=["constraints_ok"])
+            dt = time.perf_counter() - t0
+            best = dt if best is None else min(best, dt)
+            end = (r["time"][-1], bool(r["constraints_ok"].all()))
+        row.append((best, end))
+    md2 = read_model_description(f"{d2}/{model}.fmu")
+    n2 = md2.numberOfContinuousStates
+    n3 = "grid"  # FMI 3.0: 5 + 3 x net.grid1 net.grid2 net.grid3 (8 by default)
+    (t2, e2), (t3, _) = row
+    print("%-14s %7d %7s | %9.3f %9.3f %6.2f | t = %g s, constraints_ok %s" % (
+        model, n2, n3, t2, t3, t2 / t3, e2[0], "= 1 throughout" if e2[1] else "= 0 somewhere"))
+PY
+fi

@@ -289,3 +289,85 @@ def test_plant_and_controller_as_two_me_fmus_reproduce_servo_loop(fmu_path, tmp_
     for f in (plant, ctrl, loop):
         f.terminate()
         f.freeInstance()
+
+
+# ----- CVODE root finding over every indicator, 0..50 s -------------------------------------
+
+ARCHIVES = [(m, v) for v in (2, 3) for m in MODELS]
+CVODE_STOP = 50.0
+
+
+def _hydraulic_servo_input():
+    """A valve command for the plant alone that opens the valve both ways (with u = 0 held
+    the valve-opening indicator would sit at its root by the input's choice)."""
+    t = np.arange(0.0, CVODE_STOP + 0.005, 0.01)
+    return np.array(list(zip(t, 0.02 * np.sin(np.pi * t))), dtype=[("time", np.float64), ("u", np.float64)])
+
+
+def _cvode_run(path, model, **kw):
+    log = Log()
+    r = simulate_fmu(
+        path,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        stop_time=CVODE_STOP,
+        output_interval=0.01,
+        input=_hydraulic_servo_input() if model == "HydraulicServo" else None,
+        logger=log,
+        **kw,
+    )
+    return r, log
+
+
+@pytest.mark.parametrize("model,fmi", ARCHIVES)
+def test_cvode_root_finding_over_every_indicator_0_50_s(fmu_path, fmu3_path, model, fmi):
+    """fmpy's CVode (CVODE with its root finding over every event indicator, fmpy's default
+    tolerance) runs 0..50 s of every archive without a root-finder error (an error raises):
+    it reaches the stop time or ends with terminateSimulation and the reason logged. The
+    loops keep constraints_ok = 1 throughout, or end with the reason."""
+    path = fmu_path(model) if fmi == 2 else fmu3_path(model)
+    outputs = ["constraints_ok"] if model in LOOPS else None
+    r, log = _cvode_run(path, model, output=outputs)
+    ended_early = r["time"][-1] < CVODE_STOP - 1e-9
+    if ended_early:
+        assert "simulation ends at t =" in log.text(), log.text()
+        assert "terminateSimulation = true" in log.text()
+    else:
+        assert "error" not in log.text().lower(), log.text()
+    if model in LOOPS:
+        ok = np.asarray(r["constraints_ok"], dtype=bool)
+        assert ok.all() or (
+            ended_early and ("state constraint crossed" in log.text() or "barrier crossed" in log.text())
+        ), f"constraints_ok = 0 at t = {r['time'][~ok][:4]} without a reason: {log.text()}"
+    if model == "TvblfController":
+        # alone with zero measurements the error grows to its barrier (as in CS)
+        assert ended_early and "running without a plant" in log.text(), log.text()
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_no_indicator_stays_at_zero_over_an_interval(fmu_path, model):
+    """Along fmpy's CVode run 0..50 s, read every event indicator at each output point
+    (0.01 s apart, in Continuous-Time Mode): none is exactly 0 at two consecutive points (an
+    indicator that sat at its root over an interval would make CVODE's root finder stop
+    with 'Root found at and very near t')."""
+    from ctypes import POINTER, c_double
+
+    path = fmu_path(model)
+    nz = read_model_description(path).numberOfEventIndicators
+    z = np.zeros(nz)
+    rows = []
+
+    def step_finished(time, recorder):
+        recorder.fmu.getEventIndicators(z.ctypes.data_as(POINTER(c_double)), nz)
+        rows.append((time, z.copy()))
+        return True
+
+    _cvode_run(path, model, step_finished=step_finished)
+    assert len(rows) > 10
+    zero = np.array([row == 0.0 for _, row in rows])
+    both = zero[1:] & zero[:-1]
+    bad = sorted({int(k) for k in np.nonzero(both.any(axis=0))[0]})
+    assert not bad, (
+        f"{model}: indicators {bad} are 0 at consecutive points, e.g. t = "
+        f"{[rows[i][0] for i in np.nonzero(both[:, bad[0]])[0][:3]]}"
+    )
