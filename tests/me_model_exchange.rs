@@ -985,18 +985,13 @@ fn the_xml_declares_what_the_binary_does() {
         let mut seen = std::collections::HashSet::new();
         for s in &d.me.states {
             assert!(seen.insert(s.derivative_vr));
-            assert!(var(&d, s.derivative_vr).meta.name.starts_with("der("));
+            assert!(var(d, s.derivative_vr).meta.name.starts_with("der("));
         }
         // inactive states say so
         let inactive =
             d.me.states
                 .iter()
-                .filter(|s| {
-                    var(&d, s.state_vr)
-                        .meta
-                        .description
-                        .contains("derivative 0")
-                })
+                .filter(|s| var(d, s.state_vr).meta.description.contains("derivative 0"))
                 .count();
         assert!(inactive > 0, "{}", e.model_identifier);
         assert!(d.me.event_indicators.iter().all(|s| !s.is_empty()));
@@ -1380,7 +1375,7 @@ fn sized_archives_list_the_states_of_their_grid() {
         } else {
             5
         };
-        let mut inst = Inst::me(e.sized(servo_model::fmus::DEFAULT_GRID).unwrap());
+        let inst = Inst::me(e.sized(servo_model::fmus::DEFAULT_GRID).unwrap());
         assert_eq!(inst.nx(), plant + 3);
         let g = inst.vr("net.grid1");
         // SAFETY: live instance, one value.

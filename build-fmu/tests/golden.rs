@@ -5,7 +5,7 @@
 mod common;
 
 use build_fmu::describe::parse_xml;
-use build_fmu::{committed_xml_dir, describe_entry, describe_entry2, golden_xml, packaged_xml};
+use build_fmu::{committed_xml_dir, describe_entry2, golden_xml, packaged_xml};
 use servo_model::fmus::{find_by_guid, MODELS};
 use std::path::Path;
 

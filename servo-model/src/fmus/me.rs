@@ -505,14 +505,13 @@ fn controller_event(
     let near = |v: f64, bound: f64| v.abs() >= bound * (1.0 - BARRIER_EVENT_MARGIN);
     // the state constraints first: what constraints_ok reports
     let c = p.constraints(t);
-    let x = [m.x1, m.x2, m.x3];
-    for i in 0..3 {
+    for (i, &x) in [m.x1, m.x2, m.x3].iter().enumerate() {
         let kb = c.kb[i][0]; // [M8]
-        if near(x[i], kb) {
+        if near(x, kb) {
             return Err(ModelError::StateConstraint {
                 t,
                 i: i + 1,
-                x: x[i],
+                x,
                 kb,
                 plant,
             });
