@@ -157,12 +157,12 @@
     </Float64>
     <Float64 name="time" valueReference="1609" description="Simulation time, the independent variable" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="eventIndicator[1]" valueReference="1610" description="min_j of (W3j - m_f3)/m_f3 above the floor, tau3j (1 s)/m_f3 on it: the W3 floor of the adaptive law (3.3), which W3j leaves when tau3j turns positive" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[2]" valueReference="1611" description="(k_a1 - z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[3]" valueReference="1612" description="(k_a1 + z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[4]" valueReference="1613" description="(k_a2 - z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[5]" valueReference="1614" description="(k_a2 + z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[6]" valueReference="1615" description="(k_a3 - z3)/k_a3: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="eventIndicator[7]" valueReference="1616" description="(k_a3 + z3)/k_a3: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[2]" valueReference="1611" description="(0.999 k_a1 - z1)/k_a1: barrier margin; zero (|z1| at 99.9 % of k_a1) ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[3]" valueReference="1612" description="(0.999 k_a1 + z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[4]" valueReference="1613" description="(0.999 k_a2 - z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[5]" valueReference="1614" description="(0.999 k_a2 + z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[6]" valueReference="1615" description="(0.999 k_a3 - z3)/k_a3: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="eventIndicator[7]" valueReference="1616" description="(0.999 k_a3 + z3)/k_a3: barrier margin; zero ends the simulation (model.md 5)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[8]" valueReference="1617" description="u before saturation (sign of N of [M13]): g of [M6] and the valve change branch" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[9]" valueReference="1618" description="(Ps - sgn(u) PL - floor Ps)/Ps: the floor of the pressure-dependent g (model.md 4.2; constant g: 1)" causality="local" variability="continuous" initial="calculated"/>
     <Float64 name="eventIndicator[10]" valueReference="1619" description="(u_max - u)/u_max before saturation: upper command saturation (1 without)" causality="local" variability="continuous" initial="calculated"/>

@@ -342,8 +342,8 @@ impl MePlant {
                 " (Model Exchange: the command follows the states continuously, so the \
                  closed loop itself reached {what}: the controller cannot keep it against \
                  this disturbance; widen the constraint, reduce the disturbance or \
-                 load, or, if a variable-step solver overshot, tighten its tolerance; \
-                 model.md 5)"
+                 load, or, if the importer's integrator stepped across it, give it a \
+                 smaller step or tolerance; model.md 5)"
             ),
             MePlant::Measured => write!(
                 f,
@@ -453,11 +453,20 @@ impl fmt::Display for ModelError {
                 }
             }
             ModelError::MeBarrier { t, i, z, ka, plant } => {
-                write!(
-                    f,
-                    "barrier crossed at t = {t} s: |z{i}| >= k_a{i} with z{i} = {z:e}, \
-                     k_a{i} = {ka:e}"
-                )?;
+                if z.abs() >= ka {
+                    write!(
+                        f,
+                        "barrier crossed at t = {t} s: |z{i}| >= k_a{i} with z{i} = {z:e}, \
+                         k_a{i} = {ka:e}"
+                    )?;
+                } else {
+                    write!(
+                        f,
+                        "barrier crossed at t = {t} s: |z{i}| >= 0.999 k_a{i} with z{i} = {z:e}, \
+                         k_a{i} = {ka:e} (Model Exchange stops at 99.9 % of a barrier: at the \
+                         barrier the controller's z{i}/(k_a{i}^2 - z{i}^2) terms are infinite)"
+                    )?;
+                }
                 plant.advice(f, &format!("the barrier k_a{i}"))
             }
             ModelError::StateConstraint { t, i, x, kb, plant } => {

@@ -105,7 +105,8 @@ def test_euler_with_fmpys_default_step_ends_cleanly(fmu_path, model):
         # the loops: Euler too long for their stiff modes; the controller alone: its zero
         # default measurements cross the barrier (as in CS, see the CVode test)
         assert r["time"][-1] < float(md.defaultExperiment.stopTime)
-        assert "barrier crossed" in log.text() and "terminateSimulation = true" in log.text()
+        assert "barrier crossed" in log.text() or "state constraint crossed" in log.text()
+        assert "terminateSimulation = true" in log.text()
     else:
         # the plant alone: its built-in flow error (disturbance.w_amp, on by default) excites
         # the stiff pressure modes, which explicit Euler at 0.1 s cannot follow: the piston is
@@ -304,8 +305,17 @@ def _hydraulic_servo_input():
     return np.array(list(zip(t, 0.02 * np.sin(np.pi * t))), dtype=[("time", np.float64), ("u", np.float64)])
 
 
+class AnyLog(Log):
+    """A logger for FMI 2.0 (component, instance, status, category, message) and FMI 3.0
+    (environment, status, category, message) callbacks alike."""
+
+    def __call__(self, *args):
+        m = args[-1]
+        self.messages.append(m.decode() if isinstance(m, bytes) else str(m))
+
+
 def _cvode_run(path, model, **kw):
-    log = Log()
+    log = AnyLog()
     r = simulate_fmu(
         path,
         fmi_type="ModelExchange",

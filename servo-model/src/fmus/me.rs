@@ -71,12 +71,12 @@ pub const PLANT_INDICATORS: [&str; 9] = [
 /// The controller's event indicators (dimensionless; an inactive one is constant 1).
 pub const CONTROLLER_INDICATORS: [&str; 19] = [
     "min_j of (W3j - m_f3)/m_f3 above the floor, tau3j (1 s)/m_f3 on it: the W3 floor of the adaptive law (3.3), which W3j leaves when tau3j turns positive",
-    "(k_a1 - z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)",
-    "(k_a1 + z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)",
-    "(k_a2 - z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)",
-    "(k_a2 + z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)",
-    "(k_a3 - z3)/k_a3: barrier margin; zero ends the simulation (model.md 5)",
-    "(k_a3 + z3)/k_a3: barrier margin; zero ends the simulation (model.md 5)",
+    "(0.999 k_a1 - z1)/k_a1: barrier margin; zero (|z1| at 99.9 % of k_a1) ends the simulation (model.md 5)",
+    "(0.999 k_a1 + z1)/k_a1: barrier margin; zero ends the simulation (model.md 5)",
+    "(0.999 k_a2 - z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)",
+    "(0.999 k_a2 + z2)/k_a2: barrier margin; zero ends the simulation (model.md 5)",
+    "(0.999 k_a3 - z3)/k_a3: barrier margin; zero ends the simulation (model.md 5)",
+    "(0.999 k_a3 + z3)/k_a3: barrier margin; zero ends the simulation (model.md 5)",
     "u before saturation (sign of N of [M13]): g of [M6] and the valve change branch",
     "(Ps - sgn(u) PL - floor Ps)/Ps: the floor of the pressure-dependent g (model.md 4.2; constant g: 1)",
     "(u_max - u)/u_max before saturation: upper command saturation (1 without)",
@@ -94,6 +94,14 @@ pub const CONTROLLER_INDICATORS: [&str; 19] = [
 /// Relative distance to a barrier at which an event ends the simulation (the solver locates
 /// the crossing of k_ai -/+ z_i only to its root tolerance).
 pub const BARRIER_EVENT_MARGIN: f64 = 1e-6;
+
+/// Where the barrier indicators cross zero: at |z_i| = (1 - BARRIER_STOP) k_ai. At the
+/// barrier itself the controller's terms z_i/(k_ai^2 - z_i^2) ([M13], [M14]) are infinite
+/// (the weights' rates blow up in finite time when the command saturates), so an
+/// integrator cannot step to it: it would shrink its steps to nothing (CVODE: "mxstep
+/// steps taken before reaching tout"). Model Exchange therefore ends the run when |z_i|
+/// reaches 99.9 % of its barrier.
+pub const BARRIER_STOP: f64 = 1e-3;
 
 // ----- variable rows ----------------------------------------------------------------------
 
@@ -448,8 +456,9 @@ fn controller_indicators(
     match out {
         Ok(o) => {
             for i in 0..3 {
-                z[1 + 2 * i] = (o.ka[i] - o.z[i]) / o.ka[i];
-                z[2 + 2 * i] = (o.ka[i] + o.z[i]) / o.ka[i];
+                let k = o.ka[i] * (1.0 - BARRIER_STOP);
+                z[1 + 2 * i] = (k - o.z[i]) / o.ka[i];
+                z[2 + 2 * i] = (k + o.z[i]) / o.ka[i];
             }
             z[7] = o.u_unsat;
             if let GMode::Pressure { ps, floor } = p.g {
@@ -466,8 +475,9 @@ fn controller_indicators(
             }
         }
         Err(ModelError::BarrierViolated { i, z: zi, ka, .. }) if (1..=3).contains(&i) => {
-            z[2 * i - 1] = (ka - zi) / ka;
-            z[2 * i] = (ka + zi) / ka;
+            let k = ka * (1.0 - BARRIER_STOP);
+            z[2 * i - 1] = (k - zi) / ka;
+            z[2 * i] = (k + zi) / ka;
         }
         Err(_) => {}
     }
@@ -520,7 +530,7 @@ fn controller_event(
     match control(p, t, r, m, w) {
         Ok(o) => {
             for i in 0..3 {
-                if near(o.z[i], o.ka[i]) {
+                if near(o.z[i], o.ka[i] * (1.0 - BARRIER_STOP)) {
                     return Err(ModelError::MeBarrier {
                         t,
                         i: i + 1,
