@@ -1490,3 +1490,109 @@ fn directional_derivatives_in_initialization_mode_match_central_differences() {
         }
     }
 }
+
+/// The same in FMI 3.0 (section 3.2.3: fmi3GetDirectionalDerivative in Initialization
+/// Mode), Model Exchange and Co-Simulation: the Jacobian of the Real outputs with respect to
+/// the Real inputs against central differences of fmi3GetFloat64 in Initialization Mode; a
+/// parameter as known is a Discard.
+#[test]
+fn fmi3_directional_derivatives_in_initialization_mode_match_central_differences() {
+    use servo_fmu::fmi3::types::*;
+    use servo_fmu::fmi3::*;
+    use servo_fmu::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
+    use servo_model::variables::{Causality, VarType};
+    for e in MODELS {
+        let d = (e.describe)();
+        let real = |c: Causality| -> Vec<u32> {
+            d.variables
+                .iter()
+                .filter(|v| v.meta.causality == c && v.var_type == VarType::Real)
+                .filter(|v| {
+                    d.arrays.inner_element(v.vr).is_none() && d.arrays.array(v.vr).is_none()
+                })
+                .map(|v| v.vr)
+                .collect()
+        };
+        let (inputs, outputs) = (real(Causality::Input), real(Causality::Output));
+        let names: Vec<String> = outputs
+            .iter()
+            .map(|&vr| var(&d, vr).meta.name.to_string())
+            .collect();
+        for me in [true, false] {
+            let log = Log3::default();
+            let c = if me {
+                instantiate_me(e, &log)
+            } else {
+                instantiate_cs(e, &log, false, false)
+            };
+            assert!(!c.is_null());
+            let get = |vr: &[u32]| -> Vec<f64> {
+                let mut v = vec![f64::NAN; vr.len()];
+                // SAFETY: live instance; arrays of the announced sizes.
+                let s =
+                    unsafe { fmi3GetFloat64(c, vr.as_ptr(), vr.len(), v.as_mut_ptr(), v.len()) };
+                assert_eq!(s, fmi3Status::fmi3OK, "{:?}", log.all());
+                v
+            };
+            let set = |vr: u32, x: f64| {
+                // SAFETY: live instance; one value.
+                let s = unsafe { fmi3SetFloat64(c, &vr, 1, &x, 1) };
+                assert_eq!(s, fmi3Status::fmi3OK, "{:?}", log.all());
+            };
+            // SAFETY: live instance.
+            let s = unsafe { fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0) };
+            assert_eq!(s, fmi3Status::fmi3OK);
+            if e.model_identifier == "HydraulicServo" {
+                set(inputs[0], 0.05);
+                set(inputs[1], 100.0);
+            }
+            let jd = |known: u32| -> (fmi3Status, Vec<f64>) {
+                let mut out = vec![f64::NAN; outputs.len()];
+                // SAFETY: live instance; arrays of the announced sizes.
+                let s = unsafe {
+                    fmi3GetDirectionalDerivative(
+                        c,
+                        outputs.as_ptr(),
+                        outputs.len(),
+                        &known,
+                        1,
+                        &1.0,
+                        1,
+                        out.as_mut_ptr(),
+                        out.len(),
+                    )
+                };
+                (s, out)
+            };
+            let what = format!(
+                "{} FMI 3.0 ({})",
+                e.model_identifier,
+                if me { "ME" } else { "CS" }
+            );
+            for &u in &inputs {
+                let (s, ad) = jd(u);
+                assert_eq!(s, fmi3Status::fmi3OK, "{what}: {:?}", log.all());
+                let v0 = get(&[u])[0];
+                let h = input_step(var(&d, u).meta.unit, v0);
+                set(u, v0 + h);
+                let fp = get(&outputs);
+                set(u, v0 - h);
+                let fm = get(&outputs);
+                set(u, v0);
+                assert_column_matches(&what, var(&d, u).meta.name, &ad, (&fp, &fm, h), &names);
+            }
+            let p = real(Causality::Parameter)[0];
+            assert_eq!(jd(p).0, fmi3Status::fmi3Discard, "{what}");
+            // SAFETY: live instance, still usable; freed once.
+            unsafe {
+                let s = fmi3ExitInitializationMode(c);
+                assert!(
+                    s == fmi3Status::fmi3OK || s == fmi3Status::fmi3Warning,
+                    "{what}: {:?}",
+                    log.all()
+                );
+                fmi3FreeInstance(c);
+            }
+        }
+    }
+}

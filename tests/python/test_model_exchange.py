@@ -381,3 +381,36 @@ def test_no_indicator_stays_at_zero_over_an_interval(fmu_path, model):
         f"{model}: indicators {bad} are 0 at consecutive points, e.g. t = "
         f"{[rows[i][0] for i in np.nonzero(both[:, bad[0]])[0][:3]]}"
     )
+
+
+# ----- the Reference FMUs' fmusim, when present ---------------------------------------------
+
+def _fmusim():
+    import os
+    import shutil
+
+    return os.environ.get("FMUSIM") or shutil.which("fmusim")
+
+
+@pytest.mark.parametrize("model,fmi", ARCHIVES)
+def test_reference_fmusim_cvode_runs_every_archive(fmu_path, fmu3_path, tmp_path, model, fmi):
+    """`fmusim --interface-type me --solver cvode` (the Reference FMUs' simulator built with
+    CVODE; $FMUSIM or fmusim on PATH) over 0..50 s: no CVODE error (no 'Root found at and
+    very near'); the run reaches 50 s or ends with terminateSimulation and its reason."""
+    exe = _fmusim()
+    if not exe:
+        pytest.skip("SKIPPED: fmusim (Reference FMUs, built with CVODE) not found: set FMUSIM or put it on PATH")
+    path = fmu_path(model) if fmi == 2 else fmu3_path(model)
+    out = tmp_path / "out.csv"
+    r = subprocess.run(
+        [exe, "--interface-type", "me", "--solver", "cvode", "--stop-time", str(CVODE_STOP),
+         "--output-file", str(out), path],
+        capture_output=True, text=True, timeout=900,
+    )
+    text = r.stdout + r.stderr
+    assert "CVODE ERROR" not in text, text[-2000:]
+    last = float(out.read_text().strip().splitlines()[-1].split(",")[0])
+    if last < CVODE_STOP - 1e-9:
+        assert "simulation ends at t =" in text and "terminateSimulation = true" in text, text[-2000:]
+    else:
+        assert r.returncode == 0, text[-2000:]
