@@ -402,15 +402,22 @@ def test_reference_fmusim_cvode_runs_every_archive(fmu_path, fmu3_path, tmp_path
         pytest.skip("SKIPPED: fmusim (Reference FMUs, built with CVODE) not found: set FMUSIM or put it on PATH")
     path = fmu_path(model) if fmi == 2 else fmu3_path(model)
     out = tmp_path / "out.csv"
+    extra = []
+    if model == "HydraulicServo":
+        # the valve command of the fmpy runs (u = 0 held would keep the valve-opening
+        # indicator at its root by the input's choice)
+        table = tmp_path / "input.csv"
+        table.write_text("time,u\n" + "".join(f"{t},{u}\n" for t, u in _hydraulic_servo_input()))
+        extra = ["--input-file", str(table), "--output-interval", "0.01"]
     r = subprocess.run(
         [exe, "--interface-type", "me", "--solver", "cvode", "--stop-time", str(CVODE_STOP),
-         "--output-file", str(out), path],
+         *extra, "--output-file", str(out), path],
         capture_output=True, text=True, timeout=900,
     )
     text = r.stdout + r.stderr
-    assert "CVODE ERROR" not in text, text[-2000:]
+    assert "CVODE ERROR" not in text and "identically 0" not in text, text[-2000:]
     last = float(out.read_text().strip().splitlines()[-1].split(",")[0])
-    if last < CVODE_STOP - 1e-9:
+    if last < CVODE_STOP * (1 - 1e-6):
         assert "simulation ends at t =" in text and "terminateSimulation = true" in text, text[-2000:]
     else:
         assert r.returncode == 0, text[-2000:]
