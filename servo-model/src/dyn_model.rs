@@ -411,15 +411,11 @@ impl<M: Model + ModelExchange> DynModel for M {
         Ok(())
     }
     fn deserialize_from(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let m: M = postcard::from_bytes(bytes).map_err(|e| e.to_string())?;
+        let mut m: M = postcard::from_bytes(bytes).map_err(|e| e.to_string())?;
         DynModel::validate(&m).map_err(|e| e.to_string())?;
-        if ModelExchange::me_grid(&m) != ModelExchange::me_grid(self) {
-            return Err(format!(
-                "the FMU state was taken from an archive with another state vector (network grid {:?}, this one {:?})",
-                ModelExchange::me_grid(&m),
-                ModelExchange::me_grid(self)
-            ));
-        }
+        // the instance's archive (its state vector) stays (Model Exchange checks that the
+        // configuration fits it before it evaluates)
+        m.keep_me_grid(ModelExchange::me_grid(self));
         *self = m;
         Ok(())
     }

@@ -656,6 +656,9 @@ pub trait ModelExchange: Model {
     /// Makes this instance the sized archive's: the grid's start values (the Gaussian
     /// basis for more than one node) and [`ModelExchange::me_grid`].
     fn set_me_grid(&mut self, _grid: [u32; 3]) {}
+    /// Sets only [`ModelExchange::me_grid`] (an FMU state loaded into an instance keeps the
+    /// instance's archive).
+    fn keep_me_grid(&mut self, _grid: Option<[u32; 3]>) {}
     /// The node count per network the current configuration integrates (0: no networks).
     fn me_nodes_needed(&self) -> usize {
         0

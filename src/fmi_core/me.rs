@@ -304,6 +304,8 @@ impl Instance {
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Outcome {
         let f = Function::GetDerivatives;
         self.call(f, |this| {
+            // a loaded FMU state may carry a configuration beyond this archive's states
+            this.check_state_capacity(f)?;
             let (n, _) = this.model.me_sizes();
             let seg = this.state_segments();
             this.sizes_match(f, "continuous states", "nx", dx.len(), seg.len())?;

@@ -35,7 +35,9 @@ pub struct LoopFmu<K: LoopKind> {
     pub cl: ClosedLoop,
     pub sample: Sample,
     initialized: bool,
-    /// The grid of the FMI 2.0 archive this instance belongs to ([`crate::fmus::sized`]).
+    /// The grid of the FMI 2.0 archive this instance belongs to ([`crate::fmus::sized`]):
+    /// the instance's, not the FMU state's (not serialized; kept when a state is loaded).
+    #[serde(skip)]
     pub(super) me_grid: Option<[u32; 3]>,
     #[serde(skip)]
     kind: PhantomData<K>,

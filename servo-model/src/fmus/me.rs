@@ -766,6 +766,9 @@ impl ModelExchange for TvblfController {
     fn me_grid(&self) -> Option<[u32; 3]> {
         self.me_grid
     }
+    fn keep_me_grid(&mut self, grid: Option<[u32; 3]>) {
+        self.me_grid = grid;
+    }
     fn set_me_grid(&mut self, grid: [u32; 3]) {
         apply_grid(&mut self.ctrl, grid);
         self.weights = self.ctrl.initial_weights();
@@ -916,6 +919,9 @@ macro_rules! loop_model_exchange {
             }
             fn me_grid(&self) -> Option<[u32; 3]> {
                 self.me_grid
+            }
+            fn keep_me_grid(&mut self, grid: Option<[u32; 3]>) {
+                self.me_grid = grid;
             }
             fn set_me_grid(&mut self, grid: [u32; 3]) {
                 let mut p = self.preset;

@@ -48,7 +48,9 @@ pub struct TvblfController {
     pub(super) prev_meas: Measurement,
     pub(super) meas_since: f64,
     h_last: f64,
-    /// The grid of the FMI 2.0 archive this instance belongs to ([`crate::fmus::sized`]).
+    /// The grid of the FMI 2.0 archive this instance belongs to ([`crate::fmus::sized`]):
+    /// the instance's, not the FMU state's (not serialized; kept when a state is loaded).
+    #[serde(skip)]
     pub(super) me_grid: Option<[u32; 3]>,
     #[serde(skip, default = "scratch")]
     rk: Rk4<Weights>,
