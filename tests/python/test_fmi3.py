@@ -5,7 +5,7 @@ bit-identical; Model Exchange runs the same CVode on the same right-hand sides.
 - CS, every model, its default experiment: every output column equal, bit for bit;
 - ME, every model: fixed-step runs bit-identical (the same right-hand side on the listed
   states), CVode bit-identical where the state vectors are the same, else within a stated
-  tolerance (FMI 3.0 lists 3 x nodes weights, FMI 2.0 all 768 slots);
+  tolerance (both list 3 x nodes weights of the default grid);
 - the structural grid: the Gaussian ServoLoop reproduces servo-sim's physical-gaussian
   preset, and the ME state vector follows the grid;
 - a barrier crossing (the controller alone, its measurements frozen): with Event Mode and
@@ -74,14 +74,10 @@ def test_cs_default_experiment_is_bit_identical_to_fmi2(fmu_path, fmu3_path, mod
 @pytest.mark.parametrize("model", MODELS)
 def test_me_matches_fmi2(fmu_path, fmu3_path, model):
     """Model Exchange on both interfaces. With the same arithmetic the runs agree to the
-    last bit: fmpy's fixed-step Euler on every model (FMI 3.0 lists the plant's states and
-    the 3 weights of the default 1 x 1 x 1 grid, FMI 2.0 all 768 weight slots, 765 of them
-    inactive with derivative 0: the same right-hand side on the listed states), and CVode on
-    HydraulicServo, whose state vector is the same in both. CVode on the controller models
-    takes different steps (its error norm is a root mean square over the state vector, so
-    FMI 2.0's 765 zeros dilute it by sqrt(8/773)): those runs agree to 1e-3 of each column's
-    largest magnitude at relative_tolerance = 1e-8 (measured: 2.7e-4, TvblfController's
-    f2_hat; ServoLoop 1.9e-4; PaperExample 1.1e-6)."""
+    last bit: fmpy's fixed-step Euler on every model (both list the plant's states and the 3
+    weights of the default 1 x 1 x 1 grid: the FMI 2.0 archive is sized for it), and CVode,
+    checked to 1e-12 relative on HydraulicServo and to 1e-3 of each column's largest
+    magnitude on the controller models at relative_tolerance = 1e-8."""
     euler = dict(fmi_type="ModelExchange", solver="Euler", step_size=1e-4,
                  output_interval=0.05, stop_time=0.3)
     r2 = simulate_fmu(fmu_path(model), **euler)

@@ -5,7 +5,8 @@ as fmpy sees them, from their XML and zip layout (fmpy and the fixtures of conft
   under the structured naming convention, causality/variability/initial, start values,
   units, the ModelStructure (outputs, state derivatives, initial unknowns);
 - read_model_description: FMI 3.0 with Model Exchange and Co-Simulation for the same
-  modelIdentifier, the instantiationToken the 2.0 twin has as GUID, the 2.0 variables with
+  modelIdentifier, the instantiationToken (the 2.0 twin's GUID where the 2.0 archive is not
+  sized for a grid), the 2.0 variables with
   their value references (Real -> Float64, Integer -> Int32, Boolean -> Boolean), or as
   elements of a 3.0 array (at element 0's value reference, with its unit), the structural
   parameters (2.0 Integer rows) as UInt64 structuralParameter, time and one variable per
@@ -59,7 +60,12 @@ def test_fmi3_description_matches_its_2_0_twin(fmu3_path, fmu_path, model):
     assert md3.modelExchange.modelIdentifier == model
     assert md3.coSimulation.modelIdentifier == model
     assert md3.coSimulation.hasEventMode and md3.coSimulation.mightReturnEarlyFromDoStep
-    assert md3.instantiationToken == md2.guid
+    if model in CONTROLLERS:
+        # the FMI 2.0 archive is sized for its grid and has a GUID of its own, which
+        # carries the grid (1 x 1 x 1) in its last nine hex digits
+        assert md3.instantiationToken != md2.guid and md2.guid.endswith("001001001}")
+    else:
+        assert md3.instantiationToken == md2.guid
     assert md3.numberOfEventIndicators == md2.numberOfEventIndicators
     v3 = {v.name: v for v in md3.modelVariables}
     assert len(v3) == len(md3.modelVariables), "unique names"
@@ -113,9 +119,14 @@ def test_fmi3_description_matches_its_2_0_twin(fmu3_path, fmu_path, model):
     assert all(v.type == "UInt64" and v.variability == "fixed" for v in structural)
     assert [v.name for v in structural] == ([] if model == "HydraulicServo" else GRID)
     # the variables 3.0 adds, after the 2.0 ones
-    n = len(md2.modelVariables)
+    # (after every row of the model's full table: the 2.0 archive of a model with networks
+    # lists only the weight rows of its grid)
+    n = v3["time"].valueReference
+    assert n > max(v.valueReference for v in md2.modelVariables)
+    if model not in CONTROLLERS:
+        assert n == len(md2.modelVariables)
     time = v3["time"]
-    assert (time.valueReference, time.causality, time.variability) == (n, "independent", "continuous")
+    assert (time.causality, time.variability) == ("independent", "continuous")
     indicators = [u.variable for u in md3.eventIndicators]
     assert [v.valueReference for v in indicators] == \
         list(range(n + 1, n + 1 + md2.numberOfEventIndicators))
@@ -139,9 +150,8 @@ def test_states_at_the_default_grid(fmu3_path, fmu_path, model):
     md3 = read_model_description(fmu3_path(model))
     assert md3.numberOfContinuousStates == STATES3[model]
     md2 = read_model_description(fmu_path(model))
-    # FMI 2.0 lists all 256 node slots of each network as states
-    extra = 3 * 255 if model in CONTROLLERS else 0
-    assert md2.numberOfContinuousStates == STATES3[model] + extra
+    # the default FMI 2.0 archive is sized for the default grid: the same states
+    assert md2.numberOfContinuousStates == STATES3[model]
 
 
 @pytest.mark.parametrize("model", CONTROLLERS)
