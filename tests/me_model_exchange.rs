@@ -14,6 +14,26 @@ use servo_model::fmus::{FmuDescriptor, ModelEntry, MODELS};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 
+/// The variable with value reference `vr`.
+fn var(d: &FmuDescriptor, vr: u32) -> &servo_model::fmus::VarDescription {
+    d.variables
+        .iter()
+        .find(|v| v.vr == vr)
+        .unwrap_or_else(|| panic!("no variable with value reference {vr}"))
+}
+
+/// The FMI 2.0 archives as shipped: a model with networks sized for its default grid
+/// (the plant's states and three weights), the others as registered.
+fn archives() -> &'static [&'static ModelEntry] {
+    static A: std::sync::OnceLock<Vec<&'static ModelEntry>> = std::sync::OnceLock::new();
+    A.get_or_init(|| {
+        MODELS
+            .iter()
+            .map(|e| e.sized(servo_model::fmus::DEFAULT_GRID).unwrap_or(e))
+            .collect()
+    })
+}
+
 const OK: fmi2Status = fmi2Status::fmi2OK;
 const WARNING: fmi2Status = fmi2Status::fmi2Warning;
 const ERROR: fmi2Status = fmi2Status::fmi2Error;
@@ -41,7 +61,7 @@ impl Inst {
         Inst {
             c,
             rec,
-            desc: (entry.describe)(),
+            desc: entry.describe_sized(),
             entry,
         }
     }
@@ -389,7 +409,7 @@ fn call(inst: &mut Inst, f: &str, state: fmi2FMUstate, image: &[u8]) -> fmi2Stat
 fn every_call_in_every_me_state() {
     let mut failures = Vec::new();
     let mut cases = 0;
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         // a state and its image, taken in EventMode (valid in every state)
         inst.init();
@@ -438,12 +458,6 @@ fn every_call_in_every_me_state() {
                 } else if is_legal {
                     !illegal_logged
                         && (status <= WARNING
-                            || (f == "fmi2GetDirectionalDerivative"
-                                && *s == "InitializationMode"
-                                && status == ERROR
-                                && inst
-                                    .rec
-                                    .contains("not available in state InitializationMode"))
                             || (f == "fmi2ExitInitializationMode" && status == ERROR))
                 } else {
                     let m = inst
@@ -477,7 +491,7 @@ fn every_call_in_every_me_state() {
 
 #[test]
 fn cs_instances_refuse_the_me_functions_and_me_instances_the_cs_ones() {
-    for e in MODELS {
+    for &e in archives() {
         let mut cs = Inst::new(e, fmi2CoSimulation);
         cs.init();
         cs.rec.clear();
@@ -502,7 +516,7 @@ fn cs_instances_refuse_the_me_functions_and_me_instances_the_cs_ones() {
 
 #[test]
 fn life_cycle_on_every_fmu() {
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         assert!(inst.nx() > 0 && inst.nz() > 0, "{}", inst.id());
         inst.init();
@@ -604,7 +618,7 @@ fn life_cycle_on_every_fmu() {
 /// ME derivative, up to O(h^2 |f'| ) and rounding.
 #[test]
 fn derivatives_are_the_cs_right_hand_side() {
-    for e in MODELS {
+    for &e in archives() {
         let mut me = Inst::me(e);
         me.init();
         me.enter_ctm();
@@ -651,7 +665,7 @@ fn derivatives_are_the_cs_right_hand_side() {
 
 #[test]
 fn fmu_states_and_images_in_model_exchange() {
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
@@ -722,7 +736,7 @@ fn fmu_states_and_images_in_model_exchange() {
 
 #[test]
 fn reset_returns_to_a_fresh_model_exchange_instance() {
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
@@ -757,10 +771,10 @@ fn instances_on_threads_give_the_same_numbers() {
         inst.euler(0.0, 1e-5, 200);
         inst.states().iter().map(|v| v.to_bits()).collect()
     };
-    let reference: Vec<Vec<u64>> = MODELS.iter().map(run).collect();
+    let reference: Vec<Vec<u64>> = archives().iter().map(|&e| run(e)).collect();
     let handles: Vec<_> = (0..8)
         .map(|k| {
-            let e = &MODELS[k % MODELS.len()];
+            let e = archives()[k % MODELS.len()];
             std::thread::spawn(move || (k % MODELS.len(), run(e)))
         })
         .collect();
@@ -775,7 +789,7 @@ fn instances_on_threads_give_the_same_numbers() {
 #[test]
 fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
     // the controller alone: a measured position far outside the barrier k_a1
-    let e = MODELS
+    let e = *archives()
         .iter()
         .find(|e| e.model_identifier == "TvblfController")
         .unwrap();
@@ -787,8 +801,13 @@ fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
         z[1..7].iter().all(|&v| v > 0.0),
         "margins positive at the start: {z:?}"
     );
+    // beyond the barrier k_a1 (the reference starts at 0), within the constraint k_b1
     let x = inst.vr("x_meas");
-    assert_eq!(inst.set_real(&[x], &[0.5]), OK);
+    let (ka1, kb1) = (
+        inst.reals(&[inst.vr("ka1")])[0],
+        inst.reals(&[inst.vr("kb1")])[0],
+    );
+    assert_eq!(inst.set_real(&[x], &[0.5 * (ka1 + kb1)]), OK);
     let z = inst.indicators();
     assert!(z[1] < 0.0 || z[2] < 0.0, "k_a1 -/+ z1 negative: {z:?}");
     // derivatives beyond the barrier: the controller is frozen (W' = 0)
@@ -805,6 +824,8 @@ fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
         "{:?}",
         inst.rec.all()
     );
+    // Model Exchange's words: no fixed solver step, no held command
+    assert!(!inst.rec.contains("solver step") && !inst.rec.contains("held"));
     let (mut ev, mut term) = (0, 0);
     // SAFETY: live instance (EventMode: CompletedIntegratorStep is illegal; Terminate is legal)
     assert_eq!(unsafe { fmi2Terminate(inst.c) }, OK);
@@ -812,51 +833,165 @@ fn a_barrier_crossing_ends_the_simulation_with_the_cs_message() {
 
     // the loop: states pushed beyond the barrier in continuous-time mode, then a step
     for id in ["ServoLoop", "PaperExample"] {
-        let e = MODELS.iter().find(|e| e.model_identifier == id).unwrap();
+        let e = *archives()
+            .iter()
+            .find(|e| e.model_identifier == id)
+            .unwrap();
         let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
         let mut x = inst.states();
         let ka1 = inst.reals(&[inst.vr("ka1")])[0];
-        x[0] += 3.0 * ka1;
+        let kb1 = inst.reals(&[inst.vr("kb1")])[0];
+        let z1 = inst.reals(&[inst.vr("z1")])[0];
+        // z1 to 1.05 k_a1 (beyond the barrier), x1 within k_b1
+        x[0] += 1.05 * ka1 - z1;
+        // (PaperExample starts with k_a1 = k_b1: there the constraint is reached first)
+        let reason = if x[0].abs() < kb1 {
+            "barrier crossed"
+        } else {
+            "state constraint crossed"
+        };
         assert_eq!(inst.set_states(&x), OK);
         assert!(inst.indicators().iter().any(|&v| v < 0.0));
         // SAFETY: live instance.
         assert_eq!(unsafe { fmi2EnterEventMode(inst.c) }, OK);
         let info = inst.new_discrete_states();
         assert_eq!(info.terminateSimulation, 1, "{id}: {:?}", inst.rec.all());
+        assert!(inst.rec.contains(reason), "{id}: {:?}", inst.rec.all());
         assert!(
-            inst.rec.contains("barrier crossed"),
+            inst.rec
+                .contains("the command follows the states continuously")
+                && !inst.rec.contains("solver step")
+                && !inst.rec.contains("held"),
             "{id}: {:?}",
             inst.rec.all()
         );
     }
 }
 
+/// The controller alone in Model Exchange, its measurement never moving while the
+/// reference does: the barrier crossing says that it runs without a plant (as in
+/// Co-Simulation).
+#[test]
+fn the_controller_alone_says_it_runs_without_a_plant() {
+    let e = *archives()
+        .iter()
+        .find(|e| e.model_identifier == "TvblfController")
+        .unwrap();
+    let mut inst = Inst::me(e);
+    inst.init();
+    inst.enter_ctm();
+    // Euler with the inputs held (x_meas = 0), an event at every sign change, until the
+    // simulation ends
+    let mut t = 0.0;
+    let mut z0 = inst.indicators();
+    let h = 1e-3;
+    let mut ended = false;
+    while t < 20.0 && !ended {
+        let x = inst.states();
+        let d = inst.derivatives();
+        let x: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a + h * b).collect();
+        t += h;
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2SetTime(inst.c, t) }, OK);
+        assert_eq!(inst.set_states(&x), OK);
+        let z = inst.indicators();
+        if z.iter().zip(&z0).any(|(a, b)| (a > &0.0) != (b > &0.0)) {
+            // SAFETY: live instance.
+            assert_eq!(unsafe { fmi2EnterEventMode(inst.c) }, OK);
+            let info = inst.new_discrete_states();
+            ended = info.terminateSimulation == 1;
+            if !ended {
+                // SAFETY: live instance.
+                assert_eq!(unsafe { fmi2EnterContinuousTimeMode(inst.c) }, OK);
+            }
+        }
+        z0 = z;
+    }
+    assert!(ended, "still running at t = {t}: {:?}", inst.rec.all());
+    assert!(
+        inst.rec
+            .contains("the controller is running without a plant"),
+        "{:?}",
+        inst.rec.all()
+    );
+}
+
+/// A state constraint |x_i| < k_bi reached in Model Exchange: its margins k_bi -/+ x_i
+/// are event indicators, and the event ends the simulation with the reason (never a
+/// silent constraints_ok = 0).
+#[test]
+fn a_state_constraint_crossing_ends_the_simulation_with_the_reason() {
+    for id in ["ServoLoop", "PaperExample", "TvblfController"] {
+        let e = *archives()
+            .iter()
+            .find(|e| e.model_identifier == id)
+            .unwrap();
+        let mut inst = Inst::me(e);
+        inst.init();
+        inst.enter_ctm();
+        let plant = PLANT_INDICATORS_OF(id);
+        let z = inst.indicators();
+        let kb3 = inst.reals(&[inst.vr("kb3")])[0];
+        let margins = &z[plant + 13..plant + 19];
+        assert!(margins.iter().all(|&v| v > 0.0), "{id}: {margins:?}");
+        // a measured acceleration just beyond k_b3 with the barrier k_a3 still kept is not
+        // reachable by setting one state; so move x3 beyond k_b3 and look at the indicator
+        if id == "TvblfController" {
+            let a = inst.vr("a_meas");
+            assert_eq!(inst.set_real(&[a], &[1.01 * kb3]), OK);
+        } else {
+            let mut x = inst.states();
+            let ka1 = inst.reals(&[inst.vr("kb1")])[0];
+            x[0] = 1.0001 * ka1; // x1 just beyond k_b1 (and beyond the barrier k_a1 < k_b1)
+            assert_eq!(inst.set_states(&x), OK);
+        }
+        let z = inst.indicators();
+        assert!(
+            z[plant + 13..plant + 19].iter().any(|&v| v < 0.0),
+            "{id}: {z:?}"
+        );
+        // SAFETY: live instance.
+        assert_eq!(unsafe { fmi2EnterEventMode(inst.c) }, OK);
+        let info = inst.new_discrete_states();
+        assert_eq!(info.terminateSimulation, 1, "{id}: {:?}", inst.rec.all());
+        let which = if id == "TvblfController" { 3 } else { 1 };
+        assert!(
+            inst.rec.contains(&format!(
+                "simulation ends at t = 0 s: state constraint crossed at t = 0 s: |x{which}| >= k_b{which}"
+            )),
+            "{id}: {:?}",
+            inst.rec.all()
+        );
+    }
+}
+
+#[allow(non_snake_case)]
+fn PLANT_INDICATORS_OF(id: &str) -> usize {
+    if id == "TvblfController" {
+        0
+    } else {
+        servo_model::fmus::me::PLANT_INDICATORS.len()
+    }
+}
+
 #[test]
 fn the_xml_declares_what_the_binary_does() {
-    for e in MODELS {
+    for &e in archives() {
         let inst = Inst::me(e);
         let d = &inst.desc;
         // every state has a derivative variable, listed once, in state order
         let mut seen = std::collections::HashSet::new();
         for s in &d.me.states {
             assert!(seen.insert(s.derivative_vr));
-            assert!(d.variables[s.derivative_vr as usize]
-                .meta
-                .name
-                .starts_with("der("));
+            assert!(var(d, s.derivative_vr).meta.name.starts_with("der("));
         }
         // inactive states say so
         let inactive =
             d.me.states
                 .iter()
-                .filter(|s| {
-                    d.variables[s.state_vr as usize]
-                        .meta
-                        .description
-                        .contains("derivative 0")
-                })
+                .filter(|s| var(d, s.state_vr).meta.description.contains("derivative 0"))
                 .count();
         assert!(inactive > 0, "{}", e.model_identifier);
         assert!(d.me.event_indicators.iter().all(|s| !s.is_empty()));
@@ -975,14 +1110,14 @@ fn input_step(unit: Option<&str>, v0: f64) -> f64 {
 #[test]
 fn directional_derivatives_match_central_differences_along_a_trajectory() {
     use servo_model::variables::Causality;
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
         let unknown = inst.me_unknowns();
         let names: Vec<String> = unknown
             .iter()
-            .map(|&vr| inst.desc.variables[vr as usize].meta.name.to_string())
+            .map(|&vr| var(&inst.desc, vr).meta.name.to_string())
             .collect();
         let inputs = inst.real_vrs(Causality::Input);
         let mut t = 0.0;
@@ -1024,7 +1159,7 @@ fn directional_derivatives_match_central_differences_along_a_trajectory() {
             }
             for &u in &inputs {
                 let v0 = inst.reals(&[u])[0];
-                let h = input_step(inst.desc.variables[u as usize].meta.unit, v0);
+                let h = input_step(var(&inst.desc, u).meta.unit, v0);
                 let (st, ad) = inst.directional(&unknown, &[u], &[1.0]);
                 assert_eq!(st, OK, "{}: {:?}", inst.id(), inst.rec.all().last());
                 assert_eq!(inst.set_real(&[u], &[v0 + h]), OK);
@@ -1032,7 +1167,7 @@ fn directional_derivatives_match_central_differences_along_a_trajectory() {
                 assert_eq!(inst.set_real(&[u], &[v0 - h]), OK);
                 let fm = inst.unknown_values();
                 assert_eq!(inst.set_real(&[u], &[v0]), OK);
-                let name = inst.desc.variables[u as usize].meta.name;
+                let name = var(&inst.desc, u).meta.name;
                 let what = format!("t = {t:.2} s, column {name}");
                 assert_column_matches(inst.id(), &what, &ad, (&fp, &fm, h), &names);
             }
@@ -1060,7 +1195,7 @@ fn directional_derivatives_match_central_differences_along_a_trajectory() {
 #[test]
 fn co_simulation_directional_derivatives_are_the_output_jacobian() {
     use servo_model::variables::Causality;
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::new(e, fmi2CoSimulation);
         inst.init();
         // SAFETY: live instance.
@@ -1073,12 +1208,12 @@ fn co_simulation_directional_derivatives_are_the_output_jacobian() {
         let outputs = inst.real_vrs(Causality::Output);
         let names: Vec<String> = outputs
             .iter()
-            .map(|&vr| inst.desc.variables[vr as usize].meta.name.to_string())
+            .map(|&vr| var(&inst.desc, vr).meta.name.to_string())
             .collect();
         let mut nonzero = 0;
         for &u in &inst.real_vrs(Causality::Input) {
             let v0 = inst.reals(&[u])[0];
-            let h = input_step(inst.desc.variables[u as usize].meta.unit, v0);
+            let h = input_step(var(&inst.desc, u).meta.unit, v0);
             let (st, ad) = inst.directional(&outputs, &[u], &[1.0]);
             assert_eq!(st, OK, "{}: {:?}", inst.id(), inst.rec.all().last());
             assert_eq!(inst.set_real(&[u], &[v0 + h]), OK);
@@ -1086,7 +1221,7 @@ fn co_simulation_directional_derivatives_are_the_output_jacobian() {
             assert_eq!(inst.set_real(&[u], &[v0 - h]), OK);
             let fm = inst.reals(&outputs);
             assert_eq!(inst.set_real(&[u], &[v0]), OK);
-            let name = inst.desc.variables[u as usize].meta.name;
+            let name = var(&inst.desc, u).meta.name;
             let what = format!("CS, column {name}");
             assert_column_matches(inst.id(), &what, &ad, (&fp, &fm, h), &names);
             nonzero += ad.iter().filter(|v| **v != 0.0).count();
@@ -1101,7 +1236,7 @@ fn co_simulation_directional_derivatives_are_the_output_jacobian() {
 #[test]
 fn directional_derivative_operands_are_checked() {
     use servo_model::variables::{Causality, VarType};
-    for e in MODELS {
+    for &e in archives() {
         let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
@@ -1223,5 +1358,241 @@ fn directional_derivative_operands_are_checked() {
             "{:?}",
             cs.rec.all()
         );
+    }
+}
+
+// ===== archives sized for a network grid =================================================
+
+/// The default archives of the models with networks list the plant's states and three
+/// weights; one built for the 3 x 3 x 1 Gaussian grid lists 27 weights and integrates
+/// them; a configuration with more nodes than the archive's state vector holds is refused
+/// when initialization ends (and the full-grid FMI 3.0 token still lists every slot).
+#[test]
+fn sized_archives_list_the_states_of_their_grid() {
+    for e in MODELS.iter().filter(|e| e.has_grid()) {
+        let plant = if e.model_identifier == "TvblfController" {
+            0
+        } else {
+            5
+        };
+        let inst = Inst::me(e.sized(servo_model::fmus::DEFAULT_GRID).unwrap());
+        assert_eq!(inst.nx(), plant + 3);
+        let g = inst.vr("net.grid1");
+        // SAFETY: live instance, one value.
+        assert_eq!(unsafe { fmi2SetInteger(inst.c, &g, 1, &3) }, OK);
+        let b = inst.vr("net.gaussian");
+        // SAFETY: live instance, one value.
+        assert_eq!(unsafe { fmi2SetBoolean(inst.c, &b, 1, &1) }, OK);
+        // SAFETY: live instance.
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(fmi2EnterInitializationMode(inst.c), OK);
+            assert_eq!(fmi2ExitInitializationMode(inst.c), ERROR);
+        }
+        assert!(
+            inst.rec.contains("the networks have 3 nodes")
+                && inst.rec.contains("holds 1 per network"),
+            "{:?}",
+            inst.rec.all()
+        );
+
+        let sized = e.sized([3, 3, 1]).unwrap();
+        let mut inst = Inst::me(sized);
+        assert_eq!(inst.nx(), plant + 27);
+        assert_eq!(inst.id(), format!("{}_3x3x1", e.model_identifier));
+        inst.init();
+        inst.enter_ctm();
+        let x0 = inst.states();
+        assert_eq!(x0.len(), plant + 27);
+        let (t, _) = inst.euler(0.0, 1e-5, 200);
+        assert!(t > 0.0);
+        let x = inst.states();
+        // the Gaussian nodes adapt: more than one weight per network moves
+        let moved = (0..27).filter(|&k| x[plant + k] != x0[plant + k]).count();
+        assert!(moved > 3, "{}: {moved} weights moved", inst.id());
+
+        let mut full = Inst::me(e);
+        full.init();
+        let mut x = vec![0.0; plant + 768];
+        // SAFETY: room for the values.
+        let s = unsafe { fmi2GetContinuousStates(full.c, x.as_mut_ptr(), x.len()) };
+        assert_eq!(s, OK, "{:?}", full.rec.all());
+    }
+}
+
+// ===== Jacobian of the initial unknowns ====================================================
+
+/// In Initialization Mode (FMI 2.0 section 2.1.9) fmi2GetDirectionalDerivative gives the
+/// Jacobian of the initial unknowns (the Real outputs; in Model Exchange also the states,
+/// whose start values do not follow the inputs, and their derivatives) with respect to the
+/// Real inputs, in both interfaces, equal to central differences of the values read in
+/// Initialization Mode; a parameter or a state as known is refused with a Discard that
+/// leaves the instance usable.
+#[test]
+fn directional_derivatives_in_initialization_mode_match_central_differences() {
+    for &e in archives() {
+        for ty in [fmi2ModelExchange, fmi2CoSimulation] {
+            let mut inst = Inst::new(e, ty);
+            inst.excite();
+            // SAFETY: live instance.
+            unsafe {
+                assert_eq!(fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0), OK);
+                assert_eq!(fmi2EnterInitializationMode(inst.c), OK);
+            }
+            let me = ty == fmi2ModelExchange;
+            let mut unknown = inst.real_vrs(servo_model::variables::Causality::Output);
+            if me {
+                for s in &inst.desc.me.states {
+                    unknown.push(s.derivative_vr);
+                    unknown.push(s.state_vr);
+                }
+            }
+            let names: Vec<String> = unknown
+                .iter()
+                .map(|&vr| var(&inst.desc, vr).meta.name.to_string())
+                .collect();
+            let what = format!("{} ({})", inst.id(), if me { "ME" } else { "CS" });
+            for u in inst.real_vrs(servo_model::variables::Causality::Input) {
+                let (s, ad) = inst.directional(&unknown, &[u], &[1.0]);
+                assert_eq!(s, OK, "{what}: {:?}", inst.rec.all());
+                let v0 = inst.reals(&[u])[0];
+                let h = input_step(var(&inst.desc, u).meta.unit, v0);
+                assert_eq!(inst.set_real(&[u], &[v0 + h]), OK);
+                let fp = inst.reals(&unknown);
+                assert_eq!(inst.set_real(&[u], &[v0 - h]), OK);
+                let fm = inst.reals(&unknown);
+                assert_eq!(inst.set_real(&[u], &[v0]), OK);
+                let name = &var(&inst.desc, u).meta.name;
+                assert_column_matches(&what, name, &ad, (&fp, &fm, h), &names);
+            }
+            // refused knowns: Discard, still in Initialization Mode
+            let p = inst
+                .desc
+                .variables
+                .iter()
+                .find(|v| {
+                    v.meta.causality == servo_model::variables::Causality::Parameter
+                        && v.var_type == servo_model::variables::VarType::Real
+                })
+                .unwrap()
+                .vr;
+            let mut refused = vec![p];
+            if me {
+                refused.push(inst.desc.me.states[0].state_vr);
+            }
+            for k in refused {
+                let (s, _) = inst.directional(&unknown[..1], &[k], &[1.0]);
+                assert_eq!(s, fmi2Status::fmi2Discard, "{what}: {:?}", inst.rec.all());
+            }
+            // SAFETY: live instance: still usable
+            let s = unsafe { fmi2ExitInitializationMode(inst.c) };
+            assert!(s == OK || s == WARNING, "{what}: {:?}", inst.rec.all());
+        }
+    }
+}
+
+/// The same in FMI 3.0 (section 3.2.3: fmi3GetDirectionalDerivative in Initialization
+/// Mode), Model Exchange and Co-Simulation: the Jacobian of the Real outputs with respect to
+/// the Real inputs against central differences of fmi3GetFloat64 in Initialization Mode; a
+/// parameter as known is a Discard.
+#[test]
+fn fmi3_directional_derivatives_in_initialization_mode_match_central_differences() {
+    use servo_fmu::fmi3::types::*;
+    use servo_fmu::fmi3::*;
+    use servo_fmu::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
+    use servo_model::variables::{Causality, VarType};
+    for e in MODELS {
+        let d = (e.describe)();
+        let real = |c: Causality| -> Vec<u32> {
+            d.variables
+                .iter()
+                .filter(|v| v.meta.causality == c && v.var_type == VarType::Real)
+                .filter(|v| {
+                    d.arrays.inner_element(v.vr).is_none() && d.arrays.array(v.vr).is_none()
+                })
+                .map(|v| v.vr)
+                .collect()
+        };
+        let (inputs, outputs) = (real(Causality::Input), real(Causality::Output));
+        let names: Vec<String> = outputs
+            .iter()
+            .map(|&vr| var(&d, vr).meta.name.to_string())
+            .collect();
+        for me in [true, false] {
+            let log = Log3::default();
+            let c = if me {
+                instantiate_me(e, &log)
+            } else {
+                instantiate_cs(e, &log, false, false)
+            };
+            assert!(!c.is_null());
+            let get = |vr: &[u32]| -> Vec<f64> {
+                let mut v = vec![f64::NAN; vr.len()];
+                // SAFETY: live instance; arrays of the announced sizes.
+                let s =
+                    unsafe { fmi3GetFloat64(c, vr.as_ptr(), vr.len(), v.as_mut_ptr(), v.len()) };
+                assert_eq!(s, fmi3Status::fmi3OK, "{:?}", log.all());
+                v
+            };
+            let set = |vr: u32, x: f64| {
+                // SAFETY: live instance; one value.
+                let s = unsafe { fmi3SetFloat64(c, &vr, 1, &x, 1) };
+                assert_eq!(s, fmi3Status::fmi3OK, "{:?}", log.all());
+            };
+            // SAFETY: live instance.
+            let s = unsafe { fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0) };
+            assert_eq!(s, fmi3Status::fmi3OK);
+            if e.model_identifier == "HydraulicServo" {
+                set(inputs[0], 0.05);
+                set(inputs[1], 100.0);
+            }
+            let jd = |known: u32| -> (fmi3Status, Vec<f64>) {
+                let mut out = vec![f64::NAN; outputs.len()];
+                // SAFETY: live instance; arrays of the announced sizes.
+                let s = unsafe {
+                    fmi3GetDirectionalDerivative(
+                        c,
+                        outputs.as_ptr(),
+                        outputs.len(),
+                        &known,
+                        1,
+                        &1.0,
+                        1,
+                        out.as_mut_ptr(),
+                        out.len(),
+                    )
+                };
+                (s, out)
+            };
+            let what = format!(
+                "{} FMI 3.0 ({})",
+                e.model_identifier,
+                if me { "ME" } else { "CS" }
+            );
+            for &u in &inputs {
+                let (s, ad) = jd(u);
+                assert_eq!(s, fmi3Status::fmi3OK, "{what}: {:?}", log.all());
+                let v0 = get(&[u])[0];
+                let h = input_step(var(&d, u).meta.unit, v0);
+                set(u, v0 + h);
+                let fp = get(&outputs);
+                set(u, v0 - h);
+                let fm = get(&outputs);
+                set(u, v0);
+                assert_column_matches(&what, var(&d, u).meta.name, &ad, (&fp, &fm, h), &names);
+            }
+            let p = real(Causality::Parameter)[0];
+            assert_eq!(jd(p).0, fmi3Status::fmi3Discard, "{what}");
+            // SAFETY: live instance, still usable; freed once.
+            unsafe {
+                let s = fmi3ExitInitializationMode(c);
+                assert!(
+                    s == fmi3Status::fmi3OK || s == fmi3Status::fmi3Warning,
+                    "{what}: {:?}",
+                    log.all()
+                );
+                fmi3FreeInstance(c);
+            }
+        }
     }
 }

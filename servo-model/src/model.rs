@@ -286,6 +286,25 @@ pub enum ModelError {
         ka: f64,
         inputs: MeasuredInputs,
     },
+    /// Model Exchange: |z_i| reached its barrier k_ai at time t (model.md section 5) in the
+    /// continuous-time loop (no solver step, no hold: the command follows the states).
+    /// `frozen_since`: the controller FMU's measurement inputs have not changed since then
+    /// (it runs without a plant); `None` for a loop or inputs that moved.
+    MeBarrier {
+        t: f64,
+        i: usize,
+        z: f64,
+        ka: f64,
+        plant: MePlant,
+    },
+    /// Model Exchange: a state constraint |x_i| < k_bi ([M8]) reached its bound at time t.
+    StateConstraint {
+        t: f64,
+        i: usize,
+        x: f64,
+        kb: f64,
+        plant: MePlant,
+    },
     /// A computed quantity became NaN or infinite.
     NonFinite {
         t: f64,
@@ -311,6 +330,47 @@ impl ModelError {
                 | ModelError::OutOfRange { .. }
                 | ModelError::InfeasibleStart { .. }
         )
+    }
+}
+
+/// Where a Model Exchange constraint crossing's states came from (what its message says).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MePlant {
+    /// A loop FMU: its own plant.
+    Inside,
+    /// The controller FMU: measurement inputs that moved.
+    Measured,
+    /// The controller FMU: measurement inputs unchanged since time `since` (no plant).
+    Frozen { since: f64 },
+}
+
+impl MePlant {
+    fn advice(&self, f: &mut fmt::Formatter<'_>, what: &str) -> fmt::Result {
+        match *self {
+            MePlant::Inside => write!(
+                f,
+                " (Model Exchange: the command follows the states continuously, so the \
+                 closed loop itself reached {what}: the controller cannot keep it against \
+                 this disturbance; widen the constraint, reduce the disturbance or \
+                 load, or, if the importer's integrator stepped across it, give it a \
+                 smaller step or tolerance; model.md 5)"
+            ),
+            MePlant::Measured => write!(
+                f,
+                " (Model Exchange: the measurement inputs x_meas, v_meas, a_meas, PL_meas \
+                 reached {what}: the measured plant was driven faster than the controller \
+                 allows, e.g. by a stiff load contact; widen the constraint or reduce the \
+                 disturbance; model.md 5)"
+            ),
+            MePlant::Frozen { since } => write!(
+                f,
+                " (the measurements x_meas, v_meas, a_meas, PL_meas have not changed \
+                 since t = {since} s while the reference and the constraints moved on: \
+                 the controller is running without a plant. Connect them to the \
+                 plant's x, v, a, PL, or supply a reference that fits the held \
+                 measurements with reference.external = true)"
+            ),
+        }
     }
 }
 
@@ -509,6 +569,31 @@ impl fmt::Display for ModelError {
                         }
                     ),
                 }
+            }
+            ModelError::MeBarrier { t, i, z, ka, plant } => {
+                if z.abs() >= ka {
+                    write!(
+                        f,
+                        "barrier crossed at t = {t} s: |z{i}| >= k_a{i} with z{i} = {z:e}, \
+                         k_a{i} = {ka:e}"
+                    )?;
+                } else {
+                    write!(
+                        f,
+                        "barrier crossed at t = {t} s: |z{i}| >= 0.999 k_a{i} with z{i} = {z:e}, \
+                         k_a{i} = {ka:e} (Model Exchange stops at 99.9 % of a barrier: at the \
+                         barrier the controller's z{i}/(k_a{i}^2 - z{i}^2) terms are infinite)"
+                    )?;
+                }
+                plant.advice(f, &format!("the barrier k_a{i}"))
+            }
+            ModelError::StateConstraint { t, i, x, kb, plant } => {
+                write!(
+                    f,
+                    "state constraint crossed at t = {t} s: |x{i}| >= k_b{i} with x{i} = \
+                     {x:e}, k_b{i} = {kb:e} ([M8])"
+                )?;
+                plant.advice(f, &format!("the constraint k_b{i}"))
             }
             ModelError::NonFinite { t, name, value } => {
                 write!(f, "non-finite value at t = {t} s: {name} = {value}")
@@ -759,6 +844,23 @@ pub trait ModelExchange: Model {
     /// What event indicator `k` is (for the documentation).
     fn me_event_indicator_description(_k: usize) -> &'static str {
         ""
+    }
+
+    /// The network grid of an FMI 2.0 archive sized for it ([`crate::fmus::sized`]): its
+    /// Model Exchange state vector lists, after the plant's states, the first
+    /// grid1 grid2 grid3 weights of each network (`None`: every slot, 256 per network).
+    fn me_grid(&self) -> Option<[u32; 3]> {
+        None
+    }
+    /// Makes this instance the sized archive's: the grid's start values (the Gaussian
+    /// basis for more than one node) and [`ModelExchange::me_grid`].
+    fn set_me_grid(&mut self, _grid: [u32; 3]) {}
+    /// Sets only [`ModelExchange::me_grid`] (an FMU state loaded into an instance keeps the
+    /// instance's archive).
+    fn keep_me_grid(&mut self, _grid: Option<[u32; 3]>) {}
+    /// The node count per network the current configuration integrates (0: no networks).
+    fn me_nodes_needed(&self) -> usize {
+        0
     }
 
     /// Current continuous states (`x.len() == STATES`).

@@ -150,7 +150,7 @@ unsafe fn instantiate(
         let mut instance = Instance::new(
             &FMI3,
             interface,
-            (entry.create)(),
+            entry.new_model(),
             entry.guid().to_owned(),
             logger,
             None,

@@ -366,11 +366,15 @@ impl Instance {
         })
     }
 
-    /// The continuous states the face lists (FMI 2.0: all of them).
+    /// The continuous states the face lists: without the array view (FMI 2.0) those of
+    /// the archive's grid (see [`servo_model::fmus::ModelEntry::sized`]; all of them for
+    /// the full interface); with it, those of the structural grid.
     pub(crate) fn state_segments(&self) -> StateSegments {
         let n = self.model.me_sizes().0;
         let l = self.layout();
-        if l.arrays.is_empty() {
+        if !self.face.array_view() {
+            self.model.sized_state_segments()
+        } else if l.arrays.is_empty() {
             StateSegments::all(n)
         } else {
             let table = self.model.variable_count() - self.model.me_variables().len();

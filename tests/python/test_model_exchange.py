@@ -105,7 +105,8 @@ def test_euler_with_fmpys_default_step_ends_cleanly(fmu_path, model):
         # the loops: Euler too long for their stiff modes; the controller alone: its zero
         # default measurements cross the barrier (as in CS, see the CVode test)
         assert r["time"][-1] < float(md.defaultExperiment.stopTime)
-        assert "barrier crossed" in log.text() and "terminateSimulation = true" in log.text()
+        assert "barrier crossed" in log.text() or "state constraint crossed" in log.text()
+        assert "terminateSimulation = true" in log.text()
     else:
         # the plant alone: its built-in flow error (disturbance.w_amp, on by default) excites
         # the stiff pressure modes, which explicit Euler at 0.1 s cannot follow: the piston is
@@ -289,3 +290,134 @@ def test_plant_and_controller_as_two_me_fmus_reproduce_servo_loop(fmu_path, tmp_
     for f in (plant, ctrl, loop):
         f.terminate()
         f.freeInstance()
+
+
+# ----- CVODE root finding over every indicator, 0..50 s -------------------------------------
+
+ARCHIVES = [(m, v) for v in (2, 3) for m in MODELS]
+CVODE_STOP = 50.0
+
+
+def _hydraulic_servo_input():
+    """A valve command for the plant alone that opens the valve both ways (with u = 0 held
+    the valve-opening indicator would sit at its root by the input's choice)."""
+    t = np.arange(0.0, CVODE_STOP + 0.005, 0.01)
+    return np.array(list(zip(t, 0.02 * np.sin(np.pi * t))), dtype=[("time", np.float64), ("u", np.float64)])
+
+
+class AnyLog(Log):
+    """A logger for FMI 2.0 (component, instance, status, category, message) and FMI 3.0
+    (environment, status, category, message) callbacks alike."""
+
+    def __call__(self, *args):
+        m = args[-1]
+        self.messages.append(m.decode() if isinstance(m, bytes) else str(m))
+
+
+def _cvode_run(path, model, **kw):
+    log = AnyLog()
+    r = simulate_fmu(
+        path,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        stop_time=CVODE_STOP,
+        output_interval=0.01,
+        input=_hydraulic_servo_input() if model == "HydraulicServo" else None,
+        logger=log,
+        **kw,
+    )
+    return r, log
+
+
+@pytest.mark.parametrize("model,fmi", ARCHIVES)
+def test_cvode_root_finding_over_every_indicator_0_50_s(fmu_path, fmu3_path, model, fmi):
+    """fmpy's CVode (CVODE with its root finding over every event indicator, fmpy's default
+    tolerance) runs 0..50 s of every archive without a root-finder error (an error raises):
+    it reaches the stop time or ends with terminateSimulation and the reason logged. The
+    loops keep constraints_ok = 1 throughout, or end with the reason."""
+    path = fmu_path(model) if fmi == 2 else fmu3_path(model)
+    outputs = ["constraints_ok"] if model in LOOPS else None
+    r, log = _cvode_run(path, model, output=outputs)
+    ended_early = r["time"][-1] < CVODE_STOP - 1e-9
+    if ended_early:
+        assert "simulation ends at t =" in log.text(), log.text()
+        assert "terminateSimulation = true" in log.text()
+    else:
+        assert "error" not in log.text().lower(), log.text()
+    if model in LOOPS:
+        ok = np.asarray(r["constraints_ok"], dtype=bool)
+        assert ok.all() or (
+            ended_early and ("state constraint crossed" in log.text() or "barrier crossed" in log.text())
+        ), f"constraints_ok = 0 at t = {r['time'][~ok][:4]} without a reason: {log.text()}"
+    if model == "TvblfController":
+        # alone with zero measurements the error grows to its barrier (as in CS)
+        assert ended_early and "running without a plant" in log.text(), log.text()
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_no_indicator_stays_at_zero_over_an_interval(fmu_path, model):
+    """Along fmpy's CVode run 0..50 s, read every event indicator at each output point
+    (0.01 s apart, in Continuous-Time Mode): none is exactly 0 at two consecutive points (an
+    indicator that sat at its root over an interval would make CVODE's root finder stop
+    with 'Root found at and very near t')."""
+    from ctypes import POINTER, c_double
+
+    path = fmu_path(model)
+    nz = read_model_description(path).numberOfEventIndicators
+    z = np.zeros(nz)
+    rows = []
+
+    def step_finished(time, recorder):
+        recorder.fmu.getEventIndicators(z.ctypes.data_as(POINTER(c_double)), nz)
+        rows.append((time, z.copy()))
+        return True
+
+    _cvode_run(path, model, step_finished=step_finished)
+    assert len(rows) > 10
+    zero = np.array([row == 0.0 for _, row in rows])
+    both = zero[1:] & zero[:-1]
+    bad = sorted({int(k) for k in np.nonzero(both.any(axis=0))[0]})
+    assert not bad, (
+        f"{model}: indicators {bad} are 0 at consecutive points, e.g. t = "
+        f"{[rows[i][0] for i in np.nonzero(both[:, bad[0]])[0][:3]]}"
+    )
+
+
+# ----- the Reference FMUs' fmusim, when present ---------------------------------------------
+
+def _fmusim():
+    import os
+    import shutil
+
+    return os.environ.get("FMUSIM") or shutil.which("fmusim")
+
+
+@pytest.mark.parametrize("model,fmi", ARCHIVES)
+def test_reference_fmusim_cvode_runs_every_archive(fmu_path, fmu3_path, tmp_path, model, fmi):
+    """`fmusim --interface-type me --solver cvode` (the Reference FMUs' simulator built with
+    CVODE; $FMUSIM or fmusim on PATH) over 0..50 s: no CVODE error (no 'Root found at and
+    very near'); the run reaches 50 s or ends with terminateSimulation and its reason."""
+    exe = _fmusim()
+    if not exe:
+        pytest.skip("SKIPPED: fmusim (Reference FMUs, built with CVODE) not found: set FMUSIM or put it on PATH")
+    path = fmu_path(model) if fmi == 2 else fmu3_path(model)
+    out = tmp_path / "out.csv"
+    extra = []
+    if model == "HydraulicServo":
+        # the valve command of the fmpy runs (u = 0 held would keep the valve-opening
+        # indicator at its root by the input's choice)
+        table = tmp_path / "input.csv"
+        table.write_text("time,u\n" + "".join(f"{t},{u}\n" for t, u in _hydraulic_servo_input()))
+        extra = ["--input-file", str(table), "--output-interval", "0.01"]
+    r = subprocess.run(
+        [exe, "--interface-type", "me", "--solver", "cvode", "--stop-time", str(CVODE_STOP),
+         *extra, "--output-file", str(out), path],
+        capture_output=True, text=True, timeout=900,
+    )
+    text = r.stdout + r.stderr
+    assert "CVODE ERROR" not in text and "identically 0" not in text, text[-2000:]
+    last = float(out.read_text().strip().splitlines()[-1].split(",")[0])
+    if last < CVODE_STOP * (1 - 1e-6):
+        assert "simulation ends at t =" in text and "terminateSimulation = true" in text, text[-2000:]
+    else:
+        assert r.returncode == 0, text[-2000:]

@@ -46,12 +46,16 @@ pub struct TvblfController {
     pub ok: bool,
     /// The measurements at the last communication point where they changed, that time,
     /// and the last communication step: what a barrier message reports (model.md 5).
-    prev_meas: Measurement,
-    meas_since: f64,
+    pub(super) prev_meas: Measurement,
+    pub(super) meas_since: f64,
     h_last: f64,
     /// Since when the command has been saturated, |u_unsat| >= u_max (NaN: it is not):
     /// what a barrier message reports first (model.md 1.2, 5).
     sat_since: f64,
+    /// The grid of the FMI 2.0 archive this instance belongs to ([`crate::fmus::sized`]):
+    /// the instance's, not the FMU state's (not serialized; kept when a state is loaded).
+    #[serde(skip)]
+    pub(super) me_grid: Option<[u32; 3]>,
     #[serde(skip, default = "scratch")]
     rk: Rk4<Weights>,
 }
@@ -82,6 +86,7 @@ impl Default for TvblfController {
             meas_since: 0.0,
             h_last: 0.0,
             sat_since: f64::NAN,
+            me_grid: None,
             rk: scratch(),
         };
         // start values of the outputs: the evaluation at t = 0 with zero inputs
@@ -109,7 +114,7 @@ impl TvblfController {
     }
 
     /// Evaluates [M13] at (t, inputs, weights) into `out`.
-    fn evaluate(&mut self) -> Result<(), ModelError> {
+    pub(super) fn evaluate(&mut self) -> Result<(), ModelError> {
         let r = self.reference_at(self.t);
         let c = self.ctrl.constraints(self.t);
         self.reference = r;
@@ -198,7 +203,7 @@ impl TvblfController {
     }
 
     /// Notes whether the measurement inputs changed at communication point t.
-    fn note_inputs(&mut self, t: f64) {
+    pub(super) fn note_inputs(&mut self, t: f64) {
         if self.meas != self.prev_meas {
             self.prev_meas = self.meas;
             self.meas_since = t;
@@ -536,6 +541,13 @@ impl Model for TvblfController {
     fn calculate_values(&mut self) -> StepResult {
         let was_ok = self.ok;
         let t = self.t;
+        // a network configuration set before initialization (net.grid*, net.gaussian) with
+        // weights still sized for the previous one: the start weights of the new one
+        // (3.2, 3.3), as exit_initialization will set them
+        let nodes = self.ctrl.net.nodes();
+        if self.weights.n != nodes && (1..=crate::controller::MAX_NODES).contains(&nodes) {
+            self.weights = self.ctrl.initial_weights();
+        }
         match self.evaluate() {
             Ok(()) => Ok(None),
             Err(e) if was_ok => {
