@@ -107,21 +107,33 @@ fn archives() -> String {
     s
 }
 
-fn model_section(desc: &FmuDescriptor, s: &mut String) {
+/// One model's section: `desc` is its full interface (the tables, FMI 3.0's token),
+/// `v2` its default FMI 2.0 archive's (its GUID and Model Exchange state vector).
+fn model_section(desc: &FmuDescriptor, v2: &FmuDescriptor, s: &mut String) {
     let info = &desc.info;
     let de = &info.default_experiment;
+    let (n2, n_all) = (v2.me.states.len(), desc.me.states.len());
+    let states = if n2 == n_all {
+        format!("{n2} continuous states")
+    } else {
+        format!(
+            "{n2} continuous states in the FMI 2.0 archive (what the default configuration integrates, \
+             with one-node networks; an archive built with `build-fmu --grid G1xG2xG3` holds \
+             those of its grid, the FMI 3.0 archive those of its structural grid)"
+        )
+    };
     let _ = writeln!(
         s,
-        "\n## {}\n\n{}.\n\nDefault experiment: {} .. {} s, communication step {} s. GUID / \
-         instantiationToken `{}`. {} continuous states and {} event indicators in Model \
-         Exchange.\n",
+        "\n## {}\n\n{}.\n\nDefault experiment: {} .. {} s, communication step {} s. GUID \
+         (FMI 2.0) `{}`, instantiationToken (FMI 3.0) `{}`. Model Exchange: {states} and {} \
+         event indicators.\n",
         info.model_identifier,
         info.description.trim_end_matches('.'),
         num(Some(de.start_time)),
         num(Some(de.stop_time)),
         num(Some(de.step_size)),
+        v2.guid,
         desc.guid,
-        desc.me.states.len(),
         desc.me.event_indicators.len(),
     );
     let notes = conventions::notes(desc);
@@ -161,7 +173,9 @@ fn model_section(desc: &FmuDescriptor, s: &mut String) {
 
 /// The text of docs/fmus.md for the described models (the registry's, in its order:
 /// [`crate::describe_entry`] of each entry of `servo_model::fmus::MODELS`).
-pub fn fmus_md(descs: &[FmuDescriptor]) -> String {
+/// docs/fmus.md from the full descriptors `descs` and, in the same order, those of the
+/// default FMI 2.0 archives `v2`.
+pub fn fmus_md(descs: &[FmuDescriptor], v2: &[FmuDescriptor]) -> String {
     let mut s = String::new();
     let _ = write!(
         s,
@@ -199,8 +213,8 @@ pub fn fmus_md(descs: &[FmuDescriptor]) -> String {
         archives(),
         COUPLING
     );
-    for d in descs {
-        model_section(d, &mut s);
+    for (d, d2) in descs.iter().zip(v2) {
+        model_section(d, d2, &mut s);
     }
     s
 }

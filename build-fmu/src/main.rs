@@ -558,7 +558,11 @@ fn run() -> Result<()> {
             .iter()
             .map(describe_entry)
             .collect::<Result<Vec<_>>>()?;
-        let text = build_fmu::fmus_md::fmus_md(&descs);
+        let v2 = MODELS
+            .iter()
+            .map(describe_entry2)
+            .collect::<Result<Vec<_>>>()?;
+        let text = build_fmu::fmus_md::fmus_md(&descs, &v2);
         std::fs::write(path, text).map_err(|e| Error::io("write", path, e))?;
         println!("wrote    {}", path.display());
         return Ok(());

@@ -775,7 +775,11 @@ fn docs_fmus_md_is_generated_from_the_tables() {
         .iter()
         .map(|e| build_fmu::describe_entry(e).unwrap())
         .collect();
-    let generated = build_fmu::fmus_md::fmus_md(&descs);
+    let v2: Vec<_> = servo_model::fmus::MODELS
+        .iter()
+        .map(|e| build_fmu::describe_entry2(e).unwrap())
+        .collect();
+    let generated = build_fmu::fmus_md::fmus_md(&descs, &v2);
     assert!(
         committed == generated,
         "{} is stale: run `{}`",
