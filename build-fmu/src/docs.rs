@@ -177,6 +177,7 @@ struct Api {
     instantiate: &'static str,
     token: &'static str,
     get_real: &'static str,
+    set_real: &'static str,
     set_states: &'static str,
     directional: &'static str,
     exit_init: &'static str,
@@ -197,6 +198,7 @@ const API2: Api = Api {
     instantiate: "<code>fmuType</code> of <code>fmi2Instantiate</code> picks the interface",
     token: "GUID",
     get_real: "fmi2GetReal",
+    set_real: "fmi2SetReal",
     set_states: "fmi2SetContinuousStates",
     directional: "fmi2GetDirectionalDerivative",
     exit_init: "fmi2ExitInitializationMode",
@@ -209,6 +211,7 @@ const API3: Api = Api {
                   <code>fmi3InstantiateCoSimulation</code> picks the interface",
     token: "instantiationToken",
     get_real: "fmi3GetFloat64",
+    set_real: "fmi3SetFloat64",
     set_states: "fmi3SetContinuousStates",
     directional: "fmi3GetDirectionalDerivative",
     exit_init: "fmi3ExitInitializationMode",
@@ -490,24 +493,29 @@ fn model_exchange_section(
     };
     let _ = write!(
         h,
-        "<h2 id=\"model-exchange\">Model Exchange</h2>\n<p>{n} continuous states (fixed for every parameter setting: \
-         states a configuration does not use have derivative 0, as their descriptions say), \
-         {m} event indicators. The derivatives are the model's own right-hand sides, the \
+        "<h2 id=\"model-exchange\">Model Exchange</h2>\n<p>{n} continuous states (those this \
+         archive's network grid integrates; a configuration that needs more nodes is refused at \
+         <code>{exit_init}</code> with the archive to take instead), \
+         {m} event indicators (each crosses zero at its event, such as a barrier, a state constraint, a \
+         saturation, a valve edge; a constraint crossing ends the simulation with the reason). The derivatives are the model's own right-hand sides, the \
          functions the Co-Simulation step integrates; in Model Exchange the command u of [M13] \
          follows the states continuously (no zero-order hold). The state variables and the \
          derivative variables <code>der(...)</code> (value references below) can be read with \
-         <code>{get_real}</code>; the states are set with <code>{set_states}</code>. \
+         <code>{get_real}</code>; the states are set with <code>{set_states}</code> (and, in \
+         Continuous-Time Mode, by value reference with <code>{set_real}</code>). \
          <code>{directional}</code> gives the exact Jacobian of the state \
          derivatives and the outputs with respect to the states and the Real inputs (Model \
          Exchange) and of the outputs with respect to the inputs (Co-Simulation, 0 where an output \
          has no direct feedthrough), from the same equations by forward-mode dual numbers \
-         (no finite differences); it is available after <code>{exit_init}</code>.</p>\n\
+         (no finite differences); in Initialization Mode it gives the Jacobian of the initial \
+         unknowns with respect to the Real inputs.</p>\n\
          <h3>States</h3>\n<table>\n<thead><tr><th>Index</th><th>State</th><th>Value references \
          (state, derivative)</th><th>Unit</th><th>Nominal</th><th>Description</th></tr></thead>\n<tbody>\n",
         n = me.states.len(),
         m = me.event_indicators.len(),
         get_real = api.get_real,
         set_states = api.set_states,
+        set_real = api.set_real,
         directional = api.directional,
         exit_init = api.exit_init,
     );
