@@ -738,7 +738,7 @@ fn fmu_states_through_c() {
         assert!(size > 40);
         let mut buf = vec![0 as fmi2Byte; size + 1];
         assert_eq!(
-            fmi2SerializeFMUstate(a.c, s, buf.as_mut_ptr(), size + 1),
+            fmi2SerializeFMUstate(a.c, s, buf.as_mut_ptr(), size - 1),
             ERROR
         );
         assert!(a.last().contains("size = "), "{}", a.last());

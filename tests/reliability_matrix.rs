@@ -1479,8 +1479,9 @@ fn foreign_fmu_states_and_images() {
                 r,
             );
         }
-        // SerializeFMUstate with the wrong size
-        for delta in [-1i64, 1, 1000] {
+        // SerializeFMUstate into a buffer smaller than the state (a larger one is
+        // accepted: tests/c_boundary.rs)
+        for delta in [-1i64, -8] {
             fmu.init();
             let mut a = Args::valid(&mut fmu);
             a.size = (a.size as i64 + delta) as usize;
@@ -1494,7 +1495,7 @@ fn foreign_fmu_states_and_images() {
                     &mut fmu,
                     s,
                     "fmi2SerializeFMUstate",
-                    "the serialized state has",
+                    "is smaller than the serialized state",
                 ),
             );
         }

@@ -6,7 +6,14 @@
 //! and a `lastSuccessfulTime` within the step, Booleans are written as 0/1. Also
 //! Configuration Mode with random grids (the structural parameters, UInt64; mostly small
 //! grids, sometimes the edges 0, 257, u64::MAX) and array Gets of random sizes; the state
-//! vector's size is asked of the instance (it follows the grid).
+//! vector's size is asked of the instance (it follows the grid). Aliased arguments: one
+//! variable for every flag of fmi3DoStep, fmi3UpdateDiscreteStates and
+//! fmi3CompletedIntegratorStep (written 0/1), the seed buffer of a directional or adjoint
+//! derivative reused for its result (the result of separate buffers), value references
+//! inside the value buffer of a Get (the values of separate arrays); serialize buffers
+//! smaller (refused) or larger (filled up to the state's size) than the state; lists that
+//! repeat an array's value reference thousands of times (refused by the sizes, with an
+//! allocation bounded by nValues).
 //!
 //! The work is bounded: the harness never sets `solver.step` (Set calls skip its value
 //! reference), and steps are at most 0.1 s (1e3 internal steps of the default 1e-4 s).
@@ -123,7 +130,15 @@ fuzz_target!(|data: &[u8]| {
                 3 => {
                     let h = STEPS[b.u8() as usize % STEPS.len()];
                     let (mut e, mut term, mut early, mut last) = (9, 9, 9, f64::NAN);
-                    let s = fmi3DoStep(c, inst.t, h, 0, &mut e, &mut term, &mut early, &mut last);
+                    let s = if b.u8() % 4 == 0 {
+                        // one dummy for the three flags
+                        let p: *mut u8 = &mut e;
+                        let s = fmi3DoStep(c, inst.t, h, 0, p, p, p, &mut last);
+                        (term, early) = (e, e);
+                        s
+                    } else {
+                        fmi3DoStep(c, inst.t, h, 0, &mut e, &mut term, &mut early, &mut last)
+                    };
                     assert!(e <= 1 && term <= 1 && early <= 1);
                     if s == fmi3Status::fmi3OK {
                         assert!(last > inst.t - 1e-9 && last <= inst.t + h + 1e-9, "{last}");
@@ -155,10 +170,18 @@ fuzz_target!(|data: &[u8]| {
                 7 => {
                     let mut f = [9u8; 5];
                     let mut next = 0.0;
-                    let [a, bb, cc, dd, ee] = &mut f;
-                    let s = fmi3UpdateDiscreteStates(c, a, bb, cc, dd, ee, &mut next);
-                    assert!(f.iter().all(|x| *x <= 1) || s != fmi3Status::fmi3OK);
-                    s
+                    if b.u8() % 4 == 0 {
+                        // one dummy for the five flags
+                        let p: *mut u8 = &mut f[0];
+                        let s = fmi3UpdateDiscreteStates(c, p, p, p, p, p, &mut next);
+                        assert!(f[0] <= 1 || s != fmi3Status::fmi3OK);
+                        s
+                    } else {
+                        let [a, bb, cc, dd, ee] = &mut f;
+                        let s = fmi3UpdateDiscreteStates(c, a, bb, cc, dd, ee, &mut next);
+                        assert!(f.iter().all(|x| *x <= 1) || s != fmi3Status::fmi3OK);
+                        s
+                    }
                 }
                 8 => fmi3EnterStepMode(c),
                 9 => fmi3EnterContinuousTimeMode(c),
@@ -192,7 +215,14 @@ fuzz_target!(|data: &[u8]| {
                 }
                 14 => {
                     let (mut e, mut term) = (9, 9);
-                    fmi3CompletedIntegratorStep(c, 1, &mut e, &mut term)
+                    if b.u8() % 2 == 0 {
+                        let p: *mut u8 = &mut e;
+                        let s = fmi3CompletedIntegratorStep(c, 1, p, p);
+                        assert!(e <= 1 || s != fmi3Status::fmi3OK);
+                        s
+                    } else {
+                        fmi3CompletedIntegratorStep(c, 1, &mut e, &mut term)
+                    }
                 }
                 15 => {
                     let mut s: fmi3FMUState = null_mut();
@@ -200,10 +230,19 @@ fuzz_target!(|data: &[u8]| {
                     if r == fmi3Status::fmi3OK {
                         let mut size = 0;
                         if fmi3SerializedFMUStateSize(c, s, &mut size) == fmi3Status::fmi3OK {
-                            let mut buf = vec![0u8; size];
-                            if fmi3SerializeFMUState(c, s, buf.as_mut_ptr(), size)
-                                == fmi3Status::fmi3OK
-                            {
+                            // the announced size, a smaller buffer (refused) or a larger
+                            // one (filled up to `size`, the rest untouched)
+                            let n = match b.u8() % 8 {
+                                0 => size.saturating_sub(1 + b.u8() as usize % 4),
+                                1 => size + 1 + b.u8() as usize,
+                                _ => size,
+                            };
+                            let mut buf = vec![0xa5u8; n];
+                            let r = fmi3SerializeFMUState(c, s, buf.as_mut_ptr(), n);
+                            assert_eq!(r == fmi3Status::fmi3OK, n >= size, "size {size}, buffer {n}");
+                            if r == fmi3Status::fmi3OK {
+                                assert!(buf[size..].iter().all(|&x| x == 0xa5));
+                                buf.truncate(size);
                                 images.push(buf);
                             }
                         }
@@ -236,7 +275,8 @@ fuzz_target!(|data: &[u8]| {
                     let unknown = [inst.outputs.first().copied().unwrap_or(0); 2];
                     let seed = [f64::from_bits(b.u64()), 1.0];
                     let mut out = [0.0; 2];
-                    if b.u8() % 2 == 0 {
+                    let adjoint = b.u8() % 2 == 1;
+                    let s = if !adjoint {
                         fmi3GetDirectionalDerivative(
                             c,
                             unknown.as_ptr(),
@@ -260,7 +300,23 @@ fuzz_target!(|data: &[u8]| {
                             out.as_mut_ptr(),
                             n.min(2),
                         )
+                    };
+                    if s == fmi3Status::fmi3OK && b.u8() % 2 == 0 {
+                        // in place: the seed buffer reused for the sensitivity
+                        let mut buf = seed;
+                        let f = if adjoint {
+                            fmi3GetAdjointDerivative
+                        } else {
+                            fmi3GetDirectionalDerivative
+                        };
+                        let m = n.min(2);
+                        let p = buf.as_mut_ptr();
+                        let s2 = f(c, unknown.as_ptr(), m, known.as_ptr(), m, p, m, p, m);
+                        assert_eq!(s2, s, "in-place derivative: status");
+                        let same = out[..m].iter().zip(&buf).all(|(x, y)| x.to_bits() == y.to_bits());
+                        assert!(same, "in-place derivative: {out:?} vs {buf:?}");
                     }
+                    s
                 }
                 19 => {
                     let grids: Vec<u32> = ["net.grid1", "net.grid2", "net.grid3"]
@@ -294,12 +350,40 @@ fuzz_target!(|data: &[u8]| {
                         }
                     }
                 }
-                20 => {
-                    // an array (or anything) with a random nValues
-                    let n = b.u8() as usize + (b.u8() % 4) as usize * 256;
-                    let mut v = vec![0.0; n];
-                    fmi3GetFloat64(c, [vr].as_ptr(), 1, v.as_mut_ptr(), n)
-                }
+                20 => match b.u8() % 4 {
+                    0 => {
+                        // a list repeating one value reference (an array's, say) up to
+                        // 16 320 times with a small nValues: refused by the sizes, nothing
+                        // expanded beyond nValues
+                        let reps = 1 + b.u8() as usize * 64;
+                        let list = vec![vr; reps];
+                        let n = b.u8() as usize;
+                        let mut v = vec![0.0; n];
+                        fmi3GetFloat64(c, list.as_ptr(), reps, v.as_mut_ptr(), n)
+                    }
+                    1 => {
+                        // the value references inside the value buffer: the values of
+                        // separate arrays
+                        let mut sep = [0.0; 2];
+                        let s = fmi3GetFloat64(c, [vr, vr].as_ptr(), 2, sep.as_mut_ptr(), 2);
+                        if (s as i32) <= 1 {
+                            let mut buf = [0u64; 2];
+                            let p = buf.as_mut_ptr() as *mut u32;
+                            p.write(vr);
+                            p.add(1).write(vr);
+                            let s2 = fmi3GetFloat64(c, p, 2, buf.as_mut_ptr() as *mut f64, 2);
+                            assert_eq!(s2, s, "aliased Get: status");
+                            assert!(sep.iter().zip(&buf).all(|(x, y)| x.to_bits() == *y));
+                        }
+                        s
+                    }
+                    _ => {
+                        // an array (or anything) with a random nValues
+                        let n = b.u8() as usize + (b.u8() % 4) as usize * 256;
+                        let mut v = vec![0.0; n];
+                        fmi3GetFloat64(c, [vr].as_ptr(), 1, v.as_mut_ptr(), n)
+                    }
+                },
                 _ => match b.u8() % 4 {
                     0 => fmi3Terminate(c),
                     1 => fmi3Reset(c),

@@ -3,6 +3,11 @@
 //! fmi2Status, every fmi2Error returned by a live instance was logged, every message is a
 //! well-formed printf format with a declared category, a step that returned OK/Warning
 //! leaves finite outputs, and a GetReal that returns a non-finite value says so (Warning).
+//! Aliased arguments: a GetReal, a directional derivative and an output derivative whose
+//! input arrays share memory with the output array (value references inside the value
+//! buffer, the seed buffer reused for the result) must give what the same call with
+//! separate buffers gave; a serialize buffer larger than the state is filled up to the
+//! state's size and not beyond, a smaller one is refused.
 //!
 //! The work one input asks for is bounded (see [`Steps`]): a legal `fmi2DoStep` takes
 //! `h / solver.step` internal steps, up to the FMU's budget of 1e7 per call (seconds in a
@@ -262,7 +267,26 @@ fuzz_target!(|data: &[u8]| {
                             "non-finite value with fmi2OK: {vrs:?} {v:?}"
                         );
                     }
-                    s
+                    if (s as i32) <= 1 && b.u8() % 2 == 0 {
+                        // the value references inside the value buffer (at its start or
+                        // 4 bytes in; the values from its first or second word): the same
+                        // status and values as with separate arrays
+                        let mut buf = vec![0u64; n + 1];
+                        let vr_at = (buf.as_mut_ptr() as *mut u32).add((b.u8() % 2) as usize);
+                        let val_at = (buf.as_mut_ptr() as *mut f64).add((b.u8() % 2) as usize);
+                        for (i, &r) in vrs.iter().enumerate() {
+                            vr_at.add(i).write(r);
+                        }
+                        let s2 = fmi2GetReal(c, vr_at, n, val_at);
+                        assert_eq!(s2, s, "aliased GetReal: another status");
+                        for (i, x) in v.iter().enumerate() {
+                            let y = val_at.add(i).read();
+                            assert_eq!(x.to_bits(), y.to_bits(), "aliased GetReal: {vrs:?}");
+                        }
+                        s2
+                    } else {
+                        s
+                    }
                 }
                 11 | 12 => {
                     let n = (b.u8() % 4) as usize;
@@ -378,18 +402,27 @@ fuzz_target!(|data: &[u8]| {
                     if st != fmi2Status::fmi2OK {
                         st
                     } else {
-                        let wrong = b.u8() % 8 == 0;
-                        let n = if wrong { size + 1 } else { size };
-                        let mut img = vec![0u8; n];
+                        // the announced size, a smaller buffer (refused) or a larger one
+                        // (filled up to `size`, the rest untouched)
+                        let n = match b.u8() % 8 {
+                            0 => size.saturating_sub(1 + b.u8() as usize % 4),
+                            1 => size + 1 + b.u8() as usize,
+                            _ => size,
+                        };
+                        let mut img = vec![0xa5u8; n];
                         let st = fmi2SerializeFMUstate(
                             c,
                             states[j].s,
                             img.as_mut_ptr() as *mut c_char,
                             n,
                         );
-                        assert_eq!(st == fmi2Status::fmi2OK, !wrong);
-                        if st == fmi2Status::fmi2OK && images.len() < 8 {
-                            images.push((img, states[j].step));
+                        assert_eq!(st == fmi2Status::fmi2OK, n >= size, "size {size}, buffer {n}");
+                        if st == fmi2Status::fmi2OK {
+                            assert!(img[size..].iter().all(|&x| x == 0xa5), "wrote past the state");
+                            img.truncate(size);
+                            if images.len() < 8 {
+                                images.push((img, states[j].step));
+                            }
                         }
                         st
                     }
@@ -488,6 +521,24 @@ fuzz_target!(|data: &[u8]| {
                                     "directional derivative not finite with fmi2OK: {out:?}"
                                 );
                             }
+                            if s == fmi2Status::fmi2OK && b.u8() % 2 == 0 {
+                                // in place: one buffer for the seed and the result (as
+                                // long as the longer of the two), the same result
+                                let mut buf = dv.clone();
+                                buf.resize(n.max(m), 0.0);
+                                let s2 = fmi2GetDirectionalDerivative(
+                                    c,
+                                    vrs.as_ptr(),
+                                    n,
+                                    known.as_ptr(),
+                                    m,
+                                    buf.as_ptr(),
+                                    buf.as_mut_ptr(),
+                                );
+                                assert_eq!(s2, s, "in-place directional derivative: status");
+                                let same = out.iter().zip(&buf).all(|(x, y)| x.to_bits() == y.to_bits());
+                                assert!(same, "in-place directional derivative: {out:?} vs {buf:?}");
+                            }
                             s
                         }
                         2 => {
@@ -514,6 +565,26 @@ fuzz_target!(|data: &[u8]| {
                                     v.iter().all(|x| x.is_finite()),
                                     "non-finite output derivative with fmi2OK: {vrs:?} {v:?}"
                                 );
+                                if b.u8() % 2 == 0 {
+                                    // the references in the first half of the value
+                                    // buffer, the orders in the second: the same values
+                                    let mut buf = vec![0u64; n];
+                                    let p = buf.as_mut_ptr() as *mut u32;
+                                    for i in 0..n {
+                                        p.add(i).write(vrs[i]);
+                                        p.add(n + i).write(orders[i] as u32);
+                                    }
+                                    let s2 = fmi2GetRealOutputDerivatives(
+                                        c,
+                                        p,
+                                        n,
+                                        p.add(n) as *const i32,
+                                        buf.as_mut_ptr() as *mut f64,
+                                    );
+                                    assert_eq!(s2, s, "aliased output derivatives: status");
+                                    let same = v.iter().zip(&buf).all(|(x, y)| x.to_bits() == *y);
+                                    assert!(same, "aliased output derivatives: {v:?} vs {buf:?}");
+                                }
                             }
                             s
                         }

@@ -3,7 +3,9 @@
 //! order and any state, with random (also non-finite, wrongly sized) states and times.
 //! Checks: no crash or panic, every status is a valid fmi2Status, every fmi2Error was
 //! logged, derivatives and event indicators returned with OK are finite for finite states,
-//! terminateSimulation comes with a logged reason.
+//! terminateSimulation comes with a logged reason. Aliased arguments: one variable for
+//! both flags of fmi2CompletedIntegratorStep (written 0/1), the seed buffer of a
+//! directional derivative reused for its result (the result of separate buffers).
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -74,8 +76,17 @@ fuzz_target!(|data: &[u8]| {
                 }
                 6 => fmi2EnterContinuousTimeMode(c),
                 7 => {
-                    let (mut e, mut t) = (0, 0);
-                    fmi2CompletedIntegratorStep(c, 1, &mut e, &mut t)
+                    if b.u8() % 2 == 0 {
+                        let (mut e, mut t) = (0, 0);
+                        fmi2CompletedIntegratorStep(c, 1, &mut e, &mut t)
+                    } else {
+                        // one dummy for both flags
+                        let mut one = 9;
+                        let p: *mut i32 = &mut one;
+                        let s = fmi2CompletedIntegratorStep(c, 1, p, p);
+                        assert!(s != fmi2Status::fmi2OK || one == 0 || one == 1, "{one}");
+                        s
+                    }
                 }
                 8 => fmi2SetTime(c, b.f64()),
                 9 => {
@@ -151,6 +162,23 @@ fuzz_target!(|data: &[u8]| {
                             out.iter().all(|v| v.is_finite()),
                             "non-finite directional derivative with fmi2OK"
                         );
+                        if b.u8() % 2 == 0 {
+                            // in place: the seed buffer reused for the result
+                            let mut buf = seed.clone();
+                            buf.resize(nu.max(nk), 0.0);
+                            let s2 = fmi2GetDirectionalDerivative(
+                                c,
+                                unknown.as_ptr(),
+                                nu,
+                                known.as_ptr(),
+                                nk,
+                                buf.as_ptr(),
+                                buf.as_mut_ptr(),
+                            );
+                            assert_eq!(s2, s, "in-place directional derivative: status");
+                            let same = out.iter().zip(&buf).all(|(x, y)| x.to_bits() == y.to_bits());
+                            assert!(same, "in-place directional derivative: {out:?} vs {buf:?}");
+                        }
                     }
                     s
                 }

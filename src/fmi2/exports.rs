@@ -21,7 +21,9 @@
 //! but not free it.
 #![allow(non_snake_case)]
 
-use super::args::{array_in, array_out, bad_pointer, panic_message, pointer_out};
+use super::args::{
+    array_in, array_in_apart, array_out, bad_pointer, check_out, panic_message, pointer_out, Span,
+};
 use super::face::Version;
 use super::instance::Instance;
 use super::logger::Logger;
@@ -44,6 +46,19 @@ pub(crate) struct Component {
     pub(crate) instance: Instance,
     /// FMU states created by this instance (freed at the latest with the instance).
     pub(crate) owned_states: Vec<*mut Snapshot>,
+    /// Copies of input arrays that overlap the call's output array
+    /// ([`super::args::array_in_apart`]); empty until an importer passes overlapping arrays.
+    pub(crate) scratch: Scratch,
+}
+
+/// The buffers of [`Component::scratch`]: one per input array of a call that has an output
+/// array (value references, seeds, orders), grown on first use and kept.
+#[derive(Default)]
+pub(crate) struct Scratch {
+    pub(crate) vr: Vec<u32>,
+    pub(crate) vr2: Vec<u32>,
+    pub(crate) real: Vec<f64>,
+    pub(crate) int: Vec<i32>,
 }
 
 impl Component {
@@ -53,6 +68,7 @@ impl Component {
             cookie: COMPONENT_COOKIE,
             instance,
             owned_states: Vec::new(),
+            scratch: Scratch::default(),
         })) as *mut std::ffi::c_void
     }
 
@@ -71,7 +87,13 @@ impl Drop for Component {
             // module and is removed from the list when it is freed: live and owned here.
             drop(unsafe { Box::from_raw(p) });
         }
-        self.cookie = 0;
+        // Clears the cookie so that a freed instance is refused while its memory is not
+        // reused. A plain `self.cookie = 0` is a dead store (the memory is freed right
+        // after) that the optimiser removes in the shipped library (fat LTO, opt-level 3);
+        // a volatile store is kept. Checked on the release library by scripts/memcheck.sh
+        // (tests/c/freed_pointers.c under an allocator that never touches freed memory).
+        // SAFETY: `self.cookie` is a live, aligned, exclusively borrowed u64.
+        unsafe { ptr::write_volatile(&mut self.cookie, 0) };
     }
 }
 
@@ -577,9 +599,14 @@ macro_rules! get_values {
         ) -> fmi2Status {
             let f = Function::$f;
             guarded!(c, f, |comp| {
-                    // SAFETY: contract: `vr` holds `nvr` value references.
-                    let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
-                    // SAFETY: contract: `value` has room for `nvr` values.
+                    let apart = Span::of(value, nvr);
+                    // SAFETY: contract: `vr` holds `nvr` value references (copied first if
+                    // they overlap `value`).
+                    let vr = unsafe {
+                        array_in_apart(&comp.instance, f, "vr", vr, "nvr", nvr, apart, &mut comp.scratch.vr)
+                    }?;
+                    // SAFETY: contract: `value` has room for `nvr` values; no input left
+                    // in use overlaps it.
                     let out = unsafe { array_out(&comp.instance, f, "value", value, "nvr", nvr) }?;
                     comp.instance.$method(vr, out)
             })
@@ -652,8 +679,8 @@ pub unsafe extern "C" fn fmi2GetString(
     guarded!(c, f, |comp| {
         // SAFETY: contract: `vr` holds `nvr` value references.
         let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
-        // SAFETY: contract: `value` has room for `nvr` pointers (not written).
-        unsafe { array_out(&comp.instance, f, "value", value, "nvr", nvr) }?;
+        // not written: only checked
+        check_out(&comp.instance, f, "value", value, "nvr", nvr)?;
         comp.instance.get_string(vr)
     })
 }
@@ -796,13 +823,14 @@ pub(crate) mod fmu_state {
         let state_arg = (comp.instance.face().arg)("FMUstate");
         // SAFETY: contract.
         let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
-        if slot.is_null() {
+        let current = slot.read();
+        if current.is_null() {
             let s = comp.instance.get_fmu_state()?;
-            *slot = comp.own(s);
+            slot.write(comp.own(s));
             Ok(Done::Ok)
         } else {
             // SAFETY: contract: a non-NULL state is a live state of this FMU.
-            let s = unsafe { resolve(comp, f, *slot) }?;
+            let s = unsafe { resolve(comp, f, current) }?;
             comp.instance.get_fmu_state_into(s)
         }
     }
@@ -833,14 +861,15 @@ pub(crate) mod fmu_state {
         let state_arg = (comp.instance.face().arg)("FMUstate");
         // SAFETY: contract.
         let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
-        if slot.is_null() {
+        let current = slot.read();
+        if current.is_null() {
             comp.instance.begin(f)?;
             return Ok(Done::Ok);
         }
-        let sp = *slot as *mut Snapshot;
+        let sp = current as *mut Snapshot;
         let Some(pos) = comp.owned_states.iter().position(|&p| p == sp) else {
             // SAFETY: contract.
-            unsafe { resolve(comp, f, *slot) }?;
+            unsafe { resolve(comp, f, current) }?;
             return Err(comp.instance.error(
                 f,
                 format_args!(
@@ -854,7 +883,7 @@ pub(crate) mod fmu_state {
             comp.owned_states.swap_remove(pos);
             // SAFETY: created by `Box::into_raw` here, removed from the owner list just now.
             drop(unsafe { Box::from_raw(sp) });
-            *slot = ptr::null_mut();
+            slot.write(ptr::null_mut());
         }
         status
     }
@@ -877,7 +906,7 @@ pub(crate) mod fmu_state {
         let size = unsafe { pointer_out(&comp.instance, f, "size", size) }?;
         // SAFETY: contract.
         let s = unsafe { resolve(comp, f, FMUstate) }?;
-        *size = comp.instance.serialize_fmu_state(f, s)?.len();
+        size.write(comp.instance.serialize_fmu_state(f, s)?.len());
         Ok(Done::Ok)
     }
 
@@ -910,17 +939,21 @@ pub(crate) mod fmu_state {
         // SAFETY: contract.
         let s = unsafe { resolve(comp, f, FMUstate) }?;
         let bytes = comp.instance.serialize_fmu_state(f, s)?;
-        if bytes.len() != size {
+        // FMI 2.0.4 section 2.1.8 / FMI 3.0.2 section 2.2.6.4: the environment provides a
+        // buffer of length `size`; the image needs the size that SerializedFMUstateSize
+        // reported. A larger buffer is fine (the image's own length field says where it
+        // ends; the bytes after it are not touched), a smaller one is refused.
+        if size < bytes.len() {
             return Err(comp.instance.error(
                 f,
                 format_args!(
-                    "size = {size} but the serialized state has {} bytes (see {})",
+                    "size = {size} is smaller than the serialized state ({} bytes, as {} reports); nothing was written",
                     bytes.len(),
                     comp.instance.fname(Function::SerializedFMUstateSize)
                 ),
             ));
         }
-        out.copy_from_slice(&bytes);
+        out[..bytes.len()].copy_from_slice(&bytes);
         Ok(Done::Ok)
     }
 
@@ -949,13 +982,15 @@ pub(crate) mod fmu_state {
         }?;
         // SAFETY: contract.
         let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
-        if slot.is_null() {
+        let current = slot.read();
+        if current.is_null() {
             let s = comp.instance.deserialize_fmu_state(bytes)?;
-            *slot = comp.own(s);
+            // `bytes` is not used after this point: the slot may lie inside the image
+            slot.write(comp.own(s));
             Ok(Done::Ok)
         } else {
             // SAFETY: contract.
-            let s = unsafe { resolve(comp, f, *slot) }?;
+            let s = unsafe { resolve(comp, f, current) }?;
             comp.instance.deserialize_fmu_state_into(bytes, s)
         }
     }
@@ -981,43 +1016,51 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ) -> fmi2Status {
     let f = Function::GetDirectionalDerivative;
     guarded!(c, f, |comp| {
+        // the inputs that overlap `dvUnknown` (an in-place seed, say) are copied first
+        let apart = Span::of(dvUnknown, nUnknown);
+        let (i, scratch) = (&comp.instance, &mut comp.scratch);
         // SAFETY: contract: `vUnknown_ref` holds `nUnknown` value references.
         let unknown = unsafe {
-            array_in(
-                &comp.instance,
+            array_in_apart(
+                i,
                 f,
                 "vUnknown_ref",
                 vUnknown_ref,
                 "nUnknown",
                 nUnknown,
+                apart,
+                &mut scratch.vr,
             )
         }?;
         // SAFETY: contract: `vKnown_ref` holds `nKnown` value references.
         let known = unsafe {
-            array_in(
-                &comp.instance,
+            array_in_apart(
+                i,
                 f,
                 "vKnown_ref",
                 vKnown_ref,
                 "nKnown",
                 nKnown,
+                apart,
+                &mut scratch.vr2,
             )
         }?;
         // SAFETY: contract: `dvKnown` holds `nKnown` seeds.
-        let dv_known =
-            unsafe { array_in(&comp.instance, f, "dvKnown", dvKnown, "nKnown", nKnown) }?;
-        // SAFETY: contract: `dvUnknown` has room for `nUnknown` values; it does not overlap
-        // the input arrays (they are const, it is written).
-        let dv_unknown = unsafe {
-            array_out(
-                &comp.instance,
+        let dv_known = unsafe {
+            array_in_apart(
+                i,
                 f,
-                "dvUnknown",
-                dvUnknown,
-                "nUnknown",
-                nUnknown,
+                "dvKnown",
+                dvKnown,
+                "nKnown",
+                nKnown,
+                apart,
+                &mut scratch.real,
             )
         }?;
+        // SAFETY: contract: `dvUnknown` has room for `nUnknown` values; no input left in
+        // use overlaps it.
+        let dv_unknown = unsafe { array_out(i, f, "dvUnknown", dvUnknown, "nUnknown", nUnknown) }?;
         comp.instance
             .get_directional_derivative(unknown, known, dv_known, dv_unknown)
     })
@@ -1064,12 +1107,15 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 ) -> fmi2Status {
     let f = Function::GetRealOutputDerivatives;
     guarded!(c, f, |comp| {
-        // SAFETY: contract: `vr` holds `nvr` value references.
-        let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
-        // SAFETY: contract: `order` holds `nvr` orders.
-        let order = unsafe { array_in(&comp.instance, f, "order", order, "nvr", nvr) }?;
-        // SAFETY: contract: `value` has room for `nvr` values.
-        let out = unsafe { array_out(&comp.instance, f, "value", value, "nvr", nvr) }?;
+        let apart = Span::of(value, nvr);
+        let (i, scratch) = (&comp.instance, &mut comp.scratch);
+        // SAFETY: contract: `vr` holds `nvr` value references (copied if they overlap `value`).
+        let vr = unsafe { array_in_apart(i, f, "vr", vr, "nvr", nvr, apart, &mut scratch.vr) }?;
+        // SAFETY: contract: `order` holds `nvr` orders (copied if they overlap `value`).
+        let order =
+            unsafe { array_in_apart(i, f, "order", order, "nvr", nvr, apart, &mut scratch.int) }?;
+        // SAFETY: contract: `value` has room for `nvr` values; no input left in use overlaps it.
+        let out = unsafe { array_out(i, f, "value", value, "nvr", nvr) }?;
         comp.instance.get_real_output_derivatives(vr, order, out)
     })
 }
@@ -1134,7 +1180,12 @@ status_query!(
 );
 status_query!(
     /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` (other kinds: fmi2Discard).
-    fmi2GetRealStatus, GetRealStatus, fmi2Real, |inst, kind, out| inst.get_real_status(kind, out)
+    fmi2GetRealStatus, GetRealStatus, fmi2Real, |inst, kind, out| {
+        let mut t = 0.0;
+        let outcome = inst.get_real_status(kind, &mut t)?;
+        out.write(t);
+        Ok(outcome)
+    }
 );
 status_query!(
     /// `fmi2GetIntegerStatus`: no kinds defined in FMI 2.0 (fmi2Discard).
@@ -1145,7 +1196,7 @@ status_query!(
     fmi2GetBooleanStatus, GetBooleanStatus, fmi2Boolean, |inst, kind, out| {
         let mut b = false;
         let outcome = inst.get_boolean_status(kind, &mut b)?;
-        *out = if b { fmi2True } else { fmi2False };
+        out.write(if b { fmi2True } else { fmi2False });
         Ok(outcome)
     }
 );

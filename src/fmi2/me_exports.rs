@@ -56,14 +56,14 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
         let out = unsafe { pointer_out(&comp.instance, f, "eventInfo", eventInfo) }?;
         let mut info = EventInfo::default();
         let status = comp.instance.new_discrete_states(&mut info)?;
-        *out = fmi2EventInfo {
+        out.write(fmi2EventInfo {
             newDiscreteStatesNeeded: b(info.new_discrete_states_needed),
             terminateSimulation: b(info.terminate_simulation),
             nominalsOfContinuousStatesChanged: b(info.nominals_of_continuous_states_changed),
             valuesOfContinuousStatesChanged: b(info.values_of_continuous_states_changed),
             nextEventTimeDefined: b(info.next_event_time.is_some()),
             nextEventTime: info.next_event_time.unwrap_or(0.0),
-        };
+        });
         Ok(status)
     })
 }
@@ -92,7 +92,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 ) -> fmi2Status {
     let f = Function::CompletedIntegratorStep;
     guarded!(c, f, |comp| {
-        // SAFETY: contract: NULL or writable.
+        // SAFETY: contract: NULL or writable (the two may be one variable: `OutPtr`s).
         let ev = unsafe { pointer_out(&comp.instance, f, "enterEventMode", enterEventMode) }?;
         // SAFETY: contract: NULL or writable.
         let term = unsafe {
@@ -105,8 +105,9 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
         }?;
         let (mut e, mut t) = (false, false);
         let status = comp.instance.completed_integrator_step(&mut e, &mut t)?;
-        *ev = b(e);
-        *term = b(t);
+        // in argument order: with one variable for both, it holds terminateSimulation
+        ev.write(b(e));
+        term.write(b(t));
         Ok(status)
     })
 }

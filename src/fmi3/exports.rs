@@ -19,7 +19,9 @@
 
 use super::state::FMI3;
 use super::types::*;
-use crate::fmi2::args::{array_in, array_out, panic_message, pointer_out};
+use crate::fmi2::args::{
+    array_in, array_in_apart, array_out, check_out, panic_message, pointer_out, OutPtr, Span,
+};
 use crate::fmi2::array_view::Expanded;
 use crate::fmi2::exports::{
     fmu_state, free_component, guard_version, set_debug_logging, Component,
@@ -364,9 +366,11 @@ simple!(
     fmi3EnterStepMode, EnterStepMode, enter_step_mode
 );
 
-/// Writes a Boolean out-argument.
-fn put(slot: &mut fmi3Boolean, v: bool) {
-    *slot = if v { fmi3True } else { fmi3False };
+/// Writes a Boolean out-argument (through its pointer: several out-arguments may be one
+/// variable, as for an importer's single dummy for the flags it ignores; the later write
+/// in argument order wins).
+fn put(slot: &OutPtr<fmi3Boolean>, v: bool) {
+    slot.write(if v { fmi3True } else { fmi3False });
 }
 
 /// `fmi3UpdateDiscreteStates` (Event Mode of both interfaces): Model Exchange applies the
@@ -418,12 +422,12 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
         let next = unsafe { pointer_out(i, f, "nextEventTime", nextEventTime) }?;
         let mut info = EventInfo::default();
         let status = comp.instance.new_discrete_states(&mut info)?;
-        put(need, info.new_discrete_states_needed);
-        put(term, info.terminate_simulation);
-        put(nominals, info.nominals_of_continuous_states_changed);
-        put(values, info.values_of_continuous_states_changed);
-        put(defined, info.next_event_time.is_some());
-        *next = info.next_event_time.unwrap_or(0.0);
+        put(&need, info.new_discrete_states_needed);
+        put(&term, info.terminate_simulation);
+        put(&nominals, info.nominals_of_continuous_states_changed);
+        put(&values, info.values_of_continuous_states_changed);
+        put(&defined, info.next_event_time.is_some());
+        next.write(info.next_event_time.unwrap_or(0.0));
         Ok(status)
     })
 }
@@ -454,8 +458,8 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
         }?;
         let (mut e, mut t) = (false, false);
         let status = comp.instance.completed_integrator_step(&mut e, &mut t)?;
-        put(enter, e);
-        put(term, t);
+        put(&enter, e);
+        put(&term, t);
         Ok(status)
     })
 }
@@ -479,11 +483,14 @@ macro_rules! get_values {
         ) -> fmi3Status {
             let f = Function::$f;
             guarded!(instance, f, |comp| {
-                // SAFETY: contract: `valueReferences` holds `nValueReferences` elements.
+                let apart = Span::of(values, nValues);
+                // SAFETY: contract: `valueReferences` holds `nValueReferences` elements
+                // (copied first if they overlap `values`).
                 let $vr = unsafe {
-                    array_in(&comp.instance, f, "valueReferences", valueReferences, "nValueReferences", nValueReferences)
+                    array_in_apart(&comp.instance, f, "valueReferences", valueReferences, "nValueReferences", nValueReferences, apart, &mut comp.scratch.vr)
                 }?;
-                // SAFETY: contract: `values` has room for `nValues` elements.
+                // SAFETY: contract: `values` has room for `nValues` elements; no input left
+                // in use overlaps it.
                 let $out = unsafe { array_out(&comp.instance, f, "values", values, "nValues", nValues) }?;
                 let $inst = &mut comp.instance;
                 $body
@@ -645,19 +652,16 @@ pub unsafe extern "C" fn fmi3GetBinary(
                 nValueReferences,
             )
         }?;
-        // SAFETY: contract: room for `nValues` sizes (not written).
-        unsafe {
-            array_out(
-                &comp.instance,
-                f,
-                "valueSizes",
-                valueSizes,
-                "nValues",
-                nValues,
-            )
-        }?;
-        // SAFETY: contract: room for `nValues` pointers (not written).
-        unsafe { array_out(&comp.instance, f, "values", values, "nValues", nValues) }?;
+        // not written: only checked
+        check_out(
+            &comp.instance,
+            f,
+            "valueSizes",
+            valueSizes,
+            "nValues",
+            nValues,
+        )?;
+        check_out(&comp.instance, f, "values", values, "nValues", nValues)?;
         comp.instance.absent_type(f, "Binary", vr)
     })
 }
@@ -730,17 +734,15 @@ pub unsafe extern "C" fn fmi3GetClock(
                 nValueReferences,
             )
         }?;
-        // SAFETY: contract: room for `nValueReferences` values (not written).
-        unsafe {
-            array_out(
-                &comp.instance,
-                f,
-                "values",
-                values,
-                "nValueReferences",
-                nValueReferences,
-            )
-        }?;
+        // not written: only checked
+        check_out(
+            &comp.instance,
+            f,
+            "values",
+            values,
+            "nValueReferences",
+            nValueReferences,
+        )?;
         comp.instance.absent_type(f, "Clock", vr)
     })
 }
@@ -1036,13 +1038,15 @@ fn elements2<'a>(
 /// sensitivity.
 type DerivativeArrays<'a> = (&'a [u32], &'a [u32], &'a [f64], &'a mut [f64]);
 
-/// The four arrays of the directional and adjoint derivatives.
+/// The four arrays of the directional and adjoint derivatives; the inputs that overlap
+/// `sensitivity` (a seed buffer reused for the result, say) are copied into the
+/// component's scratch first.
 ///
 /// # Safety
 /// Each pointer holds (or has room for) its count of elements.
 #[allow(clippy::too_many_arguments)]
 unsafe fn derivative_arrays<'a>(
-    inst: &Instance,
+    comp: &'a mut Component,
     f: Function,
     unknowns: *const fmi3ValueReference,
     nUnknowns: usize,
@@ -1052,14 +1056,49 @@ unsafe fn derivative_arrays<'a>(
     nSeed: usize,
     sensitivity: *mut fmi3Float64,
     nSensitivity: usize,
-) -> Outcome<DerivativeArrays<'a>> {
+) -> Outcome<(&'a mut Instance, DerivativeArrays<'a>)> {
+    let apart = Span::of(sensitivity, nSensitivity);
+    let (inst, scratch) = (&mut comp.instance, &mut comp.scratch);
     // SAFETY: forwarded contract (this and the three below).
-    let u = unsafe { array_in(inst, f, "unknowns", unknowns, "nUnknowns", nUnknowns) }?;
+    let u = unsafe {
+        array_in_apart(
+            inst,
+            f,
+            "unknowns",
+            unknowns,
+            "nUnknowns",
+            nUnknowns,
+            apart,
+            &mut scratch.vr,
+        )
+    }?;
     // SAFETY: as above.
-    let k = unsafe { array_in(inst, f, "knowns", knowns, "nKnowns", nKnowns) }?;
+    let k = unsafe {
+        array_in_apart(
+            inst,
+            f,
+            "knowns",
+            knowns,
+            "nKnowns",
+            nKnowns,
+            apart,
+            &mut scratch.vr2,
+        )
+    }?;
     // SAFETY: as above.
-    let s = unsafe { array_in(inst, f, "seed", seed, "nSeed", nSeed) }?;
-    // SAFETY: as above; `sensitivity` is written and does not overlap the const arrays.
+    let s = unsafe {
+        array_in_apart(
+            inst,
+            f,
+            "seed",
+            seed,
+            "nSeed",
+            nSeed,
+            apart,
+            &mut scratch.real,
+        )
+    }?;
+    // SAFETY: as above; no input left in use overlaps `sensitivity`.
     let out = unsafe {
         array_out(
             inst,
@@ -1070,7 +1109,7 @@ unsafe fn derivative_arrays<'a>(
             nSensitivity,
         )
     }?;
-    Ok((u, k, s, out))
+    Ok((inst, (u, k, s, out)))
 }
 
 /// `fmi3GetDirectionalDerivative`: `sensitivity = J seed` (nSeed = nKnowns,
@@ -1094,9 +1133,9 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     let f = Function::GetDirectionalDerivative;
     guarded!(instance, f, |comp| {
         // SAFETY: forwarded contract.
-        let (u, k, s, out) = unsafe {
+        let (inst, (u, k, s, out)) = unsafe {
             derivative_arrays(
-                &comp.instance,
+                comp,
                 f,
                 unknowns,
                 nUnknowns,
@@ -1110,12 +1149,12 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
         }?;
         let (mut eu, mut ek) = (None, None);
         let (u, k) = elements2(
-            &mut comp.instance,
+            inst,
             f,
             (u, out.len(), "nSensitivity", &mut eu),
             (k, s.len(), "nSeed", &mut ek),
         )?;
-        comp.instance.get_directional_derivative(u, k, s, out)
+        inst.get_directional_derivative(u, k, s, out)
     })
 }
 
@@ -1139,9 +1178,9 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     let f = Function::GetAdjointDerivative;
     guarded!(instance, f, |comp| {
         // SAFETY: forwarded contract.
-        let (u, k, s, out) = unsafe {
+        let (inst, (u, k, s, out)) = unsafe {
             derivative_arrays(
-                &comp.instance,
+                comp,
                 f,
                 unknowns,
                 nUnknowns,
@@ -1155,12 +1194,12 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
         }?;
         let (mut eu, mut ek) = (None, None);
         let (u, k) = elements2(
-            &mut comp.instance,
+            inst,
             f,
             (u, s.len(), "nSeed", &mut eu),
             (k, out.len(), "nSensitivity", &mut ek),
         )?;
-        comp.instance.get_adjoint_derivative(u, k, s, out)
+        inst.get_adjoint_derivative(u, k, s, out)
     })
 }
 
@@ -1181,22 +1220,37 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
 ) -> fmi3Status {
     let f = Function::GetRealOutputDerivatives;
     guarded!(instance, f, |comp| {
-        let i = &comp.instance;
-        // SAFETY: contract: `valueReferences` holds `nValueReferences` elements.
+        let apart = Span::of(values, nValues);
+        let (i, scratch) = (&comp.instance, &mut comp.scratch);
+        // SAFETY: contract: `valueReferences` holds `nValueReferences` elements (copied
+        // first if they overlap `values`).
         let vr = unsafe {
-            array_in(
+            array_in_apart(
                 i,
                 f,
                 "valueReferences",
                 valueReferences,
                 "nValueReferences",
                 nValueReferences,
+                apart,
+                &mut scratch.vr,
             )
         }?;
-        // SAFETY: contract: `orders` holds `nValueReferences` elements.
-        let order =
-            unsafe { array_in(i, f, "orders", orders, "nValueReferences", nValueReferences) }?;
-        // SAFETY: contract: `values` has room for `nValues` elements.
+        // SAFETY: contract: `orders` holds `nValueReferences` elements (as above).
+        let order = unsafe {
+            array_in_apart(
+                i,
+                f,
+                "orders",
+                orders,
+                "nValueReferences",
+                nValueReferences,
+                apart,
+                &mut scratch.int,
+            )
+        }?;
+        // SAFETY: contract: `values` has room for `nValues` elements; no input left in use
+        // overlaps it.
         let out = unsafe { array_out(i, f, "values", values, "nValues", nValues) }?;
         comp.instance.get_real_output_derivatives(vr, order, out)
     })
@@ -1241,10 +1295,10 @@ pub unsafe extern "C" fn fmi3DoStep(
             communicationStepSize,
             &mut report,
         );
-        put(event, report.event_handling_needed);
-        put(term, report.terminate_simulation);
-        put(early, report.early_return);
-        *last = report.last_successful_time;
+        put(&event, report.event_handling_needed);
+        put(&term, report.terminate_simulation);
+        put(&early, report.early_return);
+        last.write(report.last_successful_time);
         r
     })
 }
@@ -1341,8 +1395,11 @@ macro_rules! me_count {
             let f = Function::$f;
             guarded!(instance, f, |comp| {
                 // SAFETY: contract: writable.
-                let n = unsafe { pointer_out(&comp.instance, f, stringify!($arg), $arg) }?;
-                comp.instance.get_number_of(f, n)
+                let out = unsafe { pointer_out(&comp.instance, f, stringify!($arg), $arg) }?;
+                let mut n = 0;
+                let outcome = comp.instance.get_number_of(f, &mut n)?;
+                out.write(n);
+                Ok(outcome)
             })
         }
     };

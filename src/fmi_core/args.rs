@@ -1,7 +1,24 @@
 //! Argument checks at the C boundary (generic: no FMI 2.0 function or type): C arrays and
-//! out-pointers to slices and references after NULL / alignment / length checks, each
-//! failure a logged Error that names the function and the argument; and the panic message
-//! of a caught panic. Every export of every face uses these.
+//! out-pointers after NULL / alignment / length checks, each failure a logged Error that
+//! names the function and the argument; and the panic message of a caught panic. Every
+//! export of every face uses these.
+//!
+//! Aliasing: an importer may pass overlapping arrays or one variable for several
+//! out-arguments (one dummy for every flag it ignores, a seed buffer reused for the
+//! result); the standard does not forbid it. So no pointer of the importer becomes a Rust
+//! reference that could alias another one:
+//! - single out-arguments are [`OutPtr`]s, written with `ptr::write` (never a `&mut`): two
+//!   of them may be the same variable, the later write wins;
+//! - an input array that overlaps the call's output array is copied first
+//!   ([`array_in_apart`], into a buffer the component keeps for it; disjoint arrays, the
+//!   normal case and the step's hot path, are used in place without a copy), so the output
+//!   `&mut [T]` never overlaps a live input;
+//! - output arrays the call does not write are only checked ([`check_out`]), never
+//!   borrowed.
+//!
+//! Input arrays as `&[T]` may overlap each other (shared references may alias). Arrays are
+//! assumed not to overlap the FMU's own memory (the instance, its states), which an
+//! importer cannot know.
 
 use super::instance::Instance;
 use super::outcome::{Failure, Outcome};
@@ -42,7 +59,8 @@ unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Result<&'a [T], &'static str
 /// An output array of `n` elements.
 ///
 /// # Safety
-/// If `p` is non-NULL and `n > 0`, it points to `n` writable `T`s, not aliased for `'a`.
+/// If `p` is non-NULL and `n > 0`, it points to `n` writable `T`s, not aliased for `'a`
+/// (the exports copy overlapping inputs apart first: [`array_in_apart`]).
 unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], &'static str> {
     if n == 0 {
         return Ok(&mut []);
@@ -60,19 +78,60 @@ unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], &'static 
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
 }
 
-/// A single output value.
-///
-/// # Safety
-/// If `p` is non-NULL it points to a writable, unaliased `T`.
-unsafe fn out_ref<'a, T>(p: *mut T) -> Result<&'a mut T, &'static str> {
+/// A checked single out-argument (non-NULL, aligned), written and read through the raw
+/// pointer only: no `&mut` is ever formed, so two `OutPtr`s (or an `OutPtr` and an input
+/// array) may name the same memory.
+pub(crate) struct OutPtr<T> {
+    p: *mut T,
+}
+
+impl<T: Copy> OutPtr<T> {
+    /// Writes `v` (the previous value is not read or dropped).
+    pub(crate) fn write(&self, v: T) {
+        // SAFETY: `p` is non-NULL, aligned and writable for `T` for the whole call
+        // ([`pointer_out`]'s contract); a raw write asserts no exclusivity.
+        unsafe { self.p.write(v) }
+    }
+
+    /// Reads the current value (in/out arguments such as `*FMUstate`).
+    pub(crate) fn read(&self) -> T {
+        // SAFETY: as in `write`; by the FMI contract an in/out argument is initialised.
+        unsafe { self.p.read() }
+    }
+}
+
+/// A single output value: non-NULL and aligned, else why not.
+fn out_ptr<T>(p: *mut T) -> Result<OutPtr<T>, &'static str> {
     if p.is_null() {
         return Err("NULL");
     }
     if !p.is_aligned() {
         return Err("misaligned");
     }
-    // SAFETY: non-NULL and aligned; validity is the caller's contract.
-    Ok(unsafe { &mut *p })
+    Ok(OutPtr { p })
+}
+
+/// The bytes an array of `n` elements at `p` occupies (addresses only; nothing is read).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Span {
+    start: usize,
+    end: usize,
+}
+
+impl Span {
+    pub(crate) fn of<T>(p: *const T, n: usize) -> Span {
+        let start = p as usize;
+        let len = n.saturating_mul(std::mem::size_of::<T>());
+        Span {
+            start,
+            end: start.saturating_add(len),
+        }
+    }
+
+    /// Whether the two byte ranges share a byte (empty ranges share none).
+    pub(crate) fn overlaps(self, o: Span) -> bool {
+        self.start < self.end && o.start < o.end && self.start < o.end && o.start < self.end
+    }
 }
 
 fn bad_array(
@@ -121,18 +180,83 @@ pub(crate) unsafe fn array_out<'a, T>(
     unsafe { slice_out(p, n) }.map_err(|why| bad_array(inst, f, name, why, count, n))
 }
 
-/// A single output value: [`out_ref`], or a logged Error naming the argument.
+/// A single out-argument: an [`OutPtr`], or a logged Error naming the argument.
 ///
 /// # Safety
-/// As for [`out_ref`].
-pub(crate) unsafe fn pointer_out<'a, T>(
+/// If `p` is non-NULL it points to a `T` writable (and readable, for in/out arguments) for
+/// the rest of the call. It may alias other arguments.
+pub(crate) unsafe fn pointer_out<T>(
     inst: &Instance,
     f: Function,
     name: &str,
     p: *mut T,
-) -> Outcome<&'a mut T> {
+) -> Outcome<OutPtr<T>> {
+    out_ptr(p).map_err(|why| bad_pointer(inst, f, name, why))
+}
+
+/// An input array that may overlap the output array `out`: as [`array_in`] where the two
+/// are disjoint (no copy), else a copy in `scratch` (grown once, kept by the component),
+/// so that the output can be written while the input is read. Out of memory for the copy
+/// is a logged Error.
+///
+/// # Safety
+/// As for [`array_in`]; in addition the returned slice must not be used after the memory
+/// of `out` was written — it is not, if it is the copy, and by the overlap check the
+/// original is disjoint from `out`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn array_in_apart<'a, T: Copy>(
+    inst: &Instance,
+    f: Function,
+    name: &str,
+    p: *const T,
+    count: &str,
+    n: usize,
+    out: Span,
+    scratch: &'a mut Vec<T>,
+) -> Outcome<&'a [T]> {
     // SAFETY: forwarded contract.
-    unsafe { out_ref(p) }.map_err(|why| bad_pointer(inst, f, name, why))
+    let input: &'a [T] = unsafe { array_in(inst, f, name, p, count, n) }?;
+    if !Span::of(input.as_ptr(), input.len()).overlaps(out) {
+        return Ok(input);
+    }
+    scratch.clear();
+    if scratch.try_reserve(n).is_err() {
+        return Err(inst.error(
+            f,
+            format_args!(
+                "argument {name} ({count} = {n}) overlaps the output array and cannot be copied apart: out of memory"
+            ),
+        ));
+    }
+    scratch.extend_from_slice(input);
+    Ok(&scratch[..])
+}
+
+/// An output array the call does not write (a type without variables): checked as
+/// [`array_out`] checks, but not borrowed.
+pub(crate) fn check_out<T>(
+    inst: &Instance,
+    f: Function,
+    name: &str,
+    p: *mut T,
+    count: &str,
+    n: usize,
+) -> Outcome<()> {
+    let why = if n == 0 {
+        None
+    } else if p.is_null() {
+        Some("NULL")
+    } else if !p.is_aligned() {
+        Some("misaligned")
+    } else if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        Some("too long")
+    } else {
+        None
+    };
+    match why {
+        None => Ok(()),
+        Some(why) => Err(bad_array(inst, f, name, why, count, n)),
+    }
 }
 
 pub(crate) fn bad_pointer(inst: &Instance, f: Function, name: &str, why: &str) -> Failure {

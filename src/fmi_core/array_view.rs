@@ -41,6 +41,15 @@ impl Default for Expanded {
 impl Expanded {
     const STACK: usize = 1024;
 
+    /// Room for `n` rows in all (fallible: an importer's count must not abort the host).
+    fn reserve(&mut self, n: usize) -> Result<(), std::collections::TryReserveError> {
+        if n <= Self::STACK {
+            return Ok(());
+        }
+        self.heap
+            .try_reserve_exact(n.saturating_sub(self.heap.len()))
+    }
+
     fn push(&mut self, vr: u32) {
         if self.len < Self::STACK {
             self.stack[self.len] = vr;
@@ -94,6 +103,12 @@ impl Instance {
 
     /// The element rows of `vr` (arrays replaced by their current elements) into `out`,
     /// after checking that they hold `n_values` values (else an error naming the sizes).
+    ///
+    /// Bounded: the sizes are added up first (no element is pushed while counting), and a
+    /// list whose total differs from `n_values` is refused before anything is pushed; so
+    /// `out` never holds more than `n_values` rows, the count of the importer's own value
+    /// array, however often the list repeats an array's value reference. The room is
+    /// reserved fallibly: out of memory is a logged Error, not an abort.
     pub(crate) fn expand(
         &self,
         f: Function,
@@ -104,6 +119,7 @@ impl Instance {
     ) -> Outcome<()> {
         let l = self.layout();
         let mut first_array = None;
+        let mut total: usize = 0;
         for (i, &r) in vr.iter().enumerate() {
             if let Some((a, k)) = l.inner_element(r) {
                 return Err(self.error(
@@ -117,35 +133,53 @@ impl Instance {
                     ),
                 ));
             }
-            match l.array(r) {
+            let n = match l.array(r) {
                 Some(a) => {
                     let n = l.len(a, &*self.model);
                     first_array.get_or_insert((a, n));
-                    for k in 0..n {
+                    n as usize
+                }
+                None => 1,
+            };
+            total = total.saturating_add(n);
+        }
+        if total != n_values {
+            let example = first_array.map_or(String::new(), |(a, n)| {
+                let how = match a.extent {
+                    Extent::Fixed(_) => "fixed".to_owned(),
+                    Extent::Structural(d) => self.dims_text(&d),
+                };
+                format!(" ({} has {n} elements: {how})", a.name)
+            });
+            return Err(self.error(
+                f,
+                format_args!(
+                    "{label} = {n_values}, but these {} variables hold {total} values{example}; nothing was transferred",
+                    vr.len(),
+                ),
+            ));
+        }
+        if out.reserve(total).is_err() {
+            return Err(self.error(
+                f,
+                format_args!(
+                    "{label} = {n_values}: no memory for the element rows of these {} variables; nothing was transferred",
+                    vr.len()
+                ),
+            ));
+        }
+        for &r in vr {
+            match l.array(r) {
+                Some(a) => {
+                    for k in 0..l.len(a, &*self.model) {
                         out.push(r + k);
                     }
                 }
                 None => out.push(r),
             }
         }
-        if out.len == n_values {
-            return Ok(());
-        }
-        let example = first_array.map_or(String::new(), |(a, n)| {
-            let how = match a.extent {
-                Extent::Fixed(_) => "fixed".to_owned(),
-                Extent::Structural(d) => self.dims_text(&d),
-            };
-            format!(" ({} has {n} elements: {how})", a.name)
-        });
-        Err(self.error(
-            f,
-            format_args!(
-                "{label} = {n_values}, but these {} variables hold {} values{example}; nothing was transferred",
-                vr.len(),
-                out.len
-            ),
-        ))
+        debug_assert_eq!(out.len, n_values);
+        Ok(())
     }
 
     /// `net.grid1*net.grid2*net.grid3 = 3*3*1`: a structural size for messages.

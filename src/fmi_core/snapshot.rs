@@ -74,7 +74,10 @@ impl Drop for Snapshot {
     /// contract: passing a freed state at all; once the allocator reuses the memory the
     /// check can see anything.)
     fn drop(&mut self) {
-        self.cookie = 0;
+        // Volatile: a plain store right before the free is dead and removed by the
+        // optimiser in the release library (see `Component`'s drop in the FMI 2.0 exports).
+        // SAFETY: `self.cookie` is a live, aligned, exclusively borrowed u64.
+        unsafe { std::ptr::write_volatile(&mut self.cookie, 0) };
     }
 }
 
