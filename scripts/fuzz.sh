@@ -21,8 +21,11 @@ if ! cargo fuzz --version >/dev/null 2>&1; then
     cargo install cargo-fuzz --locked
 fi
 
-# fresh valid images of the current models as extra seeds (past the checksum)
-cargo run -q --release --example fuzz_seeds -- "$root/target/fuzz-corpus" >/dev/null
+# fresh valid images of the current models as extra seeds (past the checksum); the seed
+# generator needs no fat LTO (the same settings as scripts/test.sh's other release builds)
+CARGO_PROFILE_RELEASE_LTO=${CARGO_PROFILE_RELEASE_LTO:-false} \
+    CARGO_PROFILE_RELEASE_CODEGEN_UNITS=${CARGO_PROFILE_RELEASE_CODEGEN_UNITS:-16} \
+    cargo run -q --release --example fuzz_seeds -- "$root/target/fuzz-corpus" >/dev/null
 
 cd fuzz
 cargo +nightly fuzz build -O

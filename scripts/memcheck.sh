@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
-# valgrind memcheck of the FMU library as a C host sees it: tools/memcheck/harness.c dlopens
+# Memory checks of the FMU library as a C host sees it.
+# 1. Freed pointers (no valgrind needed): tools/memcheck/freed_pointers.c runs under the
+#    allocator of tools/memcheck/nofree.c (LD_PRELOAD; it never touches or reuses freed
+#    memory) and checks that a freed instance and a freed FMU state have their cookies
+#    cleared and are refused (fmi2DoStep / fmi3DoStep / fmi2SetFMUstate / fmi3SetFMUState:
+#    Error). Run on the shipped library (MEMCHECK_LIB, as build-fmu built it with the real
+#    release profile), this fails if the optimiser removed the clears.
+# 2. valgrind memcheck: tools/memcheck/harness.c dlopens
 # target/release/libservo_fmu.so and, for every model in modelDescription/, instantiates,
 # runs, snapshots (get/set/overwrite/free), serializes/deserializes, provokes errors, resets,
 # terminates and frees (see the harness). Then the FMI 3.0 functions: the Rust test binary
 # of tests/fmi3_exports.rs (both interfaces' lifecycles, bad input, FMU states and images,
 # the early return at a barrier, the Jacobians; MEMCHECK_FMI3=0 skips it). Fails on any
-# memcheck error and on any byte definitely or indirectly lost.
+# memcheck error and on any byte definitely or indirectly lost. MEMCHECK_VALGRIND=0 runs
+# the freed-pointer check only.
 #   MEMCHECK_ROUNDS=3 MEMCHECK_STEPS=200 bash scripts/memcheck.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -14,12 +22,27 @@ rounds=${MEMCHECK_ROUNDS:-5}
 steps=${MEMCHECK_STEPS:-400}
 lib=${MEMCHECK_LIB:-target/release/libservo_fmu.so}
 
+[ -n "${MEMCHECK_LIB:-}" ] || cargo build --release --lib
+mkdir -p target/memcheck
+
+# 1. freed pointers under an allocator that keeps freed memory as the library left it
+gcc -std=c11 -O2 -Wall -Wextra -Werror -shared -fPIC -o target/memcheck/nofree.so tools/memcheck/nofree.c
+gcc -std=c11 -O1 -g -Wall -Wextra -Werror -o target/memcheck/freed_pointers tools/memcheck/freed_pointers.c -ldl
+guid=$(grep -o 'guid="[^"]*"' modelDescription/HydraulicServo.xml | head -n 1 | cut -d'"' -f2)
+if ! LD_PRELOAD="$root/target/memcheck/nofree.so" target/memcheck/freed_pointers "$lib" "$guid" \
+    >target/memcheck/freed-pointers.log 2>&1; then
+    cat target/memcheck/freed-pointers.log
+    echo "memcheck: freed pointers FAILED ($lib; log: target/memcheck/freed-pointers.log)"
+    exit 1
+fi
+tail -n 1 target/memcheck/freed-pointers.log
+[ "${MEMCHECK_VALGRIND:-1}" = 1 ] || exit 0
+
+# 2. valgrind memcheck
 if ! command -v valgrind >/dev/null; then
     echo "memcheck: valgrind not installed: skipped"
     exit 0
 fi
-[ -n "${MEMCHECK_LIB:-}" ] || cargo build --release --lib
-mkdir -p target/memcheck
 gcc -std=c11 -O1 -g -Wall -Wextra -Werror -o target/memcheck/harness tools/memcheck/harness.c -ldl -lm
 log=target/memcheck/valgrind.log
 set +e

@@ -767,7 +767,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     })
 }
 
-/// `fmi2SerializeFMUstate`: `size` must equal `fmi2SerializedFMUstateSize`.
+/// `fmi2SerializeFMUstate`: `size` must be at least `fmi2SerializedFMUstateSize` (that
+/// many bytes are written, the rest of the buffer is not touched).
 ///
 /// # Safety
 /// `c` is NULL or a live instance; `FMUstate` a live state of this FMU; `serializedState`

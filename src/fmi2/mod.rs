@@ -40,7 +40,9 @@
 //! Where the `unsafe` is: the exported functions ([`exports`]) and the argument checks
 //! ([`args`]);
 //! the call of the master's C-variadic logger and the `unsafe impl Send for Logger`
-//! ([`logger`]); one unit test of [`snapshot`] that reads the cookie of a dropped state; and
+//! ([`logger`]); the volatile cookie clears in the drops of the component and of
+//! [`snapshot::Snapshot`] (a plain store before the free is dead and optimised away), and
+//! one unit test of [`snapshot`] that reads the cookie of a dropped state; and
 //! the test support ([`test_support`], feature `test-support`, not in a shipped FMU).
 //! Every block has a `// SAFETY:` comment.
 //!
@@ -109,9 +111,10 @@
 //! - FMU states ([`snapshot`]): heap snapshots owned by the instance that created them
 //!   (freed by fmi2FreeFMUstate or at the latest by fmi2FreeInstance); other instances of
 //!   the same model may use them. A freed state (like a freed instance) has its cookie
-//!   cleared, so a stale pointer is refused while its memory is not reused; passing a freed
+//!   cleared (a volatile store, kept by the optimiser; checked on the release library by
+//!   scripts/memcheck.sh), so a stale pointer is refused while its memory is not reused; passing a freed
 //!   pointer at all stays undefined by contract. Serialized images: versioned header + GUID
-//!   + length + fnv1a128 checksum; `fmi2SerializeFMUstate` needs exactly the announced size.
+//!   + length + fnv1a128 checksum; `fmi2SerializeFMUstate` needs a buffer of at least the announced size.
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(clippy::undocumented_unsafe_blocks)]
 

@@ -967,7 +967,8 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     })
 }
 
-/// `fmi3SerializeFMUState`: exactly `size` bytes (the announced size).
+/// `fmi3SerializeFMUState`: into a buffer of at least the announced size (that many bytes
+/// are written, the rest is not touched; a smaller `size` is refused naming both).
 ///
 /// # Safety
 /// `instance` is NULL or a live instance; `FMUState` is NULL or a live state of this FMU;

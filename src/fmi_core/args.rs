@@ -262,3 +262,41 @@ pub(crate) fn check_out<T>(
 pub(crate) fn bad_pointer(inst: &Instance, f: Function, name: &str, why: &str) -> Failure {
     inst.error(f, format_args!("argument {name} is {why}"))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{out_ptr, Span};
+
+    #[test]
+    fn spans_overlap_when_they_share_a_byte() {
+        let buf = [0u64; 4];
+        let p = buf.as_ptr();
+        let words = |i: usize, n: usize| Span::of(p.wrapping_add(i), n);
+        assert!(words(0, 2).overlaps(words(1, 2)));
+        assert!(words(1, 2).overlaps(words(0, 2)));
+        assert!(words(0, 4).overlaps(words(2, 1)));
+        assert!(!words(0, 2).overlaps(words(2, 2)), "adjacent");
+        assert!(!words(0, 0).overlaps(words(0, 4)), "empty");
+        // 4-byte references inside an 8-byte value array
+        let vr = Span::of(p.cast::<u32>().wrapping_add(1), 1);
+        assert!(vr.overlaps(words(0, 1)));
+        assert!(!vr.overlaps(words(1, 1)));
+        // a count that would overflow the address space saturates
+        assert!(Span::of(p, usize::MAX).overlaps(words(3, 1)));
+    }
+
+    #[test]
+    fn out_pointers_to_one_variable_keep_the_last_write() {
+        let mut x = 0u8;
+        let p: *mut u8 = &mut x;
+        let (a, b) = (out_ptr(p).unwrap(), out_ptr(p).unwrap());
+        a.write(1);
+        b.write(2);
+        assert_eq!(a.read(), 2);
+        assert_eq!(x, 2);
+        assert!(out_ptr(std::ptr::null_mut::<u8>()).is_err());
+        let mut w = [0u64; 2];
+        let odd = (w.as_mut_ptr() as *mut u8).wrapping_add(1) as *mut u64;
+        assert_eq!(out_ptr(odd).err(), Some("misaligned"));
+    }
+}
