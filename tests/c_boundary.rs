@@ -165,7 +165,10 @@ fn fmi2_get_and_set_with_the_value_references_inside_the_value_buffer() {
         let ints = vrs(&d, VarType::Integer, Causality::Parameter);
         let bools = vrs(&d, VarType::Boolean, Causality::Parameter);
         for (list, get) in [
-            (&ints, fmi2GetInteger as unsafe extern "C" fn(_, _, _, _) -> _),
+            (
+                &ints,
+                fmi2GetInteger as unsafe extern "C" fn(_, _, _, _) -> _,
+            ),
             (&bools, fmi2GetBoolean),
         ] {
             if list.is_empty() {
@@ -236,7 +239,10 @@ fn fmi3_get_and_set_with_the_value_references_inside_the_value_buffer() {
         if !bools.is_empty() {
             let m = bools.len();
             let mut sep = vec![9u8; m];
-            assert_eq!(fmi3GetBoolean(c, bools.as_ptr(), m, sep.as_mut_ptr(), m), OK3);
+            assert_eq!(
+                fmi3GetBoolean(c, bools.as_ptr(), m, sep.as_mut_ptr(), m),
+                OK3
+            );
             let mut buf = vr_inside(&bools, m);
             let p = buf.as_mut_ptr();
             assert_eq!(fmi3GetBoolean(c, p as *const u32, m, p as *mut u8, m), OK3);
@@ -250,9 +256,15 @@ fn fmi3_get_and_set_with_the_value_references_inside_the_value_buffer() {
         let mut buf = vr_inside(&inputs[..k], k);
         let values: Vec<f64> = buf.iter().map(|&w| f64::from_bits(w)).collect();
         let p = buf.as_mut_ptr();
-        assert_eq!(fmi3SetFloat64(c, p as *const u32, k, p as *const f64, k), OK3);
+        assert_eq!(
+            fmi3SetFloat64(c, p as *const u32, k, p as *const f64, k),
+            OK3
+        );
         let mut back = vec![f64::NAN; k];
-        assert_eq!(fmi3GetFloat64(c, inputs.as_ptr(), k, back.as_mut_ptr(), k), OK3);
+        assert_eq!(
+            fmi3GetFloat64(c, inputs.as_ptr(), k, back.as_mut_ptr(), k),
+            OK3
+        );
         assert!(same_bits(&back, &values[..k]));
         fmi3FreeInstance(c);
     }
@@ -440,7 +452,10 @@ fn fmi3_flags_with_one_variable_for_all_of_them() {
         let mut f = [9u8; 5];
         let mut next = f64::NAN;
         let [f0, f1, f2, f3, f4] = &mut f;
-        assert_eq!(fmi3UpdateDiscreteStates(a, f0, f1, f2, f3, f4, &mut next), OK3);
+        assert_eq!(
+            fmi3UpdateDiscreteStates(a, f0, f1, f2, f3, f4, &mut next),
+            OK3
+        );
         let mut one = 9u8;
         let p: *mut u8 = &mut one;
         let mut next_b = f64::NAN;
@@ -451,7 +466,10 @@ fn fmi3_flags_with_one_variable_for_all_of_them() {
         let mut word = [u64::MAX; 1];
         let w = word.as_mut_ptr();
         let fb = w as *mut u8;
-        assert_eq!(fmi3UpdateDiscreteStates(b, fb, fb, fb, fb, fb, w as *mut f64), OK3);
+        assert_eq!(
+            fmi3UpdateDiscreteStates(b, fb, fb, fb, fb, fb, w as *mut f64),
+            OK3
+        );
         assert_eq!(word[0], next.to_bits());
         assert_eq!(fmi3EnterStepMode(a), OK3);
         assert_eq!(fmi3EnterStepMode(b), OK3);
@@ -510,7 +528,10 @@ fn serialize_fills_a_larger_buffer_up_to_the_state_and_refuses_a_smaller_one() {
         let st = fmi2SerializeFMUstate(c, s, big.as_mut_ptr() as *mut fmi2Byte, big.len());
         assert_eq!(st, OK2);
         assert_eq!(&big[..size], &exact[..]);
-        assert!(big[size..].iter().all(|&b| b == 0xa5), "nothing past the state");
+        assert!(
+            big[size..].iter().all(|&b| b == 0xa5),
+            "nothing past the state"
+        );
         // the image (its first `size` bytes) restores
         let mut s2: fmi2FMUstate = null_mut();
         let st = fmi2DeSerializeFMUstate(c, big.as_ptr() as *const fmi2Byte, size, &mut s2);
@@ -532,7 +553,10 @@ fn serialize_fills_a_larger_buffer_up_to_the_state_and_refuses_a_smaller_one() {
         let mut size = 0;
         assert_eq!(fmi3SerializedFMUStateSize(c, s, &mut size), OK3);
         let mut big = vec![0xa5u8; 2 * size];
-        assert_eq!(fmi3SerializeFMUState(c, s, big.as_mut_ptr(), big.len()), OK3);
+        assert_eq!(
+            fmi3SerializeFMUState(c, s, big.as_mut_ptr(), big.len()),
+            OK3
+        );
         assert!(big[size..].iter().all(|&b| b == 0xa5));
         let mut s2: fmi3FMUState = null_mut();
         assert_eq!(fmi3DeserializeFMUState(c, big.as_ptr(), size, &mut s2), OK3);
@@ -606,10 +630,13 @@ fn a_list_repeating_an_array_a_million_times_is_refused_without_expanding_it() {
             "{errs:?}"
         );
         // the message and its record, not the list: far below even one u32 per entry
-        assert!(grown < 64 * 1024, "{grown} bytes allocated for a list of {n}");
+        assert!(
+            grown < 64 * 1024,
+            "{grown} bytes allocated for a list of {n}"
+        );
         // the same through a derivative's lists
         let mut out = vec![0.0; n];
-        let seed = vec![0.0; 1];
+        let seed = [0.0; 1];
         let from = log.len();
         let before = bytes_allocated();
         let st = fmi3GetDirectionalDerivative(
