@@ -9,7 +9,7 @@
 //! Each aliased call is compared with the same call on separate buffers (bit for bit). The
 //! FMI 2.0 instances log nowhere (NULL callbacks) and the FMI 3.0 ones into a Rust logger, so
 //! that these tests also run under Miri (no C code): `cargo +nightly miri test --test
-//! c_boundary` (the 1e6 list is skipped there, see its test).
+//! c_boundary` (the 1e6 list is not run there, see its test).
 
 use servo_fmu::fmi2::types::*;
 use servo_fmu::fmi2::*;
@@ -585,11 +585,16 @@ fn serialize_fills_a_larger_buffer_up_to_the_state_and_refuses_a_smaller_one() {
 /// A list of 1e6 value references that all name one weight array of 256 elements (grid
 /// 16 x 16 x 1), with nValues = 1e6: refused naming both sizes, with an allocation that
 /// does not grow with the list (the error message; before, the rows were expanded first:
-/// 256e6 of them, 1 GB). Skipped under Miri (1e6 iterations of an interpreter take too
-/// long there; the bound itself is checked by the smaller list below, which Miri runs).
+/// 256e6 of them, 1 GB). Not run under Miri: its interpreter takes more than 15 minutes for
+/// a list of even 2 000 (the raw-pointer handling it would check is the Get path of
+/// the other tests, which Miri runs).
 #[test]
+#[cfg_attr(
+    miri,
+    ignore = "too slow under Miri; the same Get path runs in the other tests"
+)]
 fn a_list_repeating_an_array_a_million_times_is_refused_without_expanding_it() {
-    let n = if cfg!(miri) { 2_000 } else { 1_000_000 };
+    let n = 1_000_000;
     let e = entry("ServoLoop");
     let d = (e.describe)();
     let log = Log3::default();
