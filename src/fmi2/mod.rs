@@ -76,9 +76,11 @@
 //! - FMU states ([`crate::fmi_core::snapshot`]): heap snapshots owned by the instance that created them
 //!   (freed by fmi2FreeFMUstate or at the latest by fmi2FreeInstance); other instances of
 //!   the same model may use them. A freed state (like a freed instance) has its cookie
-//!   cleared, so a stale pointer is refused while its memory is not reused; passing a freed
-//!   pointer at all stays undefined by contract. Serialized images: versioned header + GUID
-//!   + length + fnv1a128 checksum; `fmi2SerializeFMUstate` needs exactly the announced size.
+//!   cleared (a volatile store the optimiser keeps; checked on the release library by
+//!   scripts/memcheck.sh), so a stale pointer is refused while its memory is not reused;
+//!   passing a freed pointer at all stays undefined by contract. Serialized images:
+//!   versioned header + GUID + length + fnv1a128 checksum; `fmi2SerializeFMUstate` needs a
+//!   buffer of at least the announced size.
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(clippy::undocumented_unsafe_blocks)]
 

@@ -74,7 +74,8 @@ impl Drop for Snapshot {
     /// contract: passing a freed state at all; once the allocator reuses the memory the
     /// check can see anything.)
     fn drop(&mut self) {
-        self.cookie = 0;
+        // volatile: a plain store right before the free is dead (see the helper)
+        super::args::clear_cookie(&mut self.cookie);
     }
 }
 
