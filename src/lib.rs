@@ -18,6 +18,8 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 #[allow(unsafe_code)]
+pub mod component;
+#[allow(unsafe_code)]
 pub mod fmi2;
 #[allow(unsafe_code)]
 pub mod fmi3;
