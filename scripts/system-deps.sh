@@ -21,7 +21,7 @@ ldconfig_p() {
         command -v "$l" >/dev/null && { "$l" -p; return; }
     done
 }
-have_libtbb12() { ldconfig_p 2>/dev/null | grep -q 'libtbb\.so\.12'; }
+have_libtbb12() { ldconfig_p 2>/dev/null | grep 'libtbb\.so\.12' >/dev/null; }  # no -q: an early exit of grep would make ldconfig's SIGPIPE fail the pipe (pipefail)
 have_valgrind() { command -v valgrind >/dev/null; }
 have_chromium() { command -v chromium >/dev/null || command -v chromium-browser >/dev/null; }
 declare -A why=(
