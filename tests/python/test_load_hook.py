@@ -85,6 +85,10 @@ def test_stiff_spring_saturates_the_valve_and_stops_with_the_fmus_reason(fmu_dir
     discards = [text for status, _, text in res.messages if status == 2]
     assert discards and res.reason == "\n".join(discards)
     assert "barrier crossed" in res.reason
+    # the FMU's own message names the cause first, not the step or the barrier
+    assert "the valve command has been saturated at u = -10 V" in res.reason, res.reason
+    assert "the actuator is at its capacity" in res.reason, res.reason
+    assert "smaller communication step" not in res.reason, res.reason
     # and the cause: the command sat at its limit while k x exceeded A (Ps - Pr)
     cap = cosim.capacity(fmu_dir)
     assert cap["force"] == pytest.approx(2e-4 * 7e6)
