@@ -109,6 +109,73 @@ unsafe fn derivative_arrays<'a>(
     Ok((inst, (u, k, s, out)))
 }
 
+/// Which product of the exact Jacobian J a call asks for.
+#[derive(Clone, Copy)]
+enum Product {
+    /// `sensitivity = J seed` (one seed per known, one sensitivity per unknown).
+    Directional,
+    /// `sensitivity = seed^T J` (one seed per unknown, one sensitivity per known).
+    Adjoint,
+}
+
+/// The body of both Jacobian calls: the arrays checked (and copied apart where they
+/// overlap), array value references expanded against their counts, then the core's
+/// product.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; each array holds its count of elements.
+#[allow(clippy::too_many_arguments)]
+unsafe fn jacobian(
+    instance: fmi3Instance,
+    product: Product,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const fmi3Float64,
+    nSeed: usize,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: usize,
+) -> fmi3Status {
+    let f = match product {
+        Product::Directional => Function::GetDirectionalDerivative,
+        Product::Adjoint => Function::GetAdjointDerivative,
+    };
+    guarded!(instance, f, |comp| {
+        // SAFETY: forwarded contract.
+        let (inst, (u, k, s, out)) = unsafe {
+            derivative_arrays(
+                comp,
+                f,
+                unknowns,
+                nUnknowns,
+                knowns,
+                nKnowns,
+                seed,
+                nSeed,
+                sensitivity,
+                nSensitivity,
+            )
+        }?;
+        let (seeds, sens) = ((s.len(), "nSeed"), (out.len(), "nSensitivity"));
+        let (per_unknown, per_known) = match product {
+            Product::Directional => (sens, seeds),
+            Product::Adjoint => (seeds, sens),
+        };
+        let (mut eu, mut ek) = (None, None);
+        let (u, k) = elements2(
+            inst,
+            f,
+            (u, per_unknown.0, per_unknown.1, &mut eu),
+            (k, per_known.0, per_known.1, &mut ek),
+        )?;
+        match product {
+            Product::Directional => inst.get_directional_derivative(u, k, s, out),
+            Product::Adjoint => inst.get_adjoint_derivative(u, k, s, out),
+        }
+    })
+}
+
 /// `fmi3GetDirectionalDerivative`: `sensitivity = J seed` (nSeed = nKnowns,
 /// nSensitivity = nUnknowns), the exact Jacobian of FMI 2.0's
 /// `fmi2GetDirectionalDerivative`.
@@ -127,32 +194,21 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     sensitivity: *mut fmi3Float64,
     nSensitivity: usize,
 ) -> fmi3Status {
-    let f = Function::GetDirectionalDerivative;
-    guarded!(instance, f, |comp| {
-        // SAFETY: forwarded contract.
-        let (inst, (u, k, s, out)) = unsafe {
-            derivative_arrays(
-                comp,
-                f,
-                unknowns,
-                nUnknowns,
-                knowns,
-                nKnowns,
-                seed,
-                nSeed,
-                sensitivity,
-                nSensitivity,
-            )
-        }?;
-        let (mut eu, mut ek) = (None, None);
-        let (u, k) = elements2(
-            inst,
-            f,
-            (u, out.len(), "nSensitivity", &mut eu),
-            (k, s.len(), "nSeed", &mut ek),
-        )?;
-        inst.get_directional_derivative(u, k, s, out)
-    })
+    // SAFETY: forwarded contract.
+    unsafe {
+        jacobian(
+            instance,
+            Product::Directional,
+            unknowns,
+            nUnknowns,
+            knowns,
+            nKnowns,
+            seed,
+            nSeed,
+            sensitivity,
+            nSensitivity,
+        )
+    }
 }
 
 /// `fmi3GetAdjointDerivative`: `sensitivity = seed^T J` (nSeed = nUnknowns,
@@ -172,32 +228,21 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     sensitivity: *mut fmi3Float64,
     nSensitivity: usize,
 ) -> fmi3Status {
-    let f = Function::GetAdjointDerivative;
-    guarded!(instance, f, |comp| {
-        // SAFETY: forwarded contract.
-        let (inst, (u, k, s, out)) = unsafe {
-            derivative_arrays(
-                comp,
-                f,
-                unknowns,
-                nUnknowns,
-                knowns,
-                nKnowns,
-                seed,
-                nSeed,
-                sensitivity,
-                nSensitivity,
-            )
-        }?;
-        let (mut eu, mut ek) = (None, None);
-        let (u, k) = elements2(
-            inst,
-            f,
-            (u, s.len(), "nSeed", &mut eu),
-            (k, out.len(), "nSensitivity", &mut ek),
-        )?;
-        inst.get_adjoint_derivative(u, k, s, out)
-    })
+    // SAFETY: forwarded contract.
+    unsafe {
+        jacobian(
+            instance,
+            Product::Adjoint,
+            unknowns,
+            nUnknowns,
+            knowns,
+            nKnowns,
+            seed,
+            nSeed,
+            sensitivity,
+            nSensitivity,
+        )
+    }
 }
 
 /// `fmi3GetOutputDerivatives` (Co-Simulation): the exact output derivatives of FMI 2.0's
