@@ -15,6 +15,7 @@
 // model.md equation numbers such as [M7] are citations, not links
 #![allow(rustdoc::broken_intra_doc_links)]
 
+pub mod array_rows;
 pub mod arrays;
 pub mod closed_loop;
 pub mod controller;

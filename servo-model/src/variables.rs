@@ -5,7 +5,7 @@
 //! [`Access`] (plain `fn` pointers into the model struct). Start values are not written
 //! here: they are read from `M::default()` through the getters, so each literal exists once.
 
-use crate::model::ModelError;
+use crate::model::error::ModelError;
 use std::fmt;
 
 /// FMI 2.0 causality.

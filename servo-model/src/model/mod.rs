@@ -9,7 +9,7 @@ use crate::variables::Variable;
 use serde::{de::DeserializeOwned, Serialize};
 use std::fmt;
 
-mod error;
+pub mod error;
 pub use error::*;
 
 /// The log categories of every FMU of this library (name, description): the exporter
