@@ -148,8 +148,9 @@ def test_press_contact_beyond_the_barrier_budget_stops_cleanly(system, capfd):
     follow inside its barriers (the physical preset's k_a3 ~ 0.2 m/s^2 is crossed first; with
     the split pair's defaults, docs/model.md 4.3, k_a3 ~ 2.9 m/s^2 holds a little longer and
     the velocity error z2 crosses k_a2 ~ 0.035 m/s as the contact stops the rod). The
-    controller FMU must stop the step with fmi2Discard and name the barrier; the master stops
-    there, not later, and never with non-finite values."""
+    controller FMU must stop the step with fmi2Discard and name the barrier and its cause (the
+    valve pushed to its limit against the contact, the load pressure at the supply
+    pressure); the master stops there, not later, and never with non-finite values."""
     press = {"load": {"k": 0.0, "c": 0.0, "x_c": 0.01, "k_c": 1.0e6, "c_c": 2.0e3}}
     with pytest.raises(FMICallException) as exc:
         cosim.run_python(*system, H, N, [X], start_values=press)
@@ -158,7 +159,11 @@ def test_press_contact_beyond_the_barrier_budget_stops_cleanly(system, capfd):
     log = text.out + text.err
     assert "barrier crossed" in log and ("|z2| >= k_a2" in log or "|z3| >= k_a3" in log), \
         log[-2000:]
-    assert "plant was driven faster than the barrier" in log, log[-2000:]
+    # the contact stops the rod and the controller pushes the valve to its limit: the
+    # message names that first (since when, the load pressure against the supply)
+    assert "the valve command has been saturated at u = 10 V" in log, log[-2000:]
+    assert "the actuator is at its capacity" in log, log[-2000:]
+    assert "smaller communication step" not in log, log[-2000:]
     # where: just after the rod first reaches the contact position
     fmus, conns = system
     free = cosim.run_python(fmus, conns, H, N, [X], start_values={"load": {"k": 0.0, "c": 0.0}})
