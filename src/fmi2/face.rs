@@ -7,7 +7,7 @@ use super::state::{cs_phase, me_phase, CS_STATES, ME_STATES};
 use crate::fmi_core::face::{Face, StopReport};
 use crate::fmi_core::layer::Interface;
 use crate::fmi_core::state::{MachineState, Phase};
-use crate::operations::Function;
+use crate::operations::{Function, Row};
 use servo_model::variables::VarType;
 
 /// The FMI 2.0 face (Co-Simulation and Model Exchange).
@@ -20,20 +20,8 @@ impl Face for Fmi2Face {
     fn version(&self) -> &'static str {
         "2.0"
     }
-    fn name(&self, f: Function) -> &'static str {
-        f.fmi2().name
-    }
-    fn allowed(&self, i: Interface, f: Function, s: MachineState) -> bool {
-        match i {
-            Interface::CoSimulation => f.fmi2().cs.contains(s),
-            Interface::ModelExchange => f.fmi2().me.contains(s),
-        }
-    }
-    fn of_interface(&self, i: Interface, f: Function) -> bool {
-        match i {
-            Interface::CoSimulation => !f.fmi2().cs.is_empty(),
-            Interface::ModelExchange => !f.fmi2().me.is_empty(),
-        }
+    fn row(&self, f: Function) -> Row {
+        f.fmi2()
     }
     fn phase(&self, i: Interface, s: MachineState) -> Option<Phase> {
         match i {

@@ -8,7 +8,7 @@ use super::state::{phase, state_name, CS_STATES, ME_STATES};
 use crate::fmi_core::face::{Face, StopReport};
 use crate::fmi_core::layer::Interface;
 use crate::fmi_core::state::{MachineState, Phase};
-use crate::operations::Function;
+use crate::operations::{Function, Row};
 use servo_model::variables::VarType;
 
 /// The FMI 3.0 face (Co-Simulation and Model Exchange).
@@ -21,20 +21,8 @@ impl Face for Fmi3Face {
     fn version(&self) -> &'static str {
         "3.0"
     }
-    fn name(&self, f: Function) -> &'static str {
-        f.fmi3().name
-    }
-    fn allowed(&self, i: Interface, f: Function, s: MachineState) -> bool {
-        match i {
-            Interface::CoSimulation => f.fmi3().cs.contains(s),
-            Interface::ModelExchange => f.fmi3().me.contains(s),
-        }
-    }
-    fn of_interface(&self, i: Interface, f: Function) -> bool {
-        match i {
-            Interface::CoSimulation => !f.fmi3().cs.is_empty(),
-            Interface::ModelExchange => !f.fmi3().me.is_empty(),
-        }
+    fn row(&self, f: Function) -> Row {
+        f.fmi3()
     }
     fn phase(&self, i: Interface, s: MachineState) -> Option<Phase> {
         phase(i, s)

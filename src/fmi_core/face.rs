@@ -14,7 +14,7 @@
 
 use super::layer::Interface;
 use super::state::{MachineState, Phase};
-use crate::operations::Function;
+use crate::operations::{Function, Row};
 use servo_model::variables::VarType;
 
 /// How a face reports a model stop inside a step (a barrier crossing, a stroke end, a
@@ -34,12 +34,29 @@ pub trait Face: Sync + 'static {
     /// The FMI version, e.g. `"2.0"`: an instance of one face is refused by the functions
     /// of the other.
     fn version(&self) -> &'static str;
+    /// This version's row of the operation table for `f` (its C name, the states where it
+    /// is legal per interface).
+    fn row(&self, f: Function) -> Row;
     /// The exported C name of an operation, e.g. `fmi2GetReal` / `fmi3GetFloat64`.
-    fn name(&self, f: Function) -> &'static str;
+    fn name(&self, f: Function) -> &'static str {
+        self.row(f).name
+    }
     /// Whether `f` may be called in state `s` of interface `i`.
-    fn allowed(&self, i: Interface, f: Function, s: MachineState) -> bool;
+    fn allowed(&self, i: Interface, f: Function, s: MachineState) -> bool {
+        let r = self.row(f);
+        match i {
+            Interface::CoSimulation => r.cs.contains(s),
+            Interface::ModelExchange => r.me.contains(s),
+        }
+    }
     /// Whether `f` belongs to interface `i` at all (else the message says so).
-    fn of_interface(&self, i: Interface, f: Function) -> bool;
+    fn of_interface(&self, i: Interface, f: Function) -> bool {
+        let r = self.row(f);
+        match i {
+            Interface::CoSimulation => !r.cs.is_empty(),
+            Interface::ModelExchange => !r.me.is_empty(),
+        }
+    }
     /// The settability phase of state `s`, where Set calls are legal.
     fn phase(&self, i: Interface, s: MachineState) -> Option<Phase>;
     /// The standard's name of a state in messages.
