@@ -9,7 +9,7 @@
 #   bash scripts/callgrind-step.sh fmu        # only fmi2DoStep of ServoLoop / PaperExample
 #
 # Rows:
-# - `cargo bench --bench closed_loop` configurations (paper, physical, physical with
+# - `cargo bench -p servo-model --bench closed_loop` configurations (paper, physical, physical with
 #   Gaussian networks of 1, 16, 64, 256 nodes): instructions per ClosedLoop::step_to;
 # - servo-sim end to end (the summary sampled at every step; without --out, and with the CSV
 #   every 0.01 s written to /dev/null) for paper and physical: instructions per solver step
@@ -37,14 +37,14 @@ total() {
 per() { python3 -c "import sys; a,b,n1,n2=map(float,sys.argv[1:]); print('%.0f' % ((b-a)/(n2-n1)))" "$@"; }
 
 if [[ $what == all || $what == bench ]]; then
-  cargo bench --bench closed_loop --no-run -q 2>/dev/null
-  bench=$(cargo bench --bench closed_loop --no-run --message-format=json 2>/dev/null |
+  cargo bench -p servo-model --bench closed_loop --no-run -q 2>/dev/null
+  bench=$(cargo bench -p servo-model --bench closed_loop --no-run --message-format=json 2>/dev/null |
     python3 -c 'import json,sys
 for l in sys.stdin:
     m = json.loads(l)
     if m.get("reason") == "compiler-artifact" and m.get("executable") and m["target"]["name"] == "closed_loop":
         print(m["executable"])')
-  echo "instructions per RK4 step, cargo bench --bench closed_loop configurations (callgrind):"
+  echo "instructions per RK4 step, cargo bench -p servo-model --bench closed_loop configurations (callgrind):"
   printf '%-32s %14s\n' configuration "instr/step"
   for cfg in "paper (1e-3 s)|paper (|2000|6000" "physical (1e-4 s)|physical (|2000|6000" \
     "physical, Gaussian n = 1|n = 1\$|2000|6000" "physical, Gaussian n = 16|n = 16\$|1000|3000" \
