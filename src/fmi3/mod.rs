@@ -7,11 +7,11 @@
 //!
 //! Call chain of `fmi3GetFloat64`:
 //! ```text
-//! fmi3GetFloat64(instance, vrs, nvr, values, nValues)      fmi3/exports.rs
+//! fmi3GetFloat64(instance, vrs, nvr, values, nValues)      fmi3/exports/values.rs
 //!   guarded!/guard_version(c, f, &FMI3, body)  cookie, catch_unwind, instance of FMI 3.0
 //!     array_in(vrs, nvr)?, array_out(values, nValues)?     fmi_core/args.rs
 //!     Instance::needs_expansion / expand (arrays)          fmi_core/array_view.rs
-//!     Instance::get_real(vr, out)                          fmi_core/instance.rs
+//!     Instance::get_real(vr, out)                          fmi_core/values.rs
 //!       Instance::call(f, ..): face.allowed                operations.rs fmi3 column
 //!                              (Instantiated: start values, 3.0.2 section 2.3.2)
 //!         refresh (lazy feedthrough), DynModel::get_reals, trailing time/indicators
@@ -32,8 +32,9 @@
 //! - `fmi3GetAdjointDerivative` from the same exact Jacobian columns as the directional
 //!   derivative.
 //!
-//! Not yet (issue 13): arrays and a structural parameter for the node count (so no
-//! Configuration Mode), Float64 arrays for the weights.
+//! - Arrays where 2.0 has numbered scalars (the gains, the weights `weights.W1..3` shaped
+//!   by the grid) and the grid `net.grid1..3` as structural parameters, set in
+//!   Configuration Mode ([`crate::fmi_core::array_view`]; docs/fmi3.md).
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(clippy::undocumented_unsafe_blocks)]
 

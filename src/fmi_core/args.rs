@@ -275,6 +275,34 @@ pub(crate) fn bad_pointer(inst: &Instance, f: Function, name: &str, why: &str) -
 #[cfg(test)]
 mod tests {
     use super::{out_ptr, Span};
+    use crate::fmi_core::layer::LayerState;
+    use crate::fmi_core::snapshot::Snapshot;
+    use servo_model::dyn_model::DynModel;
+    use std::mem::ManuallyDrop;
+
+    #[test]
+    fn a_dropped_snapshot_fails_the_cookie_check() {
+        // the cookie must not survive the drop (`clear_cookie`, a volatile store)
+        let model: Box<dyn DynModel> = Box::new(crate::test_support::toy::Lag::default());
+        let guid = "{01234567-89ab-cdef-0123-456789abcdef}";
+        let mut s = ManuallyDrop::new(Snapshot::new(guid.into(), LayerState::default(), model));
+        assert!(s.cookie_ok());
+        // (`ManuallyDrop` is transparent; `Snapshot` is `#[repr(C)]` with the u64 cookie as
+        // its first field; the pointer is taken afresh after the drop's `&mut`)
+        macro_rules! first_word {
+            () => {
+                std::ptr::addr_of!(s).cast::<u64>()
+            };
+        }
+        // SAFETY: the value is live on the stack; its first word is the cookie.
+        assert_ne!(unsafe { first_word!().read() }, 0);
+        // SAFETY: dropped exactly once; afterwards only the plain u64 cookie of the still
+        // allocated (stack) memory is read, as the export layer's check would.
+        unsafe { ManuallyDrop::drop(&mut s) };
+        // SAFETY: the memory is live (ManuallyDrop on the stack); the cookie is the u64 that
+        // `drop` wrote last.
+        assert_eq!(unsafe { first_word!().read() }, 0);
+    }
 
     #[test]
     fn spans_overlap_when_they_share_a_byte() {

@@ -18,7 +18,7 @@
 //! - [`args`]: the argument checks at the C boundary (raw pointers to slices).
 //!
 //! `unsafe` is forbidden in every module but [`args`], the raw-pointer helpers of the C
-//! boundary (and one unit test of [`snapshot`] that reads the cookie of a dropped state).
+//! boundary.
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(clippy::undocumented_unsafe_blocks)]
 
