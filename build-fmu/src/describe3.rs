@@ -185,9 +185,26 @@ fn dimensions(a: &ArrayVar) -> Vec<Dimension> {
 /// The FMI 3.0 rules for arrays and structural parameters (the model layer's unit test
 /// checks the layout too; this catches a descriptor the writer cannot express).
 fn validate_arrays(desc: &FmuDescriptor, p: &mut Vec<String>) {
-    let layout = &desc.arrays;
     let pos = positions(desc);
-    // structural parameters: Integer parameters, start >= 1, UInt64-representable bounds
+    validate_structural_parameters(desc, &pos, p);
+    validate_array_overlaps(&desc.arrays, p);
+    let mut names = fmi3_scalar_names(desc);
+    for a in &desc.arrays.arrays {
+        let who = format!("array {:?}", a.name);
+        validate_array_header(desc, a, &who, &mut names, p);
+        validate_array_elements(desc, &pos, a, &who, p);
+    }
+    validate_array_states(desc, p);
+}
+
+/// Structural parameters: Integer parameters, start >= 1, UInt64-representable bounds,
+/// not array elements themselves.
+fn validate_structural_parameters(
+    desc: &FmuDescriptor,
+    pos: &HashMap<u32, usize>,
+    p: &mut Vec<String>,
+) {
+    let layout = &desc.arrays;
     for &s in &layout.structural {
         let who = format!("structural parameter at valueReference {s}");
         let Some(&i) = pos.get(&s) else {
@@ -219,7 +236,13 @@ fn validate_arrays(desc: &FmuDescriptor, p: &mut Vec<String>) {
             p.push(format!("{who}: it is an array element"));
         }
     }
-    // names: structured, unique among the 3.0 variables
+}
+
+/// The names of the FMI 3.0 variables that are not arrays: the scalar rows, the
+/// structural parameters, `time` and the event indicators (an array name must be none of
+/// them).
+fn fmi3_scalar_names(desc: &FmuDescriptor) -> HashSet<String> {
+    let layout = &desc.arrays;
     let mut names: HashSet<String> = desc
         .variables
         .iter()
@@ -228,6 +251,11 @@ fn validate_arrays(desc: &FmuDescriptor, p: &mut Vec<String>) {
         .collect();
     names.insert(TrailingVrs::TIME_NAME.into());
     names.extend((0..desc.me.event_indicators.len()).map(event_indicator_name));
+    names
+}
+
+/// The value references of two neighbouring arrays (the layout is sorted) do not overlap.
+fn validate_array_overlaps(layout: &ArrayLayout, p: &mut Vec<String>) {
     for w in layout.arrays.windows(2) {
         if w[0].vr.saturating_add(w[0].capacity) > w[1].vr {
             p.push(format!(
@@ -236,90 +264,128 @@ fn validate_arrays(desc: &FmuDescriptor, p: &mut Vec<String>) {
             ));
         }
     }
-    for a in &layout.arrays {
-        let who = format!("array {:?}", a.name);
-        if !is_structured_name(a.name) {
-            p.push(format!("{who}: not a structured name"));
-        }
-        if !names.insert(a.name.to_string()) {
-            p.push(format!("{who}: the name is another FMI 3.0 variable's"));
-        }
-        if a.description.trim().is_empty() || a.description.chars().any(|c| c.is_control()) {
+}
+
+/// The array variable itself: a structured name unique among the 3.0 variables (added to
+/// `names`), a description, a fixed size or structural dimensions, and a default size
+/// within its capacity.
+fn validate_array_header(
+    desc: &FmuDescriptor,
+    a: &ArrayVar,
+    who: &str,
+    names: &mut HashSet<String>,
+    p: &mut Vec<String>,
+) {
+    let layout = &desc.arrays;
+    if !is_structured_name(a.name) {
+        p.push(format!("{who}: not a structured name"));
+    }
+    if !names.insert(a.name.to_string()) {
+        p.push(format!("{who}: the name is another FMI 3.0 variable's"));
+    }
+    if a.description.trim().is_empty() || a.description.chars().any(|c| c.is_control()) {
+        p.push(format!(
+            "{who}: its description is empty or has a control character"
+        ));
+    }
+    match a.extent {
+        Extent::Fixed(n) if n == 0 || n > a.capacity => {
             p.push(format!(
-                "{who}: its description is empty or has a control character"
+                "{who}: fixed size {n} is not in 1..={}",
+                a.capacity
             ));
         }
-        match a.extent {
-            Extent::Fixed(n) if n == 0 || n > a.capacity => {
-                p.push(format!(
-                    "{who}: fixed size {n} is not in 1..={}",
-                    a.capacity
-                ));
-            }
-            Extent::Fixed(_) => {}
-            Extent::Structural(dims) => {
-                for d in dims {
-                    if !layout.is_structural(d) {
-                        p.push(format!(
-                            "{who}: Dimension valueReference {d} is not a structural parameter                              (FMI 3.0: a UInt64 constant or structural parameter)"
-                        ));
-                    }
+        Extent::Fixed(_) => {}
+        Extent::Structural(dims) => {
+            for d in dims {
+                if !layout.is_structural(d) {
+                    p.push(format!(
+                        "{who}: Dimension valueReference {d} is not a structural parameter                              (FMI 3.0: a UInt64 constant or structural parameter)"
+                    ));
                 }
             }
         }
-        match default_len(desc, a) {
-            Some(n) if (1..=u64::from(a.capacity)).contains(&n) => {}
-            n => p.push(format!(
-                "{who}: default size {n:?} is not in 1..={}",
-                a.capacity
+    }
+    match default_len(desc, a) {
+        Some(n) if (1..=u64::from(a.capacity)).contains(&n) => {}
+        n => p.push(format!(
+            "{who}: default size {n:?} is not in 1..={}",
+            a.capacity
+        )),
+    }
+}
+
+/// The elements of array `a`: Float64 rows, one per element up to its capacity, all of
+/// one type, unit, causality, variability, initial and range.
+fn validate_array_elements(
+    desc: &FmuDescriptor,
+    pos: &HashMap<u32, usize>,
+    a: &ArrayVar,
+    who: &str,
+    p: &mut Vec<String>,
+) {
+    let Some(&i0) = pos.get(&a.vr) else {
+        p.push(format!("{who}: no row at its valueReference {}", a.vr));
+        return;
+    };
+    let v0 = &desc.variables[i0];
+    if v0.var_type != VarType::Real {
+        p.push(format!(
+            "{who}: elements of type {:?} (the writer writes Float64 arrays only)",
+            v0.var_type
+        ));
+    }
+    for k in 1..a.capacity {
+        match pos.get(&(a.vr + k)) {
+            None => p.push(format!("{who}: no row for element {k}")),
+            Some(&i) if element_key(&desc.variables[i]) != element_key(v0) => p.push(format!(
+                "{who}: element {k} ({:?}) differs from element 0 ({:?}) in type, unit,                      causality, variability, initial, range or having a start",
+                desc.variables[i].meta.name, v0.meta.name
             )),
-        }
-        // the elements: rows of one type, unit, causality, variability, initial and range
-        let Some(&i0) = pos.get(&a.vr) else {
-            p.push(format!("{who}: no row at its valueReference {}", a.vr));
-            continue;
-        };
-        let v0 = &desc.variables[i0];
-        if v0.var_type != VarType::Real {
-            p.push(format!(
-                "{who}: elements of type {:?} (the writer writes Float64 arrays only)",
-                v0.var_type
-            ));
-        }
-        let key = |v: &servo_model::fmus::VarDescription| {
-            let m = &v.meta;
-            (
-                v.var_type,
-                m.unit,
-                m.display_unit,
-                m.causality,
-                m.variability,
-                effective_initial(m),
-                m.min.map(f64::to_bits),
-                m.max.map(f64::to_bits),
-                v.start.is_some(),
-            )
-        };
-        for k in 1..a.capacity {
-            match pos.get(&(a.vr + k)) {
-                None => p.push(format!("{who}: no row for element {k}")),
-                Some(&i) if key(&desc.variables[i]) != key(v0) => p.push(format!(
-                    "{who}: element {k} ({:?}) differs from element 0 ({:?}) in type, unit,                      causality, variability, initial, range or having a start",
-                    desc.variables[i].meta.name, v0.meta.name
-                )),
-                Some(_) => {}
-            }
+            Some(_) => {}
         }
     }
-    // states and derivatives: both scalars, or the same element of arrays of one extent
+}
+
+/// What the elements of one array must share.
+type ElementKey = (
+    VarType,
+    Option<&'static str>,
+    Option<&'static str>,
+    Causality,
+    Variability,
+    Option<Initial>,
+    Option<u64>,
+    Option<u64>,
+    bool,
+);
+
+fn element_key(v: &servo_model::fmus::VarDescription) -> ElementKey {
+    let m = &v.meta;
+    (
+        v.var_type,
+        m.unit,
+        m.display_unit,
+        m.causality,
+        m.variability,
+        effective_initial(m),
+        m.min.map(f64::to_bits),
+        m.max.map(f64::to_bits),
+        v.start.is_some(),
+    )
+}
+
+/// States and derivatives: both scalars, or the same element of arrays of one extent.
+fn validate_array_states(desc: &FmuDescriptor, p: &mut Vec<String>) {
+    let layout = &desc.arrays;
+    let element = |r: Row<'_>| match r {
+        Row::Array(a) => Some((a.extent, a.capacity, 0)),
+        Row::Inner(a, i) => Some((a.extent, a.capacity, i)),
+        _ => None,
+    };
     for (k, s) in desc.me.states.iter().enumerate() {
         let sk = row_kind(layout, s.state_vr);
         let dk = row_kind(layout, s.derivative_vr);
-        let element = |r: Row<'_>| match r {
-            Row::Array(a) => Some((a.extent, a.capacity, 0)),
-            Row::Inner(a, i) => Some((a.extent, a.capacity, i)),
-            _ => None,
-        };
         if element(sk) != element(dk) {
             p.push(format!(
                 "state {k} (valueReference {}) and its derivative ({}) are not the same element                  of arrays of one size",
