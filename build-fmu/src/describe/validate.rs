@@ -229,9 +229,19 @@ struct Seen<'a> {
 /// One variable's rules (name, value reference, type, causality and variability, start,
 /// range, unit, dependencies).
 fn check_variable<'a>(v: &'a VarDescription, seen: &mut Seen<'a>, p: &mut Vec<String>) {
+    let who = format!("variable {:?}", v.meta.name);
+    check_identity(v, &who, seen, p);
+    let start_f64 = check_start(v, &who, p);
+    check_range(v, &who, start_f64, p);
+    check_unit(v, &who, p);
+    check_dependencies(v, &who, p);
+}
+
+/// Name, value reference, description, causality/variability/initial combination, and
+/// the type of the independent variable.
+fn check_identity<'a>(v: &'a VarDescription, who: &str, seen: &mut Seen<'a>, p: &mut Vec<String>) {
     let (names, vrs, independents) = (&mut seen.names, &mut seen.vrs, &mut seen.independents);
     let m = &v.meta;
-    let who = format!("variable {:?}", m.name);
     if let Some(first) = names.insert(m.name, v.vr as usize) {
         p.push(format!(
             "{who}: duplicate name (also valueReference {first})"
@@ -267,8 +277,11 @@ fn check_variable<'a>(v: &'a VarDescription, seen: &mut Seen<'a>, p: &mut Vec<St
             p.push(format!("{who}: the independent variable must be Real"));
         }
     }
+}
 
-    // start
+/// The start value: present exactly when required, finite, of the variable's type.
+/// Returns it as a number (Real or Integer) for the range check.
+fn check_start(v: &VarDescription, who: &str, p: &mut Vec<String>) -> Option<f64> {
     match (start_required(v), v.start) {
         (true, None) => p.push(format!("{who}: a start value is required but missing")),
         (false, Some(_)) => p.push(format!(
@@ -297,8 +310,12 @@ fn check_variable<'a>(v: &'a VarDescription, seen: &mut Seen<'a>, p: &mut Vec<St
             p.push(format!("{who}: start value {start:?} has the wrong type"));
         }
     }
+    start_f64
+}
 
-    // min / max
+/// min and max: allowed for the type, finite, ordered, and around the start value.
+fn check_range(v: &VarDescription, who: &str, start_f64: Option<f64>, p: &mut Vec<String>) {
+    let m = &v.meta;
     for (what, bound) in [("min", m.min), ("max", m.max)] {
         let Some(b) = bound else { continue };
         match v.var_type {
@@ -326,8 +343,11 @@ fn check_variable<'a>(v: &'a VarDescription, seen: &mut Seen<'a>, p: &mut Vec<St
             ));
         }
     }
+}
 
-    // unit / displayUnit
+/// unit and displayUnit: on Reals only, known to the unit table, a display unit of the unit.
+fn check_unit(v: &VarDescription, who: &str, p: &mut Vec<String>) {
+    let m = &v.meta;
     match (m.unit, m.display_unit) {
         (Some(u), _) if v.var_type != VarType::Real => p.push(format!(
             "{who}: unit {u:?} on a {} variable (FMI 2.0 has units on Reals only)",
@@ -352,8 +372,11 @@ fn check_variable<'a>(v: &'a VarDescription, seen: &mut Seen<'a>, p: &mut Vec<St
         },
         (None, None) => {}
     }
+}
 
-    // dependencies
+/// Dependencies: stated by every output, and by outputs only.
+fn check_dependencies(v: &VarDescription, who: &str, p: &mut Vec<String>) {
+    let m = &v.meta;
     match (m.causality, m.dependencies) {
         (Causality::Output, Dependencies::NotApplicable) => p.push(format!(
             "{who}: an output must state its direct dependencies \
