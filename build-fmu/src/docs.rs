@@ -479,18 +479,24 @@ fn model_exchange_section(
     h: &mut String,
 ) {
     let api = Api::of(fmi);
-    let me = &desc.me;
-    if me.states.is_empty() {
+    if desc.me.states.is_empty() {
         return;
     }
-    let e = escape_html;
-    // by value reference (a sized FMI 2.0 archive lists only some of the ME rows)
-    let var = |vr: u32| {
-        desc.variables
-            .iter()
-            .find(|v| v.vr == vr)
-            .expect("a state's variable is described")
-    };
+    model_exchange_intro(desc, api, h);
+    states_table(desc, h);
+    event_indicators_table(desc, h);
+    if fmi == FmiVersion::V3 {
+        fmi3_time_and_indicator_variables(desc, api, h);
+        h.push_str(&arrays_html(desc));
+    }
+    event_rules(api, events, h);
+}
+
+/// The opening paragraph of the Model Exchange section: how many states and event
+/// indicators, how the derivatives and the Jacobian are computed and which functions read
+/// and set them.
+fn model_exchange_intro(desc: &FmuDescriptor, api: &Api, h: &mut String) {
+    let me = &desc.me;
     let _ = write!(
         h,
         "<h2 id=\"model-exchange\">Model Exchange</h2>\n<p>{n} continuous states (those this \
@@ -508,9 +514,7 @@ fn model_exchange_section(
          Exchange) and of the outputs with respect to the inputs (Co-Simulation, 0 where an output \
          has no direct feedthrough), from the same equations by forward-mode dual numbers \
          (no finite differences); in Initialization Mode it gives the Jacobian of the initial \
-         unknowns with respect to the Real inputs.</p>\n\
-         <h3>States</h3>\n<table>\n<thead><tr><th>Index</th><th>State</th><th>Value references \
-         (state, derivative)</th><th>Unit</th><th>Nominal</th><th>Description</th></tr></thead>\n<tbody>\n",
+         unknowns with respect to the Real inputs.</p>\n",
         n = me.states.len(),
         m = me.event_indicators.len(),
         get_real = api.get_real,
@@ -518,6 +522,27 @@ fn model_exchange_section(
         set_real = api.set_real,
         directional = api.directional,
         exit_init = api.exit_init,
+    );
+}
+
+/// The variable of a state or derivative, by value reference (a sized FMI 2.0 archive lists
+/// only some of the ME rows).
+fn state_variable(desc: &FmuDescriptor, vr: u32) -> &VarDescription {
+    desc.variables
+        .iter()
+        .find(|v| v.vr == vr)
+        .expect("a state's variable is described")
+}
+
+/// The states table: one row per scalar state, one per array of weights (consecutive
+/// states `g[1]`, `g[2]`, ... as `g[1..n]`).
+fn states_table(desc: &FmuDescriptor, h: &mut String) {
+    let me = &desc.me;
+    let e = escape_html;
+    let var = |vr: u32| state_variable(desc, vr);
+    h.push_str(
+        "<h3>States</h3>\n<table>\n<thead><tr><th>Index</th><th>State</th><th>Value references \
+         (state, derivative)</th><th>Unit</th><th>Nominal</th><th>Description</th></tr></thead>\n<tbody>\n",
     );
     let mut k = 0;
     while k < me.states.len() {
@@ -558,8 +583,15 @@ fn model_exchange_section(
         );
         k = end;
     }
+    h.push_str("</tbody>\n</table>\n");
+}
+
+/// The table of the event indicators, 1-based as in the standard's vector.
+fn event_indicators_table(desc: &FmuDescriptor, h: &mut String) {
+    let me = &desc.me;
+    let e = escape_html;
     h.push_str(
-        "</tbody>\n</table>\n<h3>Event indicators</h3>\n<table>\n<thead><tr><th>Index</th>\
+        "<h3>Event indicators</h3>\n<table>\n<thead><tr><th>Index</th>\
                 <th>Indicator (a zero crossing is an event)</th></tr></thead>\n<tbody>\n",
     );
     for (i, d) in me.event_indicators.iter().enumerate() {
@@ -571,25 +603,34 @@ fn model_exchange_section(
         );
     }
     h.push_str("</tbody>\n</table>\n");
-    if fmi == FmiVersion::V3 {
-        let tv = desc.trailing_vrs();
-        let _ = writeln!(
-            h,
-            "<p>FMI 3.0 lists the time and the event indicators as variables too: \
-             <code>{}</code> at value reference {}, indicator i as <code>{}</code> .. \
-             <code>{}</code> at value references {} .. {} (read with <code>{}</code>).</p>",
-            TrailingVrs::TIME_NAME,
-            tv.time,
-            e(&event_indicator_name(0)),
-            e(&event_indicator_name(
-                me.event_indicators.len().saturating_sub(1)
-            )),
-            tv.first_event_indicator,
-            tv.first_event_indicator + tv.event_indicators.saturating_sub(1),
-            api.get_real,
-        );
-        h.push_str(&arrays_html(desc));
-    }
+}
+
+/// FMI 3.0: the time and the event indicators are variables too (at the trailing value
+/// references after the table's rows).
+fn fmi3_time_and_indicator_variables(desc: &FmuDescriptor, api: &Api, h: &mut String) {
+    let me = &desc.me;
+    let e = escape_html;
+    let tv = desc.trailing_vrs();
+    let _ = writeln!(
+        h,
+        "<p>FMI 3.0 lists the time and the event indicators as variables too: \
+         <code>{}</code> at value reference {}, indicator i as <code>{}</code> .. \
+         <code>{}</code> at value references {} .. {} (read with <code>{}</code>).</p>",
+        TrailingVrs::TIME_NAME,
+        tv.time,
+        e(&event_indicator_name(0)),
+        e(&event_indicator_name(
+            me.event_indicators.len().saturating_sub(1)
+        )),
+        tv.first_event_indicator,
+        tv.first_event_indicator + tv.event_indicators.saturating_sub(1),
+        api.get_real,
+    );
+}
+
+/// The Events subsection: the model's event rules (its documentation fragment's events
+/// part), or a sentence that it has none.
+fn event_rules(api: &Api, events: Option<&str>, h: &mut String) {
     let _ = writeln!(
         h,
         "<h3 id=\"events\">Events</h3>\n<p>At an event (<code>{}</code>) the model applies \
