@@ -317,9 +317,16 @@ fn physical_setup() -> Setup {
     }
 }
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let mode = args.first().map(String::as_str).unwrap_or("sweep");
+/// The sweep's options: `--stop`, `--scheme`, `--steps`, `--preset`, `--ctrl`, `--plant`.
+struct SweepArgs {
+    setup: Setup,
+    stop: f64,
+    schemes: Vec<Scheme>,
+    steps: Vec<f64>,
+}
+
+/// The options after the mode (`args[0]`).
+fn parse_sweep_args(args: &[String]) -> SweepArgs {
     let mut setup = Setup::default();
     let mut stop = 50.0;
     let mut schemes = vec![Scheme::Jacobi, Scheme::GaussSeidel];
@@ -362,81 +369,109 @@ fn main() {
         }
         i += 1;
     }
-    match mode {
-        "baseline" => {
-            // the design note's table: physical preset, 0..5 s, Q_error = 0
-            let mut s = physical_setup();
-            s.plant.push(("disturbance.w_amp".into(), 0.0));
-            println!("baseline: physical preset on both FMUs, 0..5 s, no flow error");
-            for sc in [Scheme::GaussSeidel, Scheme::Jacobi] {
-                println!("{}", sc.name());
-                for h in [1e-4, 2e-4, 3e-4, 5e-4, 1e-3, 2e-3] {
-                    println!("{}", line(h, &run(&s, sc, h, 5.0)));
-                }
-            }
+    SweepArgs {
+        setup,
+        stop,
+        schemes,
+        steps,
+    }
+}
+
+/// `baseline`: the design note's table: physical preset, 0..5 s, Q_error = 0.
+fn print_baseline() {
+    let mut s = physical_setup();
+    s.plant.push(("disturbance.w_amp".into(), 0.0));
+    println!("baseline: physical preset on both FMUs, 0..5 s, no flow error");
+    for sc in [Scheme::GaussSeidel, Scheme::Jacobi] {
+        println!("{}", sc.name());
+        for h in [1e-4, 2e-4, 3e-4, 5e-4, 1e-3, 2e-3] {
+            println!("{}", line(h, &run(&s, sc, h, 5.0)));
         }
-        "table" => {
-            // README "Plant and controller at real communication steps": largest step kept
-            // on the grid, RMS z1 over 40..50 s at 1, 2, 5 ms; before = the physical preset
-            const GRID: [f64; 14] = [
-                1e-4, 2e-4, 3e-4, 4e-4, 5e-4, 6e-4, 8e-4, 1e-3, 2e-3, 5e-3, 6e-3, 6.5e-3, 7e-3,
-                8e-3,
-            ];
-            for (name, s) in [("before", physical_setup()), ("after", Setup::default())] {
-                for sc in [Scheme::Jacobi, Scheme::GaussSeidel] {
-                    let mut largest = None;
-                    let mut first_broken = None;
-                    for &h in &GRID {
-                        let o = run(&s, sc, h, 50.0);
-                        match &o.broke {
-                            None if first_broken.is_none() => largest = Some(h),
-                            Some((t, _)) if first_broken.is_none() => first_broken = Some((h, *t)),
-                            _ => {}
-                        }
+    }
+}
+
+/// `table`: README "Plant and controller at real communication steps": largest step kept
+/// on the grid, RMS z1 over 40..50 s at 1, 2, 5 ms; before = the physical preset.
+fn print_table() {
+    for (name, s) in [("before", physical_setup()), ("after", Setup::default())] {
+        for sc in [Scheme::Jacobi, Scheme::GaussSeidel] {
+            let (largest, first_broken) = largest_kept_step(&s, sc);
+            let rms: Vec<String> = [1e-3, 2e-3, 5e-3]
+                .iter()
+                .map(|&h| {
+                    let o = run(&s, sc, h, 50.0);
+                    match o.broke {
+                        None => format!("{:.4} mm", o.rms_tail * 1e3),
+                        Some((t, _)) => format!("crossed at {t:.3} s"),
                     }
-                    let rms: Vec<String> = [1e-3, 2e-3, 5e-3]
-                        .iter()
-                        .map(|&h| {
-                            let o = run(&s, sc, h, 50.0);
-                            match o.broke {
-                                None => format!("{:.4} mm", o.rms_tail * 1e3),
-                                Some((t, _)) => format!("crossed at {t:.3} s"),
-                            }
-                        })
-                        .collect();
-                    println!(
-                        "{name:6} {:22} largest {:?}, first crossing (H, t) {:?}; RMS z1 at 1/2/5 ms: {}",
-                        sc.name(),
-                        largest,
-                        first_broken,
-                        rms.join(" / ")
-                    );
-                }
-            }
-        }
-        "loop" => {
-            let o = servo_loop_rms(&setup, stop);
+                })
+                .collect();
             println!(
-                "ServoLoop coupling at 1e-4 s: {:?}\n  RMS z1 tail {:.4} mm  max|u| {:.4}  min margins z {:e} {:e} {:e}",
-                o.broke,
-                o.rms_tail * 1e3,
-                o.max_u,
-                o.usage[0],
-                o.usage[1],
-                o.usage[2]
+                "{name:6} {:22} largest {:?}, first crossing (H, t) {:?}; RMS z1 at 1/2/5 ms: {}",
+                sc.name(),
+                largest,
+                first_broken,
+                rms.join(" / ")
             );
         }
-        _ => {
-            println!(
-                "0..{stop} s, ctrl {:?}, plant {:?}",
-                setup.ctrl, setup.plant
-            );
-            for sc in schemes {
-                println!("{}", sc.name());
-                for &h in &steps {
-                    println!("{}", line(h, &run(&setup, sc, h, stop)));
-                }
-            }
+    }
+}
+
+/// Over the table's grid of steps, 0..50 s: the largest step kept before the first
+/// crossing, and that first crossing (step, time).
+fn largest_kept_step(s: &Setup, sc: Scheme) -> (Option<f64>, Option<(f64, f64)>) {
+    const GRID: [f64; 14] = [
+        1e-4, 2e-4, 3e-4, 4e-4, 5e-4, 6e-4, 8e-4, 1e-3, 2e-3, 5e-3, 6e-3, 6.5e-3, 7e-3, 8e-3,
+    ];
+    let mut largest = None;
+    let mut first_broken = None;
+    for &h in &GRID {
+        let o = run(s, sc, h, 50.0);
+        match &o.broke {
+            None if first_broken.is_none() => largest = Some(h),
+            Some((t, _)) if first_broken.is_none() => first_broken = Some((h, *t)),
+            _ => {}
         }
+    }
+    (largest, first_broken)
+}
+
+/// `loop`: the ServoLoop coupling (both models in one FMU) at 1e-4 s.
+fn print_servo_loop(setup: &Setup, stop: f64) {
+    let o = servo_loop_rms(setup, stop);
+    println!(
+        "ServoLoop coupling at 1e-4 s: {:?}\n  RMS z1 tail {:.4} mm  max|u| {:.4}  min margins z {:e} {:e} {:e}",
+        o.broke,
+        o.rms_tail * 1e3,
+        o.max_u,
+        o.usage[0],
+        o.usage[1],
+        o.usage[2]
+    );
+}
+
+/// `sweep` (the default): every scheme at every step.
+fn print_sweep(a: &SweepArgs) {
+    println!(
+        "0..{} s, ctrl {:?}, plant {:?}",
+        a.stop, a.setup.ctrl, a.setup.plant
+    );
+    for &sc in &a.schemes {
+        println!("{}", sc.name());
+        for &h in &a.steps {
+            println!("{}", line(h, &run(&a.setup, sc, h, a.stop)));
+        }
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mode = args.first().map(String::as_str).unwrap_or("sweep");
+    let a = parse_sweep_args(&args);
+    match mode {
+        "baseline" => print_baseline(),
+        "table" => print_table(),
+        "loop" => print_servo_loop(&a.setup, a.stop),
+        _ => print_sweep(&a),
     }
 }
