@@ -1,19 +1,19 @@
 //! NULL arrays and out-pointers are refused naming the argument.
 
 use super::*;
+use std::ptr::{null, null_mut};
 
-/// NULL arrays and out-pointers with counts > 0: every FMI 3.0 function with such an
-/// argument refuses it with fmi3Error naming the function and the argument, nothing is
-/// written, and the instance is usable again after fmi3Reset.
-#[test]
-fn null_arrays_and_out_pointers_are_refused_naming_the_argument() {
-    use std::ptr::{null, null_mut};
-    let e = entry("TvblfController");
-    let n = (e.describe)().me.states.len();
-    type Call = Box<dyn Fn(fmi3Instance) -> fmi3Status>;
+/// One FMI 3.0 call with one NULL array or out-pointer.
+type Call = Box<dyn Fn(fmi3Instance) -> fmi3Status>;
+
+/// A function, the argument it is given as NULL, and the call.
+type NullCase = (&'static str, &'static str, Call);
+
+/// The value getters and setters (and the output derivatives), each with one NULL array.
+fn value_access_cases() -> Vec<NullCase> {
     let vr = [0u32];
     // SAFETY (every closure): `c` is a live instance; each non-NULL array holds its count.
-    let cs: Vec<(&str, &str, Call)> = vec![
+    vec![
         (
             "fmi3GetFloat64",
             "valueReferences",
@@ -58,6 +58,14 @@ fn null_arrays_and_out_pointers_are_refused_naming_the_argument() {
                 fmi3GetOutputDerivatives(c, vr.as_ptr(), 1, null(), [0.0].as_mut_ptr(), 1)
             }),
         ),
+    ]
+}
+
+/// fmi3DoStep's out-pointers and the derivative functions' arrays.
+fn step_and_derivative_cases() -> Vec<NullCase> {
+    let vr = [0u32];
+    // SAFETY (every closure): `c` is a live instance; each non-NULL array holds its count.
+    vec![
         (
             "fmi3DoStep",
             "eventHandlingNeeded",
@@ -123,6 +131,14 @@ fn null_arrays_and_out_pointers_are_refused_naming_the_argument() {
                 )
             }),
         ),
+    ]
+}
+
+/// The FMU-state functions' state pointers and serialized bytes, and the debug-logging
+/// categories.
+fn fmu_state_and_logging_cases() -> Vec<NullCase> {
+    // SAFETY (every closure): `c` is a live instance; each non-NULL array holds its count.
+    vec![
         (
             "fmi3GetFMUState",
             "FMUState",
@@ -148,8 +164,14 @@ fn null_arrays_and_out_pointers_are_refused_naming_the_argument() {
             "categories",
             Box::new(|c| unsafe { fmi3SetDebugLogging(c, 1, 2, null()) }),
         ),
-    ];
-    let me: Vec<(&str, &str, Call)> = vec![
+    ]
+}
+
+/// The Model Exchange functions (state vectors of `n` states, the event indicators, the
+/// integrator step and the discrete update), each with one NULL array or out-pointer.
+fn model_exchange_cases(n: usize) -> Vec<NullCase> {
+    // SAFETY (every closure): `c` is a live instance; each non-NULL array holds its count.
+    vec![
         (
             "fmi3GetContinuousStates",
             "continuousStates",
@@ -192,34 +214,61 @@ fn null_arrays_and_out_pointers_are_refused_naming_the_argument() {
                 fmi3UpdateDiscreteStates(c, &mut 0, &mut 0, &mut 0, &mut 0, &mut 0, null_mut())
             }),
         ),
-    ];
+    ]
+}
+
+/// Calls `call` on a fresh initialized instance of `e` (Model Exchange in Continuous-Time
+/// Mode, or Co-Simulation): it returns fmi3Error with exactly one error naming `f` and
+/// `arg`, and the instance resets and initializes again.
+fn assert_null_refused(
+    e: &'static ModelEntry,
+    model_exchange: bool,
+    f: &str,
+    arg: &str,
+    call: &Call,
+) {
+    let log = Log3::default();
+    let c = if model_exchange {
+        instantiate_me(e, &log)
+    } else {
+        instantiate_cs(e, &log, false, false)
+    };
+    initialize(c);
+    if model_exchange && f != "fmi3UpdateDiscreteStates" {
+        // SAFETY: live instance.
+        unsafe { assert_eq!(fmi3EnterContinuousTimeMode(c), OK) };
+    }
+    let from = log.len();
+    assert_eq!(call(c), ERROR, "{f}({arg} = NULL)");
+    let errs = log.errors_since(from);
+    assert!(
+        errs.len() == 1
+            && errs[0].starts_with(&format!("{f}:"))
+            && errs[0].contains(&format!("argument {arg} is NULL")),
+        "{f}({arg}): {errs:?}"
+    );
+    // SAFETY: live instance.
+    unsafe { assert_eq!(fmi3Reset(c), OK) };
+    initialize(c);
+    free(c);
+}
+
+/// NULL arrays and out-pointers with counts > 0: every FMI 3.0 function with such an
+/// argument refuses it with fmi3Error naming the function and the argument, nothing is
+/// written, and the instance is usable again after fmi3Reset.
+#[test]
+fn null_arrays_and_out_pointers_are_refused_naming_the_argument() {
+    let e = entry("TvblfController");
+    let n = (e.describe)().me.states.len();
+    let co_simulation: Vec<NullCase> = value_access_cases()
+        .into_iter()
+        .chain(step_and_derivative_cases())
+        .chain(fmu_state_and_logging_cases())
+        .collect();
     let mut cases = 0;
-    for (model_exchange, calls) in [(false, cs), (true, me)] {
+    for (model_exchange, calls) in [(false, co_simulation), (true, model_exchange_cases(n))] {
         for (f, arg, call) in calls {
-            let log = Log3::default();
-            let c = if model_exchange {
-                instantiate_me(e, &log)
-            } else {
-                instantiate_cs(e, &log, false, false)
-            };
-            initialize(c);
-            if model_exchange && f != "fmi3UpdateDiscreteStates" {
-                // SAFETY: live instance.
-                unsafe { assert_eq!(fmi3EnterContinuousTimeMode(c), OK) };
-            }
-            let from = log.len();
-            assert_eq!(call(c), ERROR, "{f}({arg} = NULL)");
-            let errs = log.errors_since(from);
-            assert!(
-                errs.len() == 1
-                    && errs[0].starts_with(&format!("{f}:"))
-                    && errs[0].contains(&format!("argument {arg} is NULL")),
-                "{f}({arg}): {errs:?}"
-            );
-            // SAFETY: live instance.
-            unsafe { assert_eq!(fmi3Reset(c), OK) };
-            initialize(c);
-            free(c);
+            assert_null_refused(e, model_exchange, f, arg, &call);
             cases += 1;
         }
     }
