@@ -1,6 +1,8 @@
 //! FMU states through C, foreign pointers and junk images, instances on several threads, the real models through fmi2Instantiate.
 
 use super::*;
+use servo_model::fmus::{FmuDescriptor, ModelEntry};
+use servo_model::variables::VarType;
 
 #[test]
 fn fmu_states_through_c() {
@@ -180,6 +182,219 @@ fn instances_on_several_threads_through_c() {
 
 // ===== the real FMU models ===============================================================
 
+/// Instantiates model `e` for Co-Simulation through the exported fmi2Instantiate and
+/// initializes it over its default experiment.
+fn instantiate_real_model(
+    e: &ModelEntry,
+    cb: &fmi2CallbackFunctions,
+    rec: &Recorder,
+) -> fmi2Component {
+    let name = CString::new(e.model_identifier).unwrap();
+    let guid = CString::new(e.guid()).unwrap();
+    let exp = (e.describe)().info.default_experiment;
+    // SAFETY: the strings and the callbacks are live for the call (the FMU copies the
+    // strings); the component is live from a non-NULL return on.
+    unsafe {
+        let c = Instantiate {
+            registry: None,
+            name: name.as_ptr(),
+            guid: guid.as_ptr(),
+            resource: c"file:///tmp/x/resources".as_ptr(),
+            ..Instantiate::toy(cb)
+        }
+        .call();
+        assert!(!c.is_null(), "{}: {:?}", e.model_identifier, rec.all());
+        assert_eq!(
+            fmi2SetupExperiment(c, 0, 0.0, exp.start_time, 1, exp.stop_time),
+            OK
+        );
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        let st = fmi2ExitInitializationMode(c);
+        assert!(
+            st <= WARNING,
+            "{}: {st:?} {:?}",
+            e.model_identifier,
+            rec.all()
+        );
+        c
+    }
+}
+
+/// The value references of the variables of type `t`, in table order.
+fn vrs_of_type(desc: &FmuDescriptor, t: VarType) -> Vec<u32> {
+    desc.variables
+        .iter()
+        .filter(|v| v.var_type == t)
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// Every variable is readable with its type; the Booleans read as 0 or 1.
+fn assert_every_variable_readable(c: fmi2Component, desc: &FmuDescriptor) {
+    let (reals, ints, bools) = (
+        vrs_of_type(desc, VarType::Real),
+        vrs_of_type(desc, VarType::Integer),
+        vrs_of_type(desc, VarType::Boolean),
+    );
+    let mut rv = vec![0.0; reals.len()];
+    let mut iv = vec![0; ints.len()];
+    let mut bv = vec![0; bools.len()];
+    // SAFETY: live instance; each value array holds as many elements as its references.
+    unsafe {
+        assert!(fmi2GetReal(c, reals.as_ptr(), reals.len(), rv.as_mut_ptr()) <= WARNING);
+        assert_eq!(
+            fmi2GetInteger(c, ints.as_ptr(), ints.len(), iv.as_mut_ptr()),
+            OK
+        );
+        assert_eq!(
+            fmi2GetBoolean(c, bools.as_ptr(), bools.len(), bv.as_mut_ptr()),
+            OK
+        );
+    }
+    assert!(bv.iter().all(|&b| b == 0 || b == 1));
+}
+
+/// Five steps of `h` from `t`, each OK or a warning; returns the time after them.
+fn five_steps(c: fmi2Component, e: &ModelEntry, rec: &Recorder, t: f64, h: f64) -> f64 {
+    let mut t = t;
+    for _ in 0..5 {
+        // SAFETY: live instance.
+        let st = unsafe { fmi2DoStep(c, t, h, 0) };
+        assert!(
+            st <= WARNING,
+            "{}: {st:?} {:?}",
+            e.model_identifier,
+            rec.all()
+        );
+        t += h;
+    }
+    t
+}
+
+/// Five steps of `h` from `t`, the bits of every Real after each.
+fn five_steps_read(c: fmi2Component, reals: &[u32], t: f64, h: f64) -> Vec<u64> {
+    let mut out = Vec::new();
+    let mut tt = t;
+    for _ in 0..5 {
+        let mut v = vec![0.0; reals.len()];
+        // SAFETY: live instance; `v` holds reals.len() elements.
+        unsafe {
+            assert!(fmi2DoStep(c, tt, h, 0) <= WARNING);
+            tt += h;
+            fmi2GetReal(c, reals.as_ptr(), reals.len(), v.as_mut_ptr());
+        }
+        out.extend(v.iter().map(|x| x.to_bits()));
+    }
+    out
+}
+
+/// A snapshot at `t` and its serialized bytes; the trajectory after restoring the
+/// deserialized bytes is bit-identical to the one after taking the snapshot.
+fn snapshot_round_trip(
+    c: fmi2Component,
+    e: &ModelEntry,
+    rec: &Recorder,
+    reals: &[u32],
+    t: f64,
+    h: f64,
+) -> (fmi2FMUstate, Vec<fmi2Byte>) {
+    let mut s: fmi2FMUstate = null_mut();
+    // SAFETY: live instance; `buf` holds `size` bytes; the states are the instance's.
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(c, &mut s), OK);
+        let mut size = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut size), OK);
+        let mut buf = vec![0 as fmi2Byte; size];
+        assert_eq!(fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size), OK);
+        let a = five_steps_read(c, reals, t, h);
+        let mut s2: fmi2FMUstate = null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut s2),
+            OK,
+            "{:?}",
+            rec.all()
+        );
+        assert_eq!(fmi2SetFMUstate(c, s2), OK);
+        let b = five_steps_read(c, reals, t, h);
+        assert!(
+            a == b,
+            "{}: trajectory after deserialize differs",
+            e.model_identifier
+        );
+        (s, buf)
+    }
+}
+
+/// Every other model refuses model `e`'s FMU state `s` and its serialized bytes `buf`,
+/// saying it is another model's.
+fn assert_state_refused_by_other_models(
+    e: &ModelEntry,
+    s: fmi2FMUstate,
+    buf: &[fmi2Byte],
+    cb: &fmi2CallbackFunctions,
+    rec: &Recorder,
+) {
+    for other in servo_model::fmus::MODELS
+        .iter()
+        .filter(|o| o.model_identifier != e.model_identifier)
+    {
+        let oname = CString::new("other").unwrap();
+        let oguid = CString::new(other.guid()).unwrap();
+        // SAFETY: the strings and the callbacks are live; `o` is live from a non-NULL
+        // return on and freed once; `buf` holds buf.len() bytes.
+        unsafe {
+            let o = Instantiate {
+                registry: None,
+                name: oname.as_ptr(),
+                guid: oguid.as_ptr(),
+                ..Instantiate::toy(cb)
+            }
+            .call();
+            assert!(!o.is_null());
+            assert_eq!(fmi2SetFMUstate(o, s), ERROR);
+            let mut s3: fmi2FMUstate = null_mut();
+            assert_eq!(
+                fmi2DeSerializeFMUstate(o, buf.as_ptr(), buf.len(), &mut s3),
+                ERROR
+            );
+            assert!(
+                rec.last().message.contains("another model"),
+                "{}",
+                rec.last().message
+            );
+            fmi2FreeInstance(o);
+        }
+    }
+}
+
+/// fmi2Reset returns every Real with a start value to that start value (bit for bit).
+fn assert_reset_restores_start_values(c: fmi2Component, e: &ModelEntry, desc: &FmuDescriptor) {
+    let reals = vrs_of_type(desc, VarType::Real);
+    let mut rv2 = vec![0.0; reals.len()];
+    // SAFETY: live instance; `rv2` holds reals.len() elements.
+    unsafe {
+        assert_eq!(fmi2Reset(c), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        fmi2GetReal(c, reals.as_ptr(), reals.len(), rv2.as_mut_ptr());
+    }
+    for (v, d) in desc
+        .variables
+        .iter()
+        .filter(|v| v.var_type == VarType::Real)
+        .zip(&rv2)
+    {
+        if let Some(servo_model::variables::Value::Real(start)) = v.start {
+            assert_eq!(
+                start.to_bits(),
+                d.to_bits(),
+                "{}: {} after reset",
+                e.model_identifier,
+                v.meta.name
+            );
+        }
+    }
+}
+
 #[test]
 fn real_models_through_fmi2_instantiate() {
     let models = servo_model::fmus::MODELS;
@@ -190,154 +405,20 @@ fn real_models_through_fmi2_instantiate() {
     for e in models {
         let rec = Recorder::default();
         let cb = callbacks(&rec);
-        let name = CString::new(e.model_identifier).unwrap();
-        let guid = CString::new(e.guid()).unwrap();
         let desc = (e.describe)();
         let exp = desc.info.default_experiment;
+        let c = instantiate_real_model(e, &cb, &rec);
+        assert_every_variable_readable(c, &desc);
+        // a few steps, a snapshot, a round trip through bytes
+        let h = exp.step_size;
+        let t = five_steps(c, e, &rec, exp.start_time, h);
+        let reals = vrs_of_type(&desc, VarType::Real);
+        let (mut s, buf) = snapshot_round_trip(c, e, &rec, &reals, t, h);
+        // a state of one model is refused by another
+        assert_state_refused_by_other_models(e, s, &buf, &cb, &rec);
+        assert_reset_restores_start_values(c, e, &desc);
+        // SAFETY: live instance and its state, each freed once.
         unsafe {
-            let c = Instantiate {
-                registry: None,
-                name: name.as_ptr(),
-                guid: guid.as_ptr(),
-                resource: c"file:///tmp/x/resources".as_ptr(),
-                ..Instantiate::toy(&cb)
-            }
-            .call();
-            assert!(!c.is_null(), "{}: {:?}", e.model_identifier, rec.all());
-            assert_eq!(
-                fmi2SetupExperiment(c, 0, 0.0, exp.start_time, 1, exp.stop_time),
-                OK
-            );
-            assert_eq!(fmi2EnterInitializationMode(c), OK);
-            let st = fmi2ExitInitializationMode(c);
-            assert!(
-                st <= WARNING,
-                "{}: {st:?} {:?}",
-                e.model_identifier,
-                rec.all()
-            );
-            // every variable readable with its type
-            use servo_model::variables::VarType;
-            let of = |t: VarType| -> Vec<u32> {
-                desc.variables
-                    .iter()
-                    .filter(|v| v.var_type == t)
-                    .map(|v| v.vr)
-                    .collect()
-            };
-            let (reals, ints, bools) = (
-                of(VarType::Real),
-                of(VarType::Integer),
-                of(VarType::Boolean),
-            );
-            let mut rv = vec![0.0; reals.len()];
-            let mut iv = vec![0; ints.len()];
-            let mut bv = vec![0; bools.len()];
-            assert!(fmi2GetReal(c, reals.as_ptr(), reals.len(), rv.as_mut_ptr()) <= WARNING);
-            assert_eq!(
-                fmi2GetInteger(c, ints.as_ptr(), ints.len(), iv.as_mut_ptr()),
-                OK
-            );
-            assert_eq!(
-                fmi2GetBoolean(c, bools.as_ptr(), bools.len(), bv.as_mut_ptr()),
-                OK
-            );
-            assert!(bv.iter().all(|&b| b == 0 || b == 1));
-            // a few steps, a snapshot, a round trip through bytes
-            let h = exp.step_size;
-            let mut t = exp.start_time;
-            for _ in 0..5 {
-                let st = fmi2DoStep(c, t, h, 0);
-                assert!(
-                    st <= WARNING,
-                    "{}: {st:?} {:?}",
-                    e.model_identifier,
-                    rec.all()
-                );
-                t += h;
-            }
-            let mut s: fmi2FMUstate = null_mut();
-            assert_eq!(fmi2GetFMUstate(c, &mut s), OK);
-            let mut size = 0;
-            assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut size), OK);
-            let mut buf = vec![0 as fmi2Byte; size];
-            assert_eq!(fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size), OK);
-            let step_and_read = |t: f64| {
-                let mut out = Vec::new();
-                let mut tt = t;
-                for _ in 0..5 {
-                    assert!(fmi2DoStep(c, tt, h, 0) <= WARNING);
-                    tt += h;
-                    let mut v = vec![0.0; reals.len()];
-                    fmi2GetReal(c, reals.as_ptr(), reals.len(), v.as_mut_ptr());
-                    out.extend(v.iter().map(|x| x.to_bits()));
-                }
-                out
-            };
-            let a = step_and_read(t);
-            let mut s2: fmi2FMUstate = null_mut();
-            assert_eq!(
-                fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut s2),
-                OK,
-                "{:?}",
-                rec.all()
-            );
-            assert_eq!(fmi2SetFMUstate(c, s2), OK);
-            let b = step_and_read(t);
-            assert!(
-                a == b,
-                "{}: trajectory after deserialize differs",
-                e.model_identifier
-            );
-            // a state of one model is refused by another
-            for other in models
-                .iter()
-                .filter(|o| o.model_identifier != e.model_identifier)
-            {
-                let oname = CString::new("other").unwrap();
-                let oguid = CString::new(other.guid()).unwrap();
-                let o = Instantiate {
-                    registry: None,
-                    name: oname.as_ptr(),
-                    guid: oguid.as_ptr(),
-                    ..Instantiate::toy(&cb)
-                }
-                .call();
-                assert!(!o.is_null());
-                assert_eq!(fmi2SetFMUstate(o, s), ERROR);
-                let mut s3: fmi2FMUstate = null_mut();
-                assert_eq!(
-                    fmi2DeSerializeFMUstate(o, buf.as_ptr(), size, &mut s3),
-                    ERROR
-                );
-                assert!(
-                    rec.last().message.contains("another model"),
-                    "{}",
-                    rec.last().message
-                );
-                fmi2FreeInstance(o);
-            }
-            // reset returns to the start values
-            assert_eq!(fmi2Reset(c), OK);
-            assert_eq!(fmi2EnterInitializationMode(c), OK);
-            let mut rv2 = vec![0.0; reals.len()];
-            fmi2GetReal(c, reals.as_ptr(), reals.len(), rv2.as_mut_ptr());
-            for (v, d) in desc
-                .variables
-                .iter()
-                .filter(|v| v.var_type == VarType::Real)
-                .zip(&rv2)
-            {
-                if let Some(servo_model::variables::Value::Real(start)) = v.start {
-                    assert_eq!(
-                        start.to_bits(),
-                        d.to_bits(),
-                        "{}: {} after reset",
-                        e.model_identifier,
-                        v.meta.name
-                    );
-                }
-            }
             assert_eq!(fmi2FreeFMUstate(c, &mut s), OK);
             fmi2FreeInstance(c);
         }
