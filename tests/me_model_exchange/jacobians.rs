@@ -257,133 +257,166 @@ fn co_simulation_directional_derivatives_are_the_output_jacobian() {
     }
 }
 
-/// Bad operands of fmi2GetDirectionalDerivative: errors naming the argument, the value
-/// reference and the variable; after fmi2Reset the instance works again.
-#[test]
-fn directional_derivative_operands_are_checked() {
+/// The value references the operand checks use: an output, a Real parameter, the first
+/// state and its derivative.
+struct Operands {
+    out: u32,
+    par: u32,
+    state: u32,
+    der: u32,
+}
+
+fn operands(inst: &Inst) -> Operands {
     use servo_model::variables::{Causality, VarType};
-    for &e in archives() {
-        let mut inst = Inst::me(e);
-        inst.init();
-        inst.enter_ctm();
-        let out = inst.real_vrs(Causality::Output)[0];
-        let par = inst
+    Operands {
+        out: inst.real_vrs(Causality::Output)[0],
+        par: inst
             .desc
             .variables
             .iter()
             .find(|v| v.meta.causality == Causality::Parameter && v.var_type == VarType::Real)
             .unwrap()
-            .vr;
-        let state = inst.desc.me.states[0].state_vr;
-        let der = inst.desc.me.states[0].derivative_vr;
-        // (unknowns, knowns, seeds, what the message must contain)
-        type Case<'a> = (&'a [u32], &'a [u32], &'a [f64], &'a str);
-        let cases: [Case; 5] = [
-            (&[out], &[par], &[1.0], "vKnown_ref[0]"),
-            (&[par], &[state], &[1.0], "vUnknown_ref[0]"),
+            .vr,
+        state: inst.desc.me.states[0].state_vr,
+        der: inst.desc.me.states[0].derivative_vr,
+    }
+}
+
+/// Unknowns and knowns of the wrong kind, an unknown value reference and a NaN seed are
+/// refused naming the function and the operand.
+fn bad_operands_are_refused(inst: &mut Inst, ops: &Operands) {
+    let Operands {
+        out,
+        par,
+        state,
+        der,
+    } = *ops;
+    // (unknowns, knowns, seeds, what the message must contain)
+    type Case<'a> = (&'a [u32], &'a [u32], &'a [f64], &'a str);
+    let cases: [Case; 5] = [
+        (&[out], &[par], &[1.0], "vKnown_ref[0]"),
+        (&[par], &[state], &[1.0], "vUnknown_ref[0]"),
+        (
+            &[der],
+            &[999_999],
+            &[1.0],
+            "vKnown_ref[0] = 999999 is not a value reference",
+        ),
+        (&[der], &[state], &[f64::NAN], "dvKnown[0] = NaN"),
+        (&[state], &[state], &[1.0], "vUnknown_ref[0]"),
+    ];
+    for (unknown, known, seed, msg) in cases {
+        inst.rec.clear();
+        let (st, _) = inst.directional(unknown, known, seed);
+        assert_eq!(st, ERROR, "{}: {msg}", inst.id());
+        assert!(
+            inst.rec.contains("fmi2GetDirectionalDerivative") && inst.rec.contains(msg),
+            "{}: {msg}: {:?}",
+            inst.id(),
+            inst.rec.all()
+        );
+    }
+}
+
+/// NULL arrays with counts > 0: refused, naming the argument (nothing is read or written
+/// through them).
+fn null_operands_are_refused(inst: &Inst, ops: &Operands) {
+    let c = inst.c;
+    let mut v = [0.0];
+    let one = [1.0];
+    // SAFETY: the NULL arrays are announced with counts > 0 on purpose; the others are
+    // live and hold one element.
+    let nulls = unsafe {
+        [
             (
-                &[der],
-                &[999_999],
-                &[1.0],
-                "vKnown_ref[0] = 999999 is not a value reference",
+                fmi2GetDirectionalDerivative(
+                    c,
+                    null(),
+                    1,
+                    &ops.state,
+                    1,
+                    one.as_ptr(),
+                    v.as_mut_ptr(),
+                ),
+                "vUnknown_ref",
             ),
-            (&[der], &[state], &[f64::NAN], "dvKnown[0] = NaN"),
-            (&[state], &[state], &[1.0], "vUnknown_ref[0]"),
-        ];
-        for (unknown, known, seed, msg) in cases {
-            inst.rec.clear();
-            let (st, _) = inst.directional(unknown, known, seed);
-            assert_eq!(st, ERROR, "{}: {msg}", inst.id());
-            assert!(
-                inst.rec.contains("fmi2GetDirectionalDerivative") && inst.rec.contains(msg),
-                "{}: {msg}: {:?}",
-                inst.id(),
-                inst.rec.all()
-            );
-        }
-        // NULL arrays with counts > 0: refused, naming the argument (nothing is read or
-        // written through them)
-        let mut v = [0.0];
-        let one = [1.0];
-        // SAFETY: the NULL arrays are announced with counts > 0 on purpose; the others are
-        // live and hold one element.
-        let nulls = unsafe {
-            [
-                (
-                    fmi2GetDirectionalDerivative(
-                        inst.c,
-                        null(),
-                        1,
-                        &state,
-                        1,
-                        one.as_ptr(),
-                        v.as_mut_ptr(),
-                    ),
-                    "vUnknown_ref",
+            (
+                fmi2GetDirectionalDerivative(
+                    c,
+                    &ops.der,
+                    1,
+                    null(),
+                    1,
+                    one.as_ptr(),
+                    v.as_mut_ptr(),
                 ),
-                (
-                    fmi2GetDirectionalDerivative(
-                        inst.c,
-                        &der,
-                        1,
-                        null(),
-                        1,
-                        one.as_ptr(),
-                        v.as_mut_ptr(),
-                    ),
-                    "vKnown_ref",
+                "vKnown_ref",
+            ),
+            (
+                fmi2GetDirectionalDerivative(c, &ops.der, 1, &ops.state, 1, null(), v.as_mut_ptr()),
+                "dvKnown",
+            ),
+            (
+                fmi2GetDirectionalDerivative(
+                    c,
+                    &ops.der,
+                    1,
+                    &ops.state,
+                    1,
+                    one.as_ptr(),
+                    null_mut(),
                 ),
-                (
-                    fmi2GetDirectionalDerivative(
-                        inst.c,
-                        &der,
-                        1,
-                        &state,
-                        1,
-                        null(),
-                        v.as_mut_ptr(),
-                    ),
-                    "dvKnown",
-                ),
-                (
-                    fmi2GetDirectionalDerivative(
-                        inst.c,
-                        &der,
-                        1,
-                        &state,
-                        1,
-                        one.as_ptr(),
-                        null_mut(),
-                    ),
-                    "dvUnknown",
-                ),
-            ]
-        };
-        for (st, arg) in nulls {
-            assert_eq!(st, ERROR, "{}: NULL {arg}", inst.id());
-            assert!(
-                inst.rec.contains(&format!("argument {arg} is")),
-                "{arg}: {:?}",
-                inst.rec.all()
-            );
-        }
-        // SAFETY: live instance.
-        assert_eq!(unsafe { fmi2Reset(inst.c) }, OK);
+                "dvUnknown",
+            ),
+        ]
+    };
+    for (st, arg) in nulls {
+        assert_eq!(st, ERROR, "{}: NULL {arg}", inst.id());
+        assert!(
+            inst.rec.contains(&format!("argument {arg} is")),
+            "{arg}: {:?}",
+            inst.rec.all()
+        );
+    }
+}
+
+/// After fmi2Reset and a new initialization the directional derivative works again.
+fn directional_derivative_works_after_reset(inst: &mut Inst, ops: &Operands) {
+    // SAFETY: live instance.
+    assert_eq!(unsafe { fmi2Reset(inst.c) }, OK);
+    inst.init();
+    inst.enter_ctm();
+    let (st, v) = inst.directional(&[ops.der], &[ops.state], &[1.0]);
+    assert_eq!(st, OK, "{}", inst.id());
+    assert!(v[0].is_finite());
+}
+
+/// Co-Simulation: a state is not a known.
+fn co_simulation_refuses_a_state_as_known(e: &'static ModelEntry, ops: &Operands) {
+    let mut cs = Inst::new(e, fmi2CoSimulation);
+    cs.init();
+    let (st, _) = cs.directional(&[ops.out], &[ops.state], &[1.0]);
+    assert_eq!(st, ERROR);
+    assert!(
+        cs.rec.contains("the states are not knowns"),
+        "{:?}",
+        cs.rec.all()
+    );
+}
+
+/// Bad operands of fmi2GetDirectionalDerivative: errors naming the argument, the value
+/// reference and the variable; after fmi2Reset the instance works again.
+#[test]
+fn directional_derivative_operands_are_checked() {
+    for &e in archives() {
+        let mut inst = Inst::me(e);
         inst.init();
         inst.enter_ctm();
-        let (st, v) = inst.directional(&[der], &[state], &[1.0]);
-        assert_eq!(st, OK, "{}", inst.id());
-        assert!(v[0].is_finite());
-        // Co-Simulation: a state is not a known
-        let mut cs = Inst::new(e, fmi2CoSimulation);
-        cs.init();
-        let (st, _) = cs.directional(&[out], &[state], &[1.0]);
-        assert_eq!(st, ERROR);
-        assert!(
-            cs.rec.contains("the states are not knowns"),
-            "{:?}",
-            cs.rec.all()
-        );
+        let ops = operands(&inst);
+        bad_operands_are_refused(&mut inst, &ops);
+        null_operands_are_refused(&inst, &ops);
+        directional_derivative_works_after_reset(&mut inst, &ops);
+        co_simulation_refuses_a_state_as_known(e, &ops);
     }
 }
 
