@@ -460,14 +460,16 @@ fn build_fmu_without_cross_toolchain(args: &[&str]) -> std::process::Output {
         .expect("run build-fmu")
 }
 
+/// By default the platforms without a toolchain are skipped in one line naming them, the
+/// cross cargo and the script; the archives carry the platform that has one (here only
+/// linux64, given by --lib), and the FMI 3.0 archive only x86_64-linux.
 #[test]
-fn missing_toolchains_are_skipped_by_default_and_fail_when_asked_for() {
-    let root = scratch("selection");
+fn missing_toolchains_are_skipped_by_default() {
+    let root = scratch("selection-default");
     let so = fake_lib(&root);
     let so_arg = format!("linux64={}", so.display());
     let out_dir = root.join("fmu");
     let out_arg = out_dir.display().to_string();
-    // default: the platforms with a toolchain (here only linux64, given by --lib), one line
     let r = build_fmu_without_cross_toolchain(&["--out", &out_arg, "--lib", &so_arg]);
     let stderr = String::from_utf8_lossy(&r.stderr);
     assert!(r.status.success(), "{stderr}");
@@ -481,7 +483,23 @@ fn missing_toolchains_are_skipped_by_default_and_fail_when_asked_for() {
     assert!(names.contains(&"binaries/linux64/ServoLoop.so".to_string()));
     assert!(!names.iter().any(|n| n.contains("win64")), "{names:?}");
     assert!(!root.join("fmu-aarch64").exists());
-    // asked for: an error naming the platform and the script, nothing built
+    // x86_64-linux only, in <out>3
+    let one = entries(std::fs::read(root.join("fmu3").join("ServoLoop.fmu")).unwrap());
+    let bins: Vec<_> = one
+        .iter()
+        .map(|e| e.0.as_str())
+        .filter(|n| n.starts_with("binaries/"))
+        .collect();
+    assert_eq!(bins, ["binaries/x86_64-linux/ServoLoop.so"]);
+}
+
+/// A platform asked for without its toolchain: an error naming the platform and the
+/// script, nothing built.
+#[test]
+fn a_missing_toolchain_asked_for_fails_naming_the_platform_and_the_script() {
+    let root = scratch("selection-asked");
+    let so = fake_lib(&root);
+    let so_arg = format!("linux64={}", so.display());
     let out2 = root.join("fmu2").display().to_string();
     let r = build_fmu_without_cross_toolchain(&[
         "--out",
@@ -498,34 +516,12 @@ fn missing_toolchains_are_skipped_by_default_and_fail_when_asked_for() {
         "{stderr}"
     );
     assert!(!root.join("fmu2").exists());
-    // a --lib counts as the platform's binary: the main set carries both, aarch64 its own set
-    let dll_arg = format!("win64={}", fake_dll(&root).display());
-    let arm_arg = format!("aarch64={}", fake_aarch64(&root).display());
-    let out3 = root.join("all").display().to_string();
-    let r = build_fmu_without_cross_toolchain(&[
-        "--out",
-        &out3,
-        "--only",
-        "ServoLoop",
-        "--lib",
-        &so_arg,
-        "--lib",
-        &dll_arg,
-        "--lib",
-        &arm_arg,
-    ]);
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-    let main: Vec<_> = entries(std::fs::read(root.join("all").join("ServoLoop.fmu")).unwrap())
-        .into_iter()
-        .map(|e| e.0)
-        .collect();
-    assert!(
-        main.contains(&"binaries/win64/ServoLoop.dll".to_string()),
-        "{main:?}"
-    );
-    // the aarch64 set: a name and a binaries folder no x86_64 tool takes for its own
-    let arm_dir = root.join("all-aarch64");
-    let arm_names: Vec<_> = std::fs::read_dir(&arm_dir)
+}
+
+/// The aarch64 set in `arm_dir`: one archive whose name and binaries folder no x86_64
+/// tool takes for its own, with the aarch64 library only.
+fn assert_aarch64_set(arm_dir: &Path) {
+    let arm_names: Vec<_> = std::fs::read_dir(arm_dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().into_string().unwrap())
         .collect();
@@ -539,8 +535,12 @@ fn missing_toolchains_are_skipped_by_default_and_fail_when_asked_for() {
     assert!(!arm
         .iter()
         .any(|e| e.0.contains("win64") || e.0.contains("linux64")));
-    // FMI 3.0: one archive beside them with all three under their platform tuples
-    let v3 = entries(std::fs::read(root.join("all3").join("ServoLoop.fmu")).unwrap());
+}
+
+/// The FMI 3.0 archive at `path`: all three libraries under their platform tuples, the
+/// 3.0 description, the icon where 3.0 puts it, and the 3.0 documentation page.
+fn assert_fmi3_archive_with_every_platform(path: &Path) {
+    let v3 = entries(std::fs::read(path).unwrap());
     let bin = |name: &str| v3.iter().find(|e| e.0 == name).map(|e| e.1.clone());
     assert_eq!(
         bin("binaries/x86_64-linux/ServoLoop.so"),
@@ -568,14 +568,41 @@ fn missing_toolchains_are_skipped_by_default_and_fail_when_asked_for() {
     ] {
         assert!(page.contains(needle), "{needle} not in the 3.0 page");
     }
-    // the default run above: x86_64-linux only, in <out>3
-    let one = entries(std::fs::read(root.join("fmu3").join("ServoLoop.fmu")).unwrap());
-    let bins: Vec<_> = one
-        .iter()
-        .map(|e| e.0.as_str())
-        .filter(|n| n.starts_with("binaries/"))
+}
+
+/// A --lib counts as the platform's binary: the main set carries linux64 and win64,
+/// aarch64 its own set, and FMI 3.0 one archive beside them with all three.
+#[test]
+fn given_libraries_count_as_their_platforms_binaries() {
+    let root = scratch("selection-libs");
+    let so = fake_lib(&root);
+    let so_arg = format!("linux64={}", so.display());
+    let dll_arg = format!("win64={}", fake_dll(&root).display());
+    let arm_arg = format!("aarch64={}", fake_aarch64(&root).display());
+    let out3 = root.join("all").display().to_string();
+    let r = build_fmu_without_cross_toolchain(&[
+        "--out",
+        &out3,
+        "--only",
+        "ServoLoop",
+        "--lib",
+        &so_arg,
+        "--lib",
+        &dll_arg,
+        "--lib",
+        &arm_arg,
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let main: Vec<_> = entries(std::fs::read(root.join("all").join("ServoLoop.fmu")).unwrap())
+        .into_iter()
+        .map(|e| e.0)
         .collect();
-    assert_eq!(bins, ["binaries/x86_64-linux/ServoLoop.so"]);
+    assert!(
+        main.contains(&"binaries/win64/ServoLoop.dll".to_string()),
+        "{main:?}"
+    );
+    assert_aarch64_set(&root.join("all-aarch64"));
+    assert_fmi3_archive_with_every_platform(&root.join("all3").join("ServoLoop.fmu"));
     let stdout = String::from_utf8_lossy(&r.stdout);
     assert!(
         stdout.contains("x86_64-linux+x86_64-windows+aarch64-linux"),
