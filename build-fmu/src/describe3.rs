@@ -300,7 +300,7 @@ fn validate_array_header(
             for d in dims {
                 if !layout.is_structural(d) {
                     p.push(format!(
-                        "{who}: Dimension valueReference {d} is not a structural parameter                              (FMI 3.0: a UInt64 constant or structural parameter)"
+                        "{who}: Dimension valueReference {d} is not a structural parameter (FMI 3.0: a UInt64 constant or structural parameter)"
                     ));
                 }
             }
@@ -339,7 +339,7 @@ fn validate_array_elements(
         match pos.get(&(a.vr + k)) {
             None => p.push(format!("{who}: no row for element {k}")),
             Some(&i) if element_key(&desc.variables[i]) != element_key(v0) => p.push(format!(
-                "{who}: element {k} ({:?}) differs from element 0 ({:?}) in type, unit,                      causality, variability, initial, range or having a start",
+                "{who}: element {k} ({:?}) differs from element 0 ({:?}) in type, unit, causality, variability, initial, range or having a start",
                 desc.variables[i].meta.name, v0.meta.name
             )),
             Some(_) => {}
@@ -388,7 +388,7 @@ fn validate_array_states(desc: &FmuDescriptor, p: &mut Vec<String>) {
         let dk = row_kind(layout, s.derivative_vr);
         if element(sk) != element(dk) {
             p.push(format!(
-                "state {k} (valueReference {}) and its derivative ({}) are not the same element                  of arrays of one size",
+                "state {k} (valueReference {}) and its derivative ({}) are not the same element of arrays of one size",
                 s.state_vr, s.derivative_vr
             ));
         }
