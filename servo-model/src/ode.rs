@@ -5,7 +5,7 @@
 //! for every `SVector<f64, N>` and by the closed loop's composite state (plant + weights,
 //! which touches only the active network nodes).
 
-use crate::model::ModelError;
+use crate::model::error::ModelError;
 use nalgebra::SVector;
 
 /// The vector-space operations RK4 needs, done in place.

@@ -27,6 +27,14 @@ pub struct Preset {
     pub t_stop: f64,
 }
 
+/// The built-in flow error of model.md 4.2, w(t) = w_amp (sin t + 2) [m3/s] (the FMUs'
+/// input `Q_error` adds to it). One definition for the Co-Simulation stages and the Model
+/// Exchange derivatives of the FMU models.
+#[inline]
+pub fn builtin_flow_error(w_amp: f64, t: f64) -> f64 {
+    w_amp * (crate::math::sin(t) + 2.0)
+}
+
 /// The constant-basis network of the paper (one node, Phi_i = scale_i).
 pub const fn constant_basis(scale: [f64; 3]) -> NetworkConfig {
     NetworkConfig {

@@ -5,7 +5,7 @@
 //! the outputs are computed at the end of the step from the state and the inputs there, so
 //! no output depends directly on an input (ModelStructure: `dependencies=""` everywhere).
 //! The output derivatives of x, v, a, P1, P2, PL are exact: the outputs differentiated along
-//! the right-hand side and the inputs' set derivatives by dual numbers (`tangents::servo_output_rates`,
+//! the right-hand side and the inputs' set derivatives by dual numbers (`OutputRates`, implemented with
 //! the pass `fmi2GetDirectionalDerivative` makes).
 //!
 //! The flow modelling error of [M4]/[M5] is w = w_amp (sin t + 2) + Q_error: the built-in
@@ -128,14 +128,6 @@ impl HasPlant for HydraulicServo {
     }
 }
 
-/// The built-in flow error of model.md 4.2, w(t) = w_amp (sin t + 2) [m3/s] (the input
-/// `Q_error` adds to it). One definition for the Co-Simulation stages and the Model
-/// Exchange derivatives.
-#[inline]
-pub(crate) fn builtin_flow_error(w_amp: f64, t: f64) -> f64 {
-    w_amp * (crate::math::sin(t) + 2.0)
-}
-
 /// The plant's inputs at `s = t - t_k` after a step's start t_k: the values `inp` set at
 /// t_k moved along their polynomials (u, F_load, Q_error = indices 0, 1, 2 of `rates`),
 /// d' the slope of F_load.
@@ -171,7 +163,7 @@ impl OdeSystem<PlantState> for HeldInputs<'_> {
         // model.md 4.2: w(t) = w_amp (sin t + 2), plus the held input Q_error
         if self.w_amp != 0.0 {
             if self.memo.0 != t {
-                self.memo = (t, builtin_flow_error(self.w_amp, t));
+                self.memo = (t, crate::presets::builtin_flow_error(self.w_amp, t));
             }
             inp.w += self.memo.1;
         }
@@ -407,9 +399,9 @@ impl Model for HydraulicServo {
             ));
         }
         // the outputs [M1]-[M5] differentiated along dx/dt and the inputs' set derivatives
-        // (one dual pass, super::tangents::servo_output_rates)
+        // (one dual pass, `OutputRates` of the Model Exchange side)
         let rate = || -> Result<PlantOutputs, DerivativeError> {
-            Ok(super::tangents::servo_output_rates(self)
+            Ok(crate::model::OutputRates::output_rates(self)
                 .map_err(DerivativeError::Model)?
                 .out)
         };

@@ -471,7 +471,6 @@ pub mod hydraulic_servo;
 pub mod loops;
 pub mod me;
 pub mod rows;
-mod tangents;
 pub mod tvblf_controller;
 
 pub use hydraulic_servo::HydraulicServo;

@@ -277,6 +277,22 @@ pub enum Known {
     Input(&'static str),
 }
 
+/// The layout of a model without arrays.
+pub static NO_ARRAYS: ArrayLayout = ArrayLayout {
+    structural: Vec::new(),
+    arrays: Vec::new(),
+};
+
+/// The outputs' time derivatives along a model's trajectory, for
+/// [`Model::output_derivative`] (fmi2GetRealOutputDerivatives): a copy of the model whose
+/// outputs are d/dt of its outputs, the states moving with their right-hand side and the
+/// inputs with their set derivatives. A model's Model Exchange side implements it with the
+/// same dual-number pass as its directional derivatives, so the model itself depends only
+/// on this trait.
+pub trait OutputRates: Sized {
+    fn output_rates(&self) -> Result<Box<Self>, ModelError>;
+}
+
 /// The FMI 2.0 Model Exchange side of a model (a companion of [`Model`]; every method has
 /// a default meaning "no states, no event indicators", so a model without ME hooks still
 /// compiles and simply has zero states).
@@ -286,12 +302,6 @@ pub enum Known {
 /// `weight_rhs`), at the current time, states and inputs, with the command u following the
 /// states continuously (no zero-order hold). They are pure: nothing is cached, so Get and
 /// Set may come in any order.
-/// The layout of a model without arrays.
-pub static NO_ARRAYS: ArrayLayout = ArrayLayout {
-    structural: Vec::new(),
-    arrays: Vec::new(),
-};
-
 pub trait ModelExchange: Model {
     /// Number of continuous states (fixed by the XML, whatever the parameters select).
     const STATES: usize = 0;

@@ -1,7 +1,10 @@
 //! The controller's Model Exchange: [M13] evaluated at the current point, the weights' rates
 //! [M14], its event indicators and events, and the `TvblfController` hooks.
 
+use super::tangents::*;
 use super::*;
+use crate::dual::{Dual, Real};
+use crate::model::OutputRates;
 
 // ----- controller evaluation ----------------------------------------------------------------
 
@@ -354,7 +357,7 @@ impl ModelExchange for TvblfController {
         d_der: &mut [f64],
     ) -> Result<Box<Self>, ModelError> {
         // the outputs feed through from the measurement inputs in both interfaces
-        crate::fmus::tangents::controller_directional(self, ds, du, d_der)
+        controller_directional(self, ds, du, d_der)
     }
 }
 
@@ -365,4 +368,122 @@ pub(crate) fn apply_grid(c: &mut ControllerParams, grid: [u32; 3]) {
     if grid.iter().product::<u32>() > 1 {
         c.net.kind = crate::controller::BasisKind::Gaussian;
     }
+}
+
+// ----- exact derivatives by dual numbers ------------------------------------------------
+
+/// Whether the f64 controller is frozen at (t, m, w) (beyond a barrier), or the error the
+/// evaluation reports.
+pub(super) fn frozen(
+    p: &ControllerParams,
+    t: f64,
+    r: &Reference,
+    m: &Measurement,
+    w: &Weights,
+) -> Result<bool, ModelError> {
+    match control(p, t, r, m, w) {
+        Ok(_) => Ok(false),
+        Err(ModelError::BarrierViolated { .. }) => Ok(true),
+        Err(e) => Err(e),
+    }
+}
+
+/// TvblfController: [M13] and [M14] along the seeds of the measurement (and external
+/// reference) inputs and the weights.
+fn controller_directional(
+    s: &TvblfController,
+    ds: &[f64],
+    du: &[f64],
+    d_der: &mut [f64],
+) -> Result<Box<TvblfController>, ModelError> {
+    type M = TvblfController;
+    let mut f = vec![0.0; WEIGHT_STATES];
+    s.me_derivatives(&mut f)?;
+    let r = s.me_reference();
+    // the constraints at a constant (dual) time: tangent 0
+    let c = s.ctrl.constraints(Dual::c(s.t));
+    let is_frozen = frozen(&s.ctrl, s.t, &r, &s.meas, &s.weights)?;
+    let m = Measurement {
+        x1: Dual::new(s.meas.x1, seed_of::<M>(du, "x_meas")),
+        x2: Dual::new(s.meas.x2, seed_of::<M>(du, "v_meas")),
+        x3: Dual::new(s.meas.x3, seed_of::<M>(du, "a_meas")),
+        pl: Dual::new(s.meas.pl, seed_of::<M>(du, "PL_meas")),
+    };
+    let external = s.ctrl.reference == ReferenceMode::External;
+    let names = ["yd", "yd_d", "yd_dd", "yd_ddd"];
+    let rd = Reference {
+        yd: std::array::from_fn(|k| {
+            let sd = if external {
+                seed_of::<M>(du, names[k])
+            } else {
+                0.0
+            };
+            Dual::new(r.yd[k], sd)
+        }),
+    };
+    let w = (!is_frozen).then_some(&s.weights);
+    let out = controller_tangent(&s.ctrl, &rd, &c, &m, w, ds, d_der);
+    let mut tangent = Box::new(s.clone());
+    tangent.out = control_tangent(&out);
+    Ok(tangent)
+}
+
+/// The output derivatives along the trajectory (fmi2GetRealOutputDerivatives): [M7]-[M14]
+/// along time, the inputs' set derivatives and the weights' rates.
+impl OutputRates for TvblfController {
+    fn output_rates(&self) -> Result<Box<Self>, ModelError> {
+        controller_output_rates(self)
+    }
+}
+
+/// TvblfController: the copy of the model whose outputs are d/dt of u, z, alpha, k_a, k_b,
+/// f_hat, ... ([M7]-[M14] along time, the measurement (and external reference) inputs'
+/// set derivatives and the weights' rates [M14]).
+fn controller_output_rates(s: &TvblfController) -> Result<Box<TvblfController>, ModelError> {
+    let r = s.me_reference();
+    let c = s.ctrl.constraints(s.t);
+    // the outputs exist where the law does (else the FMU outputs its fail-safe u = 0)
+    s.ctrl.evaluate(s.t, &r, &c, &s.meas, &s.weights)?;
+    // the weights' rates at this point (the law with f64: the values of weight_rhs)
+    let n = s.weights.active();
+    let mut wd = Box::new([[0.0_f64; MAX_NODES]; 3]);
+    {
+        let [w1, w2, w3] = &s.weights.w;
+        let [d1, d2, d3] = &mut *wd;
+        s.ctrl.law_and_rates(
+            &r,
+            &c,
+            &s.meas,
+            [
+                &w1.as_slice()[..n],
+                &w2.as_slice()[..n],
+                &w3.as_slice()[..n],
+            ],
+            [&mut d1[..n], &mut d2[..n], &mut d3[..n]],
+        );
+    }
+    let slope = |i: usize| s.input_rates.slope(i, 0.0);
+    let m = Measurement {
+        x1: Dual::new(s.meas.x1, slope(0)),
+        x2: Dual::new(s.meas.x2, slope(1)),
+        x3: Dual::new(s.meas.x3, slope(2)),
+        pl: Dual::new(s.meas.pl, slope(3)),
+    };
+    let t = Dual::new(s.t, 1.0);
+    let rd = match s.ctrl.reference {
+        ReferenceMode::Builtin => s.ctrl.reference(t),
+        ReferenceMode::External => Reference {
+            yd: std::array::from_fn(|k| Dual::new(s.ext_ref.yd[k], slope(4 + k))),
+        },
+    };
+    let cd = s.ctrl.constraints(t);
+    let mut seeds = vec![0.0; WEIGHT_STATES];
+    for (i, wi) in wd.iter().enumerate() {
+        seeds[i * MAX_NODES..i * MAX_NODES + n].copy_from_slice(&wi[..n]);
+    }
+    let mut d_der = vec![0.0; WEIGHT_STATES];
+    let out = controller_tangent(&s.ctrl, &rd, &cd, &m, Some(&s.weights), &seeds, &mut d_der);
+    let mut tangent = Box::new(s.clone());
+    tangent.out = control_tangent(&out);
+    Ok(tangent)
 }

@@ -3,7 +3,11 @@
 
 use super::controller::*;
 use super::plant::*;
+use super::tangents::*;
 use super::*;
+use crate::closed_loop::Sample;
+use crate::dual::{Dual, Real};
+use nalgebra::SVector;
 
 // ----- the loops ----------------------------------------------------------------------------
 
@@ -119,7 +123,7 @@ macro_rules! loop_model_exchange {
                 du: &[f64],
                 d_der: &mut [f64],
             ) -> Result<Box<Self>, ModelError> {
-                crate::fmus::tangents::loop_directional(self, cs, ds, du, d_der)
+                loop_directional(self, cs, ds, du, d_der)
             }
         }
     };
@@ -153,7 +157,7 @@ pub(crate) fn loop_inputs<K: crate::fmus::loops::LoopKind>(
         u,
         d: l.preset.d + l.f_load,
         d_dot: 0.0,
-        w: crate::fmus::hydraulic_servo::builtin_flow_error(p.w_amp, t),
+        w: crate::presets::builtin_flow_error(p.w_amp, t),
     }
 }
 
@@ -226,4 +230,83 @@ pub(crate) fn loop_event<K: crate::fmus::loops::LoopKind>(
     let m = l.cl.preset.plant.measure(&l.cl.state.x);
     let r = p.reference(t);
     controller_event(&p, t, &r, &m, &mut l.cl.state.w, MePlant::Inside)
+}
+
+// ----- exact derivatives by dual numbers ------------------------------------------------
+
+/// A loop: the plant [M1]-[M6] with u of [M13] following the states, the weights [M14],
+/// and the sample of the outputs, along the seeds of the states and F_load.
+fn loop_directional<K: crate::fmus::loops::LoopKind>(
+    l: &LoopFmu<K>,
+    cs: bool,
+    ds: &[f64],
+    du: &[f64],
+    d_der: &mut [f64],
+) -> Result<Box<LoopFmu<K>>, ModelError> {
+    let mut f = vec![0.0; PLANT_STATES + WEIGHT_STATES];
+    loop_derivatives(l, &mut f)?;
+    let cl = &l.cl;
+    let p = &cl.preset;
+    let t = cl.t;
+    let k = p.plant.coeffs();
+    let r = p.controller.reference(t);
+    // the reference and the constraints at a constant (dual) time: tangent 0
+    let c = p.controller.constraints(Dual::c(t));
+    let is_frozen = frozen(&p.controller, t, &r, &k.measure(&cl.state.x), &cl.state.w)?;
+    let x = dual_plant_state(&cl.state.x, ds);
+    let m = k.measure(&x);
+    let rd = Reference {
+        yd: r.yd.map(Dual::c),
+    };
+    let (dp, dw) = d_der.split_at_mut(PLANT_STATES);
+    let ds_w = ds.get(PLANT_STATES..).unwrap_or(&[]);
+    let w = (!is_frozen).then_some(&cl.state.w);
+    let out = controller_tangent(&p.controller, &rd, &c, &m, w, ds_w, dw);
+    let f_load = seed_of::<LoopFmu<K>>(du, "F_load");
+    let d = Dual::new(l.preset.d + l.f_load, f_load);
+    let inp = PlantInputs {
+        u: out.u,
+        d,
+        d_dot: Dual::c(0.0),
+        w: Dual::c(crate::presets::builtin_flow_error(p.w_amp, t)),
+    };
+    let mut dx = SVector::<Dual, PLANT_STATES>::from_element(Dual::c(0.0));
+    k.rhs(t, &x, &inp, &mut dx)?;
+    for (o, v) in dp.iter_mut().zip(dx.iter()) {
+        *o = v.d;
+    }
+    let mut tangent = Box::new(l.clone());
+    if cs {
+        // Co-Simulation: the outputs follow the states, which are not knowns there
+        tangent.sample = Sample::default();
+        tangent.cl.out = ControlOutput::default();
+        return Ok(tangent);
+    }
+    let n = cl.state.w.active();
+    let wd = dual_weights(&cl.state.w, ds_w);
+    // W_i of the sample: the weight, or the norm (d||w|| = w.dw/||w||)
+    let norms: [Dual; 3] = std::array::from_fn(|i| {
+        if n == 1 {
+            wd[i][0]
+        } else {
+            let v = cl.state.w.w[i].rows(0, n).norm();
+            let dot: f64 = wd[i][..n].iter().map(|w| w.v * w.d).sum();
+            Dual::new(v, if v > 0.0 { dot / v } else { 0.0 })
+        }
+    });
+    let sample = Sample::of(&k, t, r.yd[0], &x, norms, &out, d);
+    let tc = control_tangent(&out);
+    tangent.sample = Sample {
+        t: 0.0,
+        yd: sample.yd.d,
+        x: tangents(sample.x),
+        z: tangents(sample.z),
+        ka: tangents(sample.ka),
+        kb: tangents(sample.kb),
+        u: sample.u.d,
+        w: tangents(sample.w),
+        plant: plant_outputs_tangent(&sample.plant),
+    };
+    tangent.cl.out = tc;
+    Ok(tangent)
 }

@@ -53,8 +53,7 @@ use std::sync::OnceLock;
 mod controller;
 mod loops;
 mod plant;
-pub(super) use controller::control;
-pub(super) use loops::loop_derivatives;
+mod tangents;
 
 /// Number of plant states.
 pub const PLANT_STATES: usize = 5;

@@ -1,7 +1,12 @@
 //! The plant's Model Exchange: its right-hand side, event indicators and events, and the
 //! `HydraulicServo` hooks.
 
+use super::tangents::*;
 use super::*;
+use crate::dual::{Dual, Real};
+use crate::model::{Model, OutputRates};
+use crate::plant::PlantOutputs;
+use nalgebra::SVector;
 
 pub(crate) fn plant_indicators(
     p: &PlantParams,
@@ -116,7 +121,7 @@ impl ModelExchange for HydraulicServo {
         // stages apply it
         let mut inp = self.inputs;
         if self.w_amp != 0.0 {
-            inp.w += crate::fmus::hydraulic_servo::builtin_flow_error(self.w_amp, self.t);
+            inp.w += crate::presets::builtin_flow_error(self.w_amp, self.t);
         }
         plant_rhs(&self.plant.coeffs(), self.t, &self.state, &inp, dx)
     }
@@ -146,6 +151,82 @@ impl ModelExchange for HydraulicServo {
         du: &[f64],
         d_der: &mut [f64],
     ) -> Result<Box<Self>, ModelError> {
-        crate::fmus::tangents::servo_directional(self, cs, (ds, du, 0.0), d_der)
+        servo_directional(self, cs, (ds, du, 0.0), d_der)
     }
+}
+
+// ----- exact derivatives by dual numbers ------------------------------------------------
+
+impl HydraulicServo {
+    /// The plant's inputs as dual numbers (the built-in flow error of model.md 4.2 added to
+    /// Q_error, as in [`ModelExchange::me_derivatives`]); `dd_dot`: the tangent of d'.
+    fn dual_inputs(&self, du: &[f64], dd_dot: f64) -> PlantInputs<Dual> {
+        type M = HydraulicServo;
+        let mut w = self.inputs.w;
+        if self.w_amp != 0.0 {
+            w += crate::presets::builtin_flow_error(self.w_amp, self.t);
+        }
+        PlantInputs {
+            u: Dual::new(self.inputs.u, seed_of::<M>(du, "u")),
+            d: Dual::new(self.inputs.d, seed_of::<M>(du, "F_load")),
+            d_dot: Dual::new(self.inputs.d_dot, dd_dot),
+            w: Dual::new(w, seed_of::<M>(du, "Q_error")),
+        }
+    }
+}
+
+/// HydraulicServo: [M1]-[M5] and the outputs along the seeds.
+fn servo_directional(
+    s: &HydraulicServo,
+    cs: bool,
+    (ds, du, dd_dot): (&[f64], &[f64], f64),
+    d_der: &mut [f64],
+) -> Result<Box<HydraulicServo>, ModelError> {
+    let mut f = [0.0; PLANT_STATES];
+    s.me_derivatives(&mut f)?;
+    let k = s.plant.coeffs();
+    let x = dual_plant_state(&s.state, ds);
+    let inp = s.dual_inputs(du, dd_dot);
+    let mut dx = SVector::<Dual, PLANT_STATES>::from_element(Dual::c(0.0));
+    k.rhs(s.t, &x, &inp, &mut dx)?;
+    for (o, v) in d_der.iter_mut().zip(dx.iter()) {
+        *o = v.d;
+    }
+    let mut tangent = Box::new(s.clone());
+    // Co-Simulation: no output feeds through from an input (they follow the states, which
+    // are not knowns there)
+    tangent.out = if cs {
+        PlantOutputs::default()
+    } else {
+        plant_outputs_tangent(&k.outputs(&x, &inp))
+    };
+    Ok(tangent)
+}
+
+/// The output derivatives along the trajectory (fmi2GetRealOutputDerivatives): the
+/// directional derivative along dx/dt and the inputs' set derivatives.
+impl OutputRates for HydraulicServo {
+    fn output_rates(&self) -> Result<Box<Self>, ModelError> {
+        servo_output_rates(self)
+    }
+}
+
+/// HydraulicServo: the copy of the model whose outputs are d/dt of the outputs ([M1]-[M5]
+/// along dx/dt, the inputs along their set derivatives).
+fn servo_output_rates(s: &HydraulicServo) -> Result<Box<HydraulicServo>, ModelError> {
+    // the inputs as the next step applies them from here: values, and d' = F_load' (the
+    // right-hand side of a Co-Simulation stage, crate::fmus::hydraulic_servo::inputs_along)
+    let mut at = s.clone();
+    at.inputs = crate::fmus::hydraulic_servo::inputs_along(&s.inputs, &s.input_rates, 0.0);
+    let mut f = [0.0; PLANT_STATES];
+    at.me_derivatives(&mut f)?;
+    let mut du = vec![0.0; HydraulicServo::variables().len()];
+    // table rows 0..3 are the inputs u, F_load, Q_error, in the order of `input_rates`
+    for (i, d) in du.iter_mut().enumerate().take(3) {
+        *d = s.input_rates.slope(i, 0.0);
+    }
+    // d'' (the slope of the polynomial d' is linear in time)
+    let dd_dot = s.input_rates.slope(1, 1.0) - s.input_rates.slope(1, 0.0);
+    let mut d_der = [0.0; PLANT_STATES];
+    servo_directional(&at, false, (&f, &du, dd_dot), &mut d_der)
 }

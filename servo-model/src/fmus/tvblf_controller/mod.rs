@@ -605,7 +605,7 @@ impl Model for TvblfController {
             return Err(DerivativeError::NotAvailable("not a Real output"));
         };
         let rates =
-            super::tangents::controller_output_rates(self).map_err(DerivativeError::Model)?;
+            crate::model::OutputRates::output_rates(self).map_err(DerivativeError::Model)?;
         Ok(get(&rates))
     }
 
