@@ -54,7 +54,10 @@ fi
 # time; the numbers are the same. Their own target dir (<target>/cross-<platform>-tests): the
 # archives' builds in <target>/cross-<platform> (build-fmu, also run by the Python tests beside
 # this script) never wait on this build's lock.
-rust_tests=(--lib --test fmi2_exports --test fmi3_exports --test fmi2_alloc --test reliability_matrix)
+rust_tests=(--lib --test fmi2_exports --test fmi3_exports --test fmi2_alloc)
+# and the bad-input matrix of the FMI 2.0 face (its tests are under `fmi2::`; the FMI 3.0
+# face runs natively only, as before)
+matrix_tests=(--test bad_input -- fmi2::)
 cross_cargo() { # platform triple subcommand args... (args may end in "-- test filters")
     local platform=$1 triple=$2 subcommand=$3; shift 3
     # as build-fmu does: the win64 std from source (rust-web-src)
@@ -80,9 +83,11 @@ for spec in "${specs[@]}"; do
         # (the models' long closed-loop tests are plain arithmetic, checked bit-identical
         # through the harness above)
         run() { cross_cargo "$platform" "$triple" test --lib -- fmi2:: fmi3:: &&
-                cross_cargo "$platform" "$triple" test "${rust_tests[@]:1}"; }
+                cross_cargo "$platform" "$triple" test "${rust_tests[@]:1}" &&
+                cross_cargo "$platform" "$triple" test "${matrix_tests[@]}"; }
     else
-        run() { cross_cargo "$platform" "$triple" test "${rust_tests[@]}"; }
+        run() { cross_cargo "$platform" "$triple" test "${rust_tests[@]}" &&
+                cross_cargo "$platform" "$triple" test "${matrix_tests[@]}"; }
     fi
     if ! run >"$log" 2>&1; then
         grep -E '^(test .*FAILED|failures:|---- |thread .* panicked|error)' "$log" | head -40

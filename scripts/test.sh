@@ -58,7 +58,7 @@ export CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16
 
 # The closed-loop tests and the reliability binaries run once, in their own steps below (their
 # printed figures are the point); this step runs every other test target of the workspace.
-once=(closed_loop reliability_matrix reliability_matrix3 reliability_concurrency reliability_numerics)
+once=(closed_loop bad_input reliability_concurrency reliability_numerics)
 mapfile -t others < <(cargo metadata --no-deps --format-version 1 | python3 -c '
 import json, sys
 once = set(sys.argv[1:])
@@ -83,9 +83,9 @@ if ! cargo test --workspace --release --test closed_loop -- --nocapture --test-t
 fi
 grep -E '^(\||[a-z].*:$|  min|  max|  RMS|  constraints|physical @|test result)' "$log"
 
-step "reliability: bad-input matrices (FMI 2.0 and 3.0, cases per function), concurrency, numerics"
+step "reliability: the bad-input matrix (FMI 2.0 and 3.0, cases per function), concurrency, numerics"
 log=target/reliability-tests.log
-if ! cargo test --workspace --release --test reliability_matrix --test reliability_matrix3 \
+if ! cargo test --workspace --release --test bad_input \
     --test reliability_concurrency --test reliability_numerics -- --nocapture --test-threads 2 \
     >"$log" 2>&1; then
     tail -n 80 "$log"

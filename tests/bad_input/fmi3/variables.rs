@@ -1,9 +1,13 @@
-//! Class 2 of the FMI 3.0 bad-input matrix: every variable of the 3.0 view with every
-//! class of bad value (a module of `tests/reliability_matrix3.rs`).
+//! FMI 3.0: every variable of the 3.0 view with every class of bad value: every wrong type,
+//! Set where it is not settable (causality, variability, the structural rule), values just
+//! outside min/max, NaN/inf, arrays one value short and one too many, inner element rows,
+//! unknown value references.
 
 use super::*;
-
-// ===== class 2: every variable of the 3.0 view ============================================
+use servo_fmu::test_support::matrix::Matrix;
+use servo_model::arrays::{ArrayVar, Extent};
+use servo_model::fmus::MODELS;
+use servo_model::variables::{Causality, Initial, Value, VarMeta, VarType, Variability};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum T3 {
@@ -276,10 +280,10 @@ pub(crate) fn next_down(x: f64) -> f64 {
 }
 
 /// A case on a fresh instance in state `s`: `body` gets it and the log position.
-pub(crate) fn on<'m>(
-    model: &'m Model,
+pub(crate) fn on(
+    model: &'static Model,
     s: St,
-    body: impl FnOnce(&mut Case<'m>, usize) -> Result<(), String>,
+    body: impl FnOnce(&mut Case, usize) -> Result<(), String>,
 ) -> Result<(), String> {
     let iface = if matches!(s, St::Ev | St::Ctm) {
         Iface::Me
@@ -310,195 +314,247 @@ pub(crate) fn unchanged(k: &Case, v: &V3, before: &[f64]) -> Result<(), String> 
     )
 }
 
-#[test]
-pub(crate) fn every_variable_with_every_bad_value() {
-    let mut m = Matrix::default();
-    for model in &models() {
-        let id = model.e.model_identifier;
-        let cfg = !model.d.arrays.structural.is_empty();
-        let set_states: Vec<St> = [St::Inst, St::Cfg, St::Init, St::Step, St::Ev, St::Ctm]
-            .into_iter()
-            .filter(|&s| cfg || s != St::Cfg)
-            .collect();
-        for v in &model.vars {
-            let vr_named = format!("= {}", v.vr);
-            let name = v.name.as_str();
-            let x = starts(v);
-            // wrong types: Get in Initialization Mode, Set in Instantiated
-            for t in [T3::Float64, T3::Int32, T3::Boolean, T3::UInt64, T3::Float32] {
-                if t == v.ty {
+/// Every other type: Get in Initialization Mode, Set in Instantiated.
+fn wrong_types(m: &mut Matrix, model: &'static Model, v: &V3) {
+    let id = model.e.model_identifier;
+    let vr_named = format!("= {}", v.vr);
+    let name = v.name.as_str();
+    let x = starts(v);
+    let set = format!("fmi3Set{}", type_name(v.ty));
+    let _ = (&vr_named, name, &x, &set, id);
+    for t in [T3::Float64, T3::Int32, T3::Boolean, T3::UInt64, T3::Float32] {
+        if t == v.ty {
+            continue;
+        }
+        let get = format!("fmi3Get{}", type_name(t));
+        let r = on(model, St::Init, |k, from| {
+            let s = get_as(k.c, t, &[v.vr], v.n).0;
+            k.refused(from, s, &get, &[&vr_named])
+        });
+        m.case(&get, format_args!("{id} {name} as {t:?}"), r);
+        let set = format!("fmi3Set{}", type_name(t));
+        let r = on(model, St::Inst, |k, from| {
+            let s = set_as(k.c, t, &[v.vr], &x);
+            k.refused(from, s, &set, &[&vr_named])
+        });
+        m.case(&set, format_args!("{id} {name} as {t:?}"), r);
+    }
+}
+
+/// Set of the start values in every state: OK where settable, else refused.
+fn set_in_every_state(m: &mut Matrix, model: &'static Model, v: &V3) {
+    let id = model.e.model_identifier;
+    let vr_named = format!("= {}", v.vr);
+    let name = v.name.as_str();
+    let x = starts(v);
+    let set = format!("fmi3Set{}", type_name(v.ty));
+    let _ = (&vr_named, name, &x, &set, id);
+    let cfg = !model.d.arrays.structural.is_empty();
+    let set_states: Vec<St> = [St::Inst, St::Cfg, St::Init, St::Step, St::Ev, St::Ctm]
+        .into_iter()
+        .filter(|&s| cfg || s != St::Cfg)
+        .collect();
+    for &s in &set_states {
+        let ok = settable(v, s);
+        let r = on(model, s, |k, from| {
+            let st = set_as(k.c, v.ty, &[v.vr], &x);
+            if ok {
+                ensure(st == OK, || {
+                    format!("settable, but {st:?} {:?}", k.errors(from))
+                })
+            } else {
+                k.refused(from, st, &set, &[name])
+            }
+        });
+        m.case(
+            &set,
+            format_args!("{id} {name} in {} (settable: {ok})", s.name()),
+            r,
+        );
+    }
+}
+
+/// Parameters: min/max just outside, per element (nothing is set).
+fn just_outside_bounds(m: &mut Matrix, model: &'static Model, v: &V3) {
+    let id = model.e.model_identifier;
+    let vr_named = format!("= {}", v.vr);
+    let name = v.name.as_str();
+    let x = starts(v);
+    let set = format!("fmi3Set{}", type_name(v.ty));
+    let _ = (&vr_named, name, &x, &set, id);
+    let cfg = !model.d.arrays.structural.is_empty();
+    let first_settable = [St::Cfg, St::Inst]
+        .into_iter()
+        .find(|&s| (cfg || s != St::Cfg) && settable(v, s));
+    let param = v
+        .meta()
+        .is_some_and(|m| m.causality == Causality::Parameter)
+        || v.structural;
+    if let (Some(s), true) = (first_settable, param) {
+        for (e, (meta, _)) in v.rows.iter().enumerate() {
+            let mut bad = Vec::new();
+            if let Some(lo) = meta.min {
+                bad.push(if v.ty == T3::Float64 {
+                    next_down(lo)
+                } else {
+                    lo - 1.0
+                });
+            }
+            if let Some(hi) = meta.max {
+                bad.push(if v.ty == T3::Float64 {
+                    -next_down(-hi)
+                } else {
+                    hi + 1.0
+                });
+            }
+            for b in bad {
+                if (v.ty == T3::UInt64 && b < 0.0)
+                    || (v.ty == T3::Int32 && (b < f64::from(i32::MIN) || b > f64::from(i32::MAX)))
+                {
                     continue;
                 }
-                let get = format!("fmi3Get{}", type_name(t));
-                let r = on(model, St::Init, |k, from| {
-                    let s = get_as(k.c, t, &[v.vr], v.n).0;
-                    k.refused(from, s, &get, &[&vr_named])
-                });
-                m.case(&get, format_args!("{id} {name} as {t:?}"), r);
-                let set = format!("fmi3Set{}", type_name(t));
-                let r = on(model, St::Inst, |k, from| {
-                    let s = set_as(k.c, t, &[v.vr], &x);
-                    k.refused(from, s, &set, &[&vr_named])
-                });
-                m.case(&set, format_args!("{id} {name} as {t:?}"), r);
-            }
-            // Set of the start values in every state: OK where settable, else refused
-            let set = format!("fmi3Set{}", type_name(v.ty));
-            for &s in &set_states {
-                let ok = settable(v, s);
+                let mut y = x.clone();
+                y[e] = b;
                 let r = on(model, s, |k, from| {
-                    let st = set_as(k.c, v.ty, &[v.vr], &x);
-                    if ok {
-                        ensure(st == OK, || {
-                            format!("settable, but {st:?} {:?}", k.errors(from))
-                        })
-                    } else {
-                        k.refused(from, st, &set, &[name])
-                    }
+                    let st = set_as(k.c, v.ty, &[v.vr], &y);
+                    ensure(st == ERROR, || format!("{st:?}"))
+                        .and_then(|_| unchanged(k, v, &x))
+                        .and_then(|_| k.refused(from, st, &set, &[meta.name, "nothing was set"]))
                 });
-                m.case(
-                    &set,
-                    format_args!("{id} {name} in {} (settable: {ok})", s.name()),
-                    r,
-                );
-            }
-            // min/max just outside (parameters, per element), NaN and inf (settable Float64)
-            let first_settable = [St::Cfg, St::Inst]
-                .into_iter()
-                .find(|&s| (cfg || s != St::Cfg) && settable(v, s));
-            let param = v
-                .meta()
-                .is_some_and(|m| m.causality == Causality::Parameter)
-                || v.structural;
-            if let (Some(s), true) = (first_settable, param) {
-                for (e, (meta, _)) in v.rows.iter().enumerate() {
-                    let mut bad = Vec::new();
-                    if let Some(lo) = meta.min {
-                        bad.push(if v.ty == T3::Float64 {
-                            next_down(lo)
-                        } else {
-                            lo - 1.0
-                        });
-                    }
-                    if let Some(hi) = meta.max {
-                        bad.push(if v.ty == T3::Float64 {
-                            -next_down(-hi)
-                        } else {
-                            hi + 1.0
-                        });
-                    }
-                    for b in bad {
-                        if (v.ty == T3::UInt64 && b < 0.0)
-                            || (v.ty == T3::Int32
-                                && (b < f64::from(i32::MIN) || b > f64::from(i32::MAX)))
-                        {
-                            continue;
-                        }
-                        let mut y = x.clone();
-                        y[e] = b;
-                        let r = on(model, s, |k, from| {
-                            let st = set_as(k.c, v.ty, &[v.vr], &y);
-                            ensure(st == ERROR, || format!("{st:?}"))
-                                .and_then(|_| unchanged(k, v, &x))
-                                .and_then(|_| {
-                                    k.refused(from, st, &set, &[meta.name, "nothing was set"])
-                                })
-                        });
-                        m.case(&set, format_args!("{id} {} = {b:e}", meta.name), r);
-                    }
-                }
-            }
-            if v.ty == T3::Float64 {
-                for s in [St::Inst, St::Init, St::Step, St::Ev, St::Ctm] {
-                    if !settable(v, s) {
-                        continue;
-                    }
-                    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-                        let r = on(model, s, |k, from| {
-                            let before = if s == St::Inst {
-                                x.clone()
-                            } else {
-                                get_f64(k.c, &[v.vr], v.n).1
-                            };
-                            let mut y = before.clone();
-                            y[0] = bad;
-                            let st = set_as(k.c, v.ty, &[v.vr], &y);
-                            let named = v.rows[0].0.name;
-                            ensure(st == ERROR, || format!("{st:?}"))
-                                .and_then(|_| unchanged(k, v, &before))
-                                .and_then(|_| {
-                                    k.refused(from, st, &set, &[named, "not a finite number"])
-                                })
-                        });
-                        m.case(&set, format_args!("{id} {name} = {bad} in {}", s.name()), r);
-                    }
-                }
-            }
-            // arrays: nValues one too few and one too many; the inner element rows
-            if let Some(a) = v.array {
-                let get = format!("fmi3Get{}", type_name(v.ty));
-                for n in [v.n - 1, v.n + 1] {
-                    let needles = [format!("nValues = {n}"), format!("hold {} values", v.n)];
-                    let needles: Vec<&str> = needles.iter().map(|s| s.as_str()).collect();
-                    let r = on(model, St::Init, |k, from| {
-                        let st = get_as(k.c, v.ty, &[v.vr], n).0;
-                        k.refused(from, st, &get, &needles)
-                    });
-                    m.case(&get, format_args!("{id} {name} with nValues {n}"), r);
-                    let mut y = x.clone();
-                    y.resize(n, 1.0);
-                    let r = on(model, St::Inst, |k, from| {
-                        let st = set_as(k.c, v.ty, &[v.vr], &y);
-                        k.refused(from, st, &set, &needles)
-                    });
-                    m.case(&set, format_args!("{id} {name} with nValues {n}"), r);
-                }
-                let of = format!("of the array {}", a.name);
-                for e in 1..a.capacity {
-                    let r = on(model, St::Init, |k, from| {
-                        let st = get_as(k.c, v.ty, &[v.vr + e], 1).0;
-                        k.refused(from, st, &get, &[&of])
-                    });
-                    m.case(&get, format_args!("{id} element row {e} of {}", a.name), r);
-                    if e == 1 || e == a.capacity - 1 {
-                        let r = on(model, St::Inst, |k, from| {
-                            let st = set_as(k.c, v.ty, &[v.vr + e], &[1.0]);
-                            k.refused(from, st, &set, &[&of])
-                        });
-                        m.case(&set, format_args!("{id} element row {e} of {}", a.name), r);
-                    }
-                }
-            }
-        }
-        // unknown value references: beyond the last event indicator
-        let t = model.d.trailing_vrs();
-        let beyond = t.first_event_indicator + t.event_indicators;
-        for u in [beyond, beyond + 1, u32::MAX] {
-            for ty in [T3::Float64, T3::Int32, T3::Boolean] {
-                let get = format!("fmi3Get{}", type_name(ty));
-                let r = on(model, St::Init, |k, from| {
-                    let st = get_as(k.c, ty, &[u], 1).0;
-                    k.refused(
-                        from,
-                        st,
-                        &get,
-                        &["unknown value reference", &format!("= {u}")],
-                    )
-                });
-                m.case(&get, format_args!("{id} vr {u}"), r);
-                let set = format!("fmi3Set{}", type_name(ty));
-                let r = on(model, St::Inst, |k, from| {
-                    let st = set_as(k.c, ty, &[u], &[1.0]);
-                    k.refused(
-                        from,
-                        st,
-                        &set,
-                        &["unknown value reference", &format!("= {u}")],
-                    )
-                });
-                m.case(&set, format_args!("{id} vr {u}"), r);
+                m.case(&set, format_args!("{id} {} = {b:e}", meta.name), r);
             }
         }
     }
-    m.finish("FMI 3.0: every variable with every bad value");
+}
+
+/// Settable Float64 variables: NaN and inf in every state where settable (nothing is set).
+fn non_finite(m: &mut Matrix, model: &'static Model, v: &V3) {
+    let id = model.e.model_identifier;
+    let vr_named = format!("= {}", v.vr);
+    let name = v.name.as_str();
+    let x = starts(v);
+    let set = format!("fmi3Set{}", type_name(v.ty));
+    let _ = (&vr_named, name, &x, &set, id);
+    if v.ty == T3::Float64 {
+        for s in [St::Inst, St::Init, St::Step, St::Ev, St::Ctm] {
+            if !settable(v, s) {
+                continue;
+            }
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let r = on(model, s, |k, from| {
+                    let before = if s == St::Inst {
+                        x.clone()
+                    } else {
+                        get_f64(k.c, &[v.vr], v.n).1
+                    };
+                    let mut y = before.clone();
+                    y[0] = bad;
+                    let st = set_as(k.c, v.ty, &[v.vr], &y);
+                    let named = v.rows[0].0.name;
+                    ensure(st == ERROR, || format!("{st:?}"))
+                        .and_then(|_| unchanged(k, v, &before))
+                        .and_then(|_| k.refused(from, st, &set, &[named, "not a finite number"]))
+                });
+                m.case(&set, format_args!("{id} {name} = {bad} in {}", s.name()), r);
+            }
+        }
+    }
+}
+
+/// Arrays: nValues one too few and one too many; the inner element rows.
+fn arrays(m: &mut Matrix, model: &'static Model, v: &V3) {
+    let id = model.e.model_identifier;
+    let vr_named = format!("= {}", v.vr);
+    let name = v.name.as_str();
+    let x = starts(v);
+    let set = format!("fmi3Set{}", type_name(v.ty));
+    let _ = (&vr_named, name, &x, &set, id);
+    // arrays: nValues one too few and one too many; the inner element rows
+    if let Some(a) = v.array {
+        let get = format!("fmi3Get{}", type_name(v.ty));
+        for n in [v.n - 1, v.n + 1] {
+            let needles = [format!("nValues = {n}"), format!("hold {} values", v.n)];
+            let needles: Vec<&str> = needles.iter().map(|s| s.as_str()).collect();
+            let r = on(model, St::Init, |k, from| {
+                let st = get_as(k.c, v.ty, &[v.vr], n).0;
+                k.refused(from, st, &get, &needles)
+            });
+            m.case(&get, format_args!("{id} {name} with nValues {n}"), r);
+            let mut y = x.clone();
+            y.resize(n, 1.0);
+            let r = on(model, St::Inst, |k, from| {
+                let st = set_as(k.c, v.ty, &[v.vr], &y);
+                k.refused(from, st, &set, &needles)
+            });
+            m.case(&set, format_args!("{id} {name} with nValues {n}"), r);
+        }
+        let of = format!("of the array {}", a.name);
+        for e in 1..a.capacity {
+            let r = on(model, St::Init, |k, from| {
+                let st = get_as(k.c, v.ty, &[v.vr + e], 1).0;
+                k.refused(from, st, &get, &[&of])
+            });
+            m.case(&get, format_args!("{id} element row {e} of {}", a.name), r);
+            if e == 1 || e == a.capacity - 1 {
+                let r = on(model, St::Inst, |k, from| {
+                    let st = set_as(k.c, v.ty, &[v.vr + e], &[1.0]);
+                    k.refused(from, st, &set, &[&of])
+                });
+                m.case(&set, format_args!("{id} element row {e} of {}", a.name), r);
+            }
+        }
+    }
+}
+
+/// Unknown value references: beyond the last event indicator.
+fn unknown_value_references(m: &mut Matrix, model: &'static Model) {
+    let id = model.e.model_identifier;
+    let t = model.d.trailing_vrs();
+    let beyond = t.first_event_indicator + t.event_indicators;
+    for u in [beyond, beyond + 1, u32::MAX] {
+        for ty in [T3::Float64, T3::Int32, T3::Boolean] {
+            let get = format!("fmi3Get{}", type_name(ty));
+            let r = on(model, St::Init, |k, from| {
+                let st = get_as(k.c, ty, &[u], 1).0;
+                k.refused(
+                    from,
+                    st,
+                    &get,
+                    &["unknown value reference", &format!("= {u}")],
+                )
+            });
+            m.case(&get, format_args!("{id} vr {u}"), r);
+            let set = format!("fmi3Set{}", type_name(ty));
+            let r = on(model, St::Inst, |k, from| {
+                let st = set_as(k.c, ty, &[u], &[1.0]);
+                k.refused(
+                    from,
+                    st,
+                    &set,
+                    &["unknown value reference", &format!("= {u}")],
+                )
+            });
+            m.case(&set, format_args!("{id} vr {u}"), r);
+        }
+    }
+}
+
+#[test]
+fn every_variable_with_every_bad_value() {
+    let mut m = Matrix::default();
+    for model in all_models() {
+        for v in &model.vars {
+            wrong_types(&mut m, model, v);
+            set_in_every_state(&mut m, model, v);
+            just_outside_bounds(&mut m, model, v);
+            non_finite(&mut m, model, v);
+            arrays(&mut m, model, v);
+        }
+        unknown_value_references(&mut m, model);
+    }
+    m.finish_face(
+        Case::VERSION,
+        Case::CLASSES,
+        "every variable with every bad value",
+    );
 }

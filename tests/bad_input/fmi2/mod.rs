@@ -1,0 +1,414 @@
+//! The FMI 2.0 face of the bad-input matrix: its functions and their pointer arguments, the
+//! call adapter (`call.rs`), the checklist's state table (written independently of
+//! `src/operations.rs`, and checked against it), and its own classes: unknown and mistyped
+//! value references (Strings included), values of inputs and parameters, fmi2Instantiate
+//! arguments, scalar arguments, input and output derivatives.
+
+mod call;
+pub mod derivatives;
+pub mod instantiate;
+pub mod scalars;
+pub mod value_refs;
+pub mod values;
+
+use crate::face::{self, Exp, Face, Logged, StateArgs, Status};
+pub use call::Args;
+use servo_fmu::fmi2::types::*;
+use servo_fmu::fmi2::*;
+use servo_fmu::fmi_core::state::MachineState;
+use servo_fmu::operations::Function;
+use servo_fmu::test_support::fmu::*;
+use servo_fmu::test_support::matrix::ensure;
+use servo_fmu::test_support::{vr, TOY};
+use servo_model::fmus::ModelEntry;
+use std::ffi::c_void;
+
+impl From<fmi2Status> for Status {
+    fn from(s: fmi2Status) -> Status {
+        match s {
+            fmi2Status::fmi2OK => Status::Ok,
+            fmi2Status::fmi2Warning => Status::Warning,
+            fmi2Status::fmi2Discard => Status::Discard,
+            fmi2Status::fmi2Error => Status::Error,
+            fmi2Status::fmi2Fatal => Status::Fatal,
+            fmi2Status::fmi2Pending => Status::Pending,
+        }
+    }
+}
+
+/// The FMI 2.0 face (Co-Simulation; the Model Exchange table: tests/me_model_exchange.rs).
+#[derive(Debug, Clone, Copy)]
+pub struct Cs;
+
+const STATES: [&str; 6] = [
+    "Instantiated",
+    "InitializationMode",
+    "StepComplete",
+    "StepFailed",
+    "Terminated",
+    "Error",
+];
+
+/// The checklist's state table (section 2), written out independently of `state.rs`:
+/// one character per state of [`STATES`]: X legal, - illegal.
+fn legal(f: &str) -> &'static str {
+    match f {
+        "fmi2SetDebugLogging" | "fmi2FreeInstance" | "fmi2Reset" => "XXXXXX",
+        "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => "X-----",
+        "fmi2ExitInitializationMode" => "-X----",
+        "fmi2Terminate" => "--XX--",
+        "fmi2GetReal" | "fmi2GetInteger" | "fmi2GetBoolean" | "fmi2GetString" => "-XXXXX",
+        "fmi2SetReal" | "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetString" => "XXX---",
+        "fmi2GetFMUstate"
+        | "fmi2SetFMUstate"
+        | "fmi2FreeFMUstate"
+        | "fmi2SerializedFMUstateSize"
+        | "fmi2SerializeFMUstate"
+        | "fmi2DeSerializeFMUstate" => "XXXXXX",
+        "fmi2GetDirectionalDerivative" => "-XXXXX",
+        "fmi2SetRealInputDerivatives" => "XXX---",
+        "fmi2GetRealOutputDerivatives" => "--XXXX",
+        "fmi2DoStep" => "--X---",
+        "fmi2CancelStep" => "------",
+        "fmi2GetStatus"
+        | "fmi2GetRealStatus"
+        | "fmi2GetIntegerStatus"
+        | "fmi2GetBooleanStatus"
+        | "fmi2GetStringStatus" => "--XXX-",
+        "fmi2GetTypesPlatform" => "XXXXXX",
+        // Model Exchange functions: legal in no Co-Simulation state (the ME table is
+        // checked in tests/me_model_exchange.rs)
+        "fmi2EnterEventMode"
+        | "fmi2NewDiscreteStates"
+        | "fmi2EnterContinuousTimeMode"
+        | "fmi2CompletedIntegratorStep"
+        | "fmi2SetTime"
+        | "fmi2SetContinuousStates"
+        | "fmi2GetDerivatives"
+        | "fmi2GetEventIndicators"
+        | "fmi2GetContinuousStates"
+        | "fmi2GetNominalsOfContinuousStates" => "------",
+        _ => panic!("{f}"),
+    }
+}
+
+/// The pointer arguments of each function that the FMU must check (NULL with n > 0).
+fn pointer_args(f: &str) -> &'static [&'static str] {
+    match f {
+        "fmi2SetDebugLogging" => &["categories"],
+        "fmi2GetReal" | "fmi2GetInteger" | "fmi2GetBoolean" | "fmi2GetString" | "fmi2SetReal"
+        | "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetString" => &["vr", "value"],
+        "fmi2GetFMUstate" | "fmi2SetFMUstate" | "fmi2FreeFMUstate" => &["FMUstate"],
+        "fmi2SerializedFMUstateSize" => &["FMUstate", "size"],
+        "fmi2SerializeFMUstate" => &["FMUstate", "serializedState"],
+        "fmi2DeSerializeFMUstate" => &["serializedState", "FMUstate"],
+        "fmi2SetRealInputDerivatives" | "fmi2GetRealOutputDerivatives" => &["vr", "order", "value"],
+        "fmi2GetStatus"
+        | "fmi2GetRealStatus"
+        | "fmi2GetIntegerStatus"
+        | "fmi2GetBooleanStatus"
+        | "fmi2GetStringStatus" => &["value"],
+        // Model Exchange
+        "fmi2NewDiscreteStates" => &["eventInfo"],
+        "fmi2CompletedIntegratorStep" => &["enterEventMode", "terminateSimulation"],
+        "fmi2SetContinuousStates" | "fmi2GetContinuousStates" => &["x"],
+        "fmi2GetDerivatives" => &["derivatives"],
+        "fmi2GetEventIndicators" => &["eventIndicators"],
+        "fmi2GetNominalsOfContinuousStates" => &["x_nominal"],
+        _ => &[],
+    }
+}
+
+/// The independent table agrees with the layer's table (the matrix then checks the FMU
+/// against the independent one).
+pub fn table_agrees_with_operations() {
+    let ms = [
+        MachineState::Instantiated,
+        MachineState::InitializationMode,
+        MachineState::StepComplete,
+        MachineState::StepFailed,
+        MachineState::Terminated,
+        MachineState::Error,
+    ];
+    for f in <Fmu as Face>::functions() {
+        let Some(func) = Function::ALL
+            .iter()
+            .find(|x| x.fmi2().name == f && !x.fmi2().cs.is_empty())
+        else {
+            continue;
+        };
+        for (i, s) in ms.iter().enumerate() {
+            assert_eq!(
+                func.fmi2().cs.contains(*s),
+                legal(f).as_bytes()[i] == b'X',
+                "{f} in {s}"
+            );
+        }
+    }
+}
+
+/// Drives `fmu` into a StepFailed state: the models' own failure modes with extreme (legal)
+/// inputs or gains (the toy: its barrier y_max made small).
+fn enter_step_failed(fmu: &mut Fmu) -> bool {
+    fmu.reset();
+    if std::ptr::eq(fmu.entry, &TOY) {
+        fmu.set_real(&[vr::Y_MAX], &[0.01]);
+        fmu.init();
+        fmu.set_real(&[vr::U], &[50.0]);
+        return fmu.step(0.1) == DISCARD;
+    }
+    let find = |fmu: &Fmu, n: &str| {
+        fmu.desc
+            .variables
+            .iter()
+            .find(|v| v.meta.name == n)
+            .map(|v| v.vr)
+    };
+    let input = ["F_load", "x_meas"].into_iter().find_map(|n| find(fmu, n));
+    if let Some(vr) = input {
+        fmu.init();
+        fmu.set_real(&[vr], &[1e300]);
+        return (0..50).any(|_| fmu.step(fmu.h) == DISCARD);
+    }
+    // no input: a legal but extreme parameter (at the max of its declared range: a flow
+    // error or a reference far beyond the constraints) drives an error across its barrier
+    for n in [
+        "disturbance.w_amp",
+        "reference.Ad",
+        "adapt.Theta1",
+        "gain.gamma1",
+    ] {
+        let Some(vr) = find(fmu, n) else { continue };
+        let x = fmu.desc.variables[vr as usize].meta.max.unwrap_or(1e300);
+        fmu.reset();
+        fmu.set_real(&[vr], &[x]);
+        if [fmu.setup(), fmu.enter(), fmu.exit()]
+            .iter()
+            .all(|&s| s <= WARNING)
+            && (0..50).any(|_| fmu.step(fmu.h) == DISCARD)
+        {
+            return true;
+        }
+    }
+    false
+}
+
+/// The logged error of an FMI 2.0-only case: the last record is an error naming `func`
+/// and containing `needle`.
+pub fn logged_error(fmu: &Fmu, func: &str, needle: &str) -> Result<(), String> {
+    let Some(r) = fmu.rec.all().last().cloned() else {
+        return Err("nothing logged".into());
+    };
+    ensure(
+        r.status == ERROR
+            && r.category == "logStatusError"
+            && r.message.starts_with(&format!("{func}: "))
+            && r.message.contains(needle),
+        || {
+            format!(
+                "logged {:?} {} '{}', expected '{func}: ...{needle}...'",
+                r.status, r.category, r.message
+            )
+        },
+    )
+}
+
+/// `status` is fmi2Error, the last record an error naming `func` and containing `needle`,
+/// the instance is in state Error, and Reset makes it usable again.
+pub fn refused(fmu: &mut Fmu, status: fmi2Status, func: &str, needle: &str) -> Result<(), String> {
+    ensure(status == ERROR, || {
+        format!("status {status:?}, expected fmi2Error")
+    })?;
+    logged_error(fmu, func, needle)?;
+    face::in_error(fmu)?;
+    fmu.usable(3)
+}
+
+impl Face for Fmu {
+    const VERSION: &'static str = "FMI 2.0";
+    /// The four shared classes and value_refs, values, instantiate, scalars, derivatives.
+    const CLASSES: usize = 9;
+    const FREE: &'static str = "fmi2FreeInstance";
+    const INSTANCE_FREE: &'static [&'static str] = &["fmi2GetTypesPlatform"];
+    const FMU_STATE_FNS: [&'static str; 6] = [
+        "fmi2SetFMUstate",
+        "fmi2GetFMUstate",
+        "fmi2FreeFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+    ];
+    type Model = &'static ModelEntry;
+    type Mode = Cs;
+    type State = &'static str;
+    type Args = Args;
+
+    fn models() -> Vec<&'static ModelEntry> {
+        real_models().iter().collect()
+    }
+    fn state_models() -> Vec<&'static ModelEntry> {
+        let mut models = Self::models();
+        models.push(&TOY);
+        models
+    }
+    fn model_id(m: &&'static ModelEntry) -> &'static str {
+        m.model_identifier
+    }
+    fn modes() -> Vec<Cs> {
+        vec![Cs]
+    }
+    fn open(m: &&'static ModelEntry, _: Cs) -> Fmu {
+        Fmu::new(m)
+    }
+
+    /// Every exported function but fmi2Instantiate (its own class) and fmi2GetVersion
+    /// (instance-free: fmi2GetTypesPlatform stays in as the instance-free probe).
+    fn functions() -> Vec<&'static str> {
+        EXPORTED_FUNCTIONS
+            .iter()
+            .copied()
+            .filter(|f| !matches!(*f, "fmi2Instantiate" | "fmi2GetVersion"))
+            .collect()
+    }
+    fn pointer_args(f: &str) -> &'static [&'static str] {
+        pointer_args(f)
+    }
+    fn zero_length_functions() -> &'static [&'static str] {
+        &[
+            "fmi2GetReal",
+            "fmi2SetReal",
+            "fmi2GetInteger",
+            "fmi2SetBoolean",
+            "fmi2GetString",
+            "fmi2SetString",
+            "fmi2SetDebugLogging",
+        ]
+    }
+
+    fn args(&mut self) -> Args {
+        Args::valid(self)
+    }
+    fn null_arg(f: &str, name: &'static str, a: &mut Args) {
+        a.null = name;
+        let typed =
+            (f.starts_with("fmi2Get") && !f.ends_with("Status")) || f.starts_with("fmi2Set");
+        if typed && (f.ends_with("Integer") || f.ends_with("Boolean") || f.ends_with("String")) {
+            a.vr = vec![u32::MAX]; // the NULL check comes first
+        }
+    }
+    fn zero_length(a: &mut Args) {
+        a.nvr = 0;
+        a.vr.clear();
+        a.cats.clear();
+        a.null = "vr";
+    }
+    fn fmu_state(a: &mut Args) -> &mut StateArgs {
+        &mut a.st
+    }
+
+    fn call(&mut self, f: &str, a: &mut Args) -> Status {
+        let s = call::call(self.c, self.t, f, a);
+        if f == Self::FREE {
+            self.c = std::ptr::null_mut();
+        }
+        s.into()
+    }
+    fn call_on(c: *mut c_void, f: &str, a: &mut Args) -> Status {
+        call::call(c, 0.0, f, a).into()
+    }
+
+    fn mark(&self) -> usize {
+        self.rec.all().len()
+    }
+    fn logged_since(&self, from: usize) -> Vec<Logged> {
+        let all = self.rec.all();
+        all[from.min(all.len())..]
+            .iter()
+            .map(|r| Logged {
+                status: r.status.into(),
+                category: r.category.clone(),
+                message: r.message.clone(),
+            })
+            .collect()
+    }
+
+    fn initialize(&mut self) {
+        self.init();
+    }
+    fn probe_error_state(&mut self) -> (&'static str, Status) {
+        ("fmi2DoStep", self.step(self.h).into())
+    }
+    fn recover(&mut self) -> Result<(), String> {
+        self.usable(2)
+    }
+
+    fn states(_: &&'static ModelEntry, _: Cs) -> Vec<&'static str> {
+        STATES.to_vec()
+    }
+    fn state_name(s: &'static str) -> &'static str {
+        s
+    }
+    fn expected(&self, _: Cs, f: &str, s: &'static str) -> Exp {
+        // the derivative functions: capabilities of some models only (their metadata);
+        // where not offered: fmi2Error in every state
+        let unsupported = match f {
+            "fmi2GetDirectionalDerivative" => !self.desc.directional_derivatives,
+            "fmi2CancelStep" => true,
+            "fmi2SetRealInputDerivatives" => self.desc.input_derivative_order == 0,
+            "fmi2GetRealOutputDerivatives" => self.desc.output_derivative_order == 0,
+            _ => false,
+        };
+        let i = STATES.iter().position(|x| *x == s).expect("a state");
+        if unsupported {
+            Exp::Unsupported
+        } else if legal(f).as_bytes()[i] == b'X' {
+            Exp::Legal(Some(match f {
+                "fmi2GetStatus" | "fmi2GetIntegerStatus" | "fmi2GetStringStatus" => {
+                    &[Status::Discard]
+                }
+                "fmi2ExitInitializationMode" | "fmi2DoStep" => &[Status::Ok, Status::Warning],
+                _ => &[Status::Ok],
+            }))
+        } else {
+            Exp::Illegal
+        }
+    }
+    fn reach(&mut self, s: &'static str, f: &str) -> Result<Args, String> {
+        // a state and its image taken in StepComplete, valid in every state
+        self.init();
+        self.step(self.h);
+        let mut a = Args::valid(self);
+        self.reset();
+        match s {
+            "Instantiated" => {}
+            "InitializationMode" => {
+                self.setup();
+                self.enter();
+            }
+            "StepFailed" => ensure(enter_step_failed(self), || "no StepFailed".into())?,
+            _ => {
+                self.init();
+                self.step(self.h);
+                match s {
+                    "Terminated" => ensure(self.terminate() == OK, || "Terminate".into())?,
+                    "Error" => ensure(self.step(-1.0) == ERROR, || "no Error".into())?,
+                    _ => {}
+                }
+            }
+        }
+        a.nvr = 0; // legality only; values are other classes
+        a.kind = if f == "fmi2GetBooleanStatus" {
+            fmi2Terminated
+        } else {
+            fmi2LastSuccessfulTime
+        };
+        Ok(a)
+    }
+}
+
+shared_classes!(Fmu);
+
+#[test]
+fn state_table_agrees_with_operations() {
+    table_agrees_with_operations();
+}
