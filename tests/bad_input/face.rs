@@ -135,6 +135,11 @@ pub trait Face: Sized {
     fn reach(&mut self, s: Self::State, f: &str) -> Result<Self::Args, String>;
 }
 
+/// The records of `all` from `from` on, as [`Logged`].
+pub fn logged_from<R>(all: &[R], from: usize, f: impl Fn(&R) -> Logged) -> Vec<Logged> {
+    all[from.min(all.len())..].iter().map(f).collect()
+}
+
 /// The errors logged since `from`.
 pub fn errors_since<F: Face>(k: &F, from: usize) -> Vec<Logged> {
     k.logged_since(from)

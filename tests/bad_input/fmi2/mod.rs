@@ -321,15 +321,11 @@ impl Face for Fmu {
         self.rec.all().len()
     }
     fn logged_since(&self, from: usize) -> Vec<Logged> {
-        let all = self.rec.all();
-        all[from.min(all.len())..]
-            .iter()
-            .map(|r| Logged {
-                status: r.status.into(),
-                category: r.category.clone(),
-                message: r.message.clone(),
-            })
-            .collect()
+        face::logged_from(&self.rec.all(), from, |r| Logged {
+            status: r.status.into(),
+            category: r.category.clone(),
+            message: r.message.clone(),
+        })
     }
 
     fn initialize(&mut self) {

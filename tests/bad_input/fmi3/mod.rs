@@ -577,15 +577,11 @@ impl Face for Case {
         self.log.len()
     }
     fn logged_since(&self, from: usize) -> Vec<Logged> {
-        let all = self.log.all();
-        all[from.min(all.len())..]
-            .iter()
-            .map(|r| Logged {
-                status: status_of(r.status),
-                category: r.category.clone(),
-                message: r.message.clone(),
-            })
-            .collect()
+        face::logged_from(&self.log.all(), from, |r| Logged {
+            status: status_of(r.status),
+            category: r.category.clone(),
+            message: r.message.clone(),
+        })
     }
 
     fn initialize(&mut self) {

@@ -314,14 +314,33 @@ pub(crate) fn unchanged(k: &Case, v: &V3, before: &[f64]) -> Result<(), String> 
     )
 }
 
+/// One variable of a model under test, with its start values and its Set function.
+struct Var<'a> {
+    model: &'static Model,
+    v: &'a V3,
+    id: &'static str,
+    name: &'a str,
+    x: Vec<f64>,
+    set: String,
+}
+
+impl<'a> Var<'a> {
+    fn new(model: &'static Model, v: &'a V3) -> Var<'a> {
+        Var {
+            model,
+            v,
+            id: model.e.model_identifier,
+            name: v.name.as_str(),
+            x: starts(v),
+            set: format!("fmi3Set{}", type_name(v.ty)),
+        }
+    }
+}
+
 /// Every other type: Get in Initialization Mode, Set in Instantiated.
-fn wrong_types(m: &mut Matrix, model: &'static Model, v: &V3) {
-    let id = model.e.model_identifier;
+fn wrong_types(m: &mut Matrix, c: &Var) {
+    let (model, v, id, name, x) = (c.model, c.v, c.id, c.name, &c.x);
     let vr_named = format!("= {}", v.vr);
-    let name = v.name.as_str();
-    let x = starts(v);
-    let set = format!("fmi3Set{}", type_name(v.ty));
-    let _ = (&vr_named, name, &x, &set, id);
     for t in [T3::Float64, T3::Int32, T3::Boolean, T3::UInt64, T3::Float32] {
         if t == v.ty {
             continue;
@@ -342,13 +361,8 @@ fn wrong_types(m: &mut Matrix, model: &'static Model, v: &V3) {
 }
 
 /// Set of the start values in every state: OK where settable, else refused.
-fn set_in_every_state(m: &mut Matrix, model: &'static Model, v: &V3) {
-    let id = model.e.model_identifier;
-    let vr_named = format!("= {}", v.vr);
-    let name = v.name.as_str();
-    let x = starts(v);
-    let set = format!("fmi3Set{}", type_name(v.ty));
-    let _ = (&vr_named, name, &x, &set, id);
+fn set_in_every_state(m: &mut Matrix, c: &Var) {
+    let (model, v, id, name, x, set) = (c.model, c.v, c.id, c.name, &c.x, &c.set);
     let cfg = !model.d.arrays.structural.is_empty();
     let set_states: Vec<St> = [St::Inst, St::Cfg, St::Init, St::Step, St::Ev, St::Ctm]
         .into_iter()
@@ -375,13 +389,8 @@ fn set_in_every_state(m: &mut Matrix, model: &'static Model, v: &V3) {
 }
 
 /// Parameters: min/max just outside, per element (nothing is set).
-fn just_outside_bounds(m: &mut Matrix, model: &'static Model, v: &V3) {
-    let id = model.e.model_identifier;
-    let vr_named = format!("= {}", v.vr);
-    let name = v.name.as_str();
-    let x = starts(v);
-    let set = format!("fmi3Set{}", type_name(v.ty));
-    let _ = (&vr_named, name, &x, &set, id);
+fn just_outside_bounds(m: &mut Matrix, c: &Var) {
+    let (model, v, id, x, set) = (c.model, c.v, c.id, &c.x, &c.set);
     let cfg = !model.d.arrays.structural.is_empty();
     let first_settable = [St::Cfg, St::Inst]
         .into_iter()
@@ -428,13 +437,8 @@ fn just_outside_bounds(m: &mut Matrix, model: &'static Model, v: &V3) {
 }
 
 /// Settable Float64 variables: NaN and inf in every state where settable (nothing is set).
-fn non_finite(m: &mut Matrix, model: &'static Model, v: &V3) {
-    let id = model.e.model_identifier;
-    let vr_named = format!("= {}", v.vr);
-    let name = v.name.as_str();
-    let x = starts(v);
-    let set = format!("fmi3Set{}", type_name(v.ty));
-    let _ = (&vr_named, name, &x, &set, id);
+fn non_finite(m: &mut Matrix, c: &Var) {
+    let (model, v, id, name, x, set) = (c.model, c.v, c.id, c.name, &c.x, &c.set);
     if v.ty == T3::Float64 {
         for s in [St::Inst, St::Init, St::Step, St::Ev, St::Ctm] {
             if !settable(v, s) {
@@ -462,13 +466,8 @@ fn non_finite(m: &mut Matrix, model: &'static Model, v: &V3) {
 }
 
 /// Arrays: nValues one too few and one too many; the inner element rows.
-fn arrays(m: &mut Matrix, model: &'static Model, v: &V3) {
-    let id = model.e.model_identifier;
-    let vr_named = format!("= {}", v.vr);
-    let name = v.name.as_str();
-    let x = starts(v);
-    let set = format!("fmi3Set{}", type_name(v.ty));
-    let _ = (&vr_named, name, &x, &set, id);
+fn arrays(m: &mut Matrix, c: &Var) {
+    let (model, v, id, name, x, set) = (c.model, c.v, c.id, c.name, &c.x, &c.set);
     // arrays: nValues one too few and one too many; the inner element rows
     if let Some(a) = v.array {
         let get = format!("fmi3Get{}", type_name(v.ty));
@@ -544,11 +543,12 @@ fn every_variable_with_every_bad_value() {
     let mut m = Matrix::default();
     for model in all_models() {
         for v in &model.vars {
-            wrong_types(&mut m, model, v);
-            set_in_every_state(&mut m, model, v);
-            just_outside_bounds(&mut m, model, v);
-            non_finite(&mut m, model, v);
-            arrays(&mut m, model, v);
+            let c = Var::new(model, v);
+            wrong_types(&mut m, &c);
+            set_in_every_state(&mut m, &c);
+            just_outside_bounds(&mut m, &c);
+            non_finite(&mut m, &c);
+            arrays(&mut m, &c);
         }
         unknown_value_references(&mut m, model);
     }
