@@ -67,6 +67,12 @@ pub trait Face: Sized {
     const INSTANCE_FREE: &'static [&'static str];
     /// The FMU-state functions: Set, Get, Free, Size, Serialize, Deserialize.
     const FMU_STATE_FNS: [&'static str; 6];
+    /// DoStep, the function that takes the experiment (FMI 2.0: fmi2SetupExperiment; FMI
+    /// 3.0: fmi3EnterInitializationMode), ExitInitializationMode, SetDebugLogging.
+    const STEP_FN: &'static str;
+    const EXPERIMENT_FN: &'static str;
+    const EXIT_INIT_FN: &'static str;
+    const LOGGING_FN: &'static str;
     /// A model under test (what the face needs to know about it across cases).
     type Model;
     /// An interface to instantiate (FMI 2.0: Co-Simulation; FMI 3.0: CS with and without
@@ -123,6 +129,20 @@ pub trait Face: Sized {
     fn probe_error_state(&mut self) -> (&'static str, Status);
     /// Reset, a full initialisation and a short run with finite outputs.
     fn recover(&mut self) -> Result<(), String>;
+
+    /// The FMU's time and its default communication step.
+    fn time(&self) -> f64;
+    fn step_size(&self) -> f64;
+    /// DoStep from `tc` over `h` (the time advances when it succeeds).
+    fn step_at(&mut self, tc: f64, h: f64) -> Status;
+    /// Reset, then the experiment (tolerance, start time, stop time): the status of
+    /// [`Face::EXPERIMENT_FN`].
+    fn experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status;
+    /// From the experiment to the first step: the worst status.
+    fn finish_init(&mut self) -> Status;
+    fn set_debug_logging(&mut self, on: u8, categories: &[*const std::ffi::c_char]) -> Status;
+    /// Every output finite.
+    fn outputs_finite(&self) -> Result<(), String>;
 
     /// The states `mode` reaches by legal calls.
     fn states(m: &Self::Model, mode: Self::Mode) -> Vec<Self::State>;

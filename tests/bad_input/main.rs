@@ -43,6 +43,10 @@ macro_rules! shared_classes {
         fn foreign_fmu_states_and_images() {
             crate::fmu_states::foreign_fmu_states_and_images::<$face>();
         }
+        #[test]
+        fn scalar_arguments() {
+            crate::scalars::scalar_arguments::<$face>();
+        }
     };
 }
 
@@ -51,4 +55,5 @@ mod fmi2;
 mod fmi3;
 mod fmu_states;
 mod pointers;
+mod scalars;
 mod states;

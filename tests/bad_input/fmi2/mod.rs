@@ -21,7 +21,7 @@ use servo_fmu::test_support::fmu::*;
 use servo_fmu::test_support::matrix::ensure;
 use servo_fmu::test_support::{vr, TOY};
 use servo_model::fmus::ModelEntry;
-use std::ffi::c_void;
+use std::ffi::{c_char, c_void};
 
 impl From<fmi2Status> for Status {
     fn from(s: fmi2Status) -> Status {
@@ -226,8 +226,8 @@ pub fn refused(fmu: &mut Fmu, status: fmi2Status, func: &str, needle: &str) -> R
 
 impl Face for Fmu {
     const VERSION: &'static str = "FMI 2.0";
-    /// The four shared classes and value_refs, values, instantiate, scalars, derivatives.
-    const CLASSES: usize = 9;
+    /// The five shared classes and value_refs, values, instantiate, scalars, derivatives.
+    const CLASSES: usize = 10;
     const FREE: &'static str = "fmi2FreeInstance";
     const INSTANCE_FREE: &'static [&'static str] = &["fmi2GetTypesPlatform"];
     const FMU_STATE_FNS: [&'static str; 6] = [
@@ -238,6 +238,10 @@ impl Face for Fmu {
         "fmi2SerializeFMUstate",
         "fmi2DeSerializeFMUstate",
     ];
+    const STEP_FN: &'static str = "fmi2DoStep";
+    const EXPERIMENT_FN: &'static str = "fmi2SetupExperiment";
+    const EXIT_INIT_FN: &'static str = "fmi2ExitInitializationMode";
+    const LOGGING_FN: &'static str = "fmi2SetDebugLogging";
     type Model = &'static ModelEntry;
     type Mode = Cs;
     type State = &'static str;
@@ -336,6 +340,41 @@ impl Face for Fmu {
     }
     fn recover(&mut self) -> Result<(), String> {
         self.usable(2)
+    }
+
+    fn time(&self) -> f64 {
+        self.t
+    }
+    fn step_size(&self) -> f64 {
+        self.h
+    }
+    fn step_at(&mut self, tc: f64, h: f64) -> Status {
+        // SAFETY: live instance.
+        let s = unsafe { fmi2DoStep(self.c, tc, h, fmi2False) };
+        if s <= WARNING {
+            self.t = tc + h;
+        }
+        s.into()
+    }
+    fn experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+        self.reset();
+        self.t = start;
+        let defined = (tolerance.is_some() as i32, stop.is_some() as i32);
+        let (tol, stop) = (tolerance.unwrap_or(0.0), stop.unwrap_or(0.0));
+        // SAFETY: live instance.
+        unsafe { fmi2SetupExperiment(self.c, defined.0, tol, start, defined.1, stop) }.into()
+    }
+    fn finish_init(&mut self) -> Status {
+        Status::from(self.enter()).max(self.exit().into())
+    }
+    fn set_debug_logging(&mut self, on: u8, categories: &[*const c_char]) -> Status {
+        let (n, p) = (categories.len(), categories.as_ptr());
+        // SAFETY: `categories` holds n NULL or NUL-terminated strings.
+        unsafe { fmi2SetDebugLogging(self.c, i32::from(on), n, p) }.into()
+    }
+    fn outputs_finite(&self) -> Result<(), String> {
+        let bad = self.non_finite_outputs();
+        ensure(bad.is_empty(), || format!("non-finite outputs {bad:?}"))
     }
 
     fn states(_: &&'static ModelEntry, _: Cs) -> Vec<&'static str> {

@@ -1,33 +1,8 @@
-//! FMI 2.0: scalar arguments (step sizes, communication points, the stop time,
-//! fmi2SetupExperiment's arguments, status kinds, log categories).
+//! FMI 2.0: the scalar arguments of its own (the shared ones: `scalars.rs` of the crate):
+//! steps that would take too many internal steps, every status kind.
 
 use super::*;
 use servo_fmu::test_support::matrix::Matrix;
-use std::ffi::CString;
-use std::ptr::null;
-
-/// Step sizes that are no step: refused naming communicationStepSize.
-fn step_sizes(m: &mut Matrix, fmu: &mut Fmu) {
-    // step sizes
-    for h in [
-        0.0,
-        -0.0,
-        -1.0,
-        f64::NAN,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        -5e-324,
-    ] {
-        fmu.init();
-        fmu.rec.clear();
-        let s = fmu.step(h);
-        m.case(
-            "fmi2DoStep",
-            format!("{} h = {h}", fmu.id()),
-            refused(fmu, s, "fmi2DoStep", "communicationStepSize"),
-        );
-    }
-}
 
 /// A step so long (or a solver step so short) that it would not return for hours.
 fn long_steps(m: &mut Matrix, fmu: &mut Fmu) {
@@ -74,112 +49,6 @@ fn long_steps(m: &mut Matrix, fmu: &mut Fmu) {
             format!("{} h = {h:e}, solver.step = {step:?}", fmu.id()),
             r,
         );
-    }
-}
-
-/// Communication points off the FMU's time.
-fn communication_points(m: &mut Matrix, fmu: &mut Fmu) {
-    // communication points
-    for (label, dt) in [
-        ("NaN", f64::NAN),
-        ("inf", f64::INFINITY),
-        ("one step ahead", 1.0),
-        ("one step back", -1.0),
-        ("1e3 s ahead", 1e3 / fmu.h),
-    ] {
-        fmu.init();
-        fmu.step(fmu.h);
-        fmu.rec.clear();
-        let tc = fmu.t + dt * fmu.h;
-        // SAFETY: live instance.
-        let s = unsafe { fmi2DoStep(fmu.c, tc, fmu.h, 0) };
-        m.case(
-            "fmi2DoStep",
-            format!("{} tc {label}", fmu.id()),
-            refused(fmu, s, "fmi2DoStep", "currentCommunicationPoint"),
-        );
-    }
-}
-
-/// A step beyond the stop time.
-fn stop_time(m: &mut Matrix, fmu: &mut Fmu) {
-    // stop time
-    fmu.reset();
-    // SAFETY: live instance.
-    let s = unsafe { fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 1, 2.5 * fmu.h) };
-    assert_eq!(s, OK);
-    assert_eq!(fmu.enter(), OK);
-    assert!(fmu.exit() <= WARNING);
-    let ok = [fmu.step(fmu.h), fmu.step(fmu.h)];
-    fmu.rec.clear();
-    let s = fmu.step(fmu.h);
-    m.case(
-        "fmi2DoStep",
-        format!("{} beyond the stop time", fmu.id()),
-        ensure(ok.iter().all(|&s| s <= WARNING), || format!("{ok:?}"))
-            .and_then(|_| refused(fmu, s, "fmi2DoStep", "exceeds the stop time")),
-    );
-}
-
-/// fmi2SetupExperiment: bad start and stop times refused; odd tolerances and start times a defined run.
-fn setup_experiment(m: &mut Matrix, fmu: &mut Fmu) {
-    // SetupExperiment arguments
-    for (label, tol, start, stop, needle) in [
-        ("start NaN", None, f64::NAN, None, "startTime"),
-        ("start inf", None, f64::INFINITY, None, "startTime"),
-        ("start -inf", None, f64::NEG_INFINITY, None, "startTime"),
-        ("stop < start", None, 1.0, Some(0.5), "stopTime"),
-        ("stop NaN", None, 0.0, Some(f64::NAN), "stopTime"),
-        ("stop -inf", None, 0.0, Some(f64::NEG_INFINITY), "stopTime"),
-    ] {
-        fmu.reset();
-        fmu.rec.clear();
-        // SAFETY: live instance.
-        let s = unsafe {
-            fmi2SetupExperiment(
-                fmu.c,
-                tol.is_some() as i32,
-                tol.unwrap_or(0.0),
-                start,
-                stop.is_some() as i32,
-                stop.unwrap_or(0.0),
-            )
-        };
-        m.case(
-            "fmi2SetupExperiment",
-            format!("{} {label}", fmu.id()),
-            refused(fmu, s, "fmi2SetupExperiment", needle),
-        );
-    }
-    for (label, tol, start) in [
-        ("tolerance NaN", f64::NAN, 0.0),
-        ("tolerance -1", -1.0, 0.0),
-        ("start -1e3", 1e-6, -1e3),
-        ("start 1e9", 1e-6, 1e9),
-    ] {
-        fmu.reset();
-        fmu.rec.clear();
-        // SAFETY: live instance.
-        let s = unsafe { fmi2SetupExperiment(fmu.c, 1, tol, start, 0, 0.0) };
-        let r = ensure(s == OK, || format!("{s:?}")).and_then(|_| {
-            ensure(fmu.enter() == OK, || format!("{:?}", fmu.rec.all()))?;
-            let s = fmu.exit();
-            if s == ERROR {
-                // the models' built-in reference overflows far before t = 0 (e^-t), and
-                // loses its constraints far after it: a refusal with the reason
-                println!("{} {label}: {:?}", fmu.id(), fmu.rec.last().message);
-                return logged_error(fmu, "fmi2ExitInitializationMode", " at t = ")
-                    .and_then(|_| face::in_error(fmu));
-            }
-            ensure(s <= WARNING, || format!("{:?}", fmu.rec.all()))?;
-            fmu.t = start;
-            let st: Vec<_> = (0..3).map(|_| fmu.step(fmu.h)).collect();
-            ensure(
-                st.iter().all(|&s| s <= WARNING) && fmu.non_finite_outputs().is_empty(),
-                || format!("{st:?} {:?}", fmu.rec.all()),
-            )
-        });
-        m.case("fmi2SetupExperiment", format!("{} {label}", fmu.id()), r);
     }
 }
 
@@ -233,70 +102,13 @@ fn status_kinds(m: &mut Matrix, fmu: &mut Fmu) {
     }
 }
 
-/// Log categories: known ones OK, unknown, empty, NULL and non-UTF-8 ones a Warning.
-fn log_categories(m: &mut Matrix, fmu: &mut Fmu) {
-    // log categories
-    let bad_utf8 = [0xffu8, 0xfe, 0];
-    for (label, cats, expected) in [
-        ("logEvents", vec![c"logEvents".as_ptr()], OK),
-        ("logAll", vec![c"logAll".as_ptr()], OK),
-        (
-            "all known",
-            servo_model::model::LOG_CATEGORIES
-                .iter()
-                .map(|(n, _)| CString::new(*n).unwrap().into_raw() as fmi2String)
-                .collect(),
-            OK,
-        ),
-        ("unknown", vec![c"nope".as_ptr()], WARNING),
-        ("empty name", vec![c"".as_ptr()], WARNING),
-        ("NULL entry", vec![null()], WARNING),
-        ("non-UTF-8", vec![bad_utf8.as_ptr() as fmi2String], WARNING),
-        (
-            "known and unknown",
-            vec![c"logEvents".as_ptr(), c"%s%n".as_ptr()],
-            WARNING,
-        ),
-    ] {
-        fmu.init();
-        fmu.rec.clear();
-        for on in [0, 1, 2] {
-            // SAFETY: `cats` holds cats.len() NULL or NUL-terminated strings.
-            let s = unsafe { fmi2SetDebugLogging(fmu.c, on, cats.len(), cats.as_ptr()) };
-            let r = ensure(s == expected, || format!("{s:?}")).and_then(|_| {
-                ensure(
-                    expected == OK
-                        || fmu.rec.all().iter().any(|r| {
-                            r.status == WARNING && r.message.starts_with("fmi2SetDebugLogging")
-                        }),
-                    || format!("{:?}", fmu.rec.all()),
-                )
-            });
-            m.case(
-                "fmi2SetDebugLogging",
-                format!("{} {label} loggingOn {on}", fmu.id()),
-                r.and_then(|_| fmu.usable(1)),
-            );
-        }
-    }
-}
-
 #[test]
-fn scalar_arguments() {
+fn long_steps_and_status_kinds() {
     let mut m = Matrix::default();
     for e in real_models() {
         let mut fmu = Fmu::new(e);
-        step_sizes(&mut m, &mut fmu);
         long_steps(&mut m, &mut fmu);
-        communication_points(&mut m, &mut fmu);
-        stop_time(&mut m, &mut fmu);
-        setup_experiment(&mut m, &mut fmu);
         status_kinds(&mut m, &mut fmu);
-        log_categories(&mut m, &mut fmu);
     }
-    m.finish_face(
-        Fmu::VERSION,
-        Fmu::CLASSES,
-        "scalar arguments (step sizes, times, status kinds, log categories)",
-    );
+    m.finish_face(Fmu::VERSION, Fmu::CLASSES, "long steps and status kinds");
 }

@@ -266,10 +266,10 @@ impl Case {
             self.t = k as f64 * H;
             self.run(why, step)?;
         }
-        self.outputs_finite(why)
+        self.finite_outputs(why)
     }
 
-    fn outputs_finite(&self, why: &str) -> Result<(), String> {
+    fn finite_outputs(&self, why: &str) -> Result<(), String> {
         let outs: Vec<&V3> = self.m.vars.iter().filter(|v| v.output()).collect();
         let vr: Vec<u32> = outs.iter().map(|v| v.vr).collect();
         let (s, mut y) = get_f64(self.c, &vr, outs.iter().map(|v| v.n).sum());
@@ -464,8 +464,8 @@ fn pointer_args(f: &str) -> &'static [&'static str] {
 
 impl Face for Case {
     const VERSION: &'static str = "FMI 3.0";
-    /// The four shared classes and variables.
-    const CLASSES: usize = 5;
+    /// The five shared classes and variables.
+    const CLASSES: usize = 6;
     const FREE: &'static str = "fmi3FreeInstance";
     const INSTANCE_FREE: &'static [&'static str] = &[];
     const FMU_STATE_FNS: [&'static str; 6] = [
@@ -476,6 +476,10 @@ impl Face for Case {
         "fmi3SerializeFMUState",
         "fmi3DeserializeFMUState",
     ];
+    const STEP_FN: &'static str = "fmi3DoStep";
+    const EXPERIMENT_FN: &'static str = "fmi3EnterInitializationMode";
+    const EXIT_INIT_FN: &'static str = "fmi3ExitInitializationMode";
+    const LOGGING_FN: &'static str = "fmi3SetDebugLogging";
     type Model = &'static Model;
     type Mode = Iface;
     type State = St;
@@ -606,6 +610,51 @@ impl Face for Case {
     }
     fn recover(&mut self) -> Result<(), String> {
         self.usable()
+    }
+
+    fn time(&self) -> f64 {
+        self.t
+    }
+    fn step_size(&self) -> f64 {
+        H
+    }
+    fn step_at(&mut self, tc: f64, h: f64) -> Status {
+        let (mut event, mut term, mut early, mut last) = (0, 0, 0, 0.0);
+        let (c, e, t, r, l) = (self.c, &mut event, &mut term, &mut early, &mut last);
+        // SAFETY: live instance; local out-values.
+        let s = Status::from(unsafe { fmi3DoStep(c, tc, h, 0, e, t, r, l) });
+        if s <= Status::Warning {
+            self.t = tc + h;
+        }
+        s
+    }
+    fn experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+        self.t = start;
+        // SAFETY: live instance.
+        unsafe {
+            fmi3Reset(self.c);
+            fmi3EnterInitializationMode(
+                self.c,
+                u8::from(tolerance.is_some()),
+                tolerance.unwrap_or(0.0),
+                start,
+                u8::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        }
+        .into()
+    }
+    fn finish_init(&mut self) -> Status {
+        // SAFETY: live instance.
+        unsafe { fmi3ExitInitializationMode(self.c) }.into()
+    }
+    fn set_debug_logging(&mut self, on: u8, categories: &[*const std::ffi::c_char]) -> Status {
+        let (n, p) = (categories.len(), categories.as_ptr());
+        // SAFETY: `categories` holds n NULL or NUL-terminated strings.
+        unsafe { fmi3SetDebugLogging(self.c, on, n, p) }.into()
+    }
+    fn outputs_finite(&self) -> Result<(), String> {
+        self.finite_outputs("after the run")
     }
 
     fn states(m: &&'static Model, mode: Iface) -> Vec<St> {

@@ -353,7 +353,7 @@ fn wrong_types(m: &mut Matrix, c: &Var) {
         m.case(&get, format_args!("{id} {name} as {t:?}"), r);
         let set = format!("fmi3Set{}", type_name(t));
         let r = on(model, St::Inst, |k, from| {
-            let s = set_as(k.c, t, &[v.vr], &x);
+            let s = set_as(k.c, t, &[v.vr], x);
             k.refused(from, s, &set, &[&vr_named])
         });
         m.case(&set, format_args!("{id} {name} as {t:?}"), r);
@@ -371,17 +371,17 @@ fn set_in_every_state(m: &mut Matrix, c: &Var) {
     for &s in &set_states {
         let ok = settable(v, s);
         let r = on(model, s, |k, from| {
-            let st = set_as(k.c, v.ty, &[v.vr], &x);
+            let st = set_as(k.c, v.ty, &[v.vr], x);
             if ok {
                 ensure(st == OK, || {
                     format!("settable, but {st:?} {:?}", k.errors(from))
                 })
             } else {
-                k.refused(from, st, &set, &[name])
+                k.refused(from, st, set, &[name])
             }
         });
         m.case(
-            &set,
+            set,
             format_args!("{id} {name} in {} (settable: {ok})", s.name()),
             r,
         );
@@ -427,10 +427,10 @@ fn just_outside_bounds(m: &mut Matrix, c: &Var) {
                 let r = on(model, s, |k, from| {
                     let st = set_as(k.c, v.ty, &[v.vr], &y);
                     ensure(st == ERROR, || format!("{st:?}"))
-                        .and_then(|_| unchanged(k, v, &x))
-                        .and_then(|_| k.refused(from, st, &set, &[meta.name, "nothing was set"]))
+                        .and_then(|_| unchanged(k, v, x))
+                        .and_then(|_| k.refused(from, st, set, &[meta.name, "nothing was set"]))
                 });
-                m.case(&set, format_args!("{id} {} = {b:e}", meta.name), r);
+                m.case(set, format_args!("{id} {} = {b:e}", meta.name), r);
             }
         }
     }
@@ -457,9 +457,9 @@ fn non_finite(m: &mut Matrix, c: &Var) {
                     let named = v.rows[0].0.name;
                     ensure(st == ERROR, || format!("{st:?}"))
                         .and_then(|_| unchanged(k, v, &before))
-                        .and_then(|_| k.refused(from, st, &set, &[named, "not a finite number"]))
+                        .and_then(|_| k.refused(from, st, set, &[named, "not a finite number"]))
                 });
-                m.case(&set, format_args!("{id} {name} = {bad} in {}", s.name()), r);
+                m.case(set, format_args!("{id} {name} = {bad} in {}", s.name()), r);
             }
         }
     }
@@ -483,9 +483,9 @@ fn arrays(m: &mut Matrix, c: &Var) {
             y.resize(n, 1.0);
             let r = on(model, St::Inst, |k, from| {
                 let st = set_as(k.c, v.ty, &[v.vr], &y);
-                k.refused(from, st, &set, &needles)
+                k.refused(from, st, set, &needles)
             });
-            m.case(&set, format_args!("{id} {name} with nValues {n}"), r);
+            m.case(set, format_args!("{id} {name} with nValues {n}"), r);
         }
         let of = format!("of the array {}", a.name);
         for e in 1..a.capacity {
@@ -497,9 +497,9 @@ fn arrays(m: &mut Matrix, c: &Var) {
             if e == 1 || e == a.capacity - 1 {
                 let r = on(model, St::Inst, |k, from| {
                     let st = set_as(k.c, v.ty, &[v.vr + e], &[1.0]);
-                    k.refused(from, st, &set, &[&of])
+                    k.refused(from, st, set, &[&of])
                 });
-                m.case(&set, format_args!("{id} element row {e} of {}", a.name), r);
+                m.case(set, format_args!("{id} element row {e} of {}", a.name), r);
             }
         }
     }
