@@ -24,6 +24,8 @@ pub struct Logged {
     pub status: Status,
     pub category: String,
     pub message: String,
+    /// The instance name the logger received (FMI 2.0; FMI 3.0's logger gets none).
+    pub instance: Option<String>,
 }
 
 /// The FMU-state arguments of a call (the same shape in both versions: opaque pointers and
@@ -73,6 +75,11 @@ pub trait Face: Sized {
     const EXPERIMENT_FN: &'static str;
     const EXIT_INIT_FN: &'static str;
     const LOGGING_FN: &'static str;
+    /// The Instantiate function of [`Face::modes`]`[0]`, its token argument and what its
+    /// messages call the token.
+    const INSTANTIATE_FN: &'static str;
+    const TOKEN_ARG: &'static str;
+    const TOKEN_NAME: &'static str;
     /// A model under test (what the face needs to know about it across cases).
     type Model;
     /// An interface to instantiate (FMI 2.0: Co-Simulation; FMI 3.0: CS with and without
@@ -94,6 +101,16 @@ pub trait Face: Sized {
     fn mode_for(_f: &str) -> Self::Mode {
         Self::modes()[0]
     }
+    /// The instantiation token (the GUID) of `m`.
+    fn token(m: &Self::Model) -> String;
+    /// Instantiates `m` ([`Face::modes`]`[0]`) with a raw name and token (NULL: `None`),
+    /// with a logger or without: the instance, or what was logged.
+    fn instantiate_raw(
+        m: &Self::Model,
+        name: Option<&[u8]>,
+        token: Option<&[u8]>,
+        logger: bool,
+    ) -> Result<Self, Vec<Logged>>;
     /// A fresh instance of `m`, in state Instantiated.
     fn open(m: &Self::Model, mode: Self::Mode) -> Self;
 

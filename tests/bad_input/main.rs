@@ -44,6 +44,10 @@ macro_rules! shared_classes {
             crate::fmu_states::foreign_fmu_states_and_images::<$face>();
         }
         #[test]
+        fn instantiate_arguments() {
+            crate::instantiate::instantiate_arguments::<$face>();
+        }
+        #[test]
         fn scalar_arguments() {
             crate::scalars::scalar_arguments::<$face>();
         }
@@ -54,6 +58,7 @@ mod face;
 mod fmi2;
 mod fmi3;
 mod fmu_states;
+mod instantiate;
 mod pointers;
 mod scalars;
 mod states;

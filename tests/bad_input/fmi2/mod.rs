@@ -19,7 +19,7 @@ use servo_fmu::fmi_core::state::MachineState;
 use servo_fmu::operations::Function;
 use servo_fmu::test_support::fmu::*;
 use servo_fmu::test_support::matrix::ensure;
-use servo_fmu::test_support::{vr, TOY};
+use servo_fmu::test_support::{callbacks, vr, Recorder, TOY};
 use servo_model::fmus::ModelEntry;
 use std::ffi::{c_char, c_void};
 
@@ -226,8 +226,8 @@ pub fn refused(fmu: &mut Fmu, status: fmi2Status, func: &str, needle: &str) -> R
 
 impl Face for Fmu {
     const VERSION: &'static str = "FMI 2.0";
-    /// The five shared classes and value_refs, values, instantiate, scalars, derivatives.
-    const CLASSES: usize = 10;
+    /// The six shared classes and value_refs, values, instantiate, scalars, derivatives.
+    const CLASSES: usize = 11;
     const FREE: &'static str = "fmi2FreeInstance";
     const INSTANCE_FREE: &'static [&'static str] = &["fmi2GetTypesPlatform"];
     const FMU_STATE_FNS: [&'static str; 6] = [
@@ -242,6 +242,9 @@ impl Face for Fmu {
     const EXPERIMENT_FN: &'static str = "fmi2SetupExperiment";
     const EXIT_INIT_FN: &'static str = "fmi2ExitInitializationMode";
     const LOGGING_FN: &'static str = "fmi2SetDebugLogging";
+    const INSTANTIATE_FN: &'static str = "fmi2Instantiate";
+    const TOKEN_ARG: &'static str = "fmuGUID";
+    const TOKEN_NAME: &'static str = "GUID";
     type Model = &'static ModelEntry;
     type Mode = Cs;
     type State = &'static str;
@@ -260,6 +263,34 @@ impl Face for Fmu {
     }
     fn modes() -> Vec<Cs> {
         vec![Cs]
+    }
+    fn token(m: &&'static ModelEntry) -> String {
+        m.guid().to_owned()
+    }
+    fn instantiate_raw(
+        m: &&'static ModelEntry,
+        name: Option<&[u8]>,
+        token: Option<&[u8]>,
+        logger: bool,
+    ) -> Result<Fmu, Vec<Logged>> {
+        let rec = Box::<Recorder>::default();
+        let cb = logger.then(|| callbacks(&rec));
+        let c = instantiate::raw(name, fmi2CoSimulation, token, None, cb.as_ref());
+        let desc = (m.describe)();
+        let h = desc.info.default_experiment.step_size;
+        let fmu = Fmu {
+            c,
+            rec,
+            entry: m,
+            desc,
+            t: 0.0,
+            h,
+        };
+        if c.is_null() {
+            Err(fmu.logged_since(0))
+        } else {
+            Ok(fmu)
+        }
     }
     fn open(m: &&'static ModelEntry, _: Cs) -> Fmu {
         Fmu::new(m)
@@ -329,6 +360,7 @@ impl Face for Fmu {
             status: r.status.into(),
             category: r.category.clone(),
             message: r.message.clone(),
+            instance: Some(r.instance.clone()),
         })
     }
 

@@ -33,11 +33,11 @@ use crate::face::{self, Exp, Face, Logged, StateArgs, Status};
 pub use call::{Args, H};
 use servo_fmu::fmi3::types::*;
 use servo_fmu::fmi3::*;
-use servo_fmu::test_support::fmi3::{instantiate_cs, instantiate_me, Log3};
+use servo_fmu::test_support::fmi3::{instantiate_cs, instantiate_me, log3, Log3};
 use servo_fmu::test_support::matrix::ensure;
 use servo_model::fmus::{FmuDescriptor, ModelEntry};
-use std::ffi::{c_int, c_void};
-use std::ptr::null_mut;
+use std::ffi::{c_int, c_void, CString};
+use std::ptr::{null, null_mut};
 use variables::V3;
 
 pub const OK: fmi3Status = fmi3Status::fmi3OK;
@@ -464,8 +464,8 @@ fn pointer_args(f: &str) -> &'static [&'static str] {
 
 impl Face for Case {
     const VERSION: &'static str = "FMI 3.0";
-    /// The five shared classes and variables.
-    const CLASSES: usize = 6;
+    /// The six shared classes and variables.
+    const CLASSES: usize = 7;
     const FREE: &'static str = "fmi3FreeInstance";
     const INSTANCE_FREE: &'static [&'static str] = &[];
     const FMU_STATE_FNS: [&'static str; 6] = [
@@ -480,6 +480,9 @@ impl Face for Case {
     const EXPERIMENT_FN: &'static str = "fmi3EnterInitializationMode";
     const EXIT_INIT_FN: &'static str = "fmi3ExitInitializationMode";
     const LOGGING_FN: &'static str = "fmi3SetDebugLogging";
+    const INSTANTIATE_FN: &'static str = "fmi3InstantiateCoSimulation";
+    const TOKEN_ARG: &'static str = "instantiationToken";
+    const TOKEN_NAME: &'static str = "instantiationToken";
     type Model = &'static Model;
     type Mode = Iface;
     type State = St;
@@ -503,6 +506,51 @@ impl Face for Case {
             Iface::Me
         } else {
             Iface::Cs { event_mode: false }
+        }
+    }
+    fn token(m: &&'static Model) -> String {
+        m.e.guid().to_owned()
+    }
+    fn instantiate_raw(
+        m: &&'static Model,
+        name: Option<&[u8]>,
+        token: Option<&[u8]>,
+        logger: bool,
+    ) -> Result<Case, Vec<Logged>> {
+        let log = Box::<Log3>::default();
+        let name = name.map(|n| CString::new(n).unwrap());
+        let token = token.map(|t| CString::new(t).unwrap());
+        let opt = |s: &Option<CString>| s.as_ref().map_or(null(), |s| s.as_ptr());
+        let callback: fmi3LogMessageCallback = if logger { Some(log3) } else { None };
+        // SAFETY: NUL-terminated strings or NULL; a logger of the callback's type with its
+        // environment (the Log3 outlives the instance: the Case owns both).
+        let c = unsafe {
+            fmi3InstantiateCoSimulation(
+                opt(&name),
+                opt(&token),
+                null(),
+                fmi3False,
+                fmi3True,
+                fmi3False,
+                fmi3False,
+                null(),
+                0,
+                log.env(),
+                callback,
+                None,
+            )
+        };
+        let k = Case {
+            m,
+            iface: Iface::Cs { event_mode: false },
+            log,
+            c,
+            t: 0.0,
+        };
+        if c.is_null() {
+            Err(k.logged_since(0))
+        } else {
+            Ok(k)
         }
     }
     fn open(m: &&'static Model, mode: Iface) -> Case {
@@ -585,6 +633,7 @@ impl Face for Case {
             status: status_of(r.status),
             category: r.category.clone(),
             message: r.message.clone(),
+            instance: None,
         })
     }
 
