@@ -147,6 +147,21 @@ pub trait Face: Sized {
     /// Reset, a full initialisation and a short run with finite outputs.
     fn recover(&mut self) -> Result<(), String>;
 
+    /// The typed Get and Set functions, each with a valid value reference of its type
+    /// (for a Set: one settable after [`Face::initialize`]) where the model has one.
+    fn typed_functions(&self) -> Vec<(&'static str, Option<u32>)>;
+    /// What the message of `f` says of an unknown value reference (besides the number).
+    fn unknown_vr_text(_f: &str) -> &'static str {
+        "unknown value reference"
+    }
+    /// The first value reference beyond the model's (unknown from here on).
+    fn first_unknown_vr(&self) -> u32;
+    /// `a` with the value references `vrs` (and as many values).
+    fn with_vrs(a: &mut Self::Args, vrs: Vec<u32>);
+    /// The real (Float64) Set function, and one real value read back.
+    const SET_REAL: &'static str;
+    fn read_real(&self, vr: u32) -> f64;
+
     /// The FMU's time and its default communication step.
     fn time(&self) -> f64;
     fn step_size(&self) -> f64;

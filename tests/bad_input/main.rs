@@ -48,6 +48,10 @@ macro_rules! shared_classes {
             crate::instantiate::instantiate_arguments::<$face>();
         }
         #[test]
+        fn unknown_value_references() {
+            crate::value_refs::unknown_value_references::<$face>();
+        }
+        #[test]
         fn scalar_arguments() {
             crate::scalars::scalar_arguments::<$face>();
         }
@@ -62,3 +66,4 @@ mod instantiate;
 mod pointers;
 mod scalars;
 mod states;
+mod value_refs;

@@ -21,6 +21,7 @@ use servo_fmu::test_support::fmu::*;
 use servo_fmu::test_support::matrix::ensure;
 use servo_fmu::test_support::{callbacks, vr, Recorder, TOY};
 use servo_model::fmus::ModelEntry;
+use servo_model::variables::Causality;
 use std::ffi::{c_char, c_void};
 
 impl From<fmi2Status> for Status {
@@ -226,8 +227,8 @@ pub fn refused(fmu: &mut Fmu, status: fmi2Status, func: &str, needle: &str) -> R
 
 impl Face for Fmu {
     const VERSION: &'static str = "FMI 2.0";
-    /// The six shared classes and value_refs, values, instantiate, scalars, derivatives.
-    const CLASSES: usize = 11;
+    /// The seven shared classes and value_refs, values, instantiate, scalars, derivatives.
+    const CLASSES: usize = 12;
     const FREE: &'static str = "fmi2FreeInstance";
     const INSTANCE_FREE: &'static [&'static str] = &["fmi2GetTypesPlatform"];
     const FMU_STATE_FNS: [&'static str; 6] = [
@@ -372,6 +373,34 @@ impl Face for Fmu {
     }
     fn recover(&mut self) -> Result<(), String> {
         self.usable(2)
+    }
+
+    fn typed_functions(&self) -> Vec<(&'static str, Option<u32>)> {
+        value_refs::TYPED
+            .iter()
+            .map(|&f| {
+                let causality = f.starts_with("fmi2Set").then_some(Causality::Input);
+                let valid = match value_refs::type_of(f) {
+                    Some(ty) => self.vrs(ty, causality).first().copied(),
+                    None => None, // no String variables
+                };
+                (f, valid)
+            })
+            .collect()
+    }
+    fn first_unknown_vr(&self) -> u32 {
+        self.desc.variables.len() as u32
+    }
+    fn with_vrs(a: &mut Args, vrs: Vec<u32>) {
+        a.nvr = vrs.len();
+        a.vr = vrs;
+        a.reals = vec![0.5; a.nvr];
+        a.ints = vec![1; a.nvr];
+        a.strs = vec![c"x".as_ptr(); a.nvr];
+    }
+    const SET_REAL: &'static str = "fmi2SetReal";
+    fn read_real(&self, vr: u32) -> f64 {
+        self.get_real(&[vr]).1[0]
     }
 
     fn time(&self) -> f64 {

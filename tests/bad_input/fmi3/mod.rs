@@ -464,8 +464,8 @@ fn pointer_args(f: &str) -> &'static [&'static str] {
 
 impl Face for Case {
     const VERSION: &'static str = "FMI 3.0";
-    /// The six shared classes and variables.
-    const CLASSES: usize = 7;
+    /// The seven shared classes and variables.
+    const CLASSES: usize = 8;
     const FREE: &'static str = "fmi3FreeInstance";
     const INSTANCE_FREE: &'static [&'static str] = &[];
     const FMU_STATE_FNS: [&'static str; 6] = [
@@ -659,6 +659,56 @@ impl Face for Case {
     }
     fn recover(&mut self) -> Result<(), String> {
         self.usable()
+    }
+
+    fn typed_functions(&self) -> Vec<(&'static str, Option<u32>)> {
+        let scalar = |t: &str, set: bool| {
+            let v = self.m.vars.iter().find(|v| {
+                variables::type_name(v.ty) == t
+                    && v.n == 1
+                    && v.array.is_none()
+                    && (!set || variables::settable(v, St::Step))
+            });
+            v.map(|v| v.vr)
+        };
+        let name = |pre: &str, t: &str| -> &'static str {
+            let f = format!("fmi3{pre}{t}");
+            EXPORTED_FUNCTIONS
+                .iter()
+                .copied()
+                .find(|x| *x == f)
+                .expect("a typed function")
+        };
+        TYPES
+            .iter()
+            .flat_map(|t| {
+                [
+                    (name("Get", t), scalar(t, false)),
+                    (name("Set", t), scalar(t, true)),
+                ]
+            })
+            .collect()
+    }
+    /// The UInt64 functions serve the structural parameters only: any other value
+    /// reference is "not a UInt64 variable", an unknown one "no variable has it".
+    fn unknown_vr_text(f: &str) -> &'static str {
+        if f.ends_with("UInt64") {
+            "no variable has it"
+        } else {
+            "unknown value reference"
+        }
+    }
+    fn first_unknown_vr(&self) -> u32 {
+        let t = self.m.d.trailing_vrs();
+        t.first_event_indicator + t.event_indicators
+    }
+    fn with_vrs(a: &mut Args, vrs: Vec<u32>) {
+        a.nvr = vrs.len();
+        a.vr = vrs;
+    }
+    const SET_REAL: &'static str = "fmi3SetFloat64";
+    fn read_real(&self, vr: u32) -> f64 {
+        get_f64(self.c, &[vr], 1).1[0]
     }
 
     fn time(&self) -> f64 {

@@ -1,7 +1,7 @@
 //! FMI 3.0: every variable of the 3.0 view with every class of bad value: every wrong type,
 //! Set where it is not settable (causality, variability, the structural rule), values just
-//! outside min/max, NaN/inf, arrays one value short and one too many, inner element rows,
-//! unknown value references.
+//! outside min/max, NaN/inf, arrays one value short and one too many, inner element rows
+//! (unknown value references: `value_refs.rs` of the crate).
 
 use super::*;
 use servo_fmu::test_support::matrix::Matrix;
@@ -505,39 +505,6 @@ fn arrays(m: &mut Matrix, c: &Var) {
     }
 }
 
-/// Unknown value references: beyond the last event indicator.
-fn unknown_value_references(m: &mut Matrix, model: &'static Model) {
-    let id = model.e.model_identifier;
-    let t = model.d.trailing_vrs();
-    let beyond = t.first_event_indicator + t.event_indicators;
-    for u in [beyond, beyond + 1, u32::MAX] {
-        for ty in [T3::Float64, T3::Int32, T3::Boolean] {
-            let get = format!("fmi3Get{}", type_name(ty));
-            let r = on(model, St::Init, |k, from| {
-                let st = get_as(k.c, ty, &[u], 1).0;
-                k.refused(
-                    from,
-                    st,
-                    &get,
-                    &["unknown value reference", &format!("= {u}")],
-                )
-            });
-            m.case(&get, format_args!("{id} vr {u}"), r);
-            let set = format!("fmi3Set{}", type_name(ty));
-            let r = on(model, St::Inst, |k, from| {
-                let st = set_as(k.c, ty, &[u], &[1.0]);
-                k.refused(
-                    from,
-                    st,
-                    &set,
-                    &["unknown value reference", &format!("= {u}")],
-                )
-            });
-            m.case(&set, format_args!("{id} vr {u}"), r);
-        }
-    }
-}
-
 #[test]
 fn every_variable_with_every_bad_value() {
     let mut m = Matrix::default();
@@ -550,7 +517,6 @@ fn every_variable_with_every_bad_value() {
             non_finite(&mut m, &c);
             arrays(&mut m, &c);
         }
-        unknown_value_references(&mut m, model);
     }
     m.finish_face(
         Case::VERSION,
