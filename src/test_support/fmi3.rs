@@ -51,9 +51,16 @@ impl Log3 {
     pub fn all(&self) -> Vec<Record3> {
         self.records.lock().map(|r| r.clone()).unwrap_or_default()
     }
+    /// The records from `from` on (without copying the earlier ones).
+    pub fn since(&self, from: usize) -> Vec<Record3> {
+        self.records
+            .lock()
+            .map(|r| r[from.min(r.len())..].to_vec())
+            .unwrap_or_default()
+    }
     /// The messages with status >= fmi3Error from record `from` on.
     pub fn errors_since(&self, from: usize) -> Vec<String> {
-        self.all()[from.min(self.len())..]
+        self.since(from)
             .iter()
             .filter(|r| r.status >= fmi3Status::fmi3Error as c_int)
             .map(|r| r.message.clone())

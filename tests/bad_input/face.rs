@@ -162,6 +162,19 @@ pub trait Face: Sized {
     const SET_REAL: &'static str;
     fn read_real(&self, vr: u32) -> f64;
 
+    /// The names the derivative functions' messages give their value reference, order and
+    /// value arguments.
+    const DERIVATIVE_ARGS: [&'static str; 3];
+    /// The derivative functions with the declared maximum order and the causality they
+    /// serve (FMI 2.0: input and output derivatives; FMI 3.0: output derivatives).
+    fn derivative_functions(&self) -> Vec<(&'static str, i32, servo_model::variables::Causality)>;
+    /// The variables the derivative functions are tried on.
+    fn derivative_variables(&self) -> Vec<crate::derivatives::DerVar>;
+    /// `f` with one value reference, order and value (Get: the value is an out-value).
+    fn call_derivative(&mut self, f: &str, vr: u32, order: i32, value: f64) -> Status;
+    /// The model identifier of this instance.
+    fn model_id_of(&self) -> &'static str;
+
     /// The FMU's time and its default communication step.
     fn time(&self) -> f64;
     fn step_size(&self) -> f64;

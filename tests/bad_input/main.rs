@@ -52,12 +52,17 @@ macro_rules! shared_classes {
             crate::value_refs::unknown_value_references::<$face>();
         }
         #[test]
+        fn derivative_arguments() {
+            crate::derivatives::derivative_arguments::<$face>();
+        }
+        #[test]
         fn scalar_arguments() {
             crate::scalars::scalar_arguments::<$face>();
         }
     };
 }
 
+mod derivatives;
 mod face;
 mod fmi2;
 mod fmi3;

@@ -1,16 +1,16 @@
 //! The FMI 2.0 face of the bad-input matrix: its functions and their pointer arguments, the
 //! call adapter (`call.rs`), the checklist's state table (written independently of
-//! `src/operations.rs`, and checked against it), and its own classes: unknown and mistyped
-//! value references (Strings included), values of inputs and parameters, fmi2Instantiate
-//! arguments, scalar arguments, input and output derivatives.
+//! `src/operations.rs`, and checked against it), and its own classes: mistyped value
+//! references and Strings, values of inputs and parameters, fmuType, resource URIs and
+//! callback structs, steps of too many internal steps and status kinds.
 
 mod call;
-pub mod derivatives;
 pub mod instantiate;
 pub mod scalars;
 pub mod value_refs;
 pub mod values;
 
+use crate::derivatives::DerVar;
 use crate::face::{self, Exp, Face, Logged, StateArgs, Status};
 pub use call::Args;
 use servo_fmu::fmi2::types::*;
@@ -21,7 +21,7 @@ use servo_fmu::test_support::fmu::*;
 use servo_fmu::test_support::matrix::ensure;
 use servo_fmu::test_support::{callbacks, vr, Recorder, TOY};
 use servo_model::fmus::ModelEntry;
-use servo_model::variables::Causality;
+use servo_model::variables::{Causality, VarType};
 use std::ffi::{c_char, c_void};
 
 impl From<fmi2Status> for Status {
@@ -227,7 +227,7 @@ pub fn refused(fmu: &mut Fmu, status: fmi2Status, func: &str, needle: &str) -> R
 
 impl Face for Fmu {
     const VERSION: &'static str = "FMI 2.0";
-    /// The seven shared classes and value_refs, values, instantiate, scalars, derivatives.
+    /// The eight shared classes and value_refs, values, instantiate, scalars.
     const CLASSES: usize = 12;
     const FREE: &'static str = "fmi2FreeInstance";
     const INSTANCE_FREE: &'static [&'static str] = &["fmi2GetTypesPlatform"];
@@ -365,7 +365,9 @@ impl Face for Fmu {
         })
     }
 
+    /// (Starts a new log: the recorder copies all its records on every read.)
     fn initialize(&mut self) {
+        self.rec.clear();
         self.init();
     }
     fn probe_error_state(&mut self) -> (&'static str, Status) {
@@ -401,6 +403,48 @@ impl Face for Fmu {
     const SET_REAL: &'static str = "fmi2SetReal";
     fn read_real(&self, vr: u32) -> f64 {
         self.get_real(&[vr]).1[0]
+    }
+
+    const DERIVATIVE_ARGS: [&'static str; 3] = ["vr", "order", "value"];
+    fn derivative_functions(&self) -> Vec<(&'static str, i32, Causality)> {
+        vec![
+            (
+                "fmi2SetRealInputDerivatives",
+                self.desc.input_derivative_order as i32,
+                Causality::Input,
+            ),
+            (
+                "fmi2GetRealOutputDerivatives",
+                self.desc.output_derivative_order as i32,
+                Causality::Output,
+            ),
+        ]
+    }
+    fn derivative_variables(&self) -> Vec<DerVar> {
+        let vars = self.desc.variables.iter();
+        vars.map(|v| DerVar {
+            vr: v.vr,
+            causality: v.meta.causality,
+            real: v.var_type == VarType::Real,
+            name: v.meta.name.to_owned(),
+        })
+        .collect()
+    }
+    fn call_derivative(&mut self, f: &str, vr: u32, order: i32, value: f64) -> Status {
+        let (vr, order, mut value) = ([vr], [order], [value]);
+        // SAFETY: live instance; arrays of one element.
+        unsafe {
+            if f == "fmi2SetRealInputDerivatives" {
+                fmi2SetRealInputDerivatives(self.c, vr.as_ptr(), 1, order.as_ptr(), value.as_ptr())
+            } else {
+                let out = value.as_mut_ptr();
+                fmi2GetRealOutputDerivatives(self.c, vr.as_ptr(), 1, order.as_ptr(), out)
+            }
+        }
+        .into()
+    }
+    fn model_id_of(&self) -> &'static str {
+        self.id()
     }
 
     fn time(&self) -> f64 {
@@ -471,6 +515,7 @@ impl Face for Fmu {
     }
     fn reach(&mut self, s: &'static str, f: &str) -> Result<Args, String> {
         // a state and its image taken in StepComplete, valid in every state
+        self.rec.clear();
         self.init();
         self.step(self.h);
         let mut a = Args::valid(self);
