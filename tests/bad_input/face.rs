@@ -90,8 +90,10 @@ pub trait Face: Sized {
     /// Valid (or deliberately bad) arguments of every function.
     type Args;
 
-    /// The models of most classes; [`Face::state_models`] for every call in every state.
+    /// The models of most classes.
     fn models() -> Vec<Self::Model>;
+    /// The models of every call in every state and of the derivatives (FMI 2.0: with the
+    /// toy model, for the states the real models reach only with effort).
     fn state_models() -> Vec<Self::Model> {
         Self::models()
     }
