@@ -4,7 +4,7 @@
 //! (arrays by the value reference of element 0, the structural parameters, `time` and the
 //! event indicators) × every class of bad value (`variables.rs`).
 //!
-//! The state table below is written from the FMI 3.0.2 text (sections 2.3, 3.2, 4.2: the
+//! The state table (`state_table.rs`) is written from the FMI 3.0.2 text (sections 2.3, 3.2, 4.2: the
 //! "Allowed Function Calls" of each state and its table of "Functions Influencing
 //! Equations"), independently of the operation table (`src/operations.rs`). "Legal" means
 //! the state admits the call; the FMU may still refuse it with a reason (a capability it
@@ -27,6 +27,7 @@
 //!   fmi3GetNumberOfVariableDependencies and fmi3GetVariableDependencies (2.2.10).
 
 mod call;
+mod state_table;
 pub mod variables;
 
 use crate::derivatives::DerVar;
@@ -38,6 +39,7 @@ use servo_fmu::test_support::fmi3::{instantiate_cs, instantiate_me, log3, Log3};
 use servo_fmu::test_support::matrix::ensure;
 use servo_model::fmus::{FmuDescriptor, ModelEntry};
 use servo_model::variables::Causality;
+use state_table::{expected, Exp3, TYPES};
 use std::ffi::{c_int, c_void, CString};
 use std::ptr::{null, null_mut};
 use variables::V3;
@@ -305,104 +307,6 @@ pub fn get_f64(c: fmi3Instance, vr: &[u32], n: usize) -> (fmi3Status, Vec<f64>) 
     let s = unsafe { fmi3GetFloat64(c, vr.as_ptr(), vr.len(), v.as_mut_ptr(), n) };
     (s, v)
 }
-
-// ===== the state table ====================================================================
-
-/// What the text says of a call in a state.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Exp3 {
-    Legal,
-    Illegal,
-    Either,
-}
-
-/// The FMI 3.0.2 state table (see the header), for the functions that take an instance.
-fn expected(i: Iface, f: &str, s: St) -> Exp3 {
-    use Exp3::*;
-    use St::*;
-    let cs = matches!(i, Iface::Cs { .. });
-    let me = !cs;
-    let when = |ok: bool| if ok { Legal } else { Illegal };
-    let typed = |pre: &str| f.strip_prefix(pre).filter(|t| TYPES.contains(t)).is_some();
-    let initialized = matches!(s, Ev | Step | Ctm);
-    match f {
-        // super state FMU State Settable: every state (Configuration Mode included)
-        "fmi3FreeInstance"
-        | "fmi3SetDebugLogging"
-        | "fmi3Reset"
-        | "fmi3GetFMUState"
-        | "fmi3SetFMUState"
-        | "fmi3FreeFMUState"
-        | "fmi3SerializedFMUStateSize"
-        | "fmi3SerializeFMUState"
-        | "fmi3DeserializeFMUState" => Legal,
-        "fmi3EnterInitializationMode" => when(s == Inst),
-        "fmi3ExitInitializationMode" => when(s == Init),
-        // from Event Mode (ME) or Step Mode (CS): Reconfiguration Mode, not from CT Mode
-        // 2.3.2 (into Configuration Mode), 2.3.5 and 4.2.1 (into Reconfiguration Mode)
-        "fmi3EnterConfigurationMode" => when(matches!(s, Inst | Ev | Step)),
-        "fmi3ExitConfigurationMode" => when(s == Cfg),
-        // 2.3.4 Initialized
-        "fmi3Terminate" => when(initialized),
-        // 2.3.2, (Configuration Mode: reading), 2.3.3, 2.3.5, 3.2.1, 4.2.1, 2.3.8
-        _ if typed("fmi3Get") => when(matches!(s, Inst | Cfg | Init | Ev | Step | Ctm | Term)),
-        // 2.3.2, 2.3.6, 2.3.3, 2.3.5, 3.2.1, 4.2.1
-        _ if typed("fmi3Set") => when(matches!(s, Inst | Cfg | Init | Ev | Step | Ctm)),
-        // 2.3.5
-        "fmi3GetClock" | "fmi3SetClock" | "fmi3EvaluateDiscreteStates" => when(s == Ev),
-        // 2.3.3, 2.3.5
-        "fmi3GetIntervalDecimal" | "fmi3GetIntervalFraction" => when(matches!(s, Init | Ev)),
-        // 2.3.3
-        "fmi3GetShiftDecimal"
-        | "fmi3GetShiftFraction"
-        | "fmi3SetIntervalDecimal"
-        | "fmi3SetIntervalFraction"
-        | "fmi3SetShiftDecimal"
-        | "fmi3SetShiftFraction" => when(s == Init),
-        // 2.2.10: no state named
-        "fmi3GetNumberOfVariableDependencies" | "fmi3GetVariableDependencies" => Either,
-        // 2.3.3, 2.3.5, 3.2.1, 4.2.1, 2.3.8
-        "fmi3GetDirectionalDerivative" | "fmi3GetAdjointDerivative" => {
-            when(matches!(s, Init | Ev | Step | Ctm | Term))
-        }
-        // Scheduled Execution only
-        "fmi3ActivateModelPartition" => Illegal,
-        // Co-Simulation: 4.2.1, 2.3.8
-        "fmi3GetOutputDerivatives" => when(cs && matches!(s, Step | Term)),
-        "fmi3DoStep" => when(cs && s == Step),
-        // 2.3.5
-        "fmi3EnterStepMode" => when(cs && s == Ev),
-        // 4.2.1 (Co-Simulation; refused with the reason without eventModeUsed), 3.2.1
-        "fmi3EnterEventMode" => match i {
-            Iface::Cs { .. } => when(s == Step),
-            Iface::Me => when(s == Ctm),
-        },
-        // 2.3.5
-        "fmi3UpdateDiscreteStates" => when(s == Ev),
-        // Model Exchange: 2.3.5
-        "fmi3EnterContinuousTimeMode" => when(me && s == Ev),
-        // 3.2.1
-        "fmi3CompletedIntegratorStep" | "fmi3SetContinuousStates" | "fmi3SetTime" => {
-            when(me && s == Ctm)
-        }
-        // 2.3.3, 2.3.5, 3.2.1, 2.3.8
-        "fmi3GetContinuousStateDerivatives"
-        | "fmi3GetEventIndicators"
-        | "fmi3GetContinuousStates" => when(me && matches!(s, Init | Ev | Ctm | Term)),
-        // 2.3.3, 2.3.4, 2.3.8
-        "fmi3GetNominalsOfContinuousStates" => when(me && matches!(s, Init | Ev | Ctm | Term)),
-        // 2.3.2, 2.3.5
-        "fmi3GetNumberOfContinuousStates" | "fmi3GetNumberOfEventIndicators" => {
-            when(me && matches!(s, Inst | Ev))
-        }
-        _ => panic!("{f}: not in the table"),
-    }
-}
-
-const TYPES: [&str; 13] = [
-    "Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
-    "Boolean", "String", "Binary",
-];
 
 // ===== the face ===========================================================================
 
