@@ -5,67 +5,76 @@ use super::*;
 
 // ===== getting and setting values =========================================================
 
-macro_rules! get_values {
-    ($(#[$doc:meta])* $name:ident, $f:ident, $t:ty, |$inst:ident, $vr:ident, $out:ident| $body:expr) => {
-        $(#[$doc])*
-        ///
-        /// # Safety
-        /// `instance` is NULL or a live instance; `valueReferences` holds
-        /// `nValueReferences` elements, `values` room for `nValues`.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *mut $t,
-            nValues: usize,
-        ) -> fmi3Status {
-            let f = Function::$f;
-            guarded!(instance, f, |comp| {
-                let apart = Span::of(values, nValues);
-                // SAFETY: contract: `valueReferences` holds `nValueReferences` elements
-                // (copied first if they overlap `values`).
-                let $vr = unsafe {
-                    array_in_apart(&comp.instance, f, "valueReferences", valueReferences, "nValueReferences", nValueReferences, apart, &mut comp.scratch.vr)
-                }?;
-                // SAFETY: contract: `values` has room for `nValues` elements; no input left
-                // in use overlaps it.
-                let $out = unsafe { array_out(&comp.instance, f, "values", values, "nValues", nValues) }?;
-                let $inst = &mut comp.instance;
-                $body
-            })
-        }
-    };
+/// The body of every typed Get: the value references (copied first where they overlap
+/// `values`) and the output array checked, then `serve` on the instance.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `valueReferences` holds `nValueReferences`
+/// elements, `values` room for `nValues`.
+#[inline(always)]
+unsafe fn get_values<T>(
+    instance: fmi3Instance,
+    f: Function,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut T,
+    nValues: usize,
+    serve: impl FnOnce(&mut Instance, &[u32], &mut [T]) -> Outcome,
+) -> fmi3Status {
+    guarded!(instance, f, |comp| {
+        let apart = Span::of(values, nValues);
+        // SAFETY: contract: `valueReferences` holds `nValueReferences` elements (copied
+        // first if they overlap `values`).
+        let vr = unsafe {
+            array_in_apart(
+                &comp.instance,
+                f,
+                "valueReferences",
+                valueReferences,
+                "nValueReferences",
+                nValueReferences,
+                apart,
+                &mut comp.scratch.vr,
+            )
+        }?;
+        // SAFETY: contract: `values` has room for `nValues` elements; no input left in use
+        // overlaps it.
+        let out = unsafe { array_out(&comp.instance, f, "values", values, "nValues", nValues) }?;
+        serve(&mut comp.instance, vr, out)
+    })
 }
 
-macro_rules! set_values {
-    ($(#[$doc:meta])* $name:ident, $f:ident, $t:ty, |$inst:ident, $vr:ident, $values:ident| $body:expr) => {
-        $(#[$doc])*
-        ///
-        /// # Safety
-        /// `instance` is NULL or a live instance; `valueReferences` holds
-        /// `nValueReferences` elements, `values` `nValues`.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(
-            instance: fmi3Instance,
-            valueReferences: *const fmi3ValueReference,
-            nValueReferences: usize,
-            values: *const $t,
-            nValues: usize,
-        ) -> fmi3Status {
-            let f = Function::$f;
-            guarded!(instance, f, |comp| {
-                // SAFETY: contract: `valueReferences` holds `nValueReferences` elements.
-                let $vr = unsafe {
-                    array_in(&comp.instance, f, "valueReferences", valueReferences, "nValueReferences", nValueReferences)
-                }?;
-                // SAFETY: contract: `values` holds `nValues` elements.
-                let $values = unsafe { array_in(&comp.instance, f, "values", values, "nValues", nValues) }?;
-                let $inst = &mut comp.instance;
-                $body
-            })
-        }
-    };
+/// The body of every typed Set: both input arrays checked, then `serve` on the instance.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `valueReferences` holds `nValueReferences`
+/// elements, `values` `nValues`.
+#[inline(always)]
+unsafe fn set_values<T>(
+    instance: fmi3Instance,
+    f: Function,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const T,
+    nValues: usize,
+    serve: impl FnOnce(&mut Instance, &[u32], &[T]) -> Outcome,
+) -> fmi3Status {
+    guarded!(instance, f, |comp| {
+        // SAFETY: contract: `valueReferences` holds `nValueReferences` elements.
+        let vr = unsafe {
+            array_in(
+                &comp.instance,
+                f,
+                "valueReferences",
+                valueReferences,
+                "nValueReferences",
+                nValueReferences,
+            )
+        }?;
+        // SAFETY: contract: `values` holds `nValues` elements.
+        let values = unsafe { array_in(&comp.instance, f, "values", values, "nValues", nValues) }?;
+        serve(&mut comp.instance, vr, values)
+    })
 }
 
 /// A typed Get or Set of `n` values through the array view: arrays become their element
@@ -73,6 +82,7 @@ macro_rules! set_values {
 /// element rows), then `body` runs on the scalar rows. `not_structural`: the type name under
 /// which a structural parameter (UInt64) must be refused (Int32, which the core would
 /// otherwise serve). Scalar lists (the step's hot path) pass through untouched.
+#[inline(always)]
 fn with_elements(
     inst: &mut Instance,
     f: Function,
@@ -92,76 +102,109 @@ fn with_elements(
     body(inst, e.as_slice())
 }
 
-get_values!(
-    /// `fmi3GetFloat64`: the Real variables of FMI 2.0 (arrays in row-major order),
-    /// `time` and the event indicators.
-    fmi3GetFloat64, GetReal, fmi3Float64, |inst, vr, out| {
-        with_elements(inst, Function::GetReal, vr, out.len(), None, |i, e| i.get_real(e, out))
-    }
-);
-get_values!(
-    /// `fmi3GetInt32`: the Integer variables of FMI 2.0 but the structural parameters.
-    fmi3GetInt32, GetInteger, fmi3Int32, |inst, vr, out| {
-        with_elements(inst, Function::GetInteger, vr, out.len(), Some("Int32"), |i, e| i.get_integer(e, out))
-    }
-);
-get_values!(
-    /// `fmi3GetBoolean` (C `bool` values).
-    fmi3GetBoolean, GetBoolean, fmi3Boolean, |inst, vr, out| {
-        with_elements(inst, Function::GetBoolean, vr, out.len(), None, |i, e| i.get_boolean(e, out))
-    }
-);
-get_values!(
-    /// `fmi3GetUInt64`: the structural parameters (the network grid).
-    fmi3GetUInt64, GetUInt64, fmi3UInt64, |inst, vr, out| inst.get_uint64(vr, out)
-);
-set_values!(
-    /// `fmi3SetFloat64`: NaN/inf refused; the whole array is checked before any value changes.
-    fmi3SetFloat64, SetReal, fmi3Float64, |inst, vr, values| {
-        with_elements(inst, Function::SetReal, vr, values.len(), None, |i, e| i.set_real(e, values))
-    }
-);
-set_values!(
-    /// `fmi3SetInt32`.
-    fmi3SetInt32, SetInteger, fmi3Int32, |inst, vr, values| {
-        with_elements(inst, Function::SetInteger, vr, values.len(), Some("Int32"), |i, e| i.set_integer(e, values))
-    }
-);
-set_values!(
-    /// `fmi3SetBoolean` (any nonzero byte is true).
-    fmi3SetBoolean, SetBoolean, fmi3Boolean, |inst, vr, values| {
-        with_elements(inst, Function::SetBoolean, vr, values.len(), None, |i, e| i.set_boolean(e, values))
-    }
-);
-set_values!(
-    /// `fmi3SetUInt64`: the structural parameters, in Configuration Mode.
-    fmi3SetUInt64, SetUInt64, fmi3UInt64, |inst, vr, values| inst.set_uint64(vr, values)
-);
+/// What serves one typed Get or Set (the same words for both): `elements(not_structural,
+/// method)`, the core's `method` on the element rows ([`with_elements`]); `scalars(method)`,
+/// the core's `method` on the value references as they are; `absent`, a type no variable
+/// has (`nValueReferences = 0` is OK, any value reference is refused naming it and its
+/// type).
+macro_rules! serve {
+    (elements($ns:expr, $method:ident), $f:expr, $label:literal) => {
+        |inst, vr, v| with_elements(inst, $f, vr, v.len(), $ns, |i, e| i.$method(e, v))
+    };
+    (scalars($method:ident), $f:expr, $label:literal) => {
+        |inst, vr, v| inst.$method(vr, v)
+    };
+    (absent, $f:expr, $label:literal) => {
+        |inst, vr, _| inst.absent_type($f, $label, vr)
+    };
+}
 
-/// Get and Set of the types no variable of these models has: `nValueReferences = 0` is
-/// OK, any value reference is refused naming it and its real type.
-macro_rules! absent_types {
-    ($($get:ident, $fget:ident, $set:ident, $fset:ident, $t:ty, $label:literal;)*) => {$(
-        get_values!(
-            #[doc = concat!("`", stringify!($get), "`: no ", $label, " variables.")]
-            $get, $fget, $t, |inst, vr, _out| inst.absent_type(Function::$fget, $label, vr)
-        );
-        set_values!(
-            #[doc = concat!("`", stringify!($set), "`: no ", $label, " variables.")]
-            $set, $fset, $t, |inst, vr, _values| inst.absent_type(Function::$fset, $label, vr)
-        );
+/// The typed Get and Set exports, one row per FMI 3.0 type: the two C names, the C element
+/// type, the two operations, the type's name, and what serves the Get and the Set
+/// ([`serve!`]); the bodies are [`get_values`] and [`set_values`].
+macro_rules! typed_values {
+    ($(
+        $(#[$doc:meta])*
+        $get:ident / $set:ident, $t:ty, $fget:ident / $fset:ident, $label:literal,
+        $sget:ident $(($($aget:tt)*))? / $sset:ident $(($($aset:tt)*))?;
+    )*) => {$(
+        #[doc = concat!("`", stringify!($get), "`.")]
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// `instance` is NULL or a live instance; `valueReferences` holds
+        /// `nValueReferences` elements, `values` room for `nValues`.
+        #[no_mangle]
+        pub unsafe extern "C" fn $get(
+            instance: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *mut $t,
+            nValues: usize,
+        ) -> fmi3Status {
+            let f = Function::$fget;
+            // SAFETY: forwarded contract.
+            unsafe {
+                get_values(instance, f, valueReferences, nValueReferences, values, nValues,
+                    serve!($sget $(($($aget)*))?, f, $label))
+            }
+        }
+
+        #[doc = concat!("`", stringify!($set), "`.")]
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// `instance` is NULL or a live instance; `valueReferences` holds
+        /// `nValueReferences` elements, `values` `nValues`.
+        #[no_mangle]
+        pub unsafe extern "C" fn $set(
+            instance: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *const $t,
+            nValues: usize,
+        ) -> fmi3Status {
+            let f = Function::$fset;
+            // SAFETY: forwarded contract.
+            unsafe {
+                set_values(instance, f, valueReferences, nValueReferences, values, nValues,
+                    serve!($sset $(($($aset)*))?, f, $label))
+            }
+        }
     )*};
 }
 
-absent_types! {
-    fmi3GetFloat32, GetFloat32, fmi3SetFloat32, SetFloat32, fmi3Float32, "Float32";
-    fmi3GetInt8, GetInt8, fmi3SetInt8, SetInt8, fmi3Int8, "Int8";
-    fmi3GetUInt8, GetUInt8, fmi3SetUInt8, SetUInt8, fmi3UInt8, "UInt8";
-    fmi3GetInt16, GetInt16, fmi3SetInt16, SetInt16, fmi3Int16, "Int16";
-    fmi3GetUInt16, GetUInt16, fmi3SetUInt16, SetUInt16, fmi3UInt16, "UInt16";
-    fmi3GetUInt32, GetUInt32, fmi3SetUInt32, SetUInt32, fmi3UInt32, "UInt32";
-    fmi3GetInt64, GetInt64, fmi3SetInt64, SetInt64, fmi3Int64, "Int64";
-    fmi3GetString, GetString, fmi3SetString, SetString, fmi3String, "String";
+typed_values! {
+    /// The Real variables of FMI 2.0 (arrays in row-major order), `time` and the event
+    /// indicators. Set: NaN/inf refused; the whole array is checked before any value
+    /// changes.
+    fmi3GetFloat64 / fmi3SetFloat64, fmi3Float64, GetReal / SetReal, "Float64",
+        elements(None, get_real) / elements(None, set_real);
+    /// The Integer variables of FMI 2.0 but the structural parameters.
+    fmi3GetInt32 / fmi3SetInt32, fmi3Int32, GetInteger / SetInteger, "Int32",
+        elements(Some("Int32"), get_integer) / elements(Some("Int32"), set_integer);
+    /// C `bool` values (on Set any nonzero byte is true).
+    fmi3GetBoolean / fmi3SetBoolean, fmi3Boolean, GetBoolean / SetBoolean, "Boolean",
+        elements(None, get_boolean) / elements(None, set_boolean);
+    /// The structural parameters (the network grid); set in Configuration Mode.
+    fmi3GetUInt64 / fmi3SetUInt64, fmi3UInt64, GetUInt64 / SetUInt64, "UInt64",
+        scalars(get_uint64) / scalars(set_uint64);
+    /// No Float32 variables.
+    fmi3GetFloat32 / fmi3SetFloat32, fmi3Float32, GetFloat32 / SetFloat32, "Float32", absent / absent;
+    /// No Int8 variables.
+    fmi3GetInt8 / fmi3SetInt8, fmi3Int8, GetInt8 / SetInt8, "Int8", absent / absent;
+    /// No UInt8 variables.
+    fmi3GetUInt8 / fmi3SetUInt8, fmi3UInt8, GetUInt8 / SetUInt8, "UInt8", absent / absent;
+    /// No Int16 variables.
+    fmi3GetInt16 / fmi3SetInt16, fmi3Int16, GetInt16 / SetInt16, "Int16", absent / absent;
+    /// No UInt16 variables.
+    fmi3GetUInt16 / fmi3SetUInt16, fmi3UInt16, GetUInt16 / SetUInt16, "UInt16", absent / absent;
+    /// No UInt32 variables.
+    fmi3GetUInt32 / fmi3SetUInt32, fmi3UInt32, GetUInt32 / SetUInt32, "UInt32", absent / absent;
+    /// No Int64 variables.
+    fmi3GetInt64 / fmi3SetInt64, fmi3Int64, GetInt64 / SetInt64, "Int64", absent / absent;
+    /// No String variables.
+    fmi3GetString / fmi3SetString, fmi3String, GetString / SetString, "String", absent / absent;
 }
 
 /// `fmi3GetBinary`: no Binary variables.
