@@ -5,7 +5,7 @@ use crate::arrays::ArrayLayout;
 use crate::model::{
     DerivativeError, MeKind, MeVariable, Model, ModelError, ModelExchange, ModelInfo, StepResult,
 };
-use crate::variables::{check_parameter_ranges, Access, VarMeta, VarType};
+use crate::variables::{check_parameter_ranges, Access, BaseType, VarMeta, VarType};
 
 /// Why a Get or Set by value reference was refused.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -203,6 +203,61 @@ fn row<M: Model>(vr: u32) -> Result<&'static crate::variables::Variable<M>, Acce
         .ok_or(AccessError::UnknownReference)
 }
 
+/// Refuses the value references of the ME rows (all Real) for the other types.
+fn not_me_row<M: ModelExchange>(vr: u32) -> Result<(), AccessError> {
+    match me_row::<M>(vr) {
+        Some(_) => Err(AccessError::WrongType {
+            actual: VarType::Real,
+        }),
+        None => Ok(()),
+    }
+}
+
+/// [`table_get`] of a type other than Real (the ME rows, all Real, refused first).
+fn table_get_not_me<M: Model + ModelExchange, T: BaseType>(
+    m: &M,
+    vr: u32,
+) -> Result<T, AccessError> {
+    not_me_row::<M>(vr)?;
+    table_get(m, vr)
+}
+
+/// [`table_set`] of a type other than Real (the ME rows, all Real, refused first).
+fn table_set_not_me<M: Model + ModelExchange, T: BaseType>(
+    m: &mut M,
+    vr: u32,
+    value: T,
+) -> Result<(), AccessError> {
+    not_me_row::<M>(vr)?;
+    table_set(m, vr, value)
+}
+
+/// Gets a variable of the table as a `T` (one body for every base type).
+fn table_get<M: Model, T: BaseType>(m: &M, vr: u32) -> Result<T, AccessError> {
+    let a = &row::<M>(vr)?.access;
+    match T::accessors(a) {
+        Some((get, _)) => Ok(get(m)),
+        None => Err(AccessError::WrongType {
+            actual: a.var_type(),
+        }),
+    }
+}
+
+/// Sets a variable of the table from a `T` (one body for every base type).
+fn table_set<M: Model, T: BaseType>(m: &mut M, vr: u32, value: T) -> Result<(), AccessError> {
+    let a = &row::<M>(vr)?.access;
+    match T::accessors(a) {
+        Some((_, Some(set))) => {
+            set(m, value);
+            Ok(())
+        }
+        Some((_, None)) => Err(AccessError::ReadOnly),
+        None => Err(AccessError::WrongType {
+            actual: a.var_type(),
+        }),
+    }
+}
+
 impl<M: Model + ModelExchange> DynModel for M {
     fn info(&self) -> &'static ModelInfo {
         &M::INFO
@@ -229,12 +284,7 @@ impl<M: Model + ModelExchange> DynModel for M {
         if let Some(me) = me_row::<M>(vr) {
             return Ok(MeValues::new().value(self, me.kind));
         }
-        match row::<M>(vr)?.access {
-            Access::Real { get, .. } => Ok(get(self)),
-            ref a => Err(AccessError::WrongType {
-                actual: a.var_type(),
-            }),
-        }
+        table_get(self, vr)
     }
     fn get_reals(&self, vr: &[u32], out: &mut [f64]) -> Result<(), (usize, AccessError)> {
         let table = M::variables();
@@ -286,76 +336,19 @@ impl<M: Model + ModelExchange> DynModel for M {
             self.me_set_states(&x[..n]);
             return Ok(());
         }
-        match row::<M>(vr)?.access {
-            Access::Real { set: Some(set), .. } => {
-                set(self, value);
-                Ok(())
-            }
-            Access::Real { set: None, .. } => Err(AccessError::ReadOnly),
-            ref a => Err(AccessError::WrongType {
-                actual: a.var_type(),
-            }),
-        }
+        table_set(self, vr, value)
     }
     fn get_integer(&self, vr: u32) -> Result<i32, AccessError> {
-        if me_row::<M>(vr).is_some() {
-            return Err(AccessError::WrongType {
-                actual: VarType::Real,
-            });
-        }
-        match row::<M>(vr)?.access {
-            Access::Integer { get, .. } => Ok(get(self)),
-            ref a => Err(AccessError::WrongType {
-                actual: a.var_type(),
-            }),
-        }
+        table_get_not_me(self, vr)
     }
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), AccessError> {
-        if me_row::<M>(vr).is_some() {
-            return Err(AccessError::WrongType {
-                actual: VarType::Real,
-            });
-        }
-        match row::<M>(vr)?.access {
-            Access::Integer { set: Some(set), .. } => {
-                set(self, value);
-                Ok(())
-            }
-            Access::Integer { set: None, .. } => Err(AccessError::ReadOnly),
-            ref a => Err(AccessError::WrongType {
-                actual: a.var_type(),
-            }),
-        }
+        table_set_not_me(self, vr, value)
     }
     fn get_boolean(&self, vr: u32) -> Result<bool, AccessError> {
-        if me_row::<M>(vr).is_some() {
-            return Err(AccessError::WrongType {
-                actual: VarType::Real,
-            });
-        }
-        match row::<M>(vr)?.access {
-            Access::Boolean { get, .. } => Ok(get(self)),
-            ref a => Err(AccessError::WrongType {
-                actual: a.var_type(),
-            }),
-        }
+        table_get_not_me(self, vr)
     }
     fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), AccessError> {
-        if me_row::<M>(vr).is_some() {
-            return Err(AccessError::WrongType {
-                actual: VarType::Real,
-            });
-        }
-        match row::<M>(vr)?.access {
-            Access::Boolean { set: Some(set), .. } => {
-                set(self, value);
-                Ok(())
-            }
-            Access::Boolean { set: None, .. } => Err(AccessError::ReadOnly),
-            ref a => Err(AccessError::WrongType {
-                actual: a.var_type(),
-            }),
-        }
+        table_set_not_me(self, vr, value)
     }
 
     fn validate(&self) -> Result<(), ModelError> {

@@ -193,6 +193,34 @@ impl<M> Access<M> {
     }
 }
 
+/// A base type of the variable table (`f64`, `i32`, `bool`): how its getter and setter sit
+/// in an [`Access`] row, so that one generic body builds or reads the rows of every type.
+pub trait BaseType: Copy + Sized + 'static {
+    /// The row of a variable of this type.
+    fn access<M>(get: fn(&M) -> Self, set: Option<fn(&mut M, Self)>) -> Access<M>;
+    /// The getter and the setter of `a`, if it is a row of this type.
+    #[allow(clippy::type_complexity)]
+    fn accessors<M>(a: &Access<M>) -> Option<(fn(&M) -> Self, Option<fn(&mut M, Self)>)>;
+}
+
+macro_rules! base_types {
+    ($($t:ty => $variant:ident),*) => {$(
+        impl BaseType for $t {
+            fn access<M>(get: fn(&M) -> Self, set: Option<fn(&mut M, Self)>) -> Access<M> {
+                Access::$variant { get, set }
+            }
+            fn accessors<M>(a: &Access<M>) -> Option<(fn(&M) -> Self, Option<fn(&mut M, Self)>)> {
+                match *a {
+                    Access::$variant { get, set } => Some((get, set)),
+                    _ => None,
+                }
+            }
+        }
+    )*};
+}
+
+base_types!(f64 => Real, i32 => Integer, bool => Boolean);
+
 /// One row of a model's variable table. The value reference is the row index.
 pub struct Variable<M> {
     pub meta: VarMeta,
