@@ -5,14 +5,17 @@
 
 use crate::controller::{BasisKind, ControllerParams, GMode, ReferenceMode};
 use crate::plant::{PlantParams, PlantVariant};
-use crate::variables::{Access, Causality, Dependencies, Initial, VarMeta, Variability, Variable};
+use crate::variables::{
+    Access, BaseType, Causality, Dependencies, Initial, VarMeta, Variability, Variable,
+};
 
-/// A fixed parameter of any type.
-fn parameter<M>(
+/// A fixed parameter of any base type (Real, Integer, Boolean: the type of `get`).
+pub fn param<M, T: BaseType>(
     name: &'static str,
     description: &'static str,
     unit: Option<&'static str>,
-    access: Access<M>,
+    get: fn(&M) -> T,
+    set: fn(&mut M, T),
 ) -> Variable<M> {
     Variable {
         meta: VarMeta {
@@ -22,63 +25,8 @@ fn parameter<M>(
             unit,
             ..VarMeta::new(name, description)
         },
-        access,
+        access: T::access(get, Some(set)),
     }
-}
-
-/// A fixed Real parameter.
-pub fn param<M>(
-    name: &'static str,
-    description: &'static str,
-    unit: Option<&'static str>,
-    get: fn(&M) -> f64,
-    set: fn(&mut M, f64),
-) -> Variable<M> {
-    parameter(
-        name,
-        description,
-        unit,
-        Access::Real {
-            get,
-            set: Some(set),
-        },
-    )
-}
-
-/// A fixed Boolean parameter.
-pub fn bool_param<M>(
-    name: &'static str,
-    description: &'static str,
-    get: fn(&M) -> bool,
-    set: fn(&mut M, bool),
-) -> Variable<M> {
-    parameter(
-        name,
-        description,
-        None,
-        Access::Boolean {
-            get,
-            set: Some(set),
-        },
-    )
-}
-
-/// A fixed Integer parameter.
-pub fn int_param<M>(
-    name: &'static str,
-    description: &'static str,
-    get: fn(&M) -> i32,
-    set: fn(&mut M, i32),
-) -> Variable<M> {
-    parameter(
-        name,
-        description,
-        None,
-        Access::Integer {
-            get,
-            set: Some(set),
-        },
-    )
 }
 
 /// A continuous Real input.
@@ -202,10 +150,10 @@ pub fn inf_is_zero(v: f64) -> f64 {
 pub fn plant_rows<M: HasPlant>() -> Vec<Variable<M>> {
     let pa = Some("Pa");
     vec![
-        bool_param(
+        param(
             "plant.lumped",
             "false: two-chamber pressures P1, P2 [M5] with the four-edge valve [M2]; \
-             true: lumped load pressure PL [M4] with the load-flow valve [M3]",
+             true: lumped load pressure PL [M4] with the load-flow valve [M3]", None,
             |s: &M| s.plant().variant == PlantVariant::Lumped,
             |s, v| {
                 s.plant_mut().variant = if v {
@@ -301,9 +249,9 @@ pub fn controller_rows<M: HasController>(length: [&'static str; 3]) -> Vec<Varia
     let [x_max, v_max, a_max] = STATE_MAX_SI.map(|m| m * k);
     let [l0, l1, l2] = length.map(Some);
     vec![
-        bool_param(
+        param(
             "reference.external",
-            "false: built-in reference yd [M7]; true: yd and its derivatives from the inputs yd, yd_d, yd_dd, yd_ddd",
+            "false: built-in reference yd [M7]; true: yd and its derivatives from the inputs yd, yd_d, yd_dd, yd_ddd", None,
             |s: &M| s.ctrl().reference == ReferenceMode::External,
             |s, v| s.ctrl_mut().reference = if v { ReferenceMode::External } else { ReferenceMode::Builtin },
         ),
@@ -337,21 +285,21 @@ pub fn controller_rows<M: HasController>(length: [&'static str; 3]) -> Vec<Varia
         indexed!("adapt.W1_start", "Initial weight W1(0) of every node of network 1 (estimates f1 of [M6])", None, w0[0]).range(-W_LIMIT, W_LIMIT),
         indexed!("adapt.W2_start", "Initial weight W2(0) of every node of network 2 (estimates f2 of [M6])", None, w0[1]).range(-W_LIMIT, W_LIMIT),
         indexed!("adapt.W3_start", "Initial weight W3(0) of every node of network 3 (estimates f3 of [M6])", None, w0[2]).range(0.0, W_LIMIT),
-        bool_param(
+        param(
             "net.gaussian",
-            "false: one node with a constant basis value per network (the paper's); true: Gaussian RBF nodes on a grid (model.md 3.2)",
+            "false: one node with a constant basis value per network (the paper's); true: Gaussian RBF nodes on a grid (model.md 3.2)", None,
             |s: &M| s.ctrl().net.kind == BasisKind::Gaussian,
             |s, v| s.ctrl_mut().net.kind = if v { BasisKind::Gaussian } else { BasisKind::Constant },
         ),
-        int_param("net.grid1", "Gaussian centres along X1 = x1/net.scale_x1 (nodes = grid1 grid2 grid3 <= 256)", |s: &M| s.ctrl().net.grid[0] as i32, |s, v| s.ctrl_mut().net.grid[0] = v.max(0) as usize).range(1.0, 256.0),
-        int_param("net.grid2", "Gaussian centres along X2 = x2/net.scale_x2", |s: &M| s.ctrl().net.grid[1] as i32, |s, v| s.ctrl_mut().net.grid[1] = v.max(0) as usize).range(1.0, 256.0),
-        int_param("net.grid3", "Gaussian centres along X3 = x3/net.scale_x3", |s: &M| s.ctrl().net.grid[2] as i32, |s, v| s.ctrl_mut().net.grid[2] = v.max(0) as usize).range(1.0, 256.0),
+        param("net.grid1", "Gaussian centres along X1 = x1/net.scale_x1 (nodes = grid1 grid2 grid3 <= 256)", None, |s: &M| s.ctrl().net.grid[0] as i32, |s, v| s.ctrl_mut().net.grid[0] = v.max(0) as usize).range(1.0, 256.0),
+        param("net.grid2", "Gaussian centres along X2 = x2/net.scale_x2", None, |s: &M| s.ctrl().net.grid[1] as i32, |s, v| s.ctrl_mut().net.grid[1] = v.max(0) as usize).range(1.0, 256.0),
+        param("net.grid3", "Gaussian centres along X3 = x3/net.scale_x3", None, |s: &M| s.ctrl().net.grid[2] as i32, |s, v| s.ctrl_mut().net.grid[2] = v.max(0) as usize).range(1.0, 256.0),
         param("net.scale_x1", "Normalisation of the network input X1 = x1/scale_x1; 0 removes x1 from X", l0, |s: &M| inf_is_zero(s.ctrl().net.input_scale[0]), |s, v| s.ctrl_mut().net.input_scale[0] = zero_is_inf(v)).range(0.0, x_max),
         param("net.scale_x2", "Normalisation of X2 = x2/scale_x2; 0 removes x2 from X", l1, |s: &M| inf_is_zero(s.ctrl().net.input_scale[1]), |s, v| s.ctrl_mut().net.input_scale[1] = zero_is_inf(v)).range(0.0, v_max),
         param("net.scale_x3", "Normalisation of X3 = x3/scale_x3; 0 removes x3 from X", l2, |s: &M| inf_is_zero(s.ctrl().net.input_scale[2]), |s, v| s.ctrl_mut().net.input_scale[2] = zero_is_inf(v)).range(0.0, a_max),
         param("net.span", "Centres spread over [-span, span] in each normalised input", None, |s: &M| s.ctrl().net.span, |s, v| s.ctrl_mut().net.span = v).range(1e-3, 1e3),
         param("net.width", "Gaussian width eta (normalised units) (12)-(13)", None, |s: &M| s.ctrl().net.width, |s, v| s.ctrl_mut().net.width = v).range(1e-3, 1e3),
-        bool_param("net.normalized", "Normalise the Gaussians to a partition of unity", |s: &M| s.ctrl().net.normalized, |s, v| s.ctrl_mut().net.normalized = v),
+        param("net.normalized", "Normalise the Gaussians to a partition of unity", None, |s: &M| s.ctrl().net.normalized, |s, v| s.ctrl_mut().net.normalized = v),
         param("net.Phi1", "Basis amplitude of network 1: Phi1 = Phi1 phi(X) (paper: constant 0.2)", None, |s: &M| s.ctrl().net.scale[0], |s, v| s.ctrl_mut().net.scale[0] = v).range(1e-6, 1e3),
         param("net.Phi2", "Basis amplitude of network 2 (paper: 0.4)", None, |s: &M| s.ctrl().net.scale[1], |s, v| s.ctrl_mut().net.scale[1] = v).range(1e-6, 1e3),
         param("net.Phi3", "Basis amplitude of network 3 (paper: 0.06)", None, |s: &M| s.ctrl().net.scale[2], |s, v| s.ctrl_mut().net.scale[2] = v).range(1e-6, 1e3),
