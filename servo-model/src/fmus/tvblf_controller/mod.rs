@@ -296,10 +296,11 @@ const DEP_U: Dependencies = Dependencies::On(&[X, V, A, P, R0, R1, R2, R3]);
 const DEP_NET: Dependencies = Dependencies::On(&[X, V, A]);
 const NO: Dependencies = Dependencies::None;
 
-fn table() -> Vec<Variable<TvblfController>> {
-    use rows::{bool_output, input, output};
+/// The measurements (x1, x2, x3, PL) and the external reference with its derivatives.
+fn inputs() -> Vec<Variable<TvblfController>> {
+    use rows::input;
     type M = TvblfController;
-    let mut v = vec![
+    vec![
         input(
             X,
             "Measured position x1 [M10]",
@@ -360,6 +361,14 @@ fn table() -> Vec<Variable<TvblfController>> {
             |s: &M| s.ext_ref.yd[3],
             |s, v| s.ext_ref.yd[3] = v,
         ),
+    ]
+}
+
+/// The command and the backstepping errors z1..z3.
+fn error_outputs() -> Vec<Variable<TvblfController>> {
+    use rows::output;
+    type M = TvblfController;
+    vec![
         output(
             "u",
             "Valve command u [M13] (0 while a constraint is violated)",
@@ -389,6 +398,14 @@ fn table() -> Vec<Variable<TvblfController>> {
             DEP_Z3,
             |s: &M| s.out.z[2],
         ),
+    ]
+}
+
+/// The error barriers k_a and the state constraints k_b.
+fn constraint_outputs() -> Vec<Variable<TvblfController>> {
+    use rows::output;
+    type M = TvblfController;
+    vec![
         output(
             "ka1",
             "Error barrier k_a1 = k_b1 - D1 [M9]",
@@ -433,6 +450,14 @@ fn table() -> Vec<Variable<TvblfController>> {
             NO,
             |s: &M| s.out.kb[2],
         ),
+    ]
+}
+
+/// The virtual controls and the network estimates.
+fn estimate_outputs() -> Vec<Variable<TvblfController>> {
+    use rows::output;
+    type M = TvblfController;
+    vec![
         output(
             "alpha1",
             "Virtual control alpha1 [M10]",
@@ -468,6 +493,14 @@ fn table() -> Vec<Variable<TvblfController>> {
             DEP_NET,
             |s: &M| s.out.f_hat[2],
         ),
+    ]
+}
+
+/// How close the errors are to their barriers.
+fn monitor_outputs() -> Vec<Variable<TvblfController>> {
+    use rows::{bool_output, output};
+    type M = TvblfController;
+    vec![
         output(
             "barrier_usage",
             "max_i |z_i|/k_ai: below 1 while every error constraint holds (model.md 5)",
@@ -481,7 +514,18 @@ fn table() -> Vec<Variable<TvblfController>> {
             DEP_U,
             |s: &M| s.ok,
         ),
-    ];
+    ]
+}
+
+/// The variable table in value-reference order: inputs, outputs, the controller parameters,
+/// the pressure-based g, the solver step.
+fn table() -> Vec<Variable<TvblfController>> {
+    type M = TvblfController;
+    let mut v = inputs();
+    v.extend(error_outputs());
+    v.extend(constraint_outputs());
+    v.extend(estimate_outputs());
+    v.extend(monitor_outputs());
     v.extend(rows::controller_rows::<M>(["m", "m/s", "m/s2"]));
     v.extend(rows::g_pressure_rows::<M>());
     v.push(rows::solver_step(
