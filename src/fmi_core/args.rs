@@ -43,6 +43,28 @@ pub(crate) fn panic_message(payload: &(dyn Any + Send)) -> &str {
         .unwrap_or("non-string panic payload")
 }
 
+/// Why `n > 0` elements at `p` cannot be an array (NULL, misaligned, longer than the
+/// address space allows), if they cannot: the one check of every array argument, read or
+/// written.
+fn array_fault<T>(p: *const T, n: usize) -> Result<(), &'static str> {
+    pointer_fault(p)?;
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err("too long");
+    }
+    Ok(())
+}
+
+/// Why `p` cannot be a pointer to a `T` (NULL, misaligned), if it cannot.
+fn pointer_fault<T>(p: *const T) -> Result<(), &'static str> {
+    if p.is_null() {
+        return Err("NULL");
+    }
+    if !p.is_aligned() {
+        return Err("misaligned");
+    }
+    Ok(())
+}
+
 /// An input array of `n` elements (`n = 0`: empty, the pointer is not looked at).
 ///
 /// # Safety
@@ -52,15 +74,7 @@ unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Result<&'a [T], &'static str
     if n == 0 {
         return Ok(&[]);
     }
-    if p.is_null() {
-        return Err("NULL");
-    }
-    if !p.is_aligned() {
-        return Err("misaligned");
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err("too long");
-    }
+    array_fault(p, n)?;
     // SAFETY: non-NULL, aligned, size fits isize; validity for `n` elements is the contract.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
@@ -74,15 +88,7 @@ unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Result<&'a mut [T], &'static 
     if n == 0 {
         return Ok(&mut []);
     }
-    if p.is_null() {
-        return Err("NULL");
-    }
-    if !p.is_aligned() {
-        return Err("misaligned");
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err("too long");
-    }
+    array_fault(p, n)?;
     // SAFETY: as in `slice_in`, plus exclusive access is the caller's contract.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
 }
@@ -111,12 +117,7 @@ impl<T: Copy> OutPtr<T> {
 
 /// A single output value: non-NULL and aligned, else why not.
 fn out_ptr<T>(p: *mut T) -> Result<OutPtr<T>, &'static str> {
-    if p.is_null() {
-        return Err("NULL");
-    }
-    if !p.is_aligned() {
-        return Err("misaligned");
-    }
+    pointer_fault(p)?;
     Ok(OutPtr { p })
 }
 
@@ -251,21 +252,10 @@ pub(crate) fn check_out<T>(
     count: &str,
     n: usize,
 ) -> Outcome<()> {
-    let why = if n == 0 {
-        None
-    } else if p.is_null() {
-        Some("NULL")
-    } else if !p.is_aligned() {
-        Some("misaligned")
-    } else if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        Some("too long")
-    } else {
-        None
-    };
-    match why {
-        None => Ok(()),
-        Some(why) => Err(bad_array(inst, f, name, why, count, n)),
+    if n == 0 {
+        return Ok(());
     }
+    array_fault(p, n).map_err(|why| bad_array(inst, f, name, why, count, n))
 }
 
 pub(crate) fn bad_pointer(inst: &Instance, f: Function, name: &str, why: &str) -> Failure {
