@@ -35,16 +35,8 @@ fn elements2<'a>(
 /// sensitivity.
 type DerivativeArrays<'a> = (&'a [u32], &'a [u32], &'a [f64], &'a mut [f64]);
 
-/// The four arrays of the directional and adjoint derivatives; the inputs that overlap
-/// `sensitivity` (a seed buffer reused for the result, say) are copied into the
-/// component's scratch first.
-///
-/// # Safety
-/// Each pointer holds (or has room for) its count of elements.
-#[allow(clippy::too_many_arguments)]
-unsafe fn derivative_arrays<'a>(
-    comp: &'a mut Component,
-    f: Function,
+/// The C arguments of both Jacobian calls, as the headers name them.
+struct JacobianArgs {
     unknowns: *const fmi3ValueReference,
     nUnknowns: usize,
     knowns: *const fmi3ValueReference,
@@ -53,8 +45,20 @@ unsafe fn derivative_arrays<'a>(
     nSeed: usize,
     sensitivity: *mut fmi3Float64,
     nSensitivity: usize,
+}
+
+/// The four arrays of the directional and adjoint derivatives; the inputs that overlap
+/// `sensitivity` (a seed buffer reused for the result, say) are copied into the
+/// component's scratch first.
+///
+/// # Safety
+/// Each pointer of `a` holds (or has room for) its count of elements.
+unsafe fn derivative_arrays<'a>(
+    comp: &'a mut Component,
+    f: Function,
+    a: &JacobianArgs,
 ) -> Outcome<(&'a mut Instance, DerivativeArrays<'a>)> {
-    let apart = Span::of(sensitivity, nSensitivity);
+    let apart = Span::of(a.sensitivity, a.nSensitivity);
     let (inst, scratch) = (&mut comp.instance, &mut comp.scratch);
     // SAFETY: forwarded contract (this and the three below).
     let u = unsafe {
@@ -62,9 +66,9 @@ unsafe fn derivative_arrays<'a>(
             inst,
             f,
             "unknowns",
-            unknowns,
+            a.unknowns,
             "nUnknowns",
-            nUnknowns,
+            a.nUnknowns,
             apart,
             &mut scratch.vr,
         )
@@ -75,9 +79,9 @@ unsafe fn derivative_arrays<'a>(
             inst,
             f,
             "knowns",
-            knowns,
+            a.knowns,
             "nKnowns",
-            nKnowns,
+            a.nKnowns,
             apart,
             &mut scratch.vr2,
         )
@@ -88,9 +92,9 @@ unsafe fn derivative_arrays<'a>(
             inst,
             f,
             "seed",
-            seed,
+            a.seed,
             "nSeed",
-            nSeed,
+            a.nSeed,
             apart,
             &mut scratch.real,
         )
@@ -101,9 +105,9 @@ unsafe fn derivative_arrays<'a>(
             inst,
             f,
             "sensitivity",
-            sensitivity,
+            a.sensitivity,
             "nSensitivity",
-            nSensitivity,
+            a.nSensitivity,
         )
     }?;
     Ok((inst, (u, k, s, out)))
@@ -123,40 +127,15 @@ enum Product {
 /// product.
 ///
 /// # Safety
-/// `instance` is NULL or a live instance; each array holds its count of elements.
-#[allow(clippy::too_many_arguments)]
-unsafe fn jacobian(
-    instance: fmi3Instance,
-    product: Product,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> fmi3Status {
+/// `instance` is NULL or a live instance; each array of `a` holds its count of elements.
+unsafe fn jacobian(instance: fmi3Instance, product: Product, a: &JacobianArgs) -> fmi3Status {
     let f = match product {
         Product::Directional => Function::GetDirectionalDerivative,
         Product::Adjoint => Function::GetAdjointDerivative,
     };
     guarded!(instance, f, |comp| {
         // SAFETY: forwarded contract.
-        let (inst, (u, k, s, out)) = unsafe {
-            derivative_arrays(
-                comp,
-                f,
-                unknowns,
-                nUnknowns,
-                knowns,
-                nKnowns,
-                seed,
-                nSeed,
-                sensitivity,
-                nSensitivity,
-            )
-        }?;
+        let (inst, (u, k, s, out)) = unsafe { derivative_arrays(comp, f, a) }?;
         let (seeds, sens) = ((s.len(), "nSeed"), (out.len(), "nSensitivity"));
         let (per_unknown, per_known) = match product {
             Product::Directional => (sens, seeds),
@@ -176,73 +155,40 @@ unsafe fn jacobian(
     })
 }
 
-/// `fmi3GetDirectionalDerivative`: `sensitivity = J seed` (nSeed = nKnowns,
-/// nSensitivity = nUnknowns), the exact Jacobian of FMI 2.0's
-/// `fmi2GetDirectionalDerivative`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; each array holds its count of elements.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-    instance: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        jacobian(
-            instance,
-            Product::Directional,
-            unknowns,
-            nUnknowns,
-            knowns,
-            nKnowns,
-            seed,
-            nSeed,
-            sensitivity,
-            nSensitivity,
-        )
-    }
+/// The two Jacobian exports (the same C arguments, the body [`jacobian`]).
+macro_rules! jacobian_exports {
+    ($($(#[$doc:meta])* $name:ident: $product:ident;)*) => {$(
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// `instance` is NULL or a live instance; each array holds its count of elements.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance: fmi3Instance,
+            unknowns: *const fmi3ValueReference,
+            nUnknowns: usize,
+            knowns: *const fmi3ValueReference,
+            nKnowns: usize,
+            seed: *const fmi3Float64,
+            nSeed: usize,
+            sensitivity: *mut fmi3Float64,
+            nSensitivity: usize,
+        ) -> fmi3Status {
+            let a = JacobianArgs { unknowns, nUnknowns, knowns, nKnowns, seed, nSeed, sensitivity, nSensitivity };
+            // SAFETY: forwarded contract.
+            unsafe { jacobian(instance, Product::$product, &a) }
+        }
+    )*};
 }
 
-/// `fmi3GetAdjointDerivative`: `sensitivity = seed^T J` (nSeed = nUnknowns,
-/// nSensitivity = nKnowns), one Jacobian column per known.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; each array holds its count of elements.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-    instance: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        jacobian(
-            instance,
-            Product::Adjoint,
-            unknowns,
-            nUnknowns,
-            knowns,
-            nKnowns,
-            seed,
-            nSeed,
-            sensitivity,
-            nSensitivity,
-        )
-    }
+jacobian_exports! {
+    /// `fmi3GetDirectionalDerivative`: `sensitivity = J seed` (nSeed = nKnowns,
+    /// nSensitivity = nUnknowns), the exact Jacobian of FMI 2.0's
+    /// `fmi2GetDirectionalDerivative`.
+    fmi3GetDirectionalDerivative: Directional;
+    /// `fmi3GetAdjointDerivative`: `sensitivity = seed^T J` (nSeed = nUnknowns,
+    /// nSensitivity = nKnowns), one Jacobian column per known.
+    fmi3GetAdjointDerivative: Adjoint;
 }
 
 /// `fmi3GetOutputDerivatives` (Co-Simulation): the exact output derivatives of FMI 2.0's
