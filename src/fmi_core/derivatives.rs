@@ -131,12 +131,25 @@ impl Instance {
         dv_unknown: &mut [f64],
     ) -> Outcome {
         let f = Function::GetDirectionalDerivative;
+        self.exact_jacobian(f, "providesDirectionalDerivative", |this| {
+            this.directional_product(f, unknown, known, dv_known, dv_unknown)
+        })
+    }
+
+    /// What both Jacobian products check first: the capability (else refused naming
+    /// `capability`), the state table and the state a Jacobian may be taken in; then `body`.
+    fn exact_jacobian(
+        &mut self,
+        f: Function,
+        capability: &str,
+        body: impl FnOnce(&mut Self) -> Outcome,
+    ) -> Outcome {
         if !self.model.provides_directional_derivative() {
-            return self.unsupported(f, "providesDirectionalDerivative");
+            return self.unsupported(f, capability);
         }
         self.call(f, |this| {
             this.directional_state(f)?;
-            this.directional_product(f, unknown, known, dv_known, dv_unknown)
+            body(this)
         })
     }
 
@@ -151,11 +164,7 @@ impl Instance {
         sensitivity: &mut [f64],
     ) -> Outcome {
         let f = Function::GetAdjointDerivative;
-        if !self.model.provides_directional_derivative() {
-            return self.unsupported(f, "providesAdjointDerivatives");
-        }
-        self.call(f, |this| {
-            this.directional_state(f)?;
+        self.exact_jacobian(f, "providesAdjointDerivatives", |this| {
             this.lengths(f, unknown.len(), seed.len())?;
             this.lengths(f, known.len(), sensitivity.len())?;
             if let Some((i, v)) = seed.iter().enumerate().find(|(_, v)| !v.is_finite()) {
