@@ -5,6 +5,7 @@
 use super::clock::{time_tolerance, Clock};
 use super::face::StopReport;
 use super::instance::Instance;
+use super::layer::LayerState;
 use super::outcome::{Done, Failure, Outcome};
 use super::state::MachineState;
 use crate::operations::Function;
@@ -266,42 +267,49 @@ impl Instance {
         )
     }
 
-    pub fn get_status(&mut self, kind: StatusKind) -> Outcome {
-        let f = Function::GetStatus;
+    /// A status query of a type whose kind this FMU never answers.
+    fn unanswered_status(&mut self, f: Function, kind: StatusKind) -> Outcome {
         self.call(f, |this| Err(this.no_status(f, kind)))
+    }
+
+    /// A status query that answers only the kind `query`, with `read` of the layer.
+    fn answered_status<T>(
+        &mut self,
+        f: Function,
+        kind: StatusKind,
+        query: StatusQuery,
+        read: impl FnOnce(&LayerState) -> T,
+        value: &mut T,
+    ) -> Outcome {
+        self.call(f, |this| {
+            if kind.asks == Some(query) {
+                *value = read(&this.layer);
+                Ok(Done::Ok)
+            } else {
+                Err(this.no_status(f, kind))
+            }
+        })
+    }
+
+    pub fn get_status(&mut self, kind: StatusKind) -> Outcome {
+        self.unanswered_status(Function::GetStatus, kind)
     }
 
     pub fn get_real_status(&mut self, kind: StatusKind, value: &mut f64) -> Outcome {
-        let f = Function::GetRealStatus;
-        self.call(f, |this| {
-            if kind.asks == Some(StatusQuery::LastSuccessfulTime) {
-                *value = this.layer.last_successful_time;
-                Ok(Done::Ok)
-            } else {
-                Err(this.no_status(f, kind))
-            }
-        })
+        let (f, q) = (Function::GetRealStatus, StatusQuery::LastSuccessfulTime);
+        self.answered_status(f, kind, q, |l| l.last_successful_time, value)
     }
 
     pub fn get_integer_status(&mut self, kind: StatusKind) -> Outcome {
-        let f = Function::GetIntegerStatus;
-        self.call(f, |this| Err(this.no_status(f, kind)))
+        self.unanswered_status(Function::GetIntegerStatus, kind)
     }
 
     pub fn get_boolean_status(&mut self, kind: StatusKind, value: &mut bool) -> Outcome {
-        let f = Function::GetBooleanStatus;
-        self.call(f, |this| {
-            if kind.asks == Some(StatusQuery::Terminated) {
-                *value = this.layer.terminated;
-                Ok(Done::Ok)
-            } else {
-                Err(this.no_status(f, kind))
-            }
-        })
+        let (f, q) = (Function::GetBooleanStatus, StatusQuery::Terminated);
+        self.answered_status(f, kind, q, |l| l.terminated, value)
     }
 
     pub fn get_string_status(&mut self, kind: StatusKind) -> Outcome {
-        let f = Function::GetStringStatus;
-        self.call(f, |this| Err(this.no_status(f, kind)))
+        self.unanswered_status(Function::GetStringStatus, kind)
     }
 }
