@@ -11,7 +11,7 @@
 
 use crate::fmi_core::args::{array_in, array_out, bad_pointer, panic_message, pointer_out};
 use crate::fmi_core::face::Face;
-use crate::fmi_core::instance::Instance;
+use crate::fmi_core::instance::{FmiBoolean, Instance};
 use crate::fmi_core::outcome::{Done, Outcome, Status};
 use crate::fmi_core::snapshot::{Snapshot, SNAPSHOT_COOKIE};
 use crate::operations::Function;
@@ -236,6 +236,39 @@ pub(crate) unsafe fn free_component(c: *mut std::ffi::c_void) {
             drop(unsafe { Box::from_raw(p) });
         }
     }));
+}
+
+// ===== Model Exchange =====================================================================
+
+/// The body of `fmi2CompletedIntegratorStep` and `fmi3CompletedIntegratorStep`: the two
+/// flags, written as the face's C boolean `B` in argument order (with one variable for
+/// both, it holds `terminateSimulation`).
+///
+/// # Safety
+/// `enterEventMode` and `terminateSimulation` are NULL or writable (they may be one
+/// variable: they become `OutPtr`s).
+pub(crate) unsafe fn completed_integrator_step<B: FmiBoolean>(
+    comp: &mut Component,
+    f: Function,
+    enterEventMode: *mut B,
+    terminateSimulation: *mut B,
+) -> Outcome {
+    // SAFETY: contract (this and the next).
+    let enter = unsafe { pointer_out(&comp.instance, f, "enterEventMode", enterEventMode) }?;
+    // SAFETY: as above.
+    let term = unsafe {
+        pointer_out(
+            &comp.instance,
+            f,
+            "terminateSimulation",
+            terminateSimulation,
+        )
+    }?;
+    let (mut e, mut t) = (false, false);
+    let status = comp.instance.completed_integrator_step(&mut e, &mut t)?;
+    enter.write(B::from(e));
+    term.write(B::from(t));
+    Ok(status)
 }
 
 // ===== simulation setup ===================================================================

@@ -3,6 +3,7 @@
 //! checks and panic guard, [`guarded!`]).
 
 use super::{guard, Component};
+use crate::component::completed_integrator_step;
 use crate::fmi2::types::*;
 use crate::fmi_core::args::{array_in, array_out, pointer_out};
 use crate::fmi_core::me::EventInfo;
@@ -91,24 +92,9 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
     let f = Function::CompletedIntegratorStep;
-    guarded!(c, f, |comp| {
-        // SAFETY: contract: NULL or writable (the two may be one variable: `OutPtr`s).
-        let ev = unsafe { pointer_out(&comp.instance, f, "enterEventMode", enterEventMode) }?;
-        // SAFETY: contract: NULL or writable.
-        let term = unsafe {
-            pointer_out(
-                &comp.instance,
-                f,
-                "terminateSimulation",
-                terminateSimulation,
-            )
-        }?;
-        let (mut e, mut t) = (false, false);
-        let status = comp.instance.completed_integrator_step(&mut e, &mut t)?;
-        // in argument order: with one variable for both, it holds terminateSimulation
-        ev.write(b(e));
-        term.write(b(t));
-        Ok(status)
+    // SAFETY: forwarded contract.
+    guarded!(c, f, |comp| unsafe {
+        completed_integrator_step(comp, f, enterEventMode, terminateSimulation)
     })
 }
 

@@ -20,7 +20,10 @@
 use super::face::FMI3;
 use super::logger::from_callback;
 use super::types::*;
-use crate::component::{fmu_state, free_component, guard_version, set_debug_logging, Component};
+use crate::component::{
+    completed_integrator_step, fmu_state, free_component, guard_version, set_debug_logging,
+    Component,
+};
 use crate::fmi_core::args::{
     array_in, array_in_apart, array_out, check_out, panic_message, pointer_out, OutPtr, Span,
 };
@@ -438,23 +441,9 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     terminateSimulation: *mut fmi3Boolean,
 ) -> fmi3Status {
     let f = Function::CompletedIntegratorStep;
-    guarded!(instance, f, |comp| {
-        // SAFETY: contract: writable out-pointers.
-        let enter = unsafe { pointer_out(&comp.instance, f, "enterEventMode", enterEventMode) }?;
-        // SAFETY: as above.
-        let term = unsafe {
-            pointer_out(
-                &comp.instance,
-                f,
-                "terminateSimulation",
-                terminateSimulation,
-            )
-        }?;
-        let (mut e, mut t) = (false, false);
-        let status = comp.instance.completed_integrator_step(&mut e, &mut t)?;
-        put(&enter, e);
-        put(&term, t);
-        Ok(status)
+    // SAFETY: forwarded contract.
+    guarded!(instance, f, |comp| unsafe {
+        completed_integrator_step(comp, f, enterEventMode, terminateSimulation)
     })
 }
 
