@@ -9,7 +9,7 @@
 // the C arguments keep their names in the standards (`FMUstate`, `serializedState`)
 #![allow(non_snake_case)]
 
-use crate::fmi_core::args::{array_in, array_out, bad_pointer, panic_message, pointer_out};
+use crate::fmi_core::args::{array_in, array_out, bad_pointer, panic_message, pointer_out, OutPtr};
 use crate::fmi_core::face::Face;
 use crate::fmi_core::instance::{FmiBoolean, Instance};
 use crate::fmi_core::outcome::{Done, Outcome, Status};
@@ -278,6 +278,23 @@ pub(crate) unsafe fn completed_integrator_step<B: FmiBoolean>(
 pub(crate) mod fmu_state {
     use super::*;
 
+    /// The in/out argument `FMUstate` of Get and Free (named as the instance's face names
+    /// it), checked, with the state it holds now.
+    ///
+    /// # Safety
+    /// `FMUstate` is NULL or points to a readable and writable state pointer.
+    unsafe fn state_slot(
+        comp: &Component,
+        f: Function,
+        FMUstate: *mut *mut c_void,
+    ) -> Outcome<(OutPtr<*mut c_void>, *mut c_void)> {
+        let state_arg = comp.instance.face().arg("FMUstate");
+        // SAFETY: contract.
+        let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
+        let current = slot.read();
+        Ok((slot, current))
+    }
+
     /// The body of `fmi2GetFMUstate` (and of its FMI 3.0 twin).
     ///
     /// # Safety
@@ -287,10 +304,8 @@ pub(crate) mod fmu_state {
         f: Function,
         FMUstate: *mut *mut c_void,
     ) -> Outcome {
-        let state_arg = comp.instance.face().arg("FMUstate");
-        // SAFETY: contract.
-        let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
-        let current = slot.read();
+        // SAFETY: forwarded contract.
+        let (slot, current) = unsafe { state_slot(comp, f, FMUstate) }?;
         if current.is_null() {
             let s = comp.instance.get_fmu_state()?;
             slot.write(comp.own(s));
@@ -325,10 +340,8 @@ pub(crate) mod fmu_state {
         f: Function,
         FMUstate: *mut *mut c_void,
     ) -> Outcome {
-        let state_arg = comp.instance.face().arg("FMUstate");
-        // SAFETY: contract.
-        let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
-        let current = slot.read();
+        // SAFETY: forwarded contract.
+        let (slot, current) = unsafe { state_slot(comp, f, FMUstate) }?;
         if current.is_null() {
             comp.instance.begin(f)?;
             return Ok(Done::Ok);
