@@ -9,7 +9,9 @@
 // the C arguments keep their names in the standards (`FMUstate`, `serializedState`)
 #![allow(non_snake_case)]
 
-use crate::fmi_core::args::{array_in, array_out, bad_pointer, panic_message, pointer_out, OutPtr};
+use crate::fmi_core::args::{
+    array_in, array_in_apart, array_out, bad_pointer, panic_message, pointer_out, OutPtr, Span,
+};
 use crate::fmi_core::face::Face;
 use crate::fmi_core::instance::{FmiBoolean, Instance};
 use crate::fmi_core::outcome::{Done, Outcome, Status};
@@ -236,6 +238,59 @@ pub(crate) unsafe fn free_component(c: *mut std::ffi::c_void) {
             drop(unsafe { Box::from_raw(p) });
         }
     }));
+}
+
+// ===== getting and setting values =========================================================
+
+/// The C names of a typed Get's or Set's arguments in one version, for the messages: the
+/// value references, their count, the values, their count.
+pub(crate) type ValueArgs = [&'static str; 4];
+
+/// The body of every typed Get of both versions: the value references (copied first where
+/// they overlap the values) and the output array checked, then `serve` on the instance.
+///
+/// # Safety
+/// `vr.0` holds `vr.1` value references, `values.0` has room for `values.1` values.
+#[inline(always)]
+pub(crate) unsafe fn get_values<T>(
+    comp: &mut Component,
+    f: Function,
+    names: ValueArgs,
+    vr: (*const u32, usize),
+    values: (*mut T, usize),
+    serve: impl FnOnce(&mut Instance, &[u32], &mut [T]) -> Outcome,
+) -> Outcome {
+    let [vr_arg, nvr_arg, values_arg, n_arg] = names;
+    let apart = Span::of(values.0, values.1);
+    let (i, scratch) = (&comp.instance, &mut comp.scratch.vr);
+    // SAFETY: contract (copied first if they overlap the values).
+    let vr = unsafe { array_in_apart(i, f, vr_arg, vr.0, nvr_arg, vr.1, apart, scratch) }?;
+    // SAFETY: contract; no input left in use overlaps the values.
+    let out = unsafe { array_out(i, f, values_arg, values.0, n_arg, values.1) }?;
+    serve(&mut comp.instance, vr, out)
+}
+
+/// The body of every typed Set of both versions: both input arrays checked, then `serve`
+/// on the instance.
+///
+/// # Safety
+/// `vr.0` holds `vr.1` value references, `values.0` holds `values.1` values.
+#[inline(always)]
+pub(crate) unsafe fn set_values<T>(
+    comp: &mut Component,
+    f: Function,
+    names: ValueArgs,
+    vr: (*const u32, usize),
+    values: (*const T, usize),
+    serve: impl FnOnce(&mut Instance, &[u32], &[T]) -> Outcome,
+) -> Outcome {
+    let [vr_arg, nvr_arg, values_arg, n_arg] = names;
+    let i = &comp.instance;
+    // SAFETY: contract.
+    let vr = unsafe { array_in(i, f, vr_arg, vr.0, nvr_arg, vr.1) }?;
+    // SAFETY: contract.
+    let values = unsafe { array_in(i, f, values_arg, values.0, n_arg, values.1) }?;
+    serve(&mut comp.instance, vr, values)
 }
 
 // ===== Model Exchange =====================================================================

@@ -2,88 +2,68 @@
 #![allow(non_snake_case)]
 
 use super::*;
+use crate::component::{get_values, set_values, ValueArgs};
 
 // ===== getting and setting values =========================================================
 
-macro_rules! get_values {
-    ($(#[$doc:meta])* $name:ident, $f:ident, $t:ty, $method:ident) => {
+/// The names of the typed Get/Set arguments in the FMI 2.0 headers (one count for both).
+const VALUE_ARGS: ValueArgs = ["vr", "nvr", "value", "nvr"];
+
+/// The typed Get and Set exports, one row per FMI 2.0 type: the two C names, the C element
+/// type, the two operations and the core's two methods; the bodies are the component's
+/// `get_values` and `set_values`.
+macro_rules! typed_values {
+    ($(
+        $(#[$doc:meta])*
+        $get:ident / $set:ident, $t:ty, $fget:ident / $fset:ident, $mget:ident / $mset:ident;
+    )*) => {$(
+        #[doc = concat!("`", stringify!($get), "`.")]
         $(#[$doc])*
         ///
         /// # Safety
         /// `c` is NULL or a live instance; `vr` and `value` hold `nvr` elements.
         #[no_mangle]
-        pub unsafe extern "C" fn $name(
+        pub unsafe extern "C" fn $get(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
             nvr: usize,
             value: *mut $t,
         ) -> fmi2Status {
-            let f = Function::$f;
+            let f = Function::$fget;
             guarded!(c, f, |comp| {
-                    let apart = Span::of(value, nvr);
-                    // SAFETY: contract: `vr` holds `nvr` value references (copied first if
-                    // they overlap `value`).
-                    let vr = unsafe {
-                        array_in_apart(&comp.instance, f, "vr", vr, "nvr", nvr, apart, &mut comp.scratch.vr)
-                    }?;
-                    // SAFETY: contract: `value` has room for `nvr` values; no input left
-                    // in use overlaps it.
-                    let out = unsafe { array_out(&comp.instance, f, "value", value, "nvr", nvr) }?;
-                    comp.instance.$method(vr, out)
+                // SAFETY: forwarded contract.
+                unsafe { get_values(comp, f, VALUE_ARGS, (vr, nvr), (value, nvr), |i, vr, v| i.$mget(vr, v)) }
             })
         }
-    };
-}
 
-macro_rules! set_values {
-    ($(#[$doc:meta])* $name:ident, $f:ident, $t:ty, $method:ident) => {
+        #[doc = concat!("`", stringify!($set), "`.")]
         $(#[$doc])*
         ///
         /// # Safety
         /// `c` is NULL or a live instance; `vr` and `value` hold `nvr` elements.
         #[no_mangle]
-        pub unsafe extern "C" fn $name(
+        pub unsafe extern "C" fn $set(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
             nvr: usize,
             value: *const $t,
         ) -> fmi2Status {
-            let f = Function::$f;
+            let f = Function::$fset;
             guarded!(c, f, |comp| {
-                    // SAFETY: contract: `vr` holds `nvr` value references.
-                    let vr = unsafe { array_in(&comp.instance, f, "vr", vr, "nvr", nvr) }?;
-                    // SAFETY: contract: `value` holds `nvr` values.
-                    let values = unsafe { array_in(&comp.instance, f, "value", value, "nvr", nvr) }?;
-                    comp.instance.$method(vr, values)
+                // SAFETY: forwarded contract.
+                unsafe { set_values(comp, f, VALUE_ARGS, (vr, nvr), (value, nvr), |i, vr, v| i.$mset(vr, v)) }
             })
         }
-    };
+    )*};
 }
 
-get_values!(
-    /// `fmi2GetReal`.
-    fmi2GetReal, GetReal, fmi2Real, get_real
-);
-get_values!(
-    /// `fmi2GetInteger`.
-    fmi2GetInteger, GetInteger, fmi2Integer, get_integer
-);
-get_values!(
-    /// `fmi2GetBoolean` (values as C int 1/0).
-    fmi2GetBoolean, GetBoolean, fmi2Boolean, get_boolean
-);
-set_values!(
-    /// `fmi2SetReal`: NaN/inf refused; the whole array is checked before any value changes.
-    fmi2SetReal, SetReal, fmi2Real, set_real
-);
-set_values!(
-    /// `fmi2SetInteger`.
-    fmi2SetInteger, SetInteger, fmi2Integer, set_integer
-);
-set_values!(
-    /// `fmi2SetBoolean` (any nonzero value is true).
-    fmi2SetBoolean, SetBoolean, fmi2Boolean, set_boolean
-);
+typed_values! {
+    /// Set: NaN/inf refused; the whole array is checked before any value changes.
+    fmi2GetReal / fmi2SetReal, fmi2Real, GetReal / SetReal, get_real / set_real;
+    fmi2GetInteger / fmi2SetInteger, fmi2Integer, GetInteger / SetInteger, get_integer / set_integer;
+    /// Values as C int 1/0 (on Set any nonzero value is true).
+    fmi2GetBoolean / fmi2SetBoolean, fmi2Boolean, GetBoolean / SetBoolean, get_boolean / set_boolean;
+}
 
 /// `fmi2GetString`: the models have no String variables (nvr > 0 ⇒ unknown value reference).
 ///

@@ -2,80 +2,12 @@
 #![allow(non_snake_case)]
 
 use super::*;
+use crate::component::{get_values, set_values, ValueArgs};
 
 // ===== getting and setting values =========================================================
 
-/// The body of every typed Get: the value references (copied first where they overlap
-/// `values`) and the output array checked, then `serve` on the instance.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `valueReferences` holds `nValueReferences`
-/// elements, `values` room for `nValues`.
-#[inline(always)]
-unsafe fn get_values<T>(
-    instance: fmi3Instance,
-    f: Function,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *mut T,
-    nValues: usize,
-    serve: impl FnOnce(&mut Instance, &[u32], &mut [T]) -> Outcome,
-) -> fmi3Status {
-    guarded!(instance, f, |comp| {
-        let apart = Span::of(values, nValues);
-        // SAFETY: contract: `valueReferences` holds `nValueReferences` elements (copied
-        // first if they overlap `values`).
-        let vr = unsafe {
-            array_in_apart(
-                &comp.instance,
-                f,
-                "valueReferences",
-                valueReferences,
-                "nValueReferences",
-                nValueReferences,
-                apart,
-                &mut comp.scratch.vr,
-            )
-        }?;
-        // SAFETY: contract: `values` has room for `nValues` elements; no input left in use
-        // overlaps it.
-        let out = unsafe { array_out(&comp.instance, f, "values", values, "nValues", nValues) }?;
-        serve(&mut comp.instance, vr, out)
-    })
-}
-
-/// The body of every typed Set: both input arrays checked, then `serve` on the instance.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `valueReferences` holds `nValueReferences`
-/// elements, `values` `nValues`.
-#[inline(always)]
-unsafe fn set_values<T>(
-    instance: fmi3Instance,
-    f: Function,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *const T,
-    nValues: usize,
-    serve: impl FnOnce(&mut Instance, &[u32], &[T]) -> Outcome,
-) -> fmi3Status {
-    guarded!(instance, f, |comp| {
-        // SAFETY: contract: `valueReferences` holds `nValueReferences` elements.
-        let vr = unsafe {
-            array_in(
-                &comp.instance,
-                f,
-                "valueReferences",
-                valueReferences,
-                "nValueReferences",
-                nValueReferences,
-            )
-        }?;
-        // SAFETY: contract: `values` holds `nValues` elements.
-        let values = unsafe { array_in(&comp.instance, f, "values", values, "nValues", nValues) }?;
-        serve(&mut comp.instance, vr, values)
-    })
-}
+/// The names of the typed Get/Set arguments in the FMI 3.0 headers.
+const VALUE_ARGS: ValueArgs = ["valueReferences", "nValueReferences", "values", "nValues"];
 
 /// A typed Get or Set of `n` values through the array view: arrays become their element
 /// rows ([`Instance::expand`], which checks `n` against their sizes and refuses inner
@@ -121,7 +53,7 @@ macro_rules! serve {
 
 /// The typed Get and Set exports, one row per FMI 3.0 type: the two C names, the C element
 /// type, the two operations, the type's name, and what serves the Get and the Set
-/// ([`serve!`]); the bodies are [`get_values`] and [`set_values`].
+/// ([`serve!`]); the bodies are the component's `get_values` and `set_values`.
 macro_rules! typed_values {
     ($(
         $(#[$doc:meta])*
@@ -143,11 +75,11 @@ macro_rules! typed_values {
             nValues: usize,
         ) -> fmi3Status {
             let f = Function::$fget;
-            // SAFETY: forwarded contract.
-            unsafe {
-                get_values(instance, f, valueReferences, nValueReferences, values, nValues,
-                    serve!($sget $(($($aget)*))?, f, $label))
-            }
+            guarded!(instance, f, |comp| {
+                let (vr, v) = ((valueReferences, nValueReferences), (values, nValues));
+                // SAFETY: forwarded contract.
+                unsafe { get_values(comp, f, VALUE_ARGS, vr, v, serve!($sget $(($($aget)*))?, f, $label)) }
+            })
         }
 
         #[doc = concat!("`", stringify!($set), "`.")]
@@ -165,11 +97,11 @@ macro_rules! typed_values {
             nValues: usize,
         ) -> fmi3Status {
             let f = Function::$fset;
-            // SAFETY: forwarded contract.
-            unsafe {
-                set_values(instance, f, valueReferences, nValueReferences, values, nValues,
-                    serve!($sset $(($($aset)*))?, f, $label))
-            }
+            guarded!(instance, f, |comp| {
+                let (vr, v) = ((valueReferences, nValueReferences), (values, nValues));
+                // SAFETY: forwarded contract.
+                unsafe { set_values(comp, f, VALUE_ARGS, vr, v, serve!($sset $(($($aset)*))?, f, $label)) }
+            })
         }
     )*};
 }
