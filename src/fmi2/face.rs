@@ -4,11 +4,10 @@
 #![forbid(unsafe_code)]
 
 use super::state::{cs_phase, me_phase, CS_STATES, ME_STATES};
-use crate::fmi_core::face::{Face, StopReport};
+use crate::fmi_core::face::{Face, FaceData, StopReport};
 use crate::fmi_core::layer::Interface;
 use crate::fmi_core::state::{MachineState, Phase};
 use crate::operations::{Function, Row};
-use servo_model::variables::VarType;
 
 /// The FMI 2.0 face (Co-Simulation and Model Exchange).
 pub struct Fmi2Face;
@@ -16,9 +15,21 @@ pub struct Fmi2Face;
 /// The one FMI 2.0 face.
 pub const FMI2: Fmi2Face = Fmi2Face;
 
+/// The words and lists of FMI 2.0.
+static DATA: FaceData = FaceData {
+    version: "2.0",
+    interfaces: ["fmi2CoSimulation", "fmi2ModelExchange"],
+    states: [&CS_STATES, &ME_STATES],
+    types: ["Real", "Integer", "Boolean"],
+    trailing_vrs: false,
+    array_view: false,
+    stop_report: StopReport::Discard,
+    capability_before_state: true,
+};
+
 impl Face for Fmi2Face {
-    fn version(&self) -> &'static str {
-        "2.0"
+    fn data(&self) -> &'static FaceData {
+        &DATA
     }
     fn row(&self, f: Function) -> Row {
         f.fmi2()
@@ -32,34 +43,6 @@ impl Face for Fmi2Face {
     fn state_name(&self, s: MachineState) -> &'static str {
         s.name()
     }
-    fn interface_name(&self, i: Interface) -> &'static str {
-        match i {
-            Interface::CoSimulation => "fmi2CoSimulation",
-            Interface::ModelExchange => "fmi2ModelExchange",
-        }
-    }
-    fn states(&self, i: Interface) -> &'static [MachineState] {
-        match i {
-            Interface::CoSimulation => &CS_STATES,
-            Interface::ModelExchange => &ME_STATES,
-        }
-    }
-    fn type_name(&self, t: VarType) -> &'static str {
-        match t {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-        }
-    }
-    fn trailing_vrs(&self) -> bool {
-        false
-    }
-    fn array_view(&self) -> bool {
-        false
-    }
-    fn stop_report(&self) -> StopReport {
-        StopReport::Discard
-    }
     fn stop_flags(&self, t: f64) -> String {
         format!("fmi2Terminated = true, fmi2LastSuccessfulTime = {t}")
     }
@@ -71,8 +54,5 @@ impl Face for Fmi2Face {
     /// there, through `valuesOfContinuousStatesChanged`).
     fn states_settable(&self, i: Interface, s: MachineState) -> bool {
         i == Interface::ModelExchange && s == MachineState::ContinuousTimeMode
-    }
-    fn capability_before_state(&self) -> bool {
-        true
     }
 }

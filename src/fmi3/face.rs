@@ -5,11 +5,10 @@
 #![forbid(unsafe_code)]
 
 use super::state::{phase, state_name, CS_STATES, ME_STATES};
-use crate::fmi_core::face::{Face, StopReport};
+use crate::fmi_core::face::{Face, FaceData, StopReport};
 use crate::fmi_core::layer::Interface;
 use crate::fmi_core::state::{MachineState, Phase};
 use crate::operations::{Function, Row};
-use servo_model::variables::VarType;
 
 /// The FMI 3.0 face (Co-Simulation and Model Exchange).
 pub struct Fmi3Face;
@@ -17,9 +16,21 @@ pub struct Fmi3Face;
 /// The one FMI 3.0 face.
 pub const FMI3: Fmi3Face = Fmi3Face;
 
+/// The words and lists of FMI 3.0.
+static DATA: FaceData = FaceData {
+    version: "3.0",
+    interfaces: ["fmi3CoSimulation", "fmi3ModelExchange"],
+    states: [&CS_STATES, &ME_STATES],
+    types: ["Float64", "Int32", "Boolean"],
+    trailing_vrs: true,
+    array_view: true,
+    stop_report: StopReport::AtLastConsistentPoint,
+    capability_before_state: false,
+};
+
 impl Face for Fmi3Face {
-    fn version(&self) -> &'static str {
-        "3.0"
+    fn data(&self) -> &'static FaceData {
+        &DATA
     }
     fn row(&self, f: Function) -> Row {
         f.fmi3()
@@ -29,12 +40,6 @@ impl Face for Fmi3Face {
     }
     fn state_name(&self, s: MachineState) -> &'static str {
         state_name(s)
-    }
-    fn interface_name(&self, i: Interface) -> &'static str {
-        match i {
-            Interface::CoSimulation => "fmi3CoSimulation",
-            Interface::ModelExchange => "fmi3ModelExchange",
-        }
     }
     fn arg(&self, a: &'static str) -> &'static str {
         match a {
@@ -47,28 +52,6 @@ impl Face for Fmi3Face {
             "FMUstate" => "FMUState",
             a => a,
         }
-    }
-    fn states(&self, i: Interface) -> &'static [MachineState] {
-        match i {
-            Interface::CoSimulation => &CS_STATES,
-            Interface::ModelExchange => &ME_STATES,
-        }
-    }
-    fn type_name(&self, t: VarType) -> &'static str {
-        match t {
-            VarType::Real => "Float64",
-            VarType::Integer => "Int32",
-            VarType::Boolean => "Boolean",
-        }
-    }
-    fn trailing_vrs(&self) -> bool {
-        true
-    }
-    fn array_view(&self) -> bool {
-        true
-    }
-    fn stop_report(&self) -> StopReport {
-        StopReport::AtLastConsistentPoint
     }
     fn stop_flags(&self, t: f64) -> String {
         format!("terminateSimulation = true, lastSuccessfulTime = {t}")
@@ -83,8 +66,5 @@ impl Face for Fmi3Face {
             MachineState::EventMode => true,
             _ => false,
         }
-    }
-    fn capability_before_state(&self) -> bool {
-        false
     }
 }
