@@ -325,8 +325,11 @@ pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fm
 
 // ===== capabilities not offered ===========================================================
 
+/// The capabilities not offered, one group per reason they are refused with: per row the
+/// C name, the operation and the C arguments (none is read).
 macro_rules! refused {
-    ($(#[$doc:meta])* $name:ident, $f:ident, $why:literal, ($($arg:ident: $t:ty),*)) => {
+    ($($why:literal: $($(#[$doc:meta])* $name:ident / $f:ident ($($arg:ident: $t:ty),*);)*)*) => {$($(
+        #[doc = concat!("`", stringify!($name), "`: refused, ", $why, ".")]
         $(#[$doc])*
         ///
         /// # Safety
@@ -337,76 +340,42 @@ macro_rules! refused {
             let f = Function::$f;
             guarded!(instance, f, |comp| comp.instance.refuse(f, $why))
         }
-    };
+    )*)*};
 }
 
-refused!(
-    /// `fmi3GetNumberOfVariableDependencies`.
-    fmi3GetNumberOfVariableDependencies, GetNumberOfVariableDependencies,
-    "not supported by this FMU (providesPerElementDependencies is false in modelDescription.xml; the dependencies are in its ModelStructure)",
-    (_valueReference: fmi3ValueReference, _nDependencies: *mut usize)
-);
-refused!(
-    /// `fmi3GetVariableDependencies`.
-    fmi3GetVariableDependencies, GetVariableDependencies,
-    "not supported by this FMU (providesPerElementDependencies is false in modelDescription.xml; the dependencies are in its ModelStructure)",
-    (
+refused! {
+    "not supported by this FMU (providesPerElementDependencies is false in modelDescription.xml; the dependencies are in its ModelStructure)":
+    fmi3GetNumberOfVariableDependencies / GetNumberOfVariableDependencies
+        (_valueReference: fmi3ValueReference, _nDependencies: *mut usize);
+    fmi3GetVariableDependencies / GetVariableDependencies (
         _dependent: fmi3ValueReference,
         _elementIndicesOfDependent: *mut usize,
         _independents: *mut fmi3ValueReference,
         _elementIndicesOfIndependents: *mut usize,
         _dependencyKinds: *mut fmi3DependencyKind,
         _nDependencies: usize
-    )
-);
-refused!(
-    /// `fmi3EvaluateDiscreteStates`.
-    fmi3EvaluateDiscreteStates, EvaluateDiscreteStates,
-    "not supported by this FMU (providesEvaluateDiscreteStates is false in modelDescription.xml)", ()
-);
-refused!(
-    /// `fmi3ActivateModelPartition` (Scheduled Execution).
-    fmi3ActivateModelPartition, ActivateModelPartition,
-    "not supported by this FMU (no ScheduledExecution interface)",
-    (_clockReference: fmi3ValueReference, _activationTime: fmi3Float64)
-);
-refused!(
-    /// `fmi3GetIntervalDecimal`.
-    fmi3GetIntervalDecimal, GetIntervalDecimal, "this FMU has no clocks",
-    (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _intervals: *mut fmi3Float64, _qualifiers: *mut fmi3IntervalQualifier)
-);
-refused!(
-    /// `fmi3GetIntervalFraction`.
-    fmi3GetIntervalFraction, GetIntervalFraction, "this FMU has no clocks",
-    (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64, _qualifiers: *mut fmi3IntervalQualifier)
-);
-refused!(
-    /// `fmi3GetShiftDecimal`.
-    fmi3GetShiftDecimal, GetShiftDecimal, "this FMU has no clocks",
-    (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _shifts: *mut fmi3Float64)
-);
-refused!(
-    /// `fmi3GetShiftFraction`.
-    fmi3GetShiftFraction, GetShiftFraction, "this FMU has no clocks",
-    (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64)
-);
-refused!(
-    /// `fmi3SetIntervalDecimal`.
-    fmi3SetIntervalDecimal, SetIntervalDecimal, "this FMU has no clocks",
-    (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _intervals: *const fmi3Float64)
-);
-refused!(
-    /// `fmi3SetIntervalFraction`.
-    fmi3SetIntervalFraction, SetIntervalFraction, "this FMU has no clocks",
-    (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64)
-);
-refused!(
-    /// `fmi3SetShiftDecimal`.
-    fmi3SetShiftDecimal, SetShiftDecimal, "this FMU has no clocks",
-    (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _shifts: *const fmi3Float64)
-);
-refused!(
-    /// `fmi3SetShiftFraction`.
-    fmi3SetShiftFraction, SetShiftFraction, "this FMU has no clocks",
-    (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64)
-);
+    );
+    "not supported by this FMU (providesEvaluateDiscreteStates is false in modelDescription.xml)":
+    fmi3EvaluateDiscreteStates / EvaluateDiscreteStates ();
+    "not supported by this FMU (no ScheduledExecution interface)":
+    /// (Scheduled Execution)
+    fmi3ActivateModelPartition / ActivateModelPartition
+        (_clockReference: fmi3ValueReference, _activationTime: fmi3Float64);
+    "this FMU has no clocks":
+    fmi3GetIntervalDecimal / GetIntervalDecimal
+        (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _intervals: *mut fmi3Float64, _qualifiers: *mut fmi3IntervalQualifier);
+    fmi3GetIntervalFraction / GetIntervalFraction
+        (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64, _qualifiers: *mut fmi3IntervalQualifier);
+    fmi3GetShiftDecimal / GetShiftDecimal
+        (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _shifts: *mut fmi3Float64);
+    fmi3GetShiftFraction / GetShiftFraction
+        (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64);
+    fmi3SetIntervalDecimal / SetIntervalDecimal
+        (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _intervals: *const fmi3Float64);
+    fmi3SetIntervalFraction / SetIntervalFraction
+        (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64);
+    fmi3SetShiftDecimal / SetShiftDecimal
+        (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _shifts: *const fmi3Float64);
+    fmi3SetShiftFraction / SetShiftFraction
+        (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64);
+}
