@@ -139,6 +139,21 @@ typed_values! {
     fmi3GetString / fmi3SetString, fmi3String, GetString / SetString, "String", absent / absent;
 }
 
+/// The value references of a Get or Set of Binary or Clock, checked as the other typed
+/// calls check theirs (for the message that refuses them).
+///
+/// # Safety
+/// `vr` holds `n` elements.
+unsafe fn value_references<'a>(
+    inst: &Instance,
+    f: Function,
+    vr: *const fmi3ValueReference,
+    n: usize,
+) -> Outcome<&'a [u32]> {
+    // SAFETY: forwarded contract.
+    unsafe { array_in(inst, f, "valueReferences", vr, "nValueReferences", n) }
+}
+
 /// `fmi3GetBinary`: no Binary variables.
 ///
 /// # Safety
@@ -156,16 +171,7 @@ pub unsafe extern "C" fn fmi3GetBinary(
     let f = Function::GetBinary;
     guarded!(instance, f, |comp| {
         // SAFETY: contract: `valueReferences` holds `nValueReferences` elements.
-        let vr = unsafe {
-            array_in(
-                &comp.instance,
-                f,
-                "valueReferences",
-                valueReferences,
-                "nValueReferences",
-                nValueReferences,
-            )
-        }?;
+        let vr = unsafe { value_references(&comp.instance, f, valueReferences, nValueReferences) }?;
         // not written: only checked
         check_out(
             &comp.instance,
@@ -197,16 +203,7 @@ pub unsafe extern "C" fn fmi3SetBinary(
     let f = Function::SetBinary;
     guarded!(instance, f, |comp| {
         // SAFETY: contract: `valueReferences` holds `nValueReferences` elements.
-        let vr = unsafe {
-            array_in(
-                &comp.instance,
-                f,
-                "valueReferences",
-                valueReferences,
-                "nValueReferences",
-                nValueReferences,
-            )
-        }?;
+        let vr = unsafe { value_references(&comp.instance, f, valueReferences, nValueReferences) }?;
         // SAFETY: contract: `nValues` sizes (not read).
         unsafe {
             array_in(
@@ -238,16 +235,7 @@ pub unsafe extern "C" fn fmi3GetClock(
     let f = Function::GetClock;
     guarded!(instance, f, |comp| {
         // SAFETY: contract: `valueReferences` holds `nValueReferences` elements.
-        let vr = unsafe {
-            array_in(
-                &comp.instance,
-                f,
-                "valueReferences",
-                valueReferences,
-                "nValueReferences",
-                nValueReferences,
-            )
-        }?;
+        let vr = unsafe { value_references(&comp.instance, f, valueReferences, nValueReferences) }?;
         // not written: only checked
         check_out(
             &comp.instance,
@@ -275,16 +263,7 @@ pub unsafe extern "C" fn fmi3SetClock(
     let f = Function::SetClock;
     guarded!(instance, f, |comp| {
         // SAFETY: contract: `valueReferences` holds `nValueReferences` elements.
-        let vr = unsafe {
-            array_in(
-                &comp.instance,
-                f,
-                "valueReferences",
-                valueReferences,
-                "nValueReferences",
-                nValueReferences,
-            )
-        }?;
+        let vr = unsafe { value_references(&comp.instance, f, valueReferences, nValueReferences) }?;
         // SAFETY: contract: `nValueReferences` values (not read).
         unsafe {
             array_in(
