@@ -98,32 +98,37 @@ impl Instance {
     }
 
     pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Outcome {
-        let f = Function::GetInteger;
-        self.call(f, |this| {
-            this.lengths(f, vr.len(), out.len())?;
-            let status = this.refresh(f)?;
-            for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
-                match this.model.get_integer(r) {
-                    Ok(v) => *o = v,
-                    Err(e) => return Err(this.access_error(f, i, r, VarType::Integer, e)),
-                }
-            }
-            Ok(status)
-        })
+        let (f, ty) = (Function::GetInteger, VarType::Integer);
+        self.get_values(f, ty, vr, out, |m, r| m.get_integer(r), |v| v)
     }
 
     /// Booleans as `fmi2Boolean` (C int: 1 / 0).
     /// (`B`: FMI 2.0's `fmi2Boolean`, a C int, or FMI 3.0's `fmi3Boolean`, a C bool: true
     /// is written as 1, false as 0.)
     pub fn get_boolean<B: FmiBoolean>(&mut self, vr: &[u32], out: &mut [B]) -> Outcome {
-        let f = Function::GetBoolean;
+        let (f, ty) = (Function::GetBoolean, VarType::Boolean);
+        self.get_values(f, ty, vr, out, |m, r| m.get_boolean(r), B::from)
+    }
+
+    /// The Get of Integers and Booleans: the lengths, the refreshed outputs, then each
+    /// value by `get`, written as the face's C value by `to_c`; the first refused value
+    /// reference is the error.
+    fn get_values<T, C>(
+        &mut self,
+        f: Function,
+        ty: VarType,
+        vr: &[u32],
+        out: &mut [C],
+        get: impl Fn(&dyn DynModel, u32) -> Result<T, AccessError>,
+        to_c: impl Fn(T) -> C,
+    ) -> Outcome {
         self.call(f, |this| {
             this.lengths(f, vr.len(), out.len())?;
             let status = this.refresh(f)?;
             for (i, (&r, o)) in vr.iter().zip(out.iter_mut()).enumerate() {
-                match this.model.get_boolean(r) {
-                    Ok(v) => *o = B::from(v),
-                    Err(e) => return Err(this.access_error(f, i, r, VarType::Boolean, e)),
+                match get(&*this.model, r) {
+                    Ok(v) => *o = to_c(v),
+                    Err(e) => return Err(this.access_error(f, i, r, ty, e)),
                 }
             }
             Ok(status)
