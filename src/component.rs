@@ -9,9 +9,11 @@
 // the C arguments keep their names in the standards (`FMUstate`, `serializedState`)
 #![allow(non_snake_case)]
 
-use crate::fmi_core::args::{array_in, array_out, bad_pointer, panic_message, pointer_out};
+use crate::fmi_core::args::{
+    array_in, array_in_apart, array_out, bad_pointer, panic_message, pointer_out, OutPtr, Span,
+};
 use crate::fmi_core::face::Face;
-use crate::fmi_core::instance::Instance;
+use crate::fmi_core::instance::{FmiBoolean, Instance};
 use crate::fmi_core::outcome::{Done, Outcome, Status};
 use crate::fmi_core::snapshot::{Snapshot, SNAPSHOT_COOKIE};
 use crate::operations::Function;
@@ -238,12 +240,115 @@ pub(crate) unsafe fn free_component(c: *mut std::ffi::c_void) {
     }));
 }
 
+// ===== getting and setting values =========================================================
+
+/// The C names of a typed Get's or Set's arguments in one version, for the messages: the
+/// value references, their count, the values, their count.
+pub(crate) type ValueArgs = [&'static str; 4];
+
+/// The body of every typed Get of both versions: the value references (copied first where
+/// they overlap the values) and the output array checked, then `serve` on the instance.
+///
+/// # Safety
+/// `vr.0` holds `vr.1` value references, `values.0` has room for `values.1` values.
+#[inline(always)]
+pub(crate) unsafe fn get_values<T>(
+    comp: &mut Component,
+    f: Function,
+    names: ValueArgs,
+    vr: (*const u32, usize),
+    values: (*mut T, usize),
+    serve: impl FnOnce(&mut Instance, &[u32], &mut [T]) -> Outcome,
+) -> Outcome {
+    let [vr_arg, nvr_arg, values_arg, n_arg] = names;
+    let apart = Span::of(values.0, values.1);
+    let (i, scratch) = (&comp.instance, &mut comp.scratch.vr);
+    // SAFETY: contract (copied first if they overlap the values).
+    let vr = unsafe { array_in_apart(i, f, vr_arg, vr.0, nvr_arg, vr.1, apart, scratch) }?;
+    // SAFETY: contract; no input left in use overlaps the values.
+    let out = unsafe { array_out(i, f, values_arg, values.0, n_arg, values.1) }?;
+    serve(&mut comp.instance, vr, out)
+}
+
+/// The body of every typed Set of both versions: both input arrays checked, then `serve`
+/// on the instance.
+///
+/// # Safety
+/// `vr.0` holds `vr.1` value references, `values.0` holds `values.1` values.
+#[inline(always)]
+pub(crate) unsafe fn set_values<T>(
+    comp: &mut Component,
+    f: Function,
+    names: ValueArgs,
+    vr: (*const u32, usize),
+    values: (*const T, usize),
+    serve: impl FnOnce(&mut Instance, &[u32], &[T]) -> Outcome,
+) -> Outcome {
+    let [vr_arg, nvr_arg, values_arg, n_arg] = names;
+    let i = &comp.instance;
+    // SAFETY: contract.
+    let vr = unsafe { array_in(i, f, vr_arg, vr.0, nvr_arg, vr.1) }?;
+    // SAFETY: contract.
+    let values = unsafe { array_in(i, f, values_arg, values.0, n_arg, values.1) }?;
+    serve(&mut comp.instance, vr, values)
+}
+
+// ===== Model Exchange =====================================================================
+
+/// The body of `fmi2CompletedIntegratorStep` and `fmi3CompletedIntegratorStep`: the two
+/// flags, written as the face's C boolean `B` in argument order (with one variable for
+/// both, it holds `terminateSimulation`).
+///
+/// # Safety
+/// `enterEventMode` and `terminateSimulation` are NULL or writable (they may be one
+/// variable: they become `OutPtr`s).
+pub(crate) unsafe fn completed_integrator_step<B: FmiBoolean>(
+    comp: &mut Component,
+    f: Function,
+    enterEventMode: *mut B,
+    terminateSimulation: *mut B,
+) -> Outcome {
+    // SAFETY: contract (this and the next).
+    let enter = unsafe { pointer_out(&comp.instance, f, "enterEventMode", enterEventMode) }?;
+    // SAFETY: as above.
+    let term = unsafe {
+        pointer_out(
+            &comp.instance,
+            f,
+            "terminateSimulation",
+            terminateSimulation,
+        )
+    }?;
+    let (mut e, mut t) = (false, false);
+    let status = comp.instance.completed_integrator_step(&mut e, &mut t)?;
+    enter.write(B::from(e));
+    term.write(B::from(t));
+    Ok(status)
+}
+
 // ===== simulation setup ===================================================================
 
 /// The bodies of the FMU-state functions, shared by the FMI 2.0 and FMI 3.0 exports (the
 /// argument names of messages through the instance's face).
 pub(crate) mod fmu_state {
     use super::*;
+
+    /// The in/out argument `FMUstate` of Get and Free (named as the instance's face names
+    /// it), checked, with the state it holds now.
+    ///
+    /// # Safety
+    /// `FMUstate` is NULL or points to a readable and writable state pointer.
+    unsafe fn state_slot(
+        comp: &Component,
+        f: Function,
+        FMUstate: *mut *mut c_void,
+    ) -> Outcome<(OutPtr<*mut c_void>, *mut c_void)> {
+        let state_arg = comp.instance.face().arg("FMUstate");
+        // SAFETY: contract.
+        let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
+        let current = slot.read();
+        Ok((slot, current))
+    }
 
     /// The body of `fmi2GetFMUstate` (and of its FMI 3.0 twin).
     ///
@@ -254,10 +359,8 @@ pub(crate) mod fmu_state {
         f: Function,
         FMUstate: *mut *mut c_void,
     ) -> Outcome {
-        let state_arg = comp.instance.face().arg("FMUstate");
-        // SAFETY: contract.
-        let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
-        let current = slot.read();
+        // SAFETY: forwarded contract.
+        let (slot, current) = unsafe { state_slot(comp, f, FMUstate) }?;
         if current.is_null() {
             let s = comp.instance.get_fmu_state()?;
             slot.write(comp.own(s));
@@ -292,10 +395,8 @@ pub(crate) mod fmu_state {
         f: Function,
         FMUstate: *mut *mut c_void,
     ) -> Outcome {
-        let state_arg = comp.instance.face().arg("FMUstate");
-        // SAFETY: contract.
-        let slot = unsafe { pointer_out(&comp.instance, f, state_arg, FMUstate) }?;
-        let current = slot.read();
+        // SAFETY: forwarded contract.
+        let (slot, current) = unsafe { state_slot(comp, f, FMUstate) }?;
         if current.is_null() {
             comp.instance.begin(f)?;
             return Ok(Done::Ok);
