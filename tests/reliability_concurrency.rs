@@ -217,7 +217,7 @@ fn no_mutable_global_state() {
             if is_static || l.contains("static mut") || l.contains("thread_local!") {
                 // allowed: the variable tables (built once) and the model registries
                 // (constant rows; each GUID computed once into a OnceLock); the test
-                // support is not part of a shipped FMU; the faces and state-table rows
+                // support is not part of a shipped FMU; the faces' data
                 // (plain immutable data: no interior mutability, so constants); the array
                 // layouts (built once from the tables, like them; the empty one a constant)
                 let test_support = f.components().any(|c| c.as_os_str() == "test_support");
@@ -228,8 +228,7 @@ fn no_mutable_global_state() {
                         || l.contains(": OnceLock<ArrayLayout>")
                         || l.contains("NO_ARRAYS: ArrayLayout = ArrayLayout {")
                         || l.contains("ModelEntry")
-                        || l.contains(": Face = Face {")
-                        || l.contains(": Rule = Rule {")
+                        || l.contains(": FaceData = FaceData {")
                         || test_support);
                 statics.push((f.display().to_string(), n + 1, l.to_string(), ok));
             }
