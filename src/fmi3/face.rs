@@ -50,6 +50,12 @@ impl Face for Fmi3Face {
             "dvKnown" => "seed",
             "dvUnknown" => "sensitivity",
             "FMUstate" => "FMUState",
+            // fmi3Get{VariableType} (3.0.2 section 2.2.7.2, "Getting and Setting Variable
+            // Values") and fmi3GetOutputDerivatives (4.1.2, "Getting Derivatives of Continuous
+            // Outputs")
+            "vr" => "valueReferences",
+            "order" => "orders",
+            "value" => "values",
             a => a,
         }
     }

@@ -243,7 +243,7 @@ impl Instance {
                     format!("{} is a {} variable", m.name, self.type_name_of(r, t))
                 }
                 (None, Some(name)) => format!("{name} is a Float64 variable"),
-                (None, None) => "no variable has it".to_owned(),
+                (None, None) => String::new(),
             }
         };
         let names: Vec<&str> = l
@@ -259,6 +259,13 @@ impl Instance {
                 names.join(", ")
             )
         };
+        if what.is_empty() {
+            // no variable has it (as every typed Get and Set says of such a reference)
+            return self.error(
+                f,
+                format_args!("unknown value reference valueReferences[{i}] = {r}; {have}"),
+            );
+        }
         self.error(
             f,
             format_args!("valueReferences[{i}] = {r}: {what}; {have}"),

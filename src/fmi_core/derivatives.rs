@@ -55,8 +55,10 @@ impl Instance {
             return Err(self.error(
                 f,
                 format_args!(
-                    "vr[{i}] = {vr} ({}) has causality {:?}, not {what}: only {what}s have {what} derivatives",
-                    meta.name, meta.causality
+                    "{}[{i}] = {vr} ({}) has causality {:?}, not {what}: only {what}s have {what} derivatives",
+                    self.face.arg("vr"),
+                    meta.name,
+                    meta.causality
                 ),
             ));
         }
@@ -64,7 +66,9 @@ impl Instance {
             return Err(self.error(
                 f,
                 format_args!(
-                    "order[{i}] = {order} for vr[{i}] = {vr} ({}) is not available: this FMU supports orders 1..{max}",
+                    "{}[{i}] = {order} for {}[{i}] = {vr} ({}) is not available: this FMU supports orders 1..{max}",
+                    self.face.arg("order"),
+                    self.face.arg("vr"),
                     meta.name
                 ),
             ));
@@ -404,7 +408,8 @@ impl Instance {
                         status = this.warning(
                             f,
                             format_args!(
-                                "vr[{i}] = {r} ({name}), order {k} = {v} is not a finite number (t = {} s)",
+                                "{}[{i}] = {r} ({name}), order {k} = {v} is not a finite number (t = {} s)",
+                                this.face.arg("vr"),
                                 this.time()
                             ),
                         );
@@ -414,7 +419,8 @@ impl Instance {
                         return Err(this.error(
                             f,
                             format_args!(
-                                "vr[{i}] = {r} ({name}), order {k}, at t = {} s: {e}",
+                                "{}[{i}] = {r} ({name}), order {k}, at t = {} s: {e}",
+                                this.face.arg("vr"),
                                 this.time()
                             ),
                         ));

@@ -297,13 +297,18 @@ impl Instance {
                 Some(name) => self.error(
                     f,
                     format_args!(
-                        "value reference vr[{i}] = {vr} ({name}) is a Float64 variable, not {}",
+                        "value reference {}[{i}] = {vr} ({name}) is a Float64 variable, not {}",
+                        self.face.arg("vr"),
                         self.face.type_name(wanted)
                     ),
                 ),
                 None => self.error(
                     f,
-                    format_args!("unknown value reference vr[{i}] = {vr} (this model has value references 0..{})", n.saturating_sub(1)),
+                    format_args!(
+                        "unknown value reference {}[{i}] = {vr} (this model has value references 0..{})",
+                        self.face.arg("vr"),
+                        n.saturating_sub(1)
+                    ),
                 ),
             },
             AccessError::WrongType { actual } => {
@@ -311,7 +316,8 @@ impl Instance {
                 self.error(
                     f,
                     format_args!(
-                        "value reference vr[{i}] = {vr} ({name}) is a {} variable, not {}",
+                        "value reference {}[{i}] = {vr} ({name}) is a {} variable, not {}",
+                        self.face.arg("vr"),
                         self.type_name_of(vr, actual),
                         self.face.type_name(wanted)
                     ),

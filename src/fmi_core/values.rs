@@ -159,7 +159,10 @@ impl Instance {
                 };
                 return Err(this.error(
                     f,
-                    format_args!("unknown value reference vr[0] = {r}: this model has no {type_label} variables{what}"),
+                    format_args!(
+                        "unknown value reference {}[0] = {r}: this model has no {type_label} variables{what}",
+                        this.face.arg("vr")
+                    ),
                 ));
             }
             Ok(Done::Ok)

@@ -152,10 +152,6 @@ pub trait Face: Sized {
     /// The typed Get and Set functions, each with a valid value reference of its type
     /// (for a Set: one settable after [`Face::initialize`]) where the model has one.
     fn typed_functions(&self) -> Vec<(&'static str, Option<u32>)>;
-    /// What the message of `f` says of an unknown value reference (besides the number).
-    fn unknown_vr_text(_f: &str) -> &'static str {
-        "unknown value reference"
-    }
     /// The first value reference beyond the model's (unknown from here on).
     fn first_unknown_vr(&self) -> u32;
     /// `a` with the value references `vrs` (and as many values).

@@ -34,7 +34,13 @@ fn unknown_case<F: Face>(
             format!("vr {v} changed {before} -> {after}: a refused Set applied part of the array")
         })?;
     }
-    refused(k, from, s, f, &[F::unknown_vr_text(f), &format!("= {u}")])
+    refused(
+        k,
+        from,
+        s,
+        f,
+        &["unknown value reference", &format!("= {u}")],
+    )
 }
 
 pub fn unknown_value_references<F: Face>() {

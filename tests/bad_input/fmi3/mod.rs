@@ -595,15 +595,6 @@ impl Face for Case {
             })
             .collect()
     }
-    /// The UInt64 functions serve the structural parameters only: any other value
-    /// reference is "not a UInt64 variable", an unknown one "no variable has it".
-    fn unknown_vr_text(f: &str) -> &'static str {
-        if f.ends_with("UInt64") {
-            "no variable has it"
-        } else {
-            "unknown value reference"
-        }
-    }
     fn first_unknown_vr(&self) -> u32 {
         let t = self.m.d.trailing_vrs();
         t.first_event_indicator + t.event_indicators
@@ -617,13 +608,9 @@ impl Face for Case {
         get_f64(self.c, &[vr], 1).1[0]
     }
 
-    /// FINDING (src/fmi_core/derivatives.rs, reached through fmi3GetOutputDerivatives):
-    /// the messages name the arguments by FMI 2.0's names, "vr[0] = 3 (x) ..." and
-    /// "order[0] = 0 for vr[0] = ...", not FMI 3.0's valueReferences[0] and orders[0].
-    /// Until that is fixed the FMI 3.0 cases check the culprit ("[0] = 3 (x) ...")
-    /// without the argument's name; then these become "valueReferences", "orders",
-    /// "values".
-    const DERIVATIVE_ARGS: [&'static str; 3] = ["", "", ""];
+    /// The arguments of fmi3GetOutputDerivatives as its messages name them (3.0.2 section
+    /// 4.1.2).
+    const DERIVATIVE_ARGS: [&'static str; 3] = ["valueReferences", "orders", "values"];
     fn derivative_functions(&self) -> Vec<(&'static str, i32, Causality)> {
         let max = self.m.d.output_derivative_order as i32;
         vec![("fmi3GetOutputDerivatives", max, Causality::Output)]
