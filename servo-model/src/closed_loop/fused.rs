@@ -26,6 +26,17 @@ pub(super) struct Held<'a> {
 }
 
 impl Held<'_> {
+    /// The plant's inputs of a stage: the held command and load, the stage's flow error.
+    #[inline(always)]
+    fn inputs(&self, w: f64) -> PlantInputs {
+        PlantInputs {
+            u: self.u,
+            d: self.d,
+            d_dot: 0.0,
+            w,
+        }
+    }
+
     /// The first stage at (t0, x, W): the plant derivative into `dx` and the tau
     /// coefficients of [M14] with s3 from the evaluation of [M13] at the same point `out`
     /// (phi kept by it), or None where the checked path must take over.
@@ -39,12 +50,7 @@ impl Held<'_> {
         dx: &mut PlantState,
     ) -> Option<TauCoeffs> {
         let (k, u) = (self.k, self.u);
-        let inp = PlantInputs {
-            u,
-            d: self.d,
-            d_dot: 0.0,
-            w,
-        };
+        let inp = self.inputs(w);
         // no finiteness test of the stage derivatives: a non-finite one makes the new state
         // non-finite (acc accumulates h/6, h/3 of each), which is tested at the step's end
         k.rhs_held_unchecked_finite(t0, x, self.valve, &inp, dx)
@@ -71,12 +77,7 @@ impl Held<'_> {
         phi: &mut NodeVec,
     ) -> Option<TauCoeffs> {
         let (k, u) = (self.k, self.u);
-        let inp = PlantInputs {
-            u,
-            d: self.d,
-            d_dot: 0.0,
-            w,
-        };
+        let inp = self.inputs(w);
         // the new state's finiteness test covers the derivative's (see fused_step)
         // (the measurement's PL finite, see rhs_held_measured)
         let m = k.rhs_held_measured(ts, x, self.valve, &inp, dx).ok()?;
