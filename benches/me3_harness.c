@@ -35,13 +35,15 @@ int main(int argc, char **argv) {
     fmi3Boolean need, term, nominals, values, defined;
     double next;
     if (F.EnterInitializationMode(c, false, 0, 0, false, 0) || F.ExitInitializationMode(c) > fmi3Warning ||
-        F.UpdateDiscreteStates(c, &need, &term, &nominals, &values, &defined, &next) > fmi3Warning ||
-        F.EnterContinuousTimeMode(c)) {
+        F.UpdateDiscreteStates(c, &need, &term, &nominals, &values, &defined, &next) > fmi3Warning) {
         fprintf(stderr, "init failed\n");
         return 4;
     }
+    /* the sizes in Event Mode: 3.0.2 lists fmi3GetNumberOfContinuousStates and
+     * fmi3GetNumberOfEventIndicators in Instantiated and Event Mode only */
     size_t nx = 0, nz = 0;
-    if (F.GetNumberOfContinuousStates(c, &nx) || F.GetNumberOfEventIndicators(c, &nz) || nx == 0) {
+    if (F.GetNumberOfContinuousStates(c, &nx) || F.GetNumberOfEventIndicators(c, &nz) || nx == 0 ||
+        F.EnterContinuousTimeMode(c)) {
         fprintf(stderr, "sizes failed\n");
         return 4;
     }

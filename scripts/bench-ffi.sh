@@ -42,10 +42,14 @@ if md.get("modelName") != "TvblfController":
 print(token, step, true_vr, " ".join(vrs))
 PY
 }
-ns() { # harness TOKEN STEP TRUE_VR VR...: ns per step (empty if the harness failed)
-  local h=$1 token=$2 step=$3 true_vr=$4
+ns() { # harness TOKEN STEP TRUE_VR VR...: ns per step (empty if the harness failed; the
+  # failure is recorded and ends the script with an error)
+  local h=$1 token=$2 step=$3 true_vr=$4 out
   shift 4
-  "$h" "$lib" "$token" "$step" "$n" "$true_vr" "$@" 2>/dev/null | awk '/ns_per_step/ {print $2}' || true
+  if ! out=$("$h" "$lib" "$token" "$step" "$n" "$true_vr" "$@" 2>>"$work/stderr"); then
+    echo "$(basename "$h") failed for token $token" >>"$work/failed"
+  fi
+  awk '/ns_per_step/ {print $2}' <<<"$out"
 }
 lowest() { printf '%s\n' "$@" | awk 'NF && ($1 < m || m == "") {m = $1} END {print m == "" ? "-" : m}'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {if (a + 0 > 0 && b + 0 > 0) printf "%.2f", b / a; else print "-"}'; }
@@ -83,7 +87,8 @@ if command -v valgrind >/dev/null 2>&1 && command -v callgrind_annotate >/dev/nu
       read -r token step true_vr vrs < "$a"
       # shellcheck disable=SC2086
       valgrind --tool=callgrind --callgrind-out-file="$work/$model.$v.cg" "$h" "$lib" \
-        "$token" "$step" 20000 "$true_vr" $vrs >/dev/null 2>&1
+        "$token" "$step" 20000 "$true_vr" $vrs >/dev/null 2>&1 ||
+        echo "$model FMI $v.0 harness failed under callgrind" >>"$work/failed"
       callgrind_annotate --inclusive=yes "$work/$model.$v.cg" 2>/dev/null | python3 -c '
 import re, sys
 cost = {}
@@ -100,4 +105,12 @@ print("%-18s %4s %10.0f %12.0f %12.0f %12.0f" % (sys.argv[1], v + ".0", get("^%s
 ' "$model" "$v"
     done
   done
+fi
+
+# a harness that failed is an error, not a row of dashes
+if [ -s "$work/failed" ]; then
+  echo "bench-ffi.sh: harness failures:" >&2
+  sort -u "$work/failed" >&2
+  [ -s "$work/stderr" ] && sed 's/^/  /' "$work/stderr" | sort -u | head -20 >&2
+  exit 1
 fi

@@ -72,10 +72,12 @@ PY
   d2=() g2=() j2=() d3=() g3=() j3=()
   nx3=- nz3=-
   for _ in $(seq "$rounds"); do
-    read -r d g j < <("$work/me_harness" "$lib" "$guid" "$nx" "$nz" "$n" "$vs" "$vd" 2>/dev/null || echo "- - -")
+    read -r d g j < <("$work/me_harness" "$lib" "$guid" "$nx" "$nz" "$n" "$vs" "$vd" 2>>"$work/stderr" ||
+      { echo "$model FMI 2.0 harness failed" >>"$work/failed"; echo "- - -"; })
     d2+=("$d") g2+=("$g") j2+=("$j")
     # shellcheck disable=SC2086
-    read -r nx3 nz3 d g j < <("$work/me3_harness" "$lib" "$token" "$n" "$known" "$nsens" $unknowns 2>/dev/null || echo "- - - - -")
+    read -r nx3 nz3 d g j < <("$work/me3_harness" "$lib" "$token" "$n" "$known" "$nsens" $unknowns 2>>"$work/stderr" ||
+      { echo "$model FMI 3.0 harness failed" >>"$work/failed"; echo "- - - - -"; })
     d3+=("$d") g3+=("$g") j3+=("$j")
   done
   D2=$(lowest "${d2[@]}") G2=$(lowest "${g2[@]}") J2=$(lowest "${j2[@]}")
@@ -99,10 +101,10 @@ if command -v valgrind >/dev/null 2>&1 && command -v callgrind_annotate >/dev/nu
     read -r guid nx nz vs vd < "$work/$model.me2"
     read -r token known nsens unknowns < "$work/$model.me3"
     valgrind --tool=callgrind --callgrind-out-file="$work/$model.2.cg" "$work/me_harness" "$lib" \
-      "$guid" "$nx" "$nz" "$cn" "$vs" "$vd" >/dev/null 2>&1 || true
+      "$guid" "$nx" "$nz" "$cn" "$vs" "$vd" >/dev/null 2>&1 || echo "$model FMI 2.0 harness failed under callgrind" >>"$work/failed"
     # shellcheck disable=SC2086
     valgrind --tool=callgrind --callgrind-out-file="$work/$model.3.cg" "$work/me3_harness" "$lib" \
-      "$token" "$cn" "$known" "$nsens" $unknowns >/dev/null 2>&1 || true
+      "$token" "$cn" "$known" "$nsens" $unknowns >/dev/null 2>&1 || echo "$model FMI 3.0 harness failed under callgrind" >>"$work/failed"
     for v in 2 3; do
       callgrind_annotate --inclusive=yes --threshold=100 "$work/$model.$v.cg" 2>/dev/null | python3 -c '
 import re, sys
@@ -159,4 +161,12 @@ for model in ("ServoLoop", "PaperExample"):
     print("%-14s %7d %7s | %9.3f %9.3f %6.2f | t = %g s, constraints_ok %s" % (
         model, n2, n3, t2, t3, t2 / t3, e2[0], "= 1 throughout" if e2[1] else "= 0 somewhere"))
 PY
+fi
+
+# a harness that failed is an error, not a row of dashes
+if [ -s "$work/failed" ]; then
+  echo "bench-me.sh: harness failures:" >&2
+  sort -u "$work/failed" >&2
+  [ -s "$work/stderr" ] && sed 's/^/  /' "$work/stderr" | sort -u | head -20 >&2
+  exit 1
 fi

@@ -231,14 +231,6 @@ def _fmi2_counts(model):
     return states, int(root.get("numberOfEventIndicators", "0"))
 
 
-def _fmi2_weights(model):
-    """The weight states of a default FMI 2.0 archive (its derivatives named der(weights...))."""
-    root = _xml(XML2 / f"{model}.xml")
-    index = [v.get("name") for v in root.find("ModelVariables")]
-    return sum(1 for d in root.findall("./ModelStructure/Derivatives/Unknown")
-               if "weights." in index[int(d.get("index")) - 1])
-
-
 def _fmi3_counts(model):
     """The FMI 3.0 state count at the structural parameters' start values."""
     root = _xml(XML3 / f"{model}.xml")
@@ -263,13 +255,11 @@ def test_state_and_event_indicator_counts():
             f"modelDescription/{model}.xml {_fmi2_counts(model)}")
     perf = (ROOT / "docs" / "performance.md").read_text(encoding="utf-8")
     seen = 0
-    # the per-call table was measured with the FMI 2.0 full interface (every weight slot a
-    # state: 5 + 768 with a plant), which its header says; the 3.0 count is today's
-    assert "states 2.0 full interface / 3.0" in perf, "docs/performance.md's table header"
+    # the per-call table was measured on the default archives of both versions
+    assert "states 2.0 / 3.0" in perf, "docs/performance.md's table header"
     for m in re.finditer(r"^\| (\w+) \((\d+) / (\d+)\) \|", perf, re.M):
         seen += 1
-        plant = _fmi2_counts(m[1])[0] - _fmi2_weights(m[1])
-        want = (plant + (768 if _fmi2_weights(m[1]) else 0), _fmi3_counts(m[1])[0])
+        want = (_fmi2_counts(m[1])[0], _fmi3_counts(m[1])[0])
         assert (int(m[2]), int(m[3])) == want, f"docs/performance.md: {m[0]} (XML: {want})"
     assert seen, "docs/performance.md states no state counts (2.0 / 3.0)"
     for model in _models():
