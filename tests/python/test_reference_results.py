@@ -84,15 +84,22 @@ def archives(fmu_dirs):
                 yield name, fmu
 
 
+def shown(token):
+    """A token of the files with its value when it is a hex float."""
+    if token.lstrip("-").startswith("0x"):
+        return f"{token} ({float.fromhex(token)!r})"
+    return token
+
+
 def first_difference(expected, got):
+    """Where `got` first differs from `expected`: line, column and both tokens."""
     for i, (a, b) in enumerate(zip(expected.splitlines(), got.splitlines())):
         if a != b:
-            cols = [j for j, (x, y) in enumerate(zip(a.split(), b.split())) if x != y]
-            j = cols[0] if cols else 0
-            return (f"line {i + 1}, column {j}: expected {a.split()[j:j + 1]} "
-                    f"({float.fromhex(a.split()[j]) if cols and a.split()[j] != 'digest' else ''}), "
-                    f"got {b.split()[j:j + 1]}"
-                    f" ({float.fromhex(b.split()[j]) if cols and b.split()[j] != 'digest' else ''})")
+            x, y = a.split(), b.split()
+            j = next((k for k, (p, q) in enumerate(zip(x, y)) if p != q), min(len(x), len(y)))
+            want = shown(x[j]) if j < len(x) else "end of line"
+            have = shown(y[j]) if j < len(y) else "end of line"
+            return f"line {i + 1}, column {j}: expected {want}, got {have}"
     return f"{len(expected.splitlines())} lines expected, {len(got.splitlines())} got"
 
 
